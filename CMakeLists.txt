@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled only because PCL 1.13 pulls in VTK 9.1, whose MPI target needs FindMPI C.
+project(ingress VERSION 0.1.0 LANGUAGES C CXX)
+
+# Everything that is not the perception library needs the simulator stack; a robot that links only
+# perception configures with -DINGRESS_BUILD_HARNESS=OFF and needs Eigen, PCL and yaml-cpp alone.
+option(INGRESS_BUILD_HARNESS "Build the harness layers, the ingress command and the tests" ON)
+option(INGRESS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(INGRESS_SANITIZERS "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(IngressTargets)
+
+add_subdirectory(perception)
+
+if(INGRESS_BUILD_HARNESS)
+  # models/, sim/, sensors_sim/ and scenarios/ join here, in layer order, as they land.
+  add_subdirectory(tools)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(IngressPackage)

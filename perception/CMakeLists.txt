@@ -1,0 +1,23 @@
+# The perception library: Eigen, PCL and yaml-cpp only (DESIGN.md, Layers). libpng comes with PCL.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+
+ingress_add_layer(perception
+  SOURCES
+    atomic_file.cc
+    cloud_io.cc
+    config.cc
+    heightmap.cc
+    heightmap_png.cc
+    pcd_header.cc
+    summed_area_table.cc
+  DEPENDS
+    Eigen3::Eigen pcl_common
+  PRIVATE_DEPENDS
+    pcl_io yaml-cpp PNG::PNG)
+
+# Headers go in the package beside the library.
+file(GLOB INGRESS_PERCEPTION_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS ${INGRESS_PERCEPTION_HEADERS})

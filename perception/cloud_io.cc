@@ -1,0 +1,124 @@
+#include "perception/cloud_io.h"
+
+#include <pcl/io/pcd_io.h>
+
+#include <cmath>
+#include <exception>
+#include <initializer_list>
+
+#include "perception/atomic_file.h"
+
+namespace ingress::perception {
+namespace {
+
+// Every field a point type needs must be a 4-byte float: PCL's conversion silently leaves a field
+// at zero when the file's type differs, which would be a wrong cloud rather than an error.
+Status CheckFloatFields(const std::string& path, const PcdHeader& header,
+                        std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    const PcdField* field = header.Find(name);
+    if (field == nullptr) return Error{path, std::string("the cloud has no '") + name + "' field"};
+    if (field->type != 'F' || field->size != 4 || field->count != 1) {
+      return Error{path, std::string("field '") + name + "' is " + field->type + " " +
+                             std::to_string(field->size) + " x " + std::to_string(field->count) +
+                             "; ingress reads float (F 4 x 1)"};
+    }
+  }
+  return OkStatus();
+}
+
+template <typename PointT>
+Result<LoadedCloud<PointT>> ReadPcd(const std::string& path, const CloudReadOptions& options,
+                                    std::initializer_list<const char*> required_fields) {
+  Result<PcdHeader> header = ReadPcdHeader(path);
+  if (!header.ok()) return header.error();
+  if (Status fields = CheckFloatFields(path, header.value(), required_fields); !fields.ok()) {
+    return fields.error();
+  }
+  if (header.value().encoding == PcdEncoding::kAscii) {
+    if (Status body = CheckPcdAsciiBody(path, header.value()); !body.ok()) return body.error();
+  }
+  LoadedCloud<PointT> loaded;
+  loaded.encoding = header.value().encoding;
+  try {
+    pcl::PCDReader reader;
+    if (reader.read(path, loaded.cloud) < 0) {
+      return Error{path, "PCL could not parse the point data (malformed or truncated body)"};
+    }
+  } catch (const std::exception& e) {
+    return Error{path, std::string("PCL could not read the file: ") + e.what()};
+  }
+  if (options.drop_non_finite) loaded.dropped_non_finite = DropNonFinitePoints(loaded.cloud);
+  return loaded;
+}
+
+template <typename PointT>
+Status Write(const std::string& path, const pcl::PointCloud<PointT>& cloud, PcdEncoding encoding) {
+  if (cloud.size() != static_cast<std::size_t>(cloud.width) * cloud.height) {
+    return Error{path, "cannot write: the cloud's width x height (" + std::to_string(cloud.width) +
+                           " x " + std::to_string(cloud.height) + ") is not its size (" +
+                           std::to_string(cloud.size()) + ")"};
+  }
+  return WriteFileAtomically(path, [&](const std::string& temporary) -> Status {
+    pcl::PCDWriter writer;
+    int rc = -1;
+    try {
+      switch (encoding) {
+        case PcdEncoding::kAscii: rc = writer.writeASCII(temporary, cloud); break;
+        case PcdEncoding::kBinary: rc = writer.writeBinary(temporary, cloud); break;
+        case PcdEncoding::kBinaryCompressed:
+          rc = writer.writeBinaryCompressed(temporary, cloud);
+          break;
+      }
+    } catch (const std::exception& e) {
+      return Error{path, std::string("cannot write: ") + e.what()};
+    }
+    if (rc < 0) return Error{path, "cannot write: PCL failed to write the cloud"};
+    return OkStatus();
+  });
+}
+
+}  // namespace
+
+template <typename PointT>
+std::size_t DropNonFinitePoints(pcl::PointCloud<PointT>& cloud) {
+  std::size_t kept = 0;
+  for (const PointT& point : cloud.points) {
+    if (std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z)) {
+      cloud.points[kept++] = point;
+    }
+  }
+  const std::size_t dropped = cloud.size() - kept;
+  if (dropped > 0) {
+    cloud.points.resize(kept);
+    cloud.width = static_cast<std::uint32_t>(kept);
+    cloud.height = 1;
+  }
+  cloud.is_dense = true;
+  return dropped;
+}
+
+template std::size_t DropNonFinitePoints(pcl::PointCloud<pcl::PointXYZ>&);
+template std::size_t DropNonFinitePoints(pcl::PointCloud<pcl::PointXYZI>&);
+
+Result<LoadedCloud<pcl::PointXYZ>> ReadPcdXyz(const std::string& path,
+                                              const CloudReadOptions& options) {
+  return ReadPcd<pcl::PointXYZ>(path, options, {"x", "y", "z"});
+}
+
+Result<LoadedCloud<pcl::PointXYZI>> ReadPcdXyzi(const std::string& path,
+                                                const CloudReadOptions& options) {
+  return ReadPcd<pcl::PointXYZI>(path, options, {"x", "y", "z", "intensity"});
+}
+
+Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                PcdEncoding encoding) {
+  return Write(path, cloud, encoding);
+}
+
+Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                PcdEncoding encoding) {
+  return Write(path, cloud, encoding);
+}
+
+}  // namespace ingress::perception

@@ -1,0 +1,393 @@
+#include "perception/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <system_error>
+#include <variant>
+
+namespace ingress::perception {
+namespace {
+
+// How a key's text maps to its field.
+enum class Unit { kMetres, kDegrees, kRatio, kCount, kSeed };
+
+constexpr std::string_view UnitName(Unit unit) {
+  switch (unit) {
+    case Unit::kMetres: return "m";
+    case Unit::kDegrees: return "deg";
+    case Unit::kRatio: return "ratio";
+    case Unit::kCount: return "count";
+    case Unit::kSeed: return "seed";
+  }
+  return "";
+}
+
+template <auto Group, auto Field>
+auto& FieldOf(Config& config) {
+  return (config.*Group).*Field;
+}
+
+using RealRef = double& (*)(Config&);
+using IntRef = int& (*)(Config&);
+using Int64Ref = std::int64_t& (*)(Config&);
+using SeedRef = std::uint64_t& (*)(Config&);
+
+struct FieldSpec {
+  std::string_view key;  // as the user writes it
+  Unit unit;
+  std::variant<RealRef, IntRef, Int64Ref, SeedRef> ref;
+  double min;  // in the user's unit (degrees for angles), inclusive
+  double max;
+  std::string_view help;
+};
+
+#define INGRESS_FIELD(group, field) &FieldOf<&Config::group, &group##_config_t::field>
+using ground_config_t = GroundConfig;
+using heightmap_config_t = HeightmapConfig;
+using vehicle_config_t = VehicleConfig;
+using registration_config_t = RegistrationConfig;
+using floor_config_t = FloorConfig;
+using wheel_config_t = WheelConfig;
+
+std::uint64_t& SeedOf(Config& config) { return config.seed; }
+
+constexpr double kHuge = 1e9;
+
+const std::array kFields = {
+    FieldSpec{"ground.removal_height", Unit::kMetres, INGRESS_FIELD(ground, removal_height), 0.0,
+              1.0, "points at or below this height are ground (paper III-A)"},
+    FieldSpec{"ground.ransac_threshold", Unit::kMetres, INGRESS_FIELD(ground, ransac_threshold),
+              1e-4, 0.5, "RANSAC plane inlier distance (paper III-B)"},
+    FieldSpec{"ground.rough_band", Unit::kMetres, INGRESS_FIELD(ground, rough_band), 1e-3, 1.0,
+              "rough ground band |z| after rough rectification (paper III-B)"},
+    FieldSpec{"ground.view_max_range", Unit::kMetres, INGRESS_FIELD(ground, view_max_range), 0.1,
+              100.0, "view points farther than this from the sensor are dropped (paper III-B)"},
+    FieldSpec{"ground.max_tilt_deg", Unit::kDegrees, INGRESS_FIELD(ground, max_tilt), 0.1, 45.0,
+              "largest angle between the ground normal and +z (ours)"},
+    FieldSpec{"ground.ransac_max_iterations", Unit::kCount,
+              INGRESS_FIELD(ground, ransac_max_iterations), 1, 1e7,
+              "RANSAC iterations (ours: PCL's default)"},
+    FieldSpec{"heightmap.resolution", Unit::kMetres, INGRESS_FIELD(heightmap, resolution), 1e-3,
+              1.0, "heightmap cell size (paper III-A)"},
+    FieldSpec{"heightmap.max_cells", Unit::kCount, INGRESS_FIELD(heightmap, max_cells), 1, 2e9,
+              "largest grid built; more means the input is not a vehicle scene (ours)"},
+    FieldSpec{"heightmap.figure_max_height", Unit::kMetres,
+              INGRESS_FIELD(heightmap, figure_max_height), 0.01, 100.0,
+              "height at which figure intensity saturates (paper Fig. 4)"},
+    FieldSpec{"vehicle.length_min", Unit::kMetres, INGRESS_FIELD(vehicle, length_min), 0.1, 20.0,
+              "vehicle length lower bound: 0.9 x catalog minimum (paper III-A)"},
+    FieldSpec{"vehicle.length_max", Unit::kMetres, INGRESS_FIELD(vehicle, length_max), 0.1, 20.0,
+              "vehicle length upper bound: 1.1 x catalog maximum (paper III-A)"},
+    FieldSpec{"vehicle.width_min", Unit::kMetres, INGRESS_FIELD(vehicle, width_min), 0.1, 10.0,
+              "vehicle width lower bound (paper III-A)"},
+    FieldSpec{"vehicle.width_max", Unit::kMetres, INGRESS_FIELD(vehicle, width_max), 0.1, 10.0,
+              "vehicle width upper bound (paper III-A)"},
+    FieldSpec{"vehicle.aspect_min", Unit::kRatio, INGRESS_FIELD(vehicle, aspect_min), 0.1, 20.0,
+              "length/width lower bound (paper III-A)"},
+    FieldSpec{"vehicle.aspect_max", Unit::kRatio, INGRESS_FIELD(vehicle, aspect_max), 0.1, 20.0,
+              "length/width upper bound (paper III-A)"},
+    FieldSpec{"vehicle.free_weight", Unit::kRatio, INGRESS_FIELD(vehicle, free_weight), 0.0, 100.0,
+              "w in P = O_in - w (F_in + O_frame) (paper III-A)"},
+    FieldSpec{"vehicle.frame_width", Unit::kMetres, INGRESS_FIELD(vehicle, frame_width), 0.0, 5.0,
+              "width of the frame around the rectangle (paper III-A)"},
+    FieldSpec{"vehicle.particles", Unit::kCount, INGRESS_FIELD(vehicle, particles), 1, 1e6,
+              "particle-filter particles (paper III-A)"},
+    FieldSpec{"vehicle.iterations", Unit::kCount, INGRESS_FIELD(vehicle, iterations), 1, 1e6,
+              "particle-filter iterations (paper III-A)"},
+    FieldSpec{"registration.height_tolerance", Unit::kMetres,
+              INGRESS_FIELD(registration, height_tolerance), 0.0, 10.0,
+              "cells match when their heights differ by at most this (paper III-B)"},
+    FieldSpec{"registration.coarse_downsample", Unit::kCount,
+              INGRESS_FIELD(registration, coarse_downsample), 1, 64,
+              "first search at 1/N resolution (paper III-B: 4)"},
+    FieldSpec{"registration.coarse_angle_step_deg", Unit::kDegrees,
+              INGRESS_FIELD(registration, coarse_angle_step), 0.01, 45.0,
+              "angular step of the first search (paper III-B)"},
+    FieldSpec{"registration.fine_downsample", Unit::kCount,
+              INGRESS_FIELD(registration, fine_downsample), 1, 64,
+              "second search at 1/N resolution (paper III-B: 2)"},
+    FieldSpec{"registration.fine_angle_range_deg", Unit::kDegrees,
+              INGRESS_FIELD(registration, fine_angle_range), 0.0, 180.0,
+              "second search within +- this of the first result (paper III-B)"},
+    FieldSpec{"registration.fine_angle_step_deg", Unit::kDegrees,
+              INGRESS_FIELD(registration, fine_angle_step), 0.01, 45.0,
+              "angular step of the second search (paper III-B)"},
+    FieldSpec{"floor.z_min", Unit::kMetres, INGRESS_FIELD(floor, z_min), 0.0, 5.0,
+              "bottom of the floor-height slice (paper IV-A)"},
+    FieldSpec{"floor.z_max", Unit::kMetres, INGRESS_FIELD(floor, z_max), 0.0, 5.0,
+              "top of the floor-height slice (paper IV-A)"},
+    FieldSpec{"floor.max_tilt_deg", Unit::kDegrees, INGRESS_FIELD(floor, max_tilt), 0.0, 45.0,
+              "largest angle between the floor normal and vertical (paper IV-A)"},
+    FieldSpec{"floor.iterations", Unit::kCount, INGRESS_FIELD(floor, iterations), 1, 1e6,
+              "particle-filter iterations (paper IV-A)"},
+    FieldSpec{"wheel.tilt_min_deg", Unit::kDegrees, INGRESS_FIELD(wheel, tilt_min), 0.0, 90.0,
+              "smallest wheel tilt from the ground plane (paper IV-B)"},
+    FieldSpec{"wheel.tilt_max_deg", Unit::kDegrees, INGRESS_FIELD(wheel, tilt_max), 0.0, 90.0,
+              "largest wheel tilt from the ground plane (paper IV-B)"},
+    FieldSpec{"wheel.radius_min", Unit::kMetres, INGRESS_FIELD(wheel, radius_min), 0.01, 2.0,
+              "smallest steering-wheel radius (class range x 0.9)"},
+    FieldSpec{"wheel.radius_max", Unit::kMetres, INGRESS_FIELD(wheel, radius_max), 0.01, 2.0,
+              "largest steering-wheel radius (class range x 1.1)"},
+    FieldSpec{"wheel.height_contrast", Unit::kMetres, INGRESS_FIELD(wheel, height_contrast), 0.0,
+              5.0, "height step that makes an inside/outside pair count for the wheel (IV-B)"},
+    FieldSpec{"wheel.min_score", Unit::kRatio, INGRESS_FIELD(wheel, min_score), -1.0, 1.0,
+              "best score below this means no wheel (paper IV-B)"},
+    FieldSpec{"wheel.iterations", Unit::kCount, INGRESS_FIELD(wheel, iterations), 1, 1e6,
+              "particle-filter iterations (paper IV-B)"},
+    FieldSpec{"seed", Unit::kSeed, &SeedOf, 0, kHuge, "seed of every random choice"},
+};
+#undef INGRESS_FIELD
+
+const FieldSpec* FindField(std::string_view key) {
+  for (const FieldSpec& field : kFields) {
+    if (field.key == key) return &field;
+  }
+  return nullptr;
+}
+
+// Quotes a value for an error message, cut short so a binary blob does not flood the terminal.
+std::string Quoted(std::string_view text) {
+  constexpr std::size_t kMaxShown = 60;
+  std::string shown(text.substr(0, kMaxShown));
+  if (text.size() > kMaxShown) shown += "...";
+  return "'" + shown + "'";
+}
+
+std::string FormatNumber(double value) {
+  std::array<char, 64> buffer{};
+  auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), end);
+}
+
+// Degrees converted from radians are printed to 12 significant digits so that 20 deg dumps as
+// "20", not as the 19.999999999999996 of an exact round trip through radians.
+std::string FormatDegrees(double radians) {
+  std::ostringstream out;
+  out.precision(12);
+  out << radians * 180.0 / std::numbers::pi;
+  return out.str();
+}
+
+// Parses the whole of `text` as a number; from_chars is strict (no "0x", no trailing junk, no
+// locale), which yaml-cpp's as<double> is not.
+template <typename T>
+bool ParseWhole(std::string_view text, T& out) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;  // from_chars refuses a leading '+'
+  auto [ptr, ec] = std::from_chars(begin, end, out);
+  return ec == std::errc() && ptr == end;
+}
+
+std::string RangeText(const FieldSpec& field) {
+  return "[" + FormatNumber(field.min) + ", " + FormatNumber(field.max) + "] " +
+         std::string(UnitName(field.unit));
+}
+
+// Sets `field` from its textual value, checking type and range. `where` names the place for errors.
+Status SetField(const FieldSpec& field, std::string_view text, const std::string& where,
+                Config& config) {
+  const std::string key(field.key);
+  if (std::holds_alternative<RealRef>(field.ref)) {
+    double value = 0;
+    if (!ParseWhole(text, value) || !std::isfinite(value)) {
+      return Error{where, key + " must be a finite number, got " + Quoted(text)};
+    }
+    if (value < field.min || value > field.max) {
+      return Error{where, key + " = " + Quoted(text) + " is outside its range " + RangeText(field)};
+    }
+    double& target = std::get<RealRef>(field.ref)(config);
+    target = field.unit == Unit::kDegrees ? value * std::numbers::pi / 180.0 : value;
+    return OkStatus();
+  }
+  auto set_integer = [&](auto& target) -> Status {
+    using T = std::remove_reference_t<decltype(target)>;
+    T value{};
+    if (!ParseWhole(text, value)) {
+      return Error{where, key + " must be a whole number, got " + Quoted(text)};
+    }
+    if (static_cast<double>(value) < field.min || static_cast<double>(value) > field.max) {
+      return Error{where, key + " = " + Quoted(text) + " is outside its range " + RangeText(field)};
+    }
+    target = value;
+    return OkStatus();
+  };
+  if (auto* ref = std::get_if<IntRef>(&field.ref)) return set_integer((*ref)(config));
+  if (auto* ref = std::get_if<Int64Ref>(&field.ref)) return set_integer((*ref)(config));
+  return set_integer(std::get<SeedRef>(field.ref)(config));
+}
+
+std::string FieldText(const FieldSpec& field, Config& config) {
+  if (auto* ref = std::get_if<RealRef>(&field.ref)) {
+    const double value = (*ref)(config);
+    return field.unit == Unit::kDegrees ? FormatDegrees(value) : FormatNumber(value);
+  }
+  if (auto* ref = std::get_if<IntRef>(&field.ref)) return std::to_string((*ref)(config));
+  if (auto* ref = std::get_if<Int64Ref>(&field.ref)) return std::to_string((*ref)(config));
+  return std::to_string(std::get<SeedRef>(field.ref)(config));
+}
+
+std::string GroupOf(std::string_view key) {
+  const auto dot = key.find('.');
+  return dot == std::string_view::npos ? std::string() : std::string(key.substr(0, dot));
+}
+
+std::string LocationOf(std::string_view source, const YAML::Mark& mark) {
+  std::string where(source);
+  if (!mark.is_null()) where += ":" + std::to_string(mark.line + 1);
+  return where;
+}
+
+// Applies one YAML scalar to the field named `key`.
+Status ApplyYamlValue(const std::string& key, const YAML::Node& value, std::string_view source,
+                      Config& config) {
+  const std::string where = LocationOf(source, value.Mark());
+  const FieldSpec* field = FindField(key);
+  if (field == nullptr) return Error{where, "unknown key '" + key + "'"};
+  if (!value.IsScalar()) return Error{where, key + " must be a single value"};
+  return SetField(*field, value.Scalar(), where, config);
+}
+
+// One relation between two keys that ValidateConfig checks.
+struct Ordering {
+  std::string_view low_key;
+  std::string_view high_key;
+  bool strict;  // low < high rather than low <= high
+};
+
+constexpr std::array kOrderings = {
+    Ordering{"vehicle.length_min", "vehicle.length_max", false},
+    Ordering{"vehicle.width_min", "vehicle.width_max", false},
+    Ordering{"vehicle.aspect_min", "vehicle.aspect_max", false},
+    Ordering{"floor.z_min", "floor.z_max", true},
+    Ordering{"wheel.tilt_min_deg", "wheel.tilt_max_deg", false},
+    Ordering{"wheel.radius_min", "wheel.radius_max", false},
+    Ordering{"registration.fine_downsample", "registration.coarse_downsample", false},
+};
+
+double NumericValue(const FieldSpec& field, Config& config) {
+  if (auto* ref = std::get_if<RealRef>(&field.ref)) return (*ref)(config);
+  if (auto* ref = std::get_if<IntRef>(&field.ref)) return (*ref)(config);
+  if (auto* ref = std::get_if<Int64Ref>(&field.ref)) return static_cast<double>((*ref)(config));
+  return static_cast<double>(std::get<SeedRef>(field.ref)(config));
+}
+
+}  // namespace
+
+std::vector<ConfigKey> ListConfigKeys() {
+  std::vector<ConfigKey> keys;
+  keys.reserve(kFields.size());
+  for (const FieldSpec& field : kFields) {
+    keys.push_back({std::string(field.key), std::string(UnitName(field.unit)),
+                    std::string(field.help)});
+  }
+  return keys;
+}
+
+Status ValidateConfig(const Config& config) {
+  Config copy = config;  // the field accessors take a mutable Config; nothing is written
+  for (const FieldSpec& field : kFields) {
+    // Re-checks each field's range through its text form, so a Config built in code is held to
+    // the same rules as one read from YAML.
+    if (Status status = SetField(field, FieldText(field, copy), std::string(field.key), copy);
+        !status.ok()) {
+      return status;
+    }
+  }
+  for (const Ordering& ordering : kOrderings) {
+    const FieldSpec& low = *FindField(ordering.low_key);
+    const FieldSpec& high = *FindField(ordering.high_key);
+    const double low_value = NumericValue(low, copy);
+    const double high_value = NumericValue(high, copy);
+    const bool ok = ordering.strict ? low_value < high_value : low_value <= high_value;
+    if (!ok) {
+      return Error{std::string(low.key),
+                   std::string(low.key) + " = " + FieldText(low, copy) + " must be " +
+                       (ordering.strict ? "below " : "at most ") + std::string(high.key) + " = " +
+                       FieldText(high, copy)};
+    }
+  }
+  return OkStatus();
+}
+
+Result<Config> ParseConfigYaml(std::string_view yaml, std::string_view source, Config base) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    return Error{LocationOf(source, e.mark), "not valid YAML: " + e.msg};
+  }
+  if (root.IsNull()) return base;  // an empty file changes nothing
+  if (!root.IsMap()) {
+    return Error{LocationOf(source, root.Mark()), "the configuration must be a mapping of groups"};
+  }
+  for (const auto& entry : root) {
+    const std::string name = entry.first.Scalar();
+    const YAML::Node& value = entry.second;
+    if (value.IsMap()) {
+      for (const auto& member : value) {
+        Status status = ApplyYamlValue(name + "." + member.first.Scalar(), member.second, source,
+                                       base);
+        if (!status.ok()) return status.error();
+      }
+    } else if (FindField(name) != nullptr) {
+      Status status = ApplyYamlValue(name, value, source, base);
+      if (!status.ok()) return status.error();
+    } else {
+      return Error{LocationOf(source, entry.first.Mark()),
+                   "unknown key '" + name + "' (expected a group such as 'floor:' or 'seed')"};
+    }
+  }
+  if (Status status = ValidateConfig(base); !status.ok()) {
+    return Error{std::string(source), status.error().what};
+  }
+  return base;
+}
+
+Result<Config> LoadConfigFile(const std::string& path, Config base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, "cannot open the configuration file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Error{path, "cannot read the configuration file"};
+  return ParseConfigYaml(text.str(), path, std::move(base));
+}
+
+Status ApplyConfigAssignment(std::string_view assignment, Config& config) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string_view::npos) {
+    return Error{"--set", "expected group.field=value, got " + Quoted(assignment)};
+  }
+  const std::string key(assignment.substr(0, equals));
+  const FieldSpec* field = FindField(key);
+  if (field == nullptr) return Error{"--set", "unknown key '" + key + "'"};
+  return SetField(*field, assignment.substr(equals + 1), "--set", config);
+}
+
+std::string DumpConfigYaml(const Config& config) {
+  Config copy = config;
+  std::ostringstream out;
+  out << "# ingress perception configuration. Units: metres, degrees for keys ending in _deg.\n"
+         "# Defaults: Rasmussen et al., TePRA 2013 (sections cited); 'ours' where it gives none.\n";
+  std::string current_group;
+  for (const FieldSpec& field : kFields) {
+    const std::string group = GroupOf(field.key);
+    const std::string leaf(group.empty() ? field.key : field.key.substr(group.size() + 1));
+    if (group != current_group) {
+      if (!group.empty()) out << group << ":\n";
+      current_group = group;
+    }
+    out << (group.empty() ? "" : "  ") << leaf << ": " << FieldText(field, copy) << "  # "
+        << UnitName(field.unit) << "; " << field.help << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace ingress::perception

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Helpers shared by the tests (temporary folders, random clouds); header-only.
+add_library(ingress_test_support INTERFACE)
+target_include_directories(ingress_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+
+# ingress_add_test(STEM FOLDER LABEL DEPENDS ...): tests/FOLDER/STEM_test.cc as one GoogleTest
+# program whose tests CTest lists one by one, labelled unit, sim or accuracy.
+function(ingress_add_test stem folder label)
+  cmake_parse_arguments(ARG "" "" "DEPENDS;DEFINITIONS" ${ARGN})
+  set(target ${folder}_${stem}_test)
+  add_executable(${target} ${folder}/${stem}_test.cc)
+  target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} ingress_test_support GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
+  ingress_set_compile_options(${target})
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label}
+                       TEST_PREFIX ${folder}/)
+endfunction()
+
+foreach(stem atomic_file cloud_io config heightmap heightmap_png pcd_header summed_area_table)
+  ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
+endforeach()
+
+ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception
+                 DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
+add_dependencies(tools_ingress_cli_test ingress)
+
+# perception installs alone and a separate project finds it with find_package(ingress).
+add_test(NAME package/find_package_perception
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_test.cmake)
+set_tests_properties(package/find_package_perception PROPERTIES LABELS unit)

@@ -1,0 +1,137 @@
+// The ingress command as a script sees it: exit codes, stdout, stderr.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "perception/cloud_io.h"
+#include "perception/heightmap_png.h"
+#include "tests/support/random_cloud.h"
+#include "tests/support/temp_dir.h"
+
+namespace ingress {
+namespace {
+
+using testing::TempDir;
+
+struct CommandRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+CommandRun Ingress(const std::string& args) {
+  TempDir dir;
+  const std::string command = std::string(INGRESS_BINARY) + " " + args + " >" + dir.File("out") +
+                              " 2>" + dir.File("err") + " </dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::ReadFile(dir.File("out")),
+          testing::ReadFile(dir.File("err"))};
+}
+
+TEST(IngressCliTest, HelpOnEveryLevel) {
+  for (const char* args : {"--help", "config --help", "config dump --help", "cloud --help",
+                           "cloud info --help", "cloud convert --help", "heightmap --help"}) {
+    const CommandRun run = Ingress(args);
+    EXPECT_EQ(run.exit_code, 0) << args;
+    EXPECT_NE(run.out.find("Usage:"), std::string::npos) << args << "\n" << run.out;
+  }
+  EXPECT_NE(Ingress("--help").out.find("Exit codes: 0 ok, 1"), std::string::npos);
+}
+
+TEST(IngressCliTest, Version) {
+  const CommandRun run = Ingress("--version");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out.rfind("ingress ", 0), 0u) << run.out;
+}
+
+TEST(IngressCliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(Ingress("").exit_code, 2);
+  EXPECT_EQ(Ingress("frobnicate").exit_code, 2);
+  EXPECT_EQ(Ingress("config").exit_code, 2);
+  EXPECT_EQ(Ingress("config dump --no-such-flag").exit_code, 2);
+  EXPECT_EQ(Ingress("cloud info").exit_code, 2);
+}
+
+TEST(IngressCliTest, ConfigDumpPrintsYamlThatReadsBack) {
+  const CommandRun run = Ingress("config dump");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("floor:\n"), std::string::npos);
+  EXPECT_NE(run.out.find("  z_max: 0.4  #"), std::string::npos) << run.out;
+  TempDir dir;
+  const std::string file = dir.Write("dumped.yaml", run.out);
+  const CommandRun again = Ingress("config dump --config " + file);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, run.out);
+}
+
+TEST(IngressCliTest, SetOverridesAKey) {
+  const CommandRun run = Ingress("config dump --set floor.z_max=0.45 --set wheel.tilt_min_deg=25");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("  z_max: 0.45  #"), std::string::npos);
+  EXPECT_NE(run.out.find("  tilt_min_deg: 25  #"), std::string::npos);
+}
+
+TEST(IngressCliTest, BadSetExitsTwoNamingTheKey) {
+  CommandRun run = Ingress("config dump --set floor.z_max=abc");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("floor.z_max"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("'abc'"), std::string::npos) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  run = Ingress("config dump --set floor.z_min=0.9");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("floor.z_min = 0.9 must be below floor.z_max"), std::string::npos)
+      << run.err;
+}
+
+TEST(IngressCliTest, BadConfigFileExitsOneNamingFileAndLine) {
+  TempDir dir;
+  const std::string file = dir.Write("bad.yaml", "floor:\n  z_max: 0.3\n  bogus: 1\n");
+  const CommandRun run = Ingress("config dump --config " + file);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(file + ":3: unknown key 'floor.bogus'"), std::string::npos) << run.err;
+}
+
+TEST(IngressCliTest, CloudInfoConvertAndHeightmap) {
+  TempDir dir;
+  auto cloud = testing::RandomCloud(5000, {-1, -0.5f, 0, 1, 0.5f, 1.2f}, 3);
+  cloud.sensor_origin_ = Eigen::Vector4f(0.5f, 0.25f, 1.4f, 0.0f);
+  const std::string pcd = dir.File("scene.pcd");
+  ASSERT_TRUE(perception::WritePcd(pcd, cloud).ok());
+
+  CommandRun run = Ingress("cloud info " + pcd);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("points: 5000\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("viewpoint: [0.5, 0.25, 1.4, 1, 0, 0, 0]"), std::string::npos) << run.out;
+
+  const std::string ascii = dir.File("scene_ascii.pcd");
+  run = Ingress("cloud convert " + pcd + " " + ascii + " --encoding ascii");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(Ingress("cloud info " + ascii).out.find("encoding: ascii"), std::string::npos);
+
+  run = Ingress("heightmap " + pcd + " --data " + dir.File("h.png") + " --figure " +
+                dir.File("f.png") + " --set heightmap.resolution=0.05");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("resolution_m: 0.05"), std::string::npos) << run.out;
+  auto heightmap = perception::ReadHeightmapPng16(dir.File("h.png"));
+  ASSERT_TRUE(heightmap.ok()) << heightmap.error().Message();
+  EXPECT_EQ(heightmap.value().cols(), 40);
+  EXPECT_EQ(heightmap.value().rows(), 20);
+  EXPECT_TRUE(std::filesystem::exists(dir.File("f.png")));
+}
+
+TEST(IngressCliTest, BadCloudFilesExitOneNamingTheFile) {
+  TempDir dir;
+  CommandRun run = Ingress("cloud info " + dir.File("missing.pcd"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(dir.File("missing.pcd") + ": no such file"), std::string::npos) << run.err;
+  const std::string junk = dir.Write("junk.pcd", "hello world\n");
+  run = Ingress("heightmap " + junk + " --data " + dir.File("h.png"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(junk + ": not a PCD file"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("h.png")));
+}
+
+}  // namespace
+}  // namespace ingress

@@ -1,0 +1,17 @@
+find_package(CLI11 2.1 REQUIRED)
+
+# The commands as a library, so the executable and the benchmarks stay thin.
+add_library(ingress_cli STATIC
+  command_cloud.cc
+  command_config.cc
+  command_heightmap.cc
+  config_options.cc)
+target_link_libraries(ingress_cli PUBLIC ingress::perception CLI11::CLI11)
+ingress_set_compile_options(ingress_cli)
+
+add_executable(ingress ingress_main.cc)
+target_link_libraries(ingress PRIVATE ingress_cli)
+target_compile_definitions(ingress PRIVATE INGRESS_VERSION="${PROJECT_VERSION}")
+ingress_set_compile_options(ingress)
+
+add_subdirectory(bench)

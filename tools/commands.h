@@ -1,0 +1,19 @@
+// The subcommands of the ingress command. Each Add* function registers one subcommand (with its
+// own --help) on the top-level app; when it is chosen, its callback runs it and stores the exit
+// code in `exit_code`.
+#ifndef INGRESS_TOOLS_COMMANDS_H_
+#define INGRESS_TOOLS_COMMANDS_H_
+
+namespace CLI {
+class App;
+}
+
+namespace ingress::tools {
+
+void AddConfigCommand(CLI::App& app, int& exit_code);     // config dump | keys
+void AddCloudCommand(CLI::App& app, int& exit_code);      // cloud info | convert
+void AddHeightmapCommand(CLI::App& app, int& exit_code);  // heightmap CLOUD --data --figure
+
+}  // namespace ingress::tools
+
+#endif  // INGRESS_TOOLS_COMMANDS_H_

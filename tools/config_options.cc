@@ -1,0 +1,50 @@
+#include "tools/config_options.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "tools/exit_codes.h"
+
+namespace ingress::tools {
+
+void AddConfigOptions(CLI::App& command, ConfigOptions& options) {
+  command.add_option("--config", options.file, "perception configuration (YAML, as `config dump`)")
+      ->check(CLI::ExistingFile);
+  command.add_option("--set", options.assignments,
+                     "override one key, e.g. --set floor.z_max=0.45 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code) {
+  config = perception::Config{};
+  if (!options.file.empty()) {
+    Result<perception::Config> loaded = perception::LoadConfigFile(options.file);
+    if (!loaded.ok()) {
+      PrintError(loaded.error().Message());
+      exit_code = kExitFailure;
+      return false;
+    }
+    config = loaded.value();
+  }
+  for (const std::string& assignment : options.assignments) {
+    if (Status status = perception::ApplyConfigAssignment(assignment, config); !status.ok()) {
+      PrintError(status.error().Message());
+      exit_code = kExitUsage;
+      return false;
+    }
+  }
+  // The file alone was valid, so a failed relation here comes from a --set.
+  if (Status status = perception::ValidateConfig(config); !status.ok()) {
+    PrintError("--set: " + status.error().what);
+    exit_code = kExitUsage;
+    return false;
+  }
+  return true;
+}
+
+void PrintError(const std::string& message) { std::cerr << "ingress: error: " << message << "\n"; }
+
+}  // namespace ingress::tools

@@ -1,0 +1,32 @@
+// The --config FILE and --set KEY=VALUE options every command that runs perception shares.
+#ifndef INGRESS_TOOLS_CONFIG_OPTIONS_H_
+#define INGRESS_TOOLS_CONFIG_OPTIONS_H_
+
+#include <string>
+#include <vector>
+
+#include "perception/config.h"
+
+namespace CLI {
+class App;
+}
+
+namespace ingress::tools {
+
+struct ConfigOptions {
+  std::string file;                      // --config
+  std::vector<std::string> assignments;  // --set, in the order given
+};
+
+void AddConfigOptions(CLI::App& command, ConfigOptions& options);
+
+// The effective configuration: the defaults, then the file, then each --set. On error prints the
+// message to stderr and sets `exit_code` (1 for a bad file, 2 for a bad --set).
+bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code);
+
+// Prints "ingress: error: MESSAGE" to stderr.
+void PrintError(const std::string& message);
+
+}  // namespace ingress::tools
+
+#endif  // INGRESS_TOOLS_CONFIG_OPTIONS_H_

@@ -1,0 +1,34 @@
+// The ingress command: the harness and the perception library from the shell.
+#include <CLI/CLI.hpp>
+
+#include "tools/commands.h"
+#include "tools/exit_codes.h"
+
+#ifndef INGRESS_VERSION
+#error "INGRESS_VERSION is set by tools/CMakeLists.txt"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace ingress::tools;
+  CLI::App app{"ingress: functional parts of utility vehicles in 3-D point clouds"};
+  app.set_version_flag("--version", "ingress " INGRESS_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 ok, 1 the command failed (bad input file, failed write), 2 usage error.\n"
+      "Run 'ingress COMMAND --help' for the options of a command.");
+
+  int exit_code = kExitFailure;  // a command that runs sets it
+  AddConfigCommand(app, exit_code);
+  AddCloudCommand(app, exit_code);
+  AddHeightmapCommand(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and the usage line to stderr
+    return kExitUsage;
+  }
+  return exit_code;
+}
