@@ -23,6 +23,7 @@ std::string Metres(double value) {
 Heightmap::Heightmap(Eigen::Vector2d origin, double resolution, int cols, int rows)
     : origin_(std::move(origin)),
       resolution_(resolution),
+      cells_per_metre_(1.0 / resolution),
       cols_(cols),
       rows_(rows),
       heights_(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), kNoData) {
@@ -30,9 +31,11 @@ Heightmap::Heightmap(Eigen::Vector2d origin, double resolution, int cols, int ro
 }
 
 std::optional<CellIndex> Heightmap::CellAt(double x, double y) const {
-  const double col = std::floor((x - origin_.x()) / resolution_);
-  const double row = std::floor((y - origin_.y()) / resolution_);
-  // The comparisons are false for NaN, so a non-finite point is never inside.
+  const double col = (x - origin_.x()) * cells_per_metre_;
+  const double row = (y - origin_.y()) * cells_per_metre_;
+  // The comparisons are false for NaN, so a non-finite point is never inside. Inside the grid the
+  // values are non-negative, so truncation is floor without a libm call (baseline x86-64 has no
+  // rounding instruction). Measured on BM_HeightmapBuildXtionFrame: 3.3 ms -> 2.6 ms.
   if (!(col >= 0 && row >= 0 && col < cols_ && row < rows_)) return std::nullopt;
   return CellIndex{static_cast<int>(col), static_cast<int>(row)};
 }

@@ -86,6 +86,7 @@ class Heightmap {
 
   Eigen::Vector2d origin_;
   double resolution_;
+  double cells_per_metre_;  // 1 / resolution_: a multiply in CellAt instead of two divisions
   int cols_;
   int rows_;
   std::vector<float> heights_;
