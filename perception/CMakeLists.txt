@@ -18,6 +18,13 @@ ingress_add_layer(perception
   PRIVATE_DEPENDS
     pcl_io yaml-cpp PNG::PNG)
 
-# Headers go in the package beside the library.
-file(GLOB INGRESS_PERCEPTION_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS ${INGRESS_PERCEPTION_HEADERS})
+# The public headers, installed with the library.
+set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
+  ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/cloud_io.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/config.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/result.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h)

@@ -166,6 +166,19 @@ TEST(CloudIoTest, AsciiBodyWithTooFewRowsOrAWordIsAnError) {
   EXPECT_EQ(loaded.value().dropped_non_finite, 1u);
 }
 
+TEST_P(CloudRoundTripTest, EmptyCloudRoundTrips) {
+  TempDir dir;
+  pcl::PointCloud<pcl::PointXYZ> empty;
+  empty.sensor_origin_ = Eigen::Vector4f(0.0f, 0.0f, 1.2f, 0.0f);
+  const std::string path = dir.File("empty.pcd");
+  Status written = WritePcd(path, empty, GetParam());
+  ASSERT_TRUE(written.ok()) << written.error().Message();
+  auto loaded = ReadPcdXyz(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().Message();
+  EXPECT_TRUE(loaded.value().cloud.empty());
+  EXPECT_FLOAT_EQ(loaded.value().cloud.sensor_origin_.z(), 1.2f);
+}
+
 TEST(CloudIoTest, WriteIntoAMissingFolderFails) {
   TempDir dir;
   const std::string path = dir.File("no/such/folder/c.pcd");
