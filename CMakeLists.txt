@@ -19,6 +19,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IngressTargets)
 
+add_subdirectory(core)
 add_subdirectory(perception)
 
 if(INGRESS_BUILD_HARNESS)

@@ -6,10 +6,11 @@ include(CMakePackageConfigHelpers)
 
 set(INGRESS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ingress)
 
-get_property(perception_headers TARGET ingress_perception PROPERTY INGRESS_HEADERS)
-install(FILES ${perception_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/perception
-        COMPONENT perception)
-install(TARGETS ingress_perception EXPORT ingressPerceptionTargets
+foreach(layer core perception)
+  get_property(headers TARGET ingress_${layer} PROPERTY INGRESS_HEADERS)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${layer} COMPONENT perception)
+endforeach()
+install(TARGETS ingress_core ingress_perception EXPORT ingressPerceptionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT perception
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT perception)
 install(EXPORT ingressPerceptionTargets NAMESPACE ingress:: FILE ingressPerceptionTargets.cmake

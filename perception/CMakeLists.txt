@@ -1,4 +1,5 @@
-# The perception library: Eigen, PCL and yaml-cpp only (DESIGN.md, Layers). libpng comes with PCL.
+# The perception library: Eigen, PCL and yaml-cpp only (DESIGN.md, Layers), plus core/ (standard
+# library only). libpng comes with PCL.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io)
 find_package(yaml-cpp REQUIRED)
@@ -6,7 +7,6 @@ find_package(PNG REQUIRED)
 
 ingress_add_layer(perception
   SOURCES
-    atomic_file.cc
     cloud_io.cc
     config.cc
     heightmap.cc
@@ -14,17 +14,15 @@ ingress_add_layer(perception
     pcd_header.cc
     summed_area_table.cc
   DEPENDS
-    Eigen3::Eigen pcl_common
+    ingress::core Eigen3::Eigen pcl_common
   PRIVATE_DEPENDS
     pcl_io yaml-cpp PNG::PNG)
 
 # The public headers, installed with the library.
 set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
-  ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.h
   ${CMAKE_CURRENT_SOURCE_DIR}/cloud_io.h
   ${CMAKE_CURRENT_SOURCE_DIR}/config.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/result.h
   ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h)

@@ -6,7 +6,7 @@
 #include <exception>
 #include <initializer_list>
 
-#include "perception/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace ingress::perception {
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "perception/pcd_header.h"
-#include "perception/result.h"
+#include "core/result.h"
 
 namespace ingress::perception {
 

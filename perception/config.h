@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "perception/result.h"
+#include "core/result.h"
 
 namespace ingress::perception {
 

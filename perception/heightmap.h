@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "perception/config.h"
-#include "perception/result.h"
+#include "core/result.h"
 
 namespace pcl {
 struct PointXYZ;

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "perception/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace ingress::perception {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "perception/heightmap.h"
-#include "perception/result.h"
+#include "core/result.h"
 
 namespace ingress::perception {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "perception/result.h"
+#include "core/result.h"
 
 namespace ingress::perception {
 

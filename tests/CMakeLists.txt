@@ -18,7 +18,9 @@ function(ingress_add_test stem folder label)
                        TEST_PREFIX ${folder}/)
 endfunction()
 
-foreach(stem atomic_file cloud_io config heightmap heightmap_png pcd_header summed_area_table)
+ingress_add_test(atomic_file core unit DEPENDS ingress::core)
+
+foreach(stem cloud_io config heightmap heightmap_png pcd_header summed_area_table)
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
 endforeach()
 

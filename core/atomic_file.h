@@ -1,13 +1,13 @@
 // Atomic file output: write to a temporary file beside the target, then rename over it, so a reader
 // (or a resumed batch) sees either the old file or the whole new one, never half of it.
-#ifndef INGRESS_PERCEPTION_ATOMIC_FILE_H_
-#define INGRESS_PERCEPTION_ATOMIC_FILE_H_
+#ifndef INGRESS_CORE_ATOMIC_FILE_H_
+#define INGRESS_CORE_ATOMIC_FILE_H_
 
 #include <functional>
 #include <string>
 #include <string_view>
 
-#include "perception/result.h"
+#include "core/result.h"
 
 namespace ingress {
 
@@ -21,4 +21,4 @@ Status WriteTextFileAtomically(const std::string& path, std::string_view content
 
 }  // namespace ingress
 
-#endif  // INGRESS_PERCEPTION_ATOMIC_FILE_H_
+#endif  // INGRESS_CORE_ATOMIC_FILE_H_

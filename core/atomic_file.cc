@@ -1,4 +1,4 @@
-#include "perception/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <unistd.h>
 

@@ -4,8 +4,8 @@
 // missing file, a malformed PCD or an out-of-range configuration value comes back as an Error the
 // caller can print or act on. Programming errors (asking a failed Result for its value) are
 // assertions.
-#ifndef INGRESS_PERCEPTION_RESULT_H_
-#define INGRESS_PERCEPTION_RESULT_H_
+#ifndef INGRESS_CORE_RESULT_H_
+#define INGRESS_CORE_RESULT_H_
 
 #include <cassert>
 #include <string>
@@ -61,4 +61,4 @@ inline Status OkStatus() { return Done{}; }
 
 }  // namespace ingress
 
-#endif  // INGRESS_PERCEPTION_RESULT_H_
+#endif  // INGRESS_CORE_RESULT_H_
