@@ -23,7 +23,8 @@ add_subdirectory(core)
 add_subdirectory(perception)
 
 if(INGRESS_BUILD_HARNESS)
-  # models/, sim/, sensors_sim/ and scenarios/ join here, in layer order, as they land.
+  # sim/, sensors_sim/ and scenarios/ join here, in layer order, as they land.
+  add_subdirectory(models)
   add_subdirectory(tools)
   enable_testing()
   add_subdirectory(tests)

@@ -24,6 +24,10 @@ foreach(stem cloud_io config heightmap heightmap_png pcd_header summed_area_tabl
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
 endforeach()
 
+foreach(stem vehicle_spec)
+  ingress_add_test(${stem} models unit DEPENDS ingress::models)
+endforeach()
+
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)

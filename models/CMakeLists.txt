@@ -1,0 +1,18 @@
+# The vehicle models: catalog, parametric geometry, ground truth, URDF and MJCF (DESIGN.md, Layers:
+# Eigen and urdfdom; yaml-cpp reads the catalog, nlohmann-json writes truth.json).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(urdfdom REQUIRED)
+
+ingress_add_layer(models
+  SOURCES
+    catalog.cc
+    vehicle_layout.cc
+    vehicle_spec.cc
+  DEPENDS
+    ingress::core Eigen3::Eigen
+  PRIVATE_DEPENDS
+    yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model)
+target_compile_definitions(ingress_models PRIVATE
+  INGRESS_CATALOG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/catalog")

@@ -1,0 +1,46 @@
+#include "models/vehicle_layout.h"
+
+#include <cmath>
+
+namespace ingress::models {
+namespace {
+
+// Thicknesses nobody publishes and nothing measures: they only give the panels some body.
+constexpr double kFloorThickness = 0.04;
+constexpr double kCushionThickness = 0.12;
+
+}  // namespace
+
+VehicleLayout ComputeLayout(const VehicleSpec& spec) {
+  VehicleLayout layout{};
+  layout.front_x = spec.length / 2;
+  layout.rear_x = -spec.length / 2;
+  layout.dashboard_front_x = layout.front_x - spec.hood_length;
+  layout.dashboard_rear_x = layout.dashboard_front_x - spec.dashboard_depth;
+  layout.seat_front_x = layout.dashboard_rear_x - spec.floor_length;
+  layout.seat_rear_x = layout.seat_front_x - spec.seat_depth;
+  layout.bed_front_x = layout.rear_x + spec.bed_length;
+  layout.driver_y_sign = spec.drive == DriveSide::kLeft ? 1.0 : -1.0;
+  layout.floor_thickness = kFloorThickness;
+  layout.cushion_thickness = kCushionThickness;
+
+  // Tilt phi is the angle of the wheel plane from the ground (paper IV-B): phi = 0 is a flat wheel
+  // facing up, phi = 90 deg a vertical wheel facing the driver at -x.
+  const double phi = spec.steering_wheel_tilt;
+  layout.wheel_centre = {layout.dashboard_rear_x - spec.steering_wheel_setback,
+                         layout.driver_y_sign * spec.steering_wheel_offset,
+                         spec.steering_wheel_height};
+  layout.wheel_normal = {-std::sin(phi), 0.0, std::cos(phi)};
+  layout.wheel_forward_axis = {std::cos(phi), 0.0, std::sin(phi)};
+  const double r = spec.steering_wheel_diameter / 2;
+  const double tube = spec.steering_wheel_tube_radius;
+  // The rim is the circle c + r (cos t a + sin t y): its x spans r cos(phi), its z r sin(phi); the
+  // tube adds at most its radius in every direction.
+  layout.wheel_min_x = layout.wheel_centre.x() - r * std::cos(phi) - tube;
+  layout.wheel_max_x = layout.wheel_centre.x() + r * std::cos(phi) + tube;
+  layout.wheel_min_z = layout.wheel_centre.z() - r * std::sin(phi) - tube;
+  layout.wheel_max_z = layout.wheel_centre.z() + r * std::sin(phi) + tube;
+  return layout;
+}
+
+}  // namespace ingress::models
