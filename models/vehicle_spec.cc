@@ -39,7 +39,7 @@ const std::array kFigures = {
     FigureField{"floor_height", Kind::kLength, &VehicleSpec::floor_height, 0.1, 0.6},
     FigureField{"floor_length", Kind::kLength, &VehicleSpec::floor_length, 0.2, 1.5},
     FigureField{"floor_width", Kind::kLength, &VehicleSpec::floor_width, 0.4, 2.2},
-    FigureField{"seat_height", Kind::kLength, &VehicleSpec::seat_height, 0.3, 1.2},
+    FigureField{"seat_height", Kind::kLength, &VehicleSpec::seat_height, 0.2, 1.2},
     FigureField{"seat_depth", Kind::kLength, &VehicleSpec::seat_depth, 0.25, 0.8},
     FigureField{"seat_width", Kind::kLength, &VehicleSpec::seat_width, 0.5, 2.0},
     FigureField{"seat_back_height", Kind::kLength, &VehicleSpec::seat_back_height, 0.2, 1.0},
