@@ -8,8 +8,14 @@ find_package(urdfdom REQUIRED)
 ingress_add_layer(models
   SOURCES
     catalog.cc
+    mjcf.cc
+    spec_jitter.cc
+    urdf.cc
+    vehicle_geometry.cc
     vehicle_layout.cc
     vehicle_spec.cc
+    vehicle_truth.cc
+    vehicle_views.cc
   DEPENDS
     ingress::core Eigen3::Eigen
   PRIVATE_DEPENDS

@@ -71,6 +71,47 @@ constexpr std::optional<PartLabel> PartLabelFromName(std::string_view name) {
   return std::nullopt;
 }
 
+// The label a URDF link or MJCF geom name stands for: the longest label name it starts with
+// ("wheel_front_left" -> wheel, "pedal_2" -> pedal, "steering_spokes" -> steering_spoke).
+constexpr std::optional<PartLabel> PartLabelFromPartName(std::string_view name) {
+  std::optional<PartLabel> best;
+  std::size_t best_length = 0;
+  for (const PartLabelInfo& info : kPartLabels) {
+    if (name.substr(0, info.name.size()) == info.name && info.name.size() > best_length) {
+      best = info.label;
+      best_length = info.name.size();
+    }
+  }
+  return best;
+}
+
+// A display colour per label (RGB, 0-255), for MJCF visuals and figures.
+struct Rgb {
+  std::uint8_t r, g, b;
+};
+constexpr Rgb PartLabelColour(PartLabel label) {
+  switch (label) {
+    case PartLabel::kGround: return {150, 150, 140};
+    case PartLabel::kClutter: return {200, 120, 60};
+    case PartLabel::kBody: return {60, 90, 160};
+    case PartLabel::kWheel: return {35, 35, 35};
+    case PartLabel::kFloor: return {70, 190, 70};
+    case PartLabel::kSeatCushion: return {230, 200, 60};
+    case PartLabel::kSeatBack: return {200, 160, 40};
+    case PartLabel::kDashboard: return {150, 60, 170};
+    case PartLabel::kHood: return {90, 130, 200};
+    case PartLabel::kSteeringColumn: return {120, 120, 120};
+    case PartLabel::kSteeringRim: return {220, 40, 40};
+    case PartLabel::kSteeringSpoke: return {240, 120, 120};
+    case PartLabel::kSteeringHub: return {160, 30, 30};
+    case PartLabel::kPedal: return {250, 150, 30};
+    case PartLabel::kCargoBed: return {110, 80, 50};
+    case PartLabel::kRollBar: return {180, 180, 190};
+    case PartLabel::kNone: break;
+  }
+  return {255, 255, 255};
+}
+
 constexpr std::optional<PartLabel> PartLabelFromValue(int value) {
   for (const PartLabelInfo& info : kPartLabels) {
     if (static_cast<int>(info.label) == value) return info.label;

@@ -11,6 +11,7 @@ ingress_add_layer(perception
     config.cc
     heightmap.cc
     heightmap_png.cc
+    png_image.cc
     pcd_header.cc
     summed_area_table.cc
   DEPENDS
@@ -25,4 +26,5 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h)

@@ -1,5 +1,4 @@
-// PNG encoding uses libpng directly (PCL's own dependency): PCL's pcl::io::saveShortPNGFile goes
-// through VTK and returns void, so a failed write could not be reported.
+// PNG decoding uses libpng directly, as png_image.cc does for encoding.
 #include "perception/heightmap_png.h"
 
 #include <png.h>
@@ -13,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/atomic_file.h"
+#include "perception/png_image.h"
 
 namespace ingress::perception {
 namespace {
@@ -30,62 +29,6 @@ struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
-
-// Everything libpng needs to write one image; `rows` point into caller-owned pixel memory.
-struct PngImage {
-  int width = 0;
-  int height = 0;
-  int bit_depth = 8;
-  int color_type = PNG_COLOR_TYPE_GRAY;
-  std::vector<png_bytep> rows;
-  std::vector<std::pair<std::string, std::string>> text;
-};
-
-// libpng reports errors by longjmp; this function holds no object with a destructor between the
-// setjmp and the calls that may jump, so the jump skips no cleanup.
-bool EncodePng(std::FILE* file, const PngImage& image, const png_text* text, int text_count) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (png == nullptr) return false;
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), image.bit_depth, image.color_type,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (text_count > 0) png_set_text(png, info, text, text_count);
-  png_write_info(png, info);
-  if (image.bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our pixels are host order
-  png_write_image(png, const_cast<png_bytepp>(image.rows.data()));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-Status WritePng(const std::string& path, const PngImage& image) {
-  if (image.width == 0 || image.height == 0) {
-    return Error{path, "cannot write an empty heightmap as PNG"};
-  }
-  return WriteFileAtomically(path, [&](const std::string& temporary) -> Status {
-    File file(std::fopen(temporary.c_str(), "wb"));
-    if (!file) return Error{path, "cannot write: cannot create " + temporary};
-    std::vector<png_text> text(image.text.size());
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      text[i].compression = PNG_TEXT_COMPRESSION_NONE;
-      text[i].key = const_cast<char*>(image.text[i].first.c_str());
-      text[i].text = const_cast<char*>(image.text[i].second.c_str());
-    }
-    if (!EncodePng(file.get(), image, text.data(), static_cast<int>(text.size()))) {
-      return Error{path, "cannot write: PNG encoding failed"};
-    }
-    if (std::fflush(file.get()) != 0 || std::ferror(file.get())) {
-      return Error{path, "cannot write: the write failed (disk full?)"};
-    }
-    return OkStatus();
-  });
-}
 
 std::string ExactText(double value) {
   char buffer[40];
@@ -158,12 +101,11 @@ void DecodeGray16(std::FILE* file, Gray16& out) {
 Status WriteHeightmapPng16(const Heightmap& heightmap, const std::string& path) {
   const int cols = heightmap.cols();
   const int rows = heightmap.rows();
+  if (cols == 0 || rows == 0) return Error{path, "cannot write an empty heightmap as PNG"};
   std::vector<std::uint16_t> pixels(static_cast<std::size_t>(cols) * rows);
-  PngImage image{cols, rows, 16, PNG_COLOR_TYPE_GRAY, std::vector<png_bytep>(rows), {}};
   for (int r = 0; r < rows; ++r) {
     const int grid_row = rows - 1 - r;
     std::uint16_t* out = pixels.data() + static_cast<std::size_t>(r) * cols;
-    image.rows[r] = reinterpret_cast<png_bytep>(out);
     for (int c = 0; c < cols; ++c) {
       const float z = heightmap.at(c, grid_row);
       out[c] = Heightmap::HasData(z)
@@ -173,10 +115,10 @@ Status WriteHeightmapPng16(const Heightmap& heightmap, const std::string& path) 
                    : kPngNoData;
     }
   }
-  image.text = {{kOriginXKey, ExactText(heightmap.origin().x())},
-                {kOriginYKey, ExactText(heightmap.origin().y())},
-                {kResolutionKey, ExactText(heightmap.resolution())}};
-  return WritePng(path, image);
+  return WriteGray16Png(path, cols, rows, pixels,
+                        {{kOriginXKey, ExactText(heightmap.origin().x())},
+                         {kOriginYKey, ExactText(heightmap.origin().y())},
+                         {kResolutionKey, ExactText(heightmap.resolution())}});
 }
 
 Result<Heightmap> ReadHeightmapPng16(const std::string& path) {
@@ -218,12 +160,11 @@ Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path,
   constexpr std::uint8_t kFull = 255;
   const int cols = heightmap.cols();
   const int rows = heightmap.rows();
+  if (cols == 0 || rows == 0) return Error{path, "cannot write an empty heightmap as PNG"};
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(cols) * rows * kChannels);
-  PngImage image{cols, rows, 8, PNG_COLOR_TYPE_RGB, std::vector<png_bytep>(rows), {}};
   for (int r = 0; r < rows; ++r) {
     const int grid_row = rows - 1 - r;
     std::uint8_t* out = pixels.data() + static_cast<std::size_t>(r) * cols * kChannels;
-    image.rows[r] = out;
     for (int c = 0; c < cols; ++c, out += kChannels) {
       const float z = heightmap.at(c, grid_row);
       if (!Heightmap::HasData(z)) {
@@ -235,7 +176,7 @@ Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path,
       out[0] = out[1] = out[2] = grey;
     }
   }
-  return WritePng(path, image);
+  return WriteRgbPng(path, cols, rows, pixels);
 }
 
 }  // namespace ingress::perception

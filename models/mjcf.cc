@@ -1,0 +1,83 @@
+#include "models/mjcf.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "models/part_label.h"
+
+namespace ingress::models {
+namespace {
+
+std::string Numbers(std::initializer_list<double> values) {
+  std::string out;
+  char buffer[32];
+  for (double value : values) {
+    std::snprintf(buffer, sizeof buffer, "%.9g", value);
+    if (!out.empty()) out += ' ';
+    out += buffer;
+  }
+  return out;
+}
+
+std::string Rgba(PartLabel label) {
+  const Rgb c = PartLabelColour(label);
+  return Numbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0});
+}
+
+std::string GeomXml(const Part& part, const Primitive& p, int index) {
+  const Eigen::Vector3d t = p.pose.translation();
+  const Eigen::Quaterniond q(p.pose.rotation());
+  std::string type, size;
+  switch (p.shape) {
+    case Shape::kBox:
+      type = "box", size = Numbers({p.half_size.x(), p.half_size.y(), p.half_size.z()});
+      break;
+    case Shape::kCylinder:
+      type = "cylinder", size = Numbers({p.half_size.x(), p.half_size.z()});
+      break;
+    case Shape::kCapsule:
+      type = "capsule", size = Numbers({p.half_size.x(), p.half_size.z()});
+      break;
+    case Shape::kSphere:
+      type = "sphere", size = Numbers({p.half_size.x()});
+      break;
+  }
+  return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" type=\"" + type +
+         "\" size=\"" + size + "\" pos=\"" + Numbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
+         Numbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
+         std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) +
+         "\"/>\n";
+}
+
+}  // namespace
+
+std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& placement) {
+  const double half_yaw = placement.yaw / 2;
+  std::ostringstream out;
+  out << "<!-- " << model.spec.display_name << " on a ground plane, made by ingress. Geom user = "
+                                                "part label (models/part_label.h). -->\n"
+      << "<mujoco model=\"" << model.spec.name << "\">\n"
+      << "  <compiler angle=\"radian\"/>\n"
+      << "  <size nuser_geom=\"1\"/>\n"
+      << "  <visual><global offwidth=\"640\" offheight=\"480\"/></visual>\n"
+      << "  <worldbody>\n"
+      << "    <light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>\n"
+      << "    <geom name=\"ground\" type=\"plane\" size=\""
+      << Numbers({placement.ground_half_size, placement.ground_half_size, 0.1})
+      << "\" user=\"" << static_cast<int>(PartLabel::kGround) << "\" rgba=\""
+      << Rgba(PartLabel::kGround) << "\"/>\n"
+      << "    <body name=\"vehicle\" pos=\"" << Numbers({placement.x, placement.y, 0})
+      << "\" quat=\"" << Numbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) << "\">\n";
+  for (const Part& part : model.parts) {
+    int index = 0;
+    for (const Primitive& primitive : part.primitives) out << GeomXml(part, primitive, index++);
+  }
+  out << "    </body>\n"
+      << "  </worldbody>\n"
+      << "</mujoco>\n";
+  return out.str();
+}
+
+}  // namespace ingress::models

@@ -1,0 +1,23 @@
+// The vehicle in a MuJoCo world (MJCF, for MuJoCo 2.2.2): a ground plane and the vehicle as one
+// static body of primitive geoms. Each geom carries its part label twice: as its `user` value
+// (<size nuser_geom="1"/>; the number of models/part_label.h) and in its name, PART/INDEX with
+// PART the part's name (e.g. "steering_rim/7"). The simulator adds clutter and sensors.
+#ifndef INGRESS_MODELS_MJCF_H_
+#define INGRESS_MODELS_MJCF_H_
+
+#include <string>
+
+#include "models/vehicle_geometry.h"
+
+namespace ingress::models {
+
+struct WorldPlacement {
+  double x = 0, y = 0, yaw = 0;  // the vehicle frame in the world, on the ground plane
+  double ground_half_size = 30;  // m; the ground plane spans +- this
+};
+
+std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& placement = {});
+
+}  // namespace ingress::models
+
+#endif  // INGRESS_MODELS_MJCF_H_

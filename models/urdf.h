@@ -1,0 +1,37 @@
+// The vehicle as URDF: one link per part, named after it, each with visual and collision
+// geometry, all fixed to a root link `base_link` (the vehicle frame). URDF has no capsule, so a
+// capsule is written as a cylinder and two spheres. A link's part label is the longest label name
+// its name begins with (PartLabelFromPartName).
+#ifndef INGRESS_MODELS_URDF_H_
+#define INGRESS_MODELS_URDF_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/result.h"
+#include "models/vehicle_geometry.h"
+
+namespace ingress::models {
+
+std::string VehicleToUrdf(const VehicleModel& model);
+
+// One visual of a link as urdfdom parsed it.
+struct UrdfShape {
+  Shape shape = Shape::kBox;  // box, cylinder or sphere (never capsule)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full sizes; cylinder: (r, r, length)
+};
+struct UrdfLink {
+  std::string name;
+  std::vector<UrdfShape> visuals;
+  std::size_t collisions = 0;
+};
+
+// Parses a URDF file with urdfdom and lists the links under base_link with their visuals.
+Result<std::vector<UrdfLink>> ReadUrdfLinks(const std::string& path);
+
+}  // namespace ingress::models
+
+#endif  // INGRESS_MODELS_URDF_H_

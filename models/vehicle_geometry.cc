@@ -1,0 +1,292 @@
+#include "models/vehicle_geometry.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+#include "models/vehicle_layout.h"
+
+namespace ingress::models {
+namespace {
+
+using Eigen::AlignedBox3d;
+using Eigen::Vector3d;
+
+// Sizes of parts no spec sheet gives; they only need to look and scan like the real thing.
+constexpr double kWheelWellGap = 0.03;      // between a tyre and the body around it
+constexpr double kBodyInset = 0.05;         // chassis sides inside the overall width
+constexpr double kSeatBackThickness = 0.08;
+constexpr double kPedalThickness = 0.03;
+constexpr double kBedPanelThickness = 0.02;
+constexpr double kHubRadius = 0.04;
+constexpr double kHubHalfLength = 0.03;
+constexpr double kRollBarRadius = 0.025;
+constexpr double kRollBarSetback = 0.12;    // behind the seat back's foot
+constexpr int kRimSegments = 24;            // capsules approximating the torus of the rim
+
+Primitive Box(const AlignedBox3d& box) {
+  Primitive p;
+  p.shape = Shape::kBox;
+  p.pose = Eigen::Translation3d(box.center()) * Eigen::Isometry3d::Identity();
+  p.half_size = box.sizes() / 2;
+  return p;
+}
+
+// A capsule or cylinder along the segment a -> b.
+Primitive Along(Shape shape, const Vector3d& a, const Vector3d& b, double radius) {
+  Primitive p;
+  p.shape = shape;
+  const Vector3d axis = b - a;
+  p.pose = Eigen::Translation3d((a + b) / 2) *
+           Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis.normalized());
+  p.half_size = {radius, radius, axis.norm() / 2};
+  return p;
+}
+
+// Box minus box: the pieces of `box` outside `hole`, cut along x, then y, then z.
+std::vector<AlignedBox3d> Subtract(const AlignedBox3d& box, const AlignedBox3d& hole) {
+  if (box.intersection(hole).isEmpty() || (box.intersection(hole).sizes().array() <= 0).any()) {
+    return {box};
+  }
+  std::vector<AlignedBox3d> pieces;
+  AlignedBox3d rest = box;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (rest.min()[axis] < hole.min()[axis]) {
+      AlignedBox3d below = rest;
+      below.max()[axis] = hole.min()[axis];
+      pieces.push_back(below);
+      rest.min()[axis] = hole.min()[axis];
+    }
+    if (rest.max()[axis] > hole.max()[axis]) {
+      AlignedBox3d above = rest;
+      above.min()[axis] = hole.max()[axis];
+      pieces.push_back(above);
+      rest.max()[axis] = hole.max()[axis];
+    }
+  }
+  return pieces;  // `rest` is now inside the hole and dropped
+}
+
+class Builder {
+ public:
+  explicit Builder(const VehicleSpec& spec) : s_(spec), l_(ComputeLayout(spec)) {
+    const double r = s_.tyre_diameter / 2;
+    for (double x : {s_.wheelbase / 2, -s_.wheelbase / 2}) {
+      for (double y : {s_.track / 2, -s_.track / 2}) {
+        const Vector3d centre(x, y, r);
+        const Vector3d half(r, s_.tyre_width / 2, r);
+        const Vector3d gap = Vector3d::Constant(kWheelWellGap);
+        wells_.emplace_back(centre - half - gap, centre + half + gap);
+      }
+    }
+  }
+
+  VehicleModel Build() {
+    AddWheels();
+    AddBody();
+    AddBoxPart(PartLabel::kFloor, "floor",
+               Span(l_.seat_front_x, l_.dashboard_rear_x, s_.floor_width,
+                    s_.floor_height - l_.floor_thickness, s_.floor_height));
+    AddSeat();
+    AddBoxPart(PartLabel::kDashboard, "dashboard",
+               Span(l_.dashboard_rear_x, l_.dashboard_front_x, s_.floor_width,
+                    s_.floor_height - l_.floor_thickness, s_.dashboard_height));
+    AddBoxPart(PartLabel::kHood, "hood",
+               Span(l_.dashboard_front_x, l_.front_x, s_.width - 2 * kBodyInset,
+                    s_.ground_clearance, s_.hood_height));
+    AddSteering();
+    AddPedals();
+    AddCargoBed();
+    if (s_.roll_bar) AddRollBar();
+    return {s_, std::move(parts_)};
+  }
+
+ private:
+  // The box x in [x0, x1], |y| <= width / 2, z in [z0, z1].
+  static AlignedBox3d Span(double x0, double x1, double width, double z0, double z1) {
+    return {Vector3d(x0, -width / 2, z0), Vector3d(x1, width / 2, z1)};
+  }
+
+  Part& NewPart(PartLabel label, std::string name) {
+    parts_.push_back({label, std::move(name), {}});
+    return parts_.back();
+  }
+
+  // Adds the pieces of `box` outside every wheel well.
+  void AddBoxAvoidingWheels(Part& part, const AlignedBox3d& box) {
+    std::vector<AlignedBox3d> pieces = {box};
+    for (const AlignedBox3d& well : wells_) {
+      std::vector<AlignedBox3d> next;
+      for (const AlignedBox3d& piece : pieces) {
+        for (const AlignedBox3d& cut : Subtract(piece, well)) next.push_back(cut);
+      }
+      pieces = std::move(next);
+    }
+    for (const AlignedBox3d& piece : pieces) part.primitives.push_back(Box(piece));
+  }
+
+  void AddBoxPart(PartLabel label, std::string name, const AlignedBox3d& box) {
+    AddBoxAvoidingWheels(NewPart(label, std::move(name)), box);
+  }
+
+  void AddWheels() {
+    const char* names[] = {"wheel_front_left", "wheel_front_right", "wheel_rear_left",
+                           "wheel_rear_right"};
+    int i = 0;
+    for (const AlignedBox3d& well : wells_) {
+      const Vector3d centre = well.center();
+      const Vector3d half(0, s_.tyre_width / 2, 0);
+      Part& wheel = NewPart(PartLabel::kWheel, names[i++]);
+      wheel.primitives.push_back(
+          Along(Shape::kCylinder, centre - half, centre + half, s_.tyre_diameter / 2));
+    }
+  }
+
+  void AddBody() {
+    Part& body = NewPart(PartLabel::kBody, "body");
+    // The chassis under the floor, bumper to bumper.
+    AddBoxAvoidingWheels(body, Span(l_.rear_x, l_.front_x, s_.width - 2 * kBodyInset,
+                                    s_.ground_clearance, s_.floor_height - l_.floor_thickness));
+    // The seat base, from the floor to the cushion.
+    AddBoxAvoidingWheels(body, Span(l_.seat_rear_x, l_.seat_front_x, s_.seat_width,
+                                    s_.floor_height - l_.floor_thickness,
+                                    s_.seat_height - l_.cushion_thickness));
+    // The deck behind the seat, up to the bed floor (or the floor height without a bed).
+    const double deck_top = s_.bed_length > 0 ? s_.bed_height - kBedPanelThickness
+                                              : s_.floor_height;
+    if (l_.seat_rear_x > l_.rear_x && deck_top > s_.floor_height - l_.floor_thickness) {
+      AddBoxAvoidingWheels(body, Span(l_.rear_x, l_.seat_rear_x, s_.width - 2 * kBodyInset,
+                                      s_.floor_height - l_.floor_thickness, deck_top));
+    }
+  }
+
+  void AddSeat() {
+    AddBoxPart(PartLabel::kSeatCushion, "seat_cushion",
+               Span(l_.seat_rear_x, l_.seat_front_x, s_.seat_width,
+                    s_.seat_height - l_.cushion_thickness, s_.seat_height));
+    // The back rises from the cushion's rear edge, leaning back by seat_back_angle.
+    Part& back = NewPart(PartLabel::kSeatBack, "seat_back");
+    Primitive p;
+    p.shape = Shape::kBox;
+    const double height = s_.seat_back_height + l_.cushion_thickness;
+    p.pose = Eigen::Translation3d(l_.seat_rear_x, 0, s_.seat_height - l_.cushion_thickness) *
+             Eigen::AngleAxisd(-s_.seat_back_angle, Vector3d::UnitY()) *
+             Eigen::Translation3d(-kSeatBackThickness / 2, 0, height / 2);
+    p.half_size = {kSeatBackThickness / 2, s_.seat_width / 2, height / 2};
+    back.primitives.push_back(p);
+  }
+
+  void AddSteering() {
+    const Vector3d c = l_.wheel_centre;
+    const Vector3d n = l_.wheel_normal;
+    const Vector3d u = l_.wheel_forward_axis;
+    const Vector3d v = Vector3d::UnitY();
+    const double r = s_.steering_wheel_diameter / 2;
+    const double tube = s_.steering_wheel_tube_radius;
+
+    // Column: from under the hub along -n until it is halfway into the dashboard.
+    const Vector3d down = -n;
+    const double reach = (l_.dashboard_rear_x + s_.dashboard_depth / 2 - c.x()) / down.x();
+    Part& column = NewPart(PartLabel::kSteeringColumn, "steering_column");
+    column.primitives.push_back(Along(Shape::kCapsule, c + down * kHubHalfLength, c + down * reach,
+                                      s_.steering_column_radius));
+
+    Part& hub = NewPart(PartLabel::kSteeringHub, "steering_hub");
+    hub.primitives.push_back(
+        Along(Shape::kCylinder, c - n * kHubHalfLength, c + n * kHubHalfLength, kHubRadius));
+
+    auto on_rim = [&](double angle) { return c + r * (std::cos(angle) * u + std::sin(angle) * v); };
+    Part& rim = NewPart(PartLabel::kSteeringRim, "steering_rim");
+    for (int i = 0; i < kRimSegments; ++i) {
+      const double a0 = 2 * std::numbers::pi * i / kRimSegments;
+      const double a1 = 2 * std::numbers::pi * (i + 1) / kRimSegments;
+      rim.primitives.push_back(Along(Shape::kCapsule, on_rim(a0), on_rim(a1), tube));
+    }
+
+    Part& spokes = NewPart(PartLabel::kSteeringSpoke, "steering_spokes");
+    for (double angle : SpokeAngles(s_.steering_spokes)) {
+      const Vector3d direction = std::cos(angle) * u + std::sin(angle) * v;
+      spokes.primitives.push_back(Along(Shape::kCapsule, c + direction * kHubRadius,
+                                        c + direction * (r - tube), tube * 0.6));
+    }
+  }
+
+  void AddPedals() {
+    const double x = l_.dashboard_rear_x - s_.pedal_setback;
+    for (int i = 0; i < s_.pedal_count; ++i) {
+      const double offset = (i - (s_.pedal_count - 1) / 2.0) * s_.pedal_spacing;
+      const double y = l_.driver_y_sign * s_.steering_wheel_offset + offset;
+      AddBoxPart(PartLabel::kPedal, "pedal_" + std::to_string(i + 1),
+                 AlignedBox3d(Vector3d(x - kPedalThickness / 2, y - s_.pedal_width / 2,
+                                       s_.floor_height),
+                              Vector3d(x + kPedalThickness / 2, y + s_.pedal_width / 2,
+                                       s_.floor_height + s_.pedal_height)));
+    }
+  }
+
+  void AddCargoBed() {
+    if (s_.bed_length <= 0) return;
+    Part& bed = NewPart(PartLabel::kCargoBed, "cargo_bed");
+    const double x0 = l_.rear_x, x1 = l_.bed_front_x, w = s_.bed_width / 2;
+    const double z0 = s_.bed_height - kBedPanelThickness, z1 = s_.bed_height;
+    const double top = s_.bed_height + s_.bed_wall_height, t = kBedPanelThickness;
+    AddBoxAvoidingWheels(bed, AlignedBox3d(Vector3d(x0, -w, z0), Vector3d(x1, w, z1)));
+    if (s_.bed_wall_height <= 0) return;
+    for (const AlignedBox3d& wall :
+         {AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x0 + t, w, top)),
+          AlignedBox3d(Vector3d(x1 - t, -w, z1), Vector3d(x1, w, top)),
+          AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x1, -w + t, top)),
+          AlignedBox3d(Vector3d(x0, w - t, z1), Vector3d(x1, w, top))}) {
+      AddBoxAvoidingWheels(bed, wall);
+    }
+  }
+
+  void AddRollBar() {
+    Part& bar = NewPart(PartLabel::kRollBar, "roll_bar");
+    const double x = l_.seat_rear_x - kSeatBackThickness - kRollBarSetback;
+    const double y = s_.seat_width / 2;
+    const double top = s_.roll_bar_height - kRollBarRadius;
+    const double foot = s_.floor_height;
+    bar.primitives.push_back(Along(Shape::kCapsule, {x, y, foot}, {x, y, top}, kRollBarRadius));
+    bar.primitives.push_back(Along(Shape::kCapsule, {x, -y, foot}, {x, -y, top}, kRollBarRadius));
+    bar.primitives.push_back(Along(Shape::kCapsule, {x, -y, top}, {x, y, top}, kRollBarRadius));
+  }
+
+  const VehicleSpec& s_;
+  const VehicleLayout l_;
+  std::vector<AlignedBox3d> wells_;  // around each road wheel, with a gap
+  std::vector<Part> parts_;
+};
+
+}  // namespace
+
+std::vector<double> SpokeAngles(int spokes) {
+  constexpr double kQuarter = std::numbers::pi / 2;
+  switch (spokes) {
+    case 2: return {kQuarter, 3 * kQuarter};
+    case 3: return {kQuarter, 2 * kQuarter, 3 * kQuarter};
+    case 4: return {kQuarter / 2, 3 * kQuarter / 2, 5 * kQuarter / 2, 7 * kQuarter / 2};
+    default: return {};
+  }
+}
+
+Eigen::AlignedBox3d BoundingBox(const Primitive& p) {
+  AlignedBox3d box;
+  const Eigen::Matrix3d rotation = p.pose.rotation();
+  Vector3d local = p.half_size;
+  if (p.shape == Shape::kCapsule) local.z() += p.half_size.x();
+  if (p.shape == Shape::kSphere) {
+    return {p.pose.translation() - local, p.pose.translation() + local};
+  }
+  // Boxes, cylinders and capsules: the extent of the local box |x| <= hx, ... after rotation
+  // (exact for boxes, a slight overestimate for the round shapes).
+  const Vector3d extent = rotation.cwiseAbs() * local;
+  return {p.pose.translation() - extent, p.pose.translation() + extent};
+}
+
+VehicleModel BuildVehicle(const VehicleSpec& spec) {
+  assert(CheckGeometry(spec).ok() && "BuildVehicle needs a spec that passes CheckGeometry");
+  return Builder(spec).Build();
+}
+
+}  // namespace ingress::models

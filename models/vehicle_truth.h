@@ -1,0 +1,72 @@
+// The ground truth of a vehicle: every functional part's parameters in the vehicle frame, as the
+// perception must estimate them. Computed from the spec (not measured on the shapes), written as
+// truth.json and read back for grading.
+#ifndef INGRESS_MODELS_VEHICLE_TRUTH_H_
+#define INGRESS_MODELS_VEHICLE_TRUTH_H_
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "models/vehicle_spec.h"
+
+namespace ingress::models {
+
+struct AxisBox {  // axis-aligned in the vehicle frame
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+};
+
+// A rectangle on the ground plane: centre, heading of its length axis, length and width (paper
+// III-A's R = (x, y, theta, l, w)).
+struct GroundRectangle {
+  double x = 0, y = 0, theta = 0, length = 0, width = 0;
+};
+
+struct VehicleTruth {
+  std::string vehicle;  // catalog name
+  DriveSide drive = DriveSide::kLeft;
+  // Where the vehicle frame is in the world: (x, y, yaw) on the ground plane.
+  double world_x = 0, world_y = 0, world_yaw = 0;
+
+  GroundRectangle footprint;  // in the vehicle frame: centred, theta 0
+  struct Floor {
+    double height = 0;
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // between seat front and dashboard
+  } floor;
+  struct Seat {
+    AxisBox cushion;
+    double front_x = 0;
+    double height = 0;   // top of the cushion
+    double depth = 0;
+    double back_angle = 0;  // rad from vertical
+  } seat;
+  struct Dashboard {
+    double rear_x = 0;   // the face toward the driver: the floor's front boundary
+    double top_z = 0;
+    double y_min = 0, y_max = 0;
+  } dashboard;
+  struct SteeringWheel {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // toward the driver
+    double radius = 0;       // rim centreline
+    double tilt = 0;         // rad, plane from the ground (paper IV-B)
+    double tube_radius = 0;
+    std::vector<double> spoke_angles;  // rad in the wheel plane, see SpokeAngles
+  } steering_wheel;
+  std::vector<AxisBox> pedals;
+};
+
+VehicleTruth ComputeTruth(const VehicleSpec& spec);
+
+// JSON with metres and radians, plus degree copies of the angles for people reading it.
+std::string TruthToJson(const VehicleTruth& truth);
+Result<VehicleTruth> TruthFromJson(const std::string& json, const std::string& source);
+Status WriteTruthFile(const std::string& path, const VehicleTruth& truth);
+Result<VehicleTruth> ReadTruthFile(const std::string& path);
+
+}  // namespace ingress::models
+
+#endif  // INGRESS_MODELS_VEHICLE_TRUTH_H_
