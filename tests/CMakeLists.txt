@@ -24,9 +24,13 @@ foreach(stem cloud_io config heightmap heightmap_png pcd_header summed_area_tabl
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
 endforeach()
 
-foreach(stem vehicle_spec)
+find_package(mujoco 2.2 REQUIRED)
+foreach(stem spec_jitter urdf vehicle_geometry vehicle_spec vehicle_truth)
   ingress_add_test(${stem} models unit DEPENDS ingress::models)
 endforeach()
+ingress_add_test(catalog models unit DEPENDS ingress::models ingress::perception)
+# Compiles the MJCF in MuJoCo and casts rays into it.
+ingress_add_test(mjcf models sim DEPENDS ingress::models mujoco::mujoco)
 
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")

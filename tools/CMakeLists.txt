@@ -2,11 +2,15 @@ find_package(CLI11 2.1 REQUIRED)
 
 # The commands as a library, so the executable and the benchmarks stay thin.
 add_library(ingress_cli STATIC
+  catalog_config.cc
   command_cloud.cc
   command_config.cc
   command_heightmap.cc
-  config_options.cc)
-target_link_libraries(ingress_cli PUBLIC ingress::perception CLI11::CLI11)
+  command_model.cc
+  command_vehicles.cc
+  config_options.cc
+  vehicle_figure.cc)
+target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models CLI11::CLI11)
 ingress_set_compile_options(ingress_cli)
 
 add_executable(ingress ingress_main.cc)

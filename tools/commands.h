@@ -13,6 +13,8 @@ namespace ingress::tools {
 void AddConfigCommand(CLI::App& app, int& exit_code);     // config dump | keys
 void AddCloudCommand(CLI::App& app, int& exit_code);      // cloud info | convert
 void AddHeightmapCommand(CLI::App& app, int& exit_code);  // heightmap CLOUD --data --figure
+void AddVehiclesCommand(CLI::App& app, int& exit_code);   // vehicles [--bounds]
+void AddModelCommand(CLI::App& app, int& exit_code);      // model NAME --out DIR
 
 }  // namespace ingress::tools
 

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "tools/catalog_config.h"
 #include "tools/exit_codes.h"
 
 namespace ingress::tools {
@@ -19,9 +20,15 @@ void AddConfigOptions(CLI::App& command, ConfigOptions& options) {
 }
 
 bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code) {
-  config = perception::Config{};
+  Result<perception::Config> defaults = CatalogDefaultConfig();
+  if (!defaults.ok()) {
+    PrintError(defaults.error().Message());
+    exit_code = kExitFailure;
+    return false;
+  }
+  config = defaults.value();
   if (!options.file.empty()) {
-    Result<perception::Config> loaded = perception::LoadConfigFile(options.file);
+    Result<perception::Config> loaded = perception::LoadConfigFile(options.file, config);
     if (!loaded.ok()) {
       PrintError(loaded.error().Message());
       exit_code = kExitFailure;

@@ -20,7 +20,8 @@ struct ConfigOptions {
 
 void AddConfigOptions(CLI::App& command, ConfigOptions& options);
 
-// The effective configuration: the defaults, then the file, then each --set. On error prints the
+// The effective configuration: the defaults (with the catalog's bounds, CatalogDefaultConfig),
+// then the file, then each --set. On error prints the
 // message to stderr and sets `exit_code` (1 for a bad file, 2 for a bad --set).
 bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code);
 

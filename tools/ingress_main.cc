@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   AddConfigCommand(app, exit_code);
   AddCloudCommand(app, exit_code);
   AddHeightmapCommand(app, exit_code);
+  AddVehiclesCommand(app, exit_code);
+  AddModelCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
