@@ -166,12 +166,13 @@ std::string FormatNumber(double value) {
   return std::string(buffer.data(), end);
 }
 
-// Degrees converted from radians are printed to 12 significant digits so that 20 deg dumps as
-// "20", not as the 19.999999999999996 of an exact round trip through radians.
-std::string FormatDegrees(double radians) {
+// Dumped values carry 12 significant digits: 20 deg dumps as "20", not as the 19.999999999999996
+// of an exact round trip through radians, and a bound computed as 0.9 x 2.3241 as 2.09169. Reading
+// the dump back and dumping again gives the same text.
+std::string FormatDumped(double value) {
   std::ostringstream out;
   out.precision(12);
-  out << radians * 180.0 / std::numbers::pi;
+  out << value;
   return out.str();
 }
 
@@ -227,7 +228,7 @@ Status SetField(const FieldSpec& field, std::string_view text, const std::string
 std::string FieldText(const FieldSpec& field, Config& config) {
   if (auto* ref = std::get_if<RealRef>(&field.ref)) {
     const double value = (*ref)(config);
-    return field.unit == Unit::kDegrees ? FormatDegrees(value) : FormatNumber(value);
+    return FormatDumped(field.unit == Unit::kDegrees ? value * 180.0 / std::numbers::pi : value);
   }
   if (auto* ref = std::get_if<IntRef>(&field.ref)) return std::to_string((*ref)(config));
   if (auto* ref = std::get_if<Int64Ref>(&field.ref)) return std::to_string((*ref)(config));

@@ -32,7 +32,7 @@ ingress_add_test(catalog models unit DEPENDS ingress::models ingress::perception
 # Compiles the MJCF in MuJoCo and casts rays into it.
 ingress_add_test(mjcf models sim DEPENDS ingress::models mujoco::mujoco)
 
-ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception
+ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)
 

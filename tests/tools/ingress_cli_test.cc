@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "models/vehicle_truth.h"
 #include "perception/cloud_io.h"
 #include "perception/heightmap_png.h"
 #include "tests/support/random_cloud.h"
@@ -131,6 +132,65 @@ TEST(IngressCliTest, BadCloudFilesExitOneNamingTheFile) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(junk + ": not a PCD file"), std::string::npos) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir.File("h.png")));
+}
+
+TEST(IngressCliTest, VehiclesListsTheCatalog) {
+  const CommandRun run = Ingress("vehicles --bounds");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* name : {"golf_cart", "polaris_ranger_ev", "honda_big_red", "deere_r_gator",
+                           "kawasaki_mule_4000", "cushman_hauler_800", "deere_gator_hpx",
+                           "bobcat_4200"}) {
+    EXPECT_NE(run.out.find(name), std::string::npos) << name;
+  }
+  EXPECT_NE(run.out.find("golf_cart            2.324     1.200     1.664     0.280*"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("length:       [2.0917, 3.3550] m"), std::string::npos) << run.out;
+}
+
+TEST(IngressCliTest, ConfigDefaultsCarryTheCatalogBounds) {
+  const CommandRun run = Ingress("config dump");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("  length_min: 2.09169  #"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  length_max: 3.355"), std::string::npos) << run.out;
+}
+
+TEST(IngressCliTest, ModelWritesTheVehicleFiles) {
+  TempDir dir;
+  CommandRun run = Ingress("model golf_cart --out " + dir.File("cart") + " --figure");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* file : {"vehicle.urdf", "world.xml", "truth.json", "figure.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.File("cart") + "/" + file)) << file;
+  }
+  auto truth = models::ReadTruthFile(dir.File("cart") + "/truth.json");
+  ASSERT_TRUE(truth.ok()) << truth.error().Message();
+  EXPECT_EQ(truth.value().vehicle, "golf_cart");
+  EXPECT_EQ(truth.value().drive, models::DriveSide::kLeft);
+
+  run = Ingress("model honda_big_red --out " + dir.File("red") + " --rhd --jitter 0.05 --seed 9");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  truth = models::ReadTruthFile(dir.File("red") + "/truth.json");
+  ASSERT_TRUE(truth.ok());
+  EXPECT_EQ(truth.value().drive, models::DriveSide::kRight);
+  EXPECT_LT(truth.value().steering_wheel.centre.y(), 0);
+  EXPECT_NE(truth.value().footprint.length, 2.913) << "jittered";
+}
+
+TEST(IngressCliTest, ModelErrors) {
+  TempDir dir;
+  CommandRun run = Ingress("model tractor --out " + dir.File("x"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("tractor: no such vehicle in the catalog (known: "), std::string::npos)
+      << run.err;
+  run = Ingress("model golf_cart --out " + dir.File("x") + " --jitter 0.5");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--jitter"), std::string::npos) << run.err;
+  run = Ingress("model golf_cart");
+  EXPECT_EQ(run.exit_code, 2);
+  const std::string bad = dir.Write("bad.yaml", "name: x\n");
+  run = Ingress("model " + bad + " --out " + dir.File("y"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
 }
 
 }  // namespace
