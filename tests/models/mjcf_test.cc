@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "models/catalog.h"
+#include "tests/support/catalog.h"
 #include "models/part_label.h"
 #include "models/vehicle_truth.h"
 #include "tests/support/mujoco_world.h"
@@ -15,11 +16,7 @@ namespace {
 
 using testing::MujocoWorld;
 
-std::vector<CatalogEntry> Catalog() {
-  auto catalog = LoadCatalog(DefaultCatalogDirectory());
-  EXPECT_TRUE(catalog.ok()) << catalog.error().Message();
-  return catalog.ok() ? catalog.value() : std::vector<CatalogEntry>{};
-}
+using testing::Catalog;
 
 int Label(PartLabel label) { return static_cast<int>(label); }
 

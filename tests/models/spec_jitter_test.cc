@@ -3,16 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "models/catalog.h"
+#include "tests/support/catalog.h"
 #include "models/vehicle_geometry.h"
 
 namespace ingress::models {
 namespace {
 
-VehicleSpec GolfCart() {
-  auto entry = LoadVehicleFile(DefaultCatalogDirectory() + "/golf_cart.yaml");
-  EXPECT_TRUE(entry.ok());
-  return entry.value().spec;
-}
+VehicleSpec GolfCart() { return testing::CatalogSpec("golf_cart"); }
 
 TEST(SpecJitterTest, SameSeedSameVehicleOtherSeedOtherVehicle) {
   const VehicleSpec cart = GolfCart();

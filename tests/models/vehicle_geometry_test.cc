@@ -5,15 +5,12 @@
 #include <set>
 
 #include "models/catalog.h"
+#include "tests/support/catalog.h"
 
 namespace ingress::models {
 namespace {
 
-std::vector<CatalogEntry> Catalog() {
-  auto catalog = LoadCatalog(DefaultCatalogDirectory());
-  EXPECT_TRUE(catalog.ok());
-  return catalog.ok() ? catalog.value() : std::vector<CatalogEntry>{};
-}
+using testing::Catalog;
 
 TEST(VehicleGeometryTest, EveryPartKindIsBuiltWithUniqueNames) {
   for (const CatalogEntry& entry : Catalog()) {

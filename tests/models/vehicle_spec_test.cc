@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <string>
 
 #include "models/catalog.h"
 #include "tests/support/temp_dir.h"
@@ -16,12 +16,20 @@ std::string GolfCartText() {
   return testing::ReadFile(DefaultCatalogDirectory() + "/golf_cart.yaml");
 }
 
-// The golf cart file with the line holding `key:` under figures replaced by `line`.
+// `text` with its first line starting with `start` replaced by `line` (removed when empty). No
+// std::regex: GCC 12 warns inside it under the sanitizer build's -O1.
+std::string ReplaceLine(const std::string& text, const std::string& start,
+                        const std::string& line) {
+  const std::size_t begin = text.find("\n" + start);
+  if (begin == std::string::npos) return text;
+  const std::size_t end = text.find('\n', begin + 1);
+  return text.substr(0, begin) + (line.empty() ? "" : "\n" + line) +
+         (end == std::string::npos ? "" : text.substr(end));
+}
+
+// The golf cart file with the figure `key` replaced by `line` (an indented figure line).
 std::string WithFigure(const std::string& key, const std::string& line) {
-  const std::string text = GolfCartText();
-  const std::regex figure("\n  " + key + ": [^\n]*");
-  return std::regex_replace(text, figure, line.empty() ? "" : "\n  " + line,
-                            std::regex_constants::format_first_only);
+  return ReplaceLine(GolfCartText(), "  " + key + ": ", line.empty() ? "" : "  " + line);
 }
 
 struct Corruption {
@@ -84,8 +92,7 @@ INSTANTIATE_TEST_SUITE_P(
                    WithFigure("width", "width: {value: 1.2, unit: m, source: x}\n  width: {value: "
                                        "1.2, unit: m, source: x}"),
                    "figures.width appears twice"},
-        Corruption{"bad_drive", std::regex_replace(GolfCartText(), std::regex("drive: left"),
-                                                   "drive: centre"),
+        Corruption{"bad_drive", ReplaceLine(GolfCartText(), "drive: ", "drive: centre"),
                    "drive must be 'left' or 'right'"},
         Corruption{"unknown_top_key", GolfCartText() + "colour: red\n", "unknown key 'colour'"},
         Corruption{"empty", "", "must be a YAML mapping"},
@@ -112,15 +119,15 @@ TEST(VehicleSpecTest, CorruptedCopiesOfEveryCatalogFileFail) {
   for (const CatalogEntry& entry : catalog.value()) {
     TempDir dir;
     const std::string text = testing::ReadFile(entry.path);
-    const std::string dropped = std::regex_replace(text, std::regex("\n  floor_length: [^\n]*"), "");
+    const std::string dropped = ReplaceLine(text, "  floor_length: ", "");
     Result<CatalogEntry> missing = LoadVehicleFile(dir.Write("a.yaml", dropped));
     ASSERT_FALSE(missing.ok()) << entry.path;
     EXPECT_NE(missing.error().what.find("missing figure 'figures.floor_length'"), std::string::npos);
 
     const double below_floor = entry.spec.floor_height - 0.01;
-    const std::string sunk = std::regex_replace(
-        text, std::regex("\n  seat_height: [^\n]*"),
-        "\n  seat_height: {value: " + std::to_string(below_floor) + ", unit: m, estimated: x}");
+    const std::string sunk = ReplaceLine(
+        text, "  seat_height: ",
+        "  seat_height: {value: " + std::to_string(below_floor) + ", unit: m, estimated: x}");
     Result<CatalogEntry> seat = LoadVehicleFile(dir.Write("b.yaml", sunk));
     ASSERT_FALSE(seat.ok()) << entry.path;
     EXPECT_NE(seat.error().what.find("figures.seat_height: the seat cushion"), std::string::npos)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "models/catalog.h"
+#include "tests/support/catalog.h"
 #include "models/vehicle_layout.h"
 #include "tests/support/temp_dir.h"
 
@@ -11,11 +12,7 @@ namespace {
 
 using testing::TempDir;
 
-VehicleSpec GolfCart() {
-  auto entry = LoadVehicleFile(DefaultCatalogDirectory() + "/golf_cart.yaml");
-  EXPECT_TRUE(entry.ok());
-  return entry.value().spec;
-}
+VehicleSpec GolfCart() { return testing::CatalogSpec("golf_cart"); }
 
 TEST(VehicleTruthTest, ClosedFormForTheGolfCart) {
   const VehicleSpec s = GolfCart();
