@@ -53,8 +53,25 @@ std::string GeomXml(const Part& part, const Primitive& p, int index) {
 
 }  // namespace
 
-std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& placement) {
+std::string GroundGeomMjcf(double half_size) {
+  return "    <geom name=\"ground\" type=\"plane\" size=\"" + Numbers({half_size, half_size, 0.1}) +
+         "\" user=\"" + std::to_string(static_cast<int>(PartLabel::kGround)) + "\" rgba=\"" +
+         Rgba(PartLabel::kGround) + "\"/>\n";
+}
+
+std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& placement) {
   const double half_yaw = placement.yaw / 2;
+  std::string out = "    <body name=\"vehicle\" pos=\"" + Numbers({placement.x, placement.y, 0}) +
+                    "\" quat=\"" + Numbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) +
+                    "\">\n";
+  for (const Part& part : model.parts) {
+    int index = 0;
+    for (const Primitive& primitive : part.primitives) out += GeomXml(part, primitive, index++);
+  }
+  return out + "    </body>\n";
+}
+
+std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& placement) {
   std::ostringstream out;
   out << "<!-- " << model.spec.display_name << " on a ground plane, made by ingress. Geom user = "
                                                 "part label (models/part_label.h). -->\n"
@@ -64,17 +81,7 @@ std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& 
       << "  <visual><global offwidth=\"640\" offheight=\"480\"/></visual>\n"
       << "  <worldbody>\n"
       << "    <light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>\n"
-      << "    <geom name=\"ground\" type=\"plane\" size=\""
-      << Numbers({placement.ground_half_size, placement.ground_half_size, 0.1})
-      << "\" user=\"" << static_cast<int>(PartLabel::kGround) << "\" rgba=\""
-      << Rgba(PartLabel::kGround) << "\"/>\n"
-      << "    <body name=\"vehicle\" pos=\"" << Numbers({placement.x, placement.y, 0})
-      << "\" quat=\"" << Numbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) << "\">\n";
-  for (const Part& part : model.parts) {
-    int index = 0;
-    for (const Primitive& primitive : part.primitives) out << GeomXml(part, primitive, index++);
-  }
-  out << "    </body>\n"
+      << GroundGeomMjcf(placement.ground_half_size) << VehicleBodyMjcf(model, placement)
       << "  </worldbody>\n"
       << "</mujoco>\n";
   return out.str();

@@ -16,7 +16,13 @@ struct WorldPlacement {
   double ground_half_size = 30;  // m; the ground plane spans +- this
 };
 
+// The whole world file: a header, the ground plane and the vehicle.
 std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& placement = {});
+
+// Pieces for code that writes its own world around the vehicle (the simulator): the ground geom
+// and the vehicle's <body> element, each indented for <worldbody>.
+std::string GroundGeomMjcf(double half_size);
+std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& placement);
 
 }  // namespace ingress::models
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <exception>
+#include <fstream>
 #include <initializer_list>
 
 #include "core/atomic_file.h"
@@ -40,6 +41,15 @@ Result<LoadedCloud<PointT>> ReadPcd(const std::string& path, const CloudReadOpti
   }
   LoadedCloud<PointT> loaded;
   loaded.encoding = header.value().encoding;
+  if (header.value().points == 0) {
+    // PCL's reader and its conversions index data[0] of an empty buffer (undefined behaviour,
+    // caught by UBSan): an empty cloud is made here from the header alone.
+    const double* v = header.value().viewpoint;
+    loaded.cloud.sensor_origin_ = Eigen::Vector4f(float(v[0]), float(v[1]), float(v[2]), 0.0f);
+    loaded.cloud.sensor_orientation_ =
+        Eigen::Quaternionf(float(v[3]), float(v[4]), float(v[5]), float(v[6]));
+    return loaded;
+  }
   try {
     pcl::PCDReader reader;
     if (reader.read(path, loaded.cloud) < 0) {
@@ -52,6 +62,24 @@ Result<LoadedCloud<PointT>> ReadPcd(const std::string& path, const CloudReadOpti
   return loaded;
 }
 
+// PCL refuses to write a cloud without points ("no data"), but an empty view (a blank frame, a
+// crop that kept nothing) is a result a dataset must keep: the header alone is a valid PCD.
+template <typename PointT>
+Status WriteEmptyPcd(const std::string& path, const std::string& temporary,
+                     const pcl::PointCloud<PointT>& cloud, PcdEncoding encoding) {
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  if (!out) return Error{path, "cannot write: cannot create " + temporary};
+  out << pcl::PCDWriter::generateHeader(cloud, 0);
+  switch (encoding) {
+    case PcdEncoding::kAscii: out << "DATA ascii\n"; break;
+    case PcdEncoding::kBinary: out << "DATA binary\n"; break;
+    case PcdEncoding::kBinaryCompressed: out << "DATA binary_compressed\n"; break;
+  }
+  out.close();
+  if (!out) return Error{path, "cannot write: the write failed (disk full?)"};
+  return OkStatus();
+}
+
 template <typename PointT>
 Status Write(const std::string& path, const pcl::PointCloud<PointT>& cloud, PcdEncoding encoding) {
   if (cloud.size() != static_cast<std::size_t>(cloud.width) * cloud.height) {
@@ -60,6 +88,7 @@ Status Write(const std::string& path, const pcl::PointCloud<PointT>& cloud, PcdE
                            std::to_string(cloud.size()) + ")"};
   }
   return WriteFileAtomically(path, [&](const std::string& temporary) -> Status {
+    if (cloud.empty()) return WriteEmptyPcd(path, temporary, cloud, encoding);
     pcl::PCDWriter writer;
     int rc = -1;
     try {

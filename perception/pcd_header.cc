@@ -1,6 +1,7 @@
 #include "perception/pcd_header.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -115,6 +116,13 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
       if (key == "POINTS") header.points = value, has_points = true;
     } else if (key == "VIEWPOINT") {
       if (values.size() != 7) return Error{where, "VIEWPOINT needs 7 numbers (tx ty tz qw qx qy qz)"};
+      for (int i = 0; i < 7; ++i) {
+        char* end = nullptr;
+        header.viewpoint[i] = std::strtod(values[i].c_str(), &end);
+        if (end != values[i].c_str() + values[i].size() || !std::isfinite(header.viewpoint[i])) {
+          return Error{where, "VIEWPOINT value '" + values[i].substr(0, 40) + "' is not a number"};
+        }
+      }
     } else if (key == "DATA") {
       if (values.size() != 1) return Error{where, "DATA needs one of ascii, binary, binary_compressed"};
       if (values[0] == "ascii") {

@@ -34,6 +34,8 @@ struct PcdHeader {
   std::uint64_t point_step = 0;   // bytes per point in the binary body
   std::uint64_t values_per_point = 0;  // numbers per point (the sum of COUNT)
   int body_first_line = 0;        // line number (from 1) where an ascii body starts
+  // VIEWPOINT: translation then rotation quaternion (tx ty tz qw qx qy qz); identity if absent.
+  double viewpoint[7] = {0, 0, 0, 1, 0, 0, 0};
 
   const PcdField* Find(const std::string& name) const;
 };

@@ -70,7 +70,15 @@ TEST_P(CloudRoundTripTest, KeepsIntensity) {
 
 INSTANTIATE_TEST_SUITE_P(Encodings, CloudRoundTripTest,
                          ::testing::Values(PcdEncoding::kBinary, PcdEncoding::kAscii,
-                                           PcdEncoding::kBinaryCompressed));
+                                           PcdEncoding::kBinaryCompressed),
+                         [](const ::testing::TestParamInfo<PcdEncoding>& param_info) {
+                           switch (param_info.param) {
+                             case PcdEncoding::kAscii: return "ascii";
+                             case PcdEncoding::kBinary: return "binary";
+                             case PcdEncoding::kBinaryCompressed: return "binary_compressed";
+                           }
+                           return "unknown";
+                         });
 
 TEST(CloudIoTest, DropsNanAndInfAndCountsThem) {
   TempDir dir;
