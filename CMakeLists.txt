@@ -23,8 +23,9 @@ add_subdirectory(core)
 add_subdirectory(perception)
 
 if(INGRESS_BUILD_HARNESS)
-  # sim/, sensors_sim/ and scenarios/ join here, in layer order, as they land.
+  # sensors_sim/ and scenarios/ join here, in layer order, as they land.
   add_subdirectory(models)
+  add_subdirectory(sim)
   add_subdirectory(tools)
   enable_testing()
   add_subdirectory(tests)

@@ -32,6 +32,8 @@ ingress_add_test(catalog models unit DEPENDS ingress::models ingress::perception
 # Compiles the MJCF in MuJoCo and casts rays into it.
 ingress_add_test(mjcf models sim DEPENDS ingress::models mujoco::mujoco)
 
+ingress_add_test(depth_renderer sim sim DEPENDS ingress::sim)
+
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)

@@ -1,0 +1,161 @@
+#include "sim/sim_world.h"
+
+#include <mujoco/mujoco.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace ingress::sim {
+namespace {
+
+// The depth buffer's range: MuJoCo's near and far planes are these times the model extent, which
+// the world pins to 1 m. 0.05 m keeps 24-bit depth precise to 0.02 mm at 4 m.
+constexpr double kNearPlane = 0.05;
+constexpr double kFarPlane = 60.0;
+
+std::string Numbers(std::initializer_list<double> values) {
+  std::string out;
+  char buffer[32];
+  for (double value : values) {
+    std::snprintf(buffer, sizeof buffer, "%.9g", value);
+    if (!out.empty()) out += ' ';
+    out += buffer;
+  }
+  return out;
+}
+
+std::string ClutterXml(const ClutterObject& object, int index) {
+  const char* type = "box";
+  std::string size = Numbers({object.half_size.x(), object.half_size.y(), object.half_size.z()});
+  double z = object.half_size.z();
+  if (object.shape == models::Shape::kCylinder) {
+    type = "cylinder";
+    size = Numbers({object.half_size.x(), object.half_size.z()});
+  } else if (object.shape == models::Shape::kSphere) {
+    type = "sphere";
+    size = Numbers({object.half_size.x()});
+    z = object.half_size.x();
+  }
+  const models::Rgb c = models::PartLabelColour(models::PartLabel::kClutter);
+  return "    <geom name=\"clutter/" + std::to_string(index) + "\" type=\"" + type + "\" size=\"" +
+         size + "\" pos=\"" + Numbers({object.x, object.y, z}) + "\" quat=\"" +
+         Numbers({std::cos(object.yaw / 2), 0, 0, std::sin(object.yaw / 2)}) + "\" user=\"" +
+         std::to_string(static_cast<int>(models::PartLabel::kClutter)) + "\" rgba=\"" +
+         Numbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1}) + "\"/>\n";
+}
+
+// The camera in the mount: its -z along the body's +x, its +y along the body's +z.
+std::string CameraQuat() {
+  Eigen::Matrix3d body_from_camera;
+  body_from_camera.col(0) = -Eigen::Vector3d::UnitY();
+  body_from_camera.col(1) = Eigen::Vector3d::UnitZ();
+  body_from_camera.col(2) = -Eigen::Vector3d::UnitX();
+  const Eigen::Quaterniond q(body_from_camera);
+  return Numbers({q.w(), q.x(), q.y(), q.z()});
+}
+
+}  // namespace
+
+std::string SceneToMjcf(const SceneDescription& scene) {
+  std::ostringstream out;
+  out << "<!-- ingress scene: " << scene.vehicle.spec.display_name
+      << ". Geom user = part label (models/part_label.h). -->\n"
+      << "<mujoco model=\"" << scene.vehicle.spec.name << "_scene\">\n"
+      << "  <compiler angle=\"radian\"/>\n"
+      << "  <size nuser_geom=\"1\"/>\n"
+      << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
+      << "  <visual><global offwidth=\"" << scene.camera_width << "\" offheight=\""
+      << scene.camera_height << "\"/><map znear=\"" << kNearPlane << "\" zfar=\"" << kFarPlane
+      << "\"/><quality shadowsize=\"0\"/></visual>\n"
+      << "  <worldbody>\n"
+      << "    <light pos=\"0 0 8\" dir=\"0 0 -1\" directional=\"true\" castshadow=\"false\"/>\n"
+      << models::GroundGeomMjcf(scene.placement.ground_half_size)
+      << models::VehicleBodyMjcf(scene.vehicle, scene.placement);
+  for (std::size_t i = 0; i < scene.clutter.size(); ++i) {
+    out << ClutterXml(scene.clutter[i], static_cast<int>(i));
+  }
+  out << "    <body name=\"sensor\" mocap=\"true\" pos=\"0 0 1.3\">\n"
+      << "      <camera name=\"depth\" fovy=\"" << Numbers({scene.camera_fovy * 180.0 / M_PI})
+      << "\" quat=\"" << CameraQuat() << "\"/>\n"
+      << "    </body>\n"
+      << "  </worldbody>\n"
+      << "</mujoco>\n";
+  return out.str();
+}
+
+Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene) {
+  // MuJoCo 2.2 compiles from a file; the text goes through a private temporary file.
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("ingress_world_" + std::to_string(::getpid()) + "_" +
+                                      std::to_string(counter++) + ".xml");
+  {
+    std::ofstream out(path);
+    out << SceneToMjcf(scene);
+    if (!out) return Error{path.string(), "cannot write the temporary world file"};
+  }
+  char error[1024] = "";
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  if (model == nullptr) return Error{"MuJoCo", std::string("cannot compile the world: ") + error};
+  mjData* data = mj_makeData(model);
+  std::unique_ptr<SimWorld> world(new SimWorld(scene, model, data));
+  return world;
+}
+
+SimWorld::SimWorld(SceneDescription scene, mjModel_* model, mjData_* data)
+    : scene_(std::move(scene)), model_(model), data_(data) {
+  camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "depth");
+  sensor_body_ = mj_name2id(model_, mjOBJ_BODY, "sensor");
+  sensor_mocap_ = model_->body_mocapid[sensor_body_];
+  geom_labels_.resize(model_->ngeom, models::PartLabel::kNone);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const auto label = models::PartLabelFromValue(
+        static_cast<int>(model_->geom_user[g * model_->nuser_geom]));
+    geom_labels_[g] = label.value_or(models::PartLabel::kNone);
+  }
+  mj_forward(model_, data_);
+}
+
+SimWorld::~SimWorld() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void SimWorld::SetSensorPose(const Eigen::Isometry3d& world_from_sensor) {
+  const Eigen::Vector3d t = world_from_sensor.translation();
+  const Eigen::Quaterniond q(world_from_sensor.rotation());
+  mjtNum* pos = data_->mocap_pos + 3 * sensor_mocap_;
+  mjtNum* quat = data_->mocap_quat + 4 * sensor_mocap_;
+  pos[0] = t.x(), pos[1] = t.y(), pos[2] = t.z();
+  quat[0] = q.w(), quat[1] = q.x(), quat[2] = q.y(), quat[3] = q.z();
+  mj_kinematics(model_, data_);
+  mj_camlight(model_, data_);
+}
+
+RayHit SimWorld::CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
+  const Eigen::Vector3d unit = direction.normalized();
+  const mjtNum point[3] = {origin.x(), origin.y(), origin.z()};
+  const mjtNum vector[3] = {unit.x(), unit.y(), unit.z()};
+  int geom = -1;
+  RayHit hit;
+  hit.distance = mj_ray(model_, data_, point, vector, nullptr, 1, sensor_body_, &geom);
+  if (geom >= 0) {
+    hit.geom = geom;
+    hit.label = geom_labels_[geom];
+  }
+  return hit;
+}
+
+models::PartLabel SimWorld::GeomLabel(int geom) const {
+  return geom >= 0 && geom < static_cast<int>(geom_labels_.size()) ? geom_labels_[geom]
+                                                                  : models::PartLabel::kNone;
+}
+
+}  // namespace ingress::sim

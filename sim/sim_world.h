@@ -1,0 +1,82 @@
+// The MuJoCo world of one scene: ground, vehicle, clutter, and a sensor mount (a mocap body that
+// carries the depth camera). Geometry stays primitive so mj_ray is exact and fast.
+//
+// The sensor body frame is REP-103 (+x forward, +y left, +z up). MuJoCo cameras look along their
+// -z with +y up, so the camera sits in the mount rotated to look along the body's +x.
+#ifndef INGRESS_SIM_SIM_WORLD_H_
+#define INGRESS_SIM_SIM_WORLD_H_
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "models/mjcf.h"
+#include "models/part_label.h"
+#include "models/vehicle_geometry.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace ingress::sim {
+
+// An obstacle that is not the vehicle; labelled kClutter.
+struct ClutterObject {
+  models::Shape shape = models::Shape::kBox;  // box, cylinder or sphere
+  double x = 0, y = 0, yaw = 0;               // on the ground
+  Eigen::Vector3d half_size = Eigen::Vector3d::Zero();  // as models::Primitive; stands on z = 0
+};
+
+struct SceneDescription {
+  models::VehicleModel vehicle;
+  models::WorldPlacement placement;
+  std::vector<ClutterObject> clutter;
+  double camera_fovy = 0.78539816339744828;  // rad (45 deg: the Xtion, specs/sensors.md)
+  int camera_width = 640;
+  int camera_height = 480;
+};
+
+// The world as MJCF text (what SimWorld compiles; also written as world.xml for users).
+std::string SceneToMjcf(const SceneDescription& scene);
+
+struct RayHit {
+  double distance = -1;  // metres along the unit direction; -1 when nothing is hit
+  models::PartLabel label = models::PartLabel::kNone;
+  int geom = -1;
+};
+
+class SimWorld {
+ public:
+  static Result<std::unique_ptr<SimWorld>> Create(const SceneDescription& scene);
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  // Moves the sensor mount (and the camera on it) and updates the kinematics.
+  void SetSensorPose(const Eigen::Isometry3d& world_from_sensor);
+  // The first surface along origin + t direction (t >= 0), the sensor mount excluded.
+  RayHit CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
+  models::PartLabel GeomLabel(int geom) const;
+
+  const mjModel_* model() const { return model_; }
+  mjData_* data() const { return data_; }
+  int camera_id() const { return camera_id_; }
+  const SceneDescription& scene() const { return scene_; }
+
+ private:
+  SimWorld(SceneDescription scene, mjModel_* model, mjData_* data);
+
+  SceneDescription scene_;
+  mjModel_* model_;
+  mjData_* data_;
+  int camera_id_ = -1;
+  int sensor_body_ = -1;
+  int sensor_mocap_ = -1;
+  std::vector<models::PartLabel> geom_labels_;
+};
+
+}  // namespace ingress::sim
+
+#endif  // INGRESS_SIM_SIM_WORLD_H_
