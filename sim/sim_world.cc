@@ -13,6 +13,7 @@
 namespace ingress::sim {
 namespace {
 
+// No multisampling: a sensing pixel must be one surface, not a blend (specs/sensors.md).
 // The depth buffer's range: MuJoCo's near and far planes are these times the model extent, which
 // the world pins to 1 m. 0.05 m keeps 24-bit depth precise to 0.02 mm at 4 m.
 constexpr double kNearPlane = 0.05;
@@ -71,7 +72,7 @@ std::string SceneToMjcf(const SceneDescription& scene) {
       << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
       << "  <visual><global offwidth=\"" << scene.camera_width << "\" offheight=\""
       << scene.camera_height << "\"/><map znear=\"" << kNearPlane << "\" zfar=\"" << kFarPlane
-      << "\"/><quality shadowsize=\"0\"/></visual>\n"
+      << "\"/><quality shadowsize=\"0\" offsamples=\"0\"/></visual>\n"
       << "  <worldbody>\n"
       << "    <light pos=\"0 0 8\" dir=\"0 0 -1\" directional=\"true\" castshadow=\"false\"/>\n"
       << models::GroundGeomMjcf(scene.placement.ground_half_size)
