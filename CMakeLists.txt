@@ -23,9 +23,10 @@ add_subdirectory(core)
 add_subdirectory(perception)
 
 if(INGRESS_BUILD_HARNESS)
-  # sensors_sim/ and scenarios/ join here, in layer order, as they land.
+  # scenarios/ joins here, after sensors_sim, when it lands.
   add_subdirectory(models)
   add_subdirectory(sim)
+  add_subdirectory(sensors_sim)
   add_subdirectory(tools)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,8 @@
+# The simulated sensors (DESIGN.md, Layers: sim, models). Their clouds are PCL point clouds.
+find_package(PCL 1.10 REQUIRED COMPONENTS common)
+
+ingress_add_layer(sensors_sim
+  SOURCES
+    xtion.cc
+  DEPENDS
+    ingress::sim pcl_common)

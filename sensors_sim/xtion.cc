@@ -1,0 +1,249 @@
+#include "sensors_sim/xtion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace ingress::sensors_sim {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// Neighbours further apart than this fraction of their depth are on different surfaces: no normal
+// across a depth edge.
+constexpr double kSurfaceJump = 0.05;
+
+// Nguyen et al. 2012, Section 4: the fit holds for 10-60 deg; above 60 deg a term grows as the
+// surface turns away. theta in radians.
+constexpr double kAxialBase = 0.0012, kAxialQuadratic = 0.0019, kAxialOffset = 0.4;
+constexpr double kAxialGrazing = 0.0001, kAxialGrazingFrom = 60.0 * std::numbers::pi / 180;
+constexpr double kLateralBase = 0.8, kLateralSlope = 0.035;
+
+struct Image {
+  int width, height;
+  double focal, cx, cy;
+  std::size_t Index(int column, int row) const {
+    return static_cast<std::size_t>(row) * width + column;
+  }
+};
+
+Eigen::Vector3d OpticalPoint(const Image& im, int column, int row, double z) {
+  return {(column + 0.5 - im.cx) / im.focal * z, (row + 0.5 - im.cy) / im.focal * z, z};
+}
+
+// The incidence angle of each pixel's ray on the surface it hit, from the surface normal of the
+// ideal depth image (central differences, one-sided beside missing data). A neighbour further
+// than kSurfaceJump away in depth means a depth edge or a surface seen edge-on: either way the
+// pattern cannot be matched there, so it counts as grazing (90 deg). 0 where only missing data
+// surrounds the pixel.
+std::vector<double> IncidenceAngles(const Image& im, const std::vector<float>& depth) {
+  std::vector<double> theta(depth.size(), 0.0);
+  enum Neighbour { kMissing, kSame, kJump };
+  auto neighbour = [&](int c, int r, double z) {
+    if (c < 0 || r < 0 || c >= im.width || r >= im.height) return kMissing;
+    const float zn = depth[im.Index(c, r)];
+    if (std::isnan(zn)) return kMissing;
+    return std::abs(zn - z) < kSurfaceJump * z ? kSame : kJump;
+  };
+  for (int r = 0; r < im.height; ++r) {
+    for (int c = 0; c < im.width; ++c) {
+      const float z = depth[im.Index(c, r)];
+      if (std::isnan(z)) continue;
+      const Neighbour left = neighbour(c - 1, r, z), right = neighbour(c + 1, r, z);
+      const Neighbour up = neighbour(c, r - 1, z), down = neighbour(c, r + 1, z);
+      if (left == kJump || right == kJump || up == kJump || down == kJump) {
+        theta[im.Index(c, r)] = std::numbers::pi / 2;
+        continue;
+      }
+      const int c0 = left == kSame ? c - 1 : c, c1 = right == kSame ? c + 1 : c;
+      const int r0 = up == kSame ? r - 1 : r, r1 = down == kSame ? r + 1 : r;
+      if (c0 == c1 || r0 == r1) continue;
+      const Eigen::Vector3d du = OpticalPoint(im, c1, r, depth[im.Index(c1, r)]) -
+                                 OpticalPoint(im, c0, r, depth[im.Index(c0, r)]);
+      const Eigen::Vector3d dv = OpticalPoint(im, c, r1, depth[im.Index(c, r1)]) -
+                                 OpticalPoint(im, c, r0, depth[im.Index(c, r0)]);
+      const Eigen::Vector3d normal = du.cross(dv).normalized();
+      const Eigen::Vector3d ray = OpticalPoint(im, c, r, z).normalized();
+      theta[im.Index(c, r)] = std::acos(std::min(1.0, std::abs(normal.dot(ray))));
+    }
+  }
+  return theta;
+}
+
+// Window validity by a summed-area table of the valid mask: O(1) per pixel.
+void DropInconsistentWindows(const Image& im, const XtionConfig& config,
+                             std::vector<float>& depth) {
+  const int w = im.width, h = im.height, half = config.window_size / 2;
+  std::vector<int> sums(static_cast<std::size_t>(w + 1) * (h + 1), 0);
+  for (int r = 0; r < h; ++r) {
+    int row_sum = 0;
+    for (int c = 0; c < w; ++c) {
+      row_sum += !std::isnan(depth[im.Index(c, r)]);
+      sums[(r + 1) * (w + 1) + c + 1] = sums[r * (w + 1) + c + 1] + row_sum;
+    }
+  }
+  const std::vector<float> before = depth;
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      if (std::isnan(before[im.Index(c, r)])) continue;
+      const int c0 = std::max(0, c - half), c1 = std::min(w, c + half + 1);
+      const int r0 = std::max(0, r - half), r1 = std::min(h, r + half + 1);
+      const int valid = sums[r1 * (w + 1) + c1] - sums[r0 * (w + 1) + c1] -
+                        sums[r1 * (w + 1) + c0] + sums[r0 * (w + 1) + c0];
+      if (valid < config.window_min_valid * (c1 - c0) * (r1 - r0)) depth[im.Index(c, r)] = kNaN;
+    }
+  }
+}
+
+// The projector shadow, exact for a projector offset along the image rows: a point at column u and
+// depth z appears in the projector at u_p = u - f b / z. Sweeping each row from the right, a point
+// whose u_p lies right of the smallest u_p seen so far is hidden from the projector by a surface
+// to its right (which is nearer the projector) and gets no pattern.
+std::vector<bool> ProjectorShadow(const Image& im, const XtionConfig& config,
+                                  const std::vector<float>& ideal) {
+  std::vector<bool> shadow(ideal.size(), false);
+  const double fb = im.focal * config.baseline;
+  for (int r = 0; r < im.height; ++r) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int c = im.width - 1; c >= 0; --c) {
+      const float z = ideal[im.Index(c, r)];
+      if (std::isnan(z)) continue;
+      const double up = c + 0.5 - fb / z;
+      if (up > smallest) {
+        shadow[im.Index(c, r)] = true;
+      } else {
+        smallest = up;
+      }
+    }
+  }
+  return shadow;
+}
+
+pcl::PointCloud<pcl::PointXYZ> ToCloud(const Image& im, const std::vector<float>& depth,
+                                       const Eigen::Isometry3d& world_from_sensor) {
+  pcl::PointCloud<pcl::PointXYZ> cloud(im.width, im.height, pcl::PointXYZ(kNaN, kNaN, kNaN));
+  const Eigen::Matrix3d body_from_optical = sim::BodyFromOptical();
+  bool dense = true;
+  for (int r = 0; r < im.height; ++r) {
+    for (int c = 0; c < im.width; ++c) {
+      const float z = depth[im.Index(c, r)];
+      if (std::isnan(z)) {
+        dense = false;
+        continue;
+      }
+      const Eigen::Vector3f p = (body_from_optical * OpticalPoint(im, c, r, z)).cast<float>();
+      cloud.at(c, r) = pcl::PointXYZ(p.x(), p.y(), p.z());
+    }
+  }
+  cloud.is_dense = dense;
+  cloud.sensor_origin_ << world_from_sensor.translation().cast<float>(), 0.0f;
+  cloud.sensor_orientation_ = Eigen::Quaternionf(world_from_sensor.rotation().cast<float>());
+  return cloud;
+}
+
+}  // namespace
+
+double AxialNoiseSigma(double z, double theta) {
+  double sigma = kAxialBase + kAxialQuadratic * (z - kAxialOffset) * (z - kAxialOffset);
+  if (theta > kAxialGrazingFrom) {
+    const double away = std::numbers::pi / 2 - theta;
+    sigma += kAxialGrazing * theta * theta / (std::sqrt(z) * away * away);
+  }
+  return sigma;
+}
+
+double LateralNoiseSigmaPixels(double theta) {
+  return kLateralBase + kLateralSlope * theta / (std::numbers::pi / 2 - theta);
+}
+
+double QuantizationStep(double z, double focal, const XtionConfig& config) {
+  return z * z / (focal * config.baseline * config.subpixel_steps);
+}
+
+XtionFrame XtionSimulator::Apply(const sim::DepthImage& ideal,
+                                 const Eigen::Isometry3d& world_from_sensor,
+                                 std::uint64_t seed) const {
+  const sim::PinholeCamera& camera = ideal.camera;
+  const Image im{camera.width, camera.height, camera.focal(), camera.cx(), camera.cy()};
+  const XtionConfig& cfg = config_;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit_normal(0.0, 1.0);
+
+  const std::vector<double> theta = IncidenceAngles(im, ideal.depth);
+  std::vector<float> depth = ideal.depth;
+  std::vector<models::PartLabel> labels = ideal.labels;
+  std::vector<double> incidence = theta;
+  if (cfg.range_limits) {
+    for (float& z : depth) {
+      if (!(z >= cfg.min_range && z <= cfg.max_range)) z = kNaN;
+    }
+  }
+  if (cfg.lateral_noise) {
+    // Each pixel measures the surface at a jittered image position (Nguyen: lateral noise).
+    const std::vector<float> source_depth = depth;
+    for (int r = 0; r < im.height; ++r) {
+      for (int c = 0; c < im.width; ++c) {
+        const std::size_t i = im.Index(c, r);
+        const double sigma = LateralNoiseSigmaPixels(std::min(theta[i], cfg.max_incidence));
+        const int sc = std::clamp(c + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
+                                  im.width - 1);
+        const int sr = std::clamp(r + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
+                                  im.height - 1);
+        const std::size_t s = im.Index(sc, sr);
+        depth[i] = source_depth[s];
+        labels[i] = ideal.labels[s];
+        incidence[i] = theta[s];
+      }
+    }
+  }
+  if (cfg.axial_noise) {
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      if (std::isnan(depth[i])) continue;
+      depth[i] += static_cast<float>(AxialNoiseSigma(depth[i], incidence[i]) * unit_normal(rng));
+    }
+  }
+  if (cfg.quantization) {
+    const double fb = im.focal * cfg.baseline;
+    for (float& z : depth) {
+      if (std::isnan(z) || z <= 0) continue;
+      const double disparity = std::round(fb / z * cfg.subpixel_steps) / cfg.subpixel_steps;
+      z = disparity > 0 ? static_cast<float>(fb / disparity) : kNaN;
+    }
+  }
+  if (cfg.grazing_dropout) {
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      if (incidence[i] > cfg.max_incidence) depth[i] = kNaN;
+    }
+  }
+  if (cfg.window_holes) DropInconsistentWindows(im, cfg, depth);
+  if (cfg.projector_shadow) {
+    const std::vector<bool> shadow = ProjectorShadow(im, cfg, ideal.depth);
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      if (shadow[i]) depth[i] = kNaN;
+    }
+  }
+  if (cfg.bias_scale != 0 || cfg.bias_offset != 0) {
+    for (float& z : depth) {
+      if (!std::isnan(z)) z = static_cast<float>(z * (1 + cfg.bias_scale) + cfg.bias_offset);
+    }
+  }
+  if (cfg.sunlight) std::fill(depth.begin(), depth.end(), kNaN);
+
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    if (std::isnan(depth[i])) labels[i] = models::PartLabel::kNone;
+  }
+  return {ToCloud(im, depth, world_from_sensor), ToCloud(im, ideal.depth, world_from_sensor),
+          std::move(labels)};
+}
+
+Result<XtionFrame> XtionSimulator::Capture(sim::SimWorld& world, sim::DepthRenderer& renderer,
+                                           const Eigen::Isometry3d& world_from_sensor,
+                                           std::uint64_t seed) const {
+  world.SetSensorPose(world_from_sensor);
+  Result<sim::DepthImage> ideal = renderer.Render();
+  if (!ideal.ok()) return ideal.error();
+  return Apply(ideal.value(), world_from_sensor, seed);
+}
+
+}  // namespace ingress::sensors_sim
