@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -157,6 +158,44 @@ RayHit SimWorld::CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
 models::PartLabel SimWorld::GeomLabel(int geom) const {
   return geom >= 0 && geom < static_cast<int>(geom_labels_.size()) ? geom_labels_[geom]
                                                                   : models::PartLabel::kNone;
+}
+
+Eigen::Vector3d SimWorld::SurfaceNormal(int geom, const Eigen::Vector3d& point) const {
+  const Eigen::Map<const Eigen::Vector3d> position(data_->geom_xpos + 3 * geom);
+  // MuJoCo stores rotation matrices row-major.
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(
+      data_->geom_xmat + 9 * geom);
+  const Eigen::Vector3d p = rotation.transpose() * (point - position);
+  const mjtNum* size = model_->geom_size + 3 * geom;
+  Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  switch (model_->geom_type[geom]) {
+    case mjGEOM_SPHERE:
+      n = p;
+      break;
+    case mjGEOM_CAPSULE:
+      n = p - Eigen::Vector3d(0, 0, std::clamp(p.z(), -size[1], size[1]));
+      break;
+    case mjGEOM_CYLINDER: {
+      const double radial = std::hypot(p.x(), p.y());
+      n = size[1] - std::abs(p.z()) < size[0] - radial ? Eigen::Vector3d(0, 0, p.z())
+                                                      : Eigen::Vector3d(p.x(), p.y(), 0);
+      break;
+    }
+    case mjGEOM_BOX: {
+      int axis = 0;
+      double best = -1;
+      for (int i = 0; i < 3; ++i) {
+        const double ratio = std::abs(p[i]) / size[i];
+        if (ratio > best) best = ratio, axis = i;
+      }
+      n = Eigen::Vector3d::Zero();
+      n[axis] = p[axis] >= 0 ? 1 : -1;
+      break;
+    }
+    default:  // planes (the ground): local +z
+      break;
+  }
+  return (rotation * n).normalized();
 }
 
 }  // namespace ingress::sim

@@ -59,6 +59,9 @@ class SimWorld {
   // The first surface along origin + t direction (t >= 0), the sensor mount excluded.
   RayHit CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
   models::PartLabel GeomLabel(int geom) const;
+  // The outward unit normal of a primitive geom at a point on (or very near) its surface, exact
+  // from the geom's shape (mj_ray reports no normal).
+  Eigen::Vector3d SurfaceNormal(int geom, const Eigen::Vector3d& point) const;
 
   const mjModel_* model() const { return model_; }
   mjData_* data() const { return data_; }

@@ -1,0 +1,61 @@
+// The simulated sensors at the paper's settings, on the golf cart:
+//   tools/run bench --benchmark_filter=Xtion
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "models/catalog.h"
+#include "models/vehicle_geometry.h"
+#include "sensors_sim/xtion.h"
+#include "sim/depth_renderer.h"
+
+namespace {
+
+using namespace ingress;
+
+struct GolfCartScene {
+  GolfCartScene() {
+    auto catalog = models::LoadCatalog(models::DefaultCatalogDirectory());
+    scene.vehicle =
+        models::BuildVehicle(models::FindVehicle(catalog.value(), "golf_cart").value().spec);
+    world = std::move(sim::SimWorld::Create(scene)).value();
+    context = std::move(sim::OffscreenContext::Create(640, 480)).value();
+    renderer = std::move(sim::DepthRenderer::Create(*world, *context)).value();
+  }
+  sim::SceneDescription scene;
+  std::unique_ptr<sim::SimWorld> world;
+  std::unique_ptr<sim::OffscreenContext> context;
+  std::unique_ptr<sim::DepthRenderer> renderer;
+  // Beside the cart on the passenger side at head height, looking down at the floor.
+  const Eigen::Isometry3d pose = Eigen::Translation3d(0.2, -1.6, 1.3) *
+                                 Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY());
+};
+
+GolfCartScene& Scene() {
+  static GolfCartScene scene;
+  return scene;
+}
+
+void BM_DepthRender(benchmark::State& state) {
+  GolfCartScene& s = Scene();
+  s.world->SetSensorPose(s.pose);
+  for (auto _ : state) {
+    auto image = s.renderer->Render();
+    benchmark::DoNotOptimize(image.value().depth.data());
+  }
+}
+BENCHMARK(BM_DepthRender)->Unit(benchmark::kMillisecond);
+
+void BM_XtionFrameAllEffects(benchmark::State& state) {
+  GolfCartScene& s = Scene();
+  const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    auto frame = xtion.Capture(*s.world, *s.renderer, s.pose, seed++);
+    benchmark::DoNotOptimize(frame.value().cloud.points.data());
+  }
+}
+BENCHMARK(BM_XtionFrameAllEffects)->Unit(benchmark::kMillisecond);
+
+}  // namespace
