@@ -38,6 +38,9 @@ struct Corruption {
   const char* expected;
 };
 
+// Names the case in test listings instead of dumping its bytes.
+void PrintTo(const Corruption& corruption, std::ostream* out) { *out << corruption.name; }
+
 class CorruptVehicleFileTest : public ::testing::TestWithParam<Corruption> {};
 
 TEST_P(CorruptVehicleFileTest, FailsNamingFileAndField) {

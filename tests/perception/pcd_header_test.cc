@@ -25,6 +25,9 @@ struct BadFile {
   const char* expected;  // a fragment of the error
 };
 
+// Names the case in test listings instead of dumping its bytes.
+void PrintTo(const BadFile& file, std::ostream* out) { *out << file.name; }
+
 class BadPcdTest : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadPcdTest, IsRefusedWithAReason) {
