@@ -4,6 +4,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common)
 ingress_add_layer(sensors_sim
   SOURCES
     hokuyo.cc
+    sensor_poses.cc
     xtion.cc
   DEPENDS
     ingress::sim pcl_common)

@@ -35,6 +35,7 @@ ingress_add_test(mjcf models sim DEPENDS ingress::models mujoco::mujoco)
 ingress_add_test(depth_renderer sim sim DEPENDS ingress::sim)
 ingress_add_test(xtion sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(hokuyo sensors_sim sim DEPENDS ingress::sensors_sim)
+ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
 
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
