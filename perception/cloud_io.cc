@@ -12,17 +12,25 @@
 namespace ingress::perception {
 namespace {
 
-// Every field a point type needs must be a 4-byte float: PCL's conversion silently leaves a field
-// at zero when the file's type differs, which would be a wrong cloud rather than an error.
-Status CheckFloatFields(const std::string& path, const PcdHeader& header,
-                        std::initializer_list<const char*> names) {
-  for (const char* name : names) {
-    const PcdField* field = header.Find(name);
-    if (field == nullptr) return Error{path, std::string("the cloud has no '") + name + "' field"};
-    if (field->type != 'F' || field->size != 4 || field->count != 1) {
-      return Error{path, std::string("field '") + name + "' is " + field->type + " " +
+// One field a point type needs, with the PCD type it must have.
+struct RequiredField {
+  const char* name;
+  char type;  // 'F' float or 'U' unsigned, always 4 bytes and one element
+};
+
+// PCL's conversion silently leaves a field at zero when the file's type differs, which would be a
+// wrong cloud rather than an error, so the types are checked first.
+Status CheckFields(const std::string& path, const PcdHeader& header,
+                   std::initializer_list<RequiredField> fields) {
+  for (const RequiredField& required : fields) {
+    const PcdField* field = header.Find(required.name);
+    if (field == nullptr) {
+      return Error{path, std::string("the cloud has no '") + required.name + "' field"};
+    }
+    if (field->type != required.type || field->size != 4 || field->count != 1) {
+      return Error{path, std::string("field '") + required.name + "' is " + field->type + " " +
                              std::to_string(field->size) + " x " + std::to_string(field->count) +
-                             "; ingress reads float (F 4 x 1)"};
+                             "; ingress reads " + required.type + " 4 x 1"};
     }
   }
   return OkStatus();
@@ -30,10 +38,10 @@ Status CheckFloatFields(const std::string& path, const PcdHeader& header,
 
 template <typename PointT>
 Result<LoadedCloud<PointT>> ReadPcd(const std::string& path, const CloudReadOptions& options,
-                                    std::initializer_list<const char*> required_fields) {
+                                    std::initializer_list<RequiredField> required_fields) {
   Result<PcdHeader> header = ReadPcdHeader(path);
   if (!header.ok()) return header.error();
-  if (Status fields = CheckFloatFields(path, header.value(), required_fields); !fields.ok()) {
+  if (Status fields = CheckFields(path, header.value(), required_fields); !fields.ok()) {
     return fields.error();
   }
   if (header.value().encoding == PcdEncoding::kAscii) {
@@ -129,15 +137,23 @@ std::size_t DropNonFinitePoints(pcl::PointCloud<PointT>& cloud) {
 
 template std::size_t DropNonFinitePoints(pcl::PointCloud<pcl::PointXYZ>&);
 template std::size_t DropNonFinitePoints(pcl::PointCloud<pcl::PointXYZI>&);
+template std::size_t DropNonFinitePoints(pcl::PointCloud<pcl::PointXYZL>&);
 
 Result<LoadedCloud<pcl::PointXYZ>> ReadPcdXyz(const std::string& path,
                                               const CloudReadOptions& options) {
-  return ReadPcd<pcl::PointXYZ>(path, options, {"x", "y", "z"});
+  return ReadPcd<pcl::PointXYZ>(path, options, {{"x", 'F'}, {"y", 'F'}, {"z", 'F'}});
 }
 
 Result<LoadedCloud<pcl::PointXYZI>> ReadPcdXyzi(const std::string& path,
                                                 const CloudReadOptions& options) {
-  return ReadPcd<pcl::PointXYZI>(path, options, {"x", "y", "z", "intensity"});
+  return ReadPcd<pcl::PointXYZI>(path, options,
+                                 {{"x", 'F'}, {"y", 'F'}, {"z", 'F'}, {"intensity", 'F'}});
+}
+
+Result<LoadedCloud<pcl::PointXYZL>> ReadPcdXyzl(const std::string& path,
+                                                const CloudReadOptions& options) {
+  return ReadPcd<pcl::PointXYZL>(path, options,
+                                 {{"x", 'F'}, {"y", 'F'}, {"z", 'F'}, {"label", 'U'}});
 }
 
 Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
@@ -146,6 +162,11 @@ Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& c
 }
 
 Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                PcdEncoding encoding) {
+  return Write(path, cloud, encoding);
+}
+
+Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
                 PcdEncoding encoding) {
   return Write(path, cloud, encoding);
 }

@@ -37,12 +37,17 @@ Result<LoadedCloud<pcl::PointXYZ>> ReadPcdXyz(const std::string& path,
 // PointXYZI: needs float fields x, y, z and intensity (as the laser writes).
 Result<LoadedCloud<pcl::PointXYZI>> ReadPcdXyzi(const std::string& path,
                                                 const CloudReadOptions& options = {});
+// PointXYZL: float x, y, z and an unsigned 32-bit label (the simulator's per-point part labels).
+Result<LoadedCloud<pcl::PointXYZL>> ReadPcdXyzl(const std::string& path,
+                                                const CloudReadOptions& options = {});
 
 // Writes atomically (DESIGN.md, Files on disk). Binary by default, as DESIGN.md asks; ASCII and
 // compressed binary for interchange.
 Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
                 PcdEncoding encoding = PcdEncoding::kBinary);
 Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                PcdEncoding encoding = PcdEncoding::kBinary);
+Status WritePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
                 PcdEncoding encoding = PcdEncoding::kBinary);
 
 // Removes points with a NaN or infinite coordinate in place; returns how many were removed.

@@ -3,6 +3,7 @@ find_package(CLI11 2.1 REQUIRED)
 # The commands as a library, so the executable and the benchmarks stay thin.
 add_library(ingress_cli STATIC
   catalog_config.cc
+  command_capture.cc
   command_cloud.cc
   command_config.cc
   command_heightmap.cc
@@ -10,7 +11,9 @@ add_library(ingress_cli STATIC
   command_vehicles.cc
   config_options.cc
   vehicle_figure.cc)
-target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models CLI11::CLI11)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models ingress::sensors_sim
+                                         CLI11::CLI11 nlohmann_json::nlohmann_json)
 ingress_set_compile_options(ingress_cli)
 
 add_executable(ingress ingress_main.cc)

@@ -15,6 +15,7 @@ void AddCloudCommand(CLI::App& app, int& exit_code);      // cloud info | conver
 void AddHeightmapCommand(CLI::App& app, int& exit_code);  // heightmap CLOUD --data --figure
 void AddVehiclesCommand(CLI::App& app, int& exit_code);   // vehicles [--bounds]
 void AddModelCommand(CLI::App& app, int& exit_code);      // model NAME --out DIR
+void AddCaptureCommand(CLI::App& app, int& exit_code);    // capture NAME --out DIR
 
 }  // namespace ingress::tools
 

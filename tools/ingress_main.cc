@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   AddHeightmapCommand(app, exit_code);
   AddVehiclesCommand(app, exit_code);
   AddModelCommand(app, exit_code);
+  AddCaptureCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -125,6 +125,24 @@ TEST(CloudIoTest, ReadsAHandWrittenAsciiFile) {
   EXPECT_FLOAT_EQ(loaded.value().cloud.sensor_origin_.z(), 3.0f);
 }
 
+TEST_P(CloudRoundTripTest, KeepsLabels) {
+  TempDir dir;
+  pcl::PointCloud<pcl::PointXYZL> cloud(4, 2);
+  for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+    cloud[i].x = 0.5f * static_cast<float>(i), cloud[i].y = 1, cloud[i].z = 2;
+    cloud[i].label = 10 + i;
+  }
+  const std::string path = dir.File("labels.pcd");
+  ASSERT_TRUE(WritePcd(path, cloud, GetParam()).ok());
+  auto loaded = ReadPcdXyzl(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().Message();
+  ASSERT_EQ(loaded.value().cloud.size(), 8u);
+  EXPECT_EQ(loaded.value().cloud.height, 2u);
+  for (std::uint32_t i = 0; i < 8; ++i) EXPECT_EQ(loaded.value().cloud[i].label, 10 + i);
+  auto as_xyzi = ReadPcdXyzi(path);
+  ASSERT_FALSE(as_xyzi.ok());
+}
+
 TEST(CloudIoTest, MissingIntensityIsAnError) {
   TempDir dir;
   const std::string path = dir.File("xyz.pcd");
@@ -141,7 +159,8 @@ TEST(CloudIoTest, DoubleFieldsAreRefusedNotZeroed) {
                                      "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   auto loaded = ReadPcdXyz(path);
   ASSERT_FALSE(loaded.ok());
-  EXPECT_NE(loaded.error().what.find("field 'x' is F 8 x 1"), std::string::npos);
+  EXPECT_NE(loaded.error().what.find("field 'x' is F 8 x 1; ingress reads F 4 x 1"),
+            std::string::npos);
 }
 
 TEST(CloudIoTest, MalformedAsciiBodyIsAnError) {

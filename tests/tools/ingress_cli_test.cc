@@ -193,5 +193,36 @@ TEST(IngressCliTest, ModelErrors) {
   EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
 }
 
+// A scene folder that PCL's own tools read: pcl_convert_pcd_ascii_binary from pcl-tools rewrites
+// each cloud, and the rewritten file holds the same points.
+TEST(IngressCliTest, CaptureWritesCloudsPclToolsRead) {
+  TempDir dir;
+  const std::string out = dir.File("scene");
+  CommandRun run = Ingress("capture golf_cart --out " + out + " --view PM --view DS --figures");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* name :
+       {"truth.json", "world.xml", "vehicle.urdf", "clouds/PassengerMid.json",
+        "clouds/PassengerMid_xtion.pcd", "clouds/PassengerMid_xtion_labels.pcd",
+        "clouds/DriverSteering_hokuyo.pcd", "figures/DriverSteering_xtion_depth.png",
+        "figures/PassengerMid_hokuyo_sweep.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
+  }
+  for (const char* cloud : {"PassengerMid_xtion.pcd", "DriverSteering_hokuyo.pcd"}) {
+    const std::string input = out + "/clouds/" + cloud;
+    const std::string ascii = dir.File(std::string("ascii_") + cloud);
+    const std::string command = "pcl_convert_pcd_ascii_binary " + input + " " + ascii +
+                                " 0 >" + dir.File("log") + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << testing::ReadFile(dir.File("log"));
+    auto original = perception::ReadPcdXyz(input, {.drop_non_finite = false});
+    auto rewritten = perception::ReadPcdXyz(ascii, {.drop_non_finite = false});
+    ASSERT_TRUE(original.ok() && rewritten.ok());
+    EXPECT_EQ(original.value().cloud.size(), rewritten.value().cloud.size());
+    EXPECT_GT(original.value().cloud.size(), 1000u);
+  }
+  run = Ingress("capture golf_cart --out " + out + " --view Roof");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("unknown view 'Roof'"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace ingress

@@ -1,0 +1,231 @@
+// ingress capture: simulated sensor clouds of a vehicle into a scene folder (DESIGN.md, Files on
+// disk): truth.json, world.xml, vehicle.urdf, and per view clouds/VIEW_SENSOR.pcd with the ideal
+// cloud, per-point labels (PointXYZL) and the head pose the robot would report.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "models/catalog.h"
+#include "models/spec_jitter.h"
+#include "models/urdf.h"
+#include "models/vehicle_truth.h"
+#include "perception/cloud_io.h"
+#include "perception/heightmap.h"
+#include "perception/heightmap_png.h"
+#include "perception/png_image.h"
+#include "sensors_sim/hokuyo.h"
+#include "sensors_sim/sensor_poses.h"
+#include "sensors_sim/xtion.h"
+#include "sim/depth_renderer.h"
+#include "tools/commands.h"
+#include "tools/config_options.h"
+#include "tools/exit_codes.h"
+
+namespace ingress::tools {
+namespace {
+
+struct CaptureArgs {
+  std::string vehicle;
+  std::string out;
+  std::string catalog = models::DefaultCatalogDirectory();
+  std::vector<std::string> views = {"all"};
+  std::string sensors = "both";
+  std::uint64_t seed = 1;
+  double jitter = 0;
+  bool right_hand_drive = false;
+  bool figures = false;
+};
+
+template <typename PointT>
+pcl::PointCloud<pcl::PointXYZL> Labelled(const pcl::PointCloud<PointT>& cloud,
+                                         const std::vector<models::PartLabel>& labels) {
+  pcl::PointCloud<pcl::PointXYZL> out(cloud.width, cloud.height);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    out[i].getVector3fMap() = cloud[i].getVector3fMap();
+    out[i].label = static_cast<std::uint32_t>(labels[i]);
+  }
+  out.sensor_origin_ = cloud.sensor_origin_;
+  out.sensor_orientation_ = cloud.sensor_orientation_;
+  out.is_dense = cloud.is_dense;
+  return out;
+}
+
+nlohmann::json PoseJson(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.rotation());
+  const Eigen::Vector3d t = pose.translation();
+  return {{"position", {t.x(), t.y(), t.z()}}, {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+// The depth frame as a picture: grey by depth up to 4 m, red where the sensor gave no data.
+Status WriteDepthFigure(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::string& path) {
+  std::vector<std::uint8_t> rgb(cloud.size() * 3);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const float depth = cloud[i].x;  // body +x is the optical axis
+    if (std::isnan(depth)) {
+      rgb[3 * i] = 255, rgb[3 * i + 1] = 0, rgb[3 * i + 2] = 0;
+      continue;
+    }
+    const auto grey = static_cast<std::uint8_t>(std::clamp(255.0 - depth / 4.0 * 255, 0.0, 255.0));
+    rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = grey;
+  }
+  return perception::WriteRgbPng(path, static_cast<int>(cloud.width),
+                                 static_cast<int>(cloud.height), rgb);
+}
+
+// The sweep seen from above: the paper's heightmap figure of the points in the world frame.
+Status WriteSweepFigure(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                        const Eigen::Isometry3d& world_from_head, const std::string& path) {
+  pcl::PointCloud<pcl::PointXYZ> world;
+  for (const auto& p : cloud) {
+    const Eigen::Vector3f w = (world_from_head.cast<float>() * p.getVector3fMap());
+    if (w.z() > 0.05f) world.push_back({w.x(), w.y(), w.z()});  // ground removed, as in Fig. 4
+  }
+  auto built = perception::BuildHeightmap(world, perception::HeightmapConfig{});
+  if (!built.ok()) return Error{path, built.error().Message()};
+  return perception::WriteHeightmapFigure(built.value().heightmap, path, 1.0);
+}
+
+int Fail(const Error& error) {
+  PrintError(error.Message());
+  return kExitFailure;
+}
+
+int Run(const CaptureArgs& args) {
+  auto catalog = models::LoadCatalog(args.catalog);
+  if (!catalog.ok()) return Fail(catalog.error());
+  auto entry = args.vehicle.ends_with(".yaml") ? models::LoadVehicleFile(args.vehicle)
+                                               : models::FindVehicle(catalog.value(), args.vehicle);
+  if (!entry.ok()) return Fail(entry.error());
+  std::vector<sensors_sim::ViewPreset> views;
+  for (const std::string& name : args.views) {
+    if (name == "all") {
+      views.assign(std::begin(sensors_sim::kAllViews), std::end(sensors_sim::kAllViews));
+    } else if (auto view = sensors_sim::ParseView(name)) {
+      views.push_back(*view);
+    } else {
+      PrintError("--view: unknown view '" + name +
+                 "' (PassengerMid, PassengerRear, DriverSteering, PassengerSteering or all)");
+      return kExitUsage;
+    }
+  }
+  models::VehicleSpec spec = entry.value().spec;
+  if (args.right_hand_drive) spec.drive = models::DriveSide::kRight;
+  auto jittered = models::JitterSpec(spec, args.jitter, args.seed);
+  if (!jittered.ok()) return Fail(jittered.error());
+
+  sim::SceneDescription scene;
+  scene.vehicle = models::BuildVehicle(jittered.value());
+  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  truth.world_x = scene.placement.x, truth.world_y = scene.placement.y;
+  truth.world_yaw = scene.placement.yaw;
+
+  namespace fs = std::filesystem;
+  const fs::path out(args.out);
+  std::error_code ec;
+  fs::create_directories(out / "clouds", ec);
+  if (args.figures) fs::create_directories(out / "figures", ec);
+  if (ec) return Fail({args.out, "cannot create the folder: " + ec.message()});
+  for (const Status& s :
+       {models::WriteTruthFile((out / "truth.json").string(), truth),
+        WriteTextFileAtomically((out / "world.xml").string(), sim::SceneToMjcf(scene)),
+        WriteTextFileAtomically((out / "vehicle.urdf").string(),
+                                models::VehicleToUrdf(scene.vehicle))}) {
+    if (!s.ok()) return Fail(s.error());
+  }
+
+  auto world = sim::SimWorld::Create(scene);
+  if (!world.ok()) return Fail(world.error());
+  const bool xtion = args.sensors != "hokuyo", hokuyo = args.sensors != "xtion";
+  std::unique_ptr<sim::OffscreenContext> context;
+  std::unique_ptr<sim::DepthRenderer> renderer;
+  if (xtion) {
+    auto made = sim::OffscreenContext::Create(scene.camera_width, scene.camera_height);
+    if (!made.ok()) return Fail(made.error());
+    context = std::move(made).value();
+    auto made_renderer = sim::DepthRenderer::Create(*world.value(), *context);
+    if (!made_renderer.ok()) return Fail(made_renderer.error());
+    renderer = std::move(made_renderer).value();
+  }
+  std::uint64_t stream = 0;  // every random draw of the capture derives from --seed
+  for (sensors_sim::ViewPreset view : views) {
+    const std::string name(sensors_sim::ViewName(view));
+    const Eigen::Isometry3d head = sensors_sim::PresetPose(view, truth, scene.placement);
+    const sensors_sim::HeadReport report =
+        sensors_sim::ReportHead(head, sensors_sim::HeadReportError{}, args.seed * 1000 + stream++);
+    const nlohmann::json pose = {
+        {"view", name},
+        {"true_head_pose", PoseJson(head)},
+        {"reported_head", {{"height", report.height}, {"pitch", report.pitch},
+                           {"roll", report.roll}}}};
+    std::vector<Status> writes = {
+        WriteTextFileAtomically((out / "clouds" / (name + ".json")).string(), pose.dump(2) + "\n")};
+    if (xtion) {
+      const sensors_sim::XtionSimulator simulator{sensors_sim::XtionConfig{}};
+      auto frame = simulator.Capture(*world.value(), *renderer, head, args.seed * 1000 + stream++);
+      if (!frame.ok()) return Fail(frame.error());
+      const fs::path base = out / "clouds" / (name + "_xtion");
+      writes.push_back(perception::WritePcd(base.string() + ".pcd", frame.value().cloud));
+      writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
+      writes.push_back(perception::WritePcd(
+          base.string() + "_labels.pcd", Labelled(frame.value().cloud, frame.value().labels)));
+      if (args.figures) {
+        writes.push_back(WriteDepthFigure(frame.value().cloud,
+                                          (out / "figures" / (name + "_xtion_depth.png")).string()));
+      }
+    }
+    if (hokuyo) {
+      const sensors_sim::HokuyoSimulator simulator{sensors_sim::HokuyoConfig{}};
+      const sensors_sim::HokuyoSweep sweep =
+          simulator.Sweep(*world.value(), head, args.seed * 1000 + stream++);
+      const fs::path base = out / "clouds" / (name + "_hokuyo");
+      writes.push_back(perception::WritePcd(base.string() + ".pcd", sweep.cloud));
+      writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", sweep.ideal_cloud));
+      writes.push_back(
+          perception::WritePcd(base.string() + "_labels.pcd", Labelled(sweep.cloud, sweep.labels)));
+      if (args.figures) {
+        writes.push_back(WriteSweepFigure(
+            sweep.cloud, head, (out / "figures" / (name + "_hokuyo_sweep.png")).string()));
+      }
+    }
+    for (const Status& s : writes) {
+      if (!s.ok()) return Fail(s.error());
+    }
+    std::cout << "captured " << name << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCaptureCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CaptureArgs>();
+  CLI::App* command = app.add_subcommand(
+      "capture", "simulate the Xtion and the tilting Hokuyo at the paper's views of a vehicle");
+  command->add_option("vehicle", args->vehicle, "catalog name or vehicle .yaml file")->required();
+  command->add_option("--out", args->out, "scene folder (created if missing)")->required();
+  command->add_option("--view", args->views,
+                      "PassengerMid (PM), PassengerRear (PR), DriverSteering (DS), "
+                      "PassengerSteering (PS) or all (repeatable)")
+      ->capture_default_str();
+  command->add_option("--sensor", args->sensors, "xtion, hokuyo or both")
+      ->check(CLI::IsMember({"xtion", "hokuyo", "both"}))
+      ->capture_default_str();
+  command->add_option("--seed", args->seed, "seed of every random draw")->capture_default_str();
+  command->add_option("--jitter", args->jitter, "vehicle dimension jitter fraction")
+      ->check(CLI::Range(0.0, models::kMaxJitterFraction))
+      ->capture_default_str();
+  command->add_flag("--rhd", args->right_hand_drive, "right-hand drive");
+  command->add_flag("--figures", args->figures,
+                    "also write figures/VIEW_xtion_depth.png and VIEW_hokuyo_sweep.png");
+  command->add_option("--catalog", args->catalog, "catalog folder")->capture_default_str();
+  command->callback([args, &exit_code] { exit_code = Run(*args); });
+}
+
+}  // namespace ingress::tools
