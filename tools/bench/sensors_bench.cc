@@ -6,6 +6,7 @@
 
 #include "models/catalog.h"
 #include "models/vehicle_geometry.h"
+#include "sensors_sim/hokuyo.h"
 #include "sensors_sim/xtion.h"
 #include "sim/depth_renderer.h"
 
@@ -57,5 +58,24 @@ void BM_XtionFrameAllEffects(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_XtionFrameAllEffects)->Unit(benchmark::kMillisecond);
+
+// One full sweep (-45 to +45 deg at 10 deg/s peak: 566 scans of 721 kept beams) with noise and
+// mixed pixels, from beside the cart.
+void BM_HokuyoSweepAllEffects(benchmark::State& state) {
+  GolfCartScene& s = Scene();
+  const sensors_sim::HokuyoSimulator hokuyo{sensors_sim::HokuyoConfig{}};
+  const Eigen::Isometry3d head = Eigen::Translation3d(0.2, -1.8, 1.3) *
+                                 Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ());
+  std::uint64_t seed = 0;
+  std::size_t beams = 0;
+  for (auto _ : state) {
+    const sensors_sim::HokuyoSweep sweep = hokuyo.Sweep(*s.world, head, seed++);
+    beams += sweep.beams_cast;
+    benchmark::DoNotOptimize(sweep.cloud.points.data());
+  }
+  state.counters["beams_per_second"] =
+      benchmark::Counter(static_cast<double>(beams), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
 
 }  // namespace
