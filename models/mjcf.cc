@@ -10,7 +10,39 @@
 namespace ingress::models {
 namespace {
 
-std::string Numbers(std::initializer_list<double> values) {
+std::string Rgba(PartLabel label) {
+  const Rgb c = PartLabelColour(label);
+  return MjcfNumbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0});
+}
+
+std::string GeomXml(const Part& part, const Primitive& p, int index) {
+  const Eigen::Vector3d t = p.pose.translation();
+  const Eigen::Quaterniond q(p.pose.rotation());
+  std::string type, size;
+  switch (p.shape) {
+    case Shape::kBox:
+      type = "box", size = MjcfNumbers({p.half_size.x(), p.half_size.y(), p.half_size.z()});
+      break;
+    case Shape::kCylinder:
+      type = "cylinder", size = MjcfNumbers({p.half_size.x(), p.half_size.z()});
+      break;
+    case Shape::kCapsule:
+      type = "capsule", size = MjcfNumbers({p.half_size.x(), p.half_size.z()});
+      break;
+    case Shape::kSphere:
+      type = "sphere", size = MjcfNumbers({p.half_size.x()});
+      break;
+  }
+  return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" type=\"" + type +
+         "\" size=\"" + size + "\" pos=\"" + MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
+         MjcfNumbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
+         std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) +
+         "\"/>\n";
+}
+
+}  // namespace
+
+std::string MjcfNumbers(std::initializer_list<double> values) {
   std::string out;
   char buffer[32];
   for (double value : values) {
@@ -21,48 +53,16 @@ std::string Numbers(std::initializer_list<double> values) {
   return out;
 }
 
-std::string Rgba(PartLabel label) {
-  const Rgb c = PartLabelColour(label);
-  return Numbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0});
-}
-
-std::string GeomXml(const Part& part, const Primitive& p, int index) {
-  const Eigen::Vector3d t = p.pose.translation();
-  const Eigen::Quaterniond q(p.pose.rotation());
-  std::string type, size;
-  switch (p.shape) {
-    case Shape::kBox:
-      type = "box", size = Numbers({p.half_size.x(), p.half_size.y(), p.half_size.z()});
-      break;
-    case Shape::kCylinder:
-      type = "cylinder", size = Numbers({p.half_size.x(), p.half_size.z()});
-      break;
-    case Shape::kCapsule:
-      type = "capsule", size = Numbers({p.half_size.x(), p.half_size.z()});
-      break;
-    case Shape::kSphere:
-      type = "sphere", size = Numbers({p.half_size.x()});
-      break;
-  }
-  return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" type=\"" + type +
-         "\" size=\"" + size + "\" pos=\"" + Numbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
-         Numbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
-         std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) +
-         "\"/>\n";
-}
-
-}  // namespace
-
 std::string GroundGeomMjcf(double half_size) {
-  return "    <geom name=\"ground\" type=\"plane\" size=\"" + Numbers({half_size, half_size, 0.1}) +
+  return "    <geom name=\"ground\" type=\"plane\" size=\"" + MjcfNumbers({half_size, half_size, 0.1}) +
          "\" user=\"" + std::to_string(static_cast<int>(PartLabel::kGround)) + "\" rgba=\"" +
          Rgba(PartLabel::kGround) + "\"/>\n";
 }
 
 std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& placement) {
   const double half_yaw = placement.yaw / 2;
-  std::string out = "    <body name=\"vehicle\" pos=\"" + Numbers({placement.x, placement.y, 0}) +
-                    "\" quat=\"" + Numbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) +
+  std::string out = "    <body name=\"vehicle\" pos=\"" + MjcfNumbers({placement.x, placement.y, 0}) +
+                    "\" quat=\"" + MjcfNumbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) +
                     "\">\n";
   for (const Part& part : model.parts) {
     int index = 0;

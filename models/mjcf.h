@@ -5,6 +5,7 @@
 #ifndef INGRESS_MODELS_MJCF_H_
 #define INGRESS_MODELS_MJCF_H_
 
+#include <initializer_list>
 #include <string>
 
 #include "models/vehicle_geometry.h"
@@ -22,6 +23,8 @@ std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& 
 // Pieces for code that writes its own world around the vehicle (the simulator): the ground geom
 // and the vehicle's <body> element, each indented for <worldbody>.
 std::string GroundGeomMjcf(double half_size);
+// Numbers as MJCF attribute text: space-separated, 9 significant digits.
+std::string MjcfNumbers(std::initializer_list<double> values);
 std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& placement);
 
 }  // namespace ingress::models

@@ -20,35 +20,24 @@ namespace {
 constexpr double kNearPlane = 0.05;
 constexpr double kFarPlane = 60.0;
 
-std::string Numbers(std::initializer_list<double> values) {
-  std::string out;
-  char buffer[32];
-  for (double value : values) {
-    std::snprintf(buffer, sizeof buffer, "%.9g", value);
-    if (!out.empty()) out += ' ';
-    out += buffer;
-  }
-  return out;
-}
-
 std::string ClutterXml(const ClutterObject& object, int index) {
   const char* type = "box";
-  std::string size = Numbers({object.half_size.x(), object.half_size.y(), object.half_size.z()});
+  std::string size = models::MjcfNumbers({object.half_size.x(), object.half_size.y(), object.half_size.z()});
   double z = object.half_size.z();
   if (object.shape == models::Shape::kCylinder) {
     type = "cylinder";
-    size = Numbers({object.half_size.x(), object.half_size.z()});
+    size = models::MjcfNumbers({object.half_size.x(), object.half_size.z()});
   } else if (object.shape == models::Shape::kSphere) {
     type = "sphere";
-    size = Numbers({object.half_size.x()});
+    size = models::MjcfNumbers({object.half_size.x()});
     z = object.half_size.x();
   }
   const models::Rgb c = models::PartLabelColour(models::PartLabel::kClutter);
   return "    <geom name=\"clutter/" + std::to_string(index) + "\" type=\"" + type + "\" size=\"" +
-         size + "\" pos=\"" + Numbers({object.x, object.y, z}) + "\" quat=\"" +
-         Numbers({std::cos(object.yaw / 2), 0, 0, std::sin(object.yaw / 2)}) + "\" user=\"" +
+         size + "\" pos=\"" + models::MjcfNumbers({object.x, object.y, z}) + "\" quat=\"" +
+         models::MjcfNumbers({std::cos(object.yaw / 2), 0, 0, std::sin(object.yaw / 2)}) + "\" user=\"" +
          std::to_string(static_cast<int>(models::PartLabel::kClutter)) + "\" rgba=\"" +
-         Numbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1}) + "\"/>\n";
+         models::MjcfNumbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1}) + "\"/>\n";
 }
 
 // The camera in the mount: its -z along the body's +x, its +y along the body's +z.
@@ -58,7 +47,7 @@ std::string CameraQuat() {
   body_from_camera.col(1) = Eigen::Vector3d::UnitZ();
   body_from_camera.col(2) = -Eigen::Vector3d::UnitX();
   const Eigen::Quaterniond q(body_from_camera);
-  return Numbers({q.w(), q.x(), q.y(), q.z()});
+  return models::MjcfNumbers({q.w(), q.x(), q.y(), q.z()});
 }
 
 }  // namespace
@@ -82,7 +71,7 @@ std::string SceneToMjcf(const SceneDescription& scene) {
     out << ClutterXml(scene.clutter[i], static_cast<int>(i));
   }
   out << "    <body name=\"sensor\" mocap=\"true\" pos=\"0 0 1.3\">\n"
-      << "      <camera name=\"depth\" fovy=\"" << Numbers({scene.camera_fovy * 180.0 / M_PI})
+      << "      <camera name=\"depth\" fovy=\"" << models::MjcfNumbers({scene.camera_fovy * 180.0 / M_PI})
       << "\" quat=\"" << CameraQuat() << "\"/>\n"
       << "    </body>\n"
       << "  </worldbody>\n"
