@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <fstream>
 #include <numbers>

@@ -2,23 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <thread>
 
 namespace ingress::sensors_sim {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-// Neighbours further apart than this fraction of their depth are on different surfaces: no normal
-// across a depth edge.
+// Neighbours further apart than this fraction of their depth are on different
+// surfaces: no normal across a depth edge.
 constexpr double kSurfaceJump = 0.05;
 
-// Nguyen et al. 2012, Section 4: the fit holds for 10-60 deg; above 60 deg a term grows as the
-// surface turns away. theta in radians.
+// Nguyen et al. 2012, Section 4: the fit holds for 10-60 deg; above 60 deg a
+// term grows as the surface turns away. theta in radians.
 constexpr double kAxialBase = 0.0012, kAxialQuadratic = 0.0019, kAxialOffset = 0.4;
 constexpr double kAxialGrazing = 0.0001, kAxialGrazingFrom = 60.0 * std::numbers::pi / 180;
 constexpr double kLateralBase = 0.8, kLateralSlope = 0.035;
+
+// Row seeds: the frame seed times a stride larger than any row count, plus the
+// row.
+constexpr std::uint64_t kRowSeedStride = 1'000'003;
+
+// Runs fn(row_begin, row_end) over [0, rows) in as many contiguous slices as
+// there are cores.
+void ForEachRowRange(int rows, const std::function<void(int, int)>& fn) {
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) {
+    workers.emplace_back(fn, rows * t / threads, rows * (t + 1) / threads);
+  }
+  fn(0, rows / threads);
+  for (std::thread& worker : workers) worker.join();
+}
 
 struct Image {
   int width, height;
@@ -32,10 +50,11 @@ Eigen::Vector3d OpticalPoint(const Image& im, int column, int row, double z) {
   return {(column + 0.5 - im.cx) / im.focal * z, (row + 0.5 - im.cy) / im.focal * z, z};
 }
 
-// The incidence angle of each pixel's ray on the surface it hit, from the surface normal of the
-// ideal depth image (central differences, one-sided beside missing data). A neighbour further
-// than kSurfaceJump away in depth means a depth edge or a surface seen edge-on: either way the
-// pattern cannot be matched there, so it counts as grazing (90 deg). 0 where only missing data
+// The incidence angle of each pixel's ray on the surface it hit, from the
+// surface normal of the ideal depth image (central differences, one-sided
+// beside missing data). A neighbour further than kSurfaceJump away in depth
+// means a depth edge or a surface seen edge-on: either way the pattern cannot
+// be matched there, so it counts as grazing (90 deg). 0 where only missing data
 // surrounds the pixel.
 std::vector<double> IncidenceAngles(const Image& im, const std::vector<float>& depth) {
   std::vector<double> theta(depth.size(), 0.0);
@@ -46,28 +65,30 @@ std::vector<double> IncidenceAngles(const Image& im, const std::vector<float>& d
     if (std::isnan(zn)) return kMissing;
     return std::abs(zn - z) < kSurfaceJump * z ? kSame : kJump;
   };
-  for (int r = 0; r < im.height; ++r) {
-    for (int c = 0; c < im.width; ++c) {
-      const float z = depth[im.Index(c, r)];
-      if (std::isnan(z)) continue;
-      const Neighbour left = neighbour(c - 1, r, z), right = neighbour(c + 1, r, z);
-      const Neighbour up = neighbour(c, r - 1, z), down = neighbour(c, r + 1, z);
-      if (left == kJump || right == kJump || up == kJump || down == kJump) {
-        theta[im.Index(c, r)] = std::numbers::pi / 2;
-        continue;
+  ForEachRowRange(im.height, [&](int row_begin, int row_end) {
+    for (int r = row_begin; r < row_end; ++r) {
+      for (int c = 0; c < im.width; ++c) {
+        const float z = depth[im.Index(c, r)];
+        if (std::isnan(z)) continue;
+        const Neighbour left = neighbour(c - 1, r, z), right = neighbour(c + 1, r, z);
+        const Neighbour up = neighbour(c, r - 1, z), down = neighbour(c, r + 1, z);
+        if (left == kJump || right == kJump || up == kJump || down == kJump) {
+          theta[im.Index(c, r)] = std::numbers::pi / 2;
+          continue;
+        }
+        const int c0 = left == kSame ? c - 1 : c, c1 = right == kSame ? c + 1 : c;
+        const int r0 = up == kSame ? r - 1 : r, r1 = down == kSame ? r + 1 : r;
+        if (c0 == c1 || r0 == r1) continue;
+        const Eigen::Vector3d du = OpticalPoint(im, c1, r, depth[im.Index(c1, r)]) -
+                                   OpticalPoint(im, c0, r, depth[im.Index(c0, r)]);
+        const Eigen::Vector3d dv = OpticalPoint(im, c, r1, depth[im.Index(c, r1)]) -
+                                   OpticalPoint(im, c, r0, depth[im.Index(c, r0)]);
+        const Eigen::Vector3d normal = du.cross(dv).normalized();
+        const Eigen::Vector3d ray = OpticalPoint(im, c, r, z).normalized();
+        theta[im.Index(c, r)] = std::acos(std::min(1.0, std::abs(normal.dot(ray))));
       }
-      const int c0 = left == kSame ? c - 1 : c, c1 = right == kSame ? c + 1 : c;
-      const int r0 = up == kSame ? r - 1 : r, r1 = down == kSame ? r + 1 : r;
-      if (c0 == c1 || r0 == r1) continue;
-      const Eigen::Vector3d du = OpticalPoint(im, c1, r, depth[im.Index(c1, r)]) -
-                                 OpticalPoint(im, c0, r, depth[im.Index(c0, r)]);
-      const Eigen::Vector3d dv = OpticalPoint(im, c, r1, depth[im.Index(c, r1)]) -
-                                 OpticalPoint(im, c, r0, depth[im.Index(c, r0)]);
-      const Eigen::Vector3d normal = du.cross(dv).normalized();
-      const Eigen::Vector3d ray = OpticalPoint(im, c, r, z).normalized();
-      theta[im.Index(c, r)] = std::acos(std::min(1.0, std::abs(normal.dot(ray))));
     }
-  }
+  });
   return theta;
 }
 
@@ -96,10 +117,11 @@ void DropInconsistentWindows(const Image& im, const XtionConfig& config,
   }
 }
 
-// The projector shadow, exact for a projector offset along the image rows: a point at column u and
-// depth z appears in the projector at u_p = u - f b / z. Sweeping each row from the right, a point
-// whose u_p lies right of the smallest u_p seen so far is hidden from the projector by a surface
-// to its right (which is nearer the projector) and gets no pattern.
+// The projector shadow, exact for a projector offset along the image rows: a
+// point at column u and depth z appears in the projector at u_p = u - f b / z.
+// Sweeping each row from the right, a point whose u_p lies right of the
+// smallest u_p seen so far is hidden from the projector by a surface to its
+// right (which is nearer the projector) and gets no pattern.
 std::vector<bool> ProjectorShadow(const Image& im, const XtionConfig& config,
                                   const std::vector<float>& ideal) {
   std::vector<bool> shadow(ideal.size(), false);
@@ -124,19 +146,17 @@ pcl::PointCloud<pcl::PointXYZ> ToCloud(const Image& im, const std::vector<float>
                                        const Eigen::Isometry3d& world_from_sensor) {
   pcl::PointCloud<pcl::PointXYZ> cloud(im.width, im.height, pcl::PointXYZ(kNaN, kNaN, kNaN));
   const Eigen::Matrix3d body_from_optical = sim::BodyFromOptical();
-  bool dense = true;
-  for (int r = 0; r < im.height; ++r) {
-    for (int c = 0; c < im.width; ++c) {
-      const float z = depth[im.Index(c, r)];
-      if (std::isnan(z)) {
-        dense = false;
-        continue;
+  ForEachRowRange(im.height, [&](int row_begin, int row_end) {
+    for (int r = row_begin; r < row_end; ++r) {
+      for (int c = 0; c < im.width; ++c) {
+        const float z = depth[im.Index(c, r)];
+        if (std::isnan(z)) continue;
+        const Eigen::Vector3f p = (body_from_optical * OpticalPoint(im, c, r, z)).cast<float>();
+        cloud.at(c, r) = pcl::PointXYZ(p.x(), p.y(), p.z());
       }
-      const Eigen::Vector3f p = (body_from_optical * OpticalPoint(im, c, r, z)).cast<float>();
-      cloud.at(c, r) = pcl::PointXYZ(p.x(), p.y(), p.z());
     }
-  }
-  cloud.is_dense = dense;
+  });
+  cloud.is_dense = std::none_of(depth.begin(), depth.end(), [](float z) { return std::isnan(z); });
   cloud.sensor_origin_ << world_from_sensor.translation().cast<float>(), 0.0f;
   cloud.sensor_orientation_ = Eigen::Quaternionf(world_from_sensor.rotation().cast<float>());
   return cloud;
@@ -167,55 +187,54 @@ XtionFrame XtionSimulator::Apply(const sim::DepthImage& ideal,
   const sim::PinholeCamera& camera = ideal.camera;
   const Image im{camera.width, camera.height, camera.focal(), camera.cx(), camera.cy()};
   const XtionConfig& cfg = config_;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> unit_normal(0.0, 1.0);
 
   const std::vector<double> theta = IncidenceAngles(im, ideal.depth);
-  std::vector<float> depth = ideal.depth;
-  std::vector<models::PartLabel> labels = ideal.labels;
-  std::vector<double> incidence = theta;
+  std::vector<float> in_range = ideal.depth;
   if (cfg.range_limits) {
-    for (float& z : depth) {
+    for (float& z : in_range) {
       if (!(z >= cfg.min_range && z <= cfg.max_range)) z = kNaN;
     }
   }
-  if (cfg.lateral_noise) {
-    // Each pixel measures the surface at a jittered image position (Nguyen: lateral noise).
-    const std::vector<float> source_depth = depth;
-    for (int r = 0; r < im.height; ++r) {
+  // The per-pixel stages run row by row on both cores. Each row draws from its
+  // own generator, seeded from the frame's seed and the row, so the frame does
+  // not depend on the thread count.
+  std::vector<float> depth(in_range.size(), kNaN);
+  std::vector<models::PartLabel> labels(in_range.size(), models::PartLabel::kNone);
+  const double fb = im.focal * cfg.baseline;
+  ForEachRowRange(im.height, [&](int row_begin, int row_end) {
+    std::normal_distribution<double> unit_normal(0.0, 1.0);
+    for (int r = row_begin; r < row_end; ++r) {
+      std::mt19937_64 rng(seed * kRowSeedStride + static_cast<std::uint64_t>(r));
       for (int c = 0; c < im.width; ++c) {
         const std::size_t i = im.Index(c, r);
-        const double sigma = LateralNoiseSigmaPixels(std::min(theta[i], cfg.max_incidence));
-        const int sc = std::clamp(c + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
-                                  im.width - 1);
-        const int sr = std::clamp(r + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
-                                  im.height - 1);
-        const std::size_t s = im.Index(sc, sr);
-        depth[i] = source_depth[s];
-        labels[i] = ideal.labels[s];
-        incidence[i] = theta[s];
+        std::size_t source = i;
+        if (cfg.lateral_noise) {
+          // The pixel measures the surface at a jittered image position
+          // (Nguyen: lateral noise).
+          const double sigma = LateralNoiseSigmaPixels(std::min(theta[i], cfg.max_incidence));
+          const int sc = std::clamp(c + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
+                                    im.width - 1);
+          const int sr = std::clamp(r + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
+                                    im.height - 1);
+          source = im.Index(sc, sr);
+        }
+        float z = in_range[source];
+        const double incidence = theta[source];
+        if (std::isnan(z)) continue;
+        if (cfg.axial_noise) {
+          z += static_cast<float>(AxialNoiseSigma(z, incidence) * unit_normal(rng));
+        }
+        if (cfg.quantization) {
+          const double disparity =
+              z > 0 ? std::round(fb / z * cfg.subpixel_steps) / cfg.subpixel_steps : 0;
+          z = disparity > 0 ? static_cast<float>(fb / disparity) : kNaN;
+        }
+        if (cfg.grazing_dropout && incidence > cfg.max_incidence) z = kNaN;
+        depth[i] = z;
+        labels[i] = ideal.labels[source];
       }
     }
-  }
-  if (cfg.axial_noise) {
-    for (std::size_t i = 0; i < depth.size(); ++i) {
-      if (std::isnan(depth[i])) continue;
-      depth[i] += static_cast<float>(AxialNoiseSigma(depth[i], incidence[i]) * unit_normal(rng));
-    }
-  }
-  if (cfg.quantization) {
-    const double fb = im.focal * cfg.baseline;
-    for (float& z : depth) {
-      if (std::isnan(z) || z <= 0) continue;
-      const double disparity = std::round(fb / z * cfg.subpixel_steps) / cfg.subpixel_steps;
-      z = disparity > 0 ? static_cast<float>(fb / disparity) : kNaN;
-    }
-  }
-  if (cfg.grazing_dropout) {
-    for (std::size_t i = 0; i < depth.size(); ++i) {
-      if (incidence[i] > cfg.max_incidence) depth[i] = kNaN;
-    }
-  }
+  });
   if (cfg.window_holes) DropInconsistentWindows(im, cfg, depth);
   if (cfg.projector_shadow) {
     const std::vector<bool> shadow = ProjectorShadow(im, cfg, ideal.depth);
