@@ -33,8 +33,8 @@ Result<std::vector<CatalogEntry>> LoadCatalog(const std::string& directory) {
     if (!entry.ok()) return entry.error();
     const std::string stem = fs::path(file).stem().string();
     if (entry.value().spec.name != stem) {
-      return Error{file, "name '" + entry.value().spec.name + "' differs from the file name '" +
-                             stem + "'"};
+      return Error{
+          file, "name '" + entry.value().spec.name + "' differs from the file name '" + stem + "'"};
     }
     catalog.push_back(std::move(entry).value());
   }
@@ -69,8 +69,8 @@ DimensionBounds ComputeBounds(const std::vector<CatalogEntry>& catalog, double l
     extend(b.wheel_radius, s.steering_wheel_diameter / 2);
     extend(b.wheel_tilt, s.steering_wheel_tilt);
   }
-  for (Range* range : {&b.length, &b.width, &b.aspect, &b.floor_height, &b.wheel_radius,
-                       &b.wheel_tilt}) {
+  for (Range* range :
+       {&b.length, &b.width, &b.aspect, &b.floor_height, &b.wheel_radius, &b.wheel_tilt}) {
     range->min *= low_scale;
     range->max *= high_scale;
   }

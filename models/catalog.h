@@ -30,7 +30,7 @@ struct Range {
 struct DimensionBounds {
   Range length;
   Range width;
-  Range aspect;        // length / width
+  Range aspect;  // length / width
   Range floor_height;
   Range wheel_radius;  // steering wheel
   Range wheel_tilt;    // rad

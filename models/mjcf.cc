@@ -36,8 +36,7 @@ std::string GeomXml(const Part& part, const Primitive& p, int index) {
   return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" type=\"" + type +
          "\" size=\"" + size + "\" pos=\"" + MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
          MjcfNumbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
-         std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) +
-         "\"/>\n";
+         std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) + "\"/>\n";
 }
 
 }  // namespace
@@ -54,16 +53,17 @@ std::string MjcfNumbers(std::initializer_list<double> values) {
 }
 
 std::string GroundGeomMjcf(double half_size) {
-  return "    <geom name=\"ground\" type=\"plane\" size=\"" + MjcfNumbers({half_size, half_size, 0.1}) +
-         "\" user=\"" + std::to_string(static_cast<int>(PartLabel::kGround)) + "\" rgba=\"" +
+  return "    <geom name=\"ground\" type=\"plane\" size=\"" +
+         MjcfNumbers({half_size, half_size, 0.1}) + "\" user=\"" +
+         std::to_string(static_cast<int>(PartLabel::kGround)) + "\" rgba=\"" +
          Rgba(PartLabel::kGround) + "\"/>\n";
 }
 
 std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& placement) {
   const double half_yaw = placement.yaw / 2;
-  std::string out = "    <body name=\"vehicle\" pos=\"" + MjcfNumbers({placement.x, placement.y, 0}) +
-                    "\" quat=\"" + MjcfNumbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) +
-                    "\">\n";
+  std::string out = "    <body name=\"vehicle\" pos=\"" +
+                    MjcfNumbers({placement.x, placement.y, 0}) + "\" quat=\"" +
+                    MjcfNumbers({std::cos(half_yaw), 0, 0, std::sin(half_yaw)}) + "\">\n";
   for (const Part& part : model.parts) {
     int index = 0;
     for (const Primitive& primitive : part.primitives) out += GeomXml(part, primitive, index++);
@@ -73,8 +73,9 @@ std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& pla
 
 std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& placement) {
   std::ostringstream out;
-  out << "<!-- " << model.spec.display_name << " on a ground plane, made by ingress. Geom user = "
-                                                "part label (models/part_label.h). -->\n"
+  out << "<!-- " << model.spec.display_name
+      << " on a ground plane, made by ingress. Geom user = "
+         "part label (models/part_label.h). -->\n"
       << "<mujoco model=\"" << model.spec.name << "\">\n"
       << "  <compiler angle=\"radian\"/>\n"
       << "  <size nuser_geom=\"1\"/>\n"

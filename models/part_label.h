@@ -16,15 +16,15 @@ enum class PartLabel : std::uint8_t {
   kNone = 0,  // no surface: a pixel or ray that hit nothing
   kGround = 1,
   kClutter = 2,
-  kBody = 10,            // chassis and body shell
-  kWheel = 11,           // road wheels and tyres
-  kFloor = 12,           // the floor panel the robot steps onto
+  kBody = 10,   // chassis and body shell
+  kWheel = 11,  // road wheels and tyres
+  kFloor = 12,  // the floor panel the robot steps onto
   kSeatCushion = 13,
   kSeatBack = 14,
   kDashboard = 15,
   kHood = 16,
   kSteeringColumn = 17,
-  kSteeringRim = 18,     // the rim of the steering wheel (what a hand grips)
+  kSteeringRim = 18,  // the rim of the steering wheel (what a hand grips)
   kSteeringSpoke = 19,
   kSteeringHub = 20,
   kPedal = 21,
@@ -91,23 +91,40 @@ struct Rgb {
 };
 constexpr Rgb PartLabelColour(PartLabel label) {
   switch (label) {
-    case PartLabel::kGround: return {150, 150, 140};
-    case PartLabel::kClutter: return {200, 120, 60};
-    case PartLabel::kBody: return {60, 90, 160};
-    case PartLabel::kWheel: return {35, 35, 35};
-    case PartLabel::kFloor: return {70, 190, 70};
-    case PartLabel::kSeatCushion: return {230, 200, 60};
-    case PartLabel::kSeatBack: return {200, 160, 40};
-    case PartLabel::kDashboard: return {150, 60, 170};
-    case PartLabel::kHood: return {90, 130, 200};
-    case PartLabel::kSteeringColumn: return {120, 120, 120};
-    case PartLabel::kSteeringRim: return {220, 40, 40};
-    case PartLabel::kSteeringSpoke: return {240, 120, 120};
-    case PartLabel::kSteeringHub: return {160, 30, 30};
-    case PartLabel::kPedal: return {250, 150, 30};
-    case PartLabel::kCargoBed: return {110, 80, 50};
-    case PartLabel::kRollBar: return {180, 180, 190};
-    case PartLabel::kNone: break;
+    case PartLabel::kGround:
+      return {150, 150, 140};
+    case PartLabel::kClutter:
+      return {200, 120, 60};
+    case PartLabel::kBody:
+      return {60, 90, 160};
+    case PartLabel::kWheel:
+      return {35, 35, 35};
+    case PartLabel::kFloor:
+      return {70, 190, 70};
+    case PartLabel::kSeatCushion:
+      return {230, 200, 60};
+    case PartLabel::kSeatBack:
+      return {200, 160, 40};
+    case PartLabel::kDashboard:
+      return {150, 60, 170};
+    case PartLabel::kHood:
+      return {90, 130, 200};
+    case PartLabel::kSteeringColumn:
+      return {120, 120, 120};
+    case PartLabel::kSteeringRim:
+      return {220, 40, 40};
+    case PartLabel::kSteeringSpoke:
+      return {240, 120, 120};
+    case PartLabel::kSteeringHub:
+      return {160, 30, 30};
+    case PartLabel::kPedal:
+      return {250, 150, 30};
+    case PartLabel::kCargoBed:
+      return {110, 80, 50};
+    case PartLabel::kRollBar:
+      return {180, 180, 190};
+    case PartLabel::kNone:
+      break;
   }
   return {255, 255, 255};
 }

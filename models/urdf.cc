@@ -57,8 +57,9 @@ std::string VehicleToUrdf(const VehicleModel& model) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- " << model.spec.display_name << ", made by ingress from models/catalog/"
-      << model.spec.name << ".yaml. Frame: REP-103, origin on the ground under the footprint "
-                            "centre. -->\n"
+      << model.spec.name
+      << ".yaml. Frame: REP-103, origin on the ground under the footprint "
+         "centre. -->\n"
       << "<robot name=\"" << model.spec.name << "\">\n"
       << "  <link name=\"base_link\"/>\n";
   for (const Part& part : model.parts) {
@@ -66,9 +67,9 @@ std::string VehicleToUrdf(const VehicleModel& model) {
     for (const char* element : {"visual", "collision"}) {
       for (const Primitive& primitive : part.primitives) {
         for (const auto& [shape, pose] : UrdfPieces(primitive)) {
-          const Eigen::Vector3d half =
-              shape == Shape::kSphere ? Eigen::Vector3d::Constant(primitive.half_size.x())
-                                      : primitive.half_size;
+          const Eigen::Vector3d half = shape == Shape::kSphere
+                                           ? Eigen::Vector3d::Constant(primitive.half_size.x())
+                                           : primitive.half_size;
           out << "    <" << element << ">" << Origin(pose) << "<geometry>"
               << GeometryXml(shape, half) << "</geometry></" << element << ">\n";
         }

@@ -5,10 +5,9 @@
 #ifndef INGRESS_MODELS_URDF_H_
 #define INGRESS_MODELS_URDF_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/result.h"
 #include "models/vehicle_geometry.h"

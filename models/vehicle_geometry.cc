@@ -13,16 +13,16 @@ using Eigen::AlignedBox3d;
 using Eigen::Vector3d;
 
 // Sizes of parts no spec sheet gives; they only need to look and scan like the real thing.
-constexpr double kWheelWellGap = 0.03;      // between a tyre and the body around it
-constexpr double kBodyInset = 0.05;         // chassis sides inside the overall width
+constexpr double kWheelWellGap = 0.03;  // between a tyre and the body around it
+constexpr double kBodyInset = 0.05;     // chassis sides inside the overall width
 constexpr double kSeatBackThickness = 0.08;
 constexpr double kPedalThickness = 0.03;
 constexpr double kBedPanelThickness = 0.02;
 constexpr double kHubRadius = 0.04;
 constexpr double kHubHalfLength = 0.03;
 constexpr double kRollBarRadius = 0.025;
-constexpr double kRollBarSetback = 0.12;    // behind the seat back's foot
-constexpr int kRimSegments = 24;            // capsules approximating the torus of the rim
+constexpr double kRollBarSetback = 0.12;  // behind the seat back's foot
+constexpr int kRimSegments = 24;          // capsules approximating the torus of the rim
 
 Primitive Box(const AlignedBox3d& box) {
   Primitive p;
@@ -148,12 +148,12 @@ class Builder {
     AddBoxAvoidingWheels(body, Span(l_.rear_x, l_.front_x, s_.width - 2 * kBodyInset,
                                     s_.ground_clearance, s_.floor_height - l_.floor_thickness));
     // The seat base, from the floor to the cushion.
-    AddBoxAvoidingWheels(body, Span(l_.seat_rear_x, l_.seat_front_x, s_.seat_width,
-                                    s_.floor_height - l_.floor_thickness,
-                                    s_.seat_height - l_.cushion_thickness));
+    AddBoxAvoidingWheels(
+        body, Span(l_.seat_rear_x, l_.seat_front_x, s_.seat_width,
+                   s_.floor_height - l_.floor_thickness, s_.seat_height - l_.cushion_thickness));
     // The deck behind the seat, up to the bed floor (or the floor height without a bed).
-    const double deck_top = s_.bed_length > 0 ? s_.bed_height - kBedPanelThickness
-                                              : s_.floor_height;
+    const double deck_top =
+        s_.bed_length > 0 ? s_.bed_height - kBedPanelThickness : s_.floor_height;
     if (l_.seat_rear_x > l_.rear_x && deck_top > s_.floor_height - l_.floor_thickness) {
       AddBoxAvoidingWheels(body, Span(l_.rear_x, l_.seat_rear_x, s_.width - 2 * kBodyInset,
                                       s_.floor_height - l_.floor_thickness, deck_top));
@@ -216,11 +216,11 @@ class Builder {
     for (int i = 0; i < s_.pedal_count; ++i) {
       const double offset = (i - (s_.pedal_count - 1) / 2.0) * s_.pedal_spacing;
       const double y = l_.driver_y_sign * s_.steering_wheel_offset + offset;
-      AddBoxPart(PartLabel::kPedal, "pedal_" + std::to_string(i + 1),
-                 AlignedBox3d(Vector3d(x - kPedalThickness / 2, y - s_.pedal_width / 2,
-                                       s_.floor_height),
-                              Vector3d(x + kPedalThickness / 2, y + s_.pedal_width / 2,
-                                       s_.floor_height + s_.pedal_height)));
+      AddBoxPart(
+          PartLabel::kPedal, "pedal_" + std::to_string(i + 1),
+          AlignedBox3d(Vector3d(x - kPedalThickness / 2, y - s_.pedal_width / 2, s_.floor_height),
+                       Vector3d(x + kPedalThickness / 2, y + s_.pedal_width / 2,
+                                s_.floor_height + s_.pedal_height)));
     }
   }
 
@@ -232,11 +232,10 @@ class Builder {
     const double top = s_.bed_height + s_.bed_wall_height, t = kBedPanelThickness;
     AddBoxAvoidingWheels(bed, AlignedBox3d(Vector3d(x0, -w, z0), Vector3d(x1, w, z1)));
     if (s_.bed_wall_height <= 0) return;
-    for (const AlignedBox3d& wall :
-         {AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x0 + t, w, top)),
-          AlignedBox3d(Vector3d(x1 - t, -w, z1), Vector3d(x1, w, top)),
-          AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x1, -w + t, top)),
-          AlignedBox3d(Vector3d(x0, w - t, z1), Vector3d(x1, w, top))}) {
+    for (const AlignedBox3d& wall : {AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x0 + t, w, top)),
+                                     AlignedBox3d(Vector3d(x1 - t, -w, z1), Vector3d(x1, w, top)),
+                                     AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x1, -w + t, top)),
+                                     AlignedBox3d(Vector3d(x0, w - t, z1), Vector3d(x1, w, top))}) {
       AddBoxAvoidingWheels(bed, wall);
     }
   }
@@ -263,10 +262,14 @@ class Builder {
 std::vector<double> SpokeAngles(int spokes) {
   constexpr double kQuarter = std::numbers::pi / 2;
   switch (spokes) {
-    case 2: return {kQuarter, 3 * kQuarter};
-    case 3: return {kQuarter, 2 * kQuarter, 3 * kQuarter};
-    case 4: return {kQuarter / 2, 3 * kQuarter / 2, 5 * kQuarter / 2, 7 * kQuarter / 2};
-    default: return {};
+    case 2:
+      return {kQuarter, 3 * kQuarter};
+    case 3:
+      return {kQuarter, 2 * kQuarter, 3 * kQuarter};
+    case 4:
+      return {kQuarter / 2, 3 * kQuarter / 2, 5 * kQuarter / 2, 7 * kQuarter / 2};
+    default:
+      return {};
   }
 }
 

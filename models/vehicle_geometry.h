@@ -8,7 +8,6 @@
 #define INGRESS_MODELS_VEHICLE_GEOMETRY_H_
 
 #include <Eigen/Geometry>
-
 #include <string>
 #include <vector>
 

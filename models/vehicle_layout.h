@@ -11,16 +11,16 @@
 namespace ingress::models {
 
 struct VehicleLayout {
-  double front_x;           // front bumper, length / 2
-  double rear_x;            // rear bumper, -length / 2
-  double dashboard_front_x; // where the hood ends
-  double dashboard_rear_x;  // the dashboard face the driver sees; the floor's front edge
-  double seat_front_x;      // the floor's rear edge
+  double front_x;            // front bumper, length / 2
+  double rear_x;             // rear bumper, -length / 2
+  double dashboard_front_x;  // where the hood ends
+  double dashboard_rear_x;   // the dashboard face the driver sees; the floor's front edge
+  double seat_front_x;       // the floor's rear edge
   double seat_rear_x;
-  double bed_front_x;       // the cargo bed spans [rear_x, bed_front_x]
-  double driver_y_sign;     // +1 left-hand drive, -1 right-hand drive
-  double floor_thickness;   // of the floor panel under its top surface
-  double cushion_thickness; // of the seat cushion under its top
+  double bed_front_x;        // the cargo bed spans [rear_x, bed_front_x]
+  double driver_y_sign;      // +1 left-hand drive, -1 right-hand drive
+  double floor_thickness;    // of the floor panel under its top surface
+  double cushion_thickness;  // of the seat cushion under its top
   // The steering wheel: centre, unit normal (pointing at the driver: up and toward -x) and the
   // in-plane unit axis that points forward and up (angle 0 of the spoke angles).
   Eigen::Vector3d wheel_centre;

@@ -58,8 +58,8 @@ const std::array kFigures = {
     FigureField{"steering_spokes", Kind::kCount, &VehicleSpec::steering_spokes, 2, 4},
     FigureField{"steering_wheel_height", Kind::kLength, &VehicleSpec::steering_wheel_height, 0.5,
                 1.6},
-    FigureField{"steering_wheel_setback", Kind::kLength, &VehicleSpec::steering_wheel_setback,
-                0.05, 0.6},
+    FigureField{"steering_wheel_setback", Kind::kLength, &VehicleSpec::steering_wheel_setback, 0.05,
+                0.6},
     FigureField{"steering_wheel_offset", Kind::kLength, &VehicleSpec::steering_wheel_offset, 0.1,
                 0.6},
     FigureField{"steering_column_radius", Kind::kLength, &VehicleSpec::steering_column_radius, 0.01,
@@ -85,9 +85,12 @@ const FigureField* FindFigure(std::string_view key) {
 
 std::string_view KindName(Kind kind) {
   switch (kind) {
-    case Kind::kLength: return "length";
-    case Kind::kAngle: return "angle";
-    case Kind::kCount: return "count";
+    case Kind::kLength:
+      return "length";
+    case Kind::kAngle:
+      return "angle";
+    case Kind::kCount:
+      return "count";
   }
   return "";
 }
@@ -99,9 +102,9 @@ struct UnitInfo {
   double to_si;
 };
 constexpr std::array kUnits = {
-    UnitInfo{"m", Kind::kLength, 1.0},        UnitInfo{"mm", Kind::kLength, 0.001},
-    UnitInfo{"in", Kind::kLength, 0.0254},    UnitInfo{"ft", Kind::kLength, 0.3048},
-    UnitInfo{"deg", Kind::kAngle, kDeg},      UnitInfo{"count", Kind::kCount, 1.0},
+    UnitInfo{"m", Kind::kLength, 1.0},     UnitInfo{"mm", Kind::kLength, 0.001},
+    UnitInfo{"in", Kind::kLength, 0.0254}, UnitInfo{"ft", Kind::kLength, 0.3048},
+    UnitInfo{"deg", Kind::kAngle, kDeg},   UnitInfo{"count", Kind::kCount, 1.0},
 };
 
 std::string UnitsOf(Kind kind) {
@@ -169,8 +172,9 @@ Status ReadFigure(const std::string& path, const std::string& key, const YAML::N
   const bool has_source = static_cast<bool>(node["source"]);
   const bool has_estimate = static_cast<bool>(node["estimated"]);
   if (has_source == has_estimate) {
-    return Error{where, name + ": needs exactly one of 'source' (a published figure) or "
-                               "'estimated' (the basis of an estimate)"};
+    return Error{where, name +
+                            ": needs exactly one of 'source' (a published figure) or "
+                            "'estimated' (the basis of an estimate)"};
   }
   const YAML::Node& note = has_source ? node["source"] : node["estimated"];
   if (!note.IsScalar() || note.Scalar().empty()) {
@@ -201,8 +205,8 @@ std::string Cm(double metres) { return Number(metres) + " m"; }
 std::vector<FigureInfo> ListFigures() {
   std::vector<FigureInfo> figures;
   for (const FigureField& field : kFigures) {
-    figures.push_back({std::string(field.key), std::string(KindName(field.kind)), field.min,
-                       field.max});
+    figures.push_back(
+        {std::string(field.key), std::string(KindName(field.kind)), field.min, field.max});
   }
   return figures;
 }
@@ -218,7 +222,7 @@ void SetFigureValue(VehicleSpec& spec, const std::string& key, double value) {
   const FigureField* field = FindFigure(key);
   assert(field != nullptr && "unknown figure key");
   if (auto* member = std::get_if<double VehicleSpec::*>(&field->member)) {
-    spec.**member = value;
+    spec.** member = value;
   } else {
     spec.*std::get<int VehicleSpec::*>(field->member) = static_cast<int>(std::lround(value));
   }
@@ -248,8 +252,8 @@ Result<CatalogEntry> LoadVehicleFile(const std::string& path) {
       (key == "name" ? entry.spec.name : entry.spec.display_name) = value.Scalar();
     } else if (key == "drive") {
       if (value.Scalar() != "left" && value.Scalar() != "right") {
-        return Error{At(path, value), "drive must be 'left' or 'right', got '" + value.Scalar() +
-                                          "'"};
+        return Error{At(path, value),
+                     "drive must be 'left' or 'right', got '" + value.Scalar() + "'"};
       }
       entry.spec.drive = value.Scalar() == "left" ? DriveSide::kLeft : DriveSide::kRight;
     } else if (key == "roll_bar") {
@@ -331,8 +335,9 @@ Status CheckGeometry(const VehicleSpec& s) {
     return Fail("dashboard_height", "the dashboard is not above the floor and pedals");
   }
   if (s.hood_height <= s.ground_clearance || s.hood_height > s.dashboard_height + 0.3) {
-    return Fail("hood_height", "the hood top must be above the chassis and not far above the "
-                               "dashboard");
+    return Fail("hood_height",
+                "the hood top must be above the chassis and not far above the "
+                "dashboard");
   }
   if (l.wheel_max_x >= l.dashboard_rear_x) {
     return Fail("steering_wheel_setback",
@@ -343,9 +348,8 @@ Status CheckGeometry(const VehicleSpec& s) {
     return Fail("steering_wheel_setback", "the steering wheel reaches over the seat");
   }
   if (l.wheel_min_z <= s.seat_height) {
-    return Fail("steering_wheel_height", "the steering wheel's lowest point (" +
-                                             Cm(l.wheel_min_z) + ") is not above the seat (" +
-                                             Cm(s.seat_height) + ")");
+    return Fail("steering_wheel_height", "the steering wheel's lowest point (" + Cm(l.wheel_min_z) +
+                                             ") is not above the seat (" + Cm(s.seat_height) + ")");
   }
   if (s.steering_wheel_offset + wheel_radius + s.steering_wheel_tube_radius > s.width / 2) {
     return Fail("steering_wheel_offset", "the steering wheel sticks out of the vehicle's side");
@@ -353,8 +357,8 @@ Status CheckGeometry(const VehicleSpec& s) {
   if (s.steering_wheel_offset > s.seat_width / 2) {
     return Fail("steering_wheel_offset", "the steering wheel is not in front of the seat");
   }
-  const double pedal_outer = s.steering_wheel_offset + (s.pedal_count - 1) * s.pedal_spacing / 2 +
-                             s.pedal_width / 2;
+  const double pedal_outer =
+      s.steering_wheel_offset + (s.pedal_count - 1) * s.pedal_spacing / 2 + s.pedal_width / 2;
   if (pedal_outer > s.floor_width / 2) {
     return Fail("pedal_spacing", "the pedals do not fit on the floor");
   }
@@ -362,8 +366,8 @@ Status CheckGeometry(const VehicleSpec& s) {
     return Fail("pedal_setback", "the pedals are behind the floor");
   }
   const double seat_back_top = s.seat_height + s.seat_back_height;
-  const double tallest = std::max({l.wheel_max_z, seat_back_top, s.dashboard_height,
-                                   s.hood_height, s.bed_height + s.bed_wall_height});
+  const double tallest = std::max({l.wheel_max_z, seat_back_top, s.dashboard_height, s.hood_height,
+                                   s.bed_height + s.bed_wall_height});
   if (tallest > s.height + 0.02) {
     return Fail("height", "a part reaches " + Cm(tallest) + ", above the vehicle's height (" +
                               Cm(s.height) + ")");

@@ -26,21 +26,21 @@ struct VehicleSpec {
   bool roll_bar = false;
 
   // Overall.
-  double length = 0;            // bumper to bumper
-  double width = 0;             // widest point
-  double height = 0;            // top of the highest part, roll bar excluded
-  double wheelbase = 0;         // front to rear axle
-  double track = 0;             // left to right tyre centre
+  double length = 0;     // bumper to bumper
+  double width = 0;      // widest point
+  double height = 0;     // top of the highest part, roll bar excluded
+  double wheelbase = 0;  // front to rear axle
+  double track = 0;      // left to right tyre centre
   double tyre_diameter = 0;
   double tyre_width = 0;
   double ground_clearance = 0;  // underside of the chassis
   // Floor: the step-in panel between the seat front and the dashboard.
-  double floor_height = 0;      // top surface above the ground
-  double floor_length = 0;      // along x, dashboard to seat front
-  double floor_width = 0;       // across the interior
+  double floor_height = 0;  // top surface above the ground
+  double floor_length = 0;  // along x, dashboard to seat front
+  double floor_width = 0;   // across the interior
   // Seat (a bench).
-  double seat_height = 0;       // top of the cushion above the ground
-  double seat_depth = 0;        // cushion along x
+  double seat_height = 0;  // top of the cushion above the ground
+  double seat_depth = 0;   // cushion along x
   double seat_width = 0;
   double seat_back_height = 0;  // above the cushion
   double seat_back_angle = 0;   // rad, leaning back from vertical
@@ -54,23 +54,23 @@ struct VehicleSpec {
   double steering_wheel_tilt = 0;         // rad, wheel plane from the ground plane (paper IV-B)
   double steering_wheel_tube_radius = 0;  // rim cross-section
   int steering_spokes = 0;
-  double steering_wheel_height = 0;       // centre above the ground
-  double steering_wheel_setback = 0;      // centre behind the dashboard's rear face, along -x
-  double steering_wheel_offset = 0;       // centre from the centreline, toward the driver side
+  double steering_wheel_height = 0;   // centre above the ground
+  double steering_wheel_setback = 0;  // centre behind the dashboard's rear face, along -x
+  double steering_wheel_offset = 0;   // centre from the centreline, toward the driver side
   double steering_column_radius = 0;
   // Pedals, on the driver side in front of the driver, standing on the floor.
   int pedal_count = 0;
   double pedal_width = 0;
-  double pedal_height = 0;      // top above the floor
-  double pedal_setback = 0;     // behind the dashboard's rear face
-  double pedal_spacing = 0;     // centre to centre, across
+  double pedal_height = 0;   // top above the floor
+  double pedal_setback = 0;  // behind the dashboard's rear face
+  double pedal_spacing = 0;  // centre to centre, across
   // Cargo bed behind the seat (length 0: none).
   double bed_length = 0;
   double bed_width = 0;
-  double bed_height = 0;        // bed floor above the ground
+  double bed_height = 0;  // bed floor above the ground
   double bed_wall_height = 0;
   // Roll bar, when roll_bar is true.
-  double roll_bar_height = 0;   // top above the ground
+  double roll_bar_height = 0;  // top above the ground
 };
 
 // Where one figure came from: a published source, or an estimate and what it was based on.

@@ -1,9 +1,8 @@
 #include "models/vehicle_truth.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
@@ -42,7 +41,8 @@ class Reader {
             Number(node[2], path + "[2]")};
   }
   AxisBox BoxAt(const json& node, const std::string& path) {
-    return {Vector(At(node, "min", path), path + ".min"), Vector(At(node, "max", path), path + ".max")};
+    return {Vector(At(node, "min", path), path + ".min"),
+            Vector(At(node, "max", path), path + ".max")};
   }
   const json& At(const json& node, const char* key, const std::string& path) {
     static const json kNull;
@@ -81,8 +81,11 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
   t.seat.depth = s.seat_depth;
   t.seat.back_angle = s.seat_back_angle;
   t.dashboard = {l.dashboard_rear_x, s.dashboard_height, -s.floor_width / 2, s.floor_width / 2};
-  t.steering_wheel = {l.wheel_centre, l.wheel_normal, s.steering_wheel_diameter / 2,
-                      s.steering_wheel_tilt, s.steering_wheel_tube_radius,
+  t.steering_wheel = {l.wheel_centre,
+                      l.wheel_normal,
+                      s.steering_wheel_diameter / 2,
+                      s.steering_wheel_tilt,
+                      s.steering_wheel_tube_radius,
                       SpokeAngles(s.steering_spokes)};
   // The same placement as the builder's pedals (models/vehicle_geometry.cc).
   const VehicleModel model = BuildVehicle(s);
@@ -103,29 +106,44 @@ std::string TruthToJson(const VehicleTruth& t) {
   const json root = {
       {"format", "ingress.truth"},
       {"version", kFormatVersion},
-      {"units", "metres and radians in the vehicle frame (REP-103: +x forward, +y left, +z up; "
-                "origin on the ground under the footprint centre)"},
+      {"units",
+       "metres and radians in the vehicle frame (REP-103: +x forward, +y left, +z up; "
+       "origin on the ground under the footprint centre)"},
       {"vehicle", t.vehicle},
       {"drive", t.drive == DriveSide::kLeft ? "left" : "right"},
       {"world_pose", {{"x", t.world_x}, {"y", t.world_y}, {"yaw", t.world_yaw}}},
       {"footprint",
-       {{"x", t.footprint.x}, {"y", t.footprint.y}, {"theta", t.footprint.theta},
-        {"length", t.footprint.length}, {"width", t.footprint.width}}},
+       {{"x", t.footprint.x},
+        {"y", t.footprint.y},
+        {"theta", t.footprint.theta},
+        {"length", t.footprint.length},
+        {"width", t.footprint.width}}},
       {"floor",
-       {{"height", t.floor.height}, {"x_min", t.floor.x_min}, {"x_max", t.floor.x_max},
-        {"y_min", t.floor.y_min}, {"y_max", t.floor.y_max}}},
+       {{"height", t.floor.height},
+        {"x_min", t.floor.x_min},
+        {"x_max", t.floor.x_max},
+        {"y_min", t.floor.y_min},
+        {"y_max", t.floor.y_max}}},
       {"seat",
-       {{"cushion", Box(t.seat.cushion)}, {"front_x", t.seat.front_x}, {"height", t.seat.height},
-        {"depth", t.seat.depth}, {"back_angle", t.seat.back_angle},
+       {{"cushion", Box(t.seat.cushion)},
+        {"front_x", t.seat.front_x},
+        {"height", t.seat.height},
+        {"depth", t.seat.depth},
+        {"back_angle", t.seat.back_angle},
         {"back_angle_deg", t.seat.back_angle * kDegPerRad}}},
       {"dashboard",
-       {{"rear_x", t.dashboard.rear_x}, {"top_z", t.dashboard.top_z},
-        {"y_min", t.dashboard.y_min}, {"y_max", t.dashboard.y_max}}},
+       {{"rear_x", t.dashboard.rear_x},
+        {"top_z", t.dashboard.top_z},
+        {"y_min", t.dashboard.y_min},
+        {"y_max", t.dashboard.y_max}}},
       {"steering_wheel",
-       {{"centre", Vec(t.steering_wheel.centre)}, {"normal", Vec(t.steering_wheel.normal)},
-        {"radius", t.steering_wheel.radius}, {"tilt", t.steering_wheel.tilt},
+       {{"centre", Vec(t.steering_wheel.centre)},
+        {"normal", Vec(t.steering_wheel.normal)},
+        {"radius", t.steering_wheel.radius},
+        {"tilt", t.steering_wheel.tilt},
         {"tilt_deg", t.steering_wheel.tilt * kDegPerRad},
-        {"tube_radius", t.steering_wheel.tube_radius}, {"spoke_angles", spokes}}},
+        {"tube_radius", t.steering_wheel.tube_radius},
+        {"spoke_angles", spokes}}},
       {"pedals", pedals},
   };
   return root.dump(2) + "\n";
@@ -148,11 +166,15 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
   }
   VehicleTruth t;
   const json& vehicle = r.At(root, "vehicle", "");
-  if (vehicle.is_string()) t.vehicle = vehicle.get<std::string>();
-  else r.Fail("vehicle", "a string");
+  if (vehicle.is_string())
+    t.vehicle = vehicle.get<std::string>();
+  else
+    r.Fail("vehicle", "a string");
   const json& drive = r.At(root, "drive", "");
-  if (drive == "left" || drive == "right") t.drive = drive == "left" ? DriveSide::kLeft : DriveSide::kRight;
-  else r.Fail("drive", "\"left\" or \"right\"");
+  if (drive == "left" || drive == "right")
+    t.drive = drive == "left" ? DriveSide::kLeft : DriveSide::kRight;
+  else
+    r.Fail("drive", "\"left\" or \"right\"");
   const json& pose = r.At(root, "world_pose", "");
   t.world_x = r.Number(r.At(pose, "x", "world_pose"), "world_pose.x");
   t.world_y = r.Number(r.At(pose, "y", "world_pose"), "world_pose.y");
@@ -181,9 +203,12 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
                  r.Number(r.At(dash, "y_min", "dashboard"), "dashboard.y_min"),
                  r.Number(r.At(dash, "y_max", "dashboard"), "dashboard.y_max")};
   const json& wheel = r.At(root, "steering_wheel", "");
-  t.steering_wheel.centre = r.Vector(r.At(wheel, "centre", "steering_wheel"), "steering_wheel.centre");
-  t.steering_wheel.normal = r.Vector(r.At(wheel, "normal", "steering_wheel"), "steering_wheel.normal");
-  t.steering_wheel.radius = r.Number(r.At(wheel, "radius", "steering_wheel"), "steering_wheel.radius");
+  t.steering_wheel.centre =
+      r.Vector(r.At(wheel, "centre", "steering_wheel"), "steering_wheel.centre");
+  t.steering_wheel.normal =
+      r.Vector(r.At(wheel, "normal", "steering_wheel"), "steering_wheel.normal");
+  t.steering_wheel.radius =
+      r.Number(r.At(wheel, "radius", "steering_wheel"), "steering_wheel.radius");
   t.steering_wheel.tilt = r.Number(r.At(wheel, "tilt", "steering_wheel"), "steering_wheel.tilt");
   t.steering_wheel.tube_radius =
       r.Number(r.At(wheel, "tube_radius", "steering_wheel"), "steering_wheel.tube_radius");

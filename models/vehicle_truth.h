@@ -5,7 +5,6 @@
 #define INGRESS_MODELS_VEHICLE_TRUTH_H_
 
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -39,20 +38,20 @@ struct VehicleTruth {
   struct Seat {
     AxisBox cushion;
     double front_x = 0;
-    double height = 0;   // top of the cushion
+    double height = 0;  // top of the cushion
     double depth = 0;
     double back_angle = 0;  // rad from vertical
   } seat;
   struct Dashboard {
-    double rear_x = 0;   // the face toward the driver: the floor's front boundary
+    double rear_x = 0;  // the face toward the driver: the floor's front boundary
     double top_z = 0;
     double y_min = 0, y_max = 0;
   } dashboard;
   struct SteeringWheel {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // toward the driver
-    double radius = 0;       // rim centreline
-    double tilt = 0;         // rad, plane from the ground (paper IV-B)
+    double radius = 0;                                  // rim centreline
+    double tilt = 0;                                    // rad, plane from the ground (paper IV-B)
     double tube_radius = 0;
     std::vector<double> spoke_angles;  // rad in the wheel plane, see SpokeAngles
   } steering_wheel;

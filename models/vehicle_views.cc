@@ -7,7 +7,7 @@
 namespace ingress::models {
 namespace {
 
-constexpr double kMargin = 0.05;   // m of empty border around the vehicle
+constexpr double kMargin = 0.05;  // m of empty border around the vehicle
 constexpr int kSamplesPerPixel = 3;
 
 bool Inside(const Primitive& p, const Eigen::Vector3d& local) {
@@ -35,8 +35,8 @@ LabelImage RenderView(const VehicleModel& model, View view, double pixel_size) {
     for (const Primitive& p : part.primitives) bounds.extend(BoundingBox(p));
   }
   bounds.extend(Eigen::Vector3d(bounds.min().x(), bounds.min().y(), 0));  // keep the ground line
-  const int v_axis = view == View::kTop ? 1 : 2;   // image up
-  const int depth_axis = view == View::kTop ? 2 : 1;  // toward the viewer
+  const int v_axis = view == View::kTop ? 1 : 2;                          // image up
+  const int depth_axis = view == View::kTop ? 2 : 1;                      // toward the viewer
   LabelImage image;
   image.pixel_size = pixel_size;
   image.origin_u = bounds.min().x() - kMargin;
@@ -57,14 +57,14 @@ LabelImage RenderView(const VehicleModel& model, View view, double pixel_size) {
         for (int j = 0; j <= counts.y(); ++j) {
           for (int k = 0; k <= counts.z(); ++k) {
             const Eigen::Vector3d local =
-                -extent + 2 * extent.cwiseProduct(Eigen::Vector3d(
-                                  double(i) / counts.x(), double(j) / counts.y(),
-                                  double(k) / counts.z()));
+                -extent +
+                2 * extent.cwiseProduct(Eigen::Vector3d(
+                        double(i) / counts.x(), double(j) / counts.y(), double(k) / counts.z()));
             if (!Inside(p, local)) continue;
             const Eigen::Vector3d world = p.pose * local;
             const int column = static_cast<int>((world.x() - image.origin_u) / pixel_size);
-            const int row = image.height - 1 -
-                            static_cast<int>((world[v_axis] - image.origin_v) / pixel_size);
+            const int row =
+                image.height - 1 - static_cast<int>((world[v_axis] - image.origin_v) / pixel_size);
             if (column < 0 || row < 0 || column >= image.width || row >= image.height) continue;
             const std::size_t index = static_cast<std::size_t>(row) * image.width + column;
             if (world[depth_axis] > depth[index]) {

@@ -14,9 +14,9 @@ namespace ingress::models {
 struct LabelImage {
   int width = 0;
   int height = 0;
-  double pixel_size = 0;   // metres per pixel
-  double origin_u = 0;     // world coordinate (x) of the left edge
-  double origin_v = 0;     // world coordinate (y or z) of the bottom edge
+  double pixel_size = 0;          // metres per pixel
+  double origin_u = 0;            // world coordinate (x) of the left edge
+  double origin_v = 0;            // world coordinate (y or z) of the bottom edge
   std::vector<PartLabel> labels;  // row-major, row 0 at the top
   PartLabel at(int column, int row) const { return labels[row * width + column]; }
 };

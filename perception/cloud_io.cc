@@ -79,9 +79,15 @@ Status WriteEmptyPcd(const std::string& path, const std::string& temporary,
   if (!out) return Error{path, "cannot write: cannot create " + temporary};
   out << pcl::PCDWriter::generateHeader(cloud, 0);
   switch (encoding) {
-    case PcdEncoding::kAscii: out << "DATA ascii\n"; break;
-    case PcdEncoding::kBinary: out << "DATA binary\n"; break;
-    case PcdEncoding::kBinaryCompressed: out << "DATA binary_compressed\n"; break;
+    case PcdEncoding::kAscii:
+      out << "DATA ascii\n";
+      break;
+    case PcdEncoding::kBinary:
+      out << "DATA binary\n";
+      break;
+    case PcdEncoding::kBinaryCompressed:
+      out << "DATA binary_compressed\n";
+      break;
   }
   out.close();
   if (!out) return Error{path, "cannot write: the write failed (disk full?)"};
@@ -101,8 +107,12 @@ Status Write(const std::string& path, const pcl::PointCloud<PointT>& cloud, PcdE
     int rc = -1;
     try {
       switch (encoding) {
-        case PcdEncoding::kAscii: rc = writer.writeASCII(temporary, cloud); break;
-        case PcdEncoding::kBinary: rc = writer.writeBinary(temporary, cloud); break;
+        case PcdEncoding::kAscii:
+          rc = writer.writeASCII(temporary, cloud);
+          break;
+        case PcdEncoding::kBinary:
+          rc = writer.writeBinary(temporary, cloud);
+          break;
         case PcdEncoding::kBinaryCompressed:
           rc = writer.writeBinaryCompressed(temporary, cloud);
           break;

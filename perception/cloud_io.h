@@ -13,8 +13,8 @@
 #include <cstddef>
 #include <string>
 
-#include "perception/pcd_header.h"
 #include "core/result.h"
+#include "perception/pcd_header.h"
 
 namespace ingress::perception {
 

@@ -20,11 +20,16 @@ enum class Unit { kMetres, kDegrees, kRatio, kCount, kSeed };
 
 constexpr std::string_view UnitName(Unit unit) {
   switch (unit) {
-    case Unit::kMetres: return "m";
-    case Unit::kDegrees: return "deg";
-    case Unit::kRatio: return "ratio";
-    case Unit::kCount: return "count";
-    case Unit::kSeed: return "seed";
+    case Unit::kMetres:
+      return "m";
+    case Unit::kDegrees:
+      return "deg";
+    case Unit::kRatio:
+      return "ratio";
+    case Unit::kCount:
+      return "count";
+    case Unit::kSeed:
+      return "seed";
   }
   return "";
 }
@@ -286,8 +291,8 @@ std::vector<ConfigKey> ListConfigKeys() {
   std::vector<ConfigKey> keys;
   keys.reserve(kFields.size());
   for (const FieldSpec& field : kFields) {
-    keys.push_back({std::string(field.key), std::string(UnitName(field.unit)),
-                    std::string(field.help)});
+    keys.push_back(
+        {std::string(field.key), std::string(UnitName(field.unit)), std::string(field.help)});
   }
   return keys;
 }
@@ -309,10 +314,10 @@ Status ValidateConfig(const Config& config) {
     const double high_value = NumericValue(high, copy);
     const bool ok = ordering.strict ? low_value < high_value : low_value <= high_value;
     if (!ok) {
-      return Error{std::string(low.key),
-                   std::string(low.key) + " = " + FieldText(low, copy) + " must be " +
-                       (ordering.strict ? "below " : "at most ") + std::string(high.key) + " = " +
-                       FieldText(high, copy)};
+      return Error{std::string(low.key), std::string(low.key) + " = " + FieldText(low, copy) +
+                                             " must be " +
+                                             (ordering.strict ? "below " : "at most ") +
+                                             std::string(high.key) + " = " + FieldText(high, copy)};
     }
   }
   return OkStatus();
@@ -334,8 +339,8 @@ Result<Config> ParseConfigYaml(std::string_view yaml, std::string_view source, C
     const YAML::Node& value = entry.second;
     if (value.IsMap()) {
       for (const auto& member : value) {
-        Status status = ApplyYamlValue(name + "." + member.first.Scalar(), member.second, source,
-                                       base);
+        Status status =
+            ApplyYamlValue(name + "." + member.first.Scalar(), member.second, source, base);
         if (!status.ok()) return status.error();
       }
     } else if (FindField(name) != nullptr) {

@@ -1,8 +1,8 @@
 // perception::Config: every tunable of the perception pipeline in one tree.
 //
-// Defaults are the values of Rasmussen et al., "Towards Functional Labeling of Utility Vehicle Point
-// Clouds for Humanoid Driving" (TePRA 2013), cited by section; values the paper does not give are
-// marked "ours" with their reason. Units inside the program are metres and radians (REP-103);
+// Defaults are the values of Rasmussen et al., "Towards Functional Labeling of Utility Vehicle
+// Point Clouds for Humanoid Driving" (TePRA 2013), cited by section; values the paper does not give
+// are marked "ours" with their reason. Units inside the program are metres and radians (REP-103);
 // angles are written in degrees in YAML and on the command line (keys ending in `_deg`), converted
 // at this boundary and nowhere else.
 //
@@ -23,20 +23,20 @@ namespace ingress::perception {
 
 // Step 1 of DESIGN.md: ground plane, rectification and ground removal (paper III-A, III-B).
 struct GroundConfig {
-  double removal_height = 0.05;        // m; points with z <= this are ground (paper III-A)
-  double ransac_threshold = 0.01;      // m; RANSAC inlier distance (paper III-B)
-  double rough_band = 0.10;            // m; |z| <= this after rough rectification (paper III-B)
-  double view_max_range = 2.0;         // m; view points farther from the sensor are dropped (III-B)
+  double removal_height = 0.05;    // m; points with z <= this are ground (paper III-A)
+  double ransac_threshold = 0.01;  // m; RANSAC inlier distance (paper III-B)
+  double rough_band = 0.10;        // m; |z| <= this after rough rectification (paper III-B)
+  double view_max_range = 2.0;     // m; view points farther from the sensor are dropped (III-B)
   double max_tilt = 0.2617993877991494;  // rad (15 deg); ground normal vs. +z (ours: a few degrees
                                          // of slope plus head-tilt error)
-  int ransac_max_iterations = 1000;    // ours: PCL's SACSegmentation default
+  int ransac_max_iterations = 1000;      // ours: PCL's SACSegmentation default
 };
 
 // Step 2: the heightmap (paper III-A).
 struct HeightmapConfig {
-  double resolution = 0.01;            // m per cell (paper III-A)
-  std::int64_t max_cells = 50'000'000; // ours: 200 MB of floats; a larger grid means bad input
-  double figure_max_height = 1.0;      // m; figure intensity saturates here (paper Fig. 4)
+  double resolution = 0.01;             // m per cell (paper III-A)
+  std::int64_t max_cells = 50'000'000;  // ours: 200 MB of floats; a larger grid means bad input
+  double figure_max_height = 1.0;       // m; figure intensity saturates here (paper Fig. 4)
 };
 
 // Step 3: the vehicle rectangle R = (x, y, theta, l, w) (paper III-A). The dimension bounds are the
@@ -44,46 +44,46 @@ struct HeightmapConfig {
 // golf cart), min and max scaled by 0.9 and 1.1 as the paper does; the models layer recomputes them
 // from the catalog and the tools pass them in.
 struct VehicleConfig {
-  double length_min = 2.088;     // m; 0.9 x 2.32 (golf cart)
-  double length_max = 3.2043;    // m; 1.1 x 2.913 (Honda Big Red)
-  double width_min = 1.08;       // m; 0.9 x 1.20 (golf cart)
-  double width_max = 1.7886;     // m; 1.1 x 1.626 (Honda Big Red)
-  double aspect_min = 1.6128;    // l/w; 0.9 x 1.792 (Honda Big Red)
-  double aspect_max = 2.1267;    // l/w; 1.1 x 1.933 (golf cart)
-  double free_weight = 0.5;      // w in P = O_in - w (F_in + O_frame) (paper III-A)
-  double frame_width = 0.2;      // m (paper III-A)
-  int particles = 200;           // (paper III-A)
-  int iterations = 250;          // (paper III-A)
+  double length_min = 2.088;   // m; 0.9 x 2.32 (golf cart)
+  double length_max = 3.2043;  // m; 1.1 x 2.913 (Honda Big Red)
+  double width_min = 1.08;     // m; 0.9 x 1.20 (golf cart)
+  double width_max = 1.7886;   // m; 1.1 x 1.626 (Honda Big Red)
+  double aspect_min = 1.6128;  // l/w; 0.9 x 1.792 (Honda Big Red)
+  double aspect_max = 2.1267;  // l/w; 1.1 x 1.933 (golf cart)
+  double free_weight = 0.5;    // w in P = O_in - w (F_in + O_frame) (paper III-A)
+  double frame_width = 0.2;    // m (paper III-A)
+  int particles = 200;         // (paper III-A)
+  int iterations = 250;        // (paper III-A)
 };
 
 // Step 4: registering a view heightmap to the vehicle heightmap (paper III-B).
 struct RegistrationConfig {
-  double height_tolerance = 0.1;           // m; cells match when heights differ by <= this
-  int coarse_downsample = 4;               // search at 1/4 resolution first (paper III-B)
+  double height_tolerance = 0.1;                    // m; cells match when heights differ by <= this
+  int coarse_downsample = 4;                        // search at 1/4 resolution first (paper III-B)
   double coarse_angle_step = 0.017453292519943295;  // rad (1 deg) (paper III-B)
-  int fine_downsample = 2;                 // then at 1/2 resolution (paper III-B)
+  int fine_downsample = 2;                          // then at 1/2 resolution (paper III-B)
   double fine_angle_range = 0.087266462599716474;   // rad (+-5 deg) (paper III-B)
   double fine_angle_step = 0.0087266462599716474;   // rad (0.5 deg) (paper III-B)
 };
 
 // Step 5: the floor (paper IV-A).
 struct FloorConfig {
-  double z_min = 0.15;               // m; floor-height slice (paper IV-A)
-  double z_max = 0.40;               // m (paper IV-A)
+  double z_min = 0.15;                     // m; floor-height slice (paper IV-A)
+  double z_max = 0.40;                     // m (paper IV-A)
   double max_tilt = 0.087266462599716474;  // rad (5 deg); plane normal vs. vertical (paper IV-A)
-  int iterations = 10;               // particle-filter iterations (paper IV-A)
+  int iterations = 10;                     // particle-filter iterations (paper IV-A)
 };
 
 // Step 6: the steering wheel (paper IV-B). The radius bounds are the class range of steering
 // wheel diameters in ../shared/specs/vehicles.md (0.32 to 0.43 m) scaled by 0.9 and 1.1.
 struct WheelConfig {
-  double tilt_min = 0.3490658503988659;   // rad (20 deg) from the ground plane (paper IV-B)
-  double tilt_max = 1.2217304763960306;   // rad (70 deg) (paper IV-B)
-  double radius_min = 0.144;              // m; 0.9 x 0.32 / 2
-  double radius_max = 0.2365;             // m; 1.1 x 0.43 / 2
-  double height_contrast = 0.05;          // m; inside/outside pair counts for the wheel (IV-B)
-  double min_score = 0.5;                 // below this best P there is no wheel (paper IV-B)
-  int iterations = 200;                   // particle-filter iterations (paper IV-B)
+  double tilt_min = 0.3490658503988659;  // rad (20 deg) from the ground plane (paper IV-B)
+  double tilt_max = 1.2217304763960306;  // rad (70 deg) (paper IV-B)
+  double radius_min = 0.144;             // m; 0.9 x 0.32 / 2
+  double radius_max = 0.2365;            // m; 1.1 x 0.43 / 2
+  double height_contrast = 0.05;         // m; inside/outside pair counts for the wheel (IV-B)
+  double min_score = 0.5;                // below this best P there is no wheel (paper IV-B)
+  int iterations = 200;                  // particle-filter iterations (paper IV-B)
 };
 
 struct Config {

@@ -88,8 +88,8 @@ Result<HeightmapBuild> BuildHeightmap(const pcl::PointCloud<pcl::PointXYZ>& clou
       max_y = std::max(max_y, p.y);
     }
     if (non_finite == cloud.size()) {
-      return Error{"heightmap", cloud.empty() ? "the cloud is empty"
-                                              : "the cloud has no finite point"};
+      return Error{"heightmap",
+                   cloud.empty() ? "the cloud is empty" : "the cloud has no finite point"};
     }
     // One extra cell so the points on the maximum edge fall inside the half-open last cell.
     box = {min_x, min_y, min_x + (std::floor((max_x - min_x) / resolution) + 1) * resolution,
@@ -99,12 +99,11 @@ Result<HeightmapBuild> BuildHeightmap(const pcl::PointCloud<pcl::PointXYZ>& clou
   const double cols = std::ceil((box.max_x - box.min_x) / resolution - 1e-9);
   const double rows = std::ceil((box.max_y - box.min_y) / resolution - 1e-9);
   if (cols * rows > static_cast<double>(config.max_cells)) {
-    return Error{"heightmap",
-                 "the points span " + Metres(box.max_x - box.min_x) + " x " +
-                     Metres(box.max_y - box.min_y) + ", which at " + Metres(resolution) +
-                     " cells is more than heightmap.max_cells = " +
-                     std::to_string(config.max_cells) +
-                     " (wrong units, far outliers, or a missing crop?)"};
+    return Error{
+        "heightmap",
+        "the points span " + Metres(box.max_x - box.min_x) + " x " + Metres(box.max_y - box.min_y) +
+            ", which at " + Metres(resolution) + " cells is more than heightmap.max_cells = " +
+            std::to_string(config.max_cells) + " (wrong units, far outliers, or a missing crop?)"};
   }
 
   HeightmapBuild build{Heightmap(Eigen::Vector2d(box.min_x, box.min_y), resolution,

@@ -9,7 +9,6 @@
 #define INGRESS_PERCEPTION_HEIGHTMAP_H_
 
 #include <Eigen/Core>
-
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -17,8 +16,8 @@
 #include <optional>
 #include <vector>
 
-#include "perception/config.h"
 #include "core/result.h"
+#include "perception/config.h"
 
 namespace pcl {
 struct PointXYZ;
@@ -94,8 +93,8 @@ class Heightmap {
 
 struct HeightmapBuild {
   Heightmap heightmap;
-  std::size_t points_used = 0;      // points that fell in a cell
-  std::size_t points_outside = 0;   // finite points outside a given region
+  std::size_t points_used = 0;     // points that fell in a cell
+  std::size_t points_outside = 0;  // finite points outside a given region
   std::size_t points_non_finite = 0;
 };
 

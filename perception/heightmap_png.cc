@@ -87,10 +87,10 @@ void DecodeGray16(std::FILE* file, Gray16& out) {
   png_set_swap(png);
   out.pixels.resize(static_cast<std::size_t>(out.width) * out.height);
   for (png_uint_32 r = 0; r < out.height; ++r) {
-    png_read_row(png,
-                 reinterpret_cast<png_bytep>(out.pixels.data() +
-                                             static_cast<std::size_t>(r) * out.width),
-                 nullptr);
+    png_read_row(
+        png,
+        reinterpret_cast<png_bytep>(out.pixels.data() + static_cast<std::size_t>(r) * out.width),
+        nullptr);
   }
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
@@ -109,9 +109,9 @@ Status WriteHeightmapPng16(const Heightmap& heightmap, const std::string& path) 
     for (int c = 0; c < cols; ++c) {
       const float z = heightmap.at(c, grid_row);
       out[c] = Heightmap::HasData(z)
-                   ? static_cast<std::uint16_t>(std::clamp(
-                         std::lround(z * kMillimetresPerMetre), 1L,
-                         static_cast<long>(std::numeric_limits<std::uint16_t>::max())))
+                   ? static_cast<std::uint16_t>(
+                         std::clamp(std::lround(z * kMillimetresPerMetre), 1L,
+                                    static_cast<long>(std::numeric_limits<std::uint16_t>::max())))
                    : kPngNoData;
     }
   }
@@ -136,8 +136,9 @@ Result<Heightmap> ReadHeightmapPng16(const std::string& path) {
     if (key == kResolutionKey) resolution = number;
   }
   if (!std::isfinite(origin_x) || !std::isfinite(origin_y) || !(resolution > 0)) {
-    return Error{path, "no ingress geometry (origin and resolution text chunks): not a heightmap "
-                       "written by ingress"};
+    return Error{path,
+                 "no ingress geometry (origin and resolution text chunks): not a heightmap "
+                 "written by ingress"};
   }
   const int cols = static_cast<int>(image.width);
   const int rows = static_cast<int>(image.height);

@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "perception/heightmap.h"
 #include "core/result.h"
+#include "perception/heightmap.h"
 
 namespace ingress::perception {
 
@@ -23,8 +23,7 @@ Result<Heightmap> ReadHeightmapPng16(const std::string& path);
 
 // 8-bit RGB: grey intensity proportional to height, saturating at `max_height` metres; cells
 // without data red (paper Fig. 4).
-Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path,
-                            double max_height);
+Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path, double max_height);
 
 }  // namespace ingress::perception
 

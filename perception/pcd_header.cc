@@ -115,7 +115,8 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
       if (key == "HEIGHT") header.height = value, has_height = true;
       if (key == "POINTS") header.points = value, has_points = true;
     } else if (key == "VIEWPOINT") {
-      if (values.size() != 7) return Error{where, "VIEWPOINT needs 7 numbers (tx ty tz qw qx qy qz)"};
+      if (values.size() != 7)
+        return Error{where, "VIEWPOINT needs 7 numbers (tx ty tz qw qx qy qz)"};
       for (int i = 0; i < 7; ++i) {
         char* end = nullptr;
         header.viewpoint[i] = std::strtod(values[i].c_str(), &end);
@@ -124,7 +125,8 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
         }
       }
     } else if (key == "DATA") {
-      if (values.size() != 1) return Error{where, "DATA needs one of ascii, binary, binary_compressed"};
+      if (values.size() != 1)
+        return Error{where, "DATA needs one of ascii, binary, binary_compressed"};
       if (values[0] == "ascii") {
         header.encoding = PcdEncoding::kAscii;
       } else if (values[0] == "binary") {

@@ -19,9 +19,9 @@ enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
 
 struct PcdField {
   std::string name;
-  int size = 0;    // bytes per element: 1, 2, 4 or 8
-  char type = 0;   // 'I' signed, 'U' unsigned, 'F' floating point
-  int count = 1;   // elements per point
+  int size = 0;   // bytes per element: 1, 2, 4 or 8
+  char type = 0;  // 'I' signed, 'U' unsigned, 'F' floating point
+  int count = 1;  // elements per point
 };
 
 struct PcdHeader {
@@ -30,10 +30,10 @@ struct PcdHeader {
   std::uint64_t height = 0;
   std::uint64_t points = 0;
   PcdEncoding encoding = PcdEncoding::kAscii;
-  std::uint64_t data_offset = 0;  // byte where the body starts
-  std::uint64_t point_step = 0;   // bytes per point in the binary body
+  std::uint64_t data_offset = 0;       // byte where the body starts
+  std::uint64_t point_step = 0;        // bytes per point in the binary body
   std::uint64_t values_per_point = 0;  // numbers per point (the sum of COUNT)
-  int body_first_line = 0;        // line number (from 1) where an ascii body starts
+  int body_first_line = 0;             // line number (from 1) where an ascii body starts
   // VIEWPOINT: translation then rotation quaternion (tx ty tz qw qx qy qz); identity if absent.
   double viewpoint[7] = {0, 0, 0, 1, 0, 0, 0};
 

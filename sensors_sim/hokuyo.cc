@@ -12,14 +12,19 @@ namespace {
 // UTM's intensity is unitless, so only the contrast between parts matters.
 double Reflectivity(models::PartLabel label) {
   switch (label) {
-    case models::PartLabel::kWheel: return 0.1;
-    case models::PartLabel::kGround: return 0.3;
+    case models::PartLabel::kWheel:
+      return 0.1;
+    case models::PartLabel::kGround:
+      return 0.3;
     case models::PartLabel::kSeatCushion:
-    case models::PartLabel::kSeatBack: return 0.35;
+    case models::PartLabel::kSeatBack:
+      return 0.35;
     case models::PartLabel::kSteeringRim:
     case models::PartLabel::kSteeringSpoke:
-    case models::PartLabel::kSteeringHub: return 0.2;
-    default: return 0.5;
+    case models::PartLabel::kSteeringHub:
+      return 0.2;
+    default:
+      return 0.5;
   }
 }
 
@@ -57,7 +62,8 @@ HokuyoSweep HokuyoSimulator::Sweep(const sim::SimWorld& world,
 
   std::vector<int> kept_steps;
   for (int step = 0; step < c.steps; ++step) {
-    if (std::abs(BeamAngle(c, step)) <= c.keep_field_of_view / 2 + 1e-12) kept_steps.push_back(step);
+    if (std::abs(BeamAngle(c, step)) <= c.keep_field_of_view / 2 + 1e-12)
+      kept_steps.push_back(step);
   }
   const int scans = static_cast<int>(std::floor(SweepDuration(c) / c.scan_period)) + 1;
   const double step_time = c.scan_active_time / (c.steps - 1);
@@ -74,7 +80,8 @@ HokuyoSweep HokuyoSimulator::Sweep(const sim::SimWorld& world,
     for (std::size_t b = 0; b < kept_steps.size(); ++b) {
       const double t = scan * c.scan_period + kept_steps[b] * step_time;
       // Positive tilt looks up: a rotation about +y by -tilt.
-      head_from_tilted[b] = head_from_laser * Eigen::AngleAxisd(-TiltAt(c, t), Eigen::Vector3d::UnitY());
+      head_from_tilted[b] =
+          head_from_laser * Eigen::AngleAxisd(-TiltAt(c, t), Eigen::Vector3d::UnitY());
       const Eigen::Isometry3d laser = world_from_head * head_from_tilted[b];
       const double a = BeamAngle(c, kept_steps[b]);
       const sim::RayHit hit = world.CastRay(
@@ -120,8 +127,8 @@ HokuyoSweep HokuyoSimulator::Sweep(const sim::SimWorld& world,
       if (ideal_in_head.norm() > c.keep_range || in_head.norm() > c.keep_range) continue;
 
       const Eigen::Vector3d hit_world = world_from_head * ideal_in_head;
-      const Eigen::Vector3d ray_world = (world_from_head.rotation() * head_from_tilted[b].rotation() *
-                                         direction);
+      const Eigen::Vector3d ray_world =
+          (world_from_head.rotation() * head_from_tilted[b].rotation() * direction);
       const double cos_incidence =
           std::abs(world.SurfaceNormal(beam.geom, hit_world).dot(ray_world));
       const float intensity =

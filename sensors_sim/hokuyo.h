@@ -38,12 +38,12 @@ struct HokuyoConfig {
   double mixed_pixel_jump = 0.1;              // m
   // The servo (paper, Section II): sinusoid between tilt_min and tilt_max (positive is up),
   // peak speed tilt_max_speed; one sweep is half a period.
-  double tilt_min = -0.78539816339744828;  // rad (-45 deg)
-  double tilt_max = 0.78539816339744828;   // rad (+45 deg)
+  double tilt_min = -0.78539816339744828;       // rad (-45 deg)
+  double tilt_max = 0.78539816339744828;        // rad (+45 deg)
   double tilt_max_speed = 0.17453292519943295;  // rad/s (10 deg/s)
   // What the paper keeps (Section II): the front 180 deg and points within 4 m of the head.
   double keep_field_of_view = 3.1415926535897931;  // rad
-  double keep_range = 4.0;                          // m
+  double keep_range = 4.0;                         // m
   // Intensity: reflectivity x |cos(incidence)| scaled to the UTM's unitless counts.
   double intensity_scale = 4000.0;
 };

@@ -8,20 +8,28 @@ namespace ingress::sensors_sim {
 
 std::string_view ViewName(ViewPreset view) {
   switch (view) {
-    case ViewPreset::kPassengerMid: return "PassengerMid";
-    case ViewPreset::kPassengerRear: return "PassengerRear";
-    case ViewPreset::kDriverSteering: return "DriverSteering";
-    case ViewPreset::kPassengerSteering: return "PassengerSteering";
+    case ViewPreset::kPassengerMid:
+      return "PassengerMid";
+    case ViewPreset::kPassengerRear:
+      return "PassengerRear";
+    case ViewPreset::kDriverSteering:
+      return "DriverSteering";
+    case ViewPreset::kPassengerSteering:
+      return "PassengerSteering";
   }
   return "";
 }
 
 std::string_view ViewShortName(ViewPreset view) {
   switch (view) {
-    case ViewPreset::kPassengerMid: return "PM";
-    case ViewPreset::kPassengerRear: return "PR";
-    case ViewPreset::kDriverSteering: return "DS";
-    case ViewPreset::kPassengerSteering: return "PS";
+    case ViewPreset::kPassengerMid:
+      return "PM";
+    case ViewPreset::kPassengerRear:
+      return "PR";
+    case ViewPreset::kDriverSteering:
+      return "DS";
+    case ViewPreset::kPassengerSteering:
+      return "PS";
   }
   return "";
 }

@@ -5,7 +5,6 @@
 #define INGRESS_SENSORS_SIM_SENSOR_POSES_H_
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,8 +20,8 @@ inline constexpr ViewPreset kAllViews[] = {ViewPreset::kPassengerMid, ViewPreset
                                            ViewPreset::kDriverSteering,
                                            ViewPreset::kPassengerSteering};
 
-std::string_view ViewName(ViewPreset view);  // "PassengerMid", ...
-std::string_view ViewShortName(ViewPreset view);  // "PM", ...
+std::string_view ViewName(ViewPreset view);                  // "PassengerMid", ...
+std::string_view ViewShortName(ViewPreset view);             // "PM", ...
 std::optional<ViewPreset> ParseView(std::string_view name);  // either form
 
 struct HeadPlacement {

@@ -8,7 +8,6 @@
 #define INGRESS_SIM_DEPTH_RENDERER_H_
 
 #include <Eigen/Geometry>
-
 #include <memory>
 #include <vector>
 
@@ -23,7 +22,7 @@ namespace ingress::sim {
 struct PinholeCamera {
   int width = 640;
   int height = 480;
-  double fovy = 0;  // rad
+  double fovy = 0;       // rad
   double focal() const;  // pixels
   double cx() const { return width / 2.0; }
   double cy() const { return height / 2.0; }

@@ -30,7 +30,9 @@ OffscreenContext::OffscreenContext(void* context, int width, int height)
       height_(height),
       colour_buffer_(static_cast<std::size_t>(width) * height * kChannels) {}
 
-OffscreenContext::~OffscreenContext() { OSMesaDestroyContext(static_cast<OSMesaContext>(context_)); }
+OffscreenContext::~OffscreenContext() {
+  OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
 
 Status OffscreenContext::MakeCurrent() {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), colour_buffer_.data(),

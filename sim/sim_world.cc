@@ -1,6 +1,7 @@
 #include "sim/sim_world.h"
 
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -9,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace ingress::sim {
 namespace {
@@ -22,7 +22,8 @@ constexpr double kFarPlane = 60.0;
 
 std::string ClutterXml(const ClutterObject& object, int index) {
   const char* type = "box";
-  std::string size = models::MjcfNumbers({object.half_size.x(), object.half_size.y(), object.half_size.z()});
+  std::string size =
+      models::MjcfNumbers({object.half_size.x(), object.half_size.y(), object.half_size.z()});
   double z = object.half_size.z();
   if (object.shape == models::Shape::kCylinder) {
     type = "cylinder";
@@ -35,9 +36,9 @@ std::string ClutterXml(const ClutterObject& object, int index) {
   const models::Rgb c = models::PartLabelColour(models::PartLabel::kClutter);
   return "    <geom name=\"clutter/" + std::to_string(index) + "\" type=\"" + type + "\" size=\"" +
          size + "\" pos=\"" + models::MjcfNumbers({object.x, object.y, z}) + "\" quat=\"" +
-         models::MjcfNumbers({std::cos(object.yaw / 2), 0, 0, std::sin(object.yaw / 2)}) + "\" user=\"" +
-         std::to_string(static_cast<int>(models::PartLabel::kClutter)) + "\" rgba=\"" +
-         models::MjcfNumbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1}) + "\"/>\n";
+         models::MjcfNumbers({std::cos(object.yaw / 2), 0, 0, std::sin(object.yaw / 2)}) +
+         "\" user=\"" + std::to_string(static_cast<int>(models::PartLabel::kClutter)) +
+         "\" rgba=\"" + models::MjcfNumbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1}) + "\"/>\n";
 }
 
 // The camera in the mount: its -z along the body's +x, its +y along the body's +z.
@@ -71,8 +72,9 @@ std::string SceneToMjcf(const SceneDescription& scene) {
     out << ClutterXml(scene.clutter[i], static_cast<int>(i));
   }
   out << "    <body name=\"sensor\" mocap=\"true\" pos=\"0 0 1.3\">\n"
-      << "      <camera name=\"depth\" fovy=\"" << models::MjcfNumbers({scene.camera_fovy * 180.0 / M_PI})
-      << "\" quat=\"" << CameraQuat() << "\"/>\n"
+      << "      <camera name=\"depth\" fovy=\""
+      << models::MjcfNumbers({scene.camera_fovy * 180.0 / M_PI}) << "\" quat=\"" << CameraQuat()
+      << "\"/>\n"
       << "    </body>\n"
       << "  </worldbody>\n"
       << "</mujoco>\n";
@@ -82,9 +84,9 @@ std::string SceneToMjcf(const SceneDescription& scene) {
 Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene) {
   // MuJoCo 2.2 compiles from a file; the text goes through a private temporary file.
   static std::atomic<unsigned> counter{0};
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("ingress_world_" + std::to_string(::getpid()) + "_" +
-                                      std::to_string(counter++) + ".xml");
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("ingress_world_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".xml");
   {
     std::ofstream out(path);
     out << SceneToMjcf(scene);
@@ -107,8 +109,8 @@ SimWorld::SimWorld(SceneDescription scene, mjModel_* model, mjData_* data)
   sensor_mocap_ = model_->body_mocapid[sensor_body_];
   geom_labels_.resize(model_->ngeom, models::PartLabel::kNone);
   for (int g = 0; g < model_->ngeom; ++g) {
-    const auto label = models::PartLabelFromValue(
-        static_cast<int>(model_->geom_user[g * model_->nuser_geom]));
+    const auto label =
+        models::PartLabelFromValue(static_cast<int>(model_->geom_user[g * model_->nuser_geom]));
     geom_labels_[g] = label.value_or(models::PartLabel::kNone);
   }
   mj_forward(model_, data_);
@@ -146,14 +148,14 @@ RayHit SimWorld::CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
 
 models::PartLabel SimWorld::GeomLabel(int geom) const {
   return geom >= 0 && geom < static_cast<int>(geom_labels_.size()) ? geom_labels_[geom]
-                                                                  : models::PartLabel::kNone;
+                                                                   : models::PartLabel::kNone;
 }
 
 Eigen::Vector3d SimWorld::SurfaceNormal(int geom, const Eigen::Vector3d& point) const {
   const Eigen::Map<const Eigen::Vector3d> position(data_->geom_xpos + 3 * geom);
   // MuJoCo stores rotation matrices row-major.
-  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(
-      data_->geom_xmat + 9 * geom);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(data_->geom_xmat +
+                                                                                9 * geom);
   const Eigen::Vector3d p = rotation.transpose() * (point - position);
   const mjtNum* size = model_->geom_size + 3 * geom;
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
@@ -167,7 +169,7 @@ Eigen::Vector3d SimWorld::SurfaceNormal(int geom, const Eigen::Vector3d& point) 
     case mjGEOM_CYLINDER: {
       const double radial = std::hypot(p.x(), p.y());
       n = size[1] - std::abs(p.z()) < size[0] - radial ? Eigen::Vector3d(0, 0, p.z())
-                                                      : Eigen::Vector3d(p.x(), p.y(), 0);
+                                                       : Eigen::Vector3d(p.x(), p.y(), 0);
       break;
     }
     case mjGEOM_BOX: {

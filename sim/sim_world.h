@@ -7,7 +7,6 @@
 #define INGRESS_SIM_SIM_WORLD_H_
 
 #include <Eigen/Geometry>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,8 +23,8 @@ namespace ingress::sim {
 
 // An obstacle that is not the vehicle; labelled kClutter.
 struct ClutterObject {
-  models::Shape shape = models::Shape::kBox;  // box, cylinder or sphere
-  double x = 0, y = 0, yaw = 0;               // on the ground
+  models::Shape shape = models::Shape::kBox;            // box, cylinder or sphere
+  double x = 0, y = 0, yaw = 0;                         // on the ground
   Eigen::Vector3d half_size = Eigen::Vector3d::Zero();  // as models::Primitive; stands on z = 0
 };
 

@@ -2,12 +2,11 @@
 // disk): truth.json, world.xml, vehicle.urdf, and per view clouds/VIEW_SENSOR.pcd with the ideal
 // cloud, per-point labels (PointXYZL) and the head pose the robot would report.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -162,8 +161,8 @@ int Run(const CaptureArgs& args) {
     const nlohmann::json pose = {
         {"view", name},
         {"true_head_pose", PoseJson(head)},
-        {"reported_head", {{"height", report.height}, {"pitch", report.pitch},
-                           {"roll", report.roll}}}};
+        {"reported_head",
+         {{"height", report.height}, {"pitch", report.pitch}, {"roll", report.roll}}}};
     std::vector<Status> writes = {
         WriteTextFileAtomically((out / "clouds" / (name + ".json")).string(), pose.dump(2) + "\n")};
     if (xtion) {
@@ -172,12 +171,13 @@ int Run(const CaptureArgs& args) {
       if (!frame.ok()) return Fail(frame.error());
       const fs::path base = out / "clouds" / (name + "_xtion");
       writes.push_back(perception::WritePcd(base.string() + ".pcd", frame.value().cloud));
-      writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
-      writes.push_back(perception::WritePcd(
-          base.string() + "_labels.pcd", Labelled(frame.value().cloud, frame.value().labels)));
+      writes.push_back(
+          perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
+      writes.push_back(perception::WritePcd(base.string() + "_labels.pcd",
+                                            Labelled(frame.value().cloud, frame.value().labels)));
       if (args.figures) {
-        writes.push_back(WriteDepthFigure(frame.value().cloud,
-                                          (out / "figures" / (name + "_xtion_depth.png")).string()));
+        writes.push_back(WriteDepthFigure(
+            frame.value().cloud, (out / "figures" / (name + "_xtion_depth.png")).string()));
       }
     }
     if (hokuyo) {
@@ -210,9 +210,10 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
       "capture", "simulate the Xtion and the tilting Hokuyo at the paper's views of a vehicle");
   command->add_option("vehicle", args->vehicle, "catalog name or vehicle .yaml file")->required();
   command->add_option("--out", args->out, "scene folder (created if missing)")->required();
-  command->add_option("--view", args->views,
-                      "PassengerMid (PM), PassengerRear (PR), DriverSteering (DS), "
-                      "PassengerSteering (PS) or all (repeatable)")
+  command
+      ->add_option("--view", args->views,
+                   "PassengerMid (PM), PassengerRear (PR), DriverSteering (DS), "
+                   "PassengerSteering (PS) or all (repeatable)")
       ->capture_default_str();
   command->add_option("--sensor", args->sensors, "xtion, hokuyo or both")
       ->check(CLI::IsMember({"xtion", "hokuyo", "both"}))

@@ -1,6 +1,5 @@
 // ingress cloud: look at and convert PCD files.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -17,9 +16,12 @@ namespace {
 
 const char* EncodingName(perception::PcdEncoding encoding) {
   switch (encoding) {
-    case perception::PcdEncoding::kAscii: return "ascii";
-    case perception::PcdEncoding::kBinary: return "binary";
-    case perception::PcdEncoding::kBinaryCompressed: return "binary_compressed";
+    case perception::PcdEncoding::kAscii:
+      return "ascii";
+    case perception::PcdEncoding::kBinary:
+      return "binary";
+    case perception::PcdEncoding::kBinaryCompressed:
+      return "binary_compressed";
   }
   return "?";
 }
@@ -58,8 +60,7 @@ int PrintInfo(const std::string& path) {
   return kExitOk;
 }
 
-int Convert(const std::string& input, const std::string& output,
-            perception::PcdEncoding encoding) {
+int Convert(const std::string& input, const std::string& output, perception::PcdEncoding encoding) {
   auto loaded = perception::ReadPcdXyz(input, {.drop_non_finite = false});
   if (!loaded.ok()) {
     PrintError(loaded.error().Message());
@@ -100,9 +101,8 @@ void AddCloudCommand(CLI::App& app, int& exit_code) {
       {"binary_compressed", perception::PcdEncoding::kBinaryCompressed}};
   convert->add_option("--encoding", args->encoding, "ascii, binary (default) or binary_compressed")
       ->transform(CLI::CheckedTransformer(encodings, CLI::ignore_case));
-  convert->callback([args, &exit_code] {
-    exit_code = Convert(args->input, args->output, args->encoding);
-  });
+  convert->callback(
+      [args, &exit_code] { exit_code = Convert(args->input, args->output, args->encoding); });
 }
 
 }  // namespace ingress::tools

@@ -1,6 +1,5 @@
 // ingress config: the perception configuration tree.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <memory>
 

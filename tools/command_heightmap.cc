@@ -1,6 +1,5 @@
 // ingress heightmap: the paper's heightmap of a cloud (DESIGN.md step 2), written as PNG.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <memory>
 #include <string>
@@ -54,8 +53,8 @@ int Run(const HeightmapArgs& args) {
     }
   }
   const auto occupied = perception::SummedAreaTable::OccupiedCells(heightmap);
-  const auto counts = perception::CountOccupancy(
-      occupied, {0, 0, heightmap.cols(), heightmap.rows()});
+  const auto counts =
+      perception::CountOccupancy(occupied, {0, 0, heightmap.cols(), heightmap.rows()});
   std::cout << "cols: " << heightmap.cols() << "\n"
             << "rows: " << heightmap.rows() << "\n"
             << "resolution_m: " << heightmap.resolution() << "\n"

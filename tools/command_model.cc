@@ -1,6 +1,5 @@
 // ingress model: one vehicle's files: vehicle.urdf, world.xml (MJCF), truth.json, figure.png.
 #include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -87,15 +86,18 @@ int Run(const ModelArgs& args) {
 
 void AddModelCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ModelArgs>();
-  CLI::App* command = app.add_subcommand(
-      "model", "write one vehicle's URDF, MuJoCo world (MJCF) and ground truth");
-  command->add_option("vehicle", args->vehicle, "catalog name (see `ingress vehicles`) or a "
-                                                "vehicle .yaml file")
+  CLI::App* command =
+      app.add_subcommand("model", "write one vehicle's URDF, MuJoCo world (MJCF) and ground truth");
+  command
+      ->add_option("vehicle", args->vehicle,
+                   "catalog name (see `ingress vehicles`) or a "
+                   "vehicle .yaml file")
       ->required();
   command->add_option("--out", args->out, "output folder (created if missing)")->required();
   command->add_option("--seed", args->seed, "seed of the jitter")->capture_default_str();
-  command->add_option("--jitter", args->jitter,
-                      "scale every dimension by a random factor in [1-F, 1+F]")
+  command
+      ->add_option("--jitter", args->jitter,
+                   "scale every dimension by a random factor in [1-F, 1+F]")
       ->check(CLI::Range(0.0, models::kMaxJitterFraction))
       ->capture_default_str();
   command->add_flag("--rhd", args->right_hand_drive, "right-hand drive (steering wheel at -y)");

@@ -1,6 +1,5 @@
 // ingress vehicles: the catalog, its key dimensions and where each figure came from.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -46,16 +45,18 @@ int Run(const VehiclesArgs& args) {
                 Figure(entry, "steering_wheel_diameter").c_str(), count.c_str(),
                 entry.spec.display_name.c_str());
   }
-  std::printf("metres; * = estimated (see the catalog file for the basis); published = figures "
-              "with a source\n");
+  std::printf(
+      "metres; * = estimated (see the catalog file for the basis); published = figures "
+      "with a source\n");
   if (args.bounds) {
     const models::DimensionBounds b = models::ComputeBounds(catalog.value());
-    std::printf("\nbounds (catalog min x 0.9, max x 1.1; paper III-A):\n"
-                "  length:       [%.4f, %.4f] m\n  width:        [%.4f, %.4f] m\n"
-                "  length/width: [%.4f, %.4f]\n  floor height: [%.4f, %.4f] m\n"
-                "  wheel radius: [%.4f, %.4f] m\n",
-                b.length.min, b.length.max, b.width.min, b.width.max, b.aspect.min, b.aspect.max,
-                b.floor_height.min, b.floor_height.max, b.wheel_radius.min, b.wheel_radius.max);
+    std::printf(
+        "\nbounds (catalog min x 0.9, max x 1.1; paper III-A):\n"
+        "  length:       [%.4f, %.4f] m\n  width:        [%.4f, %.4f] m\n"
+        "  length/width: [%.4f, %.4f]\n  floor height: [%.4f, %.4f] m\n"
+        "  wheel radius: [%.4f, %.4f] m\n",
+        b.length.min, b.length.max, b.width.min, b.width.max, b.aspect.min, b.aspect.max,
+        b.floor_height.min, b.floor_height.max, b.wheel_radius.min, b.wheel_radius.max);
   }
   return kExitOk;
 }

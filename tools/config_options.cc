@@ -1,7 +1,6 @@
 #include "tools/config_options.h"
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "tools/catalog_config.h"
@@ -12,8 +11,9 @@ namespace ingress::tools {
 void AddConfigOptions(CLI::App& command, ConfigOptions& options) {
   command.add_option("--config", options.file, "perception configuration (YAML, as `config dump`)")
       ->check(CLI::ExistingFile);
-  command.add_option("--set", options.assignments,
-                     "override one key, e.g. --set floor.z_max=0.45 (repeatable)")
+  command
+      .add_option("--set", options.assignments,
+                  "override one key, e.g. --set floor.z_max=0.45 (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

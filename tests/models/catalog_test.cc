@@ -15,10 +15,9 @@ TEST(CatalogTest, HasTheEightVehicles) {
   ASSERT_TRUE(catalog.ok()) << catalog.error().Message();
   std::vector<std::string> names;
   for (const CatalogEntry& entry : catalog.value()) names.push_back(entry.spec.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"bobcat_4200", "cushman_hauler_800",
-                                             "deere_gator_hpx", "deere_r_gator", "golf_cart",
-                                             "honda_big_red", "kawasaki_mule_4000",
-                                             "polaris_ranger_ev"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"bobcat_4200", "cushman_hauler_800", "deere_gator_hpx",
+                                             "deere_r_gator", "golf_cart", "honda_big_red",
+                                             "kawasaki_mule_4000", "polaris_ranger_ev"}));
   EXPECT_TRUE(FindVehicle(catalog.value(), "golf_cart").ok());
   auto missing = FindVehicle(catalog.value(), "tractor");
   ASSERT_FALSE(missing.ok());

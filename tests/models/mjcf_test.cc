@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "models/catalog.h"
-#include "tests/support/catalog.h"
 #include "models/part_label.h"
 #include "models/vehicle_truth.h"
+#include "tests/support/catalog.h"
 #include "tests/support/mujoco_world.h"
 
 namespace ingress::models {
@@ -52,8 +52,8 @@ TEST(MjcfTest, FloorMatchesTruth) {
     for (double f : {0.1, 0.5, 0.9}) {
       const double x = truth.floor.x_min + f * (truth.floor.x_max - truth.floor.x_min);
       const auto hit = world.Ray({x, passenger_y, 3.0}, down);
-      EXPECT_EQ(hit.label, Label(PartLabel::kFloor)) << entry.spec.name << " at " << f << ": "
-                                                     << hit.geom;
+      EXPECT_EQ(hit.label, Label(PartLabel::kFloor))
+          << entry.spec.name << " at " << f << ": " << hit.geom;
       EXPECT_NEAR(3.0 - hit.distance, truth.floor.height, 1e-9) << entry.spec.name;
     }
     const auto seat = world.Ray({truth.floor.x_min - 0.02, passenger_y, 3.0}, down);

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "models/catalog.h"
-#include "tests/support/catalog.h"
 #include "models/vehicle_geometry.h"
+#include "tests/support/catalog.h"
 
 namespace ingress::models {
 namespace {

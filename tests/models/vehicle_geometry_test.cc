@@ -24,9 +24,9 @@ TEST(VehicleGeometryTest, EveryPartKindIsBuiltWithUniqueNames) {
     }
     for (PartLabel label :
          {PartLabel::kBody, PartLabel::kWheel, PartLabel::kFloor, PartLabel::kSeatCushion,
-          PartLabel::kSeatBack, PartLabel::kDashboard, PartLabel::kHood,
-          PartLabel::kSteeringColumn, PartLabel::kSteeringRim, PartLabel::kSteeringSpoke,
-          PartLabel::kSteeringHub, PartLabel::kPedal, PartLabel::kCargoBed}) {
+          PartLabel::kSeatBack, PartLabel::kDashboard, PartLabel::kHood, PartLabel::kSteeringColumn,
+          PartLabel::kSteeringRim, PartLabel::kSteeringSpoke, PartLabel::kSteeringHub,
+          PartLabel::kPedal, PartLabel::kCargoBed}) {
       EXPECT_EQ(labels.count(label), 1u) << entry.spec.name << " " << PartLabelName(label);
     }
     EXPECT_EQ(labels.count(PartLabel::kRollBar), entry.spec.roll_bar ? 1u : 0u);

@@ -86,14 +86,16 @@ INSTANTIATE_TEST_SUITE_P(
                               "steering_wheel_setback: {value: 0.06, unit: m, source: \"x\"}"),
                    "figures.steering_wheel_setback: the steering wheel reaches into the dashboard"},
         Corruption{"fractional_count",
-                   WithFigure("steering_spokes", "steering_spokes: {value: 2.5, unit: count, "
-                                                 "source: \"x\"}"),
+                   WithFigure("steering_spokes",
+                              "steering_spokes: {value: 2.5, unit: count, "
+                              "source: \"x\"}"),
                    "is not a whole number"},
         Corruption{"unknown_figure", WithFigure("width", "widht: {value: 1.2, unit: m, source: x}"),
                    "unknown figure 'figures.widht'"},
         Corruption{"duplicate_figure",
-                   WithFigure("width", "width: {value: 1.2, unit: m, source: x}\n  width: {value: "
-                                       "1.2, unit: m, source: x}"),
+                   WithFigure("width",
+                              "width: {value: 1.2, unit: m, source: x}\n  width: {value: "
+                              "1.2, unit: m, source: x}"),
                    "figures.width appears twice"},
         Corruption{"bad_drive", ReplaceLine(GolfCartText(), "drive: ", "drive: centre"),
                    "drive must be 'left' or 'right'"},
@@ -125,7 +127,8 @@ TEST(VehicleSpecTest, CorruptedCopiesOfEveryCatalogFileFail) {
     const std::string dropped = ReplaceLine(text, "  floor_length: ", "");
     Result<CatalogEntry> missing = LoadVehicleFile(dir.Write("a.yaml", dropped));
     ASSERT_FALSE(missing.ok()) << entry.path;
-    EXPECT_NE(missing.error().what.find("missing figure 'figures.floor_length'"), std::string::npos);
+    EXPECT_NE(missing.error().what.find("missing figure 'figures.floor_length'"),
+              std::string::npos);
 
     const double below_floor = entry.spec.floor_height - 0.01;
     const std::string sunk = ReplaceLine(

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "models/catalog.h"
-#include "tests/support/catalog.h"
 #include "models/vehicle_layout.h"
+#include "tests/support/catalog.h"
 #include "tests/support/temp_dir.h"
 
 namespace ingress::models {

@@ -73,9 +73,12 @@ INSTANTIATE_TEST_SUITE_P(Encodings, CloudRoundTripTest,
                                            PcdEncoding::kBinaryCompressed),
                          [](const ::testing::TestParamInfo<PcdEncoding>& param_info) {
                            switch (param_info.param) {
-                             case PcdEncoding::kAscii: return "ascii";
-                             case PcdEncoding::kBinary: return "binary";
-                             case PcdEncoding::kBinaryCompressed: return "binary_compressed";
+                             case PcdEncoding::kAscii:
+                               return "ascii";
+                             case PcdEncoding::kBinary:
+                               return "binary";
+                             case PcdEncoding::kBinaryCompressed:
+                               return "binary_compressed";
                            }
                            return "unknown";
                          });
@@ -154,9 +157,10 @@ TEST(CloudIoTest, MissingIntensityIsAnError) {
 
 TEST(CloudIoTest, DoubleFieldsAreRefusedNotZeroed) {
   TempDir dir;
-  const std::string path = dir.Write("double.pcd",
-                                     "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\n"
-                                     "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  const std::string path =
+      dir.Write("double.pcd",
+                "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\n"
+                "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   auto loaded = ReadPcdXyz(path);
   ASSERT_FALSE(loaded.ok());
   EXPECT_NE(loaded.error().what.find("field 'x' is F 8 x 1; ingress reads F 4 x 1"),
@@ -218,7 +222,8 @@ TEST(CloudIoTest, WriteLeavesNoTemporaryFiles) {
   TempDir dir;
   ASSERT_TRUE(WritePcd(dir.File("c.pcd"), CloudWithViewpoint()).ok());
   int files = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++files;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    ++files;
   EXPECT_EQ(files, 1);
 }
 

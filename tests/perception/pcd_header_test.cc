@@ -54,10 +54,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"no_data_line", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\n", "without a DATA line"},
         BadFile{"huge_binary", Header("2000000000", "binary") + "abc", "truncated"},
         BadFile{"huge_ascii", Header("2000000000", "ascii") + "1 2 3\n", "truncated"},
-        BadFile{"overflowing", Header("4294967295", "binary").replace(
-                                   Header("4294967295", "binary").find("HEIGHT 1"), 8,
-                                   "HEIGHT 4294967295"),
-                "POINTS"},
+        BadFile{
+            "overflowing",
+            Header("4294967295", "binary")
+                .replace(Header("4294967295", "binary").find("HEIGHT 1"), 8, "HEIGHT 4294967295"),
+            "POINTS"},
         BadFile{"truncated_binary", Header("3", "binary") + "abcdefgh", "truncated: 3 points"},
         BadFile{"points_mismatch",
                 "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4\nHEIGHT 1\n"
@@ -65,8 +66,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "is not WIDTH x HEIGHT"},
         BadFile{"bad_size", "VERSION 0.7\nFIELDS x y z\nSIZE 4 3 4\n", "SIZE '3'"},
         BadFile{"bad_type", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F Q F\n", "TYPE 'Q'"},
-        BadFile{"negative_width",
-                "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -5\n",
+        BadFile{"negative_width", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -5\n",
                 "WIDTH must be one whole number"},
         BadFile{"field_count_mismatch",
                 "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\n"

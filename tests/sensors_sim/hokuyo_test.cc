@@ -93,8 +93,8 @@ TEST(HokuyoTest, RangeNoiseHasTheDatasheetSigmaAndBound) {
   double sum = 0, sum_sq = 0, worst = 0;
   int n = 0;
   for (std::size_t i = 0; i < sweep.cloud.size(); ++i) {
-    const double e = sweep.cloud[i].getVector3fMap().norm() -
-                     sweep.ideal_cloud[i].getVector3fMap().norm();
+    const double e =
+        sweep.cloud[i].getVector3fMap().norm() - sweep.ideal_cloud[i].getVector3fMap().norm();
     sum += e, sum_sq += e * e, worst = std::max(worst, std::abs(e)), ++n;
   }
   ASSERT_GT(n, 10000);

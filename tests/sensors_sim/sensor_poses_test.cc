@@ -24,8 +24,8 @@ TEST(SensorPosesTest, LookAtPointsTheBodyXAtTheTarget) {
 }
 
 TEST(SensorPosesTest, HeadReportWithoutErrorIsExact) {
-  const Eigen::Isometry3d pose = Eigen::Translation3d(0, 0, 1.3) *
-                                 Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY());
+  const Eigen::Isometry3d pose =
+      Eigen::Translation3d(0, 0, 1.3) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY());
   const HeadReport exact = ReportHead(pose, {0.0, 0.0}, 1);
   EXPECT_NEAR(exact.height, 1.3, 1e-12);
   EXPECT_NEAR(exact.pitch, 0.4, 1e-12);

@@ -174,7 +174,8 @@ TEST(XtionTest, SunlightBlanksAndSeedsRepeat) {
   for (std::size_t i = 0; i < a.cloud.size(); ++i) {
     const bool both_nan = std::isnan(a.cloud[i].x) && std::isnan(b.cloud[i].x);
     same += both_nan || a.cloud[i].x == b.cloud[i].x;
-    differ += !(std::isnan(a.cloud[i].x) && std::isnan(c.cloud[i].x)) && a.cloud[i].x != c.cloud[i].x;
+    differ +=
+        !(std::isnan(a.cloud[i].x) && std::isnan(c.cloud[i].x)) && a.cloud[i].x != c.cloud[i].x;
   }
   EXPECT_EQ(same, static_cast<int>(a.cloud.size()));
   EXPECT_GT(differ, 1000);

@@ -123,8 +123,7 @@ TEST_F(DepthRendererTest, LabelsAndDepthAgreeWithRayCasting) {
       seen.insert(hit.label);
       // Depth along the optical axis = ray distance x the cosine to the axis.
       const double expected = hit.distance / optical.norm();
-      agree += image.value().label(column, row) == hit.label &&
-               std::abs(depth - expected) < 2e-3;
+      agree += image.value().label(column, row) == hit.label && std::abs(depth - expected) < 2e-3;
     }
   }
   ASSERT_GT(total, 1500);

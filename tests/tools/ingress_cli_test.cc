@@ -137,9 +137,9 @@ TEST(IngressCliTest, BadCloudFilesExitOneNamingTheFile) {
 TEST(IngressCliTest, VehiclesListsTheCatalog) {
   const CommandRun run = Ingress("vehicles --bounds");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  for (const char* name : {"golf_cart", "polaris_ranger_ev", "honda_big_red", "deere_r_gator",
-                           "kawasaki_mule_4000", "cushman_hauler_800", "deere_gator_hpx",
-                           "bobcat_4200"}) {
+  for (const char* name :
+       {"golf_cart", "polaris_ranger_ev", "honda_big_red", "deere_r_gator", "kawasaki_mule_4000",
+        "cushman_hauler_800", "deere_gator_hpx", "bobcat_4200"}) {
     EXPECT_NE(run.out.find(name), std::string::npos) << name;
   }
   EXPECT_NE(run.out.find("golf_cart            2.324     1.200     1.664     0.280*"),
@@ -210,8 +210,8 @@ TEST(IngressCliTest, CaptureWritesCloudsPclToolsRead) {
   for (const char* cloud : {"PassengerMid_xtion.pcd", "DriverSteering_hokuyo.pcd"}) {
     const std::string input = out + "/clouds/" + cloud;
     const std::string ascii = dir.File(std::string("ascii_") + cloud);
-    const std::string command = "pcl_convert_pcd_ascii_binary " + input + " " + ascii +
-                                " 0 >" + dir.File("log") + " 2>&1";
+    const std::string command =
+        "pcl_convert_pcd_ascii_binary " + input + " " + ascii + " 0 >" + dir.File("log") + " 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << testing::ReadFile(dir.File("log"));
     auto original = perception::ReadPcdXyz(input, {.drop_non_finite = false});
     auto rewritten = perception::ReadPcdXyz(ascii, {.drop_non_finite = false});

@@ -1,11 +1,11 @@
 // Uses the installed library: configuration, a cloud and its heightmap.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <iostream>
 
 #include "perception/config.h"
 #include "perception/heightmap.h"
-
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 int main() {
   ingress::perception::Config config;
