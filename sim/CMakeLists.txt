@@ -6,6 +6,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 ingress_add_layer(sim
   SOURCES
+    clutter.cc
     depth_renderer.cc
     offscreen_context.cc
     sim_world.cc

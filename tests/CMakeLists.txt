@@ -32,6 +32,7 @@ ingress_add_test(catalog models unit DEPENDS ingress::models ingress::perception
 # Compiles the MJCF in MuJoCo and casts rays into it.
 ingress_add_test(mjcf models sim DEPENDS ingress::models mujoco::mujoco)
 
+ingress_add_test(clutter sim sim DEPENDS ingress::sim)
 ingress_add_test(depth_renderer sim sim DEPENDS ingress::sim)
 ingress_add_test(xtion sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(hokuyo sensors_sim sim DEPENDS ingress::sensors_sim)

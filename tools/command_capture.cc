@@ -22,6 +22,7 @@
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/xtion.h"
+#include "sim/clutter.h"
 #include "sim/depth_renderer.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
@@ -38,6 +39,7 @@ struct CaptureArgs {
   std::string sensors = "both";
   std::uint64_t seed = 1;
   double jitter = 0;
+  int clutter = 0;
   bool right_hand_drive = false;
   bool figures = false;
 };
@@ -124,6 +126,10 @@ int Run(const CaptureArgs& args) {
   models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
   truth.world_x = scene.placement.x, truth.world_y = scene.placement.y;
   truth.world_yaw = scene.placement.yaw;
+  auto clutter =
+      sim::PlaceClutter({.count = args.clutter}, truth, scene.placement, args.seed * 1000 + 999);
+  if (!clutter.ok()) return Fail(clutter.error());
+  scene.clutter = clutter.value();
 
   namespace fs = std::filesystem;
   const fs::path out(args.out);
@@ -221,6 +227,11 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
   command->add_option("--seed", args->seed, "seed of every random draw")->capture_default_str();
   command->add_option("--jitter", args->jitter, "vehicle dimension jitter fraction")
       ->check(CLI::Range(0.0, models::kMaxJitterFraction))
+      ->capture_default_str();
+  command
+      ->add_option("--clutter", args->clutter,
+                   "random boxes, barrels, walls, people and vehicle-sized blocks around it")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   command->add_flag("--rhd", args->right_hand_drive, "right-hand drive");
   command->add_flag("--figures", args->figures,
