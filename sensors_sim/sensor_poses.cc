@@ -1,42 +1,43 @@
 #include "sensors_sim/sensor_poses.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <random>
 
 namespace ingress::sensors_sim {
 
-std::string_view ViewName(ViewPreset view) {
-  switch (view) {
-    case ViewPreset::kPassengerMid:
-      return "PassengerMid";
-    case ViewPreset::kPassengerRear:
-      return "PassengerRear";
-    case ViewPreset::kDriverSteering:
-      return "DriverSteering";
-    case ViewPreset::kPassengerSteering:
-      return "PassengerSteering";
+namespace {
+
+struct ViewNames {
+  ViewPreset view;
+  std::string_view name;
+  std::string_view short_name;
+};
+constexpr ViewNames kViewNames[] = {
+    {ViewPreset::kPassengerMid, "PassengerMid", "PM"},
+    {ViewPreset::kPassengerRear, "PassengerRear", "PR"},
+    {ViewPreset::kDriverSteering, "DriverSteering", "DS"},
+    {ViewPreset::kPassengerSteering, "PassengerSteering", "PS"},
+};
+
+const ViewNames& NamesOf(ViewPreset view) {
+  for (const ViewNames& names : kViewNames) {
+    if (names.view == view) return names;
   }
-  return "";
+  assert(false && "every preset has names");
+  return kViewNames[0];
 }
 
-std::string_view ViewShortName(ViewPreset view) {
-  switch (view) {
-    case ViewPreset::kPassengerMid:
-      return "PM";
-    case ViewPreset::kPassengerRear:
-      return "PR";
-    case ViewPreset::kDriverSteering:
-      return "DS";
-    case ViewPreset::kPassengerSteering:
-      return "PS";
-  }
-  return "";
-}
+}  // namespace
+
+std::string_view ViewName(ViewPreset view) { return NamesOf(view).name; }
+
+std::string_view ViewShortName(ViewPreset view) { return NamesOf(view).short_name; }
 
 std::optional<ViewPreset> ParseView(std::string_view name) {
-  for (ViewPreset view : kAllViews) {
-    if (name == ViewName(view) || name == ViewShortName(view)) return view;
+  for (const ViewNames& names : kViewNames) {
+    if (name == names.name || name == names.short_name) return names.view;
   }
   return std::nullopt;
 }

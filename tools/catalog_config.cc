@@ -1,5 +1,7 @@
 #include "tools/catalog_config.h"
 
+#include "models/spec_jitter.h"
+
 namespace ingress::tools {
 
 void ApplyCatalogBounds(const models::DimensionBounds& bounds, perception::Config& config) {
@@ -11,6 +13,24 @@ void ApplyCatalogBounds(const models::DimensionBounds& bounds, perception::Confi
   config.vehicle.aspect_max = bounds.aspect.max;
   config.wheel.radius_min = bounds.wheel_radius.min;
   config.wheel.radius_max = bounds.wheel_radius.max;
+}
+
+Result<models::VehicleSpec> ResolveVehicleSpec(const std::string& name_or_file,
+                                               const std::string& catalog_directory,
+                                               bool right_hand_drive, double jitter,
+                                               std::uint64_t seed) {
+  const bool is_file =
+      name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml");
+  auto entry = [&]() -> Result<models::CatalogEntry> {
+    if (is_file) return models::LoadVehicleFile(name_or_file);
+    auto catalog = models::LoadCatalog(catalog_directory);
+    if (!catalog.ok()) return catalog.error();
+    return models::FindVehicle(catalog.value(), name_or_file);
+  }();
+  if (!entry.ok()) return entry.error();
+  models::VehicleSpec spec = entry.value().spec;
+  if (right_hand_drive) spec.drive = models::DriveSide::kRight;
+  return models::JitterSpec(spec, jitter, seed);
 }
 
 Result<perception::Config> CatalogDefaultConfig() {

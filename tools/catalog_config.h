@@ -4,6 +4,9 @@
 #ifndef INGRESS_TOOLS_CATALOG_CONFIG_H_
 #define INGRESS_TOOLS_CATALOG_CONFIG_H_
 
+#include <cstdint>
+#include <string>
+
 #include "core/result.h"
 #include "models/catalog.h"
 #include "perception/config.h"
@@ -14,6 +17,14 @@ namespace ingress::tools {
 // bounds from `bounds`. The floor-height slice keeps the paper's [0.15, 0.40] m, which contains
 // every catalog floor (tested), because most catalog floor heights are estimates.
 void ApplyCatalogBounds(const models::DimensionBounds& bounds, perception::Config& config);
+
+// The vehicle a command names: a catalog name, or a path to a vehicle .yaml file (anything with a
+// '/' or ending in .yaml), with right-hand drive forced when asked and jittered by `jitter` with
+// `seed` (models::JitterSpec).
+Result<models::VehicleSpec> ResolveVehicleSpec(const std::string& name_or_file,
+                                               const std::string& catalog_directory,
+                                               bool right_hand_drive, double jitter,
+                                               std::uint64_t seed);
 
 // perception::Config{} with the bounds of the default catalog applied.
 Result<perception::Config> CatalogDefaultConfig();

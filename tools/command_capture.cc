@@ -24,6 +24,7 @@
 #include "sensors_sim/xtion.h"
 #include "sim/clutter.h"
 #include "sim/depth_renderer.h"
+#include "tools/catalog_config.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -99,11 +100,6 @@ int Fail(const Error& error) {
 }
 
 int Run(const CaptureArgs& args) {
-  auto catalog = models::LoadCatalog(args.catalog);
-  if (!catalog.ok()) return Fail(catalog.error());
-  auto entry = args.vehicle.ends_with(".yaml") ? models::LoadVehicleFile(args.vehicle)
-                                               : models::FindVehicle(catalog.value(), args.vehicle);
-  if (!entry.ok()) return Fail(entry.error());
   std::vector<sensors_sim::ViewPreset> views;
   for (const std::string& name : args.views) {
     if (name == "all") {
@@ -116,9 +112,8 @@ int Run(const CaptureArgs& args) {
       return kExitUsage;
     }
   }
-  models::VehicleSpec spec = entry.value().spec;
-  if (args.right_hand_drive) spec.drive = models::DriveSide::kRight;
-  auto jittered = models::JitterSpec(spec, args.jitter, args.seed);
+  auto jittered =
+      ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive, args.jitter, args.seed);
   if (!jittered.ok()) return Fail(jittered.error());
 
   sim::SceneDescription scene;

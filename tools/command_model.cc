@@ -12,6 +12,7 @@
 #include "models/urdf.h"
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
+#include "tools/catalog_config.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -30,25 +31,9 @@ struct ModelArgs {
   bool figure = false;
 };
 
-// A catalog name, or a path to a vehicle file.
-Result<models::CatalogEntry> LoadNamed(const ModelArgs& args) {
-  if (args.vehicle.find('/') != std::string::npos || args.vehicle.ends_with(".yaml")) {
-    return models::LoadVehicleFile(args.vehicle);
-  }
-  auto catalog = models::LoadCatalog(args.catalog);
-  if (!catalog.ok()) return catalog.error();
-  return models::FindVehicle(catalog.value(), args.vehicle);
-}
-
 int Run(const ModelArgs& args) {
-  auto entry = LoadNamed(args);
-  if (!entry.ok()) {
-    PrintError(entry.error().Message());
-    return kExitFailure;
-  }
-  models::VehicleSpec spec = entry.value().spec;
-  if (args.right_hand_drive) spec.drive = models::DriveSide::kRight;
-  auto jittered = models::JitterSpec(spec, args.jitter, args.seed);
+  auto jittered =
+      ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive, args.jitter, args.seed);
   if (!jittered.ok()) {
     PrintError(jittered.error().Message());
     return kExitFailure;
