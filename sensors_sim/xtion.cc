@@ -6,7 +6,8 @@
 #include <limits>
 #include <numbers>
 #include <random>
-#include <thread>
+
+#include "core/parallel.h"
 
 namespace ingress::sensors_sim {
 namespace {
@@ -25,18 +26,6 @@ constexpr double kLateralBase = 0.8, kLateralSlope = 0.035;
 // Row seeds: the frame seed times a stride larger than any row count, plus the
 // row.
 constexpr std::uint64_t kRowSeedStride = 1'000'003;
-
-// Runs fn(row_begin, row_end) over [0, rows) in as many contiguous slices as
-// there are cores.
-void ForEachRowRange(int rows, const std::function<void(int, int)>& fn) {
-  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) {
-    workers.emplace_back(fn, rows * t / threads, rows * (t + 1) / threads);
-  }
-  fn(0, rows / threads);
-  for (std::thread& worker : workers) worker.join();
-}
 
 struct Image {
   int width, height;
@@ -65,7 +54,7 @@ std::vector<double> IncidenceAngles(const Image& im, const std::vector<float>& d
     if (std::isnan(zn)) return kMissing;
     return std::abs(zn - z) < kSurfaceJump * z ? kSame : kJump;
   };
-  ForEachRowRange(im.height, [&](int row_begin, int row_end) {
+  ParallelForRanges(im.height, [&](int row_begin, int row_end) {
     for (int r = row_begin; r < row_end; ++r) {
       for (int c = 0; c < im.width; ++c) {
         const float z = depth[im.Index(c, r)];
@@ -146,7 +135,7 @@ pcl::PointCloud<pcl::PointXYZ> ToCloud(const Image& im, const std::vector<float>
                                        const Eigen::Isometry3d& world_from_sensor) {
   pcl::PointCloud<pcl::PointXYZ> cloud(im.width, im.height, pcl::PointXYZ(kNaN, kNaN, kNaN));
   const Eigen::Matrix3d body_from_optical = sim::BodyFromOptical();
-  ForEachRowRange(im.height, [&](int row_begin, int row_end) {
+  ParallelForRanges(im.height, [&](int row_begin, int row_end) {
     for (int r = row_begin; r < row_end; ++r) {
       for (int c = 0; c < im.width; ++c) {
         const float z = depth[im.Index(c, r)];
@@ -201,7 +190,7 @@ XtionFrame XtionSimulator::Apply(const sim::DepthImage& ideal,
   std::vector<float> depth(in_range.size(), kNaN);
   std::vector<models::PartLabel> labels(in_range.size(), models::PartLabel::kNone);
   const double fb = im.focal * cfg.baseline;
-  ForEachRowRange(im.height, [&](int row_begin, int row_end) {
+  ParallelForRanges(im.height, [&](int row_begin, int row_end) {
     std::normal_distribution<double> unit_normal(0.0, 1.0);
     for (int r = row_begin; r < row_end; ++r) {
       std::mt19937_64 rng(seed * kRowSeedStride + static_cast<std::uint64_t>(r));

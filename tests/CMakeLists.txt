@@ -37,10 +37,13 @@ ingress_add_test(depth_renderer sim sim DEPENDS ingress::sim)
 ingress_add_test(xtion sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(hokuyo sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
+ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
+ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
 
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)
+ingress_add_test(progress_bar tools unit DEPENDS ingress_cli)
 
 # perception installs alone and a separate project finds it with find_package(ingress).
 add_test(NAME package/find_package_perception

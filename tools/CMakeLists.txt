@@ -10,6 +10,7 @@ add_library(ingress_cli STATIC
   command_model.cc
   command_vehicles.cc
   config_options.cc
+  progress_bar.cc
   vehicle_figure.cc)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models ingress::sensors_sim

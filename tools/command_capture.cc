@@ -1,6 +1,7 @@
 // ingress capture: simulated sensor clouds of a vehicle into a scene folder (DESIGN.md, Files on
 // disk): truth.json, world.xml, vehicle.urdf, and per view clouds/VIEW_SENSOR.pcd with the ideal
-// cloud, per-point labels (PointXYZL) and the head pose the robot would report.
+// cloud, per-point labels (PointXYZL) and the head pose the robot would report; with --walkaround
+// also the fused walkaround model clouds/walkaround.pcd (world frame) and its trajectory.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "perception/png_image.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/sensor_poses.h"
+#include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 #include "sim/clutter.h"
 #include "sim/depth_renderer.h"
@@ -28,6 +30,7 @@
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
+#include "tools/progress_bar.h"
 
 namespace ingress::tools {
 namespace {
@@ -43,6 +46,8 @@ struct CaptureArgs {
   int clutter = 0;
   bool right_hand_drive = false;
   bool figures = false;
+  bool walkaround = false;
+  int walkaround_frames = sensors_sim::WalkaroundConfig{}.frames;
 };
 
 template <typename PointT>
@@ -94,6 +99,23 @@ Status WriteSweepFigure(const pcl::PointCloud<pcl::PointXYZI>& cloud,
   return perception::WriteHeightmapFigure(built.value().heightmap, path, 1.0);
 }
 
+nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const sensors_sim::WalkaroundFrame& f : model.frames) {
+    frames.push_back({{"true_pose", PoseJson(f.true_pose)},
+                      {"odometry_pose", PoseJson(f.odometry_pose)},
+                      {"tracked_pose", PoseJson(f.tracked_pose)},
+                      {"tracked", f.tracked},
+                      {"inlier_fraction", f.inlier_fraction},
+                      {"rms_error", f.rms_error}});
+  }
+  const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(model.frames);
+  return {{"frame", "world"},
+          {"points", model.cloud.size()},
+          {"final_drift_m", {{"odometry", drift.odometry}, {"tracked", drift.tracked}}},
+          {"frames", frames}};
+}
+
 int Fail(const Error& error) {
   PrintError(error.Message());
   return kExitFailure;
@@ -102,13 +124,14 @@ int Fail(const Error& error) {
 int Run(const CaptureArgs& args) {
   std::vector<sensors_sim::ViewPreset> views;
   for (const std::string& name : args.views) {
+    if (name == "none") continue;
     if (name == "all") {
       views.assign(std::begin(sensors_sim::kAllViews), std::end(sensors_sim::kAllViews));
     } else if (auto view = sensors_sim::ParseView(name)) {
       views.push_back(*view);
     } else {
       PrintError("--view: unknown view '" + name +
-                 "' (PassengerMid, PassengerRear, DriverSteering, PassengerSteering or all)");
+                 "' (PassengerMid, PassengerRear, DriverSteering, PassengerSteering, all or none)");
       return kExitUsage;
     }
   }
@@ -145,7 +168,7 @@ int Run(const CaptureArgs& args) {
   const bool xtion = args.sensors != "hokuyo", hokuyo = args.sensors != "xtion";
   std::unique_ptr<sim::OffscreenContext> context;
   std::unique_ptr<sim::DepthRenderer> renderer;
-  if (xtion) {
+  if (xtion || args.walkaround) {
     auto made = sim::OffscreenContext::Create(scene.camera_width, scene.camera_height);
     if (!made.ok()) return Fail(made.error());
     context = std::move(made).value();
@@ -200,6 +223,37 @@ int Run(const CaptureArgs& args) {
     }
     std::cout << "captured " << name << "\n";
   }
+  if (args.walkaround) {
+    sensors_sim::WalkaroundConfig config;
+    config.frames = args.walkaround_frames;
+    ProgressBar bar("walkaround", "frames", config.frames);
+    auto model = sensors_sim::CaptureWalkaround(
+        *world.value(), *renderer, sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}}, truth,
+        scene.placement, config, args.seed * 1000 + stream++,
+        [&bar](int done, int) { bar.Update(done); });
+    bar.Finish();
+    if (!model.ok()) return Fail(model.error());
+    std::vector<Status> writes = {
+        perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), model.value().cloud),
+        WriteTextFileAtomically((out / "clouds" / "walkaround.json").string(),
+                                TrajectoryJson(model.value()).dump(2) + "\n")};
+    if (args.figures) {
+      pcl::PointCloud<pcl::PointXYZ> above;
+      for (const auto& p : model.value().cloud) {
+        if (p.z > 0.05f) above.push_back(p);  // ground removed, as in the paper's Fig. 4
+      }
+      auto built = perception::BuildHeightmap(above, perception::HeightmapConfig{});
+      if (!built.ok()) return Fail(built.error());
+      writes.push_back(perception::WriteHeightmapFigure(
+          built.value().heightmap, (out / "figures" / "walkaround_heightmap.png").string(), 1.0));
+    }
+    for (const Status& s : writes) {
+      if (!s.ok()) return Fail(s.error());
+    }
+    const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(model.value().frames);
+    std::cout << "captured walkaround: " << model.value().cloud.size() << " points, final drift "
+              << drift.tracked * 1000 << " mm (odometry " << drift.odometry * 1000 << " mm)\n";
+  }
   return kExitOk;
 }
 
@@ -214,7 +268,7 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
   command
       ->add_option("--view", args->views,
                    "PassengerMid (PM), PassengerRear (PR), DriverSteering (DS), "
-                   "PassengerSteering (PS) or all (repeatable)")
+                   "PassengerSteering (PS), all or none (repeatable)")
       ->capture_default_str();
   command->add_option("--sensor", args->sensors, "xtion, hokuyo or both")
       ->check(CLI::IsMember({"xtion", "hokuyo", "both"}))
@@ -231,6 +285,11 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
   command->add_flag("--rhd", args->right_hand_drive, "right-hand drive");
   command->add_flag("--figures", args->figures,
                     "also write figures/VIEW_xtion_depth.png and VIEW_hokuyo_sweep.png");
+  command->add_flag("--walkaround", args->walkaround,
+                    "also fuse a walkaround of Xtion frames into clouds/walkaround.pcd");
+  command->add_option("--frames", args->walkaround_frames, "frames of the walkaround")
+      ->check(CLI::Range(2, 2000))
+      ->capture_default_str();
   command->add_option("--catalog", args->catalog, "catalog folder")->capture_default_str();
   command->callback([args, &exit_code] { exit_code = Run(*args); });
 }

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "models/vehicle_truth.h"
@@ -222,6 +223,30 @@ TEST(IngressCliTest, CaptureWritesCloudsPclToolsRead) {
   run = Ingress("capture golf_cart --out " + out + " --view Roof");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("unknown view 'Roof'"), std::string::npos) << run.err;
+}
+
+// A short walkaround: the fused model PCL's tools read, its trajectory with the drift, the figure,
+// and the progress reported on stderr.
+TEST(IngressCliTest, CaptureWalkaroundWritesTheFusedModelAndTrajectory) {
+  TempDir dir;
+  const std::string out = dir.File("scene");
+  CommandRun run =
+      Ingress("capture golf_cart --out " + out + " --view none --walkaround --frames 6 --figures");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("6/6 frames"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/clouds/PassengerMid_xtion.pcd"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/figures/walkaround_heightmap.png"));
+  const std::string ascii = dir.File("ascii.pcd");
+  const std::string command = "pcl_convert_pcd_ascii_binary " + out + "/clouds/walkaround.pcd " +
+                              ascii + " 0 >" + dir.File("log") + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << testing::ReadFile(dir.File("log"));
+  auto model = perception::ReadPcdXyz(ascii);
+  ASSERT_TRUE(model.ok()) << model.error().Message();
+  EXPECT_GT(model.value().cloud.size(), 1000u);
+  const auto trajectory = nlohmann::json::parse(testing::ReadFile(out + "/clouds/walkaround.json"));
+  EXPECT_EQ(trajectory["frames"].size(), 6u);
+  EXPECT_EQ(trajectory["points"].get<std::size_t>(), model.value().cloud.size());
+  EXPECT_TRUE(trajectory["final_drift_m"].contains("tracked"));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The simulated sensors at the paper's settings, on the golf cart:
+// The simulated sensors at the paper's settings, on the golf cart, and its walkaround model:
 //   tools/run bench --benchmark_filter=Xtion
 #include <benchmark/benchmark.h>
 
@@ -6,7 +6,9 @@
 
 #include "models/catalog.h"
 #include "models/vehicle_geometry.h"
+#include "models/vehicle_truth.h"
 #include "sensors_sim/hokuyo.h"
+#include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 #include "sim/depth_renderer.h"
 
@@ -79,3 +81,22 @@ void BM_HokuyoSweepAllEffects(benchmark::State& state) {
 BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The walkaround model of the golf cart at the defaults (100 frames: render, Xtion noise, ICP
+// tracking, TSDF fusion, final extraction). Issue 4's target: under 30 s here.
+void BM_Walkaround100Frames(benchmark::State& state) {
+  GolfCartScene& s = Scene();
+  const models::VehicleTruth truth = models::ComputeTruth(s.scene.vehicle.spec);
+  const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+  const sensors_sim::WalkaroundConfig config;
+  std::uint64_t seed = 0;
+  double drift = 0;
+  for (auto _ : state) {
+    auto model = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, truth,
+                                                s.scene.placement, config, seed++);
+    drift = sensors_sim::FinalDrift(model.value().frames).tracked;
+    benchmark::DoNotOptimize(model.value().cloud.points.data());
+  }
+  state.counters["final_drift_mm"] = drift * 1000;
+}
+BENCHMARK(BM_Walkaround100Frames)->Unit(benchmark::kSecond)->Iterations(1);

@@ -1,0 +1,283 @@
+#include "sensors_sim/walkaround.h"
+
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/registration/icp.h>
+#include <pcl/registration/transformation_estimation_point_to_plane_lls.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "sensors_sim/sensor_poses.h"
+
+namespace ingress::sensors_sim {
+namespace {
+
+// Seeds of the frames' Xtion noise: the walkaround's seed times a stride larger than any frame
+// count, plus the frame.
+constexpr std::uint64_t kFrameSeedStride = 1'000'003;
+
+Eigen::Isometry3d WorldFromVehicle(const models::WorldPlacement& placement) {
+  return Eigen::Translation3d(placement.x, placement.y, 0) *
+         Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ());
+}
+
+// The world box the volume spans: the footprint's corners plus the margin, from just under the
+// ground to the vehicle's top plus the headroom.
+VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth& truth,
+                          const models::WorldPlacement& placement, const WalkaroundConfig& config) {
+  const Eigen::Isometry3d world_from_vehicle = WorldFromVehicle(placement);
+  double top = 0;
+  for (const models::Part& part : world.scene().vehicle.parts) {
+    for (const models::Primitive& primitive : part.primitives) {
+      top = std::max(top, models::BoundingBox(primitive).max().z());
+    }
+  }
+  Eigen::AlignedBox3d box;
+  const double hl = truth.footprint.length / 2, hw = truth.footprint.width / 2;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      const Eigen::Vector3d corner(truth.footprint.x + sx * hl, truth.footprint.y + sy * hw, 0);
+      box.extend(world_from_vehicle * corner);
+    }
+  }
+  VolumeBounds bounds;
+  bounds.min = box.min() - Eigen::Vector3d(config.volume_margin, config.volume_margin, 0);
+  bounds.max = box.max() + Eigen::Vector3d(config.volume_margin, config.volume_margin, 0);
+  bounds.min.z() = -config.tsdf.truncation;  // the ground's back side
+  bounds.max.z() = top + config.volume_headroom;
+  return bounds;
+}
+
+// The frame's points up to `max_depth`, thinned to one per voxel: ICP's source.
+pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::PointXYZ>& frame,
+                                                    double max_depth, double voxel) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : frame) {
+    if (std::isfinite(p.x) && p.x <= max_depth) finite->push_back(p);
+  }
+  pcl::PointCloud<pcl::PointXYZ> thinned;
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud(finite);
+  grid.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
+  grid.filter(thinned);
+  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
+  out->reserve(thinned.size());
+  for (const auto& p : thinned) {
+    pcl::PointNormal q;
+    q.getVector3fMap() = p.getVector3fMap();
+    q.getNormalVector3fMap() = Eigen::Vector3f::Zero();  // point-to-plane uses the target's
+    q.curvature = 0;
+    out->push_back(q);
+  }
+  return out;
+}
+
+struct IcpOutcome {
+  Eigen::Isometry3d pose;
+  bool tracked = false;
+  double inlier_fraction = 0;
+  double rms_error = 0;
+};
+
+// Aligns the thinned frame (sensor body frame) to the fused surface (world frame), starting from
+// `guess`, by PCL's point-to-plane ICP.
+IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                      const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
+                      const Eigen::Isometry3d& guess, const WalkaroundConfig& config) {
+  IcpOutcome outcome{guess};
+  if (source->empty() || target->size() < 3) return outcome;
+  pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
+  icp.setTransformationEstimation(
+      pcl::make_shared<pcl::registration::TransformationEstimationPointToPlaneLLS<
+          pcl::PointNormal, pcl::PointNormal>>());
+  icp.setInputSource(source);
+  icp.setInputTarget(target);
+  icp.setMaxCorrespondenceDistance(config.icp_max_correspondence);
+  icp.setMaximumIterations(config.icp_max_iterations);
+  icp.setTransformationEpsilon(config.icp_transformation_epsilon);
+  pcl::PointCloud<pcl::PointNormal> aligned;
+  icp.align(aligned, guess.matrix().cast<float>());
+  if (!icp.hasConverged()) return outcome;
+
+  const Eigen::Isometry3d pose(icp.getFinalTransformation().cast<double>());
+  // Inliers: frame points whose nearest surface point lies within the correspondence distance.
+  const auto tree = icp.getSearchMethodTarget();
+  std::vector<int> index(1);
+  std::vector<float> squared(1);
+  std::size_t inliers = 0;
+  double sum = 0;
+  const double limit = config.icp_max_correspondence * config.icp_max_correspondence;
+  for (const auto& p : aligned) {
+    if (tree->nearestKSearch(p, 1, index, squared) == 1 && squared[0] <= limit) {
+      ++inliers;
+      sum += squared[0];
+    }
+  }
+  outcome.inlier_fraction = static_cast<double>(inliers) / static_cast<double>(aligned.size());
+  outcome.rms_error = inliers > 0 ? std::sqrt(sum / static_cast<double>(inliers)) : 0;
+  if (outcome.inlier_fraction >= config.icp_min_inlier_fraction) {
+    outcome.pose = pose;
+    outcome.tracked = true;
+  }
+  return outcome;
+}
+
+pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float min_weight,
+                                                double voxel) {
+  const pcl::PointCloud<pcl::PointNormal> surface = volume.ExtractSurface(min_weight);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points(new pcl::PointCloud<pcl::PointXYZ>);
+  points->reserve(surface.size());
+  for (const auto& p : surface) points->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  pcl::PointCloud<pcl::PointXYZ> out;
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud(points);
+  grid.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
+  grid.filter(out);
+  out.sensor_origin_.setZero();
+  out.sensor_orientation_.setIdentity();
+  return out;
+}
+
+}  // namespace
+
+std::vector<Eigen::Isometry3d> WalkaroundPath(const models::VehicleTruth& truth,
+                                              const models::WorldPlacement& placement,
+                                              const WalkaroundConfig& config) {
+  // The loop is the footprint rectangle grown by the clearance: four sides joined by quarter
+  // circles about the corners, walked counter-clockwise at equal steps of arc length.
+  const double hl = truth.footprint.length / 2, hw = truth.footprint.width / 2;
+  const double c = config.clearance, quarter = std::numbers::pi / 2 * c;
+  struct Piece {
+    double length;
+    Eigen::Vector2d origin;     // a side's start, or an arc's centre
+    Eigen::Vector2d direction;  // a side's unit direction; zero for an arc
+    double angle;               // an arc's start angle
+  };
+  const Eigen::Vector2d arc = Eigen::Vector2d::Zero();
+  const Piece pieces[] = {
+      {2 * hl, {-hl, -hw - c}, {1, 0}, 0}, {quarter, {hl, -hw}, arc, -std::numbers::pi / 2},
+      {2 * hw, {hl + c, -hw}, {0, 1}, 0},  {quarter, {hl, hw}, arc, 0},
+      {2 * hl, {hl, hw + c}, {-1, 0}, 0},  {quarter, {-hl, hw}, arc, std::numbers::pi / 2},
+      {2 * hw, {-hl - c, hw}, {0, -1}, 0}, {quarter, {-hl, -hw}, arc, std::numbers::pi},
+  };
+  double perimeter = 0;
+  for (const Piece& piece : pieces) perimeter += piece.length;
+  auto point_at = [&](double s) {
+    s = std::fmod(s, perimeter);
+    for (const Piece& piece : pieces) {
+      if (s <= piece.length) {
+        if (piece.direction != arc) return Eigen::Vector2d(piece.origin + s * piece.direction);
+        const double angle = piece.angle + s / c;
+        return Eigen::Vector2d(piece.origin +
+                               c * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      }
+      s -= piece.length;
+    }
+    return Eigen::Vector2d(pieces[0].origin);
+  };
+  // Start beside the passenger door: the middle of the right side (left-hand drive) or the left.
+  const bool left_hand_drive = truth.drive == models::DriveSide::kLeft;
+  const double start = left_hand_drive ? hl : hl + perimeter / 2;
+
+  const Eigen::Isometry3d world_from_vehicle = WorldFromVehicle(placement);
+  const Eigen::Vector2d centre(truth.footprint.x, truth.footprint.y);
+  const double reach = std::max(hl - hw, 0.0);  // the centreline the camera looks at
+  std::vector<Eigen::Isometry3d> path;
+  for (int k = 0; k < config.frames; ++k) {
+    const double phase = 2 * std::numbers::pi * k / config.frames;
+    const Eigen::Vector2d ground = centre + point_at(start + perimeter * k / config.frames);
+    const Eigen::Vector3d eye(ground.x(), ground.y(),
+                              config.height + config.height_wobble * std::sin(2 * phase));
+    const Eigen::Vector3d target(centre.x() + std::clamp(ground.x() - centre.x(), -reach, reach),
+                                 centre.y(), config.target_height);
+    path.push_back(LookAt(world_from_vehicle * eye, world_from_vehicle * target));
+  }
+  return path;
+}
+
+std::vector<Eigen::Isometry3d> DriftingOdometry(const std::vector<Eigen::Isometry3d>& path,
+                                                const WalkaroundConfig& config,
+                                                std::uint64_t seed) {
+  std::vector<Eigen::Isometry3d> odometry;
+  if (path.empty()) return odometry;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  odometry.push_back(path.front());
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Isometry3d step = path[k - 1].inverse() * path[k];
+    const double length = step.translation().norm();
+    Eigen::Vector3d translation = step.translation() * (1 + config.odometry_scale_bias);
+    for (int axis = 0; axis < 3; ++axis) {
+      translation[axis] += config.odometry_translation_sigma * length * unit(rng);
+    }
+    Eigen::Vector3d rotation_error;
+    for (int axis = 0; axis < 3; ++axis) {
+      rotation_error[axis] = config.odometry_rotation_sigma * unit(rng);
+    }
+    Eigen::Isometry3d noisy = Eigen::Isometry3d::Identity();
+    const double angle = rotation_error.norm();
+    noisy.linear() = step.linear();
+    if (angle > 0) {
+      noisy.linear() *= Eigen::AngleAxisd(angle, rotation_error / angle).toRotationMatrix();
+    }
+    noisy.translation() = translation;
+    odometry.push_back(odometry.back() * noisy);
+  }
+  return odometry;
+}
+
+WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames) {
+  if (frames.empty()) return {};
+  const WalkaroundFrame& last = frames.back();
+  return {(last.odometry_pose.translation() - last.true_pose.translation()).norm(),
+          (last.tracked_pose.translation() - last.true_pose.translation()).norm()};
+}
+
+Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
+                                          const XtionSimulator& xtion,
+                                          const models::VehicleTruth& truth,
+                                          const models::WorldPlacement& placement,
+                                          const WalkaroundConfig& config, std::uint64_t seed,
+                                          const std::function<void(int, int)>& progress) {
+  if (config.frames < 2) return Error{"walkaround", "needs at least 2 frames"};
+  auto volume = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
+  if (!volume.ok()) return volume.error();
+  const std::vector<Eigen::Isometry3d> path = WalkaroundPath(truth, placement, config);
+  const std::vector<Eigen::Isometry3d> odometry = DriftingOdometry(path, config, seed);
+
+  WalkaroundModel model;
+  for (int k = 0; k < config.frames; ++k) {
+    auto frame = xtion.Capture(world, renderer, path[k], seed * kFrameSeedStride + k);
+    if (!frame.ok()) return frame.error();
+    WalkaroundFrame record;
+    record.true_pose = path[k];
+    record.odometry_pose = odometry[k];
+    if (k == 0) {
+      record.tracked_pose = path[0];  // the anchor: the world frame is where the scan began
+      record.tracked = true;
+      record.inlier_fraction = 1;
+    } else {
+      const Eigen::Isometry3d guess =
+          model.frames.back().tracked_pose * (odometry[k - 1].inverse() * odometry[k]);
+      const pcl::PointCloud<pcl::PointNormal>::Ptr surface(
+          new pcl::PointCloud<pcl::PointNormal>(volume.value().ExtractSurface(1)));
+      const IcpOutcome outcome = TrackFrame(
+          ThinnedFrame(frame.value().cloud, config.icp_max_depth, config.icp_source_voxel), surface,
+          guess, config);
+      record.tracked_pose = outcome.pose;
+      record.tracked = outcome.tracked;
+      record.inlier_fraction = outcome.inlier_fraction;
+      record.rms_error = outcome.rms_error;
+    }
+    volume.value().Integrate(DepthFromOrganizedCloud(frame.value().cloud), renderer.camera(),
+                             record.tracked_pose);
+    model.frames.push_back(record);
+    if (progress) progress(k + 1, config.frames);
+  }
+  model.cloud = VoxelizedSurface(volume.value(), config.output_min_weight, config.output_voxel);
+  return model;
+}
+
+}  // namespace ingress::sensors_sim

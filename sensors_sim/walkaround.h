@@ -1,0 +1,104 @@
+// The walkaround model: the paper's KinFu scan (Section II, Fig. 3), a minute-long handheld Xtion
+// sweep around the vehicle fused into one cloud. Here: a loop around the vehicle at eye height,
+// Xtion frames along it, odometry with drift as each frame's first guess, frame-to-model ICP
+// tracking against the surface fused so far, TSDF fusion at the tracked pose, and the final
+// surface voxelized at 0.025 m (paper, Section II).
+#ifndef INGRESS_SENSORS_SIM_WALKAROUND_H_
+#define INGRESS_SENSORS_SIM_WALKAROUND_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/result.h"
+#include "models/mjcf.h"
+#include "models/vehicle_truth.h"
+#include "sensors_sim/tsdf_volume.h"
+#include "sensors_sim/xtion.h"
+#include "sim/depth_renderer.h"
+#include "sim/sim_world.h"
+
+namespace ingress::sensors_sim {
+
+struct WalkaroundConfig {
+  // The path: one loop at `clearance` from the footprint rectangle, the camera at `height` (a
+  // person holding the Xtion at eye level; the paper's scan was handheld) bobbing by
+  // `height_wobble` twice per loop, looking at the nearest point of the vehicle's centreline
+  // (kept half a width inside the ends) at `target_height`.
+  int frames = 100;
+  double clearance = 1.2;       // m from the footprint's sides to the path (ours: inside 0.75-4 m)
+  double height = 1.6;          // m
+  double height_wobble = 0.05;  // m
+  double target_height = 0.5;   // m
+  // Odometry (a visual-inertial or leg-odometry guess): each step's motion is scaled by
+  // 1 + scale_bias and perturbed by Gaussian noise; the errors accumulate, so the guess drifts.
+  double odometry_scale_bias = 0.03;        // ours: a few per cent, typical of leg odometry
+  double odometry_translation_sigma = 0.1;  // fraction of the step's length
+  double odometry_rotation_sigma = 0.005;   // rad per step, on each axis
+  // Frame-to-model ICP, point to plane (Newcombe et al. 2011, Section 3.5; here PCL's).
+  // The frame is cut at icp_max_depth and thinned to one point per icp_source_voxel. The cut is
+  // what keeps tracking accurate: axial noise grows with the square of range (Nguyen et al.
+  // 2012: 10 mm at 2.5 m, 26 mm at 4 m), and with the far points the pose error doubled here.
+  double icp_max_depth = 2.5;            // m (ours, measured on the golf cart walkaround)
+  double icp_source_voxel = 0.04;        // m
+  double icp_max_correspondence = 0.08;  // m
+  int icp_max_iterations = 30;
+  double icp_transformation_epsilon = 1e-6;  // PCL's stop test on the squared change
+  double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands
+  // Fusion and output.
+  TsdfConfig tsdf;
+  double volume_margin = 0.8;    // m of ground kept around the footprint (the paper's model has it)
+  double volume_headroom = 0.2;  // m above the vehicle's highest part
+  float output_min_weight = 3;   // frames that must agree before a voxel is output (ours)
+  double output_voxel = 0.025;   // m (paper, Section II)
+};
+
+struct WalkaroundFrame {
+  Eigen::Isometry3d true_pose = Eigen::Isometry3d::Identity();      // world from sensor body
+  Eigen::Isometry3d odometry_pose = Eigen::Isometry3d::Identity();  // the drifting guess
+  Eigen::Isometry3d tracked_pose = Eigen::Isometry3d::Identity();   // after ICP
+  bool tracked = false;        // ICP converged with enough inliers (frame 0: the anchor)
+  double inlier_fraction = 0;  // of the thinned frame within the correspondence distance
+  double rms_error = 0;        // m, over those inliers
+};
+
+struct WalkaroundModel {
+  pcl::PointCloud<pcl::PointXYZ> cloud;  // world frame, voxelized at output_voxel
+  std::vector<WalkaroundFrame> frames;
+};
+
+// The true path: `config.frames` poses around the vehicle at equal steps, counter-clockwise seen
+// from above, starting beside the passenger door.
+std::vector<Eigen::Isometry3d> WalkaroundPath(const models::VehicleTruth& truth,
+                                              const models::WorldPlacement& placement,
+                                              const WalkaroundConfig& config);
+
+// The odometry's poses for a true path: frame 0 is exact (the robot knows where it started), each
+// later one is the previous guess composed with the true step, scaled and perturbed.
+std::vector<Eigen::Isometry3d> DriftingOdometry(const std::vector<Eigen::Isometry3d>& path,
+                                                const WalkaroundConfig& config, std::uint64_t seed);
+
+// The translation error of the last frame, in metres, for the odometry and for the tracker.
+struct WalkaroundDrift {
+  double odometry = 0;
+  double tracked = 0;
+};
+WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames);
+
+// Captures the walkaround in `world` and fuses it. The fused volume spans the footprint plus the
+// margin and the vehicle's height plus the headroom (from the world's vehicle). `progress`, when
+// given, is called after each frame with (frames done, frames in all).
+Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
+                                          const XtionSimulator& xtion,
+                                          const models::VehicleTruth& truth,
+                                          const models::WorldPlacement& placement,
+                                          const WalkaroundConfig& config, std::uint64_t seed,
+                                          const std::function<void(int, int)>& progress = nullptr);
+
+}  // namespace ingress::sensors_sim
+
+#endif  // INGRESS_SENSORS_SIM_WALKAROUND_H_

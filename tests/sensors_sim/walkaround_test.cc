@@ -1,0 +1,121 @@
+// The walkaround model of the golf cart against the geometry it was built from: the fused surface
+// lies on the vehicle's primitives, and ICP tracking drifts less than the odometry it starts from.
+#include "sensors_sim/walkaround.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "models/vehicle_geometry.h"
+#include "tests/support/catalog.h"
+#include "tests/support/primitive_distance.h"
+
+namespace ingress::sensors_sim {
+namespace {
+
+double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+TEST(WalkaroundTest, PathCirclesTheVehicleAtTheClearanceLookingAtIt) {
+  const models::VehicleTruth truth = models::ComputeTruth(testing::CatalogSpec("golf_cart"));
+  const models::WorldPlacement placement{1.0, -2.0, 0.7};
+  const WalkaroundConfig config;
+  const auto path = WalkaroundPath(truth, placement, config);
+  ASSERT_EQ(path.size(), static_cast<std::size_t>(config.frames));
+  const Eigen::Isometry3d vehicle_from_world =
+      (Eigen::Translation3d(placement.x, placement.y, 0) *
+       Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()))
+          .inverse();
+  double swept = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Eigen::Vector3d eye = vehicle_from_world * path[k].translation();
+    // The clearance from the footprint rectangle, everywhere.
+    const double hl = truth.footprint.length / 2, hw = truth.footprint.width / 2;
+    const double dx = std::max(std::abs(eye.x()) - hl, 0.0);
+    const double dy = std::max(std::abs(eye.y()) - hw, 0.0);
+    EXPECT_NEAR(std::hypot(dx, dy), config.clearance, 1e-9) << k;
+    EXPECT_NEAR(eye.z(), config.height, config.height_wobble + 1e-9);
+    // Looking at the nearest centreline point at the target height.
+    const Eigen::Vector3d forward = vehicle_from_world.linear() * path[k].linear().col(0);
+    const Eigen::Vector3d target(std::clamp(eye.x(), hw - hl, hl - hw), 0, config.target_height);
+    const Eigen::Vector3d to_target = target - eye;
+    EXPECT_NEAR(forward.dot(to_target.normalized()), 1.0, 1e-9);
+    const Eigen::Vector3d next = vehicle_from_world * path[(k + 1) % path.size()].translation();
+    swept += std::atan2(eye.x() * next.y() - eye.y() * next.x(),
+                        eye.x() * next.x() + eye.y() * next.y());
+  }
+  EXPECT_NEAR(swept, 2 * std::numbers::pi, 1e-9);  // one loop, counter-clockwise
+  // It starts beside the passenger door: the right side of a left-hand-drive vehicle.
+  const Eigen::Vector3d first = vehicle_from_world * path.front().translation();
+  EXPECT_NEAR(first.x(), 0, 1e-9);
+  EXPECT_LT(first.y(), 0);
+}
+
+TEST(WalkaroundTest, OdometryStartsExactAndDriftsWithTheBias) {
+  const models::VehicleTruth truth = models::ComputeTruth(testing::CatalogSpec("golf_cart"));
+  WalkaroundConfig config;
+  const auto path = WalkaroundPath(truth, {}, config);
+  const auto odometry = DriftingOdometry(path, config, 5);
+  ASSERT_EQ(odometry.size(), path.size());
+  EXPECT_TRUE(odometry.front().isApprox(path.front()));
+  EXPECT_GT((odometry.back().translation() - path.back().translation()).norm(), 0.05);
+  EXPECT_TRUE(DriftingOdometry(path, config, 5).back().isApprox(odometry.back()));
+  config.odometry_scale_bias = config.odometry_translation_sigma = 0;
+  config.odometry_rotation_sigma = 0;
+  EXPECT_TRUE(DriftingOdometry(path, config, 5).back().isApprox(path.back(), 1e-9));
+}
+
+TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
+  sim::SceneDescription scene;
+  scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
+  scene.placement = {0.4, -0.3, 0.5};
+  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  auto world = sim::SimWorld::Create(scene);
+  ASSERT_TRUE(world.ok()) << world.error().Message();
+  auto context = sim::OffscreenContext::Create(640, 480);
+  ASSERT_TRUE(context.ok()) << context.error().Message();
+  auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
+  ASSERT_TRUE(renderer.ok()) << renderer.error().Message();
+
+  const WalkaroundConfig config;
+  const XtionSimulator xtion{XtionConfig{}};
+  auto model = CaptureWalkaround(*world.value(), *renderer.value(), xtion, truth, scene.placement,
+                                 config, 3);
+  ASSERT_TRUE(model.ok()) << model.error().Message();
+  ASSERT_EQ(model.value().frames.size(), static_cast<std::size_t>(config.frames));
+
+  const Eigen::Isometry3d vehicle_from_world =
+      (Eigen::Translation3d(scene.placement.x, scene.placement.y, 0) *
+       Eigen::AngleAxisd(scene.placement.yaw, Eigen::Vector3d::UnitZ()))
+          .inverse();
+  std::vector<double> vehicle_distance, ground_height;
+  for (const auto& p : model.value().cloud) {
+    const Eigen::Vector3d v = vehicle_from_world * p.getVector3fMap().cast<double>();
+    if (v.z() > 0.05) {
+      vehicle_distance.push_back(testing::DistanceToVehicle(scene.vehicle, v));
+    } else {
+      ground_height.push_back(std::abs(v.z()));
+    }
+  }
+  ASSERT_GT(vehicle_distance.size(), 5000u);
+  ASSERT_GT(ground_height.size(), 5000u);
+  const double median = Median(vehicle_distance), ground = Median(ground_height);
+  const WalkaroundDrift drift = FinalDrift(model.value().frames);
+  const auto lost = std::count_if(model.value().frames.begin(), model.value().frames.end(),
+                                  [](const WalkaroundFrame& f) { return !f.tracked; });
+  std::cout << "fused points " << model.value().cloud.size() << ", vehicle median " << median * 1000
+            << " mm, ground median " << ground * 1000 << " mm, drift odometry "
+            << drift.odometry * 1000 << " mm, tracked " << drift.tracked * 1000 << " mm, lost "
+            << lost << "\n";
+  EXPECT_LT(median, 0.015);  // issue 4: within 1.5 cm
+  EXPECT_LT(ground, 0.015);
+  EXPECT_LT(drift.tracked, drift.odometry);
+  EXPECT_LE(lost, config.frames / 10);
+}
+
+}  // namespace
+}  // namespace ingress::sensors_sim
