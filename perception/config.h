@@ -30,6 +30,8 @@ struct GroundConfig {
   double max_tilt = 0.2617993877991494;  // rad (15 deg); ground normal vs. +z (ours: a few degrees
                                          // of slope plus head-tilt error)
   int ransac_max_iterations = 1000;      // ours: PCL's SACSegmentation default
+  double min_inlier_fraction = 0.05;     // ours: a ground plane holds at least this share of points
+  double max_extent = 200;               // m; a wider cloud is not a vehicle scene in metres (ours)
 };
 
 // Step 2: the heightmap (paper III-A).
@@ -54,6 +56,11 @@ struct VehicleConfig {
   double frame_width = 0.2;    // m (paper III-A)
   int particles = 200;         // (paper III-A)
   int iterations = 250;        // (paper III-A)
+  // ours: the search scores occupancy on cells this size, OR-pooled from the heightmap, because
+  // the walkaround model is voxelized at 0.025 m (paper II) and leaves most 0.01 m cells empty.
+  double cell_size = 0.03;  // m
+  int angle_bins = 180;     // rotated summed-area tables over [0, 180) deg: 1 deg each (ours)
+  int refine_rounds = 8;    // halvings of the local refinement's steps (ours)
 };
 
 // Step 4: registering a view heightmap to the vehicle heightmap (paper III-B).

@@ -1,0 +1,199 @@
+#include "perception/ground.h"
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace ingress::perception {
+namespace {
+
+constexpr const char* kWhere = "ground";
+
+struct PlaneFit {
+  GroundPlane plane;
+  std::size_t inliers = 0;
+};
+
+// RANSAC for a horizontal plane, then least squares on its inliers. PCL names models by the
+// plane's relation to the axis: SACMODEL_PERPENDICULAR_PLANE is a plane perpendicular to the
+// axis (its normal along it), which is the ground for axis +z; SACMODEL_PARALLEL_PLANE would
+// find walls. An eps angle of 0 would disable the axis test, so max_tilt must be positive
+// (the configuration's range says so).
+std::optional<PlaneFit> FitHorizontalPlane(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
+                                           const GroundConfig& config) {
+  if (cloud->size() < 3) return std::nullopt;
+  pcl::SACSegmentation<pcl::PointXYZ> ransac;  // not random: PCL seeds its sampler with a constant
+  ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  ransac.setMethodType(pcl::SAC_RANSAC);
+  ransac.setAxis(Eigen::Vector3f::UnitZ());
+  ransac.setEpsAngle(config.max_tilt);
+  ransac.setDistanceThreshold(config.ransac_threshold);
+  ransac.setMaxIterations(config.ransac_max_iterations);
+  ransac.setOptimizeCoefficients(false);  // the least-squares refit below does it
+  ransac.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  ransac.segment(inliers, coefficients);
+  if (inliers.indices.size() < 3) return std::nullopt;
+
+  // Least squares: the plane through the inliers' centroid normal to their smallest principal
+  // direction.
+  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
+  Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
+  pcl::computeMeanAndCovarianceMatrix(*cloud, inliers.indices, covariance, centroid);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance.cast<double>());
+  Eigen::Vector3d normal = solver.eigenvectors().col(0);
+  if (normal.z() < 0) normal = -normal;
+  PlaneFit fit;
+  fit.plane.normal = normal;
+  fit.plane.offset = -normal.dot(centroid.head<3>().cast<double>());
+  fit.inliers = inliers.indices.size();
+  return fit;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr FinitePoints(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
+  finite->reserve(cloud.size());
+  for (const auto& p : cloud) {
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
+  }
+  return finite;
+}
+
+void KeepAboveGround(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3d& t,
+                     const GroundConfig& config, const std::optional<Eigen::Vector3d>& sensor,
+                     pcl::PointCloud<pcl::PointXYZ>& out) {
+  const Eigen::Isometry3f tf = t.cast<float>();
+  const float removal = static_cast<float>(config.removal_height);
+  const float range_sq = static_cast<float>(config.view_max_range * config.view_max_range);
+  out.clear();
+  for (const auto& p : points) {
+    const Eigen::Vector3f q = tf * p.getVector3fMap();
+    if (q.z() <= removal) continue;
+    if (sensor && (q - sensor->cast<float>()).squaredNorm() > range_sq) continue;
+    out.push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  }
+  out.width = static_cast<std::uint32_t>(out.size());
+  out.height = 1;
+  out.is_dense = true;
+}
+
+}  // namespace
+
+Eigen::Isometry3d RectifyingTransform(const GroundPlane& plane) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() =
+      Eigen::Quaterniond::FromTwoVectors(plane.normal, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // A point p on the plane has n . p = -d, and the rotation takes n to +z, so its z becomes -d.
+  t.translation() = Eigen::Vector3d(0, 0, plane.offset);
+  return t;
+}
+
+Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                    const GroundConfig& config) {
+  const auto finite = FinitePoints(cloud);
+  if (finite->empty()) {
+    return Error{kWhere, "the cloud has no finite points (" + std::to_string(cloud.size()) +
+                             " points in all)"};
+  }
+  Eigen::Vector4f min, max;
+  pcl::getMinMax3D(*finite, min, max);
+  const double extent = (max - min).head<3>().maxCoeff();
+  if (extent > config.max_extent) {
+    std::ostringstream what;
+    what << "the cloud spans " << extent
+         << " m, more than ground.max_extent = " << config.max_extent
+         << " m; is it in millimetres? (convert it to metres)";
+    return Error{kWhere, what.str()};
+  }
+  const auto fit = FitHorizontalPlane(finite, config);
+  const double share =
+      fit ? static_cast<double>(fit->inliers) / static_cast<double>(finite->size()) : 0.0;
+  if (!fit || share < config.min_inlier_fraction) {
+    std::ostringstream what;
+    what << "no horizontal ground plane: the best plane within "
+         << config.max_tilt * 180 / std::numbers::pi << " deg of level holds " << share * 100
+         << " % of " << finite->size()
+         << " points (ground.min_inlier_fraction = " << config.min_inlier_fraction * 100 << " %)";
+    return Error{kWhere, what.str()};
+  }
+  std::size_t above = 0, below = 0;
+  for (const auto& p : *finite) {
+    const double d = fit->plane.Distance(p.getVector3fMap().cast<double>());
+    if (d > config.removal_height) ++above;
+    if (d < -config.removal_height) ++below;
+  }
+  if (below > above) {
+    std::ostringstream what;
+    what << "the cloud looks upside down: " << below << " points lie under the ground plane and "
+         << above << " above it (+z must point up)";
+    return Error{kWhere, what.str()};
+  }
+  RectifiedCloud out;
+  out.plane = fit->plane;
+  out.ground_inliers = fit->inliers;
+  out.input_points = finite->size();
+  out.rectified_from_input = RectifyingTransform(fit->plane);
+  KeepAboveGround(*finite, out.rectified_from_input, config, std::nullopt, out.above_ground);
+  return out;
+}
+
+Eigen::Isometry3d RoughRectification(const HeadReport& head) {
+  // Pitch about body y, then a roll about body x chosen so that body +y rises by sin(roll).
+  const double cos_pitch = std::cos(head.pitch);
+  const double roll =
+      cos_pitch > 1e-9 ? std::asin(std::clamp(std::sin(head.roll) / cos_pitch, -1.0, 1.0)) : 0.0;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = (Eigen::AngleAxisd(head.pitch, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(0, 0, head.height);
+  return t;
+}
+
+Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                   const HeadReport& head, const GroundConfig& config) {
+  if (!std::isfinite(head.height) || !std::isfinite(head.pitch) || !std::isfinite(head.roll)) {
+    return Error{kWhere, "the head report is not finite"};
+  }
+  const auto finite = FinitePoints(cloud);
+  if (finite->empty()) {
+    return Error{kWhere, "the view has no finite points (" + std::to_string(cloud.size()) +
+                             " points in all)"};
+  }
+  const Eigen::Isometry3d rough = RoughRectification(head);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr rough_ground(new pcl::PointCloud<pcl::PointXYZ>);
+  const Eigen::Isometry3f rough_f = rough.cast<float>();
+  for (const auto& p : *finite) {
+    const Eigen::Vector3f q = rough_f * p.getVector3fMap();
+    if (std::abs(q.z()) <= config.rough_band)
+      rough_ground->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  }
+  RectifiedCloud out;
+  out.input_points = finite->size();
+  out.rectified_from_input = rough;
+  out.ransac_used = false;
+  if (const auto fit = FitHorizontalPlane(rough_ground, config)) {
+    out.rectified_from_input = RectifyingTransform(fit->plane) * rough;
+    out.ground_inliers = fit->inliers;
+    out.ransac_used = true;
+  }
+  // The plane in the input frame: z = 0 of the rectified frame pulled back.
+  const Eigen::Isometry3d input_from_rectified = out.rectified_from_input.inverse();
+  out.plane.normal = input_from_rectified.linear() * Eigen::Vector3d::UnitZ();
+  out.plane.offset = -out.plane.normal.dot(input_from_rectified.translation());
+  KeepAboveGround(*finite, out.rectified_from_input, config, out.rectified_from_input.translation(),
+                  out.above_ground);
+  return out;
+}
+
+}  // namespace ingress::perception

@@ -1,0 +1,72 @@
+// Ground plane and rectification (DESIGN.md step 1; paper III-A for a scene, III-B for a view).
+//
+// A scene cloud (the walkaround model, or any cloud of a vehicle on flat ground with +z roughly
+// up): a RANSAC horizontal plane (PCL SACSegmentation), a least-squares refit on its inliers, the
+// rigid transform that puts that plane at z = 0 with +z up, and the points above the removal
+// height. A single view (a cloud in the sensor body frame): first a rough rectification from the
+// head's reported height, pitch and roll; rough ground points |z| <= rough_band; if there are any,
+// RANSAC at ransac_threshold on them corrects the rough plane, else the rough plane stands; then
+// the points farther than view_max_range from the sensor are dropped.
+//
+// Nothing here throws on bad data: an empty cloud, a cloud without a horizontal plane, an
+// upside-down cloud, a cloud in millimetres each give an Error that says so.
+#ifndef INGRESS_PERCEPTION_GROUND_H_
+#define INGRESS_PERCEPTION_GROUND_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+#include <cstddef>
+
+#include "core/result.h"
+#include "perception/config.h"
+
+namespace ingress::perception {
+
+// The plane n . p + d = 0 with the unit normal n pointing up (away from the ground's underside).
+struct GroundPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0;
+  double Distance(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
+};
+
+struct RectifiedCloud {
+  // Takes input points to the rectified frame: the ground at z = 0, +z up. Its rotation is the
+  // smallest that makes the plane's normal +z, so yaw is kept.
+  Eigen::Isometry3d rectified_from_input = Eigen::Isometry3d::Identity();
+  GroundPlane plane;               // in the input frame
+  std::size_t ground_inliers = 0;  // RANSAC inliers of the plane (0: the rough plane stood)
+  std::size_t input_points = 0;    // finite input points
+  bool ransac_used = true;         // false when a view kept its rough rectification
+  pcl::PointCloud<pcl::PointXYZ> above_ground;  // rectified points with z > removal_height
+};
+
+// The rectified scene. Fails when there are no finite points, the cloud is wider than
+// config.max_extent (metres expected), no plane within config.max_tilt of horizontal holds
+// config.min_inlier_fraction of the points, or most points lie under the plane (upside down).
+Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                    const GroundConfig& config);
+
+// What the robot reports about its head (kinematics and IMU), for the rough rectification: the
+// sensor body frame's height above the ground, its pitch (positive looking down: body +x has
+// world z = -sin(pitch)) and roll (body +y has world z = sin(roll)).
+struct HeadReport {
+  double height = 0;
+  double pitch = 0;
+  double roll = 0;
+};
+
+// The rough rectification alone: rectified frame from sensor body frame, yaw 0.
+Eigen::Isometry3d RoughRectification(const HeadReport& head);
+
+// The rectified view: rough rectification, RANSAC correction if rough ground exists, range crop.
+Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                   const HeadReport& head, const GroundConfig& config);
+
+// The rigid transform that maps `plane` to z = 0 with its normal to +z, by the smallest rotation.
+Eigen::Isometry3d RectifyingTransform(const GroundPlane& plane);
+
+}  // namespace ingress::perception
+
+#endif  // INGRESS_PERCEPTION_GROUND_H_

@@ -1,0 +1,380 @@
+#include "perception/vehicle_rectangle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "core/parallel.h"
+
+namespace ingress::perception {
+namespace {
+
+constexpr const char* kWhere = "vehicle";
+constexpr double kPi = std::numbers::pi;
+// Prior draws that fail the aspect bounds are redrawn up to this many times; the bounds were
+// checked to be satisfiable, so this only bounds the loop.
+constexpr int kMaxPriorDraws = 10'000;
+// Particle-filter diffusion at the first iteration, shrinking linearly to kFinalDiffusion of it
+// (ours: a quarter of the smallest vehicle's width, 5 deg, 0.1 m).
+constexpr double kPositionSigma = 0.25, kAngleSigma = 5 * kPi / 180, kSizeSigma = 0.1;
+constexpr double kFinalDiffusion = 0.05;
+// The refinement's first steps: two cells, 1 deg.
+constexpr double kRefineCells = 2, kRefineAngle = kPi / 180;
+constexpr int kMaxPassesPerRound = 50;
+
+double NormalizeAngle(double theta) {
+  theta = std::fmod(theta, kPi);
+  return theta < 0 ? theta + kPi : theta;
+}
+
+Eigen::Vector2d Rotate(double angle, const Eigen::Vector2d& v) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+Status CheckBounds(const VehicleConfig& c) {
+  // Some l in [length_min, length_max] and w in [width_min, width_max] must have l / w within
+  // [aspect_min, aspect_max].
+  if (c.length_max / c.width_min < c.aspect_min || c.length_min / c.width_max > c.aspect_max) {
+    std::ostringstream what;
+    what << "no rectangle satisfies the bounds: length [" << c.length_min << ", " << c.length_max
+         << "], width [" << c.width_min << ", " << c.width_max << "], length/width ["
+         << c.aspect_min << ", " << c.aspect_max << "]";
+    return Error{kWhere, what.str()};
+  }
+  return OkStatus();
+}
+
+bool CentreInside(const VehicleRectangle& r, const GroundBox& box) {
+  return r.x >= box.min_x && r.x <= box.max_x && r.y >= box.min_y && r.y <= box.max_y;
+}
+
+class Prior {
+ public:
+  Prior(const GroundBox& box, const VehicleConfig& config) : box_(box), config_(config) {}
+  VehicleRectangle Draw(std::mt19937_64& rng) const {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    VehicleRectangle r;
+    r.x = box_.min_x + u(rng) * (box_.max_x - box_.min_x);
+    r.y = box_.min_y + u(rng) * (box_.max_y - box_.min_y);
+    r.theta = u(rng) * kPi;
+    for (int i = 0; i < kMaxPriorDraws; ++i) {
+      r.length = config_.length_min + u(rng) * (config_.length_max - config_.length_min);
+      r.width = config_.width_min + u(rng) * (config_.width_max - config_.width_min);
+      if (WithinBounds(r, config_)) break;
+    }
+    return r;
+  }
+  bool Allows(const VehicleRectangle& r) const {
+    return WithinBounds(r, config_) && CentreInside(r, box_);
+  }
+
+ private:
+  GroundBox box_;
+  VehicleConfig config_;
+};
+
+}  // namespace
+
+bool WithinBounds(const VehicleRectangle& r, const VehicleConfig& c) {
+  return r.length >= c.length_min && r.length <= c.length_max && r.width >= c.width_min &&
+         r.width <= c.width_max && r.length >= c.aspect_min * r.width &&
+         r.length <= c.aspect_max * r.width;
+}
+
+Eigen::Isometry3d RectifiedFromVehicle(const VehicleRectangle& r) {
+  return Eigen::Translation3d(r.x, r.y, 0) * Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ());
+}
+
+Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
+                                               const VehicleConfig& config) {
+  const int pool =
+      std::max(1, static_cast<int>(std::lround(config.cell_size / scene.resolution())));
+  const int cols = (scene.cols() + pool - 1) / pool, rows = (scene.rows() + pool - 1) / pool;
+  // Per pooled cell: how many heightmap cells hold data, and the sum of their centres.
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(cols) * rows, 0);
+  std::vector<int> counts(occupied.size(), 0);
+  std::vector<Eigen::Vector2d> sums(occupied.size(), Eigen::Vector2d::Zero());
+  for (int r = 0; r < scene.rows(); ++r) {
+    for (int c = 0; c < scene.cols(); ++c) {
+      if (!scene.has_data(c, r)) continue;
+      const std::size_t pooled = static_cast<std::size_t>(r / pool) * cols + c / pool;
+      occupied[pooled] = 1;
+      ++counts[pooled];
+      sums[pooled] += scene.CellCenter(c, r);
+    }
+  }
+  RectangleScorer scorer;
+  scorer.config_ = config;
+  scorer.cell_ = pool * scene.resolution();
+  const Eigen::Vector2d origin = scene.origin();
+  GroundBox extent{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < occupied.size(); ++i) {
+    if (!occupied[i]) continue;
+    // The exact score places a pooled cell at the mean of its data, not at its centre: an edge
+    // cell that data only grazes would otherwise move the edge out by up to half a cell.
+    const Eigen::Vector2d centre = sums[i] / counts[i];
+    scorer.occupied_.push_back(centre);
+    extent.min_x = std::min(extent.min_x, centre.x());
+    extent.min_y = std::min(extent.min_y, centre.y());
+    extent.max_x = std::max(extent.max_x, centre.x());
+    extent.max_y = std::max(extent.max_y, centre.y());
+  }
+  if (scorer.occupied_.empty()) return Error{kWhere, "the scene heightmap holds no data"};
+  scorer.occupied_extent_ = extent;
+
+  // Rotated grids: square, around the pooled grid's centre, wide enough for any rectangle whose
+  // centre lies in the grid and whose frame reaches the largest vehicle's half diagonal beyond.
+  const Eigen::Vector2d size = scorer.cell_ * Eigen::Vector2d(cols, rows);
+  scorer.centre_ = origin + size / 2;
+  scorer.half_extent_ =
+      size.norm() / 2 + std::hypot(config.length_max, config.width_max) / 2 + config.frame_width;
+  scorer.rotated_cells_ = static_cast<int>(std::ceil(2 * scorer.half_extent_ / scorer.cell_));
+  const int bins = std::max(1, config.angle_bins / 2);
+  scorer.tables_.resize(bins, SummedAreaTable::OccupiedCells(Heightmap({0, 0}, 1, 0, 0)));
+  const int n = scorer.rotated_cells_;
+  ParallelForRanges(bins, [&](int begin, int end) {
+    for (int b = begin; b < end; ++b) {
+      const double angle = scorer.BinAngle(b);
+      Heightmap rotated({-scorer.half_extent_, -scorer.half_extent_}, scorer.cell_, n, n);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          const Eigen::Vector2d uv = rotated.CellCenter(i, j);
+          const Eigen::Vector2d p = scorer.centre_ + Rotate(angle, uv) - origin;
+          const int c = static_cast<int>(std::floor(p.x() / scorer.cell_));
+          const int r = static_cast<int>(std::floor(p.y() / scorer.cell_));
+          if (c >= 0 && r >= 0 && c < cols && r < rows &&
+              occupied[static_cast<std::size_t>(r) * cols + c]) {
+            rotated.at(i, j) = 0;
+          }
+        }
+      }
+      scorer.tables_[b] = SummedAreaTable::OccupiedCells(rotated);
+    }
+  });
+  return scorer;
+}
+
+double RectangleScorer::BinAngle(int bin) const {
+  return bin * (kPi / 2) / static_cast<double>(tables_.size());
+}
+
+double RectangleScorer::FromCounts(double area_in, double occupied_in,
+                                   double occupied_outer) const {
+  const double free_in = area_in - occupied_in;
+  const double occupied_frame = occupied_outer - occupied_in;
+  return (occupied_in - config_.free_weight * (free_in + occupied_frame)) * cell_ * cell_;
+}
+
+double RectangleScorer::Score(const VehicleRectangle& r) const {
+  double theta = NormalizeAngle(r.theta);
+  double length = r.length, width = r.width;
+  if (theta >= kPi / 2) theta -= kPi / 2, std::swap(length, width);
+  const int bins = static_cast<int>(tables_.size());
+  int bin = static_cast<int>(std::lround(theta / (kPi / 2) * bins));
+  if (bin >= bins) bin -= bins, std::swap(length, width);  // pi/2 is bin 0 turned
+  const Eigen::Vector2d uv = Rotate(-BinAngle(bin), Eigen::Vector2d(r.x, r.y) - centre_);
+  const double cu = (uv.x() + half_extent_) / cell_, cv = (uv.y() + half_extent_) / cell_;
+  const double hl = length / 2 / cell_, hw = width / 2 / cell_;
+  const double frame = config_.frame_width / cell_;
+  auto window = [&](double grow) {
+    return CellWindow{static_cast<int>(std::lround(cu - hl - grow)),
+                      static_cast<int>(std::lround(cv - hw - grow)),
+                      static_cast<int>(std::lround(cu + hl + grow)),
+                      static_cast<int>(std::lround(cv + hw + grow))};
+  };
+  const CellWindow inner = window(0), outer = window(frame);
+  const double area = static_cast<double>(inner.col_end - inner.col_begin) *
+                      static_cast<double>(inner.row_end - inner.row_begin);
+  const SummedAreaTable& table = tables_[bin];
+  return FromCounts(area, static_cast<double>(table.Count(inner)),
+                    static_cast<double>(table.Count(outer)));
+}
+
+double RectangleScorer::ExactScore(const VehicleRectangle& r) const {
+  const double c = std::cos(r.theta), s = std::sin(r.theta);
+  const double hl = r.length / 2, hw = r.width / 2, f = config_.frame_width;
+  std::int64_t in = 0, outer = 0;
+  for (const Eigen::Vector2d& p : occupied_) {
+    const double dx = p.x() - r.x, dy = p.y() - r.y;
+    const double u = std::abs(c * dx + s * dy), v = std::abs(-s * dx + c * dy);
+    if (u <= hl + f && v <= hw + f) {
+      ++outer;
+      if (u <= hl && v <= hw) ++in;
+    }
+  }
+  return FromCounts(r.length * r.width / (cell_ * cell_), static_cast<double>(in),
+                    static_cast<double>(outer));
+}
+
+Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const VehicleConfig& config,
+                                           std::uint64_t seed) {
+  if (Status bounds = CheckBounds(config); !bounds.ok()) return bounds.error();
+  auto built = RectangleScorer::Build(scene, config);
+  if (!built.ok()) return built.error();
+  const RectangleScorer& scorer = built.value();
+  const Prior prior(scorer.OccupiedExtent(), config);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+
+  const int n = config.particles;
+  std::vector<VehicleRectangle> particles(n), next(n);
+  std::vector<double> scores(n), weights(n);
+  for (VehicleRectangle& p : particles) p = prior.Draw(rng);
+  VehicleSearch search;
+  search.particle_filter_score = -std::numeric_limits<double>::infinity();
+  for (int iteration = 0; iteration < config.iterations; ++iteration) {
+    double best = -std::numeric_limits<double>::infinity(), sum = 0, sum_sq = 0;
+    int best_index = 0;
+    for (int i = 0; i < n; ++i) {
+      scores[i] = scorer.Score(particles[i]);
+      sum += scores[i], sum_sq += scores[i] * scores[i];
+      if (scores[i] > best) best = scores[i], best_index = i;
+    }
+    search.scores_evaluated += n;
+    if (best > search.particle_filter_score) {
+      search.particle_filter_score = best;
+      search.particle_filter = particles[best_index];
+    }
+    // Weights exp((P - P_max) / sigma(P)): the spread of the scores sets the temperature.
+    const double mean = sum / n;
+    const double spread = std::sqrt(std::max(sum_sq / n - mean * mean, 0.0));
+    const double temperature = std::max(spread, 1e-9);
+    double total = 0;
+    for (int i = 0; i < n; ++i) total += weights[i] = std::exp((scores[i] - best) / temperature);
+    // Systematic resampling; the best hypothesis so far survives unperturbed in slot 0.
+    std::uniform_real_distribution<double> start(0.0, total / n);
+    double target = start(rng), cumulative = weights[0];
+    int source = 0;
+    for (int i = 0; i < n; ++i) {
+      while (cumulative < target && source + 1 < n) cumulative += weights[++source];
+      next[i] = particles[source];
+      target += total / n;
+    }
+    const double diffusion =
+        1.0 - (1.0 - kFinalDiffusion) * iteration / std::max(1, config.iterations - 1);
+    next[0] = search.particle_filter;
+    for (int i = 1; i < n; ++i) {
+      VehicleRectangle& p = next[i];
+      p.x += kPositionSigma * diffusion * normal(rng);
+      p.y += kPositionSigma * diffusion * normal(rng);
+      p.theta = NormalizeAngle(p.theta + kAngleSigma * diffusion * normal(rng));
+      p.length += kSizeSigma * diffusion * normal(rng);
+      p.width += kSizeSigma * diffusion * normal(rng);
+      if (!prior.Allows(p)) p = prior.Draw(rng);  // paper III-A: resampled from the prior
+    }
+    particles.swap(next);
+  }
+
+  // Local refinement: a pattern search on the exact score, halving its steps each round.
+  VehicleRectangle best = search.particle_filter;
+  double best_score = scorer.ExactScore(best);
+  double position_step = kRefineCells * scorer.cell_size(), angle_step = kRefineAngle;
+  double size_step = kRefineCells * scorer.cell_size();
+  for (int round = 0; round < config.refine_rounds; ++round) {
+    for (int pass = 0; pass < kMaxPassesPerRound; ++pass) {
+      bool improved = false;
+      for (int parameter = 0; parameter < 5; ++parameter) {
+        for (const double sign : {-1.0, 1.0}) {
+          VehicleRectangle candidate = best;
+          switch (parameter) {
+            case 0:
+              candidate.x += sign * position_step;
+              break;
+            case 1:
+              candidate.y += sign * position_step;
+              break;
+            case 2:
+              candidate.theta = NormalizeAngle(candidate.theta + sign * angle_step);
+              break;
+            case 3:
+              candidate.length += sign * size_step;
+              break;
+            case 4:
+              candidate.width += sign * size_step;
+              break;
+          }
+          if (!WithinBounds(candidate, config)) continue;
+          const double score = scorer.ExactScore(candidate);
+          ++search.scores_evaluated;
+          if (score > best_score) best = candidate, best_score = score, improved = true;
+        }
+      }
+      if (!improved) break;
+    }
+    position_step /= 2, angle_step /= 2, size_step /= 2;
+  }
+  search.rectangle = best;
+  search.score = best_score;
+  return search;
+}
+
+Result<VehicleSearch> ExhaustiveVehicleSearch(const Heightmap& scene, const VehicleConfig& config,
+                                              const ExhaustiveSteps& steps) {
+  if (Status bounds = CheckBounds(config); !bounds.ok()) return bounds.error();
+  auto built = RectangleScorer::Build(scene, config);
+  if (!built.ok()) return built.error();
+  const RectangleScorer& scorer = built.value();
+  const GroundBox box = scorer.OccupiedExtent();
+  const int bins = scorer.angle_bins();
+  VehicleSearch search;
+  search.score = -std::numeric_limits<double>::infinity();
+  VehicleRectangle r;
+  for (r.x = box.min_x; r.x <= box.max_x; r.x += steps.position_step) {
+    for (r.y = box.min_y; r.y <= box.max_y; r.y += steps.position_step) {
+      for (int bin = 0; bin < 2 * bins; bin += steps.bin_stride) {
+        r.theta = bin * (kPi / 2) / bins;
+        for (r.length = config.length_min; r.length <= config.length_max;
+             r.length += steps.size_step) {
+          for (r.width = config.width_min; r.width <= config.width_max;
+               r.width += steps.size_step) {
+            if (!WithinBounds(r, config)) continue;
+            const double score = scorer.Score(r);
+            ++search.scores_evaluated;
+            if (score > search.score) search.score = score, search.rectangle = r;
+          }
+        }
+      }
+    }
+  }
+  search.particle_filter = search.rectangle;
+  search.particle_filter_score = search.score;
+  return search;
+}
+
+Heightmap VehicleHeightmap(const Heightmap& scene, const VehicleRectangle& r) {
+  const double res = scene.resolution();
+  const int cols = std::max(1, static_cast<int>(std::ceil(r.length / res)));
+  const int rows = std::max(1, static_cast<int>(std::ceil(r.width / res)));
+  Heightmap out({-r.length / 2, -r.width / 2}, res, cols, rows);
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < cols; ++i) {
+      const Eigen::Vector2d p = Eigen::Vector2d(r.x, r.y) + Rotate(r.theta, out.CellCenter(i, j));
+      if (const auto cell = scene.CellAt(p.x(), p.y()))
+        out.at(i, j) = scene.at(cell->col, cell->row);
+    }
+  }
+  return out;
+}
+
+pcl::PointCloud<pcl::PointXYZ> TrimToRectangle(const pcl::PointCloud<pcl::PointXYZ>& rectified,
+                                               const VehicleRectangle& r) {
+  const double c = std::cos(r.theta), s = std::sin(r.theta);
+  pcl::PointCloud<pcl::PointXYZ> out;
+  for (const auto& p : rectified) {
+    const double dx = p.x - r.x, dy = p.y - r.y;
+    if (std::abs(c * dx + s * dy) <= r.length / 2 && std::abs(-s * dx + c * dy) <= r.width / 2) {
+      out.push_back(p);
+    }
+  }
+  out.width = static_cast<std::uint32_t>(out.size());
+  out.height = 1;
+  out.is_dense = true;
+  return out;
+}
+
+}  // namespace ingress::perception
