@@ -14,6 +14,7 @@ ingress_add_layer(perception
     heightmap_png.cc
     png_image.cc
     pcd_header.cc
+    scene_vehicle.cc
     summed_area_table.cc
     vehicle_rectangle.cc
   DEPENDS
@@ -30,5 +31,6 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h
   ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_rectangle.h)

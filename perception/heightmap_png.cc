@@ -154,14 +154,11 @@ Result<Heightmap> ReadHeightmapPng16(const std::string& path) {
   return heightmap;
 }
 
-Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path,
-                            double max_height) {
-  if (!(max_height > 0)) return Error{path, "the figure's saturation height must be positive"};
+std::vector<std::uint8_t> HeightmapFigurePixels(const Heightmap& heightmap, double max_height) {
   constexpr int kChannels = 3;
   constexpr std::uint8_t kFull = 255;
   const int cols = heightmap.cols();
   const int rows = heightmap.rows();
-  if (cols == 0 || rows == 0) return Error{path, "cannot write an empty heightmap as PNG"};
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(cols) * rows * kChannels);
   for (int r = 0; r < rows; ++r) {
     const int grid_row = rows - 1 - r;
@@ -177,7 +174,17 @@ Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path,
       out[0] = out[1] = out[2] = grey;
     }
   }
-  return WriteRgbPng(path, cols, rows, pixels);
+  return pixels;
+}
+
+Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path,
+                            double max_height) {
+  if (!(max_height > 0)) return Error{path, "the figure's saturation height must be positive"};
+  if (heightmap.cols() == 0 || heightmap.rows() == 0) {
+    return Error{path, "cannot write an empty heightmap as PNG"};
+  }
+  return WriteRgbPng(path, heightmap.cols(), heightmap.rows(),
+                     HeightmapFigurePixels(heightmap, max_height));
 }
 
 }  // namespace ingress::perception

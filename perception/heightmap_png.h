@@ -6,7 +6,9 @@
 #ifndef INGRESS_PERCEPTION_HEIGHTMAP_PNG_H_
 #define INGRESS_PERCEPTION_HEIGHTMAP_PNG_H_
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/result.h"
 #include "perception/heightmap.h"
@@ -24,6 +26,9 @@ Result<Heightmap> ReadHeightmapPng16(const std::string& path);
 // 8-bit RGB: grey intensity proportional to height, saturating at `max_height` metres; cells
 // without data red (paper Fig. 4).
 Status WriteHeightmapFigure(const Heightmap& heightmap, const std::string& path, double max_height);
+// The figure's pixels (row-major RGB, row 0 the grid's top row), for callers that draw on it.
+// Contract: max_height > 0.
+std::vector<std::uint8_t> HeightmapFigurePixels(const Heightmap& heightmap, double max_height);
 
 }  // namespace ingress::perception
 

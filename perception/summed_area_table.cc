@@ -8,6 +8,21 @@ SummedAreaTable SummedAreaTable::OccupiedCells(const Heightmap& heightmap) {
   return Build(heightmap, [](float height) { return Heightmap::HasData(height); });
 }
 
+SummedAreaTable SummedAreaTable::FromMask(int cols, int rows,
+                                          const std::vector<std::uint8_t>& mask) {
+  assert(mask.size() == static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+  SummedAreaTable table(cols, rows);
+  for (int row = 0; row < rows; ++row) {
+    std::int32_t row_sum = 0;
+    const std::uint8_t* row_mask = mask.data() + static_cast<std::size_t>(row) * cols;
+    for (int col = 0; col < cols; ++col) {
+      row_sum += row_mask[col] != 0 ? 1 : 0;
+      table.Sum(col + 1, row + 1) = table.Sum(col + 1, row) + row_sum;
+    }
+  }
+  return table;
+}
+
 CellWindow SummedAreaTable::Clip(CellWindow window) const {
   window.col_begin = std::clamp(window.col_begin, 0, cols_);
   window.col_end = std::clamp(window.col_end, window.col_begin, cols_);

@@ -28,6 +28,9 @@ class SummedAreaTable {
 
   // The cells that hold data.
   static SummedAreaTable OccupiedCells(const Heightmap& heightmap);
+  // The nonzero entries of a row-major cols x rows mask (a grid that is not a heightmap, such as
+  // a rotated occupancy grid). Contract: mask.size() == cols * rows.
+  static SummedAreaTable FromMask(int cols, int rows, const std::vector<std::uint8_t>& mask);
 
   int cols() const { return cols_; }
   int rows() const { return rows_; }

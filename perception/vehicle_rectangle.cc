@@ -135,25 +135,32 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
       size.norm() / 2 + std::hypot(config.length_max, config.width_max) / 2 + config.frame_width;
   scorer.rotated_cells_ = static_cast<int>(std::ceil(2 * scorer.half_extent_ / scorer.cell_));
   const int bins = std::max(1, config.angle_bins / 2);
-  scorer.tables_.resize(bins, SummedAreaTable::OccupiedCells(Heightmap({0, 0}, 1, 0, 0)));
+  scorer.tables_.resize(bins, SummedAreaTable::FromMask(0, 0, {}));
+  for (int b = 0; b < bins; ++b) {
+    scorer.bin_directions_.push_back({std::cos(scorer.BinAngle(b)), std::sin(scorer.BinAngle(b))});
+  }
   const int n = scorer.rotated_cells_;
   ParallelForRanges(bins, [&](int begin, int end) {
     for (int b = begin; b < end; ++b) {
       const double angle = scorer.BinAngle(b);
-      Heightmap rotated({-scorer.half_extent_, -scorer.half_extent_}, scorer.cell_, n, n);
+      std::vector<std::uint8_t> rotated(static_cast<std::size_t>(n) * n, 0);
+      // Cell (i, j) of the rotated grid sits at corner + i du + j dv in pooled-cell units.
+      const Eigen::Vector2d du = Rotate(angle, {1, 0}), dv = Rotate(angle, {0, 1});
+      const double first = -scorer.half_extent_ + scorer.cell_ / 2;
+      const Eigen::Vector2d corner =
+          (scorer.centre_ + Rotate(angle, {first, first}) - origin) / scorer.cell_;
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-          const Eigen::Vector2d uv = rotated.CellCenter(i, j);
-          const Eigen::Vector2d p = scorer.centre_ + Rotate(angle, uv) - origin;
-          const int c = static_cast<int>(std::floor(p.x() / scorer.cell_));
-          const int r = static_cast<int>(std::floor(p.y() / scorer.cell_));
+          const Eigen::Vector2d p = corner + i * du + j * dv;
+          const int c = static_cast<int>(std::floor(p.x()));
+          const int r = static_cast<int>(std::floor(p.y()));
           if (c >= 0 && r >= 0 && c < cols && r < rows &&
               occupied[static_cast<std::size_t>(r) * cols + c]) {
-            rotated.at(i, j) = 0;
+            rotated[static_cast<std::size_t>(j) * n + i] = 1;
           }
         }
       }
-      scorer.tables_[b] = SummedAreaTable::OccupiedCells(rotated);
+      scorer.tables_[b] = SummedAreaTable::FromMask(n, n, rotated);
     }
   });
   return scorer;
@@ -177,7 +184,9 @@ double RectangleScorer::Score(const VehicleRectangle& r) const {
   const int bins = static_cast<int>(tables_.size());
   int bin = static_cast<int>(std::lround(theta / (kPi / 2) * bins));
   if (bin >= bins) bin -= bins, std::swap(length, width);  // pi/2 is bin 0 turned
-  const Eigen::Vector2d uv = Rotate(-BinAngle(bin), Eigen::Vector2d(r.x, r.y) - centre_);
+  const Eigen::Vector2d d = Eigen::Vector2d(r.x, r.y) - centre_;
+  const Eigen::Vector2d& cs = bin_directions_[bin];
+  const Eigen::Vector2d uv(cs.x() * d.x() + cs.y() * d.y(), -cs.y() * d.x() + cs.x() * d.y());
   const double cu = (uv.x() + half_extent_) / cell_, cv = (uv.y() + half_extent_) / cell_;
   const double hl = length / 2 / cell_, hw = width / 2 / cell_;
   const double frame = config_.frame_width / cell_;

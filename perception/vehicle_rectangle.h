@@ -71,6 +71,7 @@ class RectangleScorer {
   double half_extent_ = 0;  // rotated grids span [-h, h]^2 around the pivot
   int rotated_cells_ = 0;   // per side
   std::vector<SummedAreaTable> tables_;
+  std::vector<Eigen::Vector2d> bin_directions_;  // (cos, sin) of each bin's angle
   std::vector<Eigen::Vector2d> occupied_;  // centres of occupied pooled cells
   GroundBox occupied_extent_;
 };

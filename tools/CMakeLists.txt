@@ -8,6 +8,7 @@ add_library(ingress_cli STATIC
   command_config.cc
   command_heightmap.cc
   command_model.cc
+  command_perceive.cc
   command_vehicles.cc
   config_options.cc
   progress_bar.cc

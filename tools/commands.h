@@ -16,6 +16,7 @@ void AddHeightmapCommand(CLI::App& app, int& exit_code);  // heightmap CLOUD --d
 void AddVehiclesCommand(CLI::App& app, int& exit_code);   // vehicles [--bounds]
 void AddModelCommand(CLI::App& app, int& exit_code);      // model NAME --out DIR
 void AddCaptureCommand(CLI::App& app, int& exit_code);    // capture NAME --out DIR
+void AddPerceiveCommand(CLI::App& app, int& exit_code);   // perceive CLOUD [--out --figures]
 
 }  // namespace ingress::tools
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   AddVehiclesCommand(app, exit_code);
   AddModelCommand(app, exit_code);
   AddCaptureCommand(app, exit_code);
+  AddPerceiveCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

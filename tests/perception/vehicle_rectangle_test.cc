@@ -74,8 +74,10 @@ TEST(VehicleRectangleTest, BinnedScoreMatchesTheExactCountAtBinAngles) {
       r.theta = scorer.value().BinAngle(bin);
       r.length = length;
       const double binned = scorer.value().Score(r), exact = scorer.value().ExactScore(r);
-      // Resampling onto the rotated grid moves the edge cells: a few per cent of the area.
-      EXPECT_NEAR(binned, exact, 0.03 * r.length * r.width) << bin << " " << length;
+      // The two disagree only at the edges: the binned score resamples pooled cells onto the
+      // rotated grid, the exact one places each at the mean of its data. Half a 3 cm cell on
+      // each side of a 2.4 x 1.2 m rectangle moves about 4 % of its area, weighted 1.5.
+      EXPECT_NEAR(binned, exact, 0.06 * r.length * r.width) << bin << " " << length;
       // A rectangle at theta + 90 deg with length and width swapped is the same rectangle.
       VehicleRectangle turned = r;
       turned.theta += std::numbers::pi / 2;
