@@ -14,7 +14,10 @@ using Eigen::Vector3d;
 
 // Sizes of parts no spec sheet gives; they only need to look and scan like the real thing.
 constexpr double kWheelWellGap = 0.03;  // between a tyre and the body around it
-constexpr double kBodyInset = 0.05;     // chassis sides inside the overall width
+constexpr double kBodyInset = 0;        // the body reaches the published width: the truth footprint
+// The hood sits on the body between its sides; a hood as wide as the body would share its side
+// faces, and a shared face has no single part label for the renderer or the laser.
+constexpr double kHoodInset = 0.01;
 constexpr double kSeatBackThickness = 0.08;
 constexpr double kPedalThickness = 0.03;
 constexpr double kBedPanelThickness = 0.02;
@@ -92,7 +95,7 @@ class Builder {
                Span(l_.dashboard_rear_x, l_.dashboard_front_x, s_.floor_width,
                     s_.floor_height - l_.floor_thickness, s_.dashboard_height));
     AddBoxPart(PartLabel::kHood, "hood",
-               Span(l_.dashboard_front_x, l_.front_x, s_.width - 2 * kBodyInset,
+               Span(l_.dashboard_front_x, l_.front_x, s_.width - 2 * (kBodyInset + kHoodInset),
                     s_.ground_clearance, s_.hood_height));
     AddSteering();
     AddPedals();

@@ -31,9 +31,12 @@ Result<SceneVehicle> FindSceneVehicle(const pcl::PointCloud<pcl::PointXYZ>& clou
   if (!vehicle.ok()) return vehicle.error();
   const double vehicle_ms = MillisecondsSince(start);
 
-  SceneVehicle out{std::move(ground).value(), std::move(built.value().heightmap),
-                   std::move(vehicle).value(), Heightmap({0, 0}, config.heightmap.resolution, 0, 0),
-                   {}, {ground_ms, heightmap_ms, vehicle_ms}};
+  SceneVehicle out{std::move(ground).value(),
+                   std::move(built.value().heightmap),
+                   std::move(vehicle).value(),
+                   Heightmap({0, 0}, config.heightmap.resolution, 0, 0),
+                   {},
+                   {ground_ms, heightmap_ms, vehicle_ms}};
   out.vehicle_heightmap = VehicleHeightmap(out.scene_heightmap, out.vehicle.rectangle);
   out.vehicle_points = TrimToRectangle(out.ground.above_ground, out.vehicle.rectangle);
   return out;

@@ -17,10 +17,10 @@
 namespace ingress::perception {
 
 struct SceneVehicle {
-  RectifiedCloud ground;           // rectification and the non-ground points
-  Heightmap scene_heightmap;       // H_scene (paper Fig. 4(a))
-  VehicleSearch vehicle;           // the rectangle in the rectified frame and its score
-  Heightmap vehicle_heightmap;     // H_veh (paper Fig. 4(b)), vehicle frame
+  RectifiedCloud ground;        // rectification and the non-ground points
+  Heightmap scene_heightmap;    // H_scene (paper Fig. 4(a))
+  VehicleSearch vehicle;        // the rectangle in the rectified frame and its score
+  Heightmap vehicle_heightmap;  // H_veh (paper Fig. 4(b)), vehicle frame
   pcl::PointCloud<pcl::PointXYZ> vehicle_points;  // rectified non-ground points in the rectangle
   struct Timing {
     double ground_ms = 0, heightmap_ms = 0, vehicle_ms = 0;

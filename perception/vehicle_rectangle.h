@@ -72,7 +72,7 @@ class RectangleScorer {
   int rotated_cells_ = 0;   // per side
   std::vector<SummedAreaTable> tables_;
   std::vector<Eigen::Vector2d> bin_directions_;  // (cos, sin) of each bin's angle
-  std::vector<Eigen::Vector2d> occupied_;  // centres of occupied pooled cells
+  std::vector<Eigen::Vector2d> occupied_;        // centres of occupied pooled cells
   GroundBox occupied_extent_;
 };
 

@@ -45,7 +45,7 @@ struct WalkaroundConfig {
   // 2012: 10 mm at 2.5 m, 26 mm at 4 m), and with the far points the pose error doubled here.
   double icp_max_depth = 2.5;            // m (ours, measured on the golf cart walkaround)
   double icp_source_voxel = 0.04;        // m
-  double icp_max_correspondence = 0.08;  // m
+  double icp_max_correspondence = 0.05;  // m (ours: at 0.08 the golf cart's sides doubled by 5 cm)
   int icp_max_iterations = 30;
   double icp_transformation_epsilon = 1e-6;  // PCL's stop test on the squared change
   double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands

@@ -41,6 +41,9 @@ ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
 
+# Accuracy gates: perception on simulated scenes graded against their truth.
+ingress_add_test(scene_vehicle perception accuracy DEPENDS ingress_cli)
+
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)

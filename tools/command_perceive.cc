@@ -32,12 +32,8 @@ struct PerceiveArgs {
 };
 
 nlohmann::json RectangleJson(const perception::VehicleRectangle& r, double score) {
-  return {{"x", r.x},
-          {"y", r.y},
-          {"theta_deg", r.theta * kDegrees},
-          {"length", r.length},
-          {"width", r.width},
-          {"score_m2", score}};
+  return {{"x", r.x},           {"y", r.y},         {"theta_deg", r.theta * kDegrees},
+          {"length", r.length}, {"width", r.width}, {"score_m2", score}};
 }
 
 nlohmann::json ResultJson(const std::string& input, const perception::SceneVehicle& s) {
@@ -49,33 +45,32 @@ nlohmann::json ResultJson(const std::string& input, const perception::SceneVehic
                       s.ground.rectified_from_input.matrix()(r, 3)});
   }
   const Eigen::Vector3d& n = s.ground.plane.normal;
-  return {
-      {"format", "ingress.perceive"},
-      {"version", 1},
-      {"input", input},
-      {"ok", true},
-      {"ground",
-       {{"normal", {n.x(), n.y(), n.z()}},
-        {"offset", s.ground.plane.offset},
-        {"inliers", s.ground.ground_inliers},
-        {"input_points", s.ground.input_points},
-        {"points_above_ground", s.ground.above_ground.size()},
-        {"rectified_from_input", matrix}}},
-      {"scene_heightmap",
-       {{"origin", {s.scene_heightmap.origin().x(), s.scene_heightmap.origin().y()}},
-        {"resolution", s.scene_heightmap.resolution()},
-        {"cols", s.scene_heightmap.cols()},
-        {"rows", s.scene_heightmap.rows()}}},
-      {"vehicle",
-       {{"rectangle", RectangleJson(s.vehicle.rectangle, s.vehicle.score)},
-        {"particle_filter",
-         RectangleJson(s.vehicle.particle_filter, s.vehicle.particle_filter_score)},
-        {"scores_evaluated", s.vehicle.scores_evaluated},
-        {"points_in_rectangle", s.vehicle_points.size()}}},
-      {"timing_ms",
-       {{"ground", s.timing.ground_ms},
-        {"heightmap", s.timing.heightmap_ms},
-        {"vehicle", s.timing.vehicle_ms}}}};
+  return {{"format", "ingress.perceive"},
+          {"version", 1},
+          {"input", input},
+          {"ok", true},
+          {"ground",
+           {{"normal", {n.x(), n.y(), n.z()}},
+            {"offset", s.ground.plane.offset},
+            {"inliers", s.ground.ground_inliers},
+            {"input_points", s.ground.input_points},
+            {"points_above_ground", s.ground.above_ground.size()},
+            {"rectified_from_input", matrix}}},
+          {"scene_heightmap",
+           {{"origin", {s.scene_heightmap.origin().x(), s.scene_heightmap.origin().y()}},
+            {"resolution", s.scene_heightmap.resolution()},
+            {"cols", s.scene_heightmap.cols()},
+            {"rows", s.scene_heightmap.rows()}}},
+          {"vehicle",
+           {{"rectangle", RectangleJson(s.vehicle.rectangle, s.vehicle.score)},
+            {"particle_filter",
+             RectangleJson(s.vehicle.particle_filter, s.vehicle.particle_filter_score)},
+            {"scores_evaluated", s.vehicle.scores_evaluated},
+            {"points_in_rectangle", s.vehicle_points.size()}}},
+          {"timing_ms",
+           {{"ground", s.timing.ground_ms},
+            {"heightmap", s.timing.heightmap_ms},
+            {"vehicle", s.timing.vehicle_ms}}}};
 }
 
 // The heightmap figure with the rectangle drawn in green (the paper's Fig. 4 style).
@@ -85,11 +80,10 @@ Status WriteSceneFigure(const perception::Heightmap& map, const perception::Vehi
   const double c = std::cos(r.theta), s = std::sin(r.theta);
   const Eigen::Vector2d centre(r.x, r.y);
   const Eigen::Vector2d axis(c, s), side(-s, c);
-  const Eigen::Vector2d corners[4] = {
-      centre + axis * r.length / 2 + side * r.width / 2,
-      centre - axis * r.length / 2 + side * r.width / 2,
-      centre - axis * r.length / 2 - side * r.width / 2,
-      centre + axis * r.length / 2 - side * r.width / 2};
+  const Eigen::Vector2d corners[4] = {centre + axis * r.length / 2 + side * r.width / 2,
+                                      centre - axis * r.length / 2 + side * r.width / 2,
+                                      centre - axis * r.length / 2 - side * r.width / 2,
+                                      centre + axis * r.length / 2 - side * r.width / 2};
   const double step = map.resolution() / 2;
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d a = corners[k], b = corners[(k + 1) % 4];

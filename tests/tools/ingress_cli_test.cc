@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -247,6 +249,50 @@ TEST(IngressCliTest, CaptureWalkaroundWritesTheFusedModelAndTrajectory) {
   EXPECT_EQ(trajectory["frames"].size(), 6u);
   EXPECT_EQ(trajectory["points"].get<std::size_t>(), model.value().cloud.size());
   EXPECT_TRUE(trajectory["final_drift_m"].contains("tracked"));
+}
+
+// A synthetic scene: flat ground and a 2.4 x 1.2 m block (the vehicle) rotated 30 deg; perceive
+// finds the block, writes the JSON and the figures, and refuses the same cloud in millimetres.
+TEST(IngressCliTest, PerceiveFindsTheVehicleRectangleAndExplainsBadClouds) {
+  TempDir dir;
+  pcl::PointCloud<pcl::PointXYZ> scene;
+  const float c = std::cos(0.5236f), s = std::sin(0.5236f);
+  for (int i = -200; i <= 200; ++i) {
+    for (int j = -200; j <= 200; j += 2) {
+      const float x = 0.01f * static_cast<float>(i), y = 0.01f * static_cast<float>(j);
+      const float u = c * x + s * y, v = -s * x + c * y;
+      const bool block = std::abs(u) <= 1.2f && std::abs(v) <= 0.6f;
+      scene.push_back(pcl::PointXYZ(x, y, block ? 0.9f : 0.0f));
+    }
+  }
+  const std::string cloud = dir.File("scene.pcd");
+  ASSERT_TRUE(perception::WritePcd(cloud, scene).ok());
+  const std::string result = dir.File("result.json");
+  CommandRun run = Ingress("perceive " + cloud + " --out " + result + " --figures " +
+                           dir.File("figs") + " --trimmed " + dir.File("trimmed.pcd"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(testing::ReadFile(result));
+  EXPECT_TRUE(json["ok"].get<bool>());
+  const auto& r = json["vehicle"]["rectangle"];
+  EXPECT_NEAR(r["x"].get<double>(), 0, 0.03);
+  EXPECT_NEAR(r["y"].get<double>(), 0, 0.03);
+  EXPECT_NEAR(std::fmod(r["theta_deg"].get<double>(), 180.0), 30, 1.0);
+  EXPECT_NEAR(r["length"].get<double>(), 2.4, 0.04);
+  EXPECT_NEAR(r["width"].get<double>(), 1.2, 0.04);
+  for (const char* name :
+       {"figs/scene_heightmap.png", "figs/vehicle_heightmap.png", "trimmed.pcd"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.File(name))) << name;
+  }
+
+  for (auto& p : scene) p.getVector3fMap() *= 1000.0f;
+  const std::string millimetres = dir.File("mm.pcd");
+  ASSERT_TRUE(perception::WritePcd(millimetres, scene).ok());
+  run = Ingress("perceive " + millimetres + " --out " + result);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("millimetres"), std::string::npos) << run.err;
+  EXPECT_FALSE(nlohmann::json::parse(testing::ReadFile(result))["ok"].get<bool>());
+  run = Ingress("perceive " + dir.File("missing.pcd"));
+  EXPECT_EQ(run.exit_code, 1);
 }
 
 }  // namespace

@@ -65,9 +65,8 @@ struct GolfCartModel {
                 .value()
                 .cloud;
     auto ground = perception::RectifyScene(cloud, config.ground);
-    heightmap = perception::BuildHeightmap(ground.value().above_ground, config.heightmap)
-                    .value()
-                    .heightmap;
+    heightmap =
+        perception::BuildHeightmap(ground.value().above_ground, config.heightmap).value().heightmap;
   }
   perception::Config config;
   pcl::PointCloud<pcl::PointXYZ> cloud;

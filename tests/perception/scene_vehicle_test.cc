@@ -1,0 +1,109 @@
+// The first perception stage on simulated walkaround models of every catalog vehicle, at random
+// poses with clutter, graded against the truth the scene was built from (issue 5's accuracy
+// gates): centre under 5 cm, heading under 1.5 deg (modulo 180), length and width under 5 cm.
+#include "perception/scene_vehicle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "models/catalog.h"
+#include "models/vehicle_geometry.h"
+#include "sensors_sim/walkaround.h"
+#include "sim/clutter.h"
+#include "sim/depth_renderer.h"
+#include "tests/support/catalog.h"
+#include "tools/catalog_config.h"
+
+namespace ingress::perception {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+struct Case {
+  std::string vehicle;
+  std::uint64_t seed;
+};
+
+class SceneVehicleAccuracyTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SceneVehicleAccuracyTest, RectangleOfTheWalkaroundModelMatchesTheTruth) {
+  const Case& c = GetParam();
+  auto entry =
+      models::LoadVehicleFile(models::DefaultCatalogDirectory() + "/" + c.vehicle + ".yaml");
+  ASSERT_TRUE(entry.ok()) << entry.error().Message();
+  std::mt19937_64 rng(c.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  sim::SceneDescription scene;
+  scene.vehicle = models::BuildVehicle(entry.value().spec);
+  scene.placement = {-1 + 2 * u(rng), -1 + 2 * u(rng), 2 * std::numbers::pi * u(rng)};
+  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  // Clutter beyond the walkaround path, as a parking lot would have it.
+  auto clutter = sim::PlaceClutter({.count = 6}, truth, scene.placement, c.seed);
+  ASSERT_TRUE(clutter.ok()) << clutter.error().Message();
+  scene.clutter = clutter.value();
+  auto world = sim::SimWorld::Create(scene);
+  ASSERT_TRUE(world.ok()) << world.error().Message();
+  auto context = sim::OffscreenContext::Create(640, 480);
+  ASSERT_TRUE(context.ok()) << context.error().Message();
+  auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
+  ASSERT_TRUE(renderer.ok()) << renderer.error().Message();
+  sensors_sim::WalkaroundConfig walk;
+  walk.frames = 50;  // half the default, to keep CI short; the tracking holds at 7 deg steps
+  auto model = sensors_sim::CaptureWalkaround(
+      *world.value(), *renderer.value(), sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
+      truth, scene.placement, walk, c.seed);
+  ASSERT_TRUE(model.ok()) << model.error().Message();
+
+  auto config = tools::CatalogDefaultConfig();
+  ASSERT_TRUE(config.ok()) << config.error().Message();
+  config.value().seed = c.seed;
+  auto found = FindSceneVehicle(model.value().cloud, config.value());
+  ASSERT_TRUE(found.ok()) << found.error().Message();
+
+  // The estimate back in the world frame, against the footprint's world pose.
+  const VehicleRectangle& r = found.value().vehicle.rectangle;
+  const Eigen::Isometry3d world_from_rectified =
+      found.value().ground.rectified_from_input.inverse();
+  const Eigen::Vector3d centre = world_from_rectified * Eigen::Vector3d(r.x, r.y, 0);
+  const Eigen::Vector3d axis =
+      world_from_rectified.linear() * Eigen::Vector3d(std::cos(r.theta), std::sin(r.theta), 0);
+  const Eigen::Isometry3d world_from_vehicle =
+      Eigen::Translation3d(scene.placement.x, scene.placement.y, 0) *
+      Eigen::AngleAxisd(scene.placement.yaw, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d true_centre =
+      world_from_vehicle * Eigen::Vector3d(truth.footprint.x, truth.footprint.y, 0);
+  const double true_heading = scene.placement.yaw + truth.footprint.theta;
+  const double centre_error = (centre - true_centre).head<2>().norm();
+  double heading_error =
+      std::fmod(std::abs(std::atan2(axis.y(), axis.x()) - true_heading), std::numbers::pi);
+  heading_error = std::min(heading_error, std::numbers::pi - heading_error);
+  const double length_error = r.length - truth.footprint.length;
+  const double width_error = r.width - truth.footprint.width;
+  std::printf("| %-26s | %2llu | %6.1f | %5.2f | %+6.1f | %+6.1f | %6.1f |\n", c.vehicle.c_str(),
+              static_cast<unsigned long long>(c.seed), centre_error * 1000, heading_error / kDeg,
+              length_error * 1000, width_error * 1000, found.value().timing.vehicle_ms);
+  EXPECT_LT(centre_error, 0.05);
+  EXPECT_LT(heading_error, 1.5 * kDeg);
+  EXPECT_LT(std::abs(length_error), 0.05);
+  EXPECT_LT(std::abs(width_error), 0.05);
+}
+
+std::vector<Case> AllCases() {
+  std::vector<Case> cases;
+  for (const models::CatalogEntry& entry : testing::Catalog()) {
+    for (const std::uint64_t seed : {1, 2, 3}) cases.push_back({entry.spec.name, seed});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, SceneVehicleAccuracyTest, ::testing::ValuesIn(AllCases()),
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           return param.param.vehicle + "_seed" + std::to_string(param.param.seed);
+                         });
+
+}  // namespace
+}  // namespace ingress::perception
