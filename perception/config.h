@@ -61,6 +61,9 @@ struct VehicleConfig {
   double cell_size = 0.03;  // m
   int angle_bins = 180;     // rotated summed-area tables over [0, 180) deg: 1 deg each (ours)
   int refine_rounds = 8;    // halvings of the local refinement's steps (ours)
+  // ours: the refinement weighs free cells 1, not 0.5, so an edge settles where half the cells
+  // hold data: the middle of a face blurred by noise or tracking, not its outer quarter.
+  double refine_free_weight = 1.0;
 };
 
 // Step 4: registering a view heightmap to the vehicle heightmap (paper III-B).

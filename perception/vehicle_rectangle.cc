@@ -170,11 +170,11 @@ double RectangleScorer::BinAngle(int bin) const {
   return bin * (kPi / 2) / static_cast<double>(tables_.size());
 }
 
-double RectangleScorer::FromCounts(double area_in, double occupied_in,
-                                   double occupied_outer) const {
+double RectangleScorer::FromCounts(double area_in, double occupied_in, double occupied_outer,
+                                   double free_weight) const {
   const double free_in = area_in - occupied_in;
   const double occupied_frame = occupied_outer - occupied_in;
-  return (occupied_in - config_.free_weight * (free_in + occupied_frame)) * cell_ * cell_;
+  return (occupied_in - free_weight * (free_in + occupied_frame)) * cell_ * cell_;
 }
 
 double RectangleScorer::Score(const VehicleRectangle& r) const {
@@ -201,10 +201,14 @@ double RectangleScorer::Score(const VehicleRectangle& r) const {
                       static_cast<double>(inner.row_end - inner.row_begin);
   const SummedAreaTable& table = tables_[bin];
   return FromCounts(area, static_cast<double>(table.Count(inner)),
-                    static_cast<double>(table.Count(outer)));
+                    static_cast<double>(table.Count(outer)), config_.free_weight);
 }
 
 double RectangleScorer::ExactScore(const VehicleRectangle& r) const {
+  return ExactScore(r, config_.free_weight);
+}
+
+double RectangleScorer::ExactScore(const VehicleRectangle& r, double free_weight) const {
   const double c = std::cos(r.theta), s = std::sin(r.theta);
   const double hl = r.length / 2, hw = r.width / 2, f = config_.frame_width;
   std::int64_t in = 0, outer = 0;
@@ -217,7 +221,7 @@ double RectangleScorer::ExactScore(const VehicleRectangle& r) const {
     }
   }
   return FromCounts(r.length * r.width / (cell_ * cell_), static_cast<double>(in),
-                    static_cast<double>(outer));
+                    static_cast<double>(outer), free_weight);
 }
 
 Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const VehicleConfig& config,
@@ -281,7 +285,7 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
 
   // Local refinement: a pattern search on the exact score, halving its steps each round.
   VehicleRectangle best = search.particle_filter;
-  double best_score = scorer.ExactScore(best);
+  double best_score = scorer.ExactScore(best, config.refine_free_weight);
   double position_step = kRefineCells * scorer.cell_size(), angle_step = kRefineAngle;
   double size_step = kRefineCells * scorer.cell_size();
   for (int round = 0; round < config.refine_rounds; ++round) {
@@ -308,7 +312,7 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
               break;
           }
           if (!WithinBounds(candidate, config)) continue;
-          const double score = scorer.ExactScore(candidate);
+          const double score = scorer.ExactScore(candidate, config.refine_free_weight);
           ++search.scores_evaluated;
           if (score > best_score) best = candidate, best_score = score, improved = true;
         }
@@ -318,7 +322,7 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
     position_step /= 2, angle_step /= 2, size_step /= 2;
   }
   search.rectangle = best;
-  search.score = best_score;
+  search.score = scorer.ExactScore(best);  // reported with the paper's w
   return search;
 }
 

@@ -53,7 +53,9 @@ class RectangleScorer {
   // P in square metres, the angle rounded to the nearest bin: O(1).
   double Score(const VehicleRectangle& r) const;
   // P in square metres at the exact angle, each occupied cell's centre tested: O(occupied).
+  // `free_weight` replaces the configured w (the refinement uses its own).
   double ExactScore(const VehicleRectangle& r) const;
+  double ExactScore(const VehicleRectangle& r, double free_weight) const;
 
   // The region with data: where the prior draws centres.
   GroundBox OccupiedExtent() const { return occupied_extent_; }
@@ -63,7 +65,8 @@ class RectangleScorer {
 
  private:
   RectangleScorer() = default;
-  double FromCounts(double area_in, double occupied_in, double occupied_outer) const;
+  double FromCounts(double area_in, double occupied_in, double occupied_outer,
+                    double free_weight) const;
 
   VehicleConfig config_;
   double cell_ = 0;
