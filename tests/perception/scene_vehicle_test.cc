@@ -18,8 +18,8 @@
 #include "models/vehicle_geometry.h"
 #include "sensors_sim/walkaround.h"
 #include "sim/clutter.h"
-#include "sim/depth_renderer.h"
 #include "tests/support/catalog.h"
+#include "tests/support/rendered_scene.h"
 #include "tools/catalog_config.h"
 
 namespace ingress::perception {
@@ -49,16 +49,12 @@ TEST_P(SceneVehicleAccuracyTest, RectangleOfTheWalkaroundModelMatchesTheTruth) {
   auto clutter = sim::PlaceClutter({.count = 6}, truth, scene.placement, c.seed);
   ASSERT_TRUE(clutter.ok()) << clutter.error().Message();
   scene.clutter = clutter.value();
-  auto world = sim::SimWorld::Create(scene);
-  ASSERT_TRUE(world.ok()) << world.error().Message();
-  auto context = sim::OffscreenContext::Create(640, 480);
-  ASSERT_TRUE(context.ok()) << context.error().Message();
-  auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
-  ASSERT_TRUE(renderer.ok()) << renderer.error().Message();
+  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
+  ASSERT_TRUE(rendered.ok());
   sensors_sim::WalkaroundConfig walk;
   walk.frames = 100;  // the default: at 50 the tracking error grew and widths reached 5.7 cm
   auto model = sensors_sim::CaptureWalkaround(
-      *world.value(), *renderer.value(), sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
+      *rendered.world, *rendered.renderer, sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
       truth, scene.placement, walk, c.seed);
   ASSERT_TRUE(model.ok()) << model.error().Message();
 

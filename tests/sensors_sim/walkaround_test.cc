@@ -11,6 +11,7 @@
 #include "models/vehicle_geometry.h"
 #include "tests/support/catalog.h"
 #include "tests/support/primitive_distance.h"
+#include "tests/support/rendered_scene.h"
 
 namespace ingress::sensors_sim {
 namespace {
@@ -74,16 +75,12 @@ TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
   scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
   scene.placement = {0.4, -0.3, 0.5};
   models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
-  auto world = sim::SimWorld::Create(scene);
-  ASSERT_TRUE(world.ok()) << world.error().Message();
-  auto context = sim::OffscreenContext::Create(640, 480);
-  ASSERT_TRUE(context.ok()) << context.error().Message();
-  auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
-  ASSERT_TRUE(renderer.ok()) << renderer.error().Message();
+  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
+  ASSERT_TRUE(rendered.ok());
 
   const WalkaroundConfig config;
   const XtionSimulator xtion{XtionConfig{}};
-  auto model = CaptureWalkaround(*world.value(), *renderer.value(), xtion, truth, scene.placement,
+  auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
                                  config, 3);
   ASSERT_TRUE(model.ok()) << model.error().Message();
   ASSERT_EQ(model.value().frames.size(), static_cast<std::size_t>(config.frames));
