@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <ostream>
 #include <random>
 
 #include "models/catalog.h"
@@ -31,6 +32,7 @@ struct Case {
   std::string vehicle;
   std::uint64_t seed;
 };
+void PrintTo(const Case& c, std::ostream* out) { *out << c.vehicle << " seed " << c.seed; }
 
 class SceneVehicleAccuracyTest : public ::testing::TestWithParam<Case> {};
 
