@@ -15,6 +15,11 @@ namespace ingress::models {
 struct WorldPlacement {
   double x = 0, y = 0, yaw = 0;  // the vehicle frame in the world, on the ground plane
   double ground_half_size = 30;  // m; the ground plane spans +- this
+
+  // The rigid transform this placement describes: vehicle frame to world frame.
+  Eigen::Isometry3d WorldFromVehicle() const {
+    return Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+  }
 };
 
 // The whole world file: a header, the ground plane and the vehicle.

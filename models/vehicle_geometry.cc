@@ -295,4 +295,16 @@ VehicleModel BuildVehicle(const VehicleSpec& spec) {
   return Builder(spec).Build();
 }
 
+Eigen::AlignedBox3d BoundingBox(const Part& part) {
+  AlignedBox3d box;
+  for (const Primitive& p : part.primitives) box.extend(BoundingBox(p));
+  return box;
+}
+
+Eigen::AlignedBox3d BoundingBox(const VehicleModel& model) {
+  AlignedBox3d box;
+  for (const Part& part : model.parts) box.extend(BoundingBox(part));
+  return box;
+}
+
 }  // namespace ingress::models

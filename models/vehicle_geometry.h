@@ -47,6 +47,9 @@ std::vector<double> SpokeAngles(int spokes);
 
 // The axis-aligned bounding box of a primitive, for overlap checks and figures.
 Eigen::AlignedBox3d BoundingBox(const Primitive& primitive);
+// The same for a part and for a whole vehicle (the union of their primitives' boxes).
+Eigen::AlignedBox3d BoundingBox(const Part& part);
+Eigen::AlignedBox3d BoundingBox(const VehicleModel& model);
 
 }  // namespace ingress::models
 

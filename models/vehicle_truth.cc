@@ -91,8 +91,7 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
   const VehicleModel model = BuildVehicle(s);
   for (const Part& part : model.parts) {
     if (part.label != PartLabel::kPedal) continue;
-    Eigen::AlignedBox3d box;
-    for (const Primitive& p : part.primitives) box.extend(BoundingBox(p));
+    const Eigen::AlignedBox3d box = BoundingBox(part);
     t.pedals.push_back({box.min(), box.max()});
   }
   return t;

@@ -30,10 +30,7 @@ bool Inside(const Primitive& p, const Eigen::Vector3d& local) {
 }  // namespace
 
 LabelImage RenderView(const VehicleModel& model, View view, double pixel_size) {
-  Eigen::AlignedBox3d bounds;
-  for (const Part& part : model.parts) {
-    for (const Primitive& p : part.primitives) bounds.extend(BoundingBox(p));
-  }
+  Eigen::AlignedBox3d bounds = BoundingBox(model);
   bounds.extend(Eigen::Vector3d(bounds.min().x(), bounds.min().y(), 0));  // keep the ground line
   const int v_axis = view == View::kTop ? 1 : 2;                          // image up
   const int depth_axis = view == View::kTop ? 2 : 1;                      // toward the viewer

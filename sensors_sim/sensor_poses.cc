@@ -83,9 +83,7 @@ Eigen::Isometry3d PresetPose(ViewPreset view, const models::VehicleTruth& truth,
       target = wheel;
       break;
   }
-  const Eigen::Isometry3d world_from_vehicle =
-      Eigen::Translation3d(placement.x, placement.y, 0) *
-      Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d world_from_vehicle = placement.WorldFromVehicle();
   return LookAt(world_from_vehicle * eye, world_from_vehicle * target);
 }
 

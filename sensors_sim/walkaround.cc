@@ -18,22 +18,12 @@ namespace {
 // count, plus the frame.
 constexpr std::uint64_t kFrameSeedStride = 1'000'003;
 
-Eigen::Isometry3d WorldFromVehicle(const models::WorldPlacement& placement) {
-  return Eigen::Translation3d(placement.x, placement.y, 0) *
-         Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ());
-}
-
 // The world box the volume spans: the footprint's corners plus the margin, from just under the
 // ground to the vehicle's top plus the headroom.
 VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth& truth,
                           const models::WorldPlacement& placement, const WalkaroundConfig& config) {
-  const Eigen::Isometry3d world_from_vehicle = WorldFromVehicle(placement);
-  double top = 0;
-  for (const models::Part& part : world.scene().vehicle.parts) {
-    for (const models::Primitive& primitive : part.primitives) {
-      top = std::max(top, models::BoundingBox(primitive).max().z());
-    }
-  }
+  const Eigen::Isometry3d world_from_vehicle = placement.WorldFromVehicle();
+  const double top = models::BoundingBox(world.scene().vehicle).max().z();
   Eigen::AlignedBox3d box;
   const double hl = truth.footprint.length / 2, hw = truth.footprint.width / 2;
   for (const double sx : {-1.0, 1.0}) {
@@ -181,7 +171,7 @@ std::vector<Eigen::Isometry3d> WalkaroundPath(const models::VehicleTruth& truth,
   const bool left_hand_drive = truth.drive == models::DriveSide::kLeft;
   const double start = left_hand_drive ? hl : hl + perimeter / 2;
 
-  const Eigen::Isometry3d world_from_vehicle = WorldFromVehicle(placement);
+  const Eigen::Isometry3d world_from_vehicle = placement.WorldFromVehicle();
   const Eigen::Vector2d centre(truth.footprint.x, truth.footprint.y);
   const double reach = std::max(hl - hw, 0.0);  // the centreline the camera looks at
   std::vector<Eigen::Isometry3d> path;

@@ -73,9 +73,7 @@ TEST_P(SceneVehicleAccuracyTest, RectangleOfTheWalkaroundModelMatchesTheTruth) {
   const Eigen::Vector3d centre = world_from_rectified * Eigen::Vector3d(r.x, r.y, 0);
   const Eigen::Vector3d axis =
       world_from_rectified.linear() * Eigen::Vector3d(std::cos(r.theta), std::sin(r.theta), 0);
-  const Eigen::Isometry3d world_from_vehicle =
-      Eigen::Translation3d(scene.placement.x, scene.placement.y, 0) *
-      Eigen::AngleAxisd(scene.placement.yaw, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d world_from_vehicle = scene.placement.WorldFromVehicle();
   const Eigen::Vector3d true_centre =
       world_from_vehicle * Eigen::Vector3d(truth.footprint.x, truth.footprint.y, 0);
   const double true_heading = scene.placement.yaw + truth.footprint.theta;

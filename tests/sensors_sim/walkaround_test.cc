@@ -27,10 +27,7 @@ TEST(WalkaroundTest, PathCirclesTheVehicleAtTheClearanceLookingAtIt) {
   const WalkaroundConfig config;
   const auto path = WalkaroundPath(truth, placement, config);
   ASSERT_EQ(path.size(), static_cast<std::size_t>(config.frames));
-  const Eigen::Isometry3d vehicle_from_world =
-      (Eigen::Translation3d(placement.x, placement.y, 0) *
-       Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()))
-          .inverse();
+  const Eigen::Isometry3d vehicle_from_world = placement.WorldFromVehicle().inverse();
   double swept = 0;
   for (std::size_t k = 0; k < path.size(); ++k) {
     const Eigen::Vector3d eye = vehicle_from_world * path[k].translation();
@@ -85,10 +82,7 @@ TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
   ASSERT_TRUE(model.ok()) << model.error().Message();
   ASSERT_EQ(model.value().frames.size(), static_cast<std::size_t>(config.frames));
 
-  const Eigen::Isometry3d vehicle_from_world =
-      (Eigen::Translation3d(scene.placement.x, scene.placement.y, 0) *
-       Eigen::AngleAxisd(scene.placement.yaw, Eigen::Vector3d::UnitZ()))
-          .inverse();
+  const Eigen::Isometry3d vehicle_from_world = scene.placement.WorldFromVehicle().inverse();
   std::vector<double> vehicle_distance, ground_height;
   for (const auto& p : model.value().cloud) {
     const Eigen::Vector3d v = vehicle_from_world * p.getVector3fMap().cast<double>();
