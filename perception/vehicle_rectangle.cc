@@ -94,14 +94,12 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
       std::max(1, static_cast<int>(std::lround(config.cell_size / scene.resolution())));
   const int cols = (scene.cols() + pool - 1) / pool, rows = (scene.rows() + pool - 1) / pool;
   // Per pooled cell: how many heightmap cells hold data, and the sum of their centres.
-  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(cols) * rows, 0);
-  std::vector<int> counts(occupied.size(), 0);
-  std::vector<Eigen::Vector2d> sums(occupied.size(), Eigen::Vector2d::Zero());
+  std::vector<int> counts(static_cast<std::size_t>(cols) * rows, 0);
+  std::vector<Eigen::Vector2d> sums(counts.size(), Eigen::Vector2d::Zero());
   for (int r = 0; r < scene.rows(); ++r) {
     for (int c = 0; c < scene.cols(); ++c) {
       if (!scene.has_data(c, r)) continue;
       const std::size_t pooled = static_cast<std::size_t>(r / pool) * cols + c / pool;
-      occupied[pooled] = 1;
       ++counts[pooled];
       sums[pooled] += scene.CellCenter(c, r);
     }
@@ -113,8 +111,8 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
   GroundBox extent{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                    -std::numeric_limits<double>::infinity(),
                    -std::numeric_limits<double>::infinity()};
-  for (std::size_t i = 0; i < occupied.size(); ++i) {
-    if (!occupied[i]) continue;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (counts[i] == 0) continue;
     // The exact score places a pooled cell at the mean of its data, not at its centre: an edge
     // cell that data only grazes would otherwise move the edge out by up to half a cell.
     const Eigen::Vector2d centre = sums[i] / counts[i];
@@ -133,13 +131,12 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
   scorer.centre_ = origin + size / 2;
   scorer.half_extent_ =
       size.norm() / 2 + std::hypot(config.length_max, config.width_max) / 2 + config.frame_width;
-  scorer.rotated_cells_ = static_cast<int>(std::ceil(2 * scorer.half_extent_ / scorer.cell_));
   const int bins = std::max(1, config.angle_bins / 2);
   scorer.tables_.resize(bins, SummedAreaTable::FromMask(0, 0, {}));
   for (int b = 0; b < bins; ++b) {
     scorer.bin_directions_.push_back({std::cos(scorer.BinAngle(b)), std::sin(scorer.BinAngle(b))});
   }
-  const int n = scorer.rotated_cells_;
+  const int n = static_cast<int>(std::ceil(2 * scorer.half_extent_ / scorer.cell_));  // per side
   ParallelForRanges(bins, [&](int begin, int end) {
     for (int b = begin; b < end; ++b) {
       const double angle = scorer.BinAngle(b);
@@ -155,7 +152,7 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
           const int c = static_cast<int>(std::floor(p.x()));
           const int r = static_cast<int>(std::floor(p.y()));
           if (c >= 0 && r >= 0 && c < cols && r < rows &&
-              occupied[static_cast<std::size_t>(r) * cols + c]) {
+              counts[static_cast<std::size_t>(r) * cols + c] > 0) {
             rotated[static_cast<std::size_t>(j) * n + i] = 1;
           }
         }

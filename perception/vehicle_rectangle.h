@@ -72,7 +72,6 @@ class RectangleScorer {
   double cell_ = 0;
   Eigen::Vector2d centre_;  // the pivot of every rotated grid
   double half_extent_ = 0;  // rotated grids span [-h, h]^2 around the pivot
-  int rotated_cells_ = 0;   // per side
   std::vector<SummedAreaTable> tables_;
   std::vector<Eigen::Vector2d> bin_directions_;  // (cos, sin) of each bin's angle
   std::vector<Eigen::Vector2d> occupied_;        // centres of occupied pooled cells

@@ -86,17 +86,22 @@ Status WriteDepthFigure(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::
                                  static_cast<int>(cloud.height), rgb);
 }
 
-// The sweep seen from above: the paper's heightmap figure of the points in the world frame.
-Status WriteSweepFigure(const pcl::PointCloud<pcl::PointXYZI>& cloud,
-                        const Eigen::Isometry3d& world_from_head, const std::string& path) {
+// A cloud seen from above: the paper's heightmap figure (Fig. 4) of its points in the world frame
+// with the ground (z <= 0.05 m) removed.
+template <typename PointT>
+Status WriteTopViewFigure(const pcl::PointCloud<PointT>& cloud,
+                          const Eigen::Isometry3d& world_from_cloud, const std::string& path) {
+  const perception::Config defaults;
+  const auto removal = static_cast<float>(defaults.ground.removal_height);
   pcl::PointCloud<pcl::PointXYZ> world;
   for (const auto& p : cloud) {
-    const Eigen::Vector3f w = (world_from_head.cast<float>() * p.getVector3fMap());
-    if (w.z() > 0.05f) world.push_back({w.x(), w.y(), w.z()});  // ground removed, as in Fig. 4
+    const Eigen::Vector3f w = (world_from_cloud.cast<float>() * p.getVector3fMap());
+    if (w.z() > removal) world.push_back({w.x(), w.y(), w.z()});
   }
-  auto built = perception::BuildHeightmap(world, perception::HeightmapConfig{});
+  auto built = perception::BuildHeightmap(world, defaults.heightmap);
   if (!built.ok()) return Error{path, built.error().Message()};
-  return perception::WriteHeightmapFigure(built.value().heightmap, path, 1.0);
+  return perception::WriteHeightmapFigure(built.value().heightmap, path,
+                                          defaults.heightmap.figure_max_height);
 }
 
 nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
@@ -214,7 +219,7 @@ int Run(const CaptureArgs& args) {
       writes.push_back(
           perception::WritePcd(base.string() + "_labels.pcd", Labelled(sweep.cloud, sweep.labels)));
       if (args.figures) {
-        writes.push_back(WriteSweepFigure(
+        writes.push_back(WriteTopViewFigure(
             sweep.cloud, head, (out / "figures" / (name + "_hokuyo_sweep.png")).string()));
       }
     }
@@ -238,14 +243,8 @@ int Run(const CaptureArgs& args) {
         WriteTextFileAtomically((out / "clouds" / "walkaround.json").string(),
                                 TrajectoryJson(model.value()).dump(2) + "\n")};
     if (args.figures) {
-      pcl::PointCloud<pcl::PointXYZ> above;
-      for (const auto& p : model.value().cloud) {
-        if (p.z > 0.05f) above.push_back(p);  // ground removed, as in the paper's Fig. 4
-      }
-      auto built = perception::BuildHeightmap(above, perception::HeightmapConfig{});
-      if (!built.ok()) return Fail(built.error());
-      writes.push_back(perception::WriteHeightmapFigure(
-          built.value().heightmap, (out / "figures" / "walkaround_heightmap.png").string(), 1.0));
+      writes.push_back(WriteTopViewFigure(model.value().cloud, Eigen::Isometry3d::Identity(),
+                                          (out / "figures" / "walkaround_heightmap.png").string()));
     }
     for (const Status& s : writes) {
       if (!s.ok()) return Fail(s.error());
