@@ -9,6 +9,7 @@ ingress_add_layer(perception
   SOURCES
     cloud_io.cc
     config.cc
+    correlative_search.cc
     ground.cc
     heightmap.cc
     heightmap_png.cc
@@ -26,6 +27,7 @@ ingress_add_layer(perception
 set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/cloud_io.h
   ${CMAKE_CURRENT_SOURCE_DIR}/config.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/correlative_search.h
   ${CMAKE_CURRENT_SOURCE_DIR}/ground.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
