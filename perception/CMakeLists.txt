@@ -1,7 +1,7 @@
 # The perception library: Eigen, PCL and yaml-cpp only (DESIGN.md, Layers), plus core/ (standard
 # library only). libpng comes with PCL.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PCL 1.10 REQUIRED COMPONENTS common io sample_consensus search segmentation)
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters io kdtree registration sample_consensus search segmentation)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 
@@ -15,13 +15,20 @@ ingress_add_layer(perception
     heightmap_png.cc
     png_image.cc
     pcd_header.cc
+    planar_icp.cc
     scene_vehicle.cc
     summed_area_table.cc
     vehicle_rectangle.cc
+    view_registration.cc
   DEPENDS
     ingress::core Eigen3::Eigen pcl_common
   PRIVATE_DEPENDS
-    pcl_io pcl_sample_consensus pcl_search pcl_segmentation yaml-cpp PNG::PNG)
+    pcl_filters pcl_io pcl_kdtree pcl_registration pcl_sample_consensus pcl_search
+    pcl_segmentation yaml-cpp PNG::PNG)
+
+# GCC 12 at -O2 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a
+# Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.
+set_source_files_properties(planar_icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 
 # The public headers, installed with the library.
 set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
@@ -32,7 +39,9 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h
   ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_rectangle.h)
+  ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_rectangle.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/view_registration.h)

@@ -16,12 +16,14 @@ namespace ingress::perception {
 namespace {
 
 // How a key's text maps to its field.
-enum class Unit { kMetres, kDegrees, kRatio, kCount, kSeed };
+enum class Unit { kMetres, kSquareMetres, kDegrees, kRatio, kCount, kSeed };
 
 constexpr std::string_view UnitName(Unit unit) {
   switch (unit) {
     case Unit::kMetres:
       return "m";
+    case Unit::kSquareMetres:
+      return "m^2";
     case Unit::kDegrees:
       return "deg";
     case Unit::kRatio:
@@ -118,7 +120,7 @@ const std::array kFields = {
     FieldSpec{"vehicle.refine_rounds", Unit::kCount, INGRESS_FIELD(vehicle, refine_rounds), 0, 64,
               "step halvings of the local refinement after the particle filter (ours)"},
     FieldSpec{"registration.height_tolerance", Unit::kMetres,
-              INGRESS_FIELD(registration, height_tolerance), 0.0, 10.0,
+              INGRESS_FIELD(registration, height_tolerance), 1e-3, 10.0,
               "cells match when their heights differ by at most this (paper III-B)"},
     FieldSpec{"registration.coarse_downsample", Unit::kCount,
               INGRESS_FIELD(registration, coarse_downsample), 1, 64,
@@ -135,6 +137,37 @@ const std::array kFields = {
     FieldSpec{"registration.fine_angle_step_deg", Unit::kDegrees,
               INGRESS_FIELD(registration, fine_angle_step), 0.01, 45.0,
               "angular step of the second search (paper III-B)"},
+    FieldSpec{"registration.fine_translation_range", Unit::kMetres,
+              INGRESS_FIELD(registration, fine_translation_range), 0.0, 10.0,
+              "second search within +- this of the first result (ours)"},
+    FieldSpec{"registration.root_level", Unit::kCount, INGRESS_FIELD(registration, root_level),
+              0, 12, "branch and bound starts from blocks of 2^N x 2^N cells (ours)"},
+    FieldSpec{"registration.rotation_group", Unit::kCount,
+              INGRESS_FIELD(registration, rotation_group), 1, 1024,
+              "rotations bounded together at the root of the branch and bound (ours)"},
+    FieldSpec{"registration.min_matched_area", Unit::kSquareMetres,
+              INGRESS_FIELD(registration, min_matched_area), 0.0, 100.0,
+              "a view matching less area than this is not registered (ours)"},
+    FieldSpec{"registration.peak_separation", Unit::kMetres,
+              INGRESS_FIELD(registration, peak_separation), 0.0, 100.0,
+              "peaks farther apart than this are distinct (ours)"},
+    FieldSpec{"registration.peak_separation_angle_deg", Unit::kDegrees,
+              INGRESS_FIELD(registration, peak_separation_angle), 0.0, 180.0,
+              "peaks farther apart in angle than this are distinct (ours)"},
+    FieldSpec{"registration.ambiguity_ratio", Unit::kRatio,
+              INGRESS_FIELD(registration, ambiguity_ratio), 0.0, 1.0,
+              "second peak / best at or above this: the view is ambiguous (ours)"},
+    FieldSpec{"registration.icp_max_distance", Unit::kMetres,
+              INGRESS_FIELD(registration, icp_max_distance), 1e-4, 10.0,
+              "ICP correspondence distance limit (ours)"},
+    FieldSpec{"registration.icp_iterations", Unit::kCount,
+              INGRESS_FIELD(registration, icp_iterations), 0, 1000, "ICP iterations (ours)"},
+    FieldSpec{"registration.icp_voxel", Unit::kMetres, INGRESS_FIELD(registration, icp_voxel), 0.0,
+              1.0, "the view is thinned to this voxel size for ICP; 0: not thinned (ours)"},
+    FieldSpec{"registration.min_icp_fitness", Unit::kRatio,
+              INGRESS_FIELD(registration, min_icp_fitness), 0.0, 1.0,
+              "share of the view within the ICP distance of the model below which it is not "
+              "registered (ours)"},
     FieldSpec{"floor.z_min", Unit::kMetres, INGRESS_FIELD(floor, z_min), 0.0, 5.0,
               "bottom of the floor-height slice (paper IV-A)"},
     FieldSpec{"floor.z_max", Unit::kMetres, INGRESS_FIELD(floor, z_max), 0.0, 5.0,

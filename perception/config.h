@@ -74,6 +74,24 @@ struct RegistrationConfig {
   int fine_downsample = 2;                          // then at 1/2 resolution (paper III-B)
   double fine_angle_range = 0.087266462599716474;   // rad (+-5 deg) (paper III-B)
   double fine_angle_step = 0.0087266462599716474;   // rad (0.5 deg) (paper III-B)
+  double fine_translation_range = 0.06;  // m; second search within +- this (ours: not in the paper)
+  // The default search's branch and bound (ours): from blocks of 2^root_level cells,
+  // rotation_group rotations bounded together.
+  int root_level = 6;
+  int rotation_group = 16;
+  // Deciding (ours): fewer matching cells than this area means too little vehicle in view; peaks
+  // this far apart in position or angle are distinct; a second peak scoring at least
+  // ambiguity_ratio of the best makes the view ambiguous.
+  double min_matched_area = 0.15;                   // m^2
+  double peak_separation = 0.3;                     // m
+  double peak_separation_angle = 0.3490658503988659;  // rad (20 deg)
+  double ambiguity_ratio = 0.9;
+  // ICP in (x, y, yaw) after the search (paper III-B; the values are ours).
+  double icp_max_distance = 0.05;  // m
+  int icp_iterations = 30;
+  double icp_voxel = 0.04;         // m; the view is thinned to this first (2 cm: 4x the time,
+                                   // no better on the paper's views)
+  double min_icp_fitness = 0.3;    // share of the view's points within icp_max_distance of the model
 };
 
 // Step 5: the floor (paper IV-A).

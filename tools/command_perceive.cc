@@ -1,5 +1,7 @@
 // ingress perceive: the first perception stage on any scene PCD (paper III-A): ground,
 // rectification, the scene heightmap and the vehicle rectangle, printed and written as JSON.
+// With --model, the cloud is a sensor view instead: the vehicle is found in the model cloud and
+// the view is rectified from the reported head pose and registered to it (paper III-B).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
@@ -14,9 +16,11 @@
 #include "perception/heightmap_png.h"
 #include "perception/png_image.h"
 #include "perception/scene_vehicle.h"
+#include "perception/view_registration.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
+#include "tools/perceive_view.h"
 
 namespace ingress::tools {
 namespace {
@@ -29,6 +33,13 @@ struct PerceiveArgs {
   std::string figures;
   std::string trimmed;
   ConfigOptions config;
+  // The view mode.
+  std::string model;
+  double head_height = 0;
+  double head_tilt_deg = 0;
+  double head_roll_deg = 0;
+  std::string head_report;
+  bool paper_search = false;
 };
 
 nlohmann::json RectangleJson(const perception::VehicleRectangle& r, double score) {
@@ -100,26 +111,120 @@ Status WriteSceneFigure(const perception::Heightmap& map, const perception::Vehi
   return perception::WriteRgbPng(path, map.cols(), map.rows(), pixels);
 }
 
-int Run(const PerceiveArgs& args) {
+// Writes {format, version, input, ok: false, error} to `out` (if given) and prints the error, so
+// that a batch sees why a cloud gave no result.
+int Fail(std::string_view format, const std::string& input, const std::string& out,
+         const std::string& message) {
+  const nlohmann::json failed = {
+      {"format", format}, {"version", 1}, {"input", input}, {"ok", false}, {"error", message}};
+  if (!out.empty()) (void)WriteTextFileAtomically(out, failed.dump(2) + "\n");
+  PrintError(message);
+  return kExitFailure;
+}
+
+Status CreateFolder(const std::string& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) return Error{folder, "cannot create the folder: " + ec.message()};
+  return OkStatus();
+}
+
+int FirstFailure(const std::vector<Status>& writes) {
+  for (const Status& s : writes) {
+    if (!s.ok()) {
+      PrintError(s.error().Message());
+      return kExitFailure;
+    }
+  }
+  return kExitOk;
+}
+
+int RunView(const PerceiveArgs& args, const perception::Config& config,
+            const perception::HeadReport& head) {
+  constexpr std::string_view kFormat = "ingress.perceive.view";
+  auto model_cloud = perception::ReadPcdXyz(args.model);
+  if (!model_cloud.ok()) return Fail(kFormat, args.cloud, args.out, model_cloud.error().Message());
+  auto scene = perception::FindSceneVehicle(model_cloud.value().cloud, config);
+  if (!scene.ok()) {
+    return Fail(kFormat, args.cloud, args.out, args.model + ": " + scene.error().Message());
+  }
+  auto target = perception::RegistrationTarget::FromScene(scene.value(), config);
+  if (!target.ok()) {
+    return Fail(kFormat, args.cloud, args.out, args.model + ": " + target.error().Message());
+  }
+  auto view_cloud = perception::ReadPcdXyz(args.cloud);
+  if (!view_cloud.ok()) return Fail(kFormat, args.cloud, args.out, view_cloud.error().Message());
+  auto view = perception::RectifyView(view_cloud.value().cloud, head, config.ground);
+  if (!view.ok()) {
+    return Fail(kFormat, args.cloud, args.out, args.cloud + ": " + view.error().Message());
+  }
+  const perception::ViewRegistration registration = perception::RegisterView(
+      target.value(), view.value().above_ground, config,
+      args.paper_search ? perception::SearchMethod::kPaperExhaustive
+                        : perception::SearchMethod::kBranchAndBound);
+  const bool registered = registration.status != perception::RegistrationStatus::kNotRegistered;
+  nlohmann::json result = {
+      {"format", kFormat},
+      {"version", 1},
+      {"input", args.cloud},
+      {"model", args.model},
+      {"ok", registered},
+      {"head_report",
+       {{"height", head.height},
+        {"pitch_deg", head.pitch * kDegrees},
+        {"roll_deg", head.roll * kDegrees}}},
+      {"vehicle", RectangleJson(scene.value().vehicle.rectangle, scene.value().vehicle.score)},
+      {"registration", RegistrationJson(view.value(), registration)}};
+  if (!registered) result["error"] = args.cloud + ": not registered: " + registration.reason;
+  const std::string text = result.dump(2) + "\n";
+  std::cout << text;
+  std::vector<Status> writes;
+  if (!args.out.empty()) writes.push_back(WriteTextFileAtomically(args.out, text));
+  if (!args.trimmed.empty()) writes.push_back(perception::WritePcd(args.trimmed, registration.trimmed));
+  if (!args.figures.empty()) {
+    writes.push_back(CreateFolder(args.figures));
+    const double max_height = config.heightmap.figure_max_height;
+    writes.push_back(perception::WriteHeightmapFigure(
+        target.value().heightmap(), args.figures + "/vehicle_heightmap.png", max_height));
+    writes.push_back(WriteRegistrationFigures(target.value(), registration,
+                                              config.registration.height_tolerance, max_height,
+                                              args.figures));
+  }
+  if (const int code = FirstFailure(writes); code != kExitOk) return code;
+  if (!registered) {
+    PrintError(result["error"].get<std::string>());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int Run(const PerceiveArgs& args, bool head_given) {
   perception::Config config;
   int exit_code = kExitOk;
   if (!ResolveConfig(args.config, config, exit_code)) return exit_code;
-  auto loaded = perception::ReadPcdXyz(args.cloud);
-  if (!loaded.ok()) {
-    PrintError(loaded.error().Message());
-    return kExitFailure;
+  if (!args.model.empty()) {
+    perception::HeadReport head{args.head_height, args.head_tilt_deg / kDegrees,
+                                args.head_roll_deg / kDegrees};
+    if (!args.head_report.empty()) {
+      auto report = ReadHeadReport(args.head_report);
+      if (!report.ok()) {
+        PrintError(report.error().Message());
+        return kExitFailure;
+      }
+      head = report.value();
+    } else if (!head_given) {
+      PrintError("a view needs the head pose it was taken from: --head-height and --head-tilt, "
+                 "or --head-report");
+      return kExitUsage;
+    }
+    return RunView(args, config, head);
   }
+  constexpr std::string_view kFormat = "ingress.perceive";
+  auto loaded = perception::ReadPcdXyz(args.cloud);
+  if (!loaded.ok()) return Fail(kFormat, args.cloud, args.out, loaded.error().Message());
   auto found = perception::FindSceneVehicle(loaded.value().cloud, config);
   if (!found.ok()) {
-    // The result file says what failed too, so a batch sees why a scene has no vehicle.
-    const nlohmann::json failed = {{"format", "ingress.perceive"},
-                                   {"version", 1},
-                                   {"input", args.cloud},
-                                   {"ok", false},
-                                   {"error", found.error().Message()}};
-    if (!args.out.empty()) (void)WriteTextFileAtomically(args.out, failed.dump(2) + "\n");
-    PrintError(args.cloud + ": " + found.error().Message());
-    return kExitFailure;
+    return Fail(kFormat, args.cloud, args.out, args.cloud + ": " + found.error().Message());
   }
   const perception::SceneVehicle& scene = found.value();
   const std::string text = ResultJson(args.cloud, scene).dump(2) + "\n";
@@ -130,22 +235,14 @@ int Run(const PerceiveArgs& args) {
     writes.push_back(perception::WritePcd(args.trimmed, scene.vehicle_points));
   }
   if (!args.figures.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(args.figures, ec);
-    if (ec) writes.push_back(Error{args.figures, "cannot create the folder: " + ec.message()});
+    writes.push_back(CreateFolder(args.figures));
     const double max_height = config.heightmap.figure_max_height;
     writes.push_back(WriteSceneFigure(scene.scene_heightmap, scene.vehicle.rectangle, max_height,
                                       args.figures + "/scene_heightmap.png"));
     writes.push_back(perception::WriteHeightmapFigure(
         scene.vehicle_heightmap, args.figures + "/vehicle_heightmap.png", max_height));
   }
-  for (const Status& s : writes) {
-    if (!s.ok()) {
-      PrintError(s.error().Message());
-      return kExitFailure;
-    }
-  }
-  return kExitOk;
+  return FirstFailure(writes);
 }
 
 }  // namespace
@@ -155,15 +252,43 @@ void AddPerceiveCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "perceive",
       "find the ground, rectify, and find the vehicle rectangle in a scene cloud (paper III-A)");
-  command->add_option("cloud", args->cloud, "the scene PCD (metres, +z roughly up)")->required();
+  command->add_option("cloud", args->cloud,
+                      "the scene PCD (metres, +z roughly up), or with --model a sensor view (its "
+                      "body frame, REP-103)")
+      ->required();
   command->add_option("--out", args->out, "also write the JSON result to this file");
   command->add_option("--figures", args->figures,
                       "write scene_heightmap.png (rectangle in green) and vehicle_heightmap.png "
                       "(H_veh) into this folder");
   command->add_option("--trimmed", args->trimmed,
                       "write the rectified points inside the rectangle to this PCD");
+  command->add_option("--model", args->model,
+                      "the vehicle model (the fused walkaround, any scene PCD): register the view "
+                      "to the vehicle found in it (paper III-B)");
+  CLI::Option* height =
+      command->add_option("--head-height", args->head_height,
+                          "m; the sensor's height above the ground, as the robot reports it")
+          ->needs("--model");
+  CLI::Option* tilt = command
+                          ->add_option("--head-tilt", args->head_tilt_deg,
+                                       "deg; the sensor's pitch, positive looking down")
+                          ->needs("--model");
+  command->add_option("--head-roll", args->head_roll_deg, "deg; the sensor's roll (default 0)")
+      ->needs("--model");
+  height->needs(tilt);
+  tilt->needs(height);
+  command
+      ->add_option("--head-report", args->head_report,
+                   "read height, pitch and roll from the JSON a capture writes beside each view "
+                   "(clouds/VIEW.json)")
+      ->needs("--model")
+      ->excludes(height)
+      ->excludes(tilt);
+  command->add_flag("--paper-search", args->paper_search,
+                    "use the paper's exhaustive two-stage search instead of the branch and bound")
+      ->needs("--model");
   AddConfigOptions(*command, args->config);
-  command->callback([args, &exit_code] { exit_code = Run(*args); });
+  command->callback([args, height, &exit_code] { exit_code = Run(*args, height->count() > 0); });
 }
 
 }  // namespace ingress::tools

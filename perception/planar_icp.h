@@ -1,0 +1,53 @@
+// ICP restricted to (x, y, yaw) between two rectified clouds (DESIGN.md step 4; paper III-B). Both
+// clouds have the ground at z = 0 already, so the registration must not trade height or tilt for
+// a better fit: PCL's IterativeClosestPoint with a Levenberg-Marquardt estimate over
+// WarpPointRigid3D (translation in x and y, rotation about z). Correspondences are nearest
+// neighbours in 3-D within a distance limit, so height still tells parts apart. The time goes to
+// the KD-tree queries (about 3 us each here), so the source is thinned first.
+#ifndef INGRESS_PERCEPTION_PLANAR_ICP_H_
+#define INGRESS_PERCEPTION_PLANAR_ICP_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+
+#include "perception/correlative_search.h"
+
+namespace ingress::perception {
+
+struct PlanarIcpSettings {
+  double max_distance = 0.05;  // m; farther pairs are not correspondences
+  int iterations = 30;
+  double voxel = 0.02;  // m; the source is thinned to this before aligning (0: not thinned)
+};
+
+struct PlanarFit {
+  Transform2D target_from_source;
+  double fitness = 0;  // share of the (thinned) source points with a target point within reach
+  double rms = 0;      // m; over those points
+  bool converged = false;
+  bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
+};
+
+class PlanarIcp {
+ public:
+  // The target's KD-tree is built once here and reused by every Align.
+  explicit PlanarIcp(pcl::PointCloud<pcl::PointXYZ>::ConstPtr target);
+
+  // Aligns `source` starting from `initial`. A source with no finite point, or a target with
+  // none, gives the initial transform with fitness 0.
+  PlanarFit Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
+                  const PlanarIcpSettings& settings) const;
+
+  // The fitness and rms of `source` under `transform`, as Align reports them.
+  void Measure(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& transform,
+               double max_distance, PlanarFit& fit) const;
+
+ private:
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr target_;
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree_;
+};
+
+}  // namespace ingress::perception
+
+#endif  // INGRESS_PERCEPTION_PLANAR_ICP_H_

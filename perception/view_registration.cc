@@ -1,0 +1,287 @@
+#include "perception/view_registration.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "perception/vehicle_rectangle.h"
+
+namespace ingress::perception {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string Format(const char* format, double a, double b = 0, double c = 0) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, format, a, b, c);
+  return buffer;
+}
+
+Eigen::Vector2d Centroid(const std::vector<ViewCell>& cells) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const ViewCell& cell : cells) sum += cell.centre;
+  return cells.empty() ? sum : Eigen::Vector2d(sum / static_cast<double>(cells.size()));
+}
+
+// The pyramid must hold the root blocks and, above them, the windows a rotation range widens them
+// to (a group of 16 rotations whose farthest cell moves one cell per step widens by 18 cells).
+int PyramidLevels(const RegistrationConfig& config) { return config.root_level + 3; }
+
+double Extent(const std::vector<ViewCell>& cells, const Eigen::Vector2d& pivot) {
+  double extent = 0;
+  for (const ViewCell& cell : cells) extent = std::max(extent, (cell.centre - pivot).norm());
+  return extent;
+}
+
+// The angular step at which the farthest cell moves at most one cell.
+double StepForExtent(double extent, double resolution) {
+  return extent > resolution ? resolution / extent : 1.0;
+}
+
+struct SearchOutcome {
+  RegistrationPeak best, coarse, second;
+  int view_cells = 0;  // at the fine resolution
+  int rotations = 0;
+  SearchStats stats;
+  double second_peak_ms = 0;
+};
+
+Candidate Solve(const CorrelativeMatcher& matcher, SearchMethod method,
+                const RegistrationConfig& config, const std::optional<PeakExclusion>& exclude,
+                SearchStats& stats) {
+  if (method != SearchMethod::kBranchAndBound) return matcher.Exhaustive(exclude);
+  return matcher.BranchAndBound({config.root_level, config.rotation_group}, exclude, &stats);
+}
+
+// Stage 1 over the whole turn at 1/coarse_downsample resolution, with the second distinct peak
+// (not for the paper's search), then stage 2 near its optimum at 1/fine_downsample resolution.
+SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
+                     const RegistrationConfig& config, SearchMethod method) {
+  SearchOutcome out;
+  const bool paper = method == SearchMethod::kPaperExhaustive;
+
+  const std::vector<ViewCell> coarse_cells =
+      CellsWithData(Downsample(view, config.coarse_downsample));
+  const std::vector<ViewCell> fine_cells = CellsWithData(Downsample(view, config.fine_downsample));
+  out.view_cells = static_cast<int>(fine_cells.size());
+  if (coarse_cells.empty()) return out;
+  const MatchModel& coarse_model = target.coarse_model();
+  const double coarse_res = coarse_model.heights().resolution();
+  SearchSpace coarse_space;
+  coarse_space.pivot = Centroid(coarse_cells);
+  const double coarse_step = paper ? config.coarse_angle_step
+                                   : StepForExtent(Extent(coarse_cells, coarse_space.pivot), coarse_res);
+  coarse_space.angles = FullTurn(static_cast<int>(std::ceil(2 * M_PI / coarse_step - 1e-9)));
+  out.rotations = static_cast<int>(coarse_space.angles.size());
+  const CorrelativeMatcher coarse(coarse_model, coarse_cells, coarse_space);
+  const Candidate first = Solve(coarse, method, config, std::nullopt, out.stats);
+  if (first.rotation < 0) return out;
+  const Transform2D first_transform = coarse.TransformOf(first);
+  out.coarse = {first_transform, first.score, coarse_res};
+  if (!paper) {
+    const Clock::time_point start = Clock::now();
+    const PeakExclusion exclusion{coarse.space().angles[first.rotation], first.u, first.v,
+                                  config.peak_separation_angle,
+                                  config.peak_separation / coarse_res};
+    const Candidate second = Solve(coarse, method, config, exclusion, out.stats);
+    out.second = {coarse.TransformOf(second), second.score, coarse_res};
+    out.second_peak_ms = MillisecondsSince(start);
+  }
+
+  // Stage 2: rotations within fine_angle_range of stage 1's, translations within
+  // fine_translation_range of where stage 1 put the pivot (with rotations about the pivot, (u, v)
+  // is where it lands).
+  const MatchModel& fine_model = target.fine_model();
+  const double fine_res = fine_model.heights().resolution();
+  SearchSpace fine_space;
+  fine_space.pivot = Centroid(fine_cells);
+  const double fine_step =
+      paper ? config.fine_angle_step : StepForExtent(Extent(fine_cells, fine_space.pivot), fine_res);
+  const int half_steps = static_cast<int>(std::ceil(config.fine_angle_range / fine_step - 1e-9));
+  for (int k = -half_steps; k <= half_steps; ++k) {
+    fine_space.angles.push_back(first_transform.theta + k * fine_step);
+  }
+  const Eigen::Vector2d moved =
+      (first_transform.Apply(fine_space.pivot) - fine_space.pivot) / fine_res;
+  const int reach = static_cast<int>(std::ceil(config.fine_translation_range / fine_res));
+  const int u = static_cast<int>(std::lround(moved.x()));
+  const int v = static_cast<int>(std::lround(moved.y()));
+  fine_space.windows.assign(fine_space.angles.size(),
+                            TranslationWindow{u - reach, u + reach, v - reach, v + reach});
+  const CorrelativeMatcher fine(fine_model, fine_cells, fine_space);
+  const Candidate best = Solve(fine, method, config, std::nullopt, out.stats);
+  out.rotations += static_cast<int>(fine_space.angles.size());
+  out.best = best.rotation >= 0 ? RegistrationPeak{fine.TransformOf(best), best.score, fine_res}
+                                : RegistrationPeak{first_transform, 0, fine_res};
+  return out;
+}
+
+}  // namespace
+
+std::string_view RegistrationStatusName(RegistrationStatus status) {
+  switch (status) {
+    case RegistrationStatus::kRegistered:
+      return "registered";
+    case RegistrationStatus::kAmbiguous:
+      return "ambiguous";
+    case RegistrationStatus::kNotRegistered:
+      return "not registered";
+  }
+  return "";
+}
+
+Result<RegistrationTarget> RegistrationTarget::Build(
+    const pcl::PointCloud<pcl::PointXYZ>& vehicle_points, double length, double width,
+    const Config& config) {
+  if (!(length > 0 && width > 0)) {
+    return Error{"registration target", "the vehicle rectangle has no area"};
+  }
+  pcl::PointCloud<pcl::PointXYZ>::Ptr inside(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : vehicle_points) {
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+        std::abs(p.x) <= length / 2 && std::abs(p.y) <= width / 2 &&
+        p.z > config.ground.removal_height) {
+      inside->push_back(p);
+    }
+  }
+  if (inside->empty()) {
+    return Error{"registration target", "no vehicle point lies in the rectangle above the ground"};
+  }
+  inside->width = static_cast<std::uint32_t>(inside->size());
+  inside->height = 1;
+  // The grid's cells are whole: it covers the rectangle from its corner, a part cell at the far
+  // edges included.
+  const double res = config.heightmap.resolution;
+  Heightmap heightmap({-length / 2, -width / 2}, res, static_cast<int>(std::ceil(length / res)),
+                      static_cast<int>(std::ceil(width / res)));
+  for (const auto& p : *inside) heightmap.Insert(p.x, p.y, p.z);
+
+  RegistrationTarget target(std::move(heightmap), length, width);
+  const RegistrationConfig& settings = config.registration;
+  target.coarse_model_ = std::make_shared<const MatchModel>(
+      Downsample(target.heightmap_, settings.coarse_downsample), settings.height_tolerance,
+      PyramidLevels(settings));
+  target.fine_model_ = std::make_shared<const MatchModel>(
+      Downsample(target.heightmap_, settings.fine_downsample), settings.height_tolerance,
+      PyramidLevels(settings));
+  target.points_ = inside;
+  target.icp_ = std::make_shared<const PlanarIcp>(inside);
+  return target;
+}
+
+Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& scene,
+                                                         const Config& config) {
+  const VehicleRectangle& r = scene.vehicle.rectangle;
+  const Eigen::Isometry3f vehicle_from_rectified = RectifiedFromVehicle(r).inverse().cast<float>();
+  pcl::PointCloud<pcl::PointXYZ> points;
+  points.reserve(scene.vehicle_points.size());
+  for (const auto& p : scene.vehicle_points) {
+    pcl::PointXYZ q;
+    q.getVector3fMap() = vehicle_from_rectified * p.getVector3fMap();
+    points.push_back(q);
+  }
+  return Build(points, r.length, r.width, config);
+}
+
+void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::PointXYZ>& view,
+                   const Transform2D& vehicle_from_view, pcl::PointCloud<pcl::PointXYZ>& trimmed,
+                   Heightmap& trimmed_heightmap) {
+  const Heightmap& grid = target.heightmap();
+  trimmed_heightmap = Heightmap(grid.origin(), grid.resolution(), grid.cols(), grid.rows());
+  trimmed.clear();
+  const Eigen::Isometry3f pose = vehicle_from_view.ToIsometry().cast<float>();
+  for (const auto& p : view) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+    pcl::PointXYZ q;
+    q.getVector3fMap() = pose * p.getVector3fMap();
+    if (std::abs(q.x) > target.length() / 2 || std::abs(q.y) > target.width() / 2) continue;
+    trimmed.push_back(q);
+    trimmed_heightmap.Insert(q.x, q.y, q.z);
+  }
+  trimmed.width = static_cast<std::uint32_t>(trimmed.size());
+  trimmed.height = 1;
+  trimmed.is_dense = true;
+}
+
+ViewRegistration RegisterView(const RegistrationTarget& target,
+                              const pcl::PointCloud<pcl::PointXYZ>& view, const Config& config,
+                              SearchMethod method) {
+  const RegistrationConfig& settings = config.registration;
+  ViewRegistration out;
+  Clock::time_point start = Clock::now();
+  Result<HeightmapBuild> built = BuildHeightmap(view, config.heightmap);
+  out.timing.heightmap_ms = MillisecondsSince(start);
+  if (!built) {
+    out.reason = "no view heightmap: " + built.error().Message();
+    return out;
+  }
+
+  start = Clock::now();
+  const SearchOutcome search = Search(target, built.value().heightmap, settings, method);
+  out.timing.search_ms = MillisecondsSince(start) - search.second_peak_ms;
+  out.timing.second_peak_ms = search.second_peak_ms;
+  out.best = search.best;
+  out.coarse = search.coarse;
+  out.second = search.second;
+  out.peak_ratio = search.coarse.score > 0
+                       ? static_cast<double>(search.second.score) / search.coarse.score
+                       : 0.0;
+  out.view_cells = search.view_cells;
+  out.rotations = search.rotations;
+  out.search_stats = search.stats;
+  out.vehicle_from_view = search.best.vehicle_from_view;
+
+  const double cell_area = search.best.resolution * search.best.resolution;
+  const double min_cells = settings.min_matched_area / std::max(cell_area, 1e-12);
+  if (search.view_cells < min_cells) {
+    out.reason = Format("the view has %.3f m^2 of cells with data above the ground, less than "
+                        "registration.min_matched_area = %.3f m^2",
+                        search.view_cells * cell_area, settings.min_matched_area);
+    return out;
+  }
+  if (search.best.score < min_cells) {
+    out.reason = Format("at best %.3f m^2 of the view matches the vehicle model, less than "
+                        "registration.min_matched_area = %.3f m^2: too little of the vehicle in "
+                        "view",
+                        search.best.score * cell_area, settings.min_matched_area);
+    return out;
+  }
+
+  start = Clock::now();
+  out.icp = target.icp().Align(
+      view, search.best.vehicle_from_view,
+      {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});
+  out.vehicle_from_view = out.icp.target_from_source;
+  out.timing.icp_ms = MillisecondsSince(start);
+
+  start = Clock::now();
+  TrimToVehicle(target, view, out.vehicle_from_view, out.trimmed, out.trimmed_heightmap);
+  out.timing.trim_ms = MillisecondsSince(start);
+
+  if (out.icp.fitness < settings.min_icp_fitness) {
+    out.reason = Format("after ICP %.0f%% of the view lies within %.3f m of the model, less than "
+                        "registration.min_icp_fitness = %.0f%%",
+                        100 * out.icp.fitness, settings.icp_max_distance,
+                        100 * settings.min_icp_fitness);
+    return out;
+  }
+  if (out.second.score > 0 && out.peak_ratio >= settings.ambiguity_ratio) {
+    const Transform2D& s = out.second.vehicle_from_view;
+    out.status = RegistrationStatus::kAmbiguous;
+    out.reason = Format("a distinct second peak at (%.2f m, %.2f m, ", s.x, s.y) +
+                 Format("%.1f deg) scores %.0f%% of the best", s.theta * 180 / M_PI,
+                        100 * out.peak_ratio);
+    return out;
+  }
+  out.status = RegistrationStatus::kRegistered;
+  return out;
+}
+
+}  // namespace ingress::perception

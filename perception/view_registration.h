@@ -1,0 +1,122 @@
+// Registering one sensor view to the vehicle model (DESIGN.md step 4; paper III-B, Figs. 8-9).
+//
+// The model is the vehicle heightmap H_veh and the vehicle's points, in the vehicle frame of the
+// rectangle (x along the length, the ground at z = 0). A view is a rectified cloud (RectifyView:
+// ground at z = 0, yaw unknown). The registration finds T = (dx, dy, dtheta), the vehicle frame
+// from the view frame, that maximises the number of matching heightmap cells (correlative_search.h),
+// refines it by ICP in (x, y, yaw) on the points (planar_icp.h), and trims the view to the
+// vehicle rectangle: the paper's H_s^DS, H_s^PS, H_s^PR, H_s^PM.
+//
+// The search has the paper's two stages (III-B): over the whole turn at 1/4 resolution (1 cell
+// steps), then at 1/2 resolution within +-5 deg of the first result and within
+// registration.fine_translation_range of where it put the view (the paper gives no range). Three
+// ways to run them, the same score:
+//  - the default: each stage an exact branch and bound, its angular step chosen from the view's
+//    extent so that the farthest cell moves at most one cell per step; after stage 1, the best
+//    peak at least registration.peak_separation or peak_separation_angle away from its optimum
+//    (the second peak), whose score over the optimum's says whether the view is ambiguous (a
+//    symmetric vehicle seen from the side);
+//  - exhaustive: the same candidates, every one scored: the oracle the default must equal;
+//  - the paper's: exhaustive, in the paper's fixed steps of 1 deg and 0.5 deg; no second peak.
+//
+// Nothing here fails on bad data: a view with too little of the vehicle in it comes back "not
+// registered" with the reason.
+#ifndef INGRESS_PERCEPTION_VIEW_REGISTRATION_H_
+#define INGRESS_PERCEPTION_VIEW_REGISTRATION_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "core/result.h"
+#include "perception/config.h"
+#include "perception/correlative_search.h"
+#include "perception/heightmap.h"
+#include "perception/planar_icp.h"
+#include "perception/scene_vehicle.h"
+
+namespace ingress::perception {
+
+// What a view is registered to, prepared once per vehicle model.
+class RegistrationTarget {
+ public:
+  // From the vehicle's points in the vehicle frame and the rectangle's length and width. Fails
+  // when no point lies in the rectangle above the ground.
+  static Result<RegistrationTarget> Build(const pcl::PointCloud<pcl::PointXYZ>& vehicle_points,
+                                          double length, double width, const Config& config);
+  // From the first stage's result (its vehicle points and rectangle).
+  static Result<RegistrationTarget> FromScene(const SceneVehicle& scene, const Config& config);
+
+  double length() const { return length_; }
+  double width() const { return width_; }
+  // H_veh at heightmap.resolution, vehicle frame, covering the rectangle.
+  const Heightmap& heightmap() const { return heightmap_; }
+  // H_veh pooled to the two stages' resolutions, with their bound pyramids.
+  const MatchModel& coarse_model() const { return *coarse_model_; }
+  const MatchModel& fine_model() const { return *fine_model_; }
+  const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points() const { return points_; }
+  const PlanarIcp& icp() const { return *icp_; }
+
+ private:
+  RegistrationTarget(Heightmap heightmap, double length, double width)
+      : length_(length), width_(width), heightmap_(std::move(heightmap)) {}
+
+  double length_, width_;
+  Heightmap heightmap_;
+  std::shared_ptr<const MatchModel> coarse_model_, fine_model_;
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr points_;
+  std::shared_ptr<const PlanarIcp> icp_;
+};
+
+enum class RegistrationStatus {
+  kRegistered,
+  kAmbiguous,      // registered, but a distinct second peak scores nearly as well
+  kNotRegistered,  // too little of the vehicle in view; `reason` says what was missing
+};
+std::string_view RegistrationStatusName(RegistrationStatus status);  // "registered", ...
+
+enum class SearchMethod { kBranchAndBound, kExhaustive, kPaperExhaustive };
+
+struct RegistrationPeak {
+  Transform2D vehicle_from_view;
+  int score = 0;          // matching cells
+  double resolution = 0;  // m per cell of the stage that found it
+  double MatchedArea() const { return score * resolution * resolution; }
+};
+
+struct ViewRegistration {
+  RegistrationStatus status = RegistrationStatus::kNotRegistered;
+  std::string reason;             // why not registered or why ambiguous; empty when registered
+  Transform2D vehicle_from_view;  // the final estimate, after ICP
+  RegistrationPeak best;          // the search's optimum (stage 2), before ICP
+  RegistrationPeak coarse;        // stage 1's optimum
+  RegistrationPeak second;        // stage 1's best distinct peak (score 0: none, or not searched)
+  double peak_ratio = 0;          // second.score / coarse.score
+  int view_cells = 0;             // view cells with data at stage 2's resolution
+  int rotations = 0;              // rotations searched (both stages for the paper's search)
+  SearchStats search_stats;       // for the branch and bound
+  PlanarFit icp;
+  pcl::PointCloud<pcl::PointXYZ> trimmed;  // view points in the vehicle frame, in the rectangle
+  Heightmap trimmed_heightmap{{0, 0}, 1, 0, 0};  // those on H_veh's grid
+  struct Timing {
+    double heightmap_ms = 0, search_ms = 0, second_peak_ms = 0, icp_ms = 0, trim_ms = 0;
+  } timing;
+};
+
+// Registers the rectified view's points above the ground (RectifyView's above_ground).
+ViewRegistration RegisterView(const RegistrationTarget& target,
+                              const pcl::PointCloud<pcl::PointXYZ>& view, const Config& config,
+                              SearchMethod method = SearchMethod::kBranchAndBound);
+
+// The view's points in the vehicle frame that lie inside the rectangle, and their heightmap on
+// the grid of `target.heightmap()`.
+void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::PointXYZ>& view,
+                   const Transform2D& vehicle_from_view, pcl::PointCloud<pcl::PointXYZ>& trimmed,
+                   Heightmap& trimmed_heightmap);
+
+}  // namespace ingress::perception
+
+#endif  // INGRESS_PERCEPTION_VIEW_REGISTRATION_H_

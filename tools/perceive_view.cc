@@ -1,0 +1,124 @@
+#include "tools/perceive_view.h"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "perception/heightmap_png.h"
+#include "perception/png_image.h"
+
+namespace ingress::tools {
+namespace {
+
+constexpr double kDegrees = 180 / std::numbers::pi;
+
+nlohmann::json TransformJson(const perception::Transform2D& t) {
+  return {{"x", t.x}, {"y", t.y}, {"theta_deg", t.theta * kDegrees}};
+}
+
+nlohmann::json PeakJson(const perception::RegistrationPeak& peak) {
+  return {{"transform", TransformJson(peak.vehicle_from_view)},
+          {"matched_cells", peak.score},
+          {"resolution", peak.resolution},
+          {"matched_m2", peak.MatchedArea()}};
+}
+
+nlohmann::json MatrixJson(const Eigen::Isometry3d& pose) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    rows.push_back({pose.matrix()(r, 0), pose.matrix()(r, 1), pose.matrix()(r, 2),
+                    pose.matrix()(r, 3)});
+  }
+  return rows;
+}
+
+}  // namespace
+
+nlohmann::json RegistrationJson(const perception::RectifiedCloud& view,
+                                const perception::ViewRegistration& r) {
+  const Eigen::Isometry3d vehicle_from_sensor =
+      r.vehicle_from_view.ToIsometry() * view.rectified_from_input;
+  return {
+      {"status", perception::RegistrationStatusName(r.status)},
+      {"reason", r.reason},
+      {"vehicle_from_view", TransformJson(r.vehicle_from_view)},
+      {"vehicle_from_sensor", MatrixJson(vehicle_from_sensor)},
+      {"peaks",
+       {{"best", PeakJson(r.best)},
+        {"coarse", PeakJson(r.coarse)},
+        {"second", PeakJson(r.second)},
+        {"ratio", r.peak_ratio}}},
+      {"icp",
+       {{"fitness", r.icp.fitness},
+        {"rms", r.icp.rms},
+        {"converged", r.icp.converged},
+        {"hit_iteration_limit", r.icp.hit_iteration_limit}}},
+      {"search",
+       {{"view_cells", r.view_cells},
+        {"rotations", r.rotations},
+        {"bounds", r.search_stats.bounds},
+        {"leaves", r.search_stats.leaves}}},
+      {"view",
+       {{"ransac_used", view.ransac_used},
+        {"ground_inliers", view.ground_inliers},
+        {"points_above_ground", view.above_ground.size()},
+        {"points_in_rectangle", r.trimmed.size()}}},
+      {"timing_ms",
+       {{"heightmap", r.timing.heightmap_ms},
+        {"search", r.timing.search_ms},
+        {"second_peak", r.timing.second_peak_ms},
+        {"icp", r.timing.icp_ms},
+        {"trim", r.timing.trim_ms}}}};
+}
+
+Result<perception::HeadReport> ReadHeadReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{path, "cannot open the head report"};
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) return Error{path, "not valid JSON"};
+  if (!doc.contains("reported_head") || !doc["reported_head"].is_object()) {
+    return Error{path, "no \"reported_head\" object (height, pitch, roll)"};
+  }
+  const nlohmann::json& head = doc["reported_head"];
+  perception::HeadReport report;
+  for (auto [key, field] : {std::pair{"height", &report.height}, std::pair{"pitch", &report.pitch},
+                            std::pair{"roll", &report.roll}}) {
+    if (!head.contains(key) || !head[key].is_number() || !std::isfinite(head[key].get<double>())) {
+      return Error{path, std::string("reported_head.") + key + " must be a finite number"};
+    }
+    *field = head[key].get<double>();
+  }
+  return report;
+}
+
+Status WriteRegistrationFigures(const perception::RegistrationTarget& target,
+                                const perception::ViewRegistration& registration,
+                                double height_tolerance, double max_height,
+                                const std::string& folder) {
+  const perception::Heightmap& trimmed = registration.trimmed_heightmap;
+  if (Status s = perception::WriteHeightmapFigure(trimmed, folder + "/view_trimmed_heightmap.png",
+                                                  max_height);
+      !s.ok()) {
+    return s;
+  }
+  const perception::Heightmap& model = target.heightmap();
+  std::vector<std::uint8_t> pixels = perception::HeightmapFigurePixels(model, max_height);
+  for (int row = 0; row < model.rows() && row < trimmed.rows(); ++row) {
+    for (int col = 0; col < model.cols() && col < trimmed.cols(); ++col) {
+      if (!trimmed.has_data(col, row)) continue;
+      const bool match = std::abs(trimmed.at(col, row) - model.at(col, row)) <= height_tolerance;
+      const std::size_t pixel =
+          (static_cast<std::size_t>(model.rows() - 1 - row) * model.cols() + col) * 3;
+      pixels[pixel] = match ? 0 : 255;
+      pixels[pixel + 1] = match ? 255 : 0;
+      pixels[pixel + 2] = 0;
+    }
+  }
+  return perception::WriteRgbPng(folder + "/view_registration.png", model.cols(), model.rows(),
+                                 pixels);
+}
+
+}  // namespace ingress::tools
