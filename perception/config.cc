@@ -168,6 +168,9 @@ const std::array kFields = {
               INGRESS_FIELD(registration, min_icp_fitness), 0.0, 1.0,
               "share of the view within the ICP distance of the model below which it is not "
               "registered (ours)"},
+    FieldSpec{"registration.model_margin", Unit::kMetres,
+              INGRESS_FIELD(registration, model_margin), 0.0, 5.0,
+              "ICP's model points reach this far beyond the vehicle rectangle (ours)"},
     FieldSpec{"floor.z_min", Unit::kMetres, INGRESS_FIELD(floor, z_min), 0.0, 5.0,
               "bottom of the floor-height slice (paper IV-A)"},
     FieldSpec{"floor.z_max", Unit::kMetres, INGRESS_FIELD(floor, z_max), 0.0, 5.0,

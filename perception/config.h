@@ -92,6 +92,7 @@ struct RegistrationConfig {
   double icp_voxel = 0.04;         // m; the view is thinned to this first (2 cm: 4x the time,
                                    // no better on the paper's views)
   double min_icp_fitness = 0.3;    // share of the view's points within icp_max_distance of the model
+  double model_margin = 0.15;      // m; ICP's model points reach this far beyond the rectangle
 };
 
 // Step 5: the floor (paper IV-A).

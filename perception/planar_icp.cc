@@ -1,9 +1,10 @@
 #include "perception/planar_icp.h"
 
+#include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/default_convergence_criteria.h>
 #include <pcl/registration/icp.h>
-#include <pcl/registration/transformation_estimation_lm.h>
+#include <pcl/registration/transformation_estimation_point_to_plane.h>
 #include <pcl/registration/warp_point_rigid_3d.h>
 
 #include <cmath>
@@ -12,31 +13,67 @@
 namespace ingress::perception {
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr FiniteThinned(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                                                  double voxel) {
+bool Finite(const pcl::PointXYZ& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+pcl::PointCloud<pcl::PointNormal>::Ptr FiniteThinned(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                                     double voxel) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& p : cloud) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
+    if (Finite(p)) finite->push_back(p);
   }
-  if (voxel <= 0 || finite->empty()) return finite;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud(finite);
-  const float leaf = static_cast<float>(voxel);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.filter(*thinned);
-  return thinned;
+  pcl::PointCloud<pcl::PointXYZ> thinned;
+  if (voxel > 0 && !finite->empty()) {
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    grid.setInputCloud(finite);
+    const float leaf = static_cast<float>(voxel);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.filter(thinned);
+  } else {
+    thinned = *finite;
+  }
+  // The source's normals are not used by the point-to-plane estimate (it takes the target's).
+  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
+  out->reserve(thinned.size());
+  for (const auto& p : thinned) {
+    pcl::PointNormal q;
+    q.x = p.x, q.y = p.y, q.z = p.z;
+    q.normal_x = q.normal_y = q.normal_z = q.curvature = 0;
+    out->push_back(q);
+  }
+  return out;
 }
 
 }  // namespace
 
-PlanarIcp::PlanarIcp(pcl::PointCloud<pcl::PointXYZ>::ConstPtr target)
-    : target_(std::move(target)), tree_(new pcl::search::KdTree<pcl::PointXYZ>) {
+PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius)
+    : target_(new pcl::PointCloud<pcl::PointNormal>),
+      tree_(new pcl::search::KdTree<pcl::PointNormal>) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : target) {
+    if (Finite(p)) finite->push_back(p);
+  }
+  if (finite->empty()) return;
+  pcl::PointCloud<pcl::Normal> normals;
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+  estimation.setInputCloud(finite);
+  estimation.setRadiusSearch(normal_radius);
+  estimation.compute(normals);
+  for (std::size_t i = 0; i < finite->size(); ++i) {
+    // A point too isolated for a normal (NaN) cannot be a plane correspondence.
+    if (!std::isfinite(normals[i].normal_x)) continue;
+    pcl::PointNormal q;
+    q.x = (*finite)[i].x, q.y = (*finite)[i].y, q.z = (*finite)[i].z;
+    q.normal_x = normals[i].normal_x, q.normal_y = normals[i].normal_y;
+    q.normal_z = normals[i].normal_z, q.curvature = normals[i].curvature;
+    target_->push_back(q);
+  }
   if (!target_->empty()) tree_->setInputCloud(target_);
 }
 
-void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& transform,
-                        double max_distance, PlanarFit& fit) const {
+void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
+                        const Transform2D& transform, double max_distance, PlanarFit& fit) const {
   fit.fitness = 0;
   fit.rms = 0;
   if (source.empty() || target_->empty()) return;
@@ -46,7 +83,7 @@ void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointXYZ>& source, const Tran
   std::size_t inliers = 0;
   double sum = 0;
   for (const auto& p : source) {
-    pcl::PointXYZ q;
+    pcl::PointNormal q;
     q.getVector3fMap() = pose * p.getVector3fMap();
     if (tree_->nearestKSearch(q, 1, index, squared) == 1 &&
         squared[0] <= max_distance * max_distance) {
@@ -62,16 +99,15 @@ PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const T
                            const PlanarIcpSettings& settings) const {
   PlanarFit fit;
   fit.target_from_source = initial;
-  const pcl::PointCloud<pcl::PointXYZ>::Ptr thinned = FiniteThinned(source, settings.voxel);
+  const pcl::PointCloud<pcl::PointNormal>::Ptr thinned = FiniteThinned(source, settings.voxel);
   if (thinned->empty() || target_->empty()) return fit;
 
-  // WarpPointRigid3D is PCL's (x, y, yaw) parametrisation; TransformationEstimation2D would also
-  // shift z by the difference of the centroids.
-  using Estimation = pcl::registration::TransformationEstimationLM<pcl::PointXYZ, pcl::PointXYZ>;
+  using Estimation = pcl::registration::TransformationEstimationPointToPlane<pcl::PointNormal,
+                                                                            pcl::PointNormal>;
   auto estimation = pcl::make_shared<Estimation>();
   estimation->setWarpFunction(
-      pcl::make_shared<pcl::registration::WarpPointRigid3D<pcl::PointXYZ, pcl::PointXYZ>>());
-  pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+      pcl::make_shared<pcl::registration::WarpPointRigid3D<pcl::PointNormal, pcl::PointNormal>>());
+  pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
   icp.setTransformationEstimation(estimation);
   icp.setSearchMethodTarget(tree_, /*force_no_recompute=*/true);
   icp.setInputTarget(target_);
@@ -79,7 +115,7 @@ PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const T
   icp.setMaxCorrespondenceDistance(settings.max_distance);
   icp.setMaximumIterations(settings.iterations);
   icp.setTransformationEpsilon(1e-8);
-  pcl::PointCloud<pcl::PointXYZ> aligned;
+  pcl::PointCloud<pcl::PointNormal> aligned;
   icp.align(aligned, initial.ToIsometry().matrix().cast<float>());
   fit.converged = icp.hasConverged();
   fit.hit_iteration_limit =

@@ -1,9 +1,13 @@
 // ICP restricted to (x, y, yaw) between two rectified clouds (DESIGN.md step 4; paper III-B). Both
 // clouds have the ground at z = 0 already, so the registration must not trade height or tilt for
-// a better fit: PCL's IterativeClosestPoint with a Levenberg-Marquardt estimate over
-// WarpPointRigid3D (translation in x and y, rotation about z). Correspondences are nearest
-// neighbours in 3-D within a distance limit, so height still tells parts apart. The time goes to
-// the KD-tree queries (about 3 us each here), so the source is thinned first.
+// a better fit. PCL's IterativeClosestPoint with its point-to-plane Levenberg-Marquardt estimate
+// over WarpPointRigid3D (translation in x and y, rotation about z): point-to-plane because most of
+// a vehicle seen from above is horizontal, where point-to-point pairs of two independent samplings
+// pull at random in x and y and hold the estimate back (measured: 8 mm and 0.3 deg left of a 2 cm,
+// 1 deg offset after 50 iterations), while a plane residual only pulls across the faces that fix
+// x, y and yaw. Correspondences are nearest neighbours in 3-D within a distance limit, so height
+// still tells parts apart. The time goes to the KD-tree queries (about 3 us each here), so the
+// source is thinned first.
 #ifndef INGRESS_PERCEPTION_PLANAR_ICP_H_
 #define INGRESS_PERCEPTION_PLANAR_ICP_H_
 
@@ -24,28 +28,28 @@ struct PlanarIcpSettings {
 struct PlanarFit {
   Transform2D target_from_source;
   double fitness = 0;  // share of the (thinned) source points with a target point within reach
-  double rms = 0;      // m; over those points
+  double rms = 0;      // m; point-to-point, over those points
   bool converged = false;
   bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
 };
 
 class PlanarIcp {
  public:
-  // The target's KD-tree is built once here and reused by every Align.
-  explicit PlanarIcp(pcl::PointCloud<pcl::PointXYZ>::ConstPtr target);
+  // The target's normals (PCL NormalEstimation over `normal_radius`) and KD-tree are computed
+  // once here and reused by every Align.
+  explicit PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius = 0.06);
 
   // Aligns `source` starting from `initial`. A source with no finite point, or a target with
   // none, gives the initial transform with fitness 0.
   PlanarFit Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
                   const PlanarIcpSettings& settings) const;
 
-  // The fitness and rms of `source` under `transform`, as Align reports them.
-  void Measure(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& transform,
+ private:
+  void Measure(const pcl::PointCloud<pcl::PointNormal>& source, const Transform2D& transform,
                double max_distance, PlanarFit& fit) const;
 
- private:
-  pcl::PointCloud<pcl::PointXYZ>::ConstPtr target_;
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree_;
+  pcl::PointCloud<pcl::PointNormal>::Ptr target_;
+  pcl::search::KdTree<pcl::PointNormal>::Ptr tree_;
 };
 
 }  // namespace ingress::perception

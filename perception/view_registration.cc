@@ -71,9 +71,13 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
       CellsWithData(Downsample(view, config.coarse_downsample));
   const std::vector<ViewCell> fine_cells = CellsWithData(Downsample(view, config.fine_downsample));
   out.view_cells = static_cast<int>(fine_cells.size());
-  if (coarse_cells.empty()) return out;
   const MatchModel& coarse_model = target.coarse_model();
   const double coarse_res = coarse_model.heights().resolution();
+  const MatchModel& fine_model = target.fine_model();
+  const double fine_res = fine_model.heights().resolution();
+  out.best.resolution = fine_res;
+  out.coarse.resolution = out.second.resolution = coarse_res;
+  if (coarse_cells.empty()) return out;
   SearchSpace coarse_space;
   coarse_space.pivot = Centroid(coarse_cells);
   const double coarse_step = paper ? config.coarse_angle_step
@@ -98,8 +102,6 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
   // Stage 2: rotations within fine_angle_range of stage 1's, translations within
   // fine_translation_range of where stage 1 put the pivot (with rotations about the pivot, (u, v)
   // is where it lands).
-  const MatchModel& fine_model = target.fine_model();
-  const double fine_res = fine_model.heights().resolution();
   SearchSpace fine_space;
   fine_space.pivot = Centroid(fine_cells);
   const double fine_step =
@@ -143,25 +145,34 @@ Result<RegistrationTarget> RegistrationTarget::Build(
   if (!(length > 0 && width > 0)) {
     return Error{"registration target", "the vehicle rectangle has no area"};
   }
-  pcl::PointCloud<pcl::PointXYZ>::Ptr inside(new pcl::PointCloud<pcl::PointXYZ>);
+  // ICP's points reach registration.model_margin beyond the rectangle: the rectangle's edges sit
+  // in the middle of the side faces, and those faces are what fixes x, y and yaw.
+  const double margin = config.registration.model_margin;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr near(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& p : vehicle_points) {
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
-        std::abs(p.x) <= length / 2 && std::abs(p.y) <= width / 2 &&
+        std::abs(p.x) <= length / 2 + margin && std::abs(p.y) <= width / 2 + margin &&
         p.z > config.ground.removal_height) {
-      inside->push_back(p);
+      near->push_back(p);
     }
   }
-  if (inside->empty()) {
-    return Error{"registration target", "no vehicle point lies in the rectangle above the ground"};
-  }
-  inside->width = static_cast<std::uint32_t>(inside->size());
-  inside->height = 1;
+  near->width = static_cast<std::uint32_t>(near->size());
+  near->height = 1;
   // The grid's cells are whole: it covers the rectangle from its corner, a part cell at the far
   // edges included.
   const double res = config.heightmap.resolution;
   Heightmap heightmap({-length / 2, -width / 2}, res, static_cast<int>(std::ceil(length / res)),
                       static_cast<int>(std::ceil(width / res)));
-  for (const auto& p : *inside) heightmap.Insert(p.x, p.y, p.z);
+  std::size_t inside = 0;
+  for (const auto& p : *near) {
+    if (std::abs(p.x) <= length / 2 && std::abs(p.y) <= width / 2) {
+      heightmap.Insert(p.x, p.y, p.z);
+      ++inside;
+    }
+  }
+  if (inside == 0) {
+    return Error{"registration target", "no vehicle point lies in the rectangle above the ground"};
+  }
 
   RegistrationTarget target(std::move(heightmap), length, width);
   const RegistrationConfig& settings = config.registration;
@@ -171,8 +182,8 @@ Result<RegistrationTarget> RegistrationTarget::Build(
   target.fine_model_ = std::make_shared<const MatchModel>(
       Downsample(target.heightmap_, settings.fine_downsample), settings.height_tolerance,
       PyramidLevels(settings));
-  target.points_ = inside;
-  target.icp_ = std::make_shared<const PlanarIcp>(inside);
+  target.points_ = near;
+  target.icp_ = std::make_shared<const PlanarIcp>(*near);
   return target;
 }
 
@@ -180,9 +191,10 @@ Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& sce
                                                          const Config& config) {
   const VehicleRectangle& r = scene.vehicle.rectangle;
   const Eigen::Isometry3f vehicle_from_rectified = RectifiedFromVehicle(r).inverse().cast<float>();
+  // All the points above the ground: Build keeps those in the rectangle and its margin.
   pcl::PointCloud<pcl::PointXYZ> points;
-  points.reserve(scene.vehicle_points.size());
-  for (const auto& p : scene.vehicle_points) {
+  points.reserve(scene.ground.above_ground.size());
+  for (const auto& p : scene.ground.above_ground) {
     pcl::PointXYZ q;
     q.getVector3fMap() = vehicle_from_rectified * p.getVector3fMap();
     points.push_back(q);

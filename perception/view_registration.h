@@ -43,11 +43,12 @@ namespace ingress::perception {
 // What a view is registered to, prepared once per vehicle model.
 class RegistrationTarget {
  public:
-  // From the vehicle's points in the vehicle frame and the rectangle's length and width. Fails
-  // when no point lies in the rectangle above the ground.
+  // From the vehicle's points in the vehicle frame and the rectangle's length and width: H_veh
+  // from those in the rectangle, ICP's target from those within registration.model_margin of it.
+  // Fails when no point lies in the rectangle above the ground.
   static Result<RegistrationTarget> Build(const pcl::PointCloud<pcl::PointXYZ>& vehicle_points,
                                           double length, double width, const Config& config);
-  // From the first stage's result (its vehicle points and rectangle).
+  // From the first stage's result (its points above the ground and its rectangle).
   static Result<RegistrationTarget> FromScene(const SceneVehicle& scene, const Config& config);
 
   double length() const { return length_; }
@@ -57,6 +58,7 @@ class RegistrationTarget {
   // H_veh pooled to the two stages' resolutions, with their bound pyramids.
   const MatchModel& coarse_model() const { return *coarse_model_; }
   const MatchModel& fine_model() const { return *fine_model_; }
+  // ICP's target: the points in the rectangle and its margin.
   const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points() const { return points_; }
   const PlanarIcp& icp() const { return *icp_; }
 

@@ -21,7 +21,7 @@ endfunction()
 ingress_add_test(atomic_file core unit DEPENDS ingress::core)
 
 foreach(stem cloud_io config correlative_search ground heightmap heightmap_png pcd_header summed_area_table
-             vehicle_rectangle)
+             vehicle_rectangle view_registration)
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
 endforeach()
 

@@ -1,0 +1,255 @@
+// View registration on a synthetic vehicle whose geometry and view transform are known: the
+// transform recovered to sub-centimetre, the branch and bound equal to the exhaustive search on
+// the same candidates, the paper's search agreeing, and views that cannot be registered saying so.
+#include "perception/view_registration.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "perception/planar_icp.h"
+
+namespace ingress::perception {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kLength = 2.4, kWidth = 1.2;
+
+// Points on the horizontal patch [x0, x1] x [y0, y1] at height z, one per step^2 on average, at
+// random places (a regular grid would let ICP lock onto a shifted copy of itself).
+void AddPatch(std::mt19937& rng, pcl::PointCloud<pcl::PointXYZ>& cloud, double x0, double x1,
+              double y0, double y1, double z, double step = 0.025) {
+  std::uniform_real_distribution<double> x(x0, x1), y(y0, y1);
+  const int count = std::max(1, static_cast<int>((x1 - x0 + step) * (y1 - y0 + step) / (step * step)));
+  for (int i = 0; i < count; ++i) {
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(x(rng)), static_cast<float>(y(rng)),
+                                  static_cast<float>(z)));
+  }
+}
+
+// Points on the vertical face from (x0, y0) to (x1, y1), heights [z0, z1], one per step^2.
+void AddWall(std::mt19937& rng, pcl::PointCloud<pcl::PointXYZ>& cloud, double x0, double y0,
+             double x1, double y1, double z0, double z1, double step = 0.025) {
+  std::uniform_real_distribution<double> t(0, 1), z(z0, z1);
+  const double length = std::hypot(x1 - x0, y1 - y0);
+  const int count = std::max(1, static_cast<int>((length + step) * (z1 - z0 + step) / (step * step)));
+  for (int i = 0; i < count; ++i) {
+    const double a = t(rng);
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(x0 + a * (x1 - x0)),
+                                  static_cast<float>(y0 + a * (y1 - y0)), static_cast<float>(z(rng))));
+  }
+}
+
+// A utility vehicle in its own frame, as a walkaround would fuse it: bed, seat, floor, dashboard,
+// hood, and a steering column on the left that breaks the left-right symmetry. Each seed samples
+// the surfaces anew, as the model and a view sample them independently.
+pcl::PointCloud<pcl::PointXYZ> SyntheticVehicle(std::uint32_t seed = 0) {
+  std::mt19937 rng(seed);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  AddPatch(rng, cloud, -1.2, -0.95, -0.6, 0.6, 0.75);  // cargo bed
+  AddPatch(rng, cloud, -0.95, -0.85, -0.6, 0.6, 1.15);  // seat back top
+  AddPatch(rng, cloud, -0.85, -0.40, -0.6, 0.6, 0.62);  // seat cushion
+  AddPatch(rng, cloud, -0.40, 0.55, -0.6, 0.6, 0.30);   // floor
+  AddPatch(rng, cloud, 0.55, 0.85, -0.6, 0.6, 0.95);    // dashboard
+  AddPatch(rng, cloud, 0.85, 1.2, -0.6, 0.6, 0.80);     // hood
+  AddPatch(rng, cloud, 0.35, 0.50, 0.15, 0.45, 1.05);   // steering wheel
+  AddPatch(rng, cloud, 0.20, 0.30, -0.30, -0.10, 0.45);  // a cup holder box on the right
+  AddWall(rng, cloud, -0.40, -0.6, -0.40, 0.6, 0.30, 0.62);  // seat front
+  AddWall(rng, cloud, 0.55, -0.6, 0.55, 0.6, 0.30, 0.95);    // dashboard's rear face
+  for (double y : {-0.6, 0.6}) {
+    AddWall(rng, cloud, -1.2, y, -0.40, y, 0.15, 0.75);  // body sides behind the floor
+    AddWall(rng, cloud, 0.55, y, 1.2, y, 0.15, 0.80);    // and ahead of it
+  }
+  AddWall(rng, cloud, 1.2, -0.6, 1.2, 0.6, 0.15, 0.80);    // front
+  AddWall(rng, cloud, -1.2, -0.6, -1.2, 0.6, 0.15, 0.75);  // back
+  return cloud;
+}
+
+// The part of `vehicle` within `range` of a sensor standing at `sensor` (vehicle frame), moved into
+// a view frame such that vehicle_from_view maps it back; with noise and a clutter box.
+pcl::PointCloud<pcl::PointXYZ> ViewOf(const pcl::PointCloud<pcl::PointXYZ>& vehicle,
+                                      const Transform2D& vehicle_from_view, double range,
+                                      std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 0.003f);
+  const Transform2D view_from_vehicle = vehicle_from_view.Inverse();
+  const Eigen::Vector2d sensor(vehicle_from_view.x, vehicle_from_view.y);
+  pcl::PointCloud<pcl::PointXYZ> view;
+  for (const auto& p : vehicle) {
+    if ((Eigen::Vector2d(p.x, p.y) - sensor).norm() > range) continue;
+    const Eigen::Vector2d q = view_from_vehicle.Apply(Eigen::Vector2d(p.x, p.y));
+    view.push_back(pcl::PointXYZ(static_cast<float>(q.x()) + noise(rng),
+                                 static_cast<float>(q.y()) + noise(rng), p.z + noise(rng)));
+  }
+  pcl::PointCloud<pcl::PointXYZ> clutter;
+  AddPatch(rng, clutter, 0.3, 0.6, 0.9, 1.2, 0.5);  // a box beside the sensor, in the view frame
+  view += clutter;
+  return view;
+}
+
+Config TestConfig() {
+  Config config;
+  config.ground.removal_height = 0.05;
+  return config;
+}
+
+RegistrationTarget Target(const Config& config) {
+  auto target = RegistrationTarget::Build(SyntheticVehicle(), kLength, kWidth, config);
+  EXPECT_TRUE(target.ok()) << target.error().Message();
+  return std::move(target).value();
+}
+
+// Where the sensor (the view frame's origin) ends up, and the yaw, against the truth.
+void ExpectNear(const Transform2D& found, const Transform2D& truth, double metres, double radians) {
+  EXPECT_LT(std::hypot(found.x - truth.x, found.y - truth.y), metres)
+      << "found (" << found.x << ", " << found.y << ", " << found.theta / kDeg << " deg)";
+  EXPECT_LT(std::abs(AngleDifference(found.theta, truth.theta)), radians)
+      << "found " << found.theta / kDeg << " deg, truth " << truth.theta / kDeg;
+}
+
+TEST(RegistrationTarget, RefusesAnEmptyRectangleOrNoPoints) {
+  const Config config = TestConfig();
+  EXPECT_FALSE(RegistrationTarget::Build(SyntheticVehicle(), 0, kWidth, config).ok());
+  pcl::PointCloud<pcl::PointXYZ> outside;
+  outside.push_back(pcl::PointXYZ(5, 5, 1));
+  outside.push_back(pcl::PointXYZ(0, 0, 0.01f));  // ground
+  auto target = RegistrationTarget::Build(outside, kLength, kWidth, config);
+  ASSERT_FALSE(target.ok());
+  EXPECT_NE(target.error().what.find("no vehicle point"), std::string::npos);
+}
+
+TEST(RegistrationTarget, HeightmapCoversTheRectangleInTheVehicleFrame) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  const Heightmap& h = target.heightmap();
+  EXPECT_DOUBLE_EQ(h.origin().x(), -kLength / 2);
+  EXPECT_DOUBLE_EQ(h.origin().y(), -kWidth / 2);
+  EXPECT_EQ(h.cols(), 240);
+  EXPECT_EQ(h.rows(), 120);
+  int floor_cells = 0;  // x in [-0.3, 0.1], y in [0, 0.1]: only floor there
+  for (int row = 60; row < 70; ++row) {
+    for (int col = 90; col < 130; ++col) {
+      if (!h.has_data(col, row)) continue;
+      EXPECT_NEAR(h.at(col, row), 0.30, 1e-5);
+      ++floor_cells;
+    }
+  }
+  EXPECT_GT(floor_cells, 30);  // one point per 6 cells on average
+  EXPECT_DOUBLE_EQ(target.coarse_model().heights().resolution(), 0.04);
+  EXPECT_DOUBLE_EQ(target.fine_model().heights().resolution(), 0.02);
+}
+
+TEST(RegisterView, RecoversTheTransformOfAViewFromTheSide) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  const Transform2D truth{0.1, -1.35, 95 * kDeg};
+  const ViewRegistration r = RegisterView(target, ViewOf(SyntheticVehicle(101), truth, 2.0, 1), config);
+  ASSERT_EQ(r.status, RegistrationStatus::kRegistered) << r.reason;
+  ExpectNear(r.best.vehicle_from_view, truth, 0.05, 2 * kDeg);
+  ExpectNear(r.vehicle_from_view, truth, 0.01, 0.3 * kDeg);
+  EXPECT_GT(r.icp.fitness, 0.9);
+  EXPECT_LT(r.peak_ratio, config.registration.ambiguity_ratio);
+  EXPECT_GT(r.second.score, 0);
+  // Trimmed: only points inside the rectangle, all on H_veh's grid.
+  ASSERT_FALSE(r.trimmed.empty());
+  for (const auto& p : r.trimmed) {
+    ASSERT_LE(std::abs(p.x), kLength / 2);
+    ASSERT_LE(std::abs(p.y), kWidth / 2);
+  }
+  EXPECT_EQ(r.trimmed_heightmap.cols(), target.heightmap().cols());
+  EXPECT_EQ(r.trimmed_heightmap.origin(), target.heightmap().origin());
+}
+
+TEST(RegisterView, BranchAndBoundEqualsTheExhaustiveSearchOnTheSameCandidates) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  for (std::uint32_t seed = 1; seed <= 2; ++seed) {
+    const Transform2D truth{-0.3 + 0.4 * seed, 1.3, -80 * kDeg - 0.3 * seed};
+    const auto view = ViewOf(SyntheticVehicle(100 + seed), truth, 1.6, seed);
+    const ViewRegistration fast = RegisterView(target, view, config, SearchMethod::kBranchAndBound);
+    const ViewRegistration exhaustive = RegisterView(target, view, config, SearchMethod::kExhaustive);
+    EXPECT_EQ(fast.coarse.score, exhaustive.coarse.score) << "seed " << seed;
+    EXPECT_EQ(fast.second.score, exhaustive.second.score) << "seed " << seed;
+    EXPECT_EQ(fast.best.score, exhaustive.best.score) << "seed " << seed;
+    EXPECT_EQ(fast.rotations, exhaustive.rotations);
+    EXPECT_GT(fast.search_stats.leaves, 0);
+  }
+}
+
+TEST(RegisterView, ThePapersSearchFindsTheSameView) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  const Transform2D truth{0.4, 1.4, -100 * kDeg};
+  const auto view = ViewOf(SyntheticVehicle(103), truth, 1.6, 3);
+  const ViewRegistration paper = RegisterView(target, view, config, SearchMethod::kPaperExhaustive);
+  ASSERT_EQ(paper.status, RegistrationStatus::kRegistered) << paper.reason;
+  ExpectNear(paper.vehicle_from_view, truth, 0.01, 0.3 * kDeg);
+  EXPECT_EQ(paper.second.score, 0);  // the paper's search looks for no second peak
+  EXPECT_EQ(paper.rotations, 360 + 21);
+}
+
+TEST(RegisterView, TooLittleOfTheVehicleIsNotRegistered) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  std::mt19937 rng(5);
+  pcl::PointCloud<pcl::PointXYZ> corner;
+  AddPatch(rng, corner, 0.0, 0.2, 0.0, 0.2, 0.3);
+  const ViewRegistration r = RegisterView(target, corner, config);
+  EXPECT_EQ(r.status, RegistrationStatus::kNotRegistered);
+  EXPECT_NE(r.reason.find("registration.min_matched_area"), std::string::npos) << r.reason;
+
+  const ViewRegistration empty = RegisterView(target, pcl::PointCloud<pcl::PointXYZ>(), config);
+  EXPECT_EQ(empty.status, RegistrationStatus::kNotRegistered);
+  EXPECT_NE(empty.reason.find("no view heightmap"), std::string::npos) << empty.reason;
+}
+
+TEST(RegisterView, AViewOfSomethingElseIsNotRegistered) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  // A wall of boxes at heights the vehicle does not have.
+  std::mt19937 rng(6);
+  pcl::PointCloud<pcl::PointXYZ> other;
+  AddPatch(rng, other, -1.0, 1.0, 0.5, 1.5, 1.7);
+  AddPatch(rng, other, -1.0, 1.0, -1.5, -0.5, 2.1);
+  const ViewRegistration r = RegisterView(target, other, config);
+  EXPECT_EQ(r.status, RegistrationStatus::kNotRegistered);
+  EXPECT_NE(r.reason.find("too little of the vehicle"), std::string::npos) << r.reason;
+}
+
+TEST(RegisterView, ASymmetricVehicleSeenWholeIsAmbiguous) {
+  Config config = TestConfig();
+  // A plain flat-bed: the same under a half turn.
+  std::mt19937 rng(7);
+  pcl::PointCloud<pcl::PointXYZ> flatbed;
+  AddPatch(rng, flatbed, -1.2, 1.2, -0.6, 0.6, 0.8);
+  auto target = RegistrationTarget::Build(flatbed, kLength, kWidth, config);
+  ASSERT_TRUE(target.ok());
+  const Transform2D truth{0.2, -1.3, 90 * kDeg};
+  const ViewRegistration r = RegisterView(target.value(), ViewOf(flatbed, truth, 3.5, 4), config);
+  EXPECT_EQ(r.status, RegistrationStatus::kAmbiguous) << r.reason;
+  EXPECT_GE(r.peak_ratio, config.registration.ambiguity_ratio);
+  EXPECT_NE(r.reason.find("second peak"), std::string::npos);
+}
+
+TEST(PlanarIcp, RecoversASmallPlanarOffsetAndLeavesHeightAlone) {
+  const PlanarIcp icp(SyntheticVehicle(1));
+  const Transform2D truth{0.02, -0.015, 1.0 * kDeg};
+  pcl::PointCloud<pcl::PointXYZ> source;
+  const Transform2D source_from_target = truth.Inverse();
+  for (const auto& p : SyntheticVehicle(2)) {
+    const Eigen::Vector2d q = source_from_target.Apply(Eigen::Vector2d(p.x, p.y));
+    source.push_back(pcl::PointXYZ(static_cast<float>(q.x()), static_cast<float>(q.y()), p.z));
+  }
+  const PlanarFit fit = icp.Align(source, {}, {0.08, 50, 0.0});
+  EXPECT_TRUE(fit.converged);
+  ExpectNear(fit.target_from_source, truth, 0.002, 0.05 * kDeg);
+  EXPECT_GT(fit.fitness, 0.99);
+  // Two independent samplings 2.5 cm apart on average: their nearest points lie about 1 cm apart.
+  EXPECT_LT(fit.rms, 0.016);
+}
+
+}  // namespace
+}  // namespace ingress::perception
