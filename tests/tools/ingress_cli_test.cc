@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -249,6 +250,53 @@ TEST(IngressCliTest, CaptureWalkaroundWritesTheFusedModelAndTrajectory) {
   EXPECT_EQ(trajectory["frames"].size(), 6u);
   EXPECT_EQ(trajectory["points"].get<std::size_t>(), model.value().cloud.size());
   EXPECT_TRUE(trajectory["final_drift_m"].contains("tracked"));
+}
+
+// A simulated view registered to a simulated walkaround model from the command line, with the
+// head pose from the capture's report or given by hand, and the errors a user can make.
+TEST(IngressCliTest, PerceiveRegistersAViewToTheModel) {
+  TempDir dir;
+  const std::string out = dir.File("scene");
+  CommandRun run = Ingress("capture golf_cart --out " + out +
+                           " --view PM --sensor xtion --walkaround --frames 40");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string view = out + "/clouds/PassengerMid_xtion.pcd";
+  const std::string model = out + "/clouds/walkaround.pcd";
+  const std::string result = dir.File("view.json");
+  run = Ingress("perceive " + view + " --model " + model + " --head-report " + out +
+                "/clouds/PassengerMid.json --out " + result + " --figures " + dir.File("figs") +
+                " --trimmed " + dir.File("trimmed.pcd"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(testing::ReadFile(result));
+  EXPECT_EQ(json["format"], "ingress.perceive.view");
+  EXPECT_TRUE(json["ok"].get<bool>());
+  const auto& reg = json["registration"];
+  EXPECT_NE(reg["status"].get<std::string>(), "not registered");
+  EXPECT_GT(reg["peaks"]["best"]["matched_cells"].get<int>(), 0);
+  EXPECT_GT(reg["icp"]["fitness"].get<double>(), 0.5);
+  EXPECT_EQ(reg["vehicle_from_sensor"].size(), 4u);
+  for (const char* name : {"figs/view_trimmed_heightmap.png", "figs/view_registration.png",
+                           "figs/vehicle_heightmap.png", "trimmed.pcd"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.File(name))) << name;
+  }
+
+  const auto report = nlohmann::json::parse(testing::ReadFile(out + "/clouds/PassengerMid.json"));
+  const double height = report["reported_head"]["height"].get<double>();
+  const double tilt = report["reported_head"]["pitch"].get<double>() * 180 / M_PI;
+  run = Ingress("perceive " + view + " --model " + model + " --head-height " +
+                std::to_string(height) + " --head-tilt " + std::to_string(tilt));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+
+  run = Ingress("perceive " + view + " --model " + model);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--head-height"), std::string::npos) << run.err;
+  run = Ingress("perceive " + view + " --head-height 1.3 --head-tilt 30");
+  EXPECT_EQ(run.exit_code, 2);  // a head pose without a model
+  const std::string bad = dir.File("bad.json");
+  std::ofstream(bad) << "{\"reported_head\": {\"height\": \"high\"}}";
+  run = Ingress("perceive " + view + " --model " + model + " --head-report " + bad);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("reported_head.height"), std::string::npos) << run.err;
 }
 
 // A synthetic scene: flat ground and a 2.4 x 1.2 m block (the vehicle) rotated 30 deg; perceive
