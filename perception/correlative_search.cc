@@ -63,6 +63,12 @@ std::vector<ViewCell> CellsWithData(const Heightmap& view) {
   return cells;
 }
 
+Eigen::Vector2d Centroid(const std::vector<ViewCell>& cells) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const ViewCell& cell : cells) sum += cell.centre;
+  return cells.empty() ? sum : Eigen::Vector2d(sum / static_cast<double>(cells.size()));
+}
+
 std::vector<double> FullTurn(int count) {
   std::vector<double> angles(static_cast<std::size_t>(std::max(count, 0)));
   for (int j = 0; j < count; ++j) angles[j] = 2 * M_PI * j / count;
@@ -185,7 +191,8 @@ CorrelativeMatcher::CorrelativeMatcher(const MatchModel& model, const std::vecto
 int CorrelativeMatcher::Score(int rotation, int u, int v) const {
   const Heightmap& grid = model_.heights();
   const std::vector<float>& model = grid.heights();
-  const unsigned cols = static_cast<unsigned>(grid.cols()), rows = static_cast<unsigned>(grid.rows());
+  const unsigned cols = static_cast<unsigned>(grid.cols()),
+                 rows = static_cast<unsigned>(grid.rows());
   const float tolerance = static_cast<float>(model_.tolerance());
   const int* cell_cols = cols_[rotation].data();
   const int* cell_rows = rows_[rotation].data();
@@ -213,8 +220,9 @@ int CorrelativeMatcher::Bound(int rotation, int u, int v, int level) const {
 
 int CorrelativeMatcher::RangeBound(int first, int last, int u, int v, int level) const {
   const int middle = (first + last) / 2;
-  const double spread = std::max(std::abs(AngleDifference(space_.angles[first], space_.angles[middle])),
-                                 std::abs(AngleDifference(space_.angles[last], space_.angles[middle])));
+  const double spread =
+      std::max(std::abs(AngleDifference(space_.angles[first], space_.angles[middle])),
+               std::abs(AngleDifference(space_.angles[last], space_.angles[middle])));
   const int size = 1 << level;
   const int* cell_cols = cols_[middle].data();
   const int* cell_rows = rows_[middle].data();

@@ -54,6 +54,8 @@ struct ViewCell {
   float height = 0;
 };
 std::vector<ViewCell> CellsWithData(const Heightmap& view);
+// The mean of the cells' centres (the origin for none): the pivot the searches rotate about.
+Eigen::Vector2d Centroid(const std::vector<ViewCell>& cells);
 
 // The model at the search resolution: its heights for the exact test and, for each level k, the
 // OR of the height-bin masks of every window of 2^k x 2^k cells.
@@ -180,9 +182,9 @@ class CorrelativeMatcher {
 
   const MatchModel& model_;
   SearchSpace space_;
-  std::vector<float> heights_;         // per view cell
-  std::vector<std::uint64_t> bins_;    // per view cell: MatchingBins(height)
-  std::vector<double> radius_cells_;   // per view cell: distance from the pivot, in cells
+  std::vector<float> heights_;          // per view cell
+  std::vector<std::uint64_t> bins_;     // per view cell: MatchingBins(height)
+  std::vector<double> radius_cells_;    // per view cell: distance from the pivot, in cells
   std::vector<std::vector<int>> cols_;  // per rotation, per view cell: the landing cell at (0, 0)
   std::vector<std::vector<int>> rows_;
   std::vector<TranslationWindow> windows_;

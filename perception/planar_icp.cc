@@ -1,6 +1,8 @@
 #include "perception/planar_icp.h"
 
+#include <pcl/common/io.h>
 #include <pcl/features/normal_3d.h>
+#include <pcl/filters/filter.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/default_convergence_criteria.h>
 #include <pcl/registration/icp.h>
@@ -13,16 +15,11 @@
 namespace ingress::perception {
 namespace {
 
-bool Finite(const pcl::PointXYZ& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 pcl::PointCloud<pcl::PointNormal>::Ptr FiniteThinned(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                                      double voxel) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : cloud) {
-    if (Finite(p)) finite->push_back(p);
-  }
+  pcl::Indices kept;
+  pcl::removeNaNFromPointCloud(cloud, *finite, kept);
   pcl::PointCloud<pcl::PointXYZ> thinned;
   if (voxel > 0 && !finite->empty()) {
     pcl::VoxelGrid<pcl::PointXYZ> grid;
@@ -33,15 +30,9 @@ pcl::PointCloud<pcl::PointNormal>::Ptr FiniteThinned(const pcl::PointCloud<pcl::
   } else {
     thinned = *finite;
   }
-  // The source's normals are not used by the point-to-plane estimate (it takes the target's).
+  // The source's normals stay zero: the point-to-plane estimate takes the target's.
   pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  out->reserve(thinned.size());
-  for (const auto& p : thinned) {
-    pcl::PointNormal q;
-    q.x = p.x, q.y = p.y, q.z = p.z;
-    q.normal_x = q.normal_y = q.normal_z = q.curvature = 0;
-    out->push_back(q);
-  }
+  pcl::copyPointCloud(thinned, *out);
   return out;
 }
 
@@ -51,9 +42,8 @@ PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal
     : target_(new pcl::PointCloud<pcl::PointNormal>),
       tree_(new pcl::search::KdTree<pcl::PointNormal>) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : target) {
-    if (Finite(p)) finite->push_back(p);
-  }
+  pcl::Indices kept;
+  pcl::removeNaNFromPointCloud(target, *finite, kept);
   if (finite->empty()) return;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
@@ -102,8 +92,8 @@ PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const T
   const pcl::PointCloud<pcl::PointNormal>::Ptr thinned = FiniteThinned(source, settings.voxel);
   if (thinned->empty() || target_->empty()) return fit;
 
-  using Estimation = pcl::registration::TransformationEstimationPointToPlane<pcl::PointNormal,
-                                                                            pcl::PointNormal>;
+  using Estimation =
+      pcl::registration::TransformationEstimationPointToPlane<pcl::PointNormal, pcl::PointNormal>;
   auto estimation = pcl::make_shared<Estimation>();
   estimation->setWarpFunction(
       pcl::make_shared<pcl::registration::WarpPointRigid3D<pcl::PointNormal, pcl::PointNormal>>());

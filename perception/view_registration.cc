@@ -1,5 +1,8 @@
 #include "perception/view_registration.h"
 
+#include <pcl/common/point_tests.h>
+#include <pcl/common/transforms.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,12 +25,6 @@ std::string Format(const char* format, double a, double b = 0, double c = 0) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, format, a, b, c);
   return buffer;
-}
-
-Eigen::Vector2d Centroid(const std::vector<ViewCell>& cells) {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const ViewCell& cell : cells) sum += cell.centre;
-  return cells.empty() ? sum : Eigen::Vector2d(sum / static_cast<double>(cells.size()));
 }
 
 // The pyramid must hold the root blocks and, above them, the windows a rotation range widens them
@@ -80,8 +77,9 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
   if (coarse_cells.empty()) return out;
   SearchSpace coarse_space;
   coarse_space.pivot = Centroid(coarse_cells);
-  const double coarse_step = paper ? config.coarse_angle_step
-                                   : StepForExtent(Extent(coarse_cells, coarse_space.pivot), coarse_res);
+  const double coarse_step =
+      paper ? config.coarse_angle_step
+            : StepForExtent(Extent(coarse_cells, coarse_space.pivot), coarse_res);
   coarse_space.angles = FullTurn(static_cast<int>(std::ceil(2 * M_PI / coarse_step - 1e-9)));
   out.rotations = static_cast<int>(coarse_space.angles.size());
   const CorrelativeMatcher coarse(coarse_model, coarse_cells, coarse_space);
@@ -104,8 +102,8 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
   // is where it lands).
   SearchSpace fine_space;
   fine_space.pivot = Centroid(fine_cells);
-  const double fine_step =
-      paper ? config.fine_angle_step : StepForExtent(Extent(fine_cells, fine_space.pivot), fine_res);
+  const double fine_step = paper ? config.fine_angle_step
+                                 : StepForExtent(Extent(fine_cells, fine_space.pivot), fine_res);
   const int half_steps = static_cast<int>(std::ceil(config.fine_angle_range / fine_step - 1e-9));
   for (int k = -half_steps; k <= half_steps; ++k) {
     fine_space.angles.push_back(first_transform.theta + k * fine_step);
@@ -150,9 +148,8 @@ Result<RegistrationTarget> RegistrationTarget::Build(
   const double margin = config.registration.model_margin;
   pcl::PointCloud<pcl::PointXYZ>::Ptr near(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& p : vehicle_points) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
-        std::abs(p.x) <= length / 2 + margin && std::abs(p.y) <= width / 2 + margin &&
-        p.z > config.ground.removal_height) {
+    if (pcl::isFinite(p) && std::abs(p.x) <= length / 2 + margin &&
+        std::abs(p.y) <= width / 2 + margin && p.z > config.ground.removal_height) {
       near->push_back(p);
     }
   }
@@ -176,12 +173,12 @@ Result<RegistrationTarget> RegistrationTarget::Build(
 
   RegistrationTarget target(std::move(heightmap), length, width);
   const RegistrationConfig& settings = config.registration;
-  target.coarse_model_ = std::make_shared<const MatchModel>(
-      Downsample(target.heightmap_, settings.coarse_downsample), settings.height_tolerance,
-      PyramidLevels(settings));
-  target.fine_model_ = std::make_shared<const MatchModel>(
-      Downsample(target.heightmap_, settings.fine_downsample), settings.height_tolerance,
-      PyramidLevels(settings));
+  target.coarse_model_ =
+      std::make_shared<const MatchModel>(Downsample(target.heightmap_, settings.coarse_downsample),
+                                         settings.height_tolerance, PyramidLevels(settings));
+  target.fine_model_ =
+      std::make_shared<const MatchModel>(Downsample(target.heightmap_, settings.fine_downsample),
+                                         settings.height_tolerance, PyramidLevels(settings));
   target.points_ = near;
   target.icp_ = std::make_shared<const PlanarIcp>(*near);
   return target;
@@ -190,15 +187,10 @@ Result<RegistrationTarget> RegistrationTarget::Build(
 Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& scene,
                                                          const Config& config) {
   const VehicleRectangle& r = scene.vehicle.rectangle;
-  const Eigen::Isometry3f vehicle_from_rectified = RectifiedFromVehicle(r).inverse().cast<float>();
   // All the points above the ground: Build keeps those in the rectangle and its margin.
   pcl::PointCloud<pcl::PointXYZ> points;
-  points.reserve(scene.ground.above_ground.size());
-  for (const auto& p : scene.ground.above_ground) {
-    pcl::PointXYZ q;
-    q.getVector3fMap() = vehicle_from_rectified * p.getVector3fMap();
-    points.push_back(q);
-  }
+  pcl::transformPointCloud(scene.ground.above_ground, points,
+                           RectifiedFromVehicle(r).inverse().cast<float>());
   return Build(points, r.length, r.width, config);
 }
 
@@ -210,7 +202,7 @@ void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::
   trimmed.clear();
   const Eigen::Isometry3f pose = vehicle_from_view.ToIsometry().cast<float>();
   for (const auto& p : view) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+    if (!pcl::isFinite(p)) continue;
     pcl::PointXYZ q;
     q.getVector3fMap() = pose * p.getVector3fMap();
     if (std::abs(q.x) > target.length() / 2 || std::abs(q.y) > target.width() / 2) continue;
@@ -253,23 +245,25 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   const double cell_area = search.best.resolution * search.best.resolution;
   const double min_cells = settings.min_matched_area / std::max(cell_area, 1e-12);
   if (search.view_cells < min_cells) {
-    out.reason = Format("the view has %.3f m^2 of cells with data above the ground, less than "
-                        "registration.min_matched_area = %.3f m^2",
-                        search.view_cells * cell_area, settings.min_matched_area);
+    out.reason = Format(
+        "the view has %.3f m^2 of cells with data above the ground, less than "
+        "registration.min_matched_area = %.3f m^2",
+        search.view_cells * cell_area, settings.min_matched_area);
     return out;
   }
   if (search.best.score < min_cells) {
-    out.reason = Format("at best %.3f m^2 of the view matches the vehicle model, less than "
-                        "registration.min_matched_area = %.3f m^2: too little of the vehicle in "
-                        "view",
-                        search.best.score * cell_area, settings.min_matched_area);
+    out.reason = Format(
+        "at best %.3f m^2 of the view matches the vehicle model, less than "
+        "registration.min_matched_area = %.3f m^2: too little of the vehicle in "
+        "view",
+        search.best.score * cell_area, settings.min_matched_area);
     return out;
   }
 
   start = Clock::now();
-  out.icp = target.icp().Align(
-      view, search.best.vehicle_from_view,
-      {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});
+  out.icp =
+      target.icp().Align(view, search.best.vehicle_from_view,
+                         {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});
   out.vehicle_from_view = out.icp.target_from_source;
   out.timing.icp_ms = MillisecondsSince(start);
 
@@ -278,18 +272,18 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   out.timing.trim_ms = MillisecondsSince(start);
 
   if (out.icp.fitness < settings.min_icp_fitness) {
-    out.reason = Format("after ICP %.0f%% of the view lies within %.3f m of the model, less than "
-                        "registration.min_icp_fitness = %.0f%%",
-                        100 * out.icp.fitness, settings.icp_max_distance,
-                        100 * settings.min_icp_fitness);
+    out.reason = Format(
+        "after ICP %.0f%% of the view lies within %.3f m of the model, less than "
+        "registration.min_icp_fitness = %.0f%%",
+        100 * out.icp.fitness, settings.icp_max_distance, 100 * settings.min_icp_fitness);
     return out;
   }
   if (out.second.score > 0 && out.peak_ratio >= settings.ambiguity_ratio) {
     const Transform2D& s = out.second.vehicle_from_view;
     out.status = RegistrationStatus::kAmbiguous;
-    out.reason = Format("a distinct second peak at (%.2f m, %.2f m, ", s.x, s.y) +
-                 Format("%.1f deg) scores %.0f%% of the best", s.theta * 180 / M_PI,
-                        100 * out.peak_ratio);
+    out.reason =
+        Format("a distinct second peak at (%.2f m, %.2f m, ", s.x, s.y) +
+        Format("%.1f deg) scores %.0f%% of the best", s.theta * 180 / M_PI, 100 * out.peak_ratio);
     return out;
   }
   out.status = RegistrationStatus::kRegistered;

@@ -8,7 +8,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -24,8 +23,6 @@
 
 namespace ingress::tools {
 namespace {
-
-constexpr double kDegrees = 180 / std::numbers::pi;
 
 struct PerceiveArgs {
   std::string cloud;
@@ -43,18 +40,11 @@ struct PerceiveArgs {
 };
 
 nlohmann::json RectangleJson(const perception::VehicleRectangle& r, double score) {
-  return {{"x", r.x},           {"y", r.y},         {"theta_deg", r.theta * kDegrees},
+  return {{"x", r.x},           {"y", r.y},         {"theta_deg", r.theta * kDegreesPerRadian},
           {"length", r.length}, {"width", r.width}, {"score_m2", score}};
 }
 
 nlohmann::json ResultJson(const std::string& input, const perception::SceneVehicle& s) {
-  nlohmann::json matrix = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) {
-    matrix.push_back({s.ground.rectified_from_input.matrix()(r, 0),
-                      s.ground.rectified_from_input.matrix()(r, 1),
-                      s.ground.rectified_from_input.matrix()(r, 2),
-                      s.ground.rectified_from_input.matrix()(r, 3)});
-  }
   const Eigen::Vector3d& n = s.ground.plane.normal;
   return {{"format", "ingress.perceive"},
           {"version", 1},
@@ -66,7 +56,7 @@ nlohmann::json ResultJson(const std::string& input, const perception::SceneVehic
             {"inliers", s.ground.ground_inliers},
             {"input_points", s.ground.input_points},
             {"points_above_ground", s.ground.above_ground.size()},
-            {"rectified_from_input", matrix}}},
+            {"rectified_from_input", MatrixJson(s.ground.rectified_from_input)}}},
           {"scene_heightmap",
            {{"origin", {s.scene_heightmap.origin().x(), s.scene_heightmap.origin().y()}},
             {"resolution", s.scene_heightmap.resolution()},
@@ -142,12 +132,8 @@ int FirstFailure(const std::vector<Status>& writes) {
 int RunView(const PerceiveArgs& args, const perception::Config& config,
             const perception::HeadReport& head) {
   constexpr std::string_view kFormat = "ingress.perceive.view";
-  auto model_cloud = perception::ReadPcdXyz(args.model);
-  if (!model_cloud.ok()) return Fail(kFormat, args.cloud, args.out, model_cloud.error().Message());
-  auto scene = perception::FindSceneVehicle(model_cloud.value().cloud, config);
-  if (!scene.ok()) {
-    return Fail(kFormat, args.cloud, args.out, args.model + ": " + scene.error().Message());
-  }
+  auto scene = FindVehicleInFile(args.model, config);
+  if (!scene.ok()) return Fail(kFormat, args.cloud, args.out, scene.error().Message());
   auto target = perception::RegistrationTarget::FromScene(scene.value(), config);
   if (!target.ok()) {
     return Fail(kFormat, args.cloud, args.out, args.model + ": " + target.error().Message());
@@ -158,10 +144,10 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
   if (!view.ok()) {
     return Fail(kFormat, args.cloud, args.out, args.cloud + ": " + view.error().Message());
   }
-  const perception::ViewRegistration registration = perception::RegisterView(
-      target.value(), view.value().above_ground, config,
-      args.paper_search ? perception::SearchMethod::kPaperExhaustive
-                        : perception::SearchMethod::kBranchAndBound);
+  const perception::ViewRegistration registration =
+      perception::RegisterView(target.value(), view.value().above_ground, config,
+                               args.paper_search ? perception::SearchMethod::kPaperExhaustive
+                                                 : perception::SearchMethod::kBranchAndBound);
   const bool registered = registration.status != perception::RegistrationStatus::kNotRegistered;
   nlohmann::json result = {
       {"format", kFormat},
@@ -171,8 +157,8 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
       {"ok", registered},
       {"head_report",
        {{"height", head.height},
-        {"pitch_deg", head.pitch * kDegrees},
-        {"roll_deg", head.roll * kDegrees}}},
+        {"pitch_deg", head.pitch * kDegreesPerRadian},
+        {"roll_deg", head.roll * kDegreesPerRadian}}},
       {"vehicle", RectangleJson(scene.value().vehicle.rectangle, scene.value().vehicle.score)},
       {"registration", RegistrationJson(view.value(), registration)}};
   if (!registered) result["error"] = args.cloud + ": not registered: " + registration.reason;
@@ -180,7 +166,8 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
   std::cout << text;
   std::vector<Status> writes;
   if (!args.out.empty()) writes.push_back(WriteTextFileAtomically(args.out, text));
-  if (!args.trimmed.empty()) writes.push_back(perception::WritePcd(args.trimmed, registration.trimmed));
+  if (!args.trimmed.empty())
+    writes.push_back(perception::WritePcd(args.trimmed, registration.trimmed));
   if (!args.figures.empty()) {
     writes.push_back(CreateFolder(args.figures));
     const double max_height = config.heightmap.figure_max_height;
@@ -203,8 +190,8 @@ int Run(const PerceiveArgs& args, bool head_given) {
   int exit_code = kExitOk;
   if (!ResolveConfig(args.config, config, exit_code)) return exit_code;
   if (!args.model.empty()) {
-    perception::HeadReport head{args.head_height, args.head_tilt_deg / kDegrees,
-                                args.head_roll_deg / kDegrees};
+    perception::HeadReport head{args.head_height, args.head_tilt_deg / kDegreesPerRadian,
+                                args.head_roll_deg / kDegreesPerRadian};
     if (!args.head_report.empty()) {
       auto report = ReadHeadReport(args.head_report);
       if (!report.ok()) {
@@ -213,19 +200,16 @@ int Run(const PerceiveArgs& args, bool head_given) {
       }
       head = report.value();
     } else if (!head_given) {
-      PrintError("a view needs the head pose it was taken from: --head-height and --head-tilt, "
-                 "or --head-report");
+      PrintError(
+          "a view needs the head pose it was taken from: --head-height and --head-tilt, "
+          "or --head-report");
       return kExitUsage;
     }
     return RunView(args, config, head);
   }
   constexpr std::string_view kFormat = "ingress.perceive";
-  auto loaded = perception::ReadPcdXyz(args.cloud);
-  if (!loaded.ok()) return Fail(kFormat, args.cloud, args.out, loaded.error().Message());
-  auto found = perception::FindSceneVehicle(loaded.value().cloud, config);
-  if (!found.ok()) {
-    return Fail(kFormat, args.cloud, args.out, args.cloud + ": " + found.error().Message());
-  }
+  auto found = FindVehicleInFile(args.cloud, config);
+  if (!found.ok()) return Fail(kFormat, args.cloud, args.out, found.error().Message());
   const perception::SceneVehicle& scene = found.value();
   const std::string text = ResultJson(args.cloud, scene).dump(2) + "\n";
   std::cout << text;
@@ -252,9 +236,10 @@ void AddPerceiveCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "perceive",
       "find the ground, rectify, and find the vehicle rectangle in a scene cloud (paper III-A)");
-  command->add_option("cloud", args->cloud,
-                      "the scene PCD (metres, +z roughly up), or with --model a sensor view (its "
-                      "body frame, REP-103)")
+  command
+      ->add_option("cloud", args->cloud,
+                   "the scene PCD (metres, +z roughly up), or with --model a sensor view (its "
+                   "body frame, REP-103)")
       ->required();
   command->add_option("--out", args->out, "also write the JSON result to this file");
   command->add_option("--figures", args->figures,
@@ -266,8 +251,9 @@ void AddPerceiveCommand(CLI::App& app, int& exit_code) {
                       "the vehicle model (the fused walkaround, any scene PCD): register the view "
                       "to the vehicle found in it (paper III-B)");
   CLI::Option* height =
-      command->add_option("--head-height", args->head_height,
-                          "m; the sensor's height above the ground, as the robot reports it")
+      command
+          ->add_option("--head-height", args->head_height,
+                       "m; the sensor's height above the ground, as the robot reports it")
           ->needs("--model");
   CLI::Option* tilt = command
                           ->add_option("--head-tilt", args->head_tilt_deg,
@@ -284,8 +270,9 @@ void AddPerceiveCommand(CLI::App& app, int& exit_code) {
       ->needs("--model")
       ->excludes(height)
       ->excludes(tilt);
-  command->add_flag("--paper-search", args->paper_search,
-                    "use the paper's exhaustive two-stage search instead of the branch and bound")
+  command
+      ->add_flag("--paper-search", args->paper_search,
+                 "use the paper's exhaustive two-stage search instead of the branch and bound")
       ->needs("--model");
   AddConfigOptions(*command, args->config);
   command->callback([args, height, &exit_code] { exit_code = Run(*args, height->count() > 0); });

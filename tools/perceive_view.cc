@@ -2,19 +2,17 @@
 
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 
+#include "perception/cloud_io.h"
 #include "perception/heightmap_png.h"
 #include "perception/png_image.h"
 
 namespace ingress::tools {
 namespace {
 
-constexpr double kDegrees = 180 / std::numbers::pi;
-
 nlohmann::json TransformJson(const perception::Transform2D& t) {
-  return {{"x", t.x}, {"y", t.y}, {"theta_deg", t.theta * kDegrees}};
+  return {{"x", t.x}, {"y", t.y}, {"theta_deg", t.theta * kDegreesPerRadian}};
 }
 
 nlohmann::json PeakJson(const perception::RegistrationPeak& peak) {
@@ -24,52 +22,60 @@ nlohmann::json PeakJson(const perception::RegistrationPeak& peak) {
           {"matched_m2", peak.MatchedArea()}};
 }
 
+}  // namespace
+
 nlohmann::json MatrixJson(const Eigen::Isometry3d& pose) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) {
-    rows.push_back({pose.matrix()(r, 0), pose.matrix()(r, 1), pose.matrix()(r, 2),
-                    pose.matrix()(r, 3)});
+    rows.push_back(
+        {pose.matrix()(r, 0), pose.matrix()(r, 1), pose.matrix()(r, 2), pose.matrix()(r, 3)});
   }
   return rows;
 }
 
-}  // namespace
+Result<perception::SceneVehicle> FindVehicleInFile(const std::string& path,
+                                                   const perception::Config& config) {
+  auto cloud = perception::ReadPcdXyz(path);
+  if (!cloud.ok()) return cloud.error();
+  auto found = perception::FindSceneVehicle(cloud.value().cloud, config);
+  if (!found.ok()) return Error{path, found.error().Message()};
+  return std::move(found).value();
+}
 
 nlohmann::json RegistrationJson(const perception::RectifiedCloud& view,
                                 const perception::ViewRegistration& r) {
   const Eigen::Isometry3d vehicle_from_sensor =
       r.vehicle_from_view.ToIsometry() * view.rectified_from_input;
-  return {
-      {"status", perception::RegistrationStatusName(r.status)},
-      {"reason", r.reason},
-      {"vehicle_from_view", TransformJson(r.vehicle_from_view)},
-      {"vehicle_from_sensor", MatrixJson(vehicle_from_sensor)},
-      {"peaks",
-       {{"best", PeakJson(r.best)},
-        {"coarse", PeakJson(r.coarse)},
-        {"second", PeakJson(r.second)},
-        {"ratio", r.peak_ratio}}},
-      {"icp",
-       {{"fitness", r.icp.fitness},
-        {"rms", r.icp.rms},
-        {"converged", r.icp.converged},
-        {"hit_iteration_limit", r.icp.hit_iteration_limit}}},
-      {"search",
-       {{"view_cells", r.view_cells},
-        {"rotations", r.rotations},
-        {"bounds", r.search_stats.bounds},
-        {"leaves", r.search_stats.leaves}}},
-      {"view",
-       {{"ransac_used", view.ransac_used},
-        {"ground_inliers", view.ground_inliers},
-        {"points_above_ground", view.above_ground.size()},
-        {"points_in_rectangle", r.trimmed.size()}}},
-      {"timing_ms",
-       {{"heightmap", r.timing.heightmap_ms},
-        {"search", r.timing.search_ms},
-        {"second_peak", r.timing.second_peak_ms},
-        {"icp", r.timing.icp_ms},
-        {"trim", r.timing.trim_ms}}}};
+  return {{"status", perception::RegistrationStatusName(r.status)},
+          {"reason", r.reason},
+          {"vehicle_from_view", TransformJson(r.vehicle_from_view)},
+          {"vehicle_from_sensor", MatrixJson(vehicle_from_sensor)},
+          {"peaks",
+           {{"best", PeakJson(r.best)},
+            {"coarse", PeakJson(r.coarse)},
+            {"second", PeakJson(r.second)},
+            {"ratio", r.peak_ratio}}},
+          {"icp",
+           {{"fitness", r.icp.fitness},
+            {"rms", r.icp.rms},
+            {"converged", r.icp.converged},
+            {"hit_iteration_limit", r.icp.hit_iteration_limit}}},
+          {"search",
+           {{"view_cells", r.view_cells},
+            {"rotations", r.rotations},
+            {"bounds", r.search_stats.bounds},
+            {"leaves", r.search_stats.leaves}}},
+          {"view",
+           {{"ransac_used", view.ransac_used},
+            {"ground_inliers", view.ground_inliers},
+            {"points_above_ground", view.above_ground.size()},
+            {"points_in_rectangle", r.trimmed.size()}}},
+          {"timing_ms",
+           {{"heightmap", r.timing.heightmap_ms},
+            {"search", r.timing.search_ms},
+            {"second_peak", r.timing.second_peak_ms},
+            {"icp", r.timing.icp_ms},
+            {"trim", r.timing.trim_ms}}}};
 }
 
 Result<perception::HeadReport> ReadHeadReport(const std::string& path) {

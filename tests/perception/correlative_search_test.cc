@@ -47,14 +47,14 @@ std::vector<ViewCell> RandomView(std::mt19937& rng, const Heightmap& model,
   for (int row = 0; row < model.rows(); ++row) {
     for (int col = 0; col < model.cols(); ++col) {
       if (!model.has_data(col, row) || col > keep_below_col || unit(rng) < 0.3) continue;
-      view.push_back({view_from_model.Apply(model.CellCenter(col, row)),
-                      model.at(col, row) + noise(rng)});
+      view.push_back(
+          {view_from_model.Apply(model.CellCenter(col, row)), model.at(col, row) + noise(rng)});
     }
   }
   const int clutter = static_cast<int>(rng() % 40);
   for (int k = 0; k < clutter; ++k) {
-    view.push_back({Eigen::Vector2d(unit(rng) - 0.5, unit(rng) - 0.5),
-                    static_cast<float>(2.0 * unit(rng))});
+    view.push_back(
+        {Eigen::Vector2d(unit(rng) - 0.5, unit(rng) - 0.5), static_cast<float>(2.0 * unit(rng))});
   }
   return view;
 }
@@ -62,12 +62,6 @@ std::vector<ViewCell> RandomView(std::mt19937& rng, const Heightmap& model,
 Transform2D RandomTransform(std::mt19937& rng) {
   std::uniform_real_distribution<double> offset(-0.15, 0.15), angle(-M_PI, M_PI);
   return {offset(rng), offset(rng), angle(rng)};
-}
-
-Eigen::Vector2d Centroid(const std::vector<ViewCell>& view) {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const ViewCell& cell : view) sum += cell.centre;
-  return view.empty() ? sum : Eigen::Vector2d(sum / static_cast<double>(view.size()));
 }
 
 struct Instance {
@@ -249,11 +243,13 @@ TEST(CorrelativeMatcher, RecoversTheTransformAViewWasMadeWith) {
     const Eigen::Vector2d probe = Centroid(instance.view);
     const double position_error =
         (found.Apply(probe) - instance.model_from_view.Apply(probe)).norm();
-    const double angle_error = std::abs(AngleDifference(found.theta, instance.model_from_view.theta));
+    const double angle_error =
+        std::abs(AngleDifference(found.theta, instance.model_from_view.theta));
     // An angle is only as sharp as the cells it moves: what matters is how far the view's
     // farthest cell ends up from where it belongs.
     double extent = 0;
-    for (const ViewCell& cell : instance.view) extent = std::max(extent, (cell.centre - probe).norm());
+    for (const ViewCell& cell : instance.view)
+      extent = std::max(extent, (cell.centre - probe).norm());
     recovered += position_error < 1.5 * kResolution && angle_error * extent < 1.5 * kResolution;
   }
   EXPECT_GE(recovered, 28);

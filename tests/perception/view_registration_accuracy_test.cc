@@ -14,44 +14,34 @@
 // view that says "registered" while more than 10 cm or 2 deg off (marked SILENT in its row;
 // measured: one in 192). Each view prints a table row; the share within the target is counted.
 #include <gtest/gtest.h>
+#include <pcl/common/io.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <ostream>
 #include <random>
 
-#include "models/catalog.h"
-#include "models/vehicle_geometry.h"
 #include "perception/ground.h"
 #include "perception/scene_vehicle.h"
 #include "perception/view_registration.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/sensor_poses.h"
-#include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
-#include "sim/clutter.h"
-#include "tests/support/catalog.h"
-#include "tests/support/rendered_scene.h"
-#include "tools/catalog_config.h"
+#include "tests/support/walkaround_scene.h"
 
 namespace ingress::perception {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-constexpr double kTranslationTarget = 0.02;   // m (issue 6)
-constexpr double kYawTarget = 0.5 * kDeg;     // (issue 6)
-constexpr double kGrossTranslation = 0.10;    // m: a "registered" view this wrong is a lie
+constexpr double kTranslationTarget = 0.02;  // m (issue 6)
+constexpr double kYawTarget = 0.5 * kDeg;    // (issue 6)
+constexpr double kGrossTranslation = 0.10;   // m: a "registered" view this wrong is a lie
 constexpr double kGrossYaw = 2 * kDeg;
-constexpr double kEligibleVehicleShare = 0.2;  // (issue 6)
+constexpr double kEligibleVehicleShare = 0.2;    // (issue 6)
 constexpr double kMedianTranslationGate = 0.03;  // m
 
-struct Case {
-  std::string vehicle;
-  std::uint64_t seed;
-};
-void PrintTo(const Case& c, std::ostream* out) { *out << c.vehicle << " seed " << c.seed; }
+using testing::CatalogCase;
 
 // The share of a view's non-ground points within the view range that lie on the vehicle.
 double VehicleShare(const pcl::PointCloud<pcl::PointXYZ>& cloud,
@@ -67,46 +57,24 @@ double VehicleShare(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   return total == 0 ? 0.0 : static_cast<double>(vehicle) / static_cast<double>(total);
 }
 
-pcl::PointCloud<pcl::PointXYZ> Xyz(const pcl::PointCloud<pcl::PointXYZI>& cloud) {
-  pcl::PointCloud<pcl::PointXYZ> out;
-  for (const auto& p : cloud) out.push_back(pcl::PointXYZ(p.x, p.y, p.z));
-  return out;
-}
-
-class ViewRegistrationAccuracyTest : public ::testing::TestWithParam<Case> {};
+class ViewRegistrationAccuracyTest : public ::testing::TestWithParam<CatalogCase> {};
 
 TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
-  const Case& c = GetParam();
-  auto entry =
-      models::LoadVehicleFile(models::DefaultCatalogDirectory() + "/" + c.vehicle + ".yaml");
-  ASSERT_TRUE(entry.ok()) << entry.error().Message();
+  const CatalogCase& c = GetParam();
   std::mt19937_64 rng(c.seed);
+  testing::WalkaroundScene s;
+  ASSERT_NO_FATAL_FAILURE(testing::MakeWalkaroundScene(c, rng, s));
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  sim::SceneDescription scene;
-  scene.vehicle = models::BuildVehicle(entry.value().spec);
-  scene.placement = {-1 + 2 * u(rng), -1 + 2 * u(rng), 2 * std::numbers::pi * u(rng)};
-  const models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
-  auto clutter = sim::PlaceClutter({.count = 6}, truth, scene.placement, c.seed);
-  ASSERT_TRUE(clutter.ok()) << clutter.error().Message();
-  scene.clutter = clutter.value();
-  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
-  ASSERT_TRUE(rendered.ok());
+  const sim::SceneDescription& scene = s.scene;
+  const models::VehicleTruth& truth = s.truth;
+  testing::RenderedScene& rendered = s.rendered;
+  const auto& found = s.found;
+  const Config& config = s.config;
   const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
-  auto model = sensors_sim::CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth,
-                                              scene.placement, sensors_sim::WalkaroundConfig{},
-                                              c.seed);
-  ASSERT_TRUE(model.ok()) << model.error().Message();
-
-  auto config = tools::CatalogDefaultConfig();
-  ASSERT_TRUE(config.ok()) << config.error().Message();
-  config.value().seed = c.seed;
-  auto found = FindSceneVehicle(model.value().cloud, config.value());
-  ASSERT_TRUE(found.ok()) << found.error().Message();
-  auto target = RegistrationTarget::FromScene(found.value(), config.value());
+  auto target = RegistrationTarget::FromScene(*found, config);
   ASSERT_TRUE(target.ok()) << target.error().Message();
   const Eigen::Isometry3d vehicle_from_world =
-      RectifiedFromVehicle(found.value().vehicle.rectangle).inverse() *
-      found.value().ground.rectified_from_input;
+      RectifiedFromVehicle(found->vehicle.rectangle).inverse() * found->ground.rectified_from_input;
 
   // The four presets, then two random placements around the vehicle looking at it.
   std::vector<std::pair<std::string, Eigen::Isometry3d>> heads;
@@ -136,10 +104,9 @@ TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
       std::vector<models::PartLabel> labels;
       const std::uint64_t seed = c.seed * 1000 + stream++;
       if (laser) {
-        const sensors_sim::HokuyoSweep sweep =
-            sensors_sim::HokuyoSimulator{sensors_sim::HokuyoConfig{}}.Sweep(*rendered.world, head,
-                                                                           seed);
-        cloud = Xyz(sweep.cloud);
+        const sensors_sim::HokuyoSweep sweep = sensors_sim::HokuyoSimulator{
+            sensors_sim::HokuyoConfig{}}.Sweep(*rendered.world, head, seed);
+        pcl::copyPointCloud(sweep.cloud, cloud);
         labels = sweep.labels;
       } else {
         auto frame = xtion.Capture(*rendered.world, *rendered.renderer, head, seed);
@@ -149,16 +116,14 @@ TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
       }
       const sensors_sim::HeadReport report =
           sensors_sim::ReportHead(head, sensors_sim::HeadReportError{}, seed + 500);
-      const double share = VehicleShare(cloud, labels, config.value().ground.view_max_range);
+      const double share = VehicleShare(cloud, labels, config.ground.view_max_range);
       const bool is_eligible = share >= kEligibleVehicleShare;
-      auto view = RectifyView(cloud, {report.height, report.pitch, report.roll},
-                              config.value().ground);
+      auto view = RectifyView(cloud, {report.height, report.pitch, report.roll}, config.ground);
       double translation_error = std::nan(""), yaw_error = std::nan("");
       std::string status = "rectification failed";
       bool flagged = true;
       if (view.ok()) {
-        const ViewRegistration r =
-            RegisterView(target.value(), view.value().above_ground, config.value());
+        const ViewRegistration r = RegisterView(target.value(), view.value().above_ground, config);
         status = std::string(RegistrationStatusName(r.status));
         flagged = r.status != RegistrationStatus::kRegistered;
         const Eigen::Isometry3d estimate =
@@ -185,34 +150,25 @@ TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
       }
       if (is_eligible) {
         ++eligible;
-        const bool accurate = !flagged && translation_error < kTranslationTarget &&
-                              yaw_error < kYawTarget;
+        const bool accurate =
+            !flagged && translation_error < kTranslationTarget && yaw_error < kYawTarget;
         eligible_missed += !accurate;
       }
     }
   }
   EXPECT_GE(eligible, 6);
   std::printf("%s seed %llu: %d of %d eligible views within 2 cm and 0.5 deg, %d silent\n",
-              c.vehicle.c_str(), static_cast<unsigned long long>(c.seed), eligible - eligible_missed,
-              eligible, silent_views);
+              c.vehicle.c_str(), static_cast<unsigned long long>(c.seed),
+              eligible - eligible_missed, eligible, silent_views);
   EXPECT_LE(silent_views, 1);
   ASSERT_FALSE(translation_errors.empty());
   std::sort(translation_errors.begin(), translation_errors.end());
   EXPECT_LT(translation_errors[translation_errors.size() / 2], kMedianTranslationGate);
 }
 
-std::vector<Case> AllCases() {
-  std::vector<Case> cases;
-  for (const models::CatalogEntry& entry : testing::Catalog()) {
-    for (const std::uint64_t seed : {1, 2}) cases.push_back({entry.spec.name, seed});
-  }
-  return cases;
-}
-
-INSTANTIATE_TEST_SUITE_P(Catalog, ViewRegistrationAccuracyTest, ::testing::ValuesIn(AllCases()),
-                         [](const ::testing::TestParamInfo<Case>& param) {
-                           return param.param.vehicle + "_seed" + std::to_string(param.param.seed);
-                         });
+INSTANTIATE_TEST_SUITE_P(Catalog, ViewRegistrationAccuracyTest,
+                         ::testing::ValuesIn(testing::CatalogCases({1, 2})),
+                         testing::CatalogCaseName);
 
 }  // namespace
 }  // namespace ingress::perception

@@ -5,15 +5,12 @@
 
 #include <random>
 
-#include "models/catalog.h"
-#include "models/vehicle_geometry.h"
-#include "models/vehicle_truth.h"
 #include "perception/ground.h"
 #include "perception/heightmap.h"
 #include "perception/scene_vehicle.h"
 #include "perception/vehicle_rectangle.h"
 #include "sensors_sim/walkaround.h"
-#include "sim/depth_renderer.h"
+#include "tools/bench/golf_cart_scene.h"
 
 namespace {
 
@@ -50,18 +47,12 @@ BENCHMARK(BM_RectifyScene300k)->Unit(benchmark::kMillisecond);
 // The golf cart's walkaround model (40 frames, made once) and its rectified scene heightmap.
 struct GolfCartModel {
   GolfCartModel() {
-    auto catalog = models::LoadCatalog(models::DefaultCatalogDirectory());
-    sim::SceneDescription scene;
-    scene.vehicle =
-        models::BuildVehicle(models::FindVehicle(catalog.value(), "golf_cart").value().spec);
-    auto world = std::move(sim::SimWorld::Create(scene)).value();
-    auto context = std::move(sim::OffscreenContext::Create(640, 480)).value();
-    auto renderer = std::move(sim::DepthRenderer::Create(*world, *context)).value();
+    bench::GolfCartScene& s = bench::SharedGolfCartScene();
     sensors_sim::WalkaroundConfig walk;
     walk.frames = 40;
-    cloud = sensors_sim::CaptureWalkaround(
-                *world, *renderer, sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
-                models::ComputeTruth(scene.vehicle.spec), scene.placement, walk, 1)
+    cloud = sensors_sim::CaptureWalkaround(*s.world, *s.renderer,
+                                           sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
+                                           s.truth, s.scene.placement, walk, 1)
                 .value()
                 .cloud;
     auto ground = perception::RectifyScene(cloud, config.ground);

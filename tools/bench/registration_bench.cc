@@ -8,16 +8,13 @@
 
 #include <chrono>
 
-#include "models/catalog.h"
-#include "models/vehicle_geometry.h"
-#include "models/vehicle_truth.h"
 #include "perception/ground.h"
 #include "perception/scene_vehicle.h"
 #include "perception/view_registration.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
-#include "sim/depth_renderer.h"
+#include "tools/bench/golf_cart_scene.h"
 
 namespace {
 
@@ -25,23 +22,16 @@ using namespace ingress;
 
 struct GolfCartViews {
   GolfCartViews() {
-    auto catalog = models::LoadCatalog(models::DefaultCatalogDirectory());
-    sim::SceneDescription scene;
-    scene.vehicle =
-        models::BuildVehicle(models::FindVehicle(catalog.value(), "golf_cart").value().spec);
-    auto world = std::move(sim::SimWorld::Create(scene)).value();
-    auto context = std::move(sim::OffscreenContext::Create(640, 480)).value();
-    auto renderer = std::move(sim::DepthRenderer::Create(*world, *context)).value();
-    const models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+    bench::GolfCartScene& s = bench::SharedGolfCartScene();
     const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
-    const auto model = sensors_sim::CaptureWalkaround(*world, *renderer, xtion, truth,
-                                                      scene.placement, {}, 1);
+    const auto model = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, s.truth,
+                                                      s.scene.placement, {}, 1);
     const auto found = perception::FindSceneVehicle(model.value().cloud, config);
     target = std::make_unique<perception::RegistrationTarget>(
         perception::RegistrationTarget::FromScene(found.value(), config).value());
     for (const sensors_sim::ViewPreset preset : sensors_sim::kAllViews) {
-      const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, truth, scene.placement);
-      const auto frame = xtion.Capture(*world, *renderer, head, 7);
+      const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, s.truth, s.scene.placement);
+      const auto frame = xtion.Capture(*s.world, *s.renderer, head, 7);
       const sensors_sim::HeadReport report = sensors_sim::ReportHead(head, {0, 0}, 1);
       views.push_back(perception::RectifyView(frame.value().cloud,
                                               {report.height, report.pitch, report.roll},

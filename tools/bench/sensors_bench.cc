@@ -4,45 +4,26 @@
 
 #include <numbers>
 
-#include "models/catalog.h"
-#include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 #include "sim/depth_renderer.h"
+#include "tools/bench/golf_cart_scene.h"
 
 namespace {
 
 using namespace ingress;
 
-struct GolfCartScene {
-  GolfCartScene() {
-    auto catalog = models::LoadCatalog(models::DefaultCatalogDirectory());
-    scene.vehicle =
-        models::BuildVehicle(models::FindVehicle(catalog.value(), "golf_cart").value().spec);
-    world = std::move(sim::SimWorld::Create(scene)).value();
-    context = std::move(sim::OffscreenContext::Create(640, 480)).value();
-    renderer = std::move(sim::DepthRenderer::Create(*world, *context)).value();
-  }
-  sim::SceneDescription scene;
-  std::unique_ptr<sim::SimWorld> world;
-  std::unique_ptr<sim::OffscreenContext> context;
-  std::unique_ptr<sim::DepthRenderer> renderer;
-  // Beside the cart on the passenger side at head height, looking down at the floor.
-  const Eigen::Isometry3d pose = Eigen::Translation3d(0.2, -1.6, 1.3) *
-                                 Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY());
-};
-
-GolfCartScene& Scene() {
-  static GolfCartScene scene;
-  return scene;
-}
+// Beside the cart on the passenger side at head height, looking down at the floor.
+const Eigen::Isometry3d kPassengerSidePose =
+    Eigen::Translation3d(0.2, -1.6, 1.3) *
+    Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+    Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY());
 
 void BM_DepthRender(benchmark::State& state) {
-  GolfCartScene& s = Scene();
-  s.world->SetSensorPose(s.pose);
+  bench::GolfCartScene& s = bench::SharedGolfCartScene();
+  s.world->SetSensorPose(kPassengerSidePose);
   for (auto _ : state) {
     auto image = s.renderer->Render();
     benchmark::DoNotOptimize(image.value().depth.data());
@@ -51,11 +32,11 @@ void BM_DepthRender(benchmark::State& state) {
 BENCHMARK(BM_DepthRender)->Unit(benchmark::kMillisecond);
 
 void BM_XtionFrameAllEffects(benchmark::State& state) {
-  GolfCartScene& s = Scene();
+  bench::GolfCartScene& s = bench::SharedGolfCartScene();
   const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
   std::uint64_t seed = 0;
   for (auto _ : state) {
-    auto frame = xtion.Capture(*s.world, *s.renderer, s.pose, seed++);
+    auto frame = xtion.Capture(*s.world, *s.renderer, kPassengerSidePose, seed++);
     benchmark::DoNotOptimize(frame.value().cloud.points.data());
   }
 }
@@ -64,7 +45,7 @@ BENCHMARK(BM_XtionFrameAllEffects)->Unit(benchmark::kMillisecond);
 // One full sweep (-45 to +45 deg at 10 deg/s peak: 566 scans of 721 kept beams) with noise and
 // mixed pixels, from beside the cart.
 void BM_HokuyoSweepAllEffects(benchmark::State& state) {
-  GolfCartScene& s = Scene();
+  bench::GolfCartScene& s = bench::SharedGolfCartScene();
   const sensors_sim::HokuyoSimulator hokuyo{sensors_sim::HokuyoConfig{}};
   const Eigen::Isometry3d head = Eigen::Translation3d(0.2, -1.8, 1.3) *
                                  Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ());
@@ -85,8 +66,8 @@ BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
 // The walkaround model of the golf cart at the defaults (100 frames: render, Xtion noise, ICP
 // tracking, TSDF fusion, final extraction). Issue 4's target: under 30 s here.
 void BM_Walkaround100Frames(benchmark::State& state) {
-  GolfCartScene& s = Scene();
-  const models::VehicleTruth truth = models::ComputeTruth(s.scene.vehicle.spec);
+  bench::GolfCartScene& s = bench::SharedGolfCartScene();
+  const models::VehicleTruth& truth = s.truth;
   const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
   const sensors_sim::WalkaroundConfig config;
   std::uint64_t seed = 0;
