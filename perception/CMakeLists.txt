@@ -10,15 +10,20 @@ ingress_add_layer(perception
     cloud_io.cc
     config.cc
     correlative_search.cc
+    floor.cc
     ground.cc
+    horizontal_plane.cc
     heightmap.cc
     heightmap_png.cc
     png_image.cc
     pcd_header.cc
     planar_icp.cc
     scene_vehicle.cc
+    steering_wheel.cc
     summed_area_table.cc
+    torus_fit.cc
     vehicle_rectangle.cc
+    vehicle_parts.cc
     view_registration.cc
   DEPENDS
     ingress::core Eigen3::Eigen pcl_common
@@ -35,13 +40,20 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/cloud_io.h
   ${CMAKE_CURRENT_SOURCE_DIR}/config.h
   ${CMAKE_CURRENT_SOURCE_DIR}/correlative_search.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/floor.h
   ${CMAKE_CURRENT_SOURCE_DIR}/ground.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/horizontal_plane.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/particle_filter.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/part_status.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
   ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/steering_wheel.h
   ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/torus_fit.h
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_rectangle.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_parts.h
   ${CMAKE_CURRENT_SOURCE_DIR}/view_registration.h)

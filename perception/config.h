@@ -82,17 +82,17 @@ struct RegistrationConfig {
   // Deciding (ours): fewer matching cells than this area means too little vehicle in view; peaks
   // this far apart in position or angle are distinct; a second peak scoring at least
   // ambiguity_ratio of the best makes the view ambiguous.
-  double min_matched_area = 0.15;                   // m^2
-  double peak_separation = 0.3;                     // m
+  double min_matched_area = 0.15;                     // m^2
+  double peak_separation = 0.3;                       // m
   double peak_separation_angle = 0.3490658503988659;  // rad (20 deg)
   double ambiguity_ratio = 0.9;
   // ICP in (x, y, yaw) after the search (paper III-B; the values are ours).
   double icp_max_distance = 0.05;  // m
   int icp_iterations = 30;
-  double icp_voxel = 0.04;         // m; the view is thinned to this first (2 cm: 4x the time,
-                                   // no better on the paper's views)
-  double min_icp_fitness = 0.3;    // share of the view's points within icp_max_distance of the model
-  double model_margin = 0.15;      // m; ICP's model points reach this far beyond the rectangle
+  double icp_voxel = 0.04;       // m; the view is thinned to this first (2 cm: 4x the time,
+                                 // no better on the paper's views)
+  double min_icp_fitness = 0.3;  // share of the view's points within icp_max_distance of the model
+  double model_margin = 0.15;    // m; ICP's model points reach this far beyond the rectangle
 };
 
 // Step 5: the floor (paper IV-A).
@@ -101,6 +101,28 @@ struct FloorConfig {
   double z_max = 0.40;                     // m (paper IV-A)
   double max_tilt = 0.087266462599716474;  // rad (5 deg); plane normal vs. vertical (paper IV-A)
   int iterations = 10;                     // particle-filter iterations (paper IV-A)
+  // ours: the paper gives no particle count; 10 x 50 hypotheses over (x_floor, l_floor).
+  int particles = 50;
+  // ours: plane inliers within this of the RANSAC plane; the Xtion's depth noise at 2 m is about
+  // 7 mm (../shared/specs/sensors.md), and the chassis under a floor's edge is 4 cm lower.
+  double ransac_threshold = 0.02;  // m
+  int ransac_max_iterations = 500;
+  // ours: the rectangle is scored on cells this size; each holds floor, something else, or nothing.
+  double cell_size = 0.02;  // m
+  // ours: a point up to this far above the floor makes its cell an obstacle even where the floor
+  // is seen under it (a pedal: the catalog's stand 0.12 m); higher points only where it is not
+  // (the dashboard, the cushion), so that the steering wheel overhead does not cut the floor.
+  double clearance = 0.2;  // m
+  // ours: bounds of l_floor; the catalog's floors are 0.45 m long, a partly seen one is shorter.
+  double length_min = 0.1;  // m
+  double length_max = 1.0;  // m
+  // ours: the score is N_in - N_out - free_weight x F_in (cells) over A_max, see floor.h.
+  double free_weight = 0.1;
+  double min_area = 0.02;   // m^2; less floor than this is no floor (ours)
+  double edge_band = 0.06;  // m; what lies this far beyond an edge says what bounds it (ours)
+  // ours: outlier points inside the rectangle cluster at this distance into impingements.
+  double impingement_cluster = 0.03;  // m
+  int impingement_min_points = 5;
 };
 
 // Step 6: the steering wheel (paper IV-B). The radius bounds are the class range of steering
@@ -113,6 +135,51 @@ struct WheelConfig {
   double height_contrast = 0.05;         // m; inside/outside pair counts for the wheel (IV-B)
   double min_score = 0.5;                // below this best P there is no wheel (paper IV-B)
   int iterations = 200;                  // particle-filter iterations (paper IV-B)
+  // ours: the wheel-height slice; the catalog's wheel centres are 0.78 to 1.11 m up, their rims
+  // reach 0.2 m either way.
+  double z_min = 0.55;  // m
+  double z_max = 1.5;   // m
+  // ours: points up to this far above the slice mark their cells as "above" rather than empty,
+  // so a steep face that leaves the slice does not look like a rim's edge; a roof higher up does
+  // not hide the wheel.
+  double above_band = 0.3;  // m
+  int particles =
+      40;            // ours: the paper gives no count; the prior is data-driven (steering_wheel.h)
+  int samples = 64;  // N, points on the ellipse (ours)
+  int ridge_test = 1;  // ours, 1 or 0: the rim must stand above both sides (steering_wheel.h)
+  // ours: the slice heightmap's cells, and how far outside the rim the outside sample sits
+  // (a rim tube is about 3 cm thick).
+  double cell_size = 0.02;        // m
+  double contrast_offset = 0.05;  // m
+  // ours: the 3-D rim fit uses the slice's points within this of the ellipse, a torus of this
+  // starting tube radius, and drops points farther than fit_outlier from the torus.
+  double fit_band = 0.05;          // m
+  double tube_radius = 0.015;      // m
+  double tube_radius_min = 0.005;  // m; the fit keeps the tube radius within these
+  double tube_radius_max = 0.04;   // m
+  double fit_outlier = 0.015;      // m
+  int min_fit_points = 30;
+};
+
+// Beyond the paper (issue 7, 3): seat, dashboard, pedals, front and back, all ours.
+struct PartsConfig {
+  // The seat's cushion and the dashboard are measured in a band this deep beyond the floor's
+  // rear and front edges; heights within seat_tolerance of the cushion's are the cushion, and
+  // the back rest starts where the profile rises more than back_rise above it.
+  double band = 0.12;            // m
+  double seat_tolerance = 0.04;  // m
+  double back_rise = 0.1;        // m
+  double seat_depth_max = 0.8;   // m; the cushion profile is followed at most this far back
+  // Pedals are the floor's impingements within pedal_zone of its front edge and no higher than
+  // pedal_height_max above it.
+  double pedal_zone = 0.2;         // m
+  double pedal_height_max = 0.25;  // m
+  // A wheel whose normal leans less than this from vertical does not say where the driver sits.
+  double min_lean = 0.17453292519943295;  // rad (10 deg)
+  double min_offset = 0.05;  // m; a wheel this close to the centreline gives no driver side
+  // The wheel's centre is searched within this of the floor's x range (the catalog's wheels sit
+  // over their floors; a floor seen in part may end short of the wheel).
+  double wheel_reach = 0.2;  // m
 };
 
 struct Config {
@@ -122,6 +189,7 @@ struct Config {
   RegistrationConfig registration;
   FloorConfig floor;
   WheelConfig wheel;
+  PartsConfig parts;
   std::uint64_t seed = 1;  // every random choice derives from this (DESIGN.md, Conventions)
 };
 

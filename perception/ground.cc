@@ -1,12 +1,7 @@
 #include "perception/ground.h"
 
-#include <pcl/common/centroid.h>
 #include <pcl/common/common.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,46 +13,8 @@ namespace {
 
 constexpr const char* kWhere = "ground";
 
-struct PlaneFit {
-  GroundPlane plane;
-  std::size_t inliers = 0;
-};
-
-// RANSAC for a horizontal plane, then least squares on its inliers. PCL names models by the
-// plane's relation to the axis: SACMODEL_PERPENDICULAR_PLANE is a plane perpendicular to the
-// axis (its normal along it), which is the ground for axis +z; SACMODEL_PARALLEL_PLANE would
-// find walls. An eps angle of 0 would disable the axis test, so max_tilt must be positive
-// (the configuration's range says so).
-std::optional<PlaneFit> FitHorizontalPlane(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
-                                           const GroundConfig& config) {
-  if (cloud->size() < 3) return std::nullopt;
-  pcl::SACSegmentation<pcl::PointXYZ> ransac;  // not random: PCL seeds its sampler with a constant
-  ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  ransac.setMethodType(pcl::SAC_RANSAC);
-  ransac.setAxis(Eigen::Vector3f::UnitZ());
-  ransac.setEpsAngle(config.max_tilt);
-  ransac.setDistanceThreshold(config.ransac_threshold);
-  ransac.setMaxIterations(config.ransac_max_iterations);
-  ransac.setOptimizeCoefficients(false);  // the least-squares refit below does it
-  ransac.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  ransac.segment(inliers, coefficients);
-  if (inliers.indices.size() < 3) return std::nullopt;
-
-  // Least squares: the plane through the inliers' centroid normal to their smallest principal
-  // direction.
-  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
-  Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
-  pcl::computeMeanAndCovarianceMatrix(*cloud, inliers.indices, covariance, centroid);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance.cast<double>());
-  Eigen::Vector3d normal = solver.eigenvectors().col(0);
-  if (normal.z() < 0) normal = -normal;
-  PlaneFit fit;
-  fit.plane.normal = normal;
-  fit.plane.offset = -normal.dot(centroid.head<3>().cast<double>());
-  fit.inliers = inliers.indices.size();
-  return fit;
+HorizontalPlaneSearch PlaneSearch(const GroundConfig& config) {
+  return {config.max_tilt, config.ransac_threshold, config.ransac_max_iterations};
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr FinitePoints(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
@@ -115,9 +72,9 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
          << " m; is it in millimetres? (convert it to metres)";
     return Error{kWhere, what.str()};
   }
-  const auto fit = FitHorizontalPlane(finite, config);
+  const auto fit = FitHorizontalPlane(finite, PlaneSearch(config));
   const double share =
-      fit ? static_cast<double>(fit->inliers) / static_cast<double>(finite->size()) : 0.0;
+      fit ? static_cast<double>(fit->inliers.size()) / static_cast<double>(finite->size()) : 0.0;
   if (!fit || share < config.min_inlier_fraction) {
     std::ostringstream what;
     what << "no horizontal ground plane: the best plane within "
@@ -140,7 +97,7 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   }
   RectifiedCloud out;
   out.plane = fit->plane;
-  out.ground_inliers = fit->inliers;
+  out.ground_inliers = fit->inliers.size();
   out.input_points = finite->size();
   out.rectified_from_input = RectifyingTransform(fit->plane);
   KeepAboveGround(*finite, out.rectified_from_input, config, std::nullopt, out.above_ground);
@@ -182,9 +139,9 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   out.input_points = finite->size();
   out.rectified_from_input = rough;
   out.ransac_used = false;
-  if (const auto fit = FitHorizontalPlane(rough_ground, config)) {
+  if (const auto fit = FitHorizontalPlane(rough_ground, PlaneSearch(config))) {
     out.rectified_from_input = RectifyingTransform(fit->plane) * rough;
-    out.ground_inliers = fit->inliers;
+    out.ground_inliers = fit->inliers.size();
     out.ransac_used = true;
   }
   // The plane in the input frame: z = 0 of the rectified frame pulled back.

@@ -21,15 +21,9 @@
 
 #include "core/result.h"
 #include "perception/config.h"
+#include "perception/horizontal_plane.h"
 
 namespace ingress::perception {
-
-// The plane n . p + d = 0 with the unit normal n pointing up (away from the ground's underside).
-struct GroundPlane {
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  double offset = 0;
-  double Distance(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
-};
 
 struct RectifiedCloud {
   // Takes input points to the rectified frame: the ground at z = 0, +z up. Its rotation is the

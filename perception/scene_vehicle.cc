@@ -1,5 +1,7 @@
 #include "perception/scene_vehicle.h"
 
+#include <pcl/common/transforms.h>
+
 #include <chrono>
 
 namespace ingress::perception {
@@ -40,6 +42,13 @@ Result<SceneVehicle> FindSceneVehicle(const pcl::PointCloud<pcl::PointXYZ>& clou
   out.vehicle_heightmap = VehicleHeightmap(out.scene_heightmap, out.vehicle.rectangle);
   out.vehicle_points = TrimToRectangle(out.ground.above_ground, out.vehicle.rectangle);
   return out;
+}
+
+pcl::PointCloud<pcl::PointXYZ> VehicleFramePoints(const SceneVehicle& scene) {
+  pcl::PointCloud<pcl::PointXYZ> points;
+  pcl::transformPointCloud(scene.vehicle_points, points,
+                           RectifiedFromVehicle(scene.vehicle.rectangle).inverse().cast<float>());
+  return points;
 }
 
 }  // namespace ingress::perception

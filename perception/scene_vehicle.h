@@ -32,6 +32,9 @@ struct SceneVehicle {
 Result<SceneVehicle> FindSceneVehicle(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                       const Config& config);
 
+// The rectified points inside the rectangle, in the vehicle frame: what the part detectors take.
+pcl::PointCloud<pcl::PointXYZ> VehicleFramePoints(const SceneVehicle& scene);
+
 }  // namespace ingress::perception
 
 #endif  // INGRESS_PERCEPTION_SCENE_VEHICLE_H_

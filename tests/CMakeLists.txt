@@ -20,8 +20,9 @@ endfunction()
 
 ingress_add_test(atomic_file core unit DEPENDS ingress::core)
 
-foreach(stem cloud_io config correlative_search ground heightmap heightmap_png pcd_header summed_area_table
-             vehicle_rectangle view_registration)
+foreach(stem cloud_io config correlative_search floor ground heightmap heightmap_png pcd_header
+             steering_wheel summed_area_table torus_fit vehicle_parts vehicle_rectangle
+             view_registration)
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
 endforeach()
 

@@ -9,6 +9,7 @@ add_library(ingress_cli STATIC
   command_heightmap.cc
   command_model.cc
   command_perceive.cc
+  parts_output.cc
   perceive_view.cc
   command_vehicles.cc
   config_options.cc

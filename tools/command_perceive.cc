@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -15,10 +16,12 @@
 #include "perception/heightmap_png.h"
 #include "perception/png_image.h"
 #include "perception/scene_vehicle.h"
+#include "perception/vehicle_parts.h"
 #include "perception/view_registration.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
+#include "tools/parts_output.h"
 #include "tools/perceive_view.h"
 
 namespace ingress::tools {
@@ -161,6 +164,18 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
         {"roll_deg", head.roll * kDegreesPerRadian}}},
       {"vehicle", RectangleJson(scene.value().vehicle.rectangle, scene.value().vehicle.score)},
       {"registration", RegistrationJson(view.value(), registration)}};
+  // The view's parts, in the model's vehicle frame, with front and back as the whole model has
+  // them (a view seldom holds every cue).
+  std::optional<perception::VehicleParts> parts;
+  if (registered) {
+    const perception::VehicleRectangle& r = scene.value().vehicle.rectangle;
+    const perception::VehicleParts model_parts = perception::FindVehicleParts(
+        perception::VehicleFramePoints(scene.value()), {r.length, r.width}, config);
+    std::optional<int> front;
+    if (model_parts.front_resolved) front = model_parts.flipped ? -1 : 1;
+    parts = perception::FindVehicleParts(registration.trimmed, {r.length, r.width}, config, front);
+    result["parts"] = PartsJson(*parts);
+  }
   if (!registered) result["error"] = args.cloud + ": not registered: " + registration.reason;
   const std::string text = result.dump(2) + "\n";
   std::cout << text;
@@ -176,6 +191,7 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
     writes.push_back(WriteRegistrationFigures(target.value(), registration,
                                               config.registration.height_tolerance, max_height,
                                               args.figures));
+    if (parts) writes.push_back(WritePartsFigures(*parts, max_height, args.figures));
   }
   if (const int code = FirstFailure(writes); code != kExitOk) return code;
   if (!registered) {
@@ -211,7 +227,12 @@ int Run(const PerceiveArgs& args, bool head_given) {
   auto found = FindVehicleInFile(args.cloud, config);
   if (!found.ok()) return Fail(kFormat, args.cloud, args.out, found.error().Message());
   const perception::SceneVehicle& scene = found.value();
-  const std::string text = ResultJson(args.cloud, scene).dump(2) + "\n";
+  const perception::VehicleRectangle& rectangle = scene.vehicle.rectangle;
+  const perception::VehicleParts parts = perception::FindVehicleParts(
+      perception::VehicleFramePoints(scene), {rectangle.length, rectangle.width}, config);
+  nlohmann::json result = ResultJson(args.cloud, scene);
+  result["parts"] = PartsJson(parts);
+  const std::string text = result.dump(2) + "\n";
   std::cout << text;
   std::vector<Status> writes;
   if (!args.out.empty()) writes.push_back(WriteTextFileAtomically(args.out, text));
@@ -225,6 +246,7 @@ int Run(const PerceiveArgs& args, bool head_given) {
                                       args.figures + "/scene_heightmap.png"));
     writes.push_back(perception::WriteHeightmapFigure(
         scene.vehicle_heightmap, args.figures + "/vehicle_heightmap.png", max_height));
+    writes.push_back(WritePartsFigures(parts, max_height, args.figures));
   }
   return FirstFailure(writes);
 }

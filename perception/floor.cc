@@ -1,0 +1,391 @@
+#include "perception/floor.h"
+
+#include <pcl/common/common.h>
+#include <pcl/common/point_tests.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "perception/particle_filter.h"
+#include "perception/summed_area_table.h"
+
+namespace ingress::perception {
+namespace {
+
+// Particle-filter diffusion (ours): 0.1 m on the centre and the length at first, shrinking to a
+// tenth of that by the last iteration.
+constexpr double kDiffusion = 0.1, kFinalDiffusion = 0.1;
+constexpr int kMaxRefinePasses = 20;
+
+std::string Format(const char* format, double a, double b = 0, double c = 0) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, a, b, c);
+  return text;
+}
+
+// Cell windows over the grid, counted in O(1) by summed-area tables.
+class FloorCells {
+ public:
+  FloorCells(int cols, int rows, const std::vector<FloorCell>& cells) : cols_(cols), rows_(rows) {
+    std::vector<std::uint8_t> floor(cells.size()), blocked(cells.size()), empty(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      floor[i] = cells[i] == FloorCell::kFloor;
+      blocked[i] = cells[i] == FloorCell::kObstacle || cells[i] == FloorCell::kOther;
+      empty[i] = cells[i] == FloorCell::kEmpty;
+    }
+    floor_ = SummedAreaTable::FromMask(cols, rows, floor);
+    blocked_ = SummedAreaTable::FromMask(cols, rows, blocked);
+    empty_ = SummedAreaTable::FromMask(cols, rows, empty);
+  }
+  int cols() const { return cols_; }
+  int rows() const { return rows_; }
+  std::int64_t Floor(const CellWindow& w) const { return floor_.Count(w); }
+  std::int64_t Blocked(const CellWindow& w) const { return blocked_.Count(w); }
+  std::int64_t Empty(const CellWindow& w) const { return empty_.Count(w); }
+  double Objective(const CellWindow& w, double free_weight) const {
+    return static_cast<double>(Floor(w) - Blocked(w)) - free_weight * static_cast<double>(Empty(w));
+  }
+
+ private:
+  int cols_, rows_;
+  SummedAreaTable floor_ = SummedAreaTable::FromMask(0, 0, {});
+  SummedAreaTable blocked_ = SummedAreaTable::FromMask(0, 0, {});
+  SummedAreaTable empty_ = SummedAreaTable::FromMask(0, 0, {});
+};
+
+struct Grid {
+  Eigen::Vector2d origin;
+  double cell = 0;
+  int cols = 0, rows = 0;
+  int Col(double x) const { return static_cast<int>(std::lround((x - origin.x()) / cell)); }
+  int Row(double y) const { return static_cast<int>(std::lround((y - origin.y()) / cell)); }
+  double X(int col) const { return origin.x() + col * cell; }
+  double Y(int row) const { return origin.y() + row * cell; }
+};
+
+// Step 2: classify every cell of the vehicle rectangle against the plane.
+std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                     const GroundPlane& plane, const Grid& grid,
+                                     const FloorConfig& config) {
+  std::vector<std::uint8_t> on(grid.cols * grid.rows, 0), above(on.size(), 0), high(on.size(), 0),
+      below(on.size(), 0);
+  for (const auto& p : points) {
+    if (!pcl::isFinite(p)) continue;
+    const int col = static_cast<int>(std::floor((p.x - grid.origin.x()) / grid.cell));
+    const int row = static_cast<int>(std::floor((p.y - grid.origin.y()) / grid.cell));
+    if (col < 0 || row < 0 || col >= grid.cols || row >= grid.rows) continue;
+    const double d = p.z - plane.HeightAt(p.x, p.y);
+    const std::size_t i = static_cast<std::size_t>(row) * grid.cols + col;
+    if (std::abs(d) <= config.ransac_threshold) {
+      on[i] = 1;
+    } else if (d > 0 && d <= config.clearance) {
+      above[i] = 1;
+    } else if (d > 0) {
+      high[i] = 1;
+    } else {
+      below[i] = 1;
+    }
+  }
+  std::vector<FloorCell> cells(on.size(), FloorCell::kEmpty);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    // Something high over a cell is an obstacle only if no floor is seen under it: the dashboard
+    // or the seat, not the steering wheel overhead.
+    if (above[i] || (high[i] && !on[i])) {
+      cells[i] = FloorCell::kObstacle;
+    } else if (on[i]) {
+      cells[i] = FloorCell::kFloor;
+    } else if (below[i]) {
+      cells[i] = FloorCell::kOther;
+    }
+  }
+  return cells;
+}
+
+struct ColumnBounds {
+  int lo = 0, hi = 0;                  // the rectangle stays within columns [lo, hi)
+  int min_length = 1, max_length = 1;  // in cells
+};
+
+// Step 3, the paper's part: (x_floor, l_floor) at full width by the particle filter.
+CellWindow ParticleFilterSearch(const FloorCells& cells, const Grid& grid,
+                                const ColumnBounds& bounds, const FloorConfig& config,
+                                std::uint64_t seed, double& objective, int& evaluated) {
+  struct State {
+    double centre = 0, length = 0;
+  };
+  const double lo = grid.X(bounds.lo), hi = grid.X(bounds.hi);
+  const double length_min = bounds.min_length * grid.cell;
+  const double length_max = bounds.max_length * grid.cell;
+  auto window = [&](const State& s) {
+    const int begin = grid.Col(s.centre - s.length / 2), end = grid.Col(s.centre + s.length / 2);
+    return CellWindow{std::clamp(begin, bounds.lo, bounds.hi), 0,
+                      std::clamp(end, bounds.lo, bounds.hi), cells.rows()};
+  };
+  auto allows = [&](const State& s) {
+    return s.length >= length_min && s.length <= length_max && s.centre - s.length / 2 >= lo &&
+           s.centre + s.length / 2 <= hi;
+  };
+  auto prior = [&](std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    State s;
+    s.length = length_min + u(rng) * (length_max - length_min);
+    s.centre = lo + s.length / 2 + u(rng) * std::max(0.0, hi - lo - s.length);
+    return s;
+  };
+  auto score = [&](const State& s) { return cells.Objective(window(s), config.free_weight); };
+  auto perturb = [&](State& s, double diffusion, std::mt19937_64& rng) {
+    std::normal_distribution<double> normal(0.0, kDiffusion * diffusion);
+    s.centre += normal(rng);
+    s.length += normal(rng);
+  };
+  std::mt19937_64 rng(seed);
+  const auto result = RunParticleFilter<State>(config.particles, config.iterations, kFinalDiffusion,
+                                               rng, prior, allows, score, perturb);
+  objective = result.score;
+  evaluated = result.scores_evaluated;
+  return window(result.best);
+}
+
+// Step 3, ours: each edge to its best position given the other three, until none moves.
+CellWindow RefineEdges(const FloorCells& cells, CellWindow w, const ColumnBounds& bounds,
+                       double free_weight, int& evaluated) {
+  auto objective = [&](const CellWindow& c) {
+    ++evaluated;
+    return cells.Objective(c, free_weight);
+  };
+  for (int pass = 0; pass < kMaxRefinePasses; ++pass) {
+    const CellWindow before = w;
+    double best = objective(w);
+    auto try_edge = [&](int CellWindow::*edge, int from, int to) {
+      for (int v = from; v <= to; ++v) {
+        CellWindow c = w;
+        c.*edge = v;
+        const double o = objective(c);
+        if (o > best) best = o, w = c;
+      }
+    };
+    try_edge(&CellWindow::col_begin, std::max(bounds.lo, w.col_end - bounds.max_length),
+             w.col_end - bounds.min_length);
+    try_edge(&CellWindow::col_end, w.col_begin + bounds.min_length,
+             std::min(bounds.hi, w.col_begin + bounds.max_length));
+    try_edge(&CellWindow::row_begin, 0, w.row_end - 1);
+    try_edge(&CellWindow::row_end, w.row_begin + 1, cells.rows());
+    if (w.col_begin == before.col_begin && w.col_end == before.col_end &&
+        w.row_begin == before.row_begin && w.row_end == before.row_end) {
+      break;
+    }
+  }
+  return w;
+}
+
+// The window around every floor cell within the column bounds, shortened to the longest allowed
+// length about its middle; nothing without floor cells.
+std::optional<CellWindow> FloorCellBox(const std::vector<FloorCell>& cells, const Grid& grid,
+                                       const ColumnBounds& bounds) {
+  CellWindow box{grid.cols, grid.rows, -1, -1};
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = bounds.lo; col < bounds.hi; ++col) {
+      if (cells[static_cast<std::size_t>(row) * grid.cols + col] != FloorCell::kFloor) continue;
+      box.col_begin = std::min(box.col_begin, col), box.col_end = std::max(box.col_end, col + 1);
+      box.row_begin = std::min(box.row_begin, row), box.row_end = std::max(box.row_end, row + 1);
+    }
+  }
+  if (box.col_end < 0) return std::nullopt;
+  const int length = box.col_end - box.col_begin;
+  if (length > bounds.max_length) {
+    box.col_begin += (length - bounds.max_length) / 2;
+    box.col_end = box.col_begin + bounds.max_length;
+  } else if (length < bounds.min_length) {
+    box.col_end = std::min(bounds.hi, box.col_begin + bounds.min_length);
+    box.col_begin = box.col_end - bounds.min_length;
+  }
+  return box;
+}
+
+// Step 4: what the band just beyond one edge holds.
+EdgeBound Bound(const FloorCells& cells, const CellWindow& band, bool at_vehicle_edge) {
+  if (at_vehicle_edge) return EdgeBound::kVehicleEdge;
+  const std::int64_t floor = cells.Floor(band), blocked = cells.Blocked(band),
+                     empty = cells.Empty(band);
+  if (floor > blocked && floor > empty) return EdgeBound::kSearchLimit;
+  return blocked >= empty ? EdgeBound::kStructure : EdgeBound::kMissingData;
+}
+
+// Step 5: the obstacle points over the rectangle, clustered.
+std::vector<FloorImpingement> Impingements(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                           const FloorEstimate& floor, const FloorConfig& config) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
+  const PartRectangle& r = floor.rectangle;
+  for (const auto& p : points) {
+    if (!pcl::isFinite(p) || p.x < r.x_min || p.x > r.x_max || p.y < r.y_min || p.y > r.y_max) {
+      continue;
+    }
+    const double d = p.z - floor.plane.HeightAt(p.x, p.y);
+    if (d > config.ransac_threshold && d <= config.clearance) above->push_back(p);
+  }
+  std::vector<FloorImpingement> out;
+  if (above->size() < static_cast<std::size_t>(config.impingement_min_points)) return out;
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+  tree->setInputCloud(above);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> clustering;
+  clustering.setClusterTolerance(config.impingement_cluster);
+  clustering.setMinClusterSize(config.impingement_min_points);
+  clustering.setSearchMethod(tree);
+  clustering.setInputCloud(above);
+  std::vector<pcl::PointIndices> clusters;
+  clustering.extract(clusters);
+  for (const pcl::PointIndices& cluster : clusters) {
+    Eigen::Vector4f min, max;
+    pcl::getMinMax3D(*above, cluster.indices, min, max);
+    out.push_back({{min.head<3>().cast<double>(), max.head<3>().cast<double>()},
+                   static_cast<int>(cluster.indices.size())});
+  }
+  return out;
+}
+
+Grid VehicleGrid(const VehicleExtent& vehicle, double cell) {
+  Grid grid;
+  grid.cell = cell;
+  grid.cols = std::max(1, static_cast<int>(std::ceil(vehicle.length / cell)));
+  grid.rows = std::max(1, static_cast<int>(std::ceil(vehicle.width / cell)));
+  grid.origin = {-grid.cols * cell / 2, -grid.rows * cell / 2};
+  return grid;
+}
+
+ColumnBounds Bounds(const Grid& grid, const FloorConfig& config, const FloorLimits& limits) {
+  ColumnBounds b;
+  b.lo = limits.x_min ? std::clamp(grid.Col(*limits.x_min), 0, grid.cols) : 0;
+  b.hi = limits.x_max ? std::clamp(grid.Col(*limits.x_max), 0, grid.cols) : grid.cols;
+  b.min_length = std::max(1, static_cast<int>(std::lround(config.length_min / grid.cell)));
+  b.max_length =
+      std::max(b.min_length, static_cast<int>(std::lround(config.length_max / grid.cell)));
+  b.max_length = std::min(b.max_length, std::max(1, b.hi - b.lo));
+  return b;
+}
+
+}  // namespace
+
+FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
+                        const FloorConfig& config, std::uint64_t seed, const FloorLimits& limits) {
+  FloorEstimate out;
+  // Step 1: the slice and its plane.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr slice(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : points) {
+    if (pcl::isFinite(p) && p.z >= config.z_min && p.z <= config.z_max &&
+        std::abs(p.x) <= vehicle.length / 2 && std::abs(p.y) <= vehicle.width / 2) {
+      slice->push_back(p);
+    }
+  }
+  if (slice->size() < 3) {
+    out.reason = Format("no points at floor height (z in [%.2f, %.2f] m) in the vehicle",
+                        config.z_min, config.z_max);
+    return out;
+  }
+  const auto fit = FitHorizontalPlane(
+      slice, {config.max_tilt, config.ransac_threshold, config.ransac_max_iterations});
+  if (!fit) {
+    out.status = PartStatus::kNoEvidence;
+    out.reason = Format("no plane within %.1f deg of level among the floor-height points",
+                        config.max_tilt * 180 / M_PI);
+    return out;
+  }
+  out.plane = fit->plane;
+  out.plane_inliers = static_cast<int>(fit->inliers.size());
+
+  // Step 2: the cells.
+  const Grid grid = VehicleGrid(vehicle, config.cell_size);
+  out.grid_origin = grid.origin;
+  out.grid_cell = grid.cell;
+  out.grid_cols = grid.cols;
+  out.grid_rows = grid.rows;
+  out.cells = ClassifyCells(points, out.plane, grid, config);
+  const FloorCells cells(grid.cols, grid.rows, out.cells);
+  const ColumnBounds bounds = Bounds(grid, config, limits);
+  if (bounds.hi - bounds.lo < bounds.min_length) {
+    out.status = PartStatus::kNotSearched;
+    out.reason = Format(
+        "the limits from the other parts leave x in [%.2f, %.2f] m, shorter than "
+        "floor.length_min = %.2f m",
+        grid.X(bounds.lo), grid.X(bounds.hi), config.length_min);
+    return out;
+  }
+
+  // Step 3: the paper's search, then the edges.
+  const CellWindow coarse = ParticleFilterSearch(
+      cells, grid, bounds, config, seed, out.particle_filter_objective, out.scores_evaluated);
+  out.particle_filter = {grid.X(coarse.col_begin), grid.X(coarse.col_end), grid.Y(coarse.row_begin),
+                         grid.Y(coarse.row_end)};
+  // The paper's full width fails when only a strip of floor is seen (the particle filter then
+  // settles on empty cells); the edges also start from the box around every floor cell, and the
+  // better result stands.
+  CellWindow w = RefineEdges(cells, coarse, bounds, config.free_weight, out.scores_evaluated);
+  if (const auto box = FloorCellBox(out.cells, grid, bounds)) {
+    const CellWindow other =
+        RefineEdges(cells, *box, bounds, config.free_weight, out.scores_evaluated);
+    if (cells.Objective(other, config.free_weight) > cells.Objective(w, config.free_weight)) {
+      w = other;
+    }
+  }
+  out.rectangle = {grid.X(w.col_begin), grid.X(w.col_end), grid.Y(w.row_begin), grid.Y(w.row_end)};
+  const std::int64_t in = cells.Floor(w), blocked = cells.Blocked(w);
+  const double area_cells =
+      static_cast<double>((w.col_end - w.col_begin) * (w.row_end - w.row_begin));
+  out.score = static_cast<double>(in - blocked) / area_cells;
+  out.inlier_fraction = static_cast<double>(in) / area_cells;
+  out.height = out.plane.HeightAt(out.rectangle.CentreX(), out.rectangle.CentreY());
+  const double floor_area = static_cast<double>(in) * grid.cell * grid.cell;
+  if (floor_area < config.min_area) {
+    out.status = PartStatus::kNoEvidence;
+    out.reason = Format(
+        "the best floor rectangle holds %.3f m^2 of floor, less than "
+        "floor.min_area = %.3f m^2",
+        floor_area, config.min_area);
+    return out;
+  }
+
+  // Step 4: the edges' bounds.
+  const int band = std::max(1, static_cast<int>(std::lround(config.edge_band / grid.cell)));
+  out.edges = {
+      Bound(cells, {w.col_begin - band, w.row_begin, w.col_begin, w.row_end}, w.col_begin == 0),
+      Bound(cells, {w.col_end, w.row_begin, w.col_end + band, w.row_end}, w.col_end == grid.cols),
+      Bound(cells, {w.col_begin, w.row_begin - band, w.col_end, w.row_begin}, w.row_begin == 0),
+      Bound(cells, {w.col_begin, w.row_end, w.col_end, w.row_end + band}, w.row_end == grid.rows)};
+  out.complete = std::all_of(out.edges.begin(), out.edges.end(), [](EdgeBound b) {
+    return b == EdgeBound::kStructure || b == EdgeBound::kVehicleEdge;
+  });
+
+  // Step 5.
+  out.impingements = Impingements(points, out, config);
+  out.status = PartStatus::kFound;
+  return out;
+}
+
+double ExhaustiveFloorObjective(const FloorEstimate& estimate, const FloorConfig& config,
+                                PartRectangle* best) {
+  const FloorCells cells(estimate.grid_cols, estimate.grid_rows, estimate.cells);
+  Grid grid;
+  grid.origin = estimate.grid_origin;
+  grid.cell = estimate.grid_cell;
+  grid.cols = estimate.grid_cols;
+  grid.rows = estimate.grid_rows;
+  const ColumnBounds bounds = Bounds(grid, config, {});
+  double best_objective = -std::numeric_limits<double>::infinity();
+  for (int begin = bounds.lo; begin < bounds.hi; ++begin) {
+    for (int end = begin + bounds.min_length; end <= std::min(bounds.hi, begin + bounds.max_length);
+         ++end) {
+      const CellWindow w{begin, 0, end, grid.rows};
+      const double o = cells.Objective(w, config.free_weight);
+      if (o > best_objective) {
+        best_objective = o;
+        if (best) *best = {grid.X(begin), grid.X(end), grid.Y(0), grid.Y(grid.rows)};
+      }
+    }
+  }
+  return best_objective;
+}
+
+}  // namespace ingress::perception

@@ -1,0 +1,123 @@
+// The floor a robot steps onto (DESIGN.md step 5; paper IV-A, Fig. 10), in a registered and trimmed
+// view or the whole vehicle model, in the vehicle frame.
+//
+// 1. The floor-height slice z in [z_min, z_max] and a RANSAC horizontal plane in it (normal within
+//    max_tilt of vertical), refitted by least squares: the floor's height.
+// 2. Cells of cell_size over the vehicle rectangle, each one of: obstacle (a point between the
+//    plane and `clearance` above it, such as a pedal or the seat's front face, or a point higher
+//    than that with no floor seen under it, such as the dashboard or the cushion; the steering
+//    wheel over a visible floor is not one), floor (a point on the plane), other (only points
+//    below the plane: the chassis beside the floor), or empty (no point).
+// 3. The floor rectangle with the vehicle's axes. The paper's search: full vehicle width on the
+//    centreline, free (x_floor, l_floor), particle filter of 10 iterations. The paper's score
+//    (N_in - N_out) / A is the same for every rectangle that holds only floor, so it cannot choose
+//    the extent; ours counts N_in - N_out - free_weight x F_in cells (empty cells cost a little,
+//    which makes the rectangle stop where the data stops: conservative); the paper's score of the
+//    result is reported. Then (ours) each of the four edges moves to its best position
+//    given the others, until none moves: the width and the centreline are measured, not assumed.
+//    The edges start both from the particle filter's rectangle and from the box around every
+//    floor cell (a strip of floor seen past the seat defeats the full-width search); the better
+//    end stands.
+// 4. What bounds each edge (the cells just beyond it): structure, missing data, or the vehicle's
+//    own edge. A floor bounded by missing data anywhere is conservative, else complete.
+// 5. Impingements: the obstacle points inside the rectangle, clustered (PCL Euclidean clusters),
+//    with their boxes: pedals, cup holders, the column.
+#ifndef INGRESS_PERCEPTION_FLOOR_H_
+#define INGRESS_PERCEPTION_FLOOR_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "perception/config.h"
+#include "perception/horizontal_plane.h"
+#include "perception/part_status.h"
+
+namespace ingress::perception {
+
+// An axis-aligned rectangle in the vehicle frame's ground plane.
+struct PartRectangle {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  double Length() const { return x_max - x_min; }
+  double Width() const { return y_max - y_min; }
+  double CentreX() const { return (x_min + x_max) / 2; }
+  double CentreY() const { return (y_min + y_max) / 2; }
+  double Area() const { return Length() * Width(); }
+};
+
+// What lies just beyond an edge of the floor rectangle: something that is not floor, nothing
+// measured (the floor may go on: the rectangle is conservative), the vehicle rectangle's own edge,
+// or more floor (the edge stopped at floor.length_max or at a limit from another part).
+enum class EdgeBound { kStructure, kMissingData, kVehicleEdge, kSearchLimit };
+constexpr std::string_view EdgeBoundName(EdgeBound bound) {
+  switch (bound) {
+    case EdgeBound::kStructure:
+      return "structure";
+    case EdgeBound::kMissingData:
+      return "missing data";
+    case EdgeBound::kVehicleEdge:
+      return "vehicle edge";
+    case EdgeBound::kSearchLimit:
+      return "search limit";
+  }
+  return "unknown";
+}
+
+struct FloorImpingement {
+  PartBox box;
+  int points = 0;
+};
+
+// The cells' classes (step 2), exposed for figures and tests.
+enum class FloorCell : std::uint8_t { kEmpty, kFloor, kObstacle, kOther };
+
+struct FloorEstimate {
+  PartStatus status = PartStatus::kNoData;
+  std::string reason;  // why it is not found, or empty
+  double height = 0;   // the plane's height at the rectangle's centre, m
+  GroundPlane plane;
+  int plane_inliers = 0;
+  PartRectangle rectangle;
+  double score = 0;            // the paper's (N_in - N_out) / A, in [-1, 1]
+  double inlier_fraction = 0;  // floor cells / cells in the rectangle
+  // Edges in the order x_min, x_max, y_min, y_max.
+  std::array<EdgeBound, 4> edges{EdgeBound::kMissingData, EdgeBound::kMissingData,
+                                 EdgeBound::kMissingData, EdgeBound::kMissingData};
+  bool complete = false;  // every edge bounded by structure or the vehicle's edge
+  std::vector<FloorImpingement> impingements;
+  PartRectangle particle_filter;  // the paper's search before the edges move (full width)
+  double particle_filter_objective = 0;
+  int scores_evaluated = 0;
+  // The cell grid of step 2 over the vehicle rectangle: cols x rows of cell_size from `origin`.
+  Eigen::Vector2d grid_origin = Eigen::Vector2d::Zero();
+  double grid_cell = 0;
+  int grid_cols = 0, grid_rows = 0;
+  std::vector<FloorCell> cells;  // row-major
+};
+
+// Optional limits from the other parts (issue 7, parts that inform each other): the floor's
+// x extent stays within [x_min, x_max] (e.g. behind the seat's front edge).
+struct FloorLimits {
+  std::optional<double> x_min, x_max;
+};
+
+// `points` are the vehicle's points in the vehicle frame (any height above the ground).
+FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
+                        const FloorConfig& config, std::uint64_t seed,
+                        const FloorLimits& limits = {});
+
+// The reference for tests: the best full-width rectangle over every (x_min, x_max) pair of cell
+// edges within the length bounds, by the same objective as the particle filter. Returns the
+// objective; `best` receives the rectangle. Needs the cells of a FloorEstimate.
+double ExhaustiveFloorObjective(const FloorEstimate& estimate, const FloorConfig& config,
+                                PartRectangle* best = nullptr);
+
+}  // namespace ingress::perception
+
+#endif  // INGRESS_PERCEPTION_FLOOR_H_

@@ -1,0 +1,324 @@
+#include "perception/steering_wheel.h"
+
+#include <pcl/common/point_tests.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "perception/particle_filter.h"
+#include "perception/torus_fit.h"
+
+namespace ingress::perception {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+using Clock = std::chrono::steady_clock;
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+// Particle-filter diffusion at the first iteration (ours): 5 cm, 1 cm of radius, 5 deg of tilt,
+// shrinking to a tenth by the last.
+constexpr double kPositionSigma = 0.05, kRadiusSigma = 0.01, kTiltSigma = 5 * kDeg;
+constexpr double kFinalDiffusion = 0.1;
+// The pattern search's first steps (half a cell, 5 mm, 2 deg), halved each round.
+constexpr double kRefineRadius = 0.005, kRefineTilt = 2 * kDeg;
+constexpr int kRefineRounds = 5, kMaxPassesPerRound = 20;
+// A fitted rim is kept only if it stays this close to the footprint it started from.
+constexpr double kFitMaxShift = 0.1;         // m
+constexpr double kFitRadiusSlack = 0.2;      // share of the radius bounds
+constexpr double kFitTiltSlack = 10 * kDeg;  // beyond the tilt bounds
+constexpr std::size_t kMaxFitPoints = 800;
+// A slice cell with points only just above the slice: higher than any rim sample, so a pair with
+// it is neither for nor against the wheel.
+constexpr float kAboveSlice = std::numeric_limits<float>::infinity();
+
+std::string Format(const char* format, double a, double b = 0, double c = 0) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, a, b, c);
+  return text;
+}
+
+struct Range {
+  double lo = 0, hi = 0;
+  double Clamp(double v) const { return std::clamp(v, lo, std::max(lo, hi)); }
+  bool Contains(double v) const { return v >= lo && v <= hi; }
+};
+
+struct SearchBox {
+  Range x, y, radius, tilt;
+  // The centre's room for a hypothesis of this size.
+  Range X(const WheelHypothesis& h) const {
+    const double a = h.radius * std::cos(h.tilt);
+    return {x.lo + a, x.hi - a};
+  }
+  Range Y(const WheelHypothesis& h) const { return {y.lo + h.radius, y.hi - h.radius}; }
+  bool Allows(const WheelHypothesis& h) const {
+    return radius.Contains(h.radius) && tilt.Contains(h.tilt) && X(h).Contains(h.x) &&
+           Y(h).Contains(h.y);
+  }
+};
+
+// The distance of (px, py) from the footprint ellipse, to first order (Sampson).
+double EllipseDistance(const WheelHypothesis& h, double px, double py) {
+  const double a = h.radius * std::cos(h.tilt), b = h.radius;
+  const double dx = px - h.x, dy = py - h.y;
+  const double f = dx * dx / (a * a) + dy * dy / (b * b) - 1;
+  const double g = 2 * std::hypot(dx / (a * a), dy / (b * b));
+  return g > 0 ? std::abs(f) / g : b;
+}
+
+WheelHypothesis Refine(const WheelScorer& scorer, const SearchBox& box, WheelHypothesis best,
+                       double& best_score, const WheelConfig& config, int& evaluated) {
+  double position = config.cell_size / 2, radius = kRefineRadius, tilt = kRefineTilt;
+  for (int round = 0; round < kRefineRounds; ++round) {
+    for (int pass = 0; pass < kMaxPassesPerRound; ++pass) {
+      bool improved = false;
+      for (int parameter = 0; parameter < 4; ++parameter) {
+        for (const double sign : {-1.0, 1.0}) {
+          WheelHypothesis c = best;
+          double* field[] = {&c.x, &c.y, &c.radius, &c.tilt};
+          const double step[] = {position, position, radius, tilt};
+          *field[parameter] += sign * step[parameter];
+          if (!box.Allows(c)) continue;
+          const double score = scorer.Score(c);
+          ++evaluated;
+          if (score > best_score) best = c, best_score = score, improved = true;
+        }
+      }
+      if (!improved) break;
+    }
+    position /= 2, radius /= 2, tilt /= 2;
+  }
+  return best;
+}
+
+// The 3-D rim from the slice's points near the footprint (ours, see the header).
+void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
+            const WheelConfig& config, SteeringWheelEstimate& out) {
+  const WheelHypothesis& h = out.footprint;
+  std::vector<Eigen::Vector3d> band;
+  for (const auto& p : slice) {
+    if (EllipseDistance(h, p.x, p.y) <= config.fit_band) band.emplace_back(p.x, p.y, p.z);
+  }
+  std::vector<double> heights;
+  for (const Eigen::Vector3d& p : band) heights.push_back(p.z());
+  double median = (config.z_min + config.z_max) / 2;
+  if (!heights.empty()) {
+    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+    median = heights[heights.size() / 2];
+  }
+  out.centre = {h.x, h.y, median};
+  out.radius = h.radius;
+  out.tilt = h.tilt;
+  out.normal = {std::sin(h.tilt), 0, std::cos(h.tilt)};  // the azimuth is unknown without a fit
+  if (static_cast<int>(band.size()) < config.min_fit_points) return;
+
+  // The footprint cannot tell a wheel leaning toward +x from one leaning toward -x: fit both and
+  // keep the one that explains more of the band (truncated squares).
+  TorusFitOptions options;
+  options.outlier_distance = config.fit_outlier;
+  options.min_tube_radius = config.tube_radius_min;
+  options.max_tube_radius = config.tube_radius_max;
+  // A dense view puts thousands of points on the rim; an even subset of them is as good for the
+  // fit and bounds its time.
+  std::vector<Eigen::Vector3d> subset;
+  const std::size_t stride = (band.size() + kMaxFitPoints - 1) / kMaxFitPoints;
+  for (std::size_t i = 0; i < band.size(); i += stride) subset.push_back(band[i]);
+  std::optional<TorusFit> best;
+  double best_cost = 0;
+  for (const double side : {1.0, -1.0}) {
+    Torus initial;
+    initial.centre = out.centre;
+    initial.normal = {side * std::sin(h.tilt), 0, std::cos(h.tilt)};
+    initial.radius = h.radius;
+    initial.tube_radius = config.tube_radius;
+    const TorusFit fit = FitTorus(subset, initial, options);
+    double cost = 0;
+    for (const Eigen::Vector3d& p : subset) {
+      cost += std::min(std::pow(fit.torus.Distance(p), 2), std::pow(config.fit_outlier, 2));
+    }
+    if (!best || cost < best_cost) best = fit, best_cost = cost;
+  }
+  const Torus& t = best->torus;
+  const double tilt = std::acos(std::clamp(t.normal.z(), -1.0, 1.0));
+  const double radius_slack = kFitRadiusSlack * (box.radius.hi - box.radius.lo + h.radius);
+  const bool plausible =
+      best->points >= config.min_fit_points && t.tube_radius > 0 &&
+      t.radius >= box.radius.lo - radius_slack && t.radius <= box.radius.hi + radius_slack &&
+      tilt >= box.tilt.lo - kFitTiltSlack && tilt <= box.tilt.hi + kFitTiltSlack &&
+      (t.centre - out.centre).head<2>().norm() <= kFitMaxShift;
+  if (!plausible) return;
+  out.fitted = true;
+  out.centre = t.centre;
+  out.normal = t.normal;
+  out.radius = t.radius;
+  out.tilt = tilt;
+  out.tube_radius = t.tube_radius;
+  out.fit_points = best->points;
+  out.fit_rms = best->rms;
+}
+
+}  // namespace
+
+WheelScorer::WheelScorer(const Heightmap& slice, const WheelConfig& config)
+    : slice_(slice), config_(config), cells_per_metre_(1 / slice.resolution()) {
+  for (int k = 0; k < config.samples; ++k) {
+    const double t = 2 * std::numbers::pi * k / config.samples;
+    directions_.emplace_back(std::cos(t), std::sin(t));
+  }
+}
+
+float WheelScorer::HeightAt(double x, double y) const {
+  const double col = std::floor((x - slice_.origin().x()) * cells_per_metre_);
+  const double row = std::floor((y - slice_.origin().y()) * cells_per_metre_);
+  if (col < 0 || row < 0 || col >= slice_.cols() || row >= slice_.rows()) return Heightmap::kNoData;
+  return slice_.at(static_cast<int>(col), static_cast<int>(row));
+}
+
+double WheelScorer::Score(const WheelHypothesis& h) const {
+  const double a = h.radius * std::cos(h.tilt), b = h.radius;
+  const double offset = config_.contrast_offset;
+  const float contrast = static_cast<float>(config_.height_contrast);
+  int for_wheel = 0, against = 0;
+  for (const Eigen::Vector2d& d : directions_) {
+    const double ex = h.x + a * d.x(), ey = h.y + b * d.y();
+    const float rim = HeightAt(ex, ey);
+    if (!Heightmap::HasData(rim) || rim == kAboveSlice) continue;
+    // The ellipse's outward normal at the sample.
+    const double nx = d.x() / a, ny = d.y() / b, scale = offset / std::hypot(nx, ny);
+    const float outside = HeightAt(ex + nx * scale, ey + ny * scale);
+    const bool outside_lower = !Heightmap::HasData(outside) || rim - outside >= contrast;
+    if (config_.ridge_test) {
+      // Ours: the rim must also stand above the point as far inside it, which a steep face (a
+      // seat back, a windscreen) does not: one of its two sides is uphill.
+      const float inside = HeightAt(ex - nx * scale, ey - ny * scale);
+      const bool inside_lower = !Heightmap::HasData(inside) || rim - inside >= contrast;
+      if (outside_lower && inside_lower) {
+        ++for_wheel;
+      } else if (std::abs(rim - outside) < contrast || (std::abs(rim - inside) < contrast)) {
+        ++against;
+      }
+      continue;
+    }
+    if (outside_lower) {
+      ++for_wheel;
+    } else if (std::abs(rim - outside) < contrast) {
+      ++against;
+    }
+  }
+  return static_cast<double>(for_wheel - against) / static_cast<double>(directions_.size());
+}
+
+SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                        const VehicleExtent& vehicle, const WheelConfig& config,
+                                        std::uint64_t seed, const WheelLimits& limits) {
+  SteeringWheelEstimate out;
+  Clock::time_point start = Clock::now();
+  pcl::PointCloud<pcl::PointXYZ> slice;
+  for (const auto& p : points) {
+    if (pcl::isFinite(p) && p.z >= config.z_min && p.z <= config.z_max &&
+        std::abs(p.x) <= vehicle.length / 2 && std::abs(p.y) <= vehicle.width / 2) {
+      slice.push_back(p);
+    }
+  }
+  if (static_cast<int>(slice.size()) < config.min_fit_points) {
+    out.reason = Format("%.0f points at wheel height (z in [%.2f, %.2f] m) in the vehicle",
+                        static_cast<double>(slice.size()), config.z_min, config.z_max);
+    return out;
+  }
+  const GroundBox region{-vehicle.length / 2, -vehicle.width / 2, vehicle.length / 2,
+                         vehicle.width / 2};
+  HeightmapConfig grid;
+  grid.resolution = config.cell_size;
+  auto built = BuildHeightmap(slice, grid, region);
+  if (!built.ok()) {
+    out.status = PartStatus::kNoEvidence;
+    out.reason = built.error().Message();
+    return out;
+  }
+  out.slice = std::move(built).value().heightmap;
+  // Cells whose points all lie just above the slice are marked as such (+infinity): a surface
+  // that leaves the slice upward is not an edge with nothing behind it.
+  for (const auto& p : points) {
+    if (!pcl::isFinite(p) || p.z <= config.z_max || p.z > config.z_max + config.above_band)
+      continue;
+    if (const auto cell = out.slice.CellAt(p.x, p.y);
+        cell && !out.slice.has_data(cell->col, cell->row)) {
+      out.slice.at(cell->col, cell->row) = kAboveSlice;
+    }
+  }
+  out.timing.slice_ms = MillisecondsSince(start);
+  start = Clock::now();
+
+  SearchBox box;
+  box.x = {limits.x_min.value_or(-vehicle.length / 2), limits.x_max.value_or(vehicle.length / 2)};
+  box.y = {-vehicle.width / 2, vehicle.width / 2};
+  box.radius = {config.radius_min, config.radius_max};
+  box.tilt = {config.tilt_min, config.tilt_max};
+  // The prior (ours): a size and tilt uniform in their bounds, and a centre that puts the
+  // ellipse through a cell of the slice that holds data, so that hypotheses are not spent on
+  // empty space; uniform over the box when that centre is outside it.
+  std::vector<Eigen::Vector2d> occupied;
+  for (int row = 0; row < out.slice.rows(); ++row) {
+    for (int col = 0; col < out.slice.cols(); ++col) {
+      const float h = out.slice.at(col, row);
+      if (Heightmap::HasData(h) && h != kAboveSlice)
+        occupied.push_back(out.slice.CellCenter(col, row));
+    }
+  }
+  auto prior = [&](std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    WheelHypothesis h;
+    h.radius = box.radius.lo + u(rng) * (box.radius.hi - box.radius.lo);
+    h.tilt = box.tilt.lo + u(rng) * (box.tilt.hi - box.tilt.lo);
+    const Eigen::Vector2d& rim =
+        occupied[std::min(occupied.size() - 1,
+                          static_cast<std::size_t>(u(rng) * static_cast<double>(occupied.size())))];
+    const double t = 2 * std::numbers::pi * u(rng);
+    h.x = rim.x() - h.radius * std::cos(h.tilt) * std::cos(t);
+    h.y = rim.y() - h.radius * std::sin(t);
+    const Range x = box.X(h), y = box.Y(h);
+    if (!x.Contains(h.x) || !y.Contains(h.y)) {
+      h.x = x.Clamp(x.lo + u(rng) * (x.hi - x.lo));
+      h.y = y.Clamp(y.lo + u(rng) * (y.hi - y.lo));
+    }
+    return h;
+  };
+  auto allows = [&](const WheelHypothesis& h) { return box.Allows(h); };
+  const WheelScorer scorer(out.slice, config);
+  auto score = [&](const WheelHypothesis& h) { return scorer.Score(h); };
+  auto perturb = [](WheelHypothesis& h, double diffusion, std::mt19937_64& rng) {
+    std::normal_distribution<double> normal(0.0, diffusion);
+    h.x += kPositionSigma * normal(rng);
+    h.y += kPositionSigma * normal(rng);
+    h.radius += kRadiusSigma * normal(rng);
+    h.tilt += kTiltSigma * normal(rng);
+  };
+  std::mt19937_64 rng(seed);
+  const auto search = RunParticleFilter<WheelHypothesis>(
+      config.particles, config.iterations, kFinalDiffusion, rng, prior, allows, score, perturb);
+  out.scores_evaluated = search.scores_evaluated;
+  out.score = search.score;
+  out.footprint = Refine(scorer, box, search.best, out.score, config, out.scores_evaluated);
+  out.timing.search_ms = MillisecondsSince(start);
+  if (out.score < config.min_score) {
+    out.status = PartStatus::kNoEvidence;
+    out.reason = Format(
+        "the best wheel hypothesis scores P = %.2f, less than wheel.min_score = "
+        "%.2f",
+        out.score, config.min_score);
+    return out;
+  }
+  start = Clock::now();
+  FitRim(slice, box, config, out);
+  out.timing.fit_ms = MillisecondsSince(start);
+  out.status = PartStatus::kFound;
+  return out;
+}
+
+}  // namespace ingress::perception

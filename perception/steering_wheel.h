@@ -1,0 +1,92 @@
+// The steering wheel (DESIGN.md step 6; paper IV-B, Fig. 11), in a registered and trimmed view or
+// the whole vehicle model, in the vehicle frame.
+//
+// A hypothesis (x, y, r, phi) is a circle of radius r on a plane tilted phi from the ground; seen
+// from above it is an ellipse with semi-axes r cos(phi) along x and r along y, whose bounding
+// rectangle is 2 r cos(phi) by 2 r (the paper's R_sw). On the heightmap of the wheel-height slice,
+// N points on the ellipse are paired with points contrast_offset outside it; a pair counts for the
+// wheel (N_in) when the inside is at least height_contrast higher than the outside or the outside
+// has no data, against it (N_out) when they are about the same height, and not at all when the
+// inside has no data. P = (N_in - N_out) / N. Ours (wheel.ridge_test, on by default): the rim
+// sample must stand above the point as far inside the ellipse as well, or a steep face such as a
+// seat back scores like a rim (measured: P = 0.70 on the golf cart's seat back). The paper's
+// particle filter (200 iterations) finds the best hypothesis; a pattern search polishes it; P below
+// min_score is no wheel.
+//
+// Then (ours) the rim in 3-D: the slice's points near the ellipse are fitted with a torus
+// (torus_fit.h), which gives the centre, the plane's normal, the radius and the tube radius off
+// the grid. The normal is reported pointing up; its horizontal part points toward the driver
+// (the rim's front edge is the higher one), which is what tells front from back.
+#ifndef INGRESS_PERCEPTION_STEERING_WHEEL_H_
+#define INGRESS_PERCEPTION_STEERING_WHEEL_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/config.h"
+#include "perception/heightmap.h"
+#include "perception/part_status.h"
+
+namespace ingress::perception {
+
+struct WheelHypothesis {
+  double x = 0, y = 0;  // centre of the footprint ellipse, m
+  double radius = 0;    // m
+  double tilt = 0;      // rad, phi
+};
+
+struct SteeringWheelEstimate {
+  PartStatus status = PartStatus::kNoData;
+  std::string reason;
+  WheelHypothesis footprint;  // the search's best
+  double score = 0;           // its P
+  // The 3-D rim (when fitted; else from the footprint, at the rim points' median height).
+  bool fitted = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing up
+  double radius = 0;
+  double tilt = 0;         // rad: the plane from the ground
+  double tube_radius = 0;  // 0 when not fitted
+  int fit_points = 0;
+  double fit_rms = 0;
+  int scores_evaluated = 0;
+  struct Timing {
+    double slice_ms = 0, search_ms = 0, fit_ms = 0;
+  } timing;
+  Heightmap slice{{0, 0}, 1, 0, 0};  // the wheel-height slice's heightmap (paper Fig. 11)
+};
+
+// Optional limits from the other parts: the footprint's centre x within [x_min, x_max] (e.g. over
+// the floor).
+struct WheelLimits {
+  std::optional<double> x_min, x_max;
+};
+
+// `points` are the vehicle's points in the vehicle frame.
+SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                        const VehicleExtent& vehicle, const WheelConfig& config,
+                                        std::uint64_t seed, const WheelLimits& limits = {});
+
+// P of hypotheses on one slice heightmap. Keeps references to both arguments.
+class WheelScorer {
+ public:
+  WheelScorer(const Heightmap& slice, const WheelConfig& config);
+  double Score(const WheelHypothesis& h) const;
+
+ private:
+  float HeightAt(double x, double y) const;
+  const Heightmap& slice_;
+  const WheelConfig& config_;
+  double cells_per_metre_;
+  std::vector<Eigen::Vector2d> directions_;  // (cos t, sin t) of the N samples
+};
+
+}  // namespace ingress::perception
+
+#endif  // INGRESS_PERCEPTION_STEERING_WHEEL_H_

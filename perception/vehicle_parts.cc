@@ -1,0 +1,269 @@
+#include "perception/vehicle_parts.h"
+
+#include <pcl/common/point_tests.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace ingress::perception {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Votes for "the search frame's +x is the front" (see the header).
+constexpr int kWheelLeanVotes = 2, kFloorVotes = 1, kWheelPositionVotes = 1;
+
+Heightmap TurnAround(const Heightmap& map) {
+  const Eigen::Vector2d size(map.cols() * map.resolution(), map.rows() * map.resolution());
+  Heightmap out(-(map.origin() + size), map.resolution(), map.cols(), map.rows());
+  for (int row = 0; row < map.rows(); ++row) {
+    for (int col = 0; col < map.cols(); ++col) {
+      out.at(map.cols() - 1 - col, map.rows() - 1 - row) = map.at(col, row);
+    }
+  }
+  return out;
+}
+
+PartBox TurnAround(const PartBox& box) {
+  return {{-box.max.x(), -box.max.y(), box.min.z()}, {-box.min.x(), -box.min.y(), box.max.z()}};
+}
+
+PartRectangle TurnAround(const PartRectangle& r) {
+  return {-r.x_max, -r.x_min, -r.y_max, -r.y_min};
+}
+
+Eigen::Vector3d TurnAround(const Eigen::Vector3d& v) { return {-v.x(), -v.y(), v.z()}; }
+
+void DecideFront(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
+                 const PartsConfig& config, VehicleParts& out) {
+  std::string evidence;
+  auto vote = [&](int votes, const std::string& why) {
+    out.front_votes += votes;
+    evidence += (evidence.empty() ? "" : "; ") + why;
+  };
+  if (wheel.status == PartStatus::kFound && wheel.fitted) {
+    const double lean = std::asin(std::min(1.0, wheel.normal.head<2>().norm()));
+    if (lean >= config.min_lean) {
+      const int sign = wheel.normal.x() < 0 ? 1 : -1;
+      vote(sign * kWheelLeanVotes,
+           std::string("the wheel faces ") + (sign > 0 ? "-x" : "+x") + " (toward the driver)");
+    }
+  }
+  if (floor.status == PartStatus::kFound && floor.rectangle.CentreX() != 0) {
+    const int sign = floor.rectangle.CentreX() > 0 ? 1 : -1;
+    vote(sign * kFloorVotes, std::string("the floor lies at ") + (sign > 0 ? "+x" : "-x"));
+  }
+  if (wheel.status == PartStatus::kFound && wheel.centre.x() != 0) {
+    const int sign = wheel.centre.x() > 0 ? 1 : -1;
+    vote(sign * kWheelPositionVotes, std::string("the wheel lies at ") + (sign > 0 ? "+x" : "-x"));
+  }
+  out.front_resolved = out.front_votes != 0;
+  out.flipped = out.front_votes < 0;
+  out.front_evidence = evidence.empty() ? "no floor and no wheel" : evidence;
+}
+
+// The per-cell highest point over the vehicle, for the seat and dashboard profiles.
+Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
+                  double cell) {
+  const int cols = std::max(1, static_cast<int>(std::ceil(vehicle.length / cell)));
+  const int rows = std::max(1, static_cast<int>(std::ceil(vehicle.width / cell)));
+  Heightmap map({-cols * cell / 2, -rows * cell / 2}, cell, cols, rows);
+  for (const auto& p : points) {
+    if (pcl::isFinite(p)) map.Insert(p.x, p.y, p.z);
+  }
+  return map;
+}
+
+// The median of the highest points over x in [x0, x1), y in [y0, y1]; nothing when no cell has
+// data.
+std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, double y0,
+                                   double y1) {
+  std::vector<float> heights;
+  for (int row = 0; row < map.rows(); ++row) {
+    for (int col = 0; col < map.cols(); ++col) {
+      const Eigen::Vector2d c = map.CellCenter(col, row);
+      if (c.x() < x0 || c.x() >= x1 || c.y() < y0 || c.y() > y1 || !map.has_data(col, row)) {
+        continue;
+      }
+      heights.push_back(map.at(col, row));
+    }
+  }
+  if (heights.empty()) return std::nullopt;
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
+}
+
+DashboardEstimate FindDashboard(const Heightmap& top, const FloorEstimate& floor,
+                                const PartsConfig& config) {
+  DashboardEstimate out;
+  if (floor.status != PartStatus::kFound) {
+    out.reason = "needs the floor";
+    return out;
+  }
+  if (floor.edges[1] != EdgeBound::kStructure) {
+    out.status = PartStatus::kNoData;
+    out.reason =
+        "the floor's front edge is bounded by " + std::string(EdgeBoundName(floor.edges[1]));
+    return out;
+  }
+  const PartRectangle& r = floor.rectangle;
+  const auto height = MedianHeight(top, r.x_max, r.x_max + config.band, r.y_min, r.y_max);
+  if (!height) {
+    out.status = PartStatus::kNoData;
+    out.reason = "no points in front of the floor";
+    return out;
+  }
+  out.status = PartStatus::kFound;
+  out.rear_x = r.x_max;
+  out.top_z = *height;
+  out.y_min = r.y_min;
+  out.y_max = r.y_max;
+  return out;
+}
+
+SeatEstimate FindSeat(const Heightmap& top, const FloorEstimate& floor, double vehicle_rear,
+                      const PartsConfig& config) {
+  SeatEstimate out;
+  if (floor.status != PartStatus::kFound) {
+    out.reason = "needs the floor";
+    return out;
+  }
+  if (floor.edges[0] != EdgeBound::kStructure) {
+    out.status = PartStatus::kNoData;
+    out.reason =
+        "the floor's rear edge is bounded by " + std::string(EdgeBoundName(floor.edges[0]));
+    return out;
+  }
+  const PartRectangle& r = floor.rectangle;
+  const auto cushion = MedianHeight(top, r.x_min - config.band, r.x_min, r.y_min, r.y_max);
+  if (!cushion || *cushion < floor.height + config.seat_tolerance) {
+    out.status = cushion ? PartStatus::kNoEvidence : PartStatus::kNoData;
+    out.reason = cushion ? "nothing higher than the floor behind it" : "no points behind the floor";
+    return out;
+  }
+  out.status = PartStatus::kFound;
+  out.front_x = r.x_min;
+  out.height = *cushion;
+  // Follow the profile back, one column at a time, while it stays the cushion.
+  const double step = top.resolution();
+  const double stop = std::max(vehicle_rear, r.x_min - config.seat_depth_max);
+  double last_cushion = r.x_min;
+  for (double x = r.x_min - step; x >= stop; x -= step) {
+    const auto h = MedianHeight(top, x, x + step, r.y_min, r.y_max);
+    if (!h) continue;
+    if (*h > *cushion + config.back_rise) {
+      out.back_found = true;
+      out.back_x = x + step;
+      break;
+    }
+    if (std::abs(*h - *cushion) > config.seat_tolerance) break;
+    last_cushion = x;
+  }
+  out.depth = out.front_x - (out.back_found ? out.back_x : last_cushion);
+  return out;
+}
+
+PedalsEstimate FindPedals(const FloorEstimate& floor, const PartsConfig& config) {
+  PedalsEstimate out;
+  if (floor.status != PartStatus::kFound) {
+    out.reason = "needs the floor";
+    return out;
+  }
+  for (const FloorImpingement& i : floor.impingements) {
+    if (i.box.max.x() >= floor.rectangle.x_max - config.pedal_zone &&
+        i.box.max.z() - floor.height <= config.pedal_height_max) {
+      out.pedals.push_back(i.box);
+    }
+  }
+  std::sort(out.pedals.begin(), out.pedals.end(),
+            [](const PartBox& a, const PartBox& b) { return a.min.y() < b.min.y(); });
+  out.status = out.pedals.empty() ? PartStatus::kNoEvidence : PartStatus::kFound;
+  if (out.pedals.empty()) out.reason = "no impingement at the floor's front edge";
+  return out;
+}
+
+}  // namespace
+
+void TurnAround(FloorEstimate& floor) {
+  floor.plane.normal = TurnAround(floor.plane.normal);
+  floor.rectangle = TurnAround(floor.rectangle);
+  floor.particle_filter = TurnAround(floor.particle_filter);
+  std::swap(floor.edges[0], floor.edges[1]);
+  std::swap(floor.edges[2], floor.edges[3]);
+  for (FloorImpingement& i : floor.impingements) i.box = TurnAround(i.box);
+  const Eigen::Vector2d size(floor.grid_cols * floor.grid_cell, floor.grid_rows * floor.grid_cell);
+  floor.grid_origin = -(floor.grid_origin + size);
+  std::reverse(floor.cells.begin(), floor.cells.end());  // row-major: 180 deg is a reversal
+}
+
+void TurnAround(SteeringWheelEstimate& wheel) {
+  wheel.footprint.x = -wheel.footprint.x;
+  wheel.footprint.y = -wheel.footprint.y;
+  wheel.centre = TurnAround(wheel.centre);
+  wheel.normal = TurnAround(wheel.normal);
+  wheel.slice = TurnAround(wheel.slice);
+}
+
+VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
+                              const VehicleExtent& vehicle, const Config& config,
+                              std::optional<int> known_front) {
+  VehicleParts out;
+  Clock::time_point start = Clock::now();
+  out.floor = FindFloor(points, vehicle, config.floor, config.seed);
+  out.timing.floor_ms = MillisecondsSince(start);
+
+  // The wheel stands over the floor (issue 7, 3(g)): search its centre over the floor's x range,
+  // widened by parts.wheel_reach for a floor seen in part, when there is a floor.
+  start = Clock::now();
+  WheelLimits limits;
+  if (out.floor.status == PartStatus::kFound) {
+    limits.x_min = out.floor.rectangle.x_min - config.parts.wheel_reach;
+    limits.x_max = out.floor.rectangle.x_max + config.parts.wheel_reach;
+  }
+  out.wheel = FindSteeringWheel(points, vehicle, config.wheel, config.seed, limits);
+  out.timing.wheel_ms = MillisecondsSince(start);
+
+  start = Clock::now();
+  if (known_front && *known_front != 0) {
+    out.front_votes = *known_front > 0 ? 1 : -1;
+    out.front_resolved = true;
+    out.flipped = *known_front < 0;
+    out.front_evidence = "given (from the vehicle model)";
+  } else {
+    DecideFront(out.floor, out.wheel, config.parts, out);
+  }
+  if (out.flipped) {
+    TurnAround(out.floor);
+    TurnAround(out.wheel);
+  }
+  pcl::PointCloud<pcl::PointXYZ> resolved;
+  const pcl::PointCloud<pcl::PointXYZ>* frame = &points;
+  if (out.flipped) {
+    resolved.reserve(points.size());
+    for (const auto& p : points) resolved.push_back(pcl::PointXYZ(-p.x, -p.y, p.z));
+    frame = &resolved;
+  }
+  if (out.front_resolved) {
+    const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
+    out.dashboard = FindDashboard(top, out.floor, config.parts);
+    out.seat = FindSeat(top, out.floor, -vehicle.length / 2, config.parts);
+    out.pedals = FindPedals(out.floor, config.parts);
+    if (out.wheel.status == PartStatus::kFound &&
+        std::abs(out.wheel.centre.y()) >= config.parts.min_offset) {
+      out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;
+    }
+  } else {
+    const char* why = "front and back are not resolved";
+    out.dashboard.reason = out.seat.reason = out.pedals.reason = why;
+  }
+  out.entry_side = out.driver_side;  // the robot climbs in on the driver's side
+  out.timing.rest_ms = MillisecondsSince(start);
+  return out;
+}
+
+}  // namespace ingress::perception

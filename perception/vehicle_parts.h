@@ -1,0 +1,105 @@
+// The whole-vehicle result (issue 7, 4): every functional part of a registered view or of the
+// whole vehicle model, with its status and why it is missing, front and back told apart, and the
+// driver's side.
+//
+// The detectors run in the frame the vehicle rectangle gives (front and back unknown): floor
+// (floor.h), then the steering wheel over the floor's x range when there is a floor
+// (steering_wheel.h). Front and back are then decided from the parts, each cue a vote:
+//   - the wheel's normal leans toward the driver, i.e. to the rear (the rim's front edge is the
+//     higher one; weight 2, needs parts.min_lean);
+//   - the floor lies ahead of the vehicle's middle (hood and dashboard in front of it, seat and
+//     bed behind; weight 1);
+//   - the wheel lies ahead of the vehicle's middle (weight 1).
+// Every estimate is then turned into the resolved frame (+x toward the front) if needed, and the
+// parts that need a front are measured: the dashboard in front of the floor, the seat behind it
+// (cushion height, front edge, depth, back rest), the pedals among the floor's impingements at
+// its front edge, the driver's side from the wheel's lateral offset. The seat's front and the
+// dashboard's rear are the floor's rear and front edges when those are bounded by structure.
+#ifndef INGRESS_PERCEPTION_VEHICLE_PARTS_H_
+#define INGRESS_PERCEPTION_VEHICLE_PARTS_H_
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/config.h"
+#include "perception/floor.h"
+#include "perception/part_status.h"
+#include "perception/steering_wheel.h"
+
+namespace ingress::perception {
+
+struct SeatEstimate {
+  PartStatus status = PartStatus::kNotSearched;
+  std::string reason;
+  double front_x = 0;  // the cushion's front edge
+  double height = 0;   // the cushion's top
+  double depth = 0;    // front edge to the back rest (or as far as the cushion was seen)
+  bool back_found = false;
+  double back_x = 0;  // where the back rest starts
+};
+
+struct DashboardEstimate {
+  PartStatus status = PartStatus::kNotSearched;
+  std::string reason;
+  double rear_x = 0;  // the face toward the driver: the floor's front limit
+  double top_z = 0;
+  double y_min = 0, y_max = 0;
+};
+
+struct PedalsEstimate {
+  PartStatus status = PartStatus::kNotSearched;
+  std::string reason;
+  std::vector<PartBox> pedals;  // ordered by y
+};
+
+enum class DriverSide { kUnknown, kLeft, kRight };
+constexpr std::string_view DriverSideName(DriverSide side) {
+  switch (side) {
+    case DriverSide::kLeft:
+      return "left";
+    case DriverSide::kRight:
+      return "right";
+    case DriverSide::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
+struct VehicleParts {
+  // Front and back: whether the parts told them apart, the votes (positive: the search frame's
+  // +x is the front), and whether the estimates below were turned by 180 deg to put the front
+  // at +x. When not resolved, everything stays in the search frame.
+  bool front_resolved = false;
+  int front_votes = 0;
+  bool flipped = false;
+  std::string front_evidence;
+  FloorEstimate floor;
+  SteeringWheelEstimate wheel;
+  SeatEstimate seat;
+  DashboardEstimate dashboard;
+  PedalsEstimate pedals;
+  DriverSide driver_side = DriverSide::kUnknown;  // left-hand drive: the wheel at +y
+  DriverSide entry_side = DriverSide::kUnknown;   // where the robot stands to climb in
+  struct Timing {
+    double floor_ms = 0, wheel_ms = 0, rest_ms = 0;
+  } timing;
+};
+
+// `points` are the vehicle's points in the vehicle rectangle's frame. `known_front`, when given,
+// says where the front is instead of the parts' votes (+1: +x, -1: -x), e.g. what the whole
+// vehicle model decided, for a view registered to it.
+VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
+                              const VehicleExtent& vehicle, const Config& config,
+                              std::optional<int> known_front = std::nullopt);
+
+// 180 deg about +z: (x, y) -> (-x, -y), for every estimate and its rasters.
+void TurnAround(FloorEstimate& floor);
+void TurnAround(SteeringWheelEstimate& wheel);
+
+}  // namespace ingress::perception
+
+#endif  // INGRESS_PERCEPTION_VEHICLE_PARTS_H_

@@ -1,0 +1,144 @@
+// The floor detector on synthetic cabins whose floor is exactly known (tests/support/
+// synthetic_cabin.h): the whole floor, a floor cut by missing data, a floor seen as a strip, no
+// floor; the particle filter against the exhaustive search; the pedals as impingements.
+#include "perception/floor.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/support/synthetic_cabin.h"
+
+namespace ingress::perception {
+namespace {
+
+using testing::CabinCloud;
+using testing::SyntheticCabin;
+
+constexpr double kCell = FloorConfig{}.cell_size;
+
+FloorEstimate Find(const SyntheticCabin& cabin, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                   std::uint64_t seed = 1) {
+  return FindFloor(cloud, {cabin.length, cabin.width}, FloorConfig{}, seed);
+}
+
+TEST(FloorTest, FindsTheWholeFloorBetweenSeatAndDashboard) {
+  const SyntheticCabin cabin;
+  const FloorEstimate f = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
+  EXPECT_NEAR(f.height, cabin.floor_height, 1e-6);
+  EXPECT_NEAR(f.plane.normal.z(), 1.0, 1e-9);
+  // Edges within one cell of the truth, never beyond it by more than a cell.
+  EXPECT_NEAR(f.rectangle.x_min, cabin.floor_x_min, kCell);
+  EXPECT_NEAR(f.rectangle.x_max, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(f.rectangle.y_min, -cabin.floor_half_width, kCell);
+  EXPECT_NEAR(f.rectangle.y_max, cabin.floor_half_width, kCell);
+  EXPECT_TRUE(f.complete);
+  for (const EdgeBound b : f.edges) EXPECT_EQ(b, EdgeBound::kStructure);
+  EXPECT_GT(f.inlier_fraction, 0.9);
+}
+
+TEST(FloorTest, PedalsAreImpingementsWithTheirBoxes) {
+  const SyntheticCabin cabin;
+  const FloorEstimate f = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(f.status, PartStatus::kFound);
+  ASSERT_EQ(f.impingements.size(), cabin.pedals.size());
+  for (std::size_t i = 0; i < cabin.pedals.size(); ++i) {
+    const auto& truth = cabin.pedals[i];
+    // Clusters come in any order: find the one over this pedal.
+    const auto it = std::find_if(f.impingements.begin(), f.impingements.end(), [&](const auto& m) {
+      return m.box.min.y() < truth.y_max && m.box.max.y() > truth.y_min;
+    });
+    ASSERT_NE(it, f.impingements.end());
+    EXPECT_NEAR(it->box.min.x(), truth.x_min, 0.011);
+    EXPECT_NEAR(it->box.max.x(), truth.x_max, 0.011);
+    EXPECT_NEAR(it->box.max.z(), cabin.floor_height + truth.height, 1e-6);
+  }
+}
+
+TEST(FloorTest, MissingDataMakesItConservativeAndSaysWhere) {
+  const SyntheticCabin cabin;
+  // Nothing seen behind x = 0.2 (the seat's side of the floor hidden).
+  const auto cloud = CabinCloud(cabin, [](double x, double) { return x >= 0.2; });
+  const FloorEstimate f = Find(cabin, cloud);
+  ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
+  EXPECT_FALSE(f.complete);
+  EXPECT_EQ(f.edges[0], EdgeBound::kMissingData);
+  EXPECT_EQ(f.edges[1], EdgeBound::kStructure);
+  EXPECT_NEAR(f.rectangle.x_min, 0.2, kCell);  // stops where the data stops
+  EXPECT_NEAR(f.rectangle.x_max, cabin.floor_x_max, kCell);
+}
+
+TEST(FloorTest, AStripOfFloorIsFoundWhereTheFullWidthSearchFails) {
+  const SyntheticCabin cabin;
+  // Only a 14 cm strip across the floor is seen, among everything else.
+  const auto cloud = CabinCloud(cabin, [&](double x, double y) {
+    const bool on_floor = x >= cabin.floor_x_min && x < cabin.floor_x_max;
+    return !on_floor || (y > -0.3 && y < -0.16);
+  });
+  const FloorEstimate f = Find(cabin, cloud);
+  ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
+  EXPECT_NEAR(f.rectangle.y_min, -0.3, kCell);
+  EXPECT_NEAR(f.rectangle.y_max, -0.16, kCell);
+  EXPECT_NEAR(f.height, cabin.floor_height, 1e-6);
+}
+
+TEST(FloorTest, NoPointsAtFloorHeightIsNoData) {
+  SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin, [&](double x, double) {
+    return x < cabin.floor_x_min - 0.1 || x > cabin.floor_x_max + 0.1;
+  });
+  // Drop whatever is left at floor height (nothing should be).
+  const FloorEstimate f = Find(cabin, cloud);
+  EXPECT_EQ(f.status, PartStatus::kNoData);
+  EXPECT_NE(f.reason.find("floor height"), std::string::npos) << f.reason;
+}
+
+TEST(FloorTest, TooLittleFloorIsNoEvidence) {
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin, [&](double x, double y) {
+    const bool on_floor = x >= cabin.floor_x_min && x < cabin.floor_x_max;
+    return !on_floor || (x < 0.06 && y > 0 && y < 0.06);
+  });
+  const FloorEstimate f = Find(cabin, cloud);
+  EXPECT_EQ(f.status, PartStatus::kNoEvidence);
+  EXPECT_NE(f.reason.find("floor.min_area"), std::string::npos) << f.reason;
+}
+
+TEST(FloorTest, ParticleFilterReachesTheExhaustiveOptimum) {
+  // Random cabins: floor position and length, clutter points over it.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    SyntheticCabin cabin;
+    cabin.floor_x_min = -0.3 + 0.5 * u(rng);
+    cabin.floor_x_max = cabin.floor_x_min + 0.3 + 0.4 * u(rng);
+    cabin.seat_x_min = cabin.floor_x_min - 0.4;
+    cabin.back_x = cabin.seat_x_min;
+    cabin.dash_x_max = cabin.floor_x_max + 0.2;
+    cabin.pedals.clear();
+    auto cloud = CabinCloud(cabin, [&](double, double) { return u(rng) > 0.3; });
+    const FloorEstimate f = FindFloor(cloud, {cabin.length, cabin.width}, FloorConfig{}, trial);
+    ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
+    const double optimum = ExhaustiveFloorObjective(f, FloorConfig{});
+    ASSERT_GT(optimum, 0);
+    EXPECT_GE(f.particle_filter_objective, 0.98 * optimum) << "trial " << trial;
+  }
+}
+
+TEST(FloorTest, SameSeedSameResult) {
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin);
+  const FloorEstimate a = Find(cabin, cloud, 5), b = Find(cabin, cloud, 5);
+  EXPECT_EQ(a.rectangle.x_min, b.rectangle.x_min);
+  EXPECT_EQ(a.rectangle.x_max, b.rectangle.x_max);
+  EXPECT_EQ(a.particle_filter_objective, b.particle_filter_objective);
+}
+
+TEST(FloorTest, EmptyCloudIsNoData) {
+  const FloorEstimate f = FindFloor({}, {2.4, 1.2}, FloorConfig{}, 1);
+  EXPECT_EQ(f.status, PartStatus::kNoData);
+}
+
+}  // namespace
+}  // namespace ingress::perception

@@ -1,0 +1,119 @@
+// The steering-wheel detector on synthetic cabins (tests/support/synthetic_cabin.h) whose wheel is
+// exactly known: found and fitted in 3-D, absent, cut to less than half, on the right, and the
+// ridge test that keeps a steep face from passing for a rim.
+#include "perception/steering_wheel.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "tests/support/synthetic_cabin.h"
+
+namespace ingress::perception {
+namespace {
+
+using testing::CabinCloud;
+using testing::SyntheticCabin;
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+SteeringWheelEstimate Find(const SyntheticCabin& cabin, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                           const WheelConfig& config = {}) {
+  return FindSteeringWheel(cloud, {cabin.length, cabin.width}, config, 3);
+}
+
+void ExpectWheel(const SyntheticCabin& cabin, const SteeringWheelEstimate& w) {
+  ASSERT_EQ(w.status, PartStatus::kFound) << w.reason;
+  EXPECT_GE(w.score, 0.5);
+  ASSERT_TRUE(w.fitted);
+  EXPECT_LT((w.centre - cabin.wheel_centre).norm(), 0.003);
+  EXPECT_NEAR(w.radius, cabin.wheel_radius, 0.002);
+  EXPECT_NEAR(w.tilt, cabin.wheel_tilt, 1 * kDeg);
+  EXPECT_NEAR(w.tube_radius, cabin.tube_radius, 0.002);
+  // The normal points up and toward the driver (-x).
+  EXPECT_GT(w.normal.z(), 0);
+  EXPECT_LT(w.normal.x(), 0);
+}
+
+TEST(SteeringWheelTest, FindsAndFitsTheWheel) {
+  const SyntheticCabin cabin;
+  ExpectWheel(cabin, Find(cabin, CabinCloud(cabin)));
+}
+
+TEST(SteeringWheelTest, FindsARightHandWheel) {
+  SyntheticCabin cabin;
+  cabin.wheel_centre.y() = -0.25;
+  const SteeringWheelEstimate w = Find(cabin, CabinCloud(cabin));
+  ExpectWheel(cabin, w);
+  EXPECT_LT(w.centre.y(), 0);
+}
+
+TEST(SteeringWheelTest, NoWheelIsNoEvidence) {
+  SyntheticCabin cabin;
+  cabin.has_wheel = false;
+  const SteeringWheelEstimate w = Find(cabin, CabinCloud(cabin));
+  EXPECT_EQ(w.status, PartStatus::kNoEvidence) << w.score;
+  EXPECT_LT(w.score, 0.5);
+}
+
+TEST(SteeringWheelTest, LessThanHalfARimIsNoEvidence) {
+  const SyntheticCabin cabin;
+  // Only the left third of the rim is in view.
+  const auto cloud = CabinCloud(cabin, [&](double, double y) {
+    return y > cabin.wheel_centre.y() + 0.5 * cabin.wheel_radius;
+  });
+  EXPECT_NE(Find(cabin, cloud).status, PartStatus::kFound);
+}
+
+TEST(SteeringWheelTest, ASteepFaceIsNotARimWithTheRidgeTest) {
+  // No wheel; a back rest leaning 15 deg from vertical instead of the vertical one, sampled on a
+  // 1 cm grid like every other surface (and hiding what is under it).
+  SyntheticCabin cabin;
+  cabin.has_wheel = false;
+  auto cloud = CabinCloud(cabin, [](double x, double) { return x < -0.75 || x >= -0.45; });
+  for (double x = -0.75; x < -0.45; x += 0.01) {
+    for (double y = -0.5; y < 0.5; y += 0.01) {
+      cloud.push_back(testing::Point(x, y, 0.65 + (x + 0.75) * std::tan(75 * kDeg)));
+    }
+  }
+  const SteeringWheelEstimate w = Find(cabin, cloud);
+  EXPECT_EQ(w.status, PartStatus::kNoEvidence)
+      << "P " << w.score << " at (" << w.footprint.x << ", " << w.footprint.y << ") r "
+      << w.footprint.radius << " tilt " << w.footprint.tilt / kDeg;
+  // The paper's outside test alone takes the face for a wheel: the ridge test is what stops it.
+  WheelConfig paper;
+  paper.ridge_test = 0;
+  EXPECT_EQ(Find(cabin, cloud, paper).status, PartStatus::kFound);
+}
+
+TEST(SteeringWheelTest, TooFewPointsAtWheelHeightIsNoData) {
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin, [](double, double) { return false; });
+  const SteeringWheelEstimate w = Find(cabin, cloud);
+  EXPECT_EQ(w.status, PartStatus::kNoData);
+  EXPECT_NE(w.reason.find("wheel height"), std::string::npos) << w.reason;
+}
+
+TEST(SteeringWheelTest, ScoreIsOneOnTheTrueEllipseAndLowBesideIt) {
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin);
+  const WheelConfig config;
+  HeightmapConfig grid;
+  grid.resolution = config.cell_size;
+  pcl::PointCloud<pcl::PointXYZ> slice;
+  for (const auto& p : cloud) {
+    if (p.z >= config.z_min && p.z <= config.z_max) slice.push_back(p);
+  }
+  auto map = BuildHeightmap(slice, grid, GroundBox{-1.2, -0.6, 1.2, 0.6});
+  ASSERT_TRUE(map.ok());
+  const WheelScorer scorer(map.value().heightmap, config);
+  const WheelHypothesis truth{cabin.wheel_centre.x(), cabin.wheel_centre.y(), cabin.wheel_radius,
+                              cabin.wheel_tilt};
+  EXPECT_GE(scorer.Score(truth), 0.9);
+  WheelHypothesis beside = truth;
+  beside.y -= 0.15;
+  EXPECT_LT(scorer.Score(beside), 0.5);
+}
+
+}  // namespace
+}  // namespace ingress::perception

@@ -1,0 +1,116 @@
+// The whole-vehicle result on synthetic cabins with exactly known parts: front and back told apart
+// either way round, left- and right-hand drive, a vehicle seen from behind (no wheel, no
+// dashboard), seat, dashboard and pedals measured, and a given front overriding the votes.
+#include "perception/vehicle_parts.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/synthetic_cabin.h"
+
+namespace ingress::perception {
+namespace {
+
+using testing::CabinCloud;
+using testing::SyntheticCabin;
+using testing::TurnedAround;
+
+constexpr double kCell = FloorConfig{}.cell_size;
+
+VehicleParts Find(const SyntheticCabin& cabin, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::optional<int> front = std::nullopt) {
+  return FindVehicleParts(cloud, {cabin.length, cabin.width}, Config{}, front);
+}
+
+void ExpectCabin(const SyntheticCabin& cabin, const VehicleParts& p) {
+  ASSERT_TRUE(p.front_resolved) << p.front_evidence;
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  EXPECT_NEAR(p.floor.rectangle.x_min, cabin.floor_x_min, kCell);
+  EXPECT_NEAR(p.floor.rectangle.x_max, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(p.floor.height, cabin.floor_height, 1e-6);
+  ASSERT_EQ(p.wheel.status, PartStatus::kFound) << p.wheel.reason;
+  EXPECT_LT((p.wheel.centre - cabin.wheel_centre).norm(), 0.005);
+  EXPECT_LT(p.wheel.normal.x(), 0);  // toward the driver, at the back
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 1e-6);
+  ASSERT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
+  EXPECT_NEAR(p.seat.front_x, cabin.floor_x_min, kCell);
+  EXPECT_NEAR(p.seat.height, cabin.seat_height, 1e-6);
+  EXPECT_TRUE(p.seat.back_found);
+  EXPECT_NEAR(p.seat.depth, cabin.floor_x_min - cabin.seat_x_min, 2 * kCell);
+  ASSERT_EQ(p.pedals.status, PartStatus::kFound) << p.pedals.reason;
+  ASSERT_EQ(p.pedals.pedals.size(), cabin.pedals.size());
+  for (std::size_t i = 0; i < cabin.pedals.size(); ++i) {
+    EXPECT_NEAR(p.pedals.pedals[i].min.y(), cabin.pedals[i].y_min, 0.011);
+    EXPECT_NEAR(p.pedals.pedals[i].max.y(), cabin.pedals[i].y_max, 0.011);
+  }
+}
+
+TEST(VehiclePartsTest, FindsEveryPartOfALeftHandDriveCabin) {
+  const SyntheticCabin cabin;
+  const VehicleParts p = Find(cabin, CabinCloud(cabin));
+  ExpectCabin(cabin, p);
+  EXPECT_FALSE(p.flipped);
+  EXPECT_EQ(p.driver_side, DriverSide::kLeft);
+  EXPECT_EQ(p.entry_side, DriverSide::kLeft);
+}
+
+TEST(VehiclePartsTest, TellsFrontFromBackWhenTheRectangleFacesTheOtherWay) {
+  const SyntheticCabin cabin;
+  const VehicleParts p = Find(cabin, TurnedAround(CabinCloud(cabin)));
+  EXPECT_TRUE(p.flipped);
+  ExpectCabin(cabin, p);  // reported in the resolved frame: the same numbers
+  EXPECT_EQ(p.driver_side, DriverSide::kLeft);
+}
+
+TEST(VehiclePartsTest, RightHandDrive) {
+  SyntheticCabin cabin;
+  cabin.wheel_centre.y() = -0.25;
+  for (auto& pedal : cabin.pedals) {
+    std::swap(pedal.y_min, pedal.y_max);
+    pedal.y_min = -pedal.y_min, pedal.y_max = -pedal.y_max;
+  }
+  std::reverse(cabin.pedals.begin(), cabin.pedals.end());
+  const VehicleParts p = Find(cabin, TurnedAround(CabinCloud(cabin)));
+  ExpectCabin(cabin, p);
+  EXPECT_EQ(p.driver_side, DriverSide::kRight);
+  EXPECT_EQ(p.entry_side, DriverSide::kRight);
+}
+
+TEST(VehiclePartsTest, SeenFromBehindTheFloorStillSaysWhichWayIsFront) {
+  const SyntheticCabin cabin;
+  // The rear only: the seat and the back of the floor, no wheel, no dashboard.
+  const auto cloud = CabinCloud(cabin, [](double x, double) { return x < 0.07; });
+  const VehicleParts p = Find(cabin, TurnedAround(cloud));
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  EXPECT_NE(p.wheel.status, PartStatus::kFound)
+      << "P " << p.wheel.score << " at (" << p.wheel.footprint.x << ", " << p.wheel.footprint.y
+      << ") r " << p.wheel.footprint.radius << " tilt " << p.wheel.footprint.tilt;
+  EXPECT_TRUE(p.front_resolved);
+  EXPECT_TRUE(p.flipped);
+  EXPECT_EQ(p.floor.edges[1], EdgeBound::kMissingData);
+  EXPECT_FALSE(p.floor.complete);
+  EXPECT_EQ(p.dashboard.status, PartStatus::kNoData);
+  EXPECT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
+  EXPECT_EQ(p.driver_side, DriverSide::kUnknown);
+}
+
+TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
+  const SyntheticCabin cabin;
+  const VehicleParts p = Find(cabin, pcl::PointCloud<pcl::PointXYZ>{});
+  EXPECT_FALSE(p.front_resolved);
+  EXPECT_EQ(p.floor.status, PartStatus::kNoData);
+  EXPECT_EQ(p.wheel.status, PartStatus::kNoData);
+  EXPECT_EQ(p.seat.status, PartStatus::kNotSearched);
+  EXPECT_FALSE(p.seat.reason.empty());
+}
+
+TEST(VehiclePartsTest, AGivenFrontOverridesTheVotes) {
+  const SyntheticCabin cabin;
+  const VehicleParts p = Find(cabin, CabinCloud(cabin), -1);
+  EXPECT_TRUE(p.flipped);
+  EXPECT_EQ(p.front_evidence, "given (from the vehicle model)");
+}
+
+}  // namespace
+}  // namespace ingress::perception
