@@ -266,6 +266,11 @@ const std::array kFields = {
               "a wheel this close to the centreline gives no driver side (ours)"},
     FieldSpec{"parts.wheel_reach", Unit::kMetres, INGRESS_FIELD(parts, wheel_reach), 0.0, 5.0,
               "the wheel is searched within this of the floor's x range (ours)"},
+    FieldSpec{"parts.model_reach", Unit::kMetres, INGRESS_FIELD(parts, model_reach), 0.0, 5.0,
+              "a view's floor and wheel are sought this close to the model's (ours)"},
+    FieldSpec{"parts.model_height_reach", Unit::kMetres,
+              INGRESS_FIELD(parts, model_height_reach), 0.001, 5.0,
+              "a view's floor plane is sought this close to the model's floor height (ours)"},
     FieldSpec{"seed", Unit::kSeed, &SeedOf, 0, kHuge, "seed of every random choice"},
 };
 #undef INGRESS_FIELD

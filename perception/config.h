@@ -180,6 +180,12 @@ struct PartsConfig {
   // The wheel's centre is searched within this of the floor's x range (the catalog's wheels sit
   // over their floors; a floor seen in part may end short of the wheel).
   double wheel_reach = 0.2;  // m
+  // A view's floor and wheel are sought within this of where the whole vehicle model has them
+  // (in height and x for the floor, x and y for the wheel's centre).
+  double model_reach = 0.1;  // m
+  // ... and its floor plane among the points this close to the model's floor height (the chassis
+  // beside a floor is 4 cm lower).
+  double model_height_reach = 0.03;  // m
 };
 
 struct Config {

@@ -71,8 +71,15 @@ struct Grid {
 std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& points,
                                      const GroundPlane& plane, const Grid& grid,
                                      const FloorConfig& config) {
-  std::vector<std::uint8_t> on(grid.cols * grid.rows, 0), above(on.size(), 0), high(on.size(), 0),
-      below(on.size(), 0);
+  // Per cell: the points near the plane (within twice the threshold) and their mean offset, and
+  // whether any point is clearly above it (up to the clearance, or higher) or below it. A cell is
+  // floor by the mean, not by any one point, so that sensor noise does not make the chassis 4 cm
+  // below the floor's edge into floor, nor a floor point 2.5 cm high into an obstacle.
+  const std::size_t n = static_cast<std::size_t>(grid.cols) * grid.rows;
+  const double near = 2 * config.ransac_threshold;
+  std::vector<double> sum(n, 0);
+  std::vector<int> count(n, 0);
+  std::vector<std::uint8_t> above(n, 0), high(n, 0), below(n, 0);
   for (const auto& p : points) {
     if (!pcl::isFinite(p)) continue;
     const int col = static_cast<int>(std::floor((p.x - grid.origin.x()) / grid.cell));
@@ -80,8 +87,8 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
     if (col < 0 || row < 0 || col >= grid.cols || row >= grid.rows) continue;
     const double d = p.z - plane.HeightAt(p.x, p.y);
     const std::size_t i = static_cast<std::size_t>(row) * grid.cols + col;
-    if (std::abs(d) <= config.ransac_threshold) {
-      on[i] = 1;
+    if (std::abs(d) <= near) {
+      sum[i] += d, ++count[i];
     } else if (d > 0 && d <= config.clearance) {
       above[i] = 1;
     } else if (d > 0) {
@@ -90,15 +97,16 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
       below[i] = 1;
     }
   }
-  std::vector<FloorCell> cells(on.size(), FloorCell::kEmpty);
-  for (std::size_t i = 0; i < cells.size(); ++i) {
+  std::vector<FloorCell> cells(n, FloorCell::kEmpty);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool on = count[i] > 0 && std::abs(sum[i] / count[i]) <= config.ransac_threshold / 2;
     // Something high over a cell is an obstacle only if no floor is seen under it: the dashboard
     // or the seat, not the steering wheel overhead.
-    if (above[i] || (high[i] && !on[i])) {
+    if (above[i] || (high[i] && !on)) {
       cells[i] = FloorCell::kObstacle;
-    } else if (on[i]) {
+    } else if (on) {
       cells[i] = FloorCell::kFloor;
-    } else if (below[i]) {
+    } else if (below[i] || count[i] > 0) {
       cells[i] = FloorCell::kOther;
     }
   }
@@ -275,8 +283,14 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   // Step 1: the slice and its plane.
   pcl::PointCloud<pcl::PointXYZ>::Ptr slice(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& p : points) {
-    if (pcl::isFinite(p) && p.z >= config.z_min && p.z <= config.z_max &&
-        std::abs(p.x) <= vehicle.length / 2 && std::abs(p.y) <= vehicle.width / 2) {
+    const bool near_expected =
+        !limits.height || std::abs(p.z - *limits.height) <= limits.height_tolerance;
+    // The slice reaches past its bounds by twice the plane threshold, so that a floor at a bound
+    // (the paper's 0.40 m) keeps its noisy points.
+    const double margin = 2 * config.ransac_threshold;
+    if (pcl::isFinite(p) && p.z >= config.z_min - margin && p.z <= config.z_max + margin &&
+        near_expected && std::abs(p.x) <= vehicle.length / 2 &&
+        std::abs(p.y) <= vehicle.width / 2) {
       slice->push_back(p);
     }
   }

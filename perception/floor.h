@@ -2,7 +2,9 @@
 // view or the whole vehicle model, in the vehicle frame.
 //
 // 1. The floor-height slice z in [z_min, z_max] and a RANSAC horizontal plane in it (normal within
-//    max_tilt of vertical), refitted by least squares: the floor's height.
+//    max_tilt of vertical), refitted by least squares: the floor's height. Ours: the slice reaches
+//    twice the plane threshold past its bounds, or a floor at 0.40 m loses half its points to
+//    noise and the chassis 4 cm below it wins.
 // 2. Cells of cell_size over the vehicle rectangle, each one of: obstacle (a point between the
 //    plane and `clearance` above it, such as a pedal or the seat's front face, or a point higher
 //    than that with no floor seen under it, such as the dashboard or the cushion; the steering
@@ -102,9 +104,13 @@ struct FloorEstimate {
 };
 
 // Optional limits from the other parts (issue 7, parts that inform each other): the floor's
-// x extent stays within [x_min, x_max] (e.g. behind the seat's front edge).
+// x extent stays within [x_min, x_max] (e.g. behind the seat's front edge), and its plane is
+// sought among the slice's points within height_tolerance of `height` (e.g. the floor the whole
+// vehicle model has, for one of its views).
 struct FloorLimits {
   std::optional<double> x_min, x_max;
+  std::optional<double> height;
+  double height_tolerance = 0;
 };
 
 // `points` are the vehicle's points in the vehicle frame (any height above the ground).

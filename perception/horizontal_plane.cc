@@ -6,6 +6,8 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 
 namespace ingress::perception {
 
@@ -29,19 +31,34 @@ std::optional<HorizontalPlaneFit> FitHorizontalPlane(
   ransac.segment(inliers, coefficients);
   if (inliers.indices.size() < 3) return std::nullopt;
 
-  // Least squares: the plane through the inliers' centroid normal to their smallest principal
-  // direction.
+  HorizontalPlaneFit fit;
+  fit.plane = LeastSquaresPlane(*cloud, inliers.indices);
+  if (std::acos(std::min(1.0, fit.plane.normal.z())) > search.max_tilt) {
+    // Inliers along a thin strip spread less across it than in height, and least squares then
+    // tips the plane over; RANSAC's own plane stands.
+    Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+    double d = coefficients.values[3];
+    if (n.z() < 0) n = -n, d = -d;
+    fit.plane.normal = n / n.norm();
+    fit.plane.offset = d / n.norm();
+  }
+  fit.inliers = std::move(inliers.indices);
+  return fit;
+}
+
+GroundPlane LeastSquaresPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                              const std::vector<int>& indices) {
+  // The plane through the points' centroid normal to their smallest principal direction.
   Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
   Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
-  pcl::computeMeanAndCovarianceMatrix(*cloud, inliers.indices, covariance, centroid);
+  pcl::computeMeanAndCovarianceMatrix(cloud, indices, covariance, centroid);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance.cast<double>());
   Eigen::Vector3d normal = solver.eigenvectors().col(0);
   if (normal.z() < 0) normal = -normal;
-  HorizontalPlaneFit fit;
-  fit.plane.normal = normal;
-  fit.plane.offset = -normal.dot(centroid.head<3>().cast<double>());
-  fit.inliers = std::move(inliers.indices);
-  return fit;
+  GroundPlane plane;
+  plane.normal = normal;
+  plane.offset = -normal.dot(centroid.head<3>().cast<double>());
+  return plane;
 }
 
 }  // namespace ingress::perception

@@ -35,6 +35,10 @@ struct HorizontalPlaneFit {
   std::vector<int> inliers;  // indices into the cloud, of the RANSAC plane
 };
 
+// The least-squares plane through the points `indices` (normal up). Contract: three or more.
+GroundPlane LeastSquaresPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                              const std::vector<int>& indices);
+
 // Nothing when the cloud has fewer than three points or no plane within the tilt holds three.
 // Deterministic: PCL seeds its sampler with a constant.
 std::optional<HorizontalPlaneFit> FitHorizontalPlane(

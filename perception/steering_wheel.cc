@@ -52,11 +52,14 @@ struct Range {
 struct SearchBox {
   Range x, y, radius, tilt;
   // The centre's room for a hypothesis of this size.
+  Range centre_x, centre_y;  // limits on the centre from the other parts
   Range X(const WheelHypothesis& h) const {
     const double a = h.radius * std::cos(h.tilt);
-    return {x.lo + a, x.hi - a};
+    return {std::max(x.lo + a, centre_x.lo), std::min(x.hi - a, centre_x.hi)};
   }
-  Range Y(const WheelHypothesis& h) const { return {y.lo + h.radius, y.hi - h.radius}; }
+  Range Y(const WheelHypothesis& h) const {
+    return {std::max(y.lo + h.radius, centre_y.lo), std::min(y.hi - h.radius, centre_y.hi)};
+  }
   bool Allows(const WheelHypothesis& h) const {
     return radius.Contains(h.radius) && tilt.Contains(h.tilt) && X(h).Contains(h.x) &&
            Y(h).Contains(h.y);
@@ -256,8 +259,10 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
   start = Clock::now();
 
   SearchBox box;
-  box.x = {limits.x_min.value_or(-vehicle.length / 2), limits.x_max.value_or(vehicle.length / 2)};
+  box.x = {-vehicle.length / 2, vehicle.length / 2};
   box.y = {-vehicle.width / 2, vehicle.width / 2};
+  box.centre_x = {limits.x_min.value_or(box.x.lo), limits.x_max.value_or(box.x.hi)};
+  box.centre_y = {limits.y_min.value_or(box.y.lo), limits.y_max.value_or(box.y.hi)};
   box.radius = {config.radius_min, config.radius_max};
   box.tilt = {config.tilt_min, config.tilt_max};
   // The prior (ours): a size and tilt uniform in their bounds, and a centre that puts the

@@ -62,10 +62,10 @@ struct SteeringWheelEstimate {
   Heightmap slice{{0, 0}, 1, 0, 0};  // the wheel-height slice's heightmap (paper Fig. 11)
 };
 
-// Optional limits from the other parts: the footprint's centre x within [x_min, x_max] (e.g. over
-// the floor).
+// Optional limits from the other parts: the footprint's centre within [x_min, x_max] (e.g. over
+// the floor) and [y_min, y_max] (e.g. near where the whole vehicle model has its wheel).
 struct WheelLimits {
-  std::optional<double> x_min, x_max;
+  std::optional<double> x_min, x_max, y_min, y_max;
 };
 
 // `points` are the vehicle's points in the vehicle frame.

@@ -211,17 +211,32 @@ void TurnAround(SteeringWheelEstimate& wheel) {
 
 VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
                               const VehicleExtent& vehicle, const Config& config,
-                              std::optional<int> known_front) {
+                              const VehicleParts* model) {
   VehicleParts out;
   Clock::time_point start = Clock::now();
-  out.floor = FindFloor(points, vehicle, config.floor, config.seed);
+  // The model's parts in this search frame (they are reported in the resolved one).
+  const double model_sign = model && model->flipped ? -1.0 : 1.0;
+  const double reach = config.parts.model_reach;
+  FloorLimits floor_limits;
+  if (model && model->floor.status == PartStatus::kFound) {
+    const PartRectangle& r = model->floor.rectangle;
+    floor_limits.x_min = std::min(model_sign * r.x_min, model_sign * r.x_max) - reach;
+    floor_limits.x_max = std::max(model_sign * r.x_min, model_sign * r.x_max) + reach;
+    floor_limits.height = model->floor.height;
+    floor_limits.height_tolerance = config.parts.model_height_reach;
+  }
+  out.floor = FindFloor(points, vehicle, config.floor, config.seed, floor_limits);
   out.timing.floor_ms = MillisecondsSince(start);
 
   // The wheel stands over the floor (issue 7, 3(g)): search its centre over the floor's x range,
   // widened by parts.wheel_reach for a floor seen in part, when there is a floor.
   start = Clock::now();
   WheelLimits limits;
-  if (out.floor.status == PartStatus::kFound) {
+  if (model && model->wheel.status == PartStatus::kFound) {
+    const Eigen::Vector3d& c = model->wheel.centre;
+    limits.x_min = model_sign * c.x() - reach, limits.x_max = model_sign * c.x() + reach;
+    limits.y_min = model_sign * c.y() - reach, limits.y_max = model_sign * c.y() + reach;
+  } else if (out.floor.status == PartStatus::kFound) {
     limits.x_min = out.floor.rectangle.x_min - config.parts.wheel_reach;
     limits.x_max = out.floor.rectangle.x_max + config.parts.wheel_reach;
   }
@@ -229,11 +244,11 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   out.timing.wheel_ms = MillisecondsSince(start);
 
   start = Clock::now();
-  if (known_front && *known_front != 0) {
-    out.front_votes = *known_front > 0 ? 1 : -1;
+  if (model && model->front_resolved) {
+    out.front_votes = model->flipped ? -1 : 1;
     out.front_resolved = true;
-    out.flipped = *known_front < 0;
-    out.front_evidence = "given (from the vehicle model)";
+    out.flipped = model->flipped;
+    out.front_evidence = "from the vehicle model";
   } else {
     DecideFront(out.floor, out.wheel, config.parts, out);
   }

@@ -89,12 +89,14 @@ struct VehicleParts {
   } timing;
 };
 
-// `points` are the vehicle's points in the vehicle rectangle's frame. `known_front`, when given,
-// says where the front is instead of the parts' votes (+1: +x, -1: -x), e.g. what the whole
-// vehicle model decided, for a view registered to it.
+// `points` are the vehicle's points in the vehicle rectangle's frame. `model`, for a view
+// registered to the whole vehicle model, is what the model's parts are (in the same rectangle):
+// its front and back stand instead of the view's votes, its floor height and x range bound the
+// view's floor (parts.model_height_reach, parts.model_reach), and its wheel bounds where the
+// view's wheel is sought (parts.model_reach).
 VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
                               const VehicleExtent& vehicle, const Config& config,
-                              std::optional<int> known_front = std::nullopt);
+                              const VehicleParts* model = nullptr);
 
 // 180 deg about +z: (x, y) -> (-x, -y), for every estimate and its rasters.
 void TurnAround(FloorEstimate& floor);

@@ -4,6 +4,7 @@
 #include <pcl/common/transforms.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,10 @@
 
 namespace ingress::perception {
 namespace {
+
+// The height correction needs this many cells where view and model agree (ours: 0.05 m^2 at
+// 1 cm, well under registration.min_matched_area).
+constexpr int kMinHeightCells = 500;
 
 using Clock = std::chrono::steady_clock;
 
@@ -194,6 +199,21 @@ Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& sce
   return Build(points, r.length, r.width, config);
 }
 
+double HeightOffset(const Heightmap& model, const Heightmap& view, double tolerance,
+                    int min_cells) {
+  assert(model.cols() == view.cols() && model.rows() == view.rows());
+  std::vector<float> differences;
+  for (std::size_t i = 0; i < model.heights().size(); ++i) {
+    const float m = model.heights()[i], v = view.heights()[i];
+    if (!Heightmap::HasData(m) || !Heightmap::HasData(v) || std::abs(m - v) > tolerance) continue;
+    differences.push_back(m - v);
+  }
+  if (static_cast<int>(differences.size()) < min_cells) return 0;
+  std::nth_element(differences.begin(), differences.begin() + differences.size() / 2,
+                   differences.end());
+  return differences[differences.size() / 2];
+}
+
 void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::PointXYZ>& view,
                    const Transform2D& vehicle_from_view, pcl::PointCloud<pcl::PointXYZ>& trimmed,
                    Heightmap& trimmed_heightmap) {
@@ -269,6 +289,17 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
 
   start = Clock::now();
   TrimToVehicle(target, view, out.vehicle_from_view, out.trimmed, out.trimmed_heightmap);
+  out.height_offset = HeightOffset(target.heightmap(), out.trimmed_heightmap,
+                                   settings.height_tolerance, kMinHeightCells);
+  if (out.height_offset != 0) {
+    const float dz = static_cast<float>(out.height_offset);
+    for (auto& p : out.trimmed) p.z += dz;
+    for (int row = 0; row < out.trimmed_heightmap.rows(); ++row) {
+      for (int col = 0; col < out.trimmed_heightmap.cols(); ++col) {
+        if (out.trimmed_heightmap.has_data(col, row)) out.trimmed_heightmap.at(col, row) += dz;
+      }
+    }
+  }
   out.timing.trim_ms = MillisecondsSince(start);
 
   if (out.icp.fitness < settings.min_icp_fitness) {

@@ -3,9 +3,9 @@
 // The model is the vehicle heightmap H_veh and the vehicle's points, in the vehicle frame of the
 // rectangle (x along the length, the ground at z = 0). A view is a rectified cloud (RectifyView:
 // ground at z = 0, yaw unknown). The registration finds T = (dx, dy, dtheta), the vehicle frame
-// from the view frame, that maximises the number of matching heightmap cells (correlative_search.h),
-// refines it by ICP in (x, y, yaw) on the points (planar_icp.h), and trims the view to the
-// vehicle rectangle: the paper's H_s^DS, H_s^PS, H_s^PR, H_s^PM.
+// from the view frame, that maximises the number of matching heightmap cells
+// (correlative_search.h), refines it by ICP in (x, y, yaw) on the points (planar_icp.h), and trims
+// the view to the vehicle rectangle: the paper's H_s^DS, H_s^PS, H_s^PR, H_s^PM.
 //
 // The search has the paper's two stages (III-B): over the whole turn at 1/4 resolution (1 cell
 // steps), then at 1/2 resolution within +-5 deg of the first result and within
@@ -101,6 +101,10 @@ struct ViewRegistration {
   int rotations = 0;              // rotations searched (both stages for the paper's search)
   SearchStats search_stats;       // for the branch and bound
   PlanarFit icp;
+  // Ours: added to the view's heights so that they match the model's (the median difference over
+  // the cells where both hold data within the height tolerance). A view that sees little ground
+  // keeps its rough rectification, and with it the error of the reported head height.
+  double height_offset = 0;
   pcl::PointCloud<pcl::PointXYZ> trimmed;  // view points in the vehicle frame, in the rectangle
   Heightmap trimmed_heightmap{{0, 0}, 1, 0, 0};  // those on H_veh's grid
   struct Timing {
@@ -114,10 +118,14 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
                               SearchMethod method = SearchMethod::kBranchAndBound);
 
 // The view's points in the vehicle frame that lie inside the rectangle, and their heightmap on
-// the grid of `target.heightmap()`.
+// the grid of `target.heightmap()`, without a height correction.
 void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::PointXYZ>& view,
                    const Transform2D& vehicle_from_view, pcl::PointCloud<pcl::PointXYZ>& trimmed,
                    Heightmap& trimmed_heightmap);
+
+// The median of (model - view) heights over the cells where both hold data and differ by at
+// most `tolerance`; 0 when fewer than `min_cells` such cells exist.
+double HeightOffset(const Heightmap& model, const Heightmap& view, double tolerance, int min_cells);
 
 }  // namespace ingress::perception
 

@@ -45,6 +45,7 @@ ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
 # Accuracy gates: perception on simulated scenes graded against their truth.
 ingress_add_test(scene_vehicle perception accuracy DEPENDS ingress_cli)
 ingress_add_test(view_registration_accuracy perception accuracy DEPENDS ingress_cli)
+ingress_add_test(vehicle_parts_accuracy perception accuracy DEPENDS ingress_cli)
 
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")

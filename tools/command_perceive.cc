@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -164,16 +164,15 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
         {"roll_deg", head.roll * kDegreesPerRadian}}},
       {"vehicle", RectangleJson(scene.value().vehicle.rectangle, scene.value().vehicle.score)},
       {"registration", RegistrationJson(view.value(), registration)}};
-  // The view's parts, in the model's vehicle frame, with front and back as the whole model has
-  // them (a view seldom holds every cue).
+  // The view's parts, in the model's vehicle frame, informed by the whole model's parts: its
+  // front and back (a view seldom holds every cue), floor height and wheel position.
   std::optional<perception::VehicleParts> parts;
   if (registered) {
     const perception::VehicleRectangle& r = scene.value().vehicle.rectangle;
     const perception::VehicleParts model_parts = perception::FindVehicleParts(
         perception::VehicleFramePoints(scene.value()), {r.length, r.width}, config);
-    std::optional<int> front;
-    if (model_parts.front_resolved) front = model_parts.flipped ? -1 : 1;
-    parts = perception::FindVehicleParts(registration.trimmed, {r.length, r.width}, config, front);
+    parts = perception::FindVehicleParts(registration.trimmed, {r.length, r.width}, config,
+                                         &model_parts);
     result["parts"] = PartsJson(*parts);
   }
   if (!registered) result["error"] = args.cloud + ": not registered: " + registration.reason;

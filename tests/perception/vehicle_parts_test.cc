@@ -17,8 +17,8 @@ using testing::TurnedAround;
 constexpr double kCell = FloorConfig{}.cell_size;
 
 VehicleParts Find(const SyntheticCabin& cabin, const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                  std::optional<int> front = std::nullopt) {
-  return FindVehicleParts(cloud, {cabin.length, cabin.width}, Config{}, front);
+                  const VehicleParts* model = nullptr) {
+  return FindVehicleParts(cloud, {cabin.length, cabin.width}, Config{}, model);
 }
 
 void ExpectCabin(const SyntheticCabin& cabin, const VehicleParts& p) {
@@ -105,11 +105,31 @@ TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
   EXPECT_FALSE(p.seat.reason.empty());
 }
 
-TEST(VehiclePartsTest, AGivenFrontOverridesTheVotes) {
+TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
   const SyntheticCabin cabin;
-  const VehicleParts p = Find(cabin, CabinCloud(cabin), -1);
-  EXPECT_TRUE(p.flipped);
-  EXPECT_EQ(p.front_evidence, "given (from the vehicle model)");
+  const auto turned = TurnedAround(CabinCloud(cabin));
+  const VehicleParts model = Find(cabin, turned);
+  ASSERT_TRUE(model.flipped);
+  // A view of the rear only: nothing in it tells the front, the model does.
+  const VehicleParts view = Find(
+      cabin, TurnedAround(CabinCloud(cabin, [](double x, double) { return x < 0.07; })), &model);
+  EXPECT_TRUE(view.flipped);
+  EXPECT_EQ(view.front_evidence, "from the vehicle model");
+  ASSERT_EQ(view.floor.status, PartStatus::kFound);
+  EXPECT_NEAR(view.floor.height, cabin.floor_height, 1e-6);
+}
+
+TEST(VehiclePartsTest, AViewSeeksItsWheelWhereTheModelHasIt) {
+  const SyntheticCabin cabin;
+  const VehicleParts model = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(model.wheel.status, PartStatus::kFound);
+  const VehicleParts view = Find(cabin, CabinCloud(cabin), &model);
+  ASSERT_EQ(view.wheel.status, PartStatus::kFound) << view.wheel.reason;
+  EXPECT_LT((view.wheel.centre - cabin.wheel_centre).norm(), 0.005);
+  // A model whose wheel is elsewhere keeps the view from finding this one.
+  VehicleParts elsewhere = model;
+  elsewhere.wheel.centre.y() = -0.3;
+  EXPECT_NE(Find(cabin, CabinCloud(cabin), &elsewhere).wheel.status, PartStatus::kFound);
 }
 
 }  // namespace

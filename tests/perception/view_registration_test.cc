@@ -23,7 +23,8 @@ constexpr double kLength = 2.4, kWidth = 1.2;
 void AddPatch(std::mt19937& rng, pcl::PointCloud<pcl::PointXYZ>& cloud, double x0, double x1,
               double y0, double y1, double z, double step = 0.025) {
   std::uniform_real_distribution<double> x(x0, x1), y(y0, y1);
-  const int count = std::max(1, static_cast<int>((x1 - x0 + step) * (y1 - y0 + step) / (step * step)));
+  const int count =
+      std::max(1, static_cast<int>((x1 - x0 + step) * (y1 - y0 + step) / (step * step)));
   for (int i = 0; i < count; ++i) {
     cloud.push_back(pcl::PointXYZ(static_cast<float>(x(rng)), static_cast<float>(y(rng)),
                                   static_cast<float>(z)));
@@ -35,11 +36,13 @@ void AddWall(std::mt19937& rng, pcl::PointCloud<pcl::PointXYZ>& cloud, double x0
              double x1, double y1, double z0, double z1, double step = 0.025) {
   std::uniform_real_distribution<double> t(0, 1), z(z0, z1);
   const double length = std::hypot(x1 - x0, y1 - y0);
-  const int count = std::max(1, static_cast<int>((length + step) * (z1 - z0 + step) / (step * step)));
+  const int count =
+      std::max(1, static_cast<int>((length + step) * (z1 - z0 + step) / (step * step)));
   for (int i = 0; i < count; ++i) {
     const double a = t(rng);
     cloud.push_back(pcl::PointXYZ(static_cast<float>(x0 + a * (x1 - x0)),
-                                  static_cast<float>(y0 + a * (y1 - y0)), static_cast<float>(z(rng))));
+                                  static_cast<float>(y0 + a * (y1 - y0)),
+                                  static_cast<float>(z(rng))));
   }
 }
 
@@ -49,14 +52,14 @@ void AddWall(std::mt19937& rng, pcl::PointCloud<pcl::PointXYZ>& cloud, double x0
 pcl::PointCloud<pcl::PointXYZ> SyntheticVehicle(std::uint32_t seed = 0) {
   std::mt19937 rng(seed);
   pcl::PointCloud<pcl::PointXYZ> cloud;
-  AddPatch(rng, cloud, -1.2, -0.95, -0.6, 0.6, 0.75);  // cargo bed
-  AddPatch(rng, cloud, -0.95, -0.85, -0.6, 0.6, 1.15);  // seat back top
-  AddPatch(rng, cloud, -0.85, -0.40, -0.6, 0.6, 0.62);  // seat cushion
-  AddPatch(rng, cloud, -0.40, 0.55, -0.6, 0.6, 0.30);   // floor
-  AddPatch(rng, cloud, 0.55, 0.85, -0.6, 0.6, 0.95);    // dashboard
-  AddPatch(rng, cloud, 0.85, 1.2, -0.6, 0.6, 0.80);     // hood
-  AddPatch(rng, cloud, 0.35, 0.50, 0.15, 0.45, 1.05);   // steering wheel
-  AddPatch(rng, cloud, 0.20, 0.30, -0.30, -0.10, 0.45);  // a cup holder box on the right
+  AddPatch(rng, cloud, -1.2, -0.95, -0.6, 0.6, 0.75);        // cargo bed
+  AddPatch(rng, cloud, -0.95, -0.85, -0.6, 0.6, 1.15);       // seat back top
+  AddPatch(rng, cloud, -0.85, -0.40, -0.6, 0.6, 0.62);       // seat cushion
+  AddPatch(rng, cloud, -0.40, 0.55, -0.6, 0.6, 0.30);        // floor
+  AddPatch(rng, cloud, 0.55, 0.85, -0.6, 0.6, 0.95);         // dashboard
+  AddPatch(rng, cloud, 0.85, 1.2, -0.6, 0.6, 0.80);          // hood
+  AddPatch(rng, cloud, 0.35, 0.50, 0.15, 0.45, 1.05);        // steering wheel
+  AddPatch(rng, cloud, 0.20, 0.30, -0.30, -0.10, 0.45);      // a cup holder box on the right
   AddWall(rng, cloud, -0.40, -0.6, -0.40, 0.6, 0.30, 0.62);  // seat front
   AddWall(rng, cloud, 0.55, -0.6, 0.55, 0.6, 0.30, 0.95);    // dashboard's rear face
   for (double y : {-0.6, 0.6}) {
@@ -146,7 +149,8 @@ TEST(RegisterView, RecoversTheTransformOfAViewFromTheSide) {
   const Config config = TestConfig();
   const RegistrationTarget target = Target(config);
   const Transform2D truth{0.1, -1.35, 95 * kDeg};
-  const ViewRegistration r = RegisterView(target, ViewOf(SyntheticVehicle(101), truth, 2.0, 1), config);
+  const ViewRegistration r =
+      RegisterView(target, ViewOf(SyntheticVehicle(101), truth, 2.0, 1), config);
   ASSERT_EQ(r.status, RegistrationStatus::kRegistered) << r.reason;
   ExpectNear(r.best.vehicle_from_view, truth, 0.05, 2 * kDeg);
   ExpectNear(r.vehicle_from_view, truth, 0.01, 0.3 * kDeg);
@@ -170,7 +174,8 @@ TEST(RegisterView, BranchAndBoundEqualsTheExhaustiveSearchOnTheSameCandidates) {
     const Transform2D truth{-0.3 + 0.4 * seed, 1.3, -80 * kDeg - 0.3 * seed};
     const auto view = ViewOf(SyntheticVehicle(100 + seed), truth, 1.6, seed);
     const ViewRegistration fast = RegisterView(target, view, config, SearchMethod::kBranchAndBound);
-    const ViewRegistration exhaustive = RegisterView(target, view, config, SearchMethod::kExhaustive);
+    const ViewRegistration exhaustive =
+        RegisterView(target, view, config, SearchMethod::kExhaustive);
     EXPECT_EQ(fast.coarse.score, exhaustive.coarse.score) << "seed " << seed;
     EXPECT_EQ(fast.second.score, exhaustive.second.score) << "seed " << seed;
     EXPECT_EQ(fast.best.score, exhaustive.best.score) << "seed " << seed;

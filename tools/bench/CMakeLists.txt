@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 # One program for every benchmark: tools/run bench [--benchmark_filter=REGEX].
-add_executable(ingress_bench heightmap_bench.cc perception_bench.cc registration_bench.cc
+add_executable(ingress_bench heightmap_bench.cc parts_bench.cc perception_bench.cc registration_bench.cc
                              sensors_bench.cc)
 target_link_libraries(ingress_bench PRIVATE ingress::perception ingress::sensors_sim
                                             benchmark::benchmark_main)

@@ -8,50 +8,16 @@
 
 #include <chrono>
 
-#include "perception/ground.h"
-#include "perception/scene_vehicle.h"
-#include "perception/view_registration.h"
-#include "sensors_sim/sensor_poses.h"
-#include "sensors_sim/walkaround.h"
-#include "sensors_sim/xtion.h"
 #include "tools/bench/golf_cart_scene.h"
 
 namespace {
 
 using namespace ingress;
 
-struct GolfCartViews {
-  GolfCartViews() {
-    bench::GolfCartScene& s = bench::SharedGolfCartScene();
-    const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
-    const auto model = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, s.truth,
-                                                      s.scene.placement, {}, 1);
-    const auto found = perception::FindSceneVehicle(model.value().cloud, config);
-    target = std::make_unique<perception::RegistrationTarget>(
-        perception::RegistrationTarget::FromScene(found.value(), config).value());
-    for (const sensors_sim::ViewPreset preset : sensors_sim::kAllViews) {
-      const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, s.truth, s.scene.placement);
-      const auto frame = xtion.Capture(*s.world, *s.renderer, head, 7);
-      const sensors_sim::HeadReport report = sensors_sim::ReportHead(head, {0, 0}, 1);
-      views.push_back(perception::RectifyView(frame.value().cloud,
-                                              {report.height, report.pitch, report.roll},
-                                              config.ground)
-                          .value()
-                          .above_ground);
-    }
-  }
-  perception::Config config;
-  std::unique_ptr<perception::RegistrationTarget> target;
-  std::vector<pcl::PointCloud<pcl::PointXYZ>> views;
-};
-
-GolfCartViews& Views() {
-  static GolfCartViews views;
-  return views;
-}
+bench::GolfCartViews& Views() { return bench::SharedGolfCartViews(); }
 
 void BM_RegistrationFast(benchmark::State& state) {
-  GolfCartViews& g = Views();
+  bench::GolfCartViews& g = Views();
   const auto& view = g.views[static_cast<std::size_t>(state.range(0))];
   perception::ViewRegistration r;
   for (auto _ : state) {
@@ -66,7 +32,7 @@ void BM_RegistrationFast(benchmark::State& state) {
 BENCHMARK(BM_RegistrationFast)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 void BM_RegistrationPaperVsFast(benchmark::State& state) {
-  GolfCartViews& g = Views();
+  bench::GolfCartViews& g = Views();
   using Clock = std::chrono::steady_clock;
   double paper_ms = 0, fast_ms = 0, paper_cells = 0, fast_cells = 0;
   for (auto _ : state) {

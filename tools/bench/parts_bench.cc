@@ -1,0 +1,80 @@
+// The part detectors (paper IV) on the golf cart: each of its four preset Xtion views registered
+// to its 100-frame walkaround model and trimmed (once), then timed per view, and the whole
+// model's parts:
+//   tools/run bench --benchmark_filter='Floor|SteeringWheel|VehicleParts'
+// Views: 0 PassengerMid, 1 PassengerRear, 2 DriverSteering, 3 PassengerSteering.
+#include <benchmark/benchmark.h>
+
+#include "perception/floor.h"
+#include "perception/steering_wheel.h"
+#include "perception/vehicle_parts.h"
+#include "tools/bench/golf_cart_scene.h"
+
+namespace {
+
+using namespace ingress;
+
+struct TrimmedViews {
+  TrimmedViews() {
+    bench::GolfCartViews& g = bench::SharedGolfCartViews();
+    const perception::VehicleRectangle& r = g.found->vehicle.rectangle;
+    extent = {r.length, r.width};
+    model = perception::VehicleFramePoints(*g.found);
+    for (const auto& view : g.views) {
+      views.push_back(perception::RegisterView(*g.target, view, g.config).trimmed);
+    }
+  }
+  perception::VehicleExtent extent;
+  pcl::PointCloud<pcl::PointXYZ> model;
+  std::vector<pcl::PointCloud<pcl::PointXYZ>> views;
+};
+
+TrimmedViews& Trimmed() {
+  static TrimmedViews views;
+  return views;
+}
+
+void BM_Floor(benchmark::State& state) {
+  TrimmedViews& t = Trimmed();
+  const auto& view = t.views[static_cast<std::size_t>(state.range(0))];
+  const perception::Config config;
+  perception::FloorEstimate floor;
+  for (auto _ : state) {
+    floor = perception::FindFloor(view, t.extent, config.floor, config.seed);
+    benchmark::DoNotOptimize(&floor);
+  }
+  state.counters["found"] = floor.status == perception::PartStatus::kFound;
+  state.counters["height_mm"] = 1000 * floor.height;
+  state.counters["impingements"] = static_cast<double>(floor.impingements.size());
+  state.counters["points"] = static_cast<double>(view.size());
+}
+BENCHMARK(BM_Floor)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+void BM_SteeringWheel(benchmark::State& state) {
+  TrimmedViews& t = Trimmed();
+  const auto& view = t.views[static_cast<std::size_t>(state.range(0))];
+  const perception::Config config;
+  perception::SteeringWheelEstimate wheel;
+  for (auto _ : state) {
+    wheel = perception::FindSteeringWheel(view, t.extent, config.wheel, config.seed);
+    benchmark::DoNotOptimize(&wheel);
+  }
+  state.counters["found"] = wheel.status == perception::PartStatus::kFound;
+  state.counters["search_ms"] = wheel.timing.search_ms;
+  state.counters["fit_ms"] = wheel.timing.fit_ms;
+}
+BENCHMARK(BM_SteeringWheel)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+void BM_VehiclePartsOfTheModel(benchmark::State& state) {
+  TrimmedViews& t = Trimmed();
+  const perception::Config config;
+  perception::VehicleParts parts;
+  for (auto _ : state) {
+    parts = perception::FindVehicleParts(t.model, t.extent, config);
+    benchmark::DoNotOptimize(&parts);
+  }
+  state.counters["points"] = static_cast<double>(t.model.size());
+}
+BENCHMARK(BM_VehiclePartsOfTheModel)->Unit(benchmark::kMillisecond);
+
+}  // namespace
