@@ -256,5 +256,19 @@ TEST(PlanarIcp, RecoversASmallPlanarOffsetAndLeavesHeightAlone) {
   EXPECT_LT(fit.rms, 0.016);
 }
 
+TEST(HeightOffsetTest, IsTheMedianDifferenceOverCellsThatAgree) {
+  Heightmap model({0, 0}, 0.01, 40, 40), view({0, 0}, 0.01, 40, 40);
+  for (int row = 0; row < 40; ++row) {
+    for (int col = 0; col < 40; ++col) {
+      model.at(col, row) = 0.5f + 0.01f * static_cast<float>(col);
+      // The view 3 cm low everywhere, and a few cells far off (something the model lacks).
+      view.at(col, row) = model.at(col, row) - 0.03f + (col == 7 ? 0.4f : 0.0f);
+    }
+  }
+  EXPECT_NEAR(HeightOffset(model, view, 0.1, 500), 0.03, 1e-6);
+  // Too few agreeing cells: no correction.
+  EXPECT_EQ(HeightOffset(model, view, 0.1, 2000), 0.0);
+}
+
 }  // namespace
 }  // namespace ingress::perception
