@@ -33,6 +33,7 @@ constexpr double kFitMaxShift = 0.1;         // m
 constexpr double kFitRadiusSlack = 0.2;      // share of the radius bounds
 constexpr double kFitTiltSlack = 10 * kDeg;  // beyond the tilt bounds
 constexpr std::size_t kMaxFitPoints = 800;
+constexpr double kMinSemiAxis = 1e-3;  // m
 // A slice cell with points only just above the slice: higher than any rim sample, so a pair with
 // it is neither for nor against the wheel.
 constexpr float kAboveSlice = std::numeric_limits<float>::infinity();
@@ -66,9 +67,14 @@ struct SearchBox {
   }
 };
 
+// The ellipse's semi-axis along x, kept off zero for a wheel standing upright (tilt 90 deg).
+double SemiAxisX(const WheelHypothesis& h) {
+  return std::max(h.radius * std::cos(h.tilt), kMinSemiAxis);
+}
+
 // The distance of (px, py) from the footprint ellipse, to first order (Sampson).
 double EllipseDistance(const WheelHypothesis& h, double px, double py) {
-  const double a = h.radius * std::cos(h.tilt), b = h.radius;
+  const double a = SemiAxisX(h), b = h.radius;
   const double dx = px - h.x, dy = py - h.y;
   const double f = dx * dx / (a * a) + dy * dy / (b * b) - 1;
   const double g = 2 * std::hypot(dx / (a * a), dy / (b * b));
@@ -184,7 +190,7 @@ float WheelScorer::HeightAt(double x, double y) const {
 }
 
 double WheelScorer::Score(const WheelHypothesis& h) const {
-  const double a = h.radius * std::cos(h.tilt), b = h.radius;
+  const double a = SemiAxisX(h), b = h.radius;
   const double offset = config_.contrast_offset;
   const float contrast = static_cast<float>(config_.height_contrast);
   int for_wheel = 0, against = 0;
@@ -275,6 +281,10 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
       if (Heightmap::HasData(h) && h != kAboveSlice)
         occupied.push_back(out.slice.CellCenter(col, row));
     }
+  }
+  if (occupied.empty()) {
+    out.reason = "no cell of the wheel-height slice holds data";
+    return out;
   }
   auto prior = [&](std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
