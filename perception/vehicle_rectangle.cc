@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/parallel.h"
+#include "perception/particle_filter.h"
 
 namespace ingress::perception {
 namespace {
@@ -230,55 +231,23 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
   const Prior prior(scorer.OccupiedExtent(), config);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-
-  const int n = config.particles;
-  std::vector<VehicleRectangle> particles(n), next(n);
-  std::vector<double> scores(n), weights(n);
-  for (VehicleRectangle& p : particles) p = prior.Draw(rng);
+  auto perturb = [&](VehicleRectangle& p, double diffusion, std::mt19937_64& g) {
+    p.x += kPositionSigma * diffusion * normal(g);
+    p.y += kPositionSigma * diffusion * normal(g);
+    p.theta = NormalizeAngle(p.theta + kAngleSigma * diffusion * normal(g));
+    p.length += kSizeSigma * diffusion * normal(g);
+    p.width += kSizeSigma * diffusion * normal(g);
+  };
+  // Paper III-A: out-of-bounds hypotheses are resampled from the prior.
+  const auto filtered = RunParticleFilter<VehicleRectangle>(
+      config.particles, config.iterations, kFinalDiffusion, rng,
+      [&](std::mt19937_64& g) { return prior.Draw(g); },
+      [&](const VehicleRectangle& r) { return prior.Allows(r); },
+      [&](const VehicleRectangle& r) { return scorer.Score(r); }, perturb);
   VehicleSearch search;
-  search.particle_filter_score = -std::numeric_limits<double>::infinity();
-  for (int iteration = 0; iteration < config.iterations; ++iteration) {
-    double best = -std::numeric_limits<double>::infinity(), sum = 0, sum_sq = 0;
-    int best_index = 0;
-    for (int i = 0; i < n; ++i) {
-      scores[i] = scorer.Score(particles[i]);
-      sum += scores[i], sum_sq += scores[i] * scores[i];
-      if (scores[i] > best) best = scores[i], best_index = i;
-    }
-    search.scores_evaluated += n;
-    if (best > search.particle_filter_score) {
-      search.particle_filter_score = best;
-      search.particle_filter = particles[best_index];
-    }
-    // Weights exp((P - P_max) / sigma(P)): the spread of the scores sets the temperature.
-    const double mean = sum / n;
-    const double spread = std::sqrt(std::max(sum_sq / n - mean * mean, 0.0));
-    const double temperature = std::max(spread, 1e-9);
-    double total = 0;
-    for (int i = 0; i < n; ++i) total += weights[i] = std::exp((scores[i] - best) / temperature);
-    // Systematic resampling; the best hypothesis so far survives unperturbed in slot 0.
-    std::uniform_real_distribution<double> start(0.0, total / n);
-    double target = start(rng), cumulative = weights[0];
-    int source = 0;
-    for (int i = 0; i < n; ++i) {
-      while (cumulative < target && source + 1 < n) cumulative += weights[++source];
-      next[i] = particles[source];
-      target += total / n;
-    }
-    const double diffusion =
-        1.0 - (1.0 - kFinalDiffusion) * iteration / std::max(1, config.iterations - 1);
-    next[0] = search.particle_filter;
-    for (int i = 1; i < n; ++i) {
-      VehicleRectangle& p = next[i];
-      p.x += kPositionSigma * diffusion * normal(rng);
-      p.y += kPositionSigma * diffusion * normal(rng);
-      p.theta = NormalizeAngle(p.theta + kAngleSigma * diffusion * normal(rng));
-      p.length += kSizeSigma * diffusion * normal(rng);
-      p.width += kSizeSigma * diffusion * normal(rng);
-      if (!prior.Allows(p)) p = prior.Draw(rng);  // paper III-A: resampled from the prior
-    }
-    particles.swap(next);
-  }
+  search.particle_filter = filtered.best;
+  search.particle_filter_score = filtered.score;
+  search.scores_evaluated = filtered.scores_evaluated;
 
   // Local refinement: a pattern search on the exact score, halving its steps each round.
   VehicleRectangle best = search.particle_filter;
