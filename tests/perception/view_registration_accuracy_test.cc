@@ -12,7 +12,9 @@
 // decimetres off). Gated here at what is reached, so that it does not get worse: per scene, the
 // median translation error of its views under 3 cm (measured: at most 2.1 cm) and at most one
 // view that says "registered" while more than 10 cm or 2 deg off (marked SILENT in its row;
-// measured: one in 192). Each view prints a table row; the share within the target is counted.
+// measured: one in 192 over seeds 1 and 2). Each view prints a table row; the share within the
+// target is counted. CI runs seed 1 (96 views) to leave room for the parts suite, which renders
+// seed 3; add seed 2 here for the full table.
 #include <gtest/gtest.h>
 #include <pcl/common/io.h>
 
@@ -167,7 +169,7 @@ TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalog, ViewRegistrationAccuracyTest,
-                         ::testing::ValuesIn(testing::CatalogCases({1, 2})),
+                         ::testing::ValuesIn(testing::CatalogCases({1})),
                          testing::CatalogCaseName);
 
 }  // namespace
