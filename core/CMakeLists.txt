@@ -5,5 +5,7 @@ ingress_add_layer(core SOURCES atomic_file.cc parallel.cc PRIVATE_DEPENDS Thread
 
 set_property(TARGET ingress_core PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/format.h
   ${CMAKE_CURRENT_SOURCE_DIR}/parallel.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/result.h)
+  ${CMAKE_CURRENT_SOURCE_DIR}/result.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/stopwatch.h)

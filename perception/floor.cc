@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 
+#include "core/format.h"
 #include "perception/particle_filter.h"
 #include "perception/summed_area_table.h"
 
@@ -20,12 +20,6 @@ namespace {
 // tenth of that by the last iteration.
 constexpr double kDiffusion = 0.1, kFinalDiffusion = 0.1;
 constexpr int kMaxRefinePasses = 20;
-
-std::string Format(const char* format, double a, double b = 0, double c = 0) {
-  char text[256];
-  std::snprintf(text, sizeof text, format, a, b, c);
-  return text;
-}
 
 // Cell windows over the grid, counted in O(1) by summed-area tables.
 class FloorCells {

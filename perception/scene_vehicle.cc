@@ -2,21 +2,13 @@
 
 #include <pcl/common/transforms.h>
 
-#include <chrono>
+#include "core/stopwatch.h"
 
 namespace ingress::perception {
-namespace {
-
-double MillisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 Result<SceneVehicle> FindSceneVehicle(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                       const Config& config) {
-  auto start = std::chrono::steady_clock::now();
+  auto start = Clock::now();
   auto ground = RectifyScene(cloud, config.ground);
   if (!ground.ok()) return ground.error();
   const double ground_ms = MillisecondsSince(start);
@@ -24,11 +16,11 @@ Result<SceneVehicle> FindSceneVehicle(const pcl::PointCloud<pcl::PointXYZ>& clou
     return Error{"ground", "no point lies above the ground plane (ground.removal_height = " +
                                std::to_string(config.ground.removal_height) + " m)"};
   }
-  start = std::chrono::steady_clock::now();
+  start = Clock::now();
   auto built = BuildHeightmap(ground.value().above_ground, config.heightmap);
   if (!built.ok()) return built.error();
   const double heightmap_ms = MillisecondsSince(start);
-  start = std::chrono::steady_clock::now();
+  start = Clock::now();
   auto vehicle = FindVehicleRectangle(built.value().heightmap, config.vehicle, config.seed);
   if (!vehicle.ok()) return vehicle.error();
   const double vehicle_ms = MillisecondsSince(start);

@@ -3,13 +3,13 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
 
+#include "core/format.h"
+#include "core/stopwatch.h"
 #include "perception/particle_filter.h"
 #include "perception/torus_fit.h"
 
@@ -17,10 +17,6 @@ namespace ingress::perception {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-using Clock = std::chrono::steady_clock;
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 // Particle-filter diffusion at the first iteration (ours): 5 cm, 1 cm of radius, 5 deg of tilt,
 // shrinking to a tenth by the last.
 constexpr double kPositionSigma = 0.05, kRadiusSigma = 0.01, kTiltSigma = 5 * kDeg;
@@ -37,12 +33,6 @@ constexpr double kMinSemiAxis = 1e-3;  // m
 // A slice cell with points only just above the slice: higher than any rim sample, so a pair with
 // it is neither for nor against the wheel.
 constexpr float kAboveSlice = std::numeric_limits<float>::infinity();
-
-std::string Format(const char* format, double a, double b = 0, double c = 0) {
-  char text[256];
-  std::snprintf(text, sizeof text, format, a, b, c);
-  return text;
-}
 
 struct Range {
   double lo = 0, hi = 0;

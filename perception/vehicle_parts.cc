@@ -3,17 +3,13 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <utility>
 
+#include "core/stopwatch.h"
+
 namespace ingress::perception {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Votes for "the search frame's +x is the front" (see the header).
 constexpr int kWheelLeanVotes = 2, kFloorVotes = 1, kWheelPositionVotes = 1;

@@ -7,10 +7,11 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "core/format.h"
+#include "core/stopwatch.h"
 #include "perception/vehicle_rectangle.h"
 
 namespace ingress::perception {
@@ -21,16 +22,6 @@ namespace {
 constexpr int kMinHeightCells = 500;
 
 using Clock = std::chrono::steady_clock;
-
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-std::string Format(const char* format, double a, double b = 0, double c = 0) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof buffer, format, a, b, c);
-  return buffer;
-}
 
 // The pyramid must hold the root blocks and, above them, the windows a rotation range widens them
 // to (a group of 16 rotations whose farthest cell moves one cell per step widens by 18 cells).
