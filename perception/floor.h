@@ -50,7 +50,6 @@ struct PartRectangle {
   double Width() const { return y_max - y_min; }
   double CentreX() const { return (x_min + x_max) / 2; }
   double CentreY() const { return (y_min + y_max) / 2; }
-  double Area() const { return Length() * Width(); }
 };
 
 // What lies just beyond an edge of the floor rectangle: something that is not floor, nothing
