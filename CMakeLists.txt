@@ -23,10 +23,10 @@ add_subdirectory(core)
 add_subdirectory(perception)
 
 if(INGRESS_BUILD_HARNESS)
-  # scenarios/ joins here, after sensors_sim, when it lands.
   add_subdirectory(models)
   add_subdirectory(sim)
   add_subdirectory(sensors_sim)
+  add_subdirectory(scenarios)
   add_subdirectory(tools)
   enable_testing()
   add_subdirectory(tests)

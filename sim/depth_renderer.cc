@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 namespace ingress::sim {
 
@@ -39,6 +40,10 @@ Result<std::unique_ptr<DepthRenderer>> DepthRenderer::Create(const SimWorld& wor
   }
   if (Status current = context.MakeCurrent(); !current.ok()) return current.error();
   auto state = std::make_unique<State>();
+  // mjr_makeContext loads the GL function pointers into MuJoCo's globals: one thread at a time
+  // (each thread then renders into its own context).
+  static std::mutex make_context_mutex;
+  const std::lock_guard<std::mutex> lock(make_context_mutex);
   mjv_defaultScene(&state->scene);
   mjv_defaultCamera(&state->camera);
   mjv_defaultOption(&state->option);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 namespace ingress::sim {
@@ -93,7 +94,14 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene
     if (!out) return Error{path.string(), "cannot write the temporary world file"};
   }
   char error[1024] = "";
-  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  // MuJoCo 2.2 documents no thread safety for its XML parser and compiler, and a batch builds
+  // worlds on several threads: one at a time.
+  static std::mutex compile_mutex;
+  mjModel* model = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(compile_mutex);
+    model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  }
   std::error_code ec;
   std::filesystem::remove(path, ec);
   if (model == nullptr) return Error{"MuJoCo", std::string("cannot compile the world: ") + error};

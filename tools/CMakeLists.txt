@@ -2,13 +2,13 @@ find_package(CLI11 2.1 REQUIRED)
 
 # The commands as a library, so the executable and the benchmarks stay thin.
 add_library(ingress_cli STATIC
-  catalog_config.cc
   command_capture.cc
   command_cloud.cc
   command_config.cc
   command_heightmap.cc
   command_model.cc
   command_perceive.cc
+  command_run.cc
   parts_output.cc
   perceive_view.cc
   command_vehicles.cc
@@ -17,6 +17,7 @@ add_library(ingress_cli STATIC
   vehicle_figure.cc)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models ingress::sensors_sim
+                                         ingress::scenarios
                                          CLI11::CLI11 nlohmann_json::nlohmann_json)
 ingress_set_compile_options(ingress_cli)
 

@@ -20,13 +20,14 @@
 #include "perception/heightmap.h"
 #include "perception/heightmap_png.h"
 #include "perception/png_image.h"
+#include "scenarios/catalog_config.h"
+#include "scenarios/labelled_cloud.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 #include "sim/clutter.h"
 #include "sim/depth_renderer.h"
-#include "tools/catalog_config.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -49,20 +50,6 @@ struct CaptureArgs {
   bool walkaround = false;
   int walkaround_frames = sensors_sim::WalkaroundConfig{}.frames;
 };
-
-template <typename PointT>
-pcl::PointCloud<pcl::PointXYZL> Labelled(const pcl::PointCloud<PointT>& cloud,
-                                         const std::vector<models::PartLabel>& labels) {
-  pcl::PointCloud<pcl::PointXYZL> out(cloud.width, cloud.height);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    out[i].label = static_cast<std::uint32_t>(labels[i]);
-  }
-  out.sensor_origin_ = cloud.sensor_origin_;
-  out.sensor_orientation_ = cloud.sensor_orientation_;
-  out.is_dense = cloud.is_dense;
-  return out;
-}
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& pose) {
   const Eigen::Quaterniond q(pose.rotation());
@@ -140,8 +127,8 @@ int Run(const CaptureArgs& args) {
       return kExitUsage;
     }
   }
-  auto jittered =
-      ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive, args.jitter, args.seed);
+  auto jittered = scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive,
+                                                args.jitter, args.seed);
   if (!jittered.ok()) return Fail(jittered.error());
 
   sim::SceneDescription scene;
@@ -202,8 +189,9 @@ int Run(const CaptureArgs& args) {
       writes.push_back(perception::WritePcd(base.string() + ".pcd", frame.value().cloud));
       writes.push_back(
           perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
-      writes.push_back(perception::WritePcd(base.string() + "_labels.pcd",
-                                            Labelled(frame.value().cloud, frame.value().labels)));
+      writes.push_back(perception::WritePcd(
+          base.string() + "_labels.pcd",
+          scenarios::LabelledCloud(frame.value().cloud, frame.value().labels)));
       if (args.figures) {
         writes.push_back(WriteDepthFigure(
             frame.value().cloud, (out / "figures" / (name + "_xtion_depth.png")).string()));
@@ -216,8 +204,8 @@ int Run(const CaptureArgs& args) {
       const fs::path base = out / "clouds" / (name + "_hokuyo");
       writes.push_back(perception::WritePcd(base.string() + ".pcd", sweep.cloud));
       writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", sweep.ideal_cloud));
-      writes.push_back(
-          perception::WritePcd(base.string() + "_labels.pcd", Labelled(sweep.cloud, sweep.labels)));
+      writes.push_back(perception::WritePcd(base.string() + "_labels.pcd",
+                                            scenarios::LabelledCloud(sweep.cloud, sweep.labels)));
       if (args.figures) {
         writes.push_back(WriteTopViewFigure(
             sweep.cloud, head, (out / "figures" / (name + "_hokuyo_sweep.png")).string()));

@@ -12,7 +12,7 @@
 #include "models/urdf.h"
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
-#include "tools/catalog_config.h"
+#include "scenarios/catalog_config.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -33,7 +33,7 @@ struct ModelArgs {
 
 int Run(const ModelArgs& args) {
   auto jittered =
-      ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive, args.jitter, args.seed);
+      scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive, args.jitter, args.seed);
   if (!jittered.ok()) {
     PrintError(jittered.error().Message());
     return kExitFailure;

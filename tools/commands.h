@@ -17,6 +17,7 @@ void AddVehiclesCommand(CLI::App& app, int& exit_code);   // vehicles [--bounds]
 void AddModelCommand(CLI::App& app, int& exit_code);      // model NAME --out DIR
 void AddCaptureCommand(CLI::App& app, int& exit_code);    // capture NAME --out DIR
 void AddPerceiveCommand(CLI::App& app, int& exit_code);   // perceive CLOUD [--out --figures]
+void AddRunCommands(CLI::App& app, int& exit_code);       // run | report | gate | tune
 
 }  // namespace ingress::tools
 

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "tools/catalog_config.h"
+#include "scenarios/catalog_config.h"
 #include "tools/exit_codes.h"
 
 namespace ingress::tools {
@@ -19,14 +19,28 @@ void AddConfigOptions(CLI::App& command, ConfigOptions& options) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
-bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code) {
-  Result<perception::Config> defaults = CatalogDefaultConfig();
+bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code,
+                   const std::vector<std::string>& base_assignments,
+                   const std::string& base_source) {
+  Result<perception::Config> defaults = scenarios::CatalogDefaultConfig();
   if (!defaults.ok()) {
     PrintError(defaults.error().Message());
     exit_code = kExitFailure;
     return false;
   }
   config = defaults.value();
+  for (const std::string& assignment : base_assignments) {
+    if (Status status = perception::ApplyConfigAssignment(assignment, config); !status.ok()) {
+      PrintError(base_source + ": perception: " + status.error().Message());
+      exit_code = kExitFailure;
+      return false;
+    }
+  }
+  if (Status status = perception::ValidateConfig(config); !status.ok()) {
+    PrintError(base_source + ": perception: " + status.error().what);
+    exit_code = kExitFailure;
+    return false;
+  }
   if (!options.file.empty()) {
     Result<perception::Config> loaded = perception::LoadConfigFile(options.file, config);
     if (!loaded.ok()) {

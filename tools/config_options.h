@@ -21,9 +21,12 @@ struct ConfigOptions {
 void AddConfigOptions(CLI::App& command, ConfigOptions& options);
 
 // The effective configuration: the defaults (with the catalog's bounds, CatalogDefaultConfig),
-// then the file, then each --set. On error prints the
-// message to stderr and sets `exit_code` (1 for a bad file, 2 for a bad --set).
-bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code);
+// then `base_assignments` (KEY=VALUE, e.g. a scenario's perception: overrides, named by
+// `base_source` in errors), then the file, then each --set. On error prints the message to
+// stderr and sets `exit_code` (1 for a bad file or base assignment, 2 for a bad --set).
+bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code,
+                   const std::vector<std::string>& base_assignments = {},
+                   const std::string& base_source = "");
 
 // Prints "ingress: error: MESSAGE" to stderr.
 void PrintError(const std::string& message);

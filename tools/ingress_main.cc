@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ingress " INGRESS_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 ok, 1 the command failed (bad input file, failed write), 2 usage error.\n"
+      "Exit codes: 0 ok, 1 the command failed (bad input file, failed write, a gate missed), 2\n"
+      "usage error, 130 a run stopped by Ctrl-C (run it again to finish).\n"
       "Run 'ingress COMMAND --help' for the options of a command.");
 
   int exit_code = kExitFailure;  // a command that runs sets it
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   AddModelCommand(app, exit_code);
   AddCaptureCommand(app, exit_code);
   AddPerceiveCommand(app, exit_code);
+  AddRunCommands(app, exit_code);
 
   try {
     app.parse(argc, argv);

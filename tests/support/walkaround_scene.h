@@ -23,7 +23,7 @@
 #include "sim/clutter.h"
 #include "tests/support/catalog.h"
 #include "tests/support/rendered_scene.h"
-#include "tools/catalog_config.h"
+#include "scenarios/catalog_config.h"
 
 namespace ingress::testing {
 
@@ -78,7 +78,7 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
                                      out.truth, out.scene.placement, walk, c.seed);
   ASSERT_TRUE(model.ok()) << model.error().Message();
   out.model = std::move(model).value();
-  auto config = tools::CatalogDefaultConfig();
+  auto config = scenarios::CatalogDefaultConfig();
   ASSERT_TRUE(config.ok()) << config.error().Message();
   out.config = config.value();
   out.config.seed = c.seed;

@@ -1,8 +1,8 @@
 // The configuration the tools start from: perception's defaults (the paper's values) with the
 // dimension bounds learned from the vehicle catalog (paper III-A), which perception itself cannot
 // know because it never includes models/.
-#ifndef INGRESS_TOOLS_CATALOG_CONFIG_H_
-#define INGRESS_TOOLS_CATALOG_CONFIG_H_
+#ifndef INGRESS_SCENARIOS_CATALOG_CONFIG_H_
+#define INGRESS_SCENARIOS_CATALOG_CONFIG_H_
 
 #include <cstdint>
 #include <string>
@@ -11,7 +11,7 @@
 #include "models/catalog.h"
 #include "perception/config.h"
 
-namespace ingress::tools {
+namespace ingress::scenarios {
 
 // Sets the vehicle rectangle bounds (length, width, length/width) and the steering-wheel radius
 // bounds from `bounds`. The floor-height slice keeps the paper's [0.15, 0.40] m, which contains
@@ -29,6 +29,6 @@ Result<models::VehicleSpec> ResolveVehicleSpec(const std::string& name_or_file,
 // perception::Config{} with the bounds of the default catalog applied.
 Result<perception::Config> CatalogDefaultConfig();
 
-}  // namespace ingress::tools
+}  // namespace ingress::scenarios
 
-#endif  // INGRESS_TOOLS_CATALOG_CONFIG_H_
+#endif  // INGRESS_SCENARIOS_CATALOG_CONFIG_H_

@@ -1,8 +1,8 @@
-#include "tools/catalog_config.h"
+#include "scenarios/catalog_config.h"
 
 #include "models/spec_jitter.h"
 
-namespace ingress::tools {
+namespace ingress::scenarios {
 
 void ApplyCatalogBounds(const models::DimensionBounds& bounds, perception::Config& config) {
   config.vehicle.length_min = bounds.length.min;
@@ -42,4 +42,4 @@ Result<perception::Config> CatalogDefaultConfig() {
   return config;
 }
 
-}  // namespace ingress::tools
+}  // namespace ingress::scenarios

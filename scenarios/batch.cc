@@ -1,0 +1,113 @@
+#include "scenarios/batch.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/parallel.h"
+#include "models/catalog.h"
+#include "scenarios/results_file.h"
+#include "scenarios/scene_plan.h"
+#include "scenarios/scene_run.h"
+
+namespace ingress::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+Result<std::vector<std::string>> CatalogNames(const std::string& directory) {
+  auto catalog = models::LoadCatalog(directory);
+  if (!catalog.ok()) return catalog.error();
+  std::vector<std::string> names;
+  for (const models::CatalogEntry& entry : catalog.value()) names.push_back(entry.spec.name);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string BatchJson(const Scenario& scenario, const BatchOptions& options) {
+  const nlohmann::json doc = {{"format", "ingress.batch"}, {"version", 1},
+                              {"scenario", scenario.name}, {"source", scenario.source},
+                              {"seed", scenario.seed},     {"count", scenario.count},
+                              {"shard", options.shard},    {"shards", options.shards}};
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace
+
+std::string SceneFolder(const std::string& batch, const std::string& scene_id) {
+  return (fs::path(batch) / "scenes" / scene_id).string();
+}
+
+Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config& config,
+                              const BatchOptions& options) {
+  if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
+    return Error{"--shard", "shard " + std::to_string(options.shard + 1) + " of " +
+                                std::to_string(options.shards) + " does not exist"};
+  }
+  auto names = CatalogNames(options.catalog_directory);
+  if (!names.ok()) return names.error();
+  std::error_code ec;
+  fs::create_directories(fs::path(options.out) / "scenes", ec);
+  if (ec) return Error{options.out, "cannot create the batch folder: " + ec.message()};
+  if (Status s = WriteTextFileAtomically((fs::path(options.out) / "batch.json").string(),
+                                         BatchJson(scenario, options));
+      !s.ok()) {
+    return s.error();
+  }
+
+  BatchSummary summary;
+  const std::vector<int> indices = ShardIndices(scenario.count, options.shard, options.shards);
+  summary.scenes = static_cast<int>(indices.size());
+  std::vector<int> todo;
+  for (const int index : indices) {
+    const std::string results = SceneFolder(options.out, SceneId(index)) + "/results.json";
+    if (ReadSceneResults(results).ok()) {
+      ++summary.skipped;
+    } else {
+      todo.push_back(index);
+    }
+  }
+
+  std::mutex mutex;  // guards summary and progress
+  std::atomic<std::size_t> next{0};
+  int done = 0;
+  const int to_run = static_cast<int>(todo.size());
+  if (options.progress) options.progress(done, to_run);
+  auto worker = [&] {
+    for (std::size_t k = next++; k < todo.size(); k = next++) {
+      if (options.stop != nullptr && options.stop->load()) return;
+      const ScenePlan plan = PlanScene(scenario, todo[k], names.value());
+      const std::string folder = SceneFolder(options.out, plan.id);
+      SceneRunOptions run{options.catalog_directory, options.figures, options.stop};
+      Result<SceneOutcome> outcome = RunScene(plan, config, folder, run);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (outcome.ok() && outcome.value().interrupted) return;
+      if (!outcome.ok()) {
+        // The failure is the scene's result: a resumed batch does not retry what would fail the
+        // same way again, and the report counts it.
+        ++summary.failed;
+        summary.failures.push_back(plan.id + ": " + outcome.error().Message());
+        SceneNotes notes;
+        notes.notes.push_back({"scene", "failed: " + outcome.error().Message()});
+        (void)WriteSceneResults(folder + "/results.json", plan, {}, notes);
+      }
+      ++summary.ran;
+      ++done;
+      if (options.progress) options.progress(done, to_run);
+    }
+  };
+  const int workers =
+      std::max(1, std::min(options.workers > 0 ? options.workers : DefaultWorkerCount(),
+                           static_cast<int>(todo.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  summary.interrupted = summary.skipped + summary.ran < summary.scenes;
+  return summary;
+}
+
+}  // namespace ingress::scenarios

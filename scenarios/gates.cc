@@ -1,0 +1,151 @@
+#include "scenarios/gates.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ingress::scenarios {
+namespace {
+
+const std::set<std::string> kSensors = {"walkaround", "xtion", "hokuyo", "views", "any"};
+
+bool KnownMetric(const std::string& name) {
+  const auto& names = MetricNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::optional<double> ParseNumber(const std::string& text) {
+  std::istringstream in(text);
+  double v = NAN;
+  in >> v;
+  if (in.fail() || !in.eof() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string Trim(const std::string& s) {
+  const auto begin = s.find_first_not_of(" \t");
+  const auto end = s.find_last_not_of(" \t");
+  return begin == std::string::npos ? "" : s.substr(begin, end - begin + 1);
+}
+
+std::string FormatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
+  if (!node.IsMap()) return Error{where, "each gate must be a mapping (metric, statistic, max...)"};
+  Gate gate;
+  gate.where = where;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    if (key != "metric" && key != "statistic" && key != "sensor" && key != "when" && key != "max" &&
+        key != "min") {
+      return Error{where, "unknown key '" + key + "' (metric, statistic, sensor, when, max, min)"};
+    }
+    if (!entry.second.IsScalar()) return Error{where, key + " must be a single value"};
+  }
+  if (!node["metric"] || !KnownMetric(node["metric"].Scalar())) {
+    return Error{where, "metric: '" + (node["metric"] ? node["metric"].Scalar() : "") +
+                            "' is not a metric (see the columns of metrics.csv)"};
+  }
+  gate.metric = node["metric"].Scalar();
+  const std::string statistic = node["statistic"] ? node["statistic"].Scalar() : "";
+  const auto parsed = ParseStatistic(statistic);
+  if (!parsed)
+    return Error{where, "statistic: '" + statistic + "' is not median, p95, max, mean or rate"};
+  gate.statistic = *parsed;
+  if (node["sensor"]) {
+    gate.filter.sensor = node["sensor"].Scalar();
+    if (!kSensors.contains(gate.filter.sensor)) {
+      return Error{where, "sensor: '" + gate.filter.sensor +
+                              "' is not walkaround, xtion, hokuyo, views or any"};
+    }
+  }
+  if (node["when"]) {
+    const std::string when = node["when"].Scalar();
+    const auto op = when.find(">=");
+    const std::string metric = Trim(when.substr(0, op));
+    const auto value =
+        op == std::string::npos ? std::nullopt : ParseNumber(Trim(when.substr(op + 2)));
+    if (op == std::string::npos || !KnownMetric(metric) || !value) {
+      return Error{where, "when: '" + when + "' is not 'METRIC >= NUMBER'"};
+    }
+    gate.filter.when_metric = metric;
+    gate.filter.when_min = *value;
+  }
+  for (auto [key, field] : {std::pair{"max", &gate.max}, std::pair{"min", &gate.min}}) {
+    if (!node[key]) continue;
+    const auto value = ParseNumber(node[key].Scalar());
+    if (!value)
+      return Error{where, std::string(key) + ": '" + node[key].Scalar() + "' is not a number"};
+    *field = *value;
+  }
+  if (!gate.max && !gate.min) return Error{where, "a gate needs max or min"};
+  return gate;
+}
+
+}  // namespace
+
+std::string Gate::Describe() const {
+  std::string text = std::string(StatisticName(statistic)) + " " + metric + " (" + filter.sensor;
+  if (filter.when_metric)
+    text += ", " + *filter.when_metric + " >= " + FormatNumber(filter.when_min);
+  text += ")";
+  if (max) text += " <= " + FormatNumber(*max);
+  if (min) text += std::string(max ? " and" : "") + " >= " + FormatNumber(*min);
+  return text;
+}
+
+Result<std::vector<Gate>> ParseGatesYaml(const std::string& yaml, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    return Error{e.mark.is_null() ? source : source + ":" + std::to_string(e.mark.line + 1),
+                 "not valid YAML: " + e.msg};
+  }
+  if (!root.IsMap() || !root["gates"]) return Error{source, "no gates: list"};
+  const YAML::Node list = root["gates"];
+  if (!list.IsSequence() || list.size() == 0) {
+    return Error{source + ":" + std::to_string(list.Mark().line + 1),
+                 "gates: must be a non-empty list"};
+  }
+  std::vector<Gate> gates;
+  for (const auto& node : list) {
+    auto gate = ReadGate(node, source + ":" + std::to_string(node.Mark().line + 1));
+    if (!gate.ok()) return gate.error();
+    gates.push_back(std::move(gate).value());
+  }
+  return gates;
+}
+
+Result<std::vector<Gate>> LoadGates(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, "cannot open the gates file"};
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseGatesYaml(text.str(), path);
+}
+
+std::vector<GateOutcome> EvaluateGates(const std::vector<Gate>& gates,
+                                       const std::vector<MetricRow>& rows) {
+  std::vector<GateOutcome> outcomes;
+  for (const Gate& gate : gates) {
+    GateOutcome outcome{gate};
+    const std::vector<double> values = SelectValues(rows, gate.metric, gate.filter);
+    outcome.rows = values.size();
+    outcome.value = Compute(gate.statistic, values);
+    outcome.passed = std::isfinite(outcome.value) && (!gate.max || outcome.value <= *gate.max) &&
+                     (!gate.min || outcome.value >= *gate.min);
+    outcomes.push_back(outcome);
+  }
+  return outcomes;
+}
+
+}  // namespace ingress::scenarios

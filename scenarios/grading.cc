@@ -1,0 +1,252 @@
+#include "scenarios/grading.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <utility>
+
+#include "perception/vehicle_rectangle.h"
+
+namespace ingress::scenarios {
+namespace {
+
+constexpr double kDegreesPerRadian = 180 / std::numbers::pi;
+constexpr double kFloorCell = 0.02;  // m, the cells counted for the floor's visible share
+constexpr int kRimSectors = 36;      // 10 deg sectors of the rim
+// A floor rectangle that reaches no further than this past the true floor is conservative: a
+// foot placed inside it lands on floor (ours: about one heightmap cell and a half).
+constexpr double kConservativeTolerance = 0.02;  // m
+
+// Wraps an angle to (-pi, pi].
+double Wrap(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
+
+double Yaw(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x = pose.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+double Bool(bool b) { return b ? 1.0 : 0.0; }
+
+struct Box2 {
+  double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+  void Add(const Eigen::Vector3d& p) {
+    x_min = std::min(x_min, p.x()), x_max = std::max(x_max, p.x());
+    y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
+  }
+  double Area() const { return std::max(0.0, x_max - x_min) * std::max(0.0, y_max - y_min); }
+};
+
+double IntersectionOverUnion(const Box2& a, const Box2& b) {
+  Box2 both{std::max(a.x_min, b.x_min), std::min(a.x_max, b.x_max), std::max(a.y_min, b.y_min),
+            std::min(a.y_max, b.y_max)};
+  const double intersection = both.Area();
+  const double united = a.Area() + b.Area() - intersection;
+  return united > 0 ? intersection / united : 0;
+}
+
+void GradeFloor(const perception::FloorEstimate& floor,
+                const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
+                MetricRow& row) {
+  const bool found = floor.status == perception::PartStatus::kFound;
+  row.Set("floor_found", Bool(found));
+  if (!found) return;
+  const perception::PartRectangle& r = floor.rectangle;
+  Box2 estimate;
+  for (const double x : {r.x_min, r.x_max}) {
+    for (const double y : {r.y_min, r.y_max}) {
+      estimate.Add(truth_from_estimate * Eigen::Vector3d(x, y, floor.height));
+    }
+  }
+  const Eigen::Vector3d centre =
+      truth_from_estimate * Eigen::Vector3d(r.CentreX(), r.CentreY(), floor.height);
+  const auto& f = truth.floor;
+  const Box2 true_floor{f.x_min, f.x_max, f.y_min, f.y_max};
+  const double beyond = std::max({f.x_min - estimate.x_min, estimate.x_max - f.x_max,
+                                  f.y_min - estimate.y_min, estimate.y_max - f.y_max, 0.0});
+  row.Set("floor_height_error_m", std::abs(centre.z() - f.height));
+  row.Set("floor_beyond_m", beyond);
+  row.Set("floor_edge_error_m",
+          std::max({std::abs(f.x_min - estimate.x_min), std::abs(estimate.x_max - f.x_max),
+                    std::abs(f.y_min - estimate.y_min), std::abs(estimate.y_max - f.y_max)}));
+  row.Set("floor_iou", IntersectionOverUnion(estimate, true_floor));
+  row.Set("floor_conservative", Bool(beyond <= kConservativeTolerance));
+  row.Set("floor_complete", Bool(floor.complete));
+}
+
+void GradeWheel(const perception::SteeringWheelEstimate& wheel,
+                const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
+                MetricRow& row) {
+  const bool found = wheel.status == perception::PartStatus::kFound;
+  row.Set("wheel_found", Bool(found));
+  if (!found) return;
+  const auto& w = truth.steering_wheel;
+  row.Set("wheel_diameter_m", 2 * wheel.radius);
+  row.Set("wheel_diameter_error_m", std::abs(2 * (wheel.radius - w.radius)));
+  row.Set("wheel_centre_error_m", (truth_from_estimate * wheel.centre - w.centre).norm());
+  row.Set("wheel_tilt_error_deg", std::abs(wheel.tilt - w.tilt) * kDegreesPerRadian);
+  row.Set("wheel_tube_error_m", std::abs(wheel.tube_radius - w.tube_radius));
+}
+
+void GradePedals(const perception::PedalsEstimate& pedals,
+                 const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
+                 MetricRow& row) {
+  row.Set("pedals_true", static_cast<double>(truth.pedals.size()));
+  row.Set("pedals_found", static_cast<double>(pedals.pedals.size()));
+  if (pedals.pedals.empty() || truth.pedals.empty()) return;
+  // Each pedal found against the nearest true pedal, on the ground plane.
+  double sum = 0;
+  for (const perception::PartBox& box : pedals.pedals) {
+    const Eigen::Vector3d centre = truth_from_estimate * ((box.min + box.max) / 2);
+    double nearest = INFINITY;
+    for (const models::AxisBox& t : truth.pedals) {
+      nearest = std::min(nearest, ((t.min + t.max) / 2 - centre).head<2>().norm());
+    }
+    sum += nearest;
+  }
+  row.Set("pedal_centre_error_m", sum / static_cast<double>(pedals.pedals.size()));
+}
+
+}  // namespace
+
+const std::vector<std::string>& MetricNames() {
+  static const std::vector<std::string> kNames = {
+      // The vehicle rectangle (model rows).
+      "rect_centre_error_m", "rect_heading_error_deg", "rect_length_error_m", "rect_width_error_m",
+      // Registration (view rows).
+      "registered", "reg_translation_error_m", "reg_yaw_error_deg", "reg_peak_ratio",
+      // What the source holds of the floor and the rim (view rows; the model: 1).
+      "floor_visible", "rim_visible",
+      // The parts.
+      "floor_found", "floor_height_error_m", "floor_beyond_m", "floor_edge_error_m", "floor_iou",
+      "floor_conservative", "floor_complete", "wheel_found", "wheel_diameter_m",
+      "wheel_diameter_error_m", "wheel_centre_error_m", "wheel_tilt_error_deg",
+      "wheel_tube_error_m", "seat_found", "seat_height_error_m", "seat_front_error_m", "dash_found",
+      "dash_rear_error_m", "dash_top_error_m", "pedals_true", "pedals_found",
+      "pedal_centre_error_m", "front_correct", "driver_side_correct",
+      // Time per stage, ms.
+      "time_ground_ms", "time_heightmap_ms", "time_vehicle_ms", "time_registration_ms",
+      "time_floor_ms", "time_wheel_ms", "time_parts_rest_ms"};
+  return kNames;
+}
+
+double MetricRow::Get(const std::string& metric) const {
+  const auto& names = MetricNames();
+  const auto found = std::find(names.begin(), names.end(), metric);
+  return found == names.end() ? NAN : values[static_cast<std::size_t>(found - names.begin())];
+}
+
+void MetricRow::Set(const std::string& metric, double value) {
+  const auto& names = MetricNames();
+  const auto found = std::find(names.begin(), names.end(), metric);
+  assert(found != names.end() && "every metric set is in MetricNames");
+  values[static_cast<std::size_t>(found - names.begin())] = value;
+}
+
+Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
+                                 const perception::SceneVehicle& found,
+                                 const perception::VehicleParts& model_parts) {
+  Eigen::Isometry3d t = truth_from_input * found.ground.rectified_from_input.inverse() *
+                        perception::RectifiedFromVehicle(found.vehicle.rectangle);
+  if (model_parts.flipped) t = t * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
+  return t;
+}
+
+void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
+                    const perception::SceneVehicle& found, const models::VehicleTruth& truth,
+                    MetricRow& row) {
+  const Eigen::Isometry3d truth_from_vehicle =
+      truth_from_input * found.ground.rectified_from_input.inverse() *
+      perception::RectifiedFromVehicle(found.vehicle.rectangle);
+  const auto& f = truth.footprint;
+  const Eigen::Vector3d centre = truth_from_vehicle.translation();
+  row.Set("rect_centre_error_m", (centre.head<2>() - Eigen::Vector2d(f.x, f.y)).norm());
+  // Modulo 180 deg: the rectangle has no front.
+  const double heading = std::remainder(Yaw(truth_from_vehicle) - f.theta, std::numbers::pi);
+  row.Set("rect_heading_error_deg", std::abs(heading) * kDegreesPerRadian);
+  row.Set("rect_length_error_m", std::abs(found.vehicle.rectangle.length - f.length));
+  row.Set("rect_width_error_m", std::abs(found.vehicle.rectangle.width - f.width));
+}
+
+void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& truth_from_estimate,
+                const models::VehicleTruth& truth, MetricRow& row) {
+  GradeFloor(parts.floor, truth_from_estimate, truth, row);
+  GradeWheel(parts.wheel, truth_from_estimate, truth, row);
+  auto x_in_truth = [&](double x) { return (truth_from_estimate * Eigen::Vector3d(x, 0, 0)).x(); };
+  const bool seat = parts.seat.status == perception::PartStatus::kFound;
+  row.Set("seat_found", Bool(seat));
+  if (seat) {
+    row.Set("seat_height_error_m", std::abs(parts.seat.height - truth.seat.height));
+    row.Set("seat_front_error_m", std::abs(x_in_truth(parts.seat.front_x) - truth.seat.front_x));
+  }
+  const bool dash = parts.dashboard.status == perception::PartStatus::kFound;
+  row.Set("dash_found", Bool(dash));
+  if (dash) {
+    row.Set("dash_rear_error_m",
+            std::abs(x_in_truth(parts.dashboard.rear_x) - truth.dashboard.rear_x));
+    row.Set("dash_top_error_m", std::abs(parts.dashboard.top_z - truth.dashboard.top_z));
+  }
+  GradePedals(parts.pedals, truth_from_estimate, truth, row);
+  if (parts.front_resolved) {
+    row.Set("front_correct", Bool((truth_from_estimate.linear().col(0)).x() > 0));
+  }
+  if (parts.driver_side != perception::DriverSide::kUnknown) {
+    const bool left = parts.driver_side == perception::DriverSide::kLeft;
+    row.Set("driver_side_correct", Bool(left == (truth.drive == models::DriveSide::kLeft)));
+  }
+  row.Set("time_floor_ms", parts.timing.floor_ms);
+  row.Set("time_wheel_ms", parts.timing.wheel_ms);
+  row.Set("time_parts_rest_ms", parts.timing.rest_ms);
+}
+
+void GradeRegistration(const perception::ViewRegistration& registration,
+                       const Eigen::Isometry3d& truth_from_sensor_estimate,
+                       const Eigen::Isometry3d& truth_from_sensor, MetricRow& row) {
+  const bool registered = registration.status != perception::RegistrationStatus::kNotRegistered;
+  row.Set("registered", Bool(registered));
+  const auto& t = registration.timing;
+  row.Set("time_registration_ms",
+          t.heightmap_ms + t.search_ms + t.second_peak_ms + t.icp_ms + t.trim_ms);
+  if (!registered) return;
+  row.Set("reg_translation_error_m",
+          (truth_from_sensor_estimate.translation() - truth_from_sensor.translation())
+              .head<2>()
+              .norm());
+  row.Set(
+      "reg_yaw_error_deg",
+      std::abs(Wrap(Yaw(truth_from_sensor_estimate) - Yaw(truth_from_sensor))) * kDegreesPerRadian);
+  row.Set("reg_peak_ratio", registration.peak_ratio);
+}
+
+void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                     const std::vector<models::PartLabel>& labels,
+                     const Eigen::Isometry3d& truth_from_sensor, const models::VehicleTruth& truth,
+                     double range, MetricRow& row) {
+  const auto& f = truth.floor;
+  const auto& w = truth.steering_wheel;
+  // Rim sectors are measured in the wheel's plane from its highest point.
+  const Eigen::Vector3d u = (Eigen::Vector3d::UnitZ() - w.normal * w.normal.z()).normalized();
+  const Eigen::Vector3d v = w.normal.cross(u);
+  std::set<std::pair<int, int>> floor_cells;
+  std::set<int> sectors;
+  for (std::size_t i = 0; i < cloud.size() && i < labels.size(); ++i) {
+    const auto& p = cloud[i];
+    if (!std::isfinite(p.x) || p.getVector3fMap().norm() > range) continue;
+    const Eigen::Vector3d q = truth_from_sensor * p.getVector3fMap().cast<double>();
+    if (labels[i] == models::PartLabel::kFloor) {
+      floor_cells.insert({static_cast<int>(std::floor((q.x() - f.x_min) / kFloorCell)),
+                          static_cast<int>(std::floor((q.y() - f.y_min) / kFloorCell))});
+    } else if (labels[i] == models::PartLabel::kSteeringRim) {
+      const Eigen::Vector3d d = q - w.centre;
+      const double angle = std::atan2(d.dot(v), d.dot(u)) + std::numbers::pi;
+      sectors.insert(static_cast<int>(angle / (2 * std::numbers::pi) * kRimSectors) % kRimSectors);
+    }
+  }
+  const double cells = std::max(1.0, std::round((f.x_max - f.x_min) / kFloorCell) *
+                                         std::round((f.y_max - f.y_min) / kFloorCell));
+  row.Set("floor_visible", std::min(1.0, static_cast<double>(floor_cells.size()) / cells));
+  row.Set("rim_visible", static_cast<double>(sectors.size()) / kRimSectors);
+}
+
+}  // namespace ingress::scenarios

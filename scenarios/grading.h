@@ -1,0 +1,71 @@
+// Grading: perception's estimates against the truth the scene was built from (DESIGN.md, One
+// scene end to end: the only place where estimates meet truth). Every estimate is taken into the
+// truth's vehicle frame through the model's own rectification, rectangle and front/back decision,
+// so errors of the rectangle and the registration count in the parts' errors.
+//
+// The grade of one source (the walkaround model, or one sensor view) is a row of named metrics:
+// errors in metres and degrees as absolute values, 0/1 for found and correct, NaN where a metric
+// does not apply (no wheel found: no diameter error). metrics.csv is these rows; the report and
+// the gates read them by name.
+#ifndef INGRESS_SCENARIOS_GRADING_H_
+#define INGRESS_SCENARIOS_GRADING_H_
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "models/part_label.h"
+#include "models/vehicle_truth.h"
+#include "perception/scene_vehicle.h"
+#include "perception/vehicle_parts.h"
+#include "perception/view_registration.h"
+
+namespace ingress::scenarios {
+
+// Every metric a row can hold, in the order of metrics.csv's columns.
+const std::vector<std::string>& MetricNames();
+
+struct MetricRow {
+  std::string scene;    // "scene_0003"
+  std::string vehicle;  // catalog name
+  std::string source;   // "model" or the view's name
+  std::string sensor;   // "walkaround", "xtion" or "hokuyo"
+  std::vector<double> values = std::vector<double>(MetricNames().size(), NAN);
+
+  double Get(const std::string& metric) const;  // NaN for an unknown name
+  void Set(const std::string& metric, double value);
+};
+
+// The model's frame (the resolved vehicle frame its parts are in) seen from the truth's vehicle
+// frame. `truth_from_input` is the truth frame from the frame the model cloud was given in.
+Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
+                                 const perception::SceneVehicle& found,
+                                 const perception::VehicleParts& model_parts);
+
+// The vehicle rectangle against the footprint: centre, heading (modulo 180 deg: front and back
+// are the parts' business), length, width.
+void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
+                    const perception::SceneVehicle& found, const models::VehicleTruth& truth,
+                    MetricRow& row);
+
+// Every part, into the truth frame by `truth_from_estimate`.
+void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& truth_from_estimate,
+                const models::VehicleTruth& truth, MetricRow& row);
+
+// The registered sensor pose against the true one: ground-plane translation and yaw.
+// `truth_from_sensor_estimate` is the estimate taken into the truth frame.
+void GradeRegistration(const perception::ViewRegistration& registration,
+                       const Eigen::Isometry3d& truth_from_sensor_estimate,
+                       const Eigen::Isometry3d& truth_from_sensor, MetricRow& row);
+
+// How much of the floor and the rim a view holds, from its labelled points (sensor frame, within
+// `range` of the sensor): the share of the floor's 2 cm cells with a floor point, and the share
+// of the rim's 10 deg sectors with a rim point. A detector is judged where the part was visible.
+void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                     const std::vector<models::PartLabel>& labels,
+                     const Eigen::Isometry3d& truth_from_sensor, const models::VehicleTruth& truth,
+                     double range, MetricRow& row);
+
+}  // namespace ingress::scenarios
+
+#endif  // INGRESS_SCENARIOS_GRADING_H_

@@ -1,0 +1,460 @@
+#include "scenarios/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "models/spec_jitter.h"
+
+namespace ingress::scenarios {
+namespace {
+
+constexpr double kRadiansPerDegree = std::numbers::pi / 180;
+constexpr int kMaxScenes = 1'000'000;
+constexpr int kMaxWalkaroundFrames = 2000;
+constexpr int kMinWalkaroundFrames = 10;  // fewer leave the model too sparse to register to
+constexpr int kMaxClutter = 100;
+constexpr int kMaxRandomViews = 64;
+constexpr int kMaxBumps = 2000;
+
+constexpr std::pair<std::string_view, sim::ClutterKind> kClutterNames[] = {
+    {"box", sim::ClutterKind::kBox},
+    {"barrel", sim::ClutterKind::kBarrel},
+    {"wall", sim::ClutterKind::kWall},
+    {"person", sim::ClutterKind::kPerson},
+    {"vehicle_block", sim::ClutterKind::kVehicleBlock}};
+
+// Reads one scenario document; every error names the source, the line and the key.
+class Reader {
+ public:
+  Reader(std::string source, std::string folder)
+      : source_(std::move(source)), folder_(std::move(folder)) {}
+
+  std::string Where(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    return mark.is_null() ? source_ : source_ + ":" + std::to_string(mark.line + 1);
+  }
+
+  Error At(const YAML::Node& node, const std::string& key, const std::string& what) const {
+    return Error{Where(node), key + ": " + what};
+  }
+
+  // A mapping whose keys are all in `allowed`; `key` names it ("" for the document).
+  Status CheckMapping(const YAML::Node& node, const std::string& key,
+                      const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) {
+      return Error{Where(node), (key.empty() ? "the scenario" : key) + " must be a mapping"};
+    }
+    for (const auto& entry : node) {
+      const std::string name = entry.first.Scalar();
+      if (!allowed.contains(name)) {
+        std::string known;
+        for (const std::string& k : allowed) known += (known.empty() ? "" : ", ") + k;
+        return Error{Where(entry.first),
+                     "unknown key '" + Join(key, name) + "' (known: " + known + ")"};
+      }
+    }
+    return OkStatus();
+  }
+
+  static std::string Join(const std::string& prefix, const std::string& key) {
+    return prefix.empty() ? key : prefix + "." + key;
+  }
+
+  Status Number(const YAML::Node& node, const std::string& key, double low, double high,
+                double& out) const {
+    if (!node.IsScalar()) return At(node, key, "must be a number");
+    std::istringstream text(node.Scalar());
+    double value = NAN;
+    text >> value;
+    if (text.fail() || !text.eof()) {
+      return At(node, key, "'" + node.Scalar() + "' is not a number");
+    }
+    if (!std::isfinite(value) || value < low || value > high) {
+      return At(node, key,
+                node.Scalar() + " is not in [" + Format(low) + ", " + Format(high) + "]");
+    }
+    out = value;
+    return OkStatus();
+  }
+
+  Status Integer(const YAML::Node& node, const std::string& key, long long low, long long high,
+                 long long& out) const {
+    if (!node.IsScalar()) return At(node, key, "must be a whole number");
+    std::istringstream text(node.Scalar());
+    long long value = 0;
+    text >> value;
+    if (text.fail() || !text.eof()) {
+      return At(node, key, "'" + node.Scalar() + "' is not a whole number");
+    }
+    if (value < low || value > high) {
+      return At(
+          node, key,
+          node.Scalar() + " is not in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    }
+    out = value;
+    return OkStatus();
+  }
+
+  Status Int(const YAML::Node& node, const std::string& key, int low, int high, int& out) const {
+    long long value = 0;
+    if (Status s = Integer(node, key, low, high, value); !s.ok()) return s;
+    out = static_cast<int>(value);
+    return OkStatus();
+  }
+
+  // [min, max], or a single number for both; `scale` converts the file's unit (degrees) to code's.
+  Status Range(const YAML::Node& node, const std::string& key, double low, double high,
+               double scale, Interval& out) const {
+    Interval read;
+    if (node.IsScalar()) {
+      if (Status s = Number(node, key, low, high, read.min); !s.ok()) return s;
+      read.max = read.min;
+    } else if (node.IsSequence() && node.size() == 2) {
+      if (Status s = Number(node[0], key, low, high, read.min); !s.ok()) return s;
+      if (Status s = Number(node[1], key, low, high, read.max); !s.ok()) return s;
+      if (read.min > read.max) return At(node, key, "min is above max");
+    } else {
+      return At(node, key, "must be a number or [min, max]");
+    }
+    out = {read.min * scale, read.max * scale};
+    return OkStatus();
+  }
+
+  Status Strings(const YAML::Node& node, const std::string& key,
+                 std::vector<std::string>& out) const {
+    std::vector<std::string> read;
+    if (node.IsScalar()) {
+      read.push_back(node.Scalar());
+    } else if (node.IsSequence() && node.size() > 0) {
+      for (const auto& item : node) {
+        if (!item.IsScalar() || item.Scalar().empty()) {
+          return At(item, key, "each entry must be a name");
+        }
+        read.push_back(item.Scalar());
+      }
+    } else {
+      return At(node, key, "must be a name or a non-empty list of names");
+    }
+    out = std::move(read);
+    return OkStatus();
+  }
+
+  // A vehicle entry as the scene will use it: files resolved against the scenario's folder.
+  std::string VehicleEntry(const std::string& entry) const {
+    const bool is_file = entry.find('/') != std::string::npos || entry.ends_with(".yaml");
+    if (!is_file || std::filesystem::path(entry).is_absolute() || folder_.empty()) return entry;
+    return (std::filesystem::path(folder_) / entry).lexically_normal().string();
+  }
+
+  Result<Scenario> Read(const YAML::Node& root) const;
+
+ private:
+  static std::string Format(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+
+  Status ReadGround(const YAML::Node& node, Scenario::Ground& ground) const;
+  Status ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) const;
+  Status ReadViews(const YAML::Node& node, Scenario::Views& views) const;
+
+  std::string source_;
+  std::string folder_;
+};
+
+Status Reader::ReadGround(const YAML::Node& node, Scenario::Ground& ground) const {
+  if (Status s = CheckMapping(
+          node, "ground", {"kind", "tilt_deg", "bumps", "bump_height", "bump_size", "bump_radius"});
+      !s.ok()) {
+    return s;
+  }
+  if (node["kind"]) {
+    const std::string kind = node["kind"].IsScalar() ? node["kind"].Scalar() : "";
+    if (kind == "flat") {
+      ground.kind = GroundKind::kFlat;
+    } else if (kind == "tilted") {
+      ground.kind = GroundKind::kTilted;
+    } else if (kind == "rough") {
+      ground.kind = GroundKind::kRough;
+    } else {
+      return At(node["kind"], "ground.kind", "'" + kind + "' is not flat, tilted or rough");
+    }
+  }
+  // A slope past 15 deg is not a parking spot: the vehicle would roll, and the perception's
+  // rough rectification (the head's IMU against gravity) would be far off.
+  if (node["tilt_deg"]) {
+    if (Status s =
+            Range(node["tilt_deg"], "ground.tilt_deg", 0, 15, kRadiansPerDegree, ground.tilt);
+        !s.ok()) {
+      return s;
+    }
+  }
+  if (node["bumps"]) {
+    if (Status s = Int(node["bumps"], "ground.bumps", 0, kMaxBumps, ground.bumps); !s.ok()) {
+      return s;
+    }
+  }
+  for (auto [key, low, high, field] : {std::tuple{"bump_height", 0.001, 0.1, &ground.bump_height},
+                                       std::tuple{"bump_size", 0.01, 1.0, &ground.bump_size},
+                                       std::tuple{"bump_radius", 1.0, 20.0, &ground.bump_radius}}) {
+    if (!node[key]) continue;
+    if (Status s = Number(node[key], std::string("ground.") + key, low, high, *field); !s.ok()) {
+      return s;
+    }
+  }
+  if (ground.kind == GroundKind::kTilted && !node["tilt_deg"]) {
+    return At(node, "ground.tilt_deg", "a tilted ground needs its slope");
+  }
+  return OkStatus();
+}
+
+Status Reader::ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) const {
+  if (Status s = CheckMapping(node, "clutter", {"count", "kinds"}); !s.ok()) return s;
+  if (node["count"]) {
+    Interval count;
+    if (Status s = Range(node["count"], "clutter.count", 0, kMaxClutter, 1, count); !s.ok()) {
+      return s;
+    }
+    if (count.min != std::floor(count.min) || count.max != std::floor(count.max)) {
+      return At(node["count"], "clutter.count", "must be whole numbers");
+    }
+    clutter.min = static_cast<int>(count.min), clutter.max = static_cast<int>(count.max);
+  }
+  if (node["kinds"]) {
+    std::vector<std::string> names;
+    if (Status s = Strings(node["kinds"], "clutter.kinds", names); !s.ok()) return s;
+    clutter.kinds.clear();
+    for (const std::string& name : names) {
+      const auto* found = std::find_if(std::begin(kClutterNames), std::end(kClutterNames),
+                                       [&](const auto& k) { return k.first == name; });
+      if (found == std::end(kClutterNames)) {
+        return At(node["kinds"], "clutter.kinds",
+                  "'" + name + "' is not box, barrel, wall, person or vehicle_block");
+      }
+      clutter.kinds.push_back(found->second);
+    }
+  }
+  return OkStatus();
+}
+
+Status Reader::ReadViews(const YAML::Node& node, Scenario::Views& views) const {
+  if (Status s = CheckMapping(node, "views", {"presets", "random", "standoff", "height"});
+      !s.ok()) {
+    return s;
+  }
+  if (node["presets"]) {
+    views.presets.clear();
+    if (!(node["presets"].IsSequence() && node["presets"].size() == 0)) {
+      std::vector<std::string> names;
+      if (Status s = Strings(node["presets"], "views.presets", names); !s.ok()) return s;
+      for (const std::string& name : names) {
+        if (name == "all") {
+          views.presets.assign(std::begin(sensors_sim::kAllViews),
+                               std::end(sensors_sim::kAllViews));
+        } else if (auto view = sensors_sim::ParseView(name)) {
+          views.presets.push_back(*view);
+        } else {
+          return At(node["presets"], "views.presets",
+                    "'" + name +
+                        "' is not PassengerMid (PM), PassengerRear (PR), DriverSteering (DS), "
+                        "PassengerSteering (PS) or all");
+        }
+      }
+    }
+  }
+  if (node["random"]) {
+    if (Status s = Int(node["random"], "views.random", 0, kMaxRandomViews, views.random); !s.ok()) {
+      return s;
+    }
+  }
+  // The Xtion sees nothing nearer than 0.75 m (specs/sensors.md); a head further than 3 m from
+  // the vehicle sees it past the 2 m crop of the views (DESIGN.md, step 1).
+  if (node["standoff"]) {
+    if (Status s = Range(node["standoff"], "views.standoff", 0.2, 3.0, 1, views.standoff);
+        !s.ok()) {
+      return s;
+    }
+  }
+  if (node["height"]) {
+    if (Status s = Range(node["height"], "views.height", 0.5, 2.5, 1, views.height); !s.ok()) {
+      return s;
+    }
+  }
+  return OkStatus();
+}
+
+Result<Scenario> Reader::Read(const YAML::Node& root) const {
+  Scenario scenario;
+  scenario.source = source_;
+  if (!root || root.IsNull()) return Error{source_, "the scenario is empty"};
+  if (Status s = CheckMapping(
+          root, "",
+          {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground", "clutter",
+           "walkaround", "sensors", "views", "head_error", "perception", "gates"});
+      !s.ok()) {
+    return s.error();
+  }
+  if (!root["name"] || !root["name"].IsScalar() || root["name"].Scalar().empty()) {
+    return Error{Where(root), "name: every scenario needs a name"};
+  }
+  scenario.name = root["name"].Scalar();
+  if (root["seed"]) {
+    long long seed = 0;
+    if (Status s = Integer(root["seed"], "seed", 0, std::numeric_limits<long long>::max(), seed);
+        !s.ok()) {
+      return s.error();
+    }
+    scenario.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (root["count"]) {
+    if (Status s = Int(root["count"], "count", 1, kMaxScenes, scenario.count); !s.ok()) {
+      return s.error();
+    }
+  }
+  if (root["vehicles"]) {
+    std::vector<std::string> names;
+    if (Status s = Strings(root["vehicles"], "vehicles", names); !s.ok()) return s.error();
+    scenario.vehicles.clear();
+    for (const std::string& name : names) scenario.vehicles.push_back(VehicleEntry(name));
+  }
+  if (root["drive"]) {
+    const std::string drive = root["drive"].IsScalar() ? root["drive"].Scalar() : "";
+    static const std::map<std::string, DriveChoice> kDrives = {{"catalog", DriveChoice::kCatalog},
+                                                               {"left", DriveChoice::kLeft},
+                                                               {"right", DriveChoice::kRight},
+                                                               {"random", DriveChoice::kRandom}};
+    const auto found = kDrives.find(drive);
+    if (found == kDrives.end()) {
+      return At(root["drive"], "drive", "'" + drive + "' is not catalog, left, right or random");
+    }
+    scenario.drive = found->second;
+  }
+  if (root["jitter"]) {
+    if (Status s = Number(root["jitter"], "jitter", 0, models::kMaxJitterFraction, scenario.jitter);
+        !s.ok()) {
+      return s.error();
+    }
+  }
+  if (const YAML::Node pose = root["pose"]) {
+    if (Status s = CheckMapping(pose, "pose", {"x", "y", "yaw_deg"}); !s.ok()) return s.error();
+    // Within 10 m of the origin: the ground plane spans +-30 m and the clutter ring reaches 8 m.
+    if (pose["x"]) {
+      if (Status s = Range(pose["x"], "pose.x", -10, 10, 1, scenario.x); !s.ok()) return s.error();
+    }
+    if (pose["y"]) {
+      if (Status s = Range(pose["y"], "pose.y", -10, 10, 1, scenario.y); !s.ok()) return s.error();
+    }
+    if (pose["yaw_deg"]) {
+      if (Status s =
+              Range(pose["yaw_deg"], "pose.yaw_deg", -360, 360, kRadiansPerDegree, scenario.yaw);
+          !s.ok()) {
+        return s.error();
+      }
+    }
+  }
+  if (root["ground"]) {
+    if (Status s = ReadGround(root["ground"], scenario.ground); !s.ok()) return s.error();
+  }
+  if (root["clutter"]) {
+    if (Status s = ReadClutter(root["clutter"], scenario.clutter); !s.ok()) return s.error();
+  }
+  if (const YAML::Node walkaround = root["walkaround"]) {
+    if (Status s = CheckMapping(walkaround, "walkaround", {"frames"}); !s.ok()) return s.error();
+    if (walkaround["frames"]) {
+      if (Status s = Int(walkaround["frames"], "walkaround.frames", kMinWalkaroundFrames,
+                         kMaxWalkaroundFrames, scenario.walkaround_frames);
+          !s.ok()) {
+        return s.error();
+      }
+    }
+  }
+  if (root["sensors"]) {
+    std::vector<std::string> names;
+    if (Status s = Strings(root["sensors"], "sensors", names); !s.ok()) return s.error();
+    scenario.sensors.clear();
+    for (const std::string& name : names) {
+      if (name == "xtion") {
+        scenario.sensors.push_back(SensorKind::kXtion);
+      } else if (name == "hokuyo") {
+        scenario.sensors.push_back(SensorKind::kHokuyo);
+      } else {
+        return At(root["sensors"], "sensors", "'" + name + "' is not xtion or hokuyo");
+      }
+    }
+  }
+  if (root["views"]) {
+    if (Status s = ReadViews(root["views"], scenario.views); !s.ok()) return s.error();
+  }
+  if (const YAML::Node head = root["head_error"]) {
+    if (Status s = CheckMapping(head, "head_error", {"height_sigma", "tilt_sigma_deg"}); !s.ok()) {
+      return s.error();
+    }
+    if (head["height_sigma"]) {
+      if (Status s = Number(head["height_sigma"], "head_error.height_sigma", 0, 0.5,
+                            scenario.head_error.height_sigma);
+          !s.ok()) {
+        return s.error();
+      }
+    }
+    if (head["tilt_sigma_deg"]) {
+      double degrees = 0;
+      if (Status s = Number(head["tilt_sigma_deg"], "head_error.tilt_sigma_deg", 0, 10, degrees);
+          !s.ok()) {
+        return s.error();
+      }
+      scenario.head_error.tilt_sigma = degrees * kRadiansPerDegree;
+    }
+  }
+  if (const YAML::Node perception = root["perception"]) {
+    if (!perception.IsMap()) return At(perception, "perception", "must be a mapping of KEY: VALUE");
+    for (const auto& entry : perception) {
+      if (!entry.second.IsScalar()) {
+        return At(entry.second, "perception." + entry.first.Scalar(), "must be a single value");
+      }
+      scenario.perception.emplace_back(entry.first.Scalar(), entry.second.Scalar());
+    }
+  }
+  if (scenario.views.presets.empty() && scenario.views.random == 0) {
+    return Error{Where(root), "views: no presets and no random placements: nothing to capture"};
+  }
+  return scenario;
+}
+
+}  // namespace
+
+std::string_view SensorName(SensorKind sensor) {
+  return sensor == SensorKind::kXtion ? "xtion" : "hokuyo";
+}
+
+Result<Scenario> ParseScenarioYaml(std::string_view yaml, const std::string& source,
+                                   const std::string& folder) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    return Error{e.mark.is_null() ? source : source + ":" + std::to_string(e.mark.line + 1),
+                 "not valid YAML: " + e.msg};
+  }
+  return Reader(source, folder).Read(root);
+}
+
+Result<Scenario> LoadScenario(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return Error{path, "no such scenario file"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, "cannot open the scenario file"};
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenarioYaml(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace ingress::scenarios

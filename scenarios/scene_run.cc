@@ -1,0 +1,327 @@
+#include "scenarios/scene_run.h"
+
+#include <pcl/common/io.h>
+#include <pcl/common/transforms.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+
+#include "core/atomic_file.h"
+#include "core/format.h"
+#include "models/catalog.h"
+#include "models/spec_jitter.h"
+#include "models/urdf.h"
+#include "models/vehicle_geometry.h"
+#include "perception/cloud_io.h"
+#include "perception/scene_vehicle.h"
+#include "perception/vehicle_parts.h"
+#include "perception/view_registration.h"
+#include "scenarios/catalog_config.h"
+#include "scenarios/labelled_cloud.h"
+#include "scenarios/results_file.h"
+#include "scenarios/scene_figure.h"
+#include "sensors_sim/hokuyo.h"
+#include "sensors_sim/walkaround.h"
+#include "sensors_sim/xtion.h"
+#include "sim/clutter.h"
+#include "sim/depth_renderer.h"
+#include "sim/offscreen_context.h"
+
+namespace ingress::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Seeds of the scene's draws, one stream each, all from the scene's seed.
+enum Stream : std::uint64_t { kJitter = 1, kClutter, kBumps, kWalkaround, kViews };
+
+std::uint64_t StreamSeed(const ScenePlan& plan, std::uint64_t stream) {
+  return plan.seed ^ (stream * 0x9e3779b97f4a7c15ULL);
+}
+
+// The rotation from the world MuJoCo simulates (flat) to the frame the robot knows (gravity):
+// the ground falls by `tilt` toward `direction`.
+Eigen::Isometry3d GravityFromWorld(const ScenePlan& plan) {
+  const Eigen::Vector3d axis(-std::sin(plan.tilt_direction), std::cos(plan.tilt_direction), 0);
+  return Eigen::Isometry3d(Eigen::AngleAxisd(plan.tilt, axis));
+}
+
+std::string HeadJson(const std::string& view, const Eigen::Isometry3d& head,
+                     const sensors_sim::HeadReport& report) {
+  const Eigen::Quaterniond q(head.rotation());
+  const Eigen::Vector3d t = head.translation();
+  const nlohmann::json doc = {
+      {"view", view},
+      {"true_head_pose",
+       {{"position", {t.x(), t.y(), t.z()}}, {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}}}},
+      {"reported_head",
+       {{"height", report.height}, {"pitch", report.pitch}, {"roll", report.roll}}}};
+  return doc.dump(2) + "\n";
+}
+
+Result<models::VehicleSpec> SceneSpec(const ScenePlan& plan, const std::string& catalog) {
+  auto spec = ResolveVehicleSpec(plan.vehicle, catalog, plan.right_hand_drive, plan.jitter,
+                                 StreamSeed(plan, kJitter));
+  if (!spec.ok()) return spec.error();
+  if (plan.drive == DriveChoice::kLeft) spec.value().drive = models::DriveSide::kLeft;
+  return spec;
+}
+
+// Low boxes on the ground around the vehicle, kept off its footprint so its wheels stand on z = 0.
+std::vector<sim::ClutterObject> Bumps(const ScenePlan& plan, const models::VehicleTruth& truth) {
+  std::vector<sim::ClutterObject> bumps;
+  std::mt19937_64 rng(StreamSeed(plan, kBumps));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Scenario::Ground& g = plan.ground_spec;
+  const Eigen::Isometry3d world_from_vehicle = plan.placement.WorldFromVehicle();
+  while (static_cast<int>(bumps.size()) < g.bumps) {
+    const double r = g.bump_radius * std::sqrt(unit(rng)), a = 2 * std::numbers::pi * unit(rng);
+    const Eigen::Vector3d p(r * std::cos(a), r * std::sin(a), 0);
+    const double half = g.bump_size / 2 * (0.3 + 0.7 * unit(rng));
+    const double height = g.bump_height * (0.2 + 0.8 * unit(rng));
+    const double yaw = std::numbers::pi * unit(rng);
+    const double reach = half * std::numbers::sqrt2 + 0.1;
+    if (std::abs(p.x()) < truth.footprint.length / 2 + reach &&
+        std::abs(p.y()) < truth.footprint.width / 2 + reach) {
+      continue;
+    }
+    const Eigen::Vector3d w = world_from_vehicle * p;
+    sim::ClutterObject bump;
+    bump.shape = models::Shape::kBox;
+    bump.x = w.x(), bump.y = w.y(), bump.yaw = plan.placement.yaw + yaw;
+    bump.half_size = {half, half * (0.5 + 0.5 * unit(rng)), height / 2};
+    bumps.push_back(bump);
+  }
+  return bumps;
+}
+
+bool Stopped(const SceneRunOptions& options) {
+  return options.stop != nullptr && options.stop->load();
+}
+
+Status Check(const std::vector<Status>& writes) {
+  for (const Status& s : writes) {
+    if (!s.ok()) return s;
+  }
+  return OkStatus();
+}
+
+// Everything one scene captured, before perception.
+struct Capture {
+  struct View {
+    std::string name;  // "PassengerMid_xtion"
+    SensorKind sensor;
+    Eigen::Isometry3d world_from_head;
+    perception::HeadReport report;
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    std::vector<models::PartLabel> labels;
+  };
+  pcl::PointCloud<pcl::PointXYZ> model;  // gravity frame
+  std::vector<View> views;
+};
+
+}  // namespace
+
+Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& base_config,
+                              const std::string& folder, const SceneRunOptions& options) {
+  SceneOutcome outcome;
+  const fs::path out(folder);
+  std::error_code ec;
+  fs::create_directories(out / "clouds", ec);
+  if (!ec && options.figures) fs::create_directories(out / "figures", ec);
+  if (ec) return Error{folder, "cannot create the scene folder: " + ec.message()};
+
+  // The vehicle, the world and the truth.
+  auto spec = SceneSpec(plan, options.catalog_directory);
+  if (!spec.ok()) return Error{plan.id, spec.error().Message()};
+  sim::SceneDescription scene;
+  scene.vehicle = models::BuildVehicle(spec.value());
+  scene.placement = plan.placement;
+  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  truth.world_x = plan.placement.x, truth.world_y = plan.placement.y;
+  truth.world_yaw = plan.placement.yaw;
+  sim::ClutterRequest request{.count = plan.clutter, .kinds = plan.clutter_kinds};
+  auto clutter = sim::PlaceClutter(request, truth, plan.placement, StreamSeed(plan, kClutter));
+  if (!clutter.ok()) return Error{plan.id, clutter.error().Message()};
+  scene.clutter = clutter.value();
+  if (plan.ground == GroundKind::kRough) {
+    for (const sim::ClutterObject& bump : Bumps(plan, truth)) scene.clutter.push_back(bump);
+  }
+  if (Status s =
+          Check({WriteTextFileAtomically((out / "scene.json").string(), SceneJson(plan)),
+                 models::WriteTruthFile((out / "truth.json").string(), truth),
+                 WriteTextFileAtomically((out / "world.xml").string(), sim::SceneToMjcf(scene)),
+                 WriteTextFileAtomically((out / "vehicle.urdf").string(),
+                                         models::VehicleToUrdf(scene.vehicle))});
+      !s.ok()) {
+    return s.error();
+  }
+  if (Stopped(options)) return SceneOutcome{{}, true};
+
+  // The captures.
+  auto world = sim::SimWorld::Create(scene);
+  if (!world.ok()) return Error{plan.id, world.error().Message()};
+  auto context = sim::OffscreenContext::Create(scene.camera_width, scene.camera_height);
+  if (!context.ok()) return context.error();
+  auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
+  if (!renderer.ok()) return renderer.error();
+  const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+  const Eigen::Isometry3d gravity_from_world = GravityFromWorld(plan);
+  Capture capture;
+  {
+    sensors_sim::WalkaroundConfig walk;
+    walk.frames = plan.walkaround_frames;
+    auto model = sensors_sim::CaptureWalkaround(*world.value(), *renderer.value(), xtion, truth,
+                                                plan.placement, walk, StreamSeed(plan, kWalkaround),
+                                                [&](int, int) {});
+    if (!model.ok()) return Error{plan.id, "walkaround: " + model.error().Message()};
+    pcl::transformPointCloud(model.value().cloud, capture.model,
+                             Eigen::Affine3f(gravity_from_world.cast<float>().matrix()));
+    if (Status s =
+            perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), capture.model);
+        !s.ok()) {
+      return s.error();
+    }
+  }
+  std::uint64_t stream = StreamSeed(plan, kViews);
+  for (const PlannedView& view : plan.views) {
+    if (Stopped(options)) return SceneOutcome{{}, true};
+    const Eigen::Isometry3d head =
+        view.preset ? sensors_sim::PresetPose(*view.preset, truth, plan.placement)
+                    : RandomViewPose(view, truth, plan.placement);
+    // Pitch and roll against gravity (the IMU), height above the ground (the legs' kinematics).
+    const std::uint64_t report_seed = stream++;
+    sensors_sim::HeadReport report =
+        sensors_sim::ReportHead(gravity_from_world * head, plan.head_error, report_seed);
+    report.height = sensors_sim::ReportHead(head, plan.head_error, report_seed).height;
+    if (Status s = WriteTextFileAtomically((out / "clouds" / (view.name + ".json")).string(),
+                                           HeadJson(view.name, head, report));
+        !s.ok()) {
+      return s.error();
+    }
+    for (const SensorKind sensor : plan.sensors) {
+      Capture::View v{view.name + "_" + std::string(SensorName(sensor)), sensor, head,
+                      {report.height, report.pitch, report.roll},        {},     {}};
+      const fs::path base = out / "clouds" / v.name;
+      std::vector<Status> writes;
+      if (sensor == SensorKind::kXtion) {
+        auto frame = xtion.Capture(*world.value(), *renderer.value(), head, stream++);
+        if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
+        v.cloud = std::move(frame.value().cloud);
+        v.labels = std::move(frame.value().labels);
+        writes.push_back(perception::WritePcd(base.string() + ".pcd", v.cloud));
+      } else {
+        const sensors_sim::HokuyoSweep sweep = sensors_sim::HokuyoSimulator{
+            sensors_sim::HokuyoConfig{}}.Sweep(*world.value(), head, stream++);
+        writes.push_back(perception::WritePcd(base.string() + ".pcd", sweep.cloud));
+        pcl::copyPointCloud(sweep.cloud, v.cloud);
+        v.labels = sweep.labels;
+      }
+      writes.push_back(
+          perception::WritePcd(base.string() + "_labels.pcd", LabelledCloud(v.cloud, v.labels)));
+      if (Status s = Check(writes); !s.ok()) return s.error();
+      capture.views.push_back(std::move(v));
+    }
+  }
+  if (Stopped(options)) return SceneOutcome{{}, true};
+
+  // Perception, as a robot runs it: the model, then each view against it.
+  perception::Config config = base_config;
+  config.seed = plan.seed;
+  SceneNotes notes;
+  const Eigen::Isometry3d truth_from_world = plan.placement.WorldFromVehicle().inverse();
+  const Eigen::Isometry3d truth_from_gravity = truth_from_world * gravity_from_world.inverse();
+  MetricRow model_row;
+  model_row.scene = plan.id, model_row.vehicle = spec.value().name;
+  model_row.source = "model", model_row.sensor = "walkaround";
+  auto found = perception::FindSceneVehicle(capture.model, config);
+  if (!found.ok()) {
+    // Nothing else can be graded: every view registers to the model's vehicle.
+    model_row.Set("rect_centre_error_m", NAN);
+    notes.notes.push_back({"model", "no vehicle: " + found.error().Message()});
+    outcome.rows.push_back(model_row);
+    if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
+        !s.ok()) {
+      return s.error();
+    }
+    return outcome;
+  }
+  const perception::SceneVehicle& vehicle = found.value();
+  const perception::VehicleRectangle& rectangle = vehicle.vehicle.rectangle;
+  const perception::VehicleExtent extent{rectangle.length, rectangle.width};
+  const perception::VehicleParts model_parts =
+      perception::FindVehicleParts(perception::VehicleFramePoints(vehicle), extent, config);
+  const Eigen::Isometry3d truth_from_model =
+      TruthFromModel(truth_from_gravity, vehicle, model_parts);
+  GradeRectangle(truth_from_gravity, vehicle, truth, model_row);
+  model_row.Set("floor_visible", 1), model_row.Set("rim_visible", 1);
+  GradeParts(model_parts, truth_from_model, truth, model_row);
+  model_row.Set("time_ground_ms", vehicle.timing.ground_ms);
+  model_row.Set("time_heightmap_ms", vehicle.timing.heightmap_ms);
+  model_row.Set("time_vehicle_ms", vehicle.timing.vehicle_ms);
+  if (!model_parts.front_resolved) notes.notes.push_back({"model", model_parts.front_evidence});
+  outcome.rows.push_back(model_row);
+
+  auto target = perception::RegistrationTarget::FromScene(vehicle, config);
+  // The rectangle's own frame (front unknown): where registration puts a view.
+  const Eigen::Isometry3d truth_from_rectangle = truth_from_gravity *
+                                                 vehicle.ground.rectified_from_input.inverse() *
+                                                 perception::RectifiedFromVehicle(rectangle);
+  for (const Capture::View& v : capture.views) {
+    if (Stopped(options)) return SceneOutcome{{}, true};
+    MetricRow row;
+    row.scene = plan.id, row.vehicle = spec.value().name;
+    row.source = v.name.substr(0, v.name.rfind('_'));
+    row.sensor = std::string(SensorName(v.sensor));
+    GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_head, truth,
+                    config.ground.view_max_range, row);
+    if (!target.ok()) {
+      row.Set("registered", 0);
+      notes.notes.push_back({v.name, "no registration target: " + target.error().Message()});
+      outcome.rows.push_back(row);
+      continue;
+    }
+    auto rectified = perception::RectifyView(v.cloud, v.report, config.ground);
+    if (!rectified.ok()) {
+      row.Set("registered", 0);
+      notes.notes.push_back({v.name, rectified.error().Message()});
+      outcome.rows.push_back(row);
+      continue;
+    }
+    const perception::ViewRegistration registration =
+        perception::RegisterView(target.value(), rectified.value().above_ground, config);
+    const Eigen::Isometry3d sensor_estimate = truth_from_rectangle *
+                                              registration.vehicle_from_view.ToIsometry() *
+                                              rectified.value().rectified_from_input;
+    GradeRegistration(registration, sensor_estimate, truth_from_world * v.world_from_head, row);
+    if (registration.status == perception::RegistrationStatus::kNotRegistered) {
+      notes.notes.push_back({v.name, "not registered: " + registration.reason});
+      outcome.rows.push_back(row);
+      continue;
+    }
+    const perception::VehicleParts parts =
+        perception::FindVehicleParts(registration.trimmed, extent, config, &model_parts);
+    GradeParts(parts, truth_from_model, truth, row);
+    outcome.rows.push_back(row);
+  }
+  if (options.figures) {
+    if (Status s = WriteSceneFigure(perception::VehicleFramePoints(vehicle), truth_from_rectangle,
+                                    model_parts, truth_from_model, truth,
+                                    config.heightmap.figure_max_height,
+                                    (out / "figures" / "model.png").string());
+        !s.ok()) {
+      return s.error();
+    }
+  }
+  if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
+      !s.ok()) {
+    return s.error();
+  }
+  return outcome;
+}
+
+}  // namespace ingress::scenarios

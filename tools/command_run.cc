@@ -1,0 +1,391 @@
+// ingress run | report | gate | tune: the harness's main job (DESIGN.md, The harness). `run`
+// generates, captures, perceives and grades every scene of a scenario into a batch folder and
+// writes its report; `report` merges batch folders (shards) into one report; `gate` checks a
+// batch against the thresholds of a gates file; `tune` runs a scenario per parameter value.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "models/catalog.h"
+#include "scenarios/batch.h"
+#include "scenarios/gates.h"
+#include "scenarios/metrics_table.h"
+#include "scenarios/report.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scene_plan.h"
+#include "scenarios/tuning.h"
+#include "tools/commands.h"
+#include "tools/config_options.h"
+#include "tools/exit_codes.h"
+#include "tools/progress_bar.h"
+
+namespace ingress::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxLinkedSceneFigures = 50;
+
+std::atomic<bool> stop_requested{false};
+
+// The first Ctrl-C (or SIGTERM) asks the batch to stop after the running steps; the second one
+// ends the process at once. Either way the finished scenes stay finished.
+extern "C" void RequestStop(int signal) {
+  stop_requested.store(true);
+  std::signal(signal, SIG_DFL);
+}
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::string shard = "1/1";
+  int workers = 0;
+  bool no_figures = false;
+  ConfigOptions config;
+};
+
+bool ParseShard(const std::string& text, int& shard, int& shards) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return false;
+  try {
+    std::size_t used = 0;
+    shard = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) return false;
+    shards = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return shards >= 1 && shard >= 1 && shard <= shards;
+}
+
+std::vector<std::string> SceneFigures(const std::string& batch) {
+  std::vector<std::string> figures;
+  std::error_code ec;
+  const fs::path scenes = fs::path(batch) / "scenes";
+  for (const auto& entry : fs::directory_iterator(scenes, ec)) {
+    const fs::path figure = entry.path() / "figures" / "model.png";
+    if (fs::exists(figure, ec)) figures.push_back(fs::relative(figure, batch, ec).string());
+  }
+  std::sort(figures.begin(), figures.end());
+  if (figures.size() > kMaxLinkedSceneFigures) figures.resize(kMaxLinkedSceneFigures);
+  return figures;
+}
+
+// The scenario's name from a batch folder's batch.json ("" when there is none).
+nlohmann::json BatchInfo(const std::string& batch) {
+  std::ifstream in(fs::path(batch) / "batch.json");
+  if (!in) return nlohmann::json::object();
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  return doc.is_object() ? doc : nlohmann::json::object();
+}
+
+int Report(const std::vector<std::string>& batches, const std::string& out,
+           const std::string& title) {
+  auto collected = scenarios::CollectRows(batches);
+  if (!collected.ok()) {
+    PrintError(collected.error().Message());
+    return kExitFailure;
+  }
+  scenarios::ReportContext context{title, batches, {}, {}};
+  for (const std::string& batch : batches) {
+    for (const std::string& figure : SceneFigures(batch)) {
+      std::error_code ec;
+      context.scene_figures.push_back(
+          fs::relative(fs::path(batch) / figure, out, ec).lexically_normal().string());
+    }
+  }
+  auto written = scenarios::WriteReport(collected.value(), context, out);
+  if (!written.ok()) {
+    PrintError(written.error().Message());
+    return kExitFailure;
+  }
+  for (const std::string& warning : written.value()) {
+    std::cerr << "ingress: warning: figure not drawn: " << warning << "\n";
+  }
+  std::cout << "report: " << (fs::path(out) / "report.md").string() << " ("
+            << collected.value().scenes << " scenes, " << collected.value().rows.size()
+            << " rows), " << (fs::path(out) / "metrics.csv").string() << "\n";
+  return kExitOk;
+}
+
+// Runs the scenario into `out` with `config`; prints a progress bar. Returns the exit code.
+int RunScenario(const scenarios::Scenario& scenario, const perception::Config& config,
+                const std::string& out, int shard, int shards, int workers, bool figures,
+                const std::string& what) {
+  std::unique_ptr<ProgressBar> bar;
+  scenarios::BatchOptions options;
+  options.out = out;
+  options.workers = workers;
+  options.shard = shard, options.shards = shards;
+  options.figures = figures;
+  options.catalog_directory = models::DefaultCatalogDirectory();
+  options.stop = &stop_requested;
+  options.progress = [&](int done, int total) {
+    if (!bar) bar = std::make_unique<ProgressBar>(what, "scenes", total);
+    bar->Update(done);
+  };
+  auto summary = scenarios::RunBatch(scenario, config, options);
+  if (bar) bar->Finish();
+  if (!summary.ok()) {
+    PrintError(summary.error().Message());
+    return kExitFailure;
+  }
+  const scenarios::BatchSummary& s = summary.value();
+  std::cout << what << ": " << s.scenes << " scenes: " << s.skipped << " finished before, " << s.ran
+            << " run now, " << s.failed << " failed\n";
+  for (const std::string& failure : s.failures) PrintError(failure);
+  if (s.interrupted) {
+    std::cerr << "ingress: stopped; the finished scenes are kept: run the same command again to "
+                 "finish the others\n";
+    return kExitInterrupted;
+  }
+  return s.failed > 0 ? kExitFailure : kExitOk;
+}
+
+bool LoadScenarioAndConfig(const std::string& path, const ConfigOptions& config_options,
+                           scenarios::Scenario& scenario, perception::Config& config,
+                           int& exit_code) {
+  auto loaded = scenarios::LoadScenario(path);
+  if (!loaded.ok()) {
+    PrintError(loaded.error().Message());
+    exit_code = kExitFailure;
+    return false;
+  }
+  scenario = loaded.value();
+  std::vector<std::string> overrides;
+  for (const auto& [key, value] : scenario.perception) overrides.push_back(key + "=" + value);
+  return ResolveConfig(config_options, config, exit_code, overrides, path);
+}
+
+void InstallStopHandlers() {
+  std::signal(SIGINT, RequestStop);
+  std::signal(SIGTERM, RequestStop);
+}
+
+int Run(const RunArgs& args) {
+  scenarios::Scenario scenario;
+  perception::Config config;
+  int exit_code = kExitOk;
+  if (!LoadScenarioAndConfig(args.scenario, args.config, scenario, config, exit_code)) {
+    return exit_code;
+  }
+  int shard = 1, shards = 1;
+  if (!ParseShard(args.shard, shard, shards)) {
+    PrintError("--shard: '" + args.shard + "' is not K/N with 1 <= K <= N");
+    return kExitUsage;
+  }
+  InstallStopHandlers();
+  const int code = RunScenario(scenario, config, args.out, shard - 1, shards, args.workers,
+                               !args.no_figures, "run " + scenario.name);
+  if (code == kExitInterrupted) return code;
+  const int report = Report({args.out}, args.out, scenario.name);
+  return code != kExitOk ? code : report;
+}
+
+struct GateArgs {
+  std::string batch;
+  std::string gates;
+};
+
+int Gate(const GateArgs& args) {
+  std::string gates_file = args.gates;
+  if (gates_file.empty()) gates_file = BatchInfo(args.batch).value("source", "");
+  if (gates_file.empty()) {
+    PrintError(args.batch + ": no batch.json naming its scenario: give --gates FILE");
+    return kExitUsage;
+  }
+  auto gates = scenarios::LoadGates(gates_file);
+  if (!gates.ok()) {
+    PrintError(gates.error().Message());
+    return kExitFailure;
+  }
+  auto collected = scenarios::CollectRows({args.batch});
+  if (!collected.ok()) {
+    PrintError(collected.error().Message());
+    return kExitFailure;
+  }
+  int misses = 0;
+  for (const scenarios::GateOutcome& o :
+       scenarios::EvaluateGates(gates.value(), collected.value().rows)) {
+    std::ostringstream value;
+    value << o.value;
+    std::cout << (o.passed ? "pass  " : "MISS  ") << o.gate.Describe() << ": " << value.str()
+              << " over " << o.rows << " rows  [" << o.gate.where << "]\n";
+    if (!o.passed) ++misses;
+  }
+  if (misses > 0) {
+    PrintError(std::to_string(misses) + " of " + std::to_string(gates.value().size()) +
+               " gates missed (marked MISS above)");
+    return kExitFailure;
+  }
+  std::cout << "all " << gates.value().size() << " gates passed\n";
+  return kExitOk;
+}
+
+struct TuneArgs {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> sweeps;
+  std::string objective = "floor_found:rate:views";
+  int workers = 0;
+  ConfigOptions config;
+};
+
+int Tune(const TuneArgs& args) {
+  scenarios::Scenario scenario;
+  perception::Config base;
+  int exit_code = kExitOk;
+  if (!LoadScenarioAndConfig(args.scenario, args.config, scenario, base, exit_code)) {
+    return exit_code;
+  }
+  std::vector<scenarios::Sweep> sweeps;
+  for (const std::string& text : args.sweeps) {
+    auto sweep = scenarios::ParseSweep(text);
+    if (!sweep.ok()) {
+      PrintError(sweep.error().Message());
+      return kExitUsage;
+    }
+    sweeps.push_back(sweep.value());
+  }
+  auto objective = scenarios::ParseObjective(args.objective);
+  if (!objective.ok()) {
+    PrintError(objective.error().Message());
+    return kExitUsage;
+  }
+  const auto grid = scenarios::SweepGrid(sweeps);
+  constexpr std::size_t kMaxGridPoints = 1000;
+  if (grid.size() > kMaxGridPoints) {
+    PrintError("--sweep: the grid has " + std::to_string(grid.size()) + " points (at most " +
+               std::to_string(kMaxGridPoints) + ")");
+    return kExitUsage;
+  }
+  // Every value is checked before anything runs: a bad key or value fails now, not in an hour.
+  std::vector<perception::Config> configs;
+  for (const auto& point : grid) {
+    perception::Config config = base;
+    for (const std::string& assignment : point.assignments) {
+      if (Status s = perception::ApplyConfigAssignment(assignment, config); !s.ok()) {
+        PrintError("--sweep: " + s.error().Message());
+        return kExitUsage;
+      }
+    }
+    if (Status s = perception::ValidateConfig(config); !s.ok()) {
+      PrintError("--sweep: " + s.error().what);
+      return kExitUsage;
+    }
+    configs.push_back(config);
+  }
+  InstallStopHandlers();
+  std::vector<scenarios::TuningPoint> points;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    scenarios::TuningPoint point;
+    point.assignments = grid[k].assignments;
+    point.values = grid[k].values;
+    std::string name;
+    for (const std::string& a : point.assignments) name += (name.empty() ? "" : ",") + a;
+    point.folder = (fs::path(args.out) / name).string();
+    const int code = RunScenario(scenario, configs[k], point.folder, 0, 1, args.workers,
+                                 /*figures=*/false, "tune " + name);
+    if (code == kExitInterrupted) return code;
+    auto collected = scenarios::CollectRows({point.folder});
+    if (!collected.ok()) {
+      PrintError(collected.error().Message());
+      return kExitFailure;
+    }
+    scenarios::SummarizeTuningPoint(collected.value().rows, objective.value(), point);
+    points.push_back(point);
+  }
+  auto written = scenarios::WriteTuningReport(sweeps, points, objective.value(), args.out);
+  if (!written.ok()) {
+    PrintError(written.error().Message());
+    return kExitFailure;
+  }
+  for (const std::string& warning : written.value()) {
+    std::cerr << "ingress: warning: plot not drawn: " << warning << "\n";
+  }
+  const int best = scenarios::BestTuningPoint(points, objective.value());
+  std::cout << "tune: " << (fs::path(args.out) / "tune.md").string() << "; best: "
+            << (best >= 0 ? fs::path(points[best].folder).filename().string() : "none") << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRunCommands(CLI::App& app, int& exit_code) {
+  {
+    auto args = std::make_shared<RunArgs>();
+    CLI::App* run = app.add_subcommand(
+        "run", "generate, capture, perceive and grade every scene of a scenario, then report");
+    run->add_option("scenario", args->scenario,
+                    "scenario file (e.g. scenarios/paper_golf_cart.yaml)")
+        ->required();
+    run->add_option("--out", args->out, "batch folder (created; a finished scene is not redone)")
+        ->required();
+    run->add_option("--shard", args->shard,
+                    "run only slice K of N (1-based): scenes with index mod N = K - 1")
+        ->capture_default_str();
+    run->add_option("--workers", args->workers, "scenes run at once (0: one per core)")
+        ->check(CLI::Range(0, 64))
+        ->capture_default_str();
+    run->add_flag("--no-figures", args->no_figures, "skip the per-scene figures");
+    AddConfigOptions(*run, args->config);
+    run->callback([args, &exit_code] { exit_code = Run(*args); });
+  }
+  {
+    auto batches = std::make_shared<std::vector<std::string>>();
+    auto out = std::make_shared<std::string>();
+    CLI::App* report = app.add_subcommand(
+        "report", "merge batch folders (shards of one scenario) into metrics.csv and report.md");
+    report->add_option("batch", *batches, "batch folders")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    report->add_option("--out", *out, "where to write (default: the first batch folder)");
+    report->callback([batches, out, &exit_code] {
+      const std::string folder = out->empty() ? batches->front() : *out;
+      exit_code = Report(*batches, folder, BatchInfo(batches->front()).value("scenario", "batch"));
+    });
+  }
+  {
+    auto args = std::make_shared<GateArgs>();
+    CLI::App* gate = app.add_subcommand(
+        "gate", "check a batch against accuracy gates; exit 1 naming every gate missed");
+    gate->add_option("batch", args->batch, "batch folder")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    gate->add_option("--gates", args->gates,
+                     "YAML file with a gates: list (default: the batch's scenario file)")
+        ->check(CLI::ExistingFile);
+    gate->callback([args, &exit_code] { exit_code = Gate(*args); });
+  }
+  {
+    auto args = std::make_shared<TuneArgs>();
+    CLI::App* tune = app.add_subcommand(
+        "tune", "run a scenario for each value of perception parameters; report the best");
+    tune->add_option("scenario", args->scenario, "scenario file")->required();
+    tune->add_option("--out", args->out, "tuning folder (one batch per value inside)")->required();
+    tune->add_option("--sweep", args->sweeps,
+                     "KEY=FIRST:LAST:STEP or KEY=V1,V2,... (repeatable: a grid)")
+        ->required()
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    tune->add_option("--objective", args->objective,
+                     "METRIC:STATISTIC[:SENSOR] to optimize (rates up, errors down)")
+        ->capture_default_str();
+    tune->add_option("--workers", args->workers, "scenes run at once (0: one per core)")
+        ->check(CLI::Range(0, 64));
+    AddConfigOptions(*tune, args->config);
+    tune->callback([args, &exit_code] { exit_code = Tune(*args); });
+  }
+}
+
+}  // namespace ingress::tools
