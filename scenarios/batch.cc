@@ -28,10 +28,14 @@ Result<std::vector<std::string>> CatalogNames(const std::string& directory) {
 }
 
 std::string BatchJson(const Scenario& scenario, const BatchOptions& options) {
-  const nlohmann::json doc = {{"format", "ingress.batch"}, {"version", 1},
-                              {"scenario", scenario.name}, {"source", scenario.source},
-                              {"seed", scenario.seed},     {"count", scenario.count},
-                              {"shard", options.shard},    {"shards", options.shards}};
+  const nlohmann::json doc = {{"format", "ingress.batch"},
+                              {"version", 1},
+                              {"scenario", scenario.name},
+                              {"source", fs::absolute(scenario.source).lexically_normal().string()},
+                              {"seed", scenario.seed},
+                              {"count", scenario.count},
+                              {"shard", options.shard},
+                              {"shards", options.shards}};
   return doc.dump(2) + "\n";
 }
 
@@ -49,6 +53,20 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config
   }
   auto names = CatalogNames(options.catalog_directory);
   if (!names.ok()) return names.error();
+  // A misspelt vehicle fails now, naming the scenario, not in every scene it would be drawn for.
+  for (const std::string& vehicle : scenario.vehicles) {
+    const bool is_file = vehicle.find('/') != std::string::npos || vehicle.ends_with(".yaml");
+    std::error_code ec;
+    if (is_file ? !fs::is_regular_file(vehicle, ec)
+                : vehicle != "random" && std::find(names.value().begin(), names.value().end(),
+                                                   vehicle) == names.value().end()) {
+      std::string known;
+      for (const std::string& name : names.value()) known += (known.empty() ? "" : ", ") + name;
+      return Error{scenario.source,
+                   "vehicles: '" + vehicle + "' is " +
+                       (is_file ? "not a file" : "not in the catalog (" + known + ", random)")};
+    }
+  }
   std::error_code ec;
   fs::create_directories(fs::path(options.out) / "scenes", ec);
   if (ec) return Error{options.out, "cannot create the batch folder: " + ec.message()};

@@ -194,15 +194,15 @@ int Run(const RunArgs& args) {
 }
 
 struct GateArgs {
-  std::string batch;
+  std::vector<std::string> batches;
   std::string gates;
 };
 
 int Gate(const GateArgs& args) {
   std::string gates_file = args.gates;
-  if (gates_file.empty()) gates_file = BatchInfo(args.batch).value("source", "");
+  if (gates_file.empty()) gates_file = BatchInfo(args.batches.front()).value("source", "");
   if (gates_file.empty()) {
-    PrintError(args.batch + ": no batch.json naming its scenario: give --gates FILE");
+    PrintError(args.batches.front() + ": no batch.json naming its scenario: give --gates FILE");
     return kExitUsage;
   }
   auto gates = scenarios::LoadGates(gates_file);
@@ -210,7 +210,7 @@ int Gate(const GateArgs& args) {
     PrintError(gates.error().Message());
     return kExitFailure;
   }
-  auto collected = scenarios::CollectRows({args.batch});
+  auto collected = scenarios::CollectRows(args.batches);
   if (!collected.ok()) {
     PrintError(collected.error().Message());
     return kExitFailure;
@@ -360,7 +360,7 @@ void AddRunCommands(CLI::App& app, int& exit_code) {
     auto args = std::make_shared<GateArgs>();
     CLI::App* gate = app.add_subcommand(
         "gate", "check a batch against accuracy gates; exit 1 naming every gate missed");
-    gate->add_option("batch", args->batch, "batch folder")
+    gate->add_option("batch", args->batches, "batch folders (the shards of one scenario)")
         ->required()
         ->check(CLI::ExistingDirectory);
     gate->add_option("--gates", args->gates,
