@@ -47,6 +47,11 @@ std::string SceneFolder(const std::string& batch, const std::string& scene_id) {
 
 Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config& config,
                               const BatchOptions& options) {
+  return RunBatch(scenario, std::vector<BatchVariant>{{config, options.out}}, options);
+}
+
+Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchVariant>& variants,
+                              const BatchOptions& options) {
   if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
     return Error{"--shard", "shard " + std::to_string(options.shard + 1) + " of " +
                                 std::to_string(options.shards) + " does not exist"};
@@ -67,22 +72,31 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config
                        (is_file ? "not a file" : "not in the catalog (" + known + ", random)")};
     }
   }
-  std::error_code ec;
-  fs::create_directories(fs::path(options.out) / "scenes", ec);
-  if (ec) return Error{options.out, "cannot create the batch folder: " + ec.message()};
-  if (Status s = WriteTextFileAtomically((fs::path(options.out) / "batch.json").string(),
-                                         BatchJson(scenario, options));
-      !s.ok()) {
-    return s.error();
+  std::vector<std::string> folders = {options.out};
+  for (const BatchVariant& variant : variants) folders.push_back(variant.out);
+  for (const std::string& folder : folders) {
+    std::error_code ec;
+    fs::create_directories(fs::path(folder) / "scenes", ec);
+    if (ec) return Error{folder, "cannot create the batch folder: " + ec.message()};
+    if (Status s = WriteTextFileAtomically((fs::path(folder) / "batch.json").string(),
+                                           BatchJson(scenario, options));
+        !s.ok()) {
+      return s.error();
+    }
   }
+  auto finished = [&](const std::string& id, const BatchVariant& variant) {
+    return ReadSceneResults(SceneFolder(variant.out, id) + "/results.json").ok();
+  };
 
   BatchSummary summary;
   const std::vector<int> indices = ShardIndices(scenario.count, options.shard, options.shards);
   summary.scenes = static_cast<int>(indices.size());
   std::vector<int> todo;
   for (const int index : indices) {
-    const std::string results = SceneFolder(options.out, SceneId(index)) + "/results.json";
-    if (ReadSceneResults(results).ok()) {
+    const bool done = std::all_of(variants.begin(), variants.end(), [&](const BatchVariant& v) {
+      return finished(SceneId(index), v);
+    });
+    if (done) {
       ++summary.skipped;
     } else {
       todo.push_back(index);
@@ -98,9 +112,15 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       if (options.stop != nullptr && options.stop->load()) return;
       const ScenePlan plan = PlanScene(scenario, todo[k], names.value());
-      const std::string folder = SceneFolder(options.out, plan.id);
+      std::vector<SceneVariant> scene_variants;
+      for (const BatchVariant& variant : variants) {
+        if (!finished(plan.id, variant)) {
+          scene_variants.push_back({&variant.config, SceneFolder(variant.out, plan.id)});
+        }
+      }
       SceneRunOptions run{options.catalog_directory, options.figures, options.stop};
-      Result<SceneOutcome> outcome = RunScene(plan, config, folder, run);
+      Result<SceneOutcome> outcome =
+          RunScene(plan, scene_variants, SceneFolder(options.out, plan.id), run);
       std::lock_guard<std::mutex> lock(mutex);
       if (outcome.ok() && outcome.value().interrupted) return;
       if (!outcome.ok()) {
@@ -110,7 +130,9 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config
         summary.failures.push_back(plan.id + ": " + outcome.error().Message());
         SceneNotes notes;
         notes.notes.push_back({"scene", "failed: " + outcome.error().Message()});
-        (void)WriteSceneResults(folder + "/results.json", plan, {}, notes);
+        for (const SceneVariant& variant : scene_variants) {
+          (void)WriteSceneResults(variant.folder + "/results.json", plan, {}, notes);
+        }
       }
       ++summary.ran;
       ++done;

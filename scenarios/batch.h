@@ -47,6 +47,16 @@ std::string SceneFolder(const std::string& batch, const std::string& scene_id);
 Result<BatchSummary> RunBatch(const Scenario& scenario, const perception::Config& config,
                               const BatchOptions& options);
 
+// The same scenes perceived with several configurations: each scene is captured once into
+// options.out and graded once per variant into the variant's own batch folder. A scene is
+// finished when every variant's results.json exists.
+struct BatchVariant {
+  perception::Config config;
+  std::string out;
+};
+Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchVariant>& variants,
+                              const BatchOptions& options);
+
 }  // namespace ingress::scenarios
 
 #endif  // INGRESS_SCENARIOS_BATCH_H_

@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "core/atomic_file.h"
@@ -110,8 +111,11 @@ Status Check(const std::vector<Status>& writes) {
   return OkStatus();
 }
 
-// Everything one scene captured, before perception.
+// Everything one scene captured, before perception, and what grading needs of the truth.
 struct Capture {
+  models::VehicleTruth truth;
+  std::string vehicle;  // the spec's name
+  Eigen::Isometry3d gravity_from_world = Eigen::Isometry3d::Identity();
   struct View {
     std::string name;  // "PassengerMid_xtion"
     SensorKind sensor;
@@ -124,15 +128,12 @@ struct Capture {
   std::vector<View> views;
 };
 
-}  // namespace
-
-Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& base_config,
-                              const std::string& folder, const SceneRunOptions& options) {
-  SceneOutcome outcome;
+// The scene built, simulated and captured into `folder`; nullopt when stopped.
+Result<std::optional<Capture>> CaptureScene(const ScenePlan& plan, const std::string& folder,
+                                            const SceneRunOptions& options) {
   const fs::path out(folder);
   std::error_code ec;
   fs::create_directories(out / "clouds", ec);
-  if (!ec && options.figures) fs::create_directories(out / "figures", ec);
   if (ec) return Error{folder, "cannot create the scene folder: " + ec.message()};
 
   // The vehicle, the world and the truth.
@@ -160,7 +161,7 @@ Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& b
       !s.ok()) {
     return s.error();
   }
-  if (Stopped(options)) return SceneOutcome{{}, true};
+  if (Stopped(options)) return std::optional<Capture>();
 
   // The captures.
   auto world = sim::SimWorld::Create(scene);
@@ -172,6 +173,9 @@ Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& b
   const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
   const Eigen::Isometry3d gravity_from_world = GravityFromWorld(plan);
   Capture capture;
+  capture.truth = truth;
+  capture.vehicle = spec.value().name;
+  capture.gravity_from_world = gravity_from_world;
   {
     sensors_sim::WalkaroundConfig walk;
     walk.frames = plan.walkaround_frames;
@@ -189,7 +193,7 @@ Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& b
   }
   std::uint64_t stream = StreamSeed(plan, kViews);
   for (const PlannedView& view : plan.views) {
-    if (Stopped(options)) return SceneOutcome{{}, true};
+    if (Stopped(options)) return std::optional<Capture>();
     const Eigen::Isometry3d head =
         view.preset ? sensors_sim::PresetPose(*view.preset, truth, plan.placement)
                     : RandomViewPose(view, truth, plan.placement);
@@ -227,16 +231,30 @@ Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& b
       capture.views.push_back(std::move(v));
     }
   }
-  if (Stopped(options)) return SceneOutcome{{}, true};
+  if (Stopped(options)) return std::optional<Capture>();
+  return std::optional<Capture>(std::move(capture));
+}
 
-  // Perception, as a robot runs it: the model, then each view against it.
+// Perception on the captured clouds, as a robot runs it (the model, then each view against it),
+// graded; results.json (and the figure) written into `folder`. Empty rows when stopped.
+Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capture,
+                                      const perception::Config& base_config,
+                                      const std::string& folder, const SceneRunOptions& options) {
+  SceneOutcome outcome;
+  const fs::path out(folder);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!ec && options.figures) fs::create_directories(out / "figures", ec);
+  if (ec) return Error{folder, "cannot create the scene folder: " + ec.message()};
+  const models::VehicleTruth& truth = capture.truth;
+  const Eigen::Isometry3d& gravity_from_world = capture.gravity_from_world;
   perception::Config config = base_config;
   config.seed = plan.seed;
   SceneNotes notes;
   const Eigen::Isometry3d truth_from_world = plan.placement.WorldFromVehicle().inverse();
   const Eigen::Isometry3d truth_from_gravity = truth_from_world * gravity_from_world.inverse();
   MetricRow model_row;
-  model_row.scene = plan.id, model_row.vehicle = spec.value().name;
+  model_row.scene = plan.id, model_row.vehicle = capture.vehicle;
   model_row.source = "model", model_row.sensor = "walkaround";
   auto found = perception::FindSceneVehicle(capture.model, config);
   if (!found.ok()) {
@@ -274,7 +292,7 @@ Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& b
   for (const Capture::View& v : capture.views) {
     if (Stopped(options)) return SceneOutcome{{}, true};
     MetricRow row;
-    row.scene = plan.id, row.vehicle = spec.value().name;
+    row.scene = plan.id, row.vehicle = capture.vehicle;
     row.source = v.name.substr(0, v.name.rfind('_'));
     row.sensor = std::string(SensorName(v.sensor));
     GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_head, truth,
@@ -322,6 +340,24 @@ Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& b
     return s.error();
   }
   return outcome;
+}
+
+}  // namespace
+
+Result<SceneOutcome> RunScene(const ScenePlan& plan, const std::vector<SceneVariant>& variants,
+                              const std::string& capture_folder, const SceneRunOptions& options) {
+  auto capture = CaptureScene(plan, capture_folder, options);
+  if (!capture.ok()) return capture.error();
+  if (!capture.value()) return SceneOutcome{{}, true};
+  SceneOutcome last;
+  for (const SceneVariant& variant : variants) {
+    if (Stopped(options)) return SceneOutcome{{}, true};
+    auto outcome =
+        PerceiveAndGrade(plan, *capture.value(), *variant.config, variant.folder, options);
+    if (!outcome.ok() || outcome.value().interrupted) return outcome;
+    last = std::move(outcome).value();
+  }
+  return last;
 }
 
 }  // namespace ingress::scenarios

@@ -29,7 +29,7 @@ struct SceneRunOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// Every output of one scene, in the scene's folder:
+// Every output of one scene, in the scene's folder (results.json and figures/ in each variant's):
 //   scene.json            the plan: every random choice made
 //   truth.json, world.xml, vehicle.urdf
 //   clouds/walkaround.pcd the fused model (gravity frame), clouds/VIEW_SENSOR.pcd (sensor body
@@ -42,8 +42,17 @@ struct SceneOutcome {
   bool interrupted = false;     // stopped by options.stop; nothing graded
 };
 
-Result<SceneOutcome> RunScene(const ScenePlan& plan, const perception::Config& config,
-                              const std::string& folder, const SceneRunOptions& options);
+// One perception configuration and the scene folder its results.json goes to. Several variants
+// share one capture: `ingress tune` perceives the same clouds with every value swept.
+struct SceneVariant {
+  const perception::Config* config;
+  std::string folder;
+};
+
+// Captures into `capture_folder`, then perceives and grades once per variant (the returned rows
+// are the last variant's).
+Result<SceneOutcome> RunScene(const ScenePlan& plan, const std::vector<SceneVariant>& variants,
+                              const std::string& capture_folder, const SceneRunOptions& options);
 
 }  // namespace ingress::scenarios
 

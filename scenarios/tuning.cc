@@ -245,9 +245,10 @@ Result<std::vector<std::string>> WriteTuningReport(const std::vector<Sweep>& swe
                                       {points[best].values[0], points[best].objective}});
     }
     script
-        << "set terminal pngcairo size 900,550\nset output \"" << Quoted(png.string() + ".tmp")
-        << "\"\nset title \"" << Quoted(objective.Describe()) << " against " << sweeps[0].key
-        << "\"\nset xlabel \"" << Quoted(sweeps[0].key) << "\"\nset ylabel \""
+        << "set terminal pngcairo noenhanced size 900,550\nset output \""
+        << Quoted(png.string() + ".tmp") << "\"\nset title \"" << Quoted(objective.Describe())
+        << " against " << sweeps[0].key << "\"\nset xlabel \"" << Quoted(sweeps[0].key)
+        << "\"\nset ylabel \""
         << Quoted(objective.metric + " " + std::string(StatisticName(objective.statistic)))
         << "\"\nset y2label \"median ms per row\"\nset ytics nomirror\nset y2tics\n"
         << "set key outside bottom center horizontal\nset grid\nplot $accuracy using 1:2 with "

@@ -119,10 +119,11 @@ int Report(const std::vector<std::string>& batches, const std::string& out,
   return kExitOk;
 }
 
-// Runs the scenario into `out` with `config`; prints a progress bar. Returns the exit code.
-int RunScenario(const scenarios::Scenario& scenario, const perception::Config& config,
-                const std::string& out, int shard, int shards, int workers, bool figures,
-                const std::string& what) {
+// Runs the scenario's scenes, captured into `out`, perceived and graded once per variant; prints
+// a progress bar. Returns the exit code.
+int RunScenario(const scenarios::Scenario& scenario,
+                const std::vector<scenarios::BatchVariant>& variants, const std::string& out,
+                int shard, int shards, int workers, bool figures, const std::string& what) {
   std::unique_ptr<ProgressBar> bar;
   scenarios::BatchOptions options;
   options.out = out;
@@ -135,7 +136,7 @@ int RunScenario(const scenarios::Scenario& scenario, const perception::Config& c
     if (!bar) bar = std::make_unique<ProgressBar>(what, "scenes", total);
     bar->Update(done);
   };
-  auto summary = scenarios::RunBatch(scenario, config, options);
+  auto summary = scenarios::RunBatch(scenario, variants, options);
   if (bar) bar->Finish();
   if (!summary.ok()) {
     PrintError(summary.error().Message());
@@ -186,8 +187,8 @@ int Run(const RunArgs& args) {
     return kExitUsage;
   }
   InstallStopHandlers();
-  const int code = RunScenario(scenario, config, args.out, shard - 1, shards, args.workers,
-                               !args.no_figures, "run " + scenario.name);
+  const int code = RunScenario(scenario, {{config, args.out}}, args.out, shard - 1, shards,
+                               args.workers, !args.no_figures, "run " + scenario.name);
   if (code == kExitInterrupted) return code;
   const int report = Report({args.out}, args.out, scenario.name);
   return code != kExitOk ? code : report;
@@ -287,7 +288,9 @@ int Tune(const TuneArgs& args) {
     configs.push_back(config);
   }
   InstallStopHandlers();
+  // Each scene is captured once (into OUT/captures) and perceived with every value.
   std::vector<scenarios::TuningPoint> points;
+  std::vector<scenarios::BatchVariant> variants;
   for (std::size_t k = 0; k < grid.size(); ++k) {
     scenarios::TuningPoint point;
     point.assignments = grid[k].assignments;
@@ -295,16 +298,19 @@ int Tune(const TuneArgs& args) {
     std::string name;
     for (const std::string& a : point.assignments) name += (name.empty() ? "" : ",") + a;
     point.folder = (fs::path(args.out) / name).string();
-    const int code = RunScenario(scenario, configs[k], point.folder, 0, 1, args.workers,
-                                 /*figures=*/false, "tune " + name);
-    if (code == kExitInterrupted) return code;
+    variants.push_back({configs[k], point.folder});
+    points.push_back(point);
+  }
+  const int code = RunScenario(scenario, variants, (fs::path(args.out) / "captures").string(), 0, 1,
+                               args.workers, /*figures=*/false, "tune " + scenario.name);
+  if (code == kExitInterrupted) return code;
+  for (scenarios::TuningPoint& point : points) {
     auto collected = scenarios::CollectRows({point.folder});
     if (!collected.ok()) {
       PrintError(collected.error().Message());
       return kExitFailure;
     }
     scenarios::SummarizeTuningPoint(collected.value().rows, objective.value(), point);
-    points.push_back(point);
   }
   auto written = scenarios::WriteTuningReport(sweeps, points, objective.value(), args.out);
   if (!written.ok()) {
