@@ -26,7 +26,8 @@ views:
   random: 1
 
 gates:
-  # measured: max 17.9 mm, max 0.36 deg (4 models)
+  # measured: 4 of 4 vehicles found; max 17.9 mm, max 0.36 deg
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1.0}
   - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.04}
   - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 1.5}
   # measured: 40 of 40 views registered, median 12.5 mm and 0.26 deg

@@ -113,7 +113,8 @@ void GradePedals(const perception::PedalsEstimate& pedals,
 const std::vector<std::string>& MetricNames() {
   static const std::vector<std::string> kNames = {
       // The vehicle rectangle (model rows).
-      "rect_centre_error_m", "rect_heading_error_deg", "rect_length_error_m", "rect_width_error_m",
+      "vehicle_found", "rect_centre_error_m", "rect_heading_error_deg", "rect_length_error_m",
+      "rect_width_error_m",
       // Registration (view rows).
       "registered", "reg_translation_error_m", "reg_yaw_error_deg", "reg_peak_ratio",
       // What the source holds of the floor and the rim (view rows; the model: 1).
@@ -161,6 +162,7 @@ void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
       perception::RectifiedFromVehicle(found.vehicle.rectangle);
   const auto& f = truth.footprint;
   const Eigen::Vector3d centre = truth_from_vehicle.translation();
+  row.Set("vehicle_found", 1);
   row.Set("rect_centre_error_m", (centre.head<2>() - Eigen::Vector2d(f.x, f.y)).norm());
   // Modulo 180 deg: the rectangle has no front.
   const double heading = std::remainder(Yaw(truth_from_vehicle) - f.theta, std::numbers::pi);

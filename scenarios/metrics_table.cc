@@ -35,7 +35,8 @@ Result<CollectedRows> CollectRows(const std::vector<std::string>& batch_folders)
     std::vector<fs::path> results;
     for (const auto& entry : fs::directory_iterator(scenes_folder, ec)) {
       const fs::path file = entry.path() / "results.json";
-      if (fs::is_regular_file(file, ec)) results.push_back(file);
+      std::error_code missing;  // a scene still running or cut off has none: not an error
+      if (fs::is_regular_file(file, missing)) results.push_back(file);
     }
     if (ec) return Error{scenes_folder.string(), "cannot list the scenes: " + ec.message()};
     std::sort(results.begin(), results.end());

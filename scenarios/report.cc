@@ -50,7 +50,8 @@ struct Part {
 const std::vector<Part>& Parts() {
   static const std::vector<Part> kParts = {
       {"Vehicle rectangle",
-       {{"rect_centre_error_m", "centre error", Kind::kError},
+       {{"vehicle_found", "found", Kind::kRate},
+        {"rect_centre_error_m", "centre error", Kind::kError},
         {"rect_heading_error_deg", "heading error (mod 180)", Kind::kError},
         {"rect_length_error_m", "length error", Kind::kError},
         {"rect_width_error_m", "width error", Kind::kError}}},

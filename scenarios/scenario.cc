@@ -449,7 +449,8 @@ Result<Scenario> ParseScenarioYaml(std::string_view yaml, const std::string& sou
 
 Result<Scenario> LoadScenario(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Error{path, "no such scenario file"};
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{path, "no such scenario file (or not a regular file)"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path, "cannot open the scenario file"};
   std::stringstream text;

@@ -259,7 +259,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   auto found = perception::FindSceneVehicle(capture.model, config);
   if (!found.ok()) {
     // Nothing else can be graded: every view registers to the model's vehicle.
-    model_row.Set("rect_centre_error_m", NAN);
+    model_row.Set("vehicle_found", 0);
     notes.notes.push_back({"model", "no vehicle: " + found.error().Message()});
     outcome.rows.push_back(model_row);
     if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);

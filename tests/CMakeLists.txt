@@ -42,6 +42,13 @@ ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
 
+foreach(stem gates grading metrics_table results_file scene_plan tuning)
+  ingress_add_test(${stem} scenarios unit DEPENDS ingress::scenarios)
+endforeach()
+ingress_add_test(scenario scenarios unit DEPENDS ingress::scenarios
+                 DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
+
 # Accuracy gates: perception on simulated scenes graded against their truth.
 ingress_add_test(scene_vehicle perception accuracy DEPENDS ingress_cli)
 ingress_add_test(view_registration_accuracy perception accuracy DEPENDS ingress_cli)
