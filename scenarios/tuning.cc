@@ -251,7 +251,8 @@ Result<std::vector<std::string>> WriteTuningReport(const std::vector<Sweep>& swe
         << "\"\nset ylabel \""
         << Quoted(objective.metric + " " + std::string(StatisticName(objective.statistic)))
         << "\"\nset y2label \"median ms per row\"\nset ytics nomirror\nset y2tics\n"
-        << "set key outside bottom center horizontal\nset grid\nplot $accuracy using 1:2 with "
+        << "set key bottom right box opaque\nset offsets graph 0.03, graph 0.03, graph 0.05, graph "
+           "0.05\nset grid\nplot $accuracy using 1:2 with "
         << "linespoints lw 2 pt 7 title \"objective\", $time using 1:2 axes x1y2 with lines dt 2 "
         << "title \"time\""
         << (best >= 0 ? ", $best using 1:2 with points pt 6 ps 3 lw 2 title \"best\"" : "") << "\n";

@@ -58,6 +58,17 @@ ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::mod
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)
 ingress_add_test(progress_bar tools unit DEPENDS ingress_cli)
+ingress_add_test(ingress_run tools sim DEPENDS ingress::scenarios
+                 DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
+add_dependencies(tools_ingress_run_test ingress)
+
+# The accuracy gates of scenarios/gates.yaml on a fresh batch (issue 8).
+add_test(NAME scenarios/gates_scenario
+         COMMAND ${CMAKE_COMMAND} -DINGRESS=$<TARGET_FILE:ingress>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/gates.yaml
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/gates_batch
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/gates_scenario_test.cmake)
+set_tests_properties(scenarios/gates_scenario PROPERTIES LABELS accuracy)
 
 # perception installs alone and a separate project finds it with find_package(ingress).
 add_test(NAME package/find_package_perception

@@ -311,6 +311,10 @@ int Tune(const TuneArgs& args) {
       return kExitFailure;
     }
     scenarios::SummarizeTuningPoint(collected.value().rows, objective.value(), point);
+    // Each value's own metrics.csv and report.md, to see what the summary hides.
+    if (const int report = Report({point.folder}, point.folder, scenario.name); report != kExitOk) {
+      return report;
+    }
   }
   auto written = scenarios::WriteTuningReport(sweeps, points, objective.value(), args.out);
   if (!written.ok()) {

@@ -1,0 +1,176 @@
+// `ingress run | report | gate | tune` as a user and a CI script see them: a real batch of
+// simulated scenes, stopped with SIGINT (as Ctrl-C) and run again; the report's files; a gate
+// that passes at the measured value and fails, naming the metric, when tightened past it; a
+// tuning sweep; and bad scenario files and options refused with their exit codes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "scenarios/gates.h"
+#include "scenarios/metrics_table.h"
+#include "tests/support/temp_dir.h"
+
+namespace ingress {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+struct CommandRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+CommandRun Ingress(const std::string& args) {
+  TempDir dir;
+  const std::string command = std::string(INGRESS_BINARY) + " " + args + " >" + dir.File("out") +
+                              " 2>" + dir.File("err") + " </dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::ReadFile(dir.File("out")),
+          testing::ReadFile(dir.File("err"))};
+}
+
+// Two golf-cart scenes with one Hokuyo view each: small enough for a test, real all the way.
+constexpr char kScenario[] = R"(name: cli
+seed: 8
+count: 3
+vehicles: [golf_cart]
+pose: {x: [-0.5, 0.5], y: [-0.5, 0.5], yaw_deg: [0, 360]}
+walkaround: {frames: 40}
+sensors: [hokuyo]
+views: {presets: [DriverSteering]}
+gates:
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1}
+)";
+
+TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
+  TempDir dir;
+  const std::string scenario = dir.Write("cli.yaml", kScenario);
+  const std::string out = dir.File("batch");
+  // Started as a child, stopped with SIGINT once its first scene is finished.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string log = dir.File("first.log");
+    if (freopen(log.c_str(), "w", stdout) == nullptr ||
+        freopen(log.c_str(), "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    execl(INGRESS_BINARY, INGRESS_BINARY, "run", scenario.c_str(), "--out", out.c_str(),
+          "--workers", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path first = fs::path(out) / "scenes" / "scene_0000" / "results.json";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (!fs::exists(first) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(fs::exists(first)) << testing::ReadFile(dir.File("first.log"));
+  kill(child, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << testing::ReadFile(dir.File("first.log"));
+  EXPECT_NE(testing::ReadFile(dir.File("first.log")).find("run the same command again"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "scenes" / "scene_0002" / "results.json"));
+  const std::string finished = testing::ReadFile(first.string());
+
+  const CommandRun again = Ingress("run " + scenario + " --out " + out);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("3 scenes: "), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.find("0 finished before"), std::string::npos) << again.out;
+  EXPECT_EQ(testing::ReadFile(first.string()), finished);  // not redone
+  for (const char* file : {"report.md", "metrics.csv", "batch.json"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
+  }
+  EXPECT_TRUE(fs::exists(fs::path(out) / "scenes" / "scene_0001" / "figures" / "model.png"));
+  EXPECT_NE(testing::ReadFile(out + "/report.md").find("## Accuracy per part and sensor"),
+            std::string::npos);
+
+  // The gate from the scenario passes; each gate tightened past the measured value fails.
+  const CommandRun gate = Ingress("gate " + out);
+  EXPECT_EQ(gate.exit_code, 0) << gate.out << gate.err;
+  auto collected = scenarios::CollectRows({out});
+  ASSERT_TRUE(collected.ok());
+  const double height =
+      scenarios::Compute(scenarios::Statistic::kMax,
+                         scenarios::SelectValues(collected.value().rows, "floor_height_error_m",
+                                                 scenarios::SensorFilter("any")));
+  ASSERT_TRUE(std::isfinite(height));
+  const std::string at = std::to_string(height * 1.0001), past = std::to_string(height * 0.9);
+  const std::string passes = dir.Write(
+      "pass.yaml", "gates:\n  - {metric: floor_height_error_m, statistic: max, max: " + at + "}\n");
+  const std::string fails =
+      dir.Write("fail.yaml",
+                "gates:\n  - {metric: vehicle_found, statistic: rate, min: 1}\n"
+                "  - {metric: floor_height_error_m, statistic: max, max: " +
+                    past + "}\n");
+  EXPECT_EQ(Ingress("gate " + out + " --gates " + passes).exit_code, 0);
+  const CommandRun missed = Ingress("gate " + out + " --gates " + fails);
+  EXPECT_EQ(missed.exit_code, 1);
+  EXPECT_NE(missed.out.find("MISS  max floor_height_error_m"), std::string::npos) << missed.out;
+  EXPECT_NE(missed.out.find("pass  rate vehicle_found"), std::string::npos) << missed.out;
+  EXPECT_NE(missed.err.find("1 of 2 gates missed"), std::string::npos) << missed.err;
+
+  // A report merged from the batch equals the batch's own table.
+  const CommandRun merged = Ingress("report " + out + " --out " + dir.File("merged"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(testing::ReadFile(dir.File("merged/metrics.csv")),
+            testing::ReadFile(out + "/metrics.csv"));
+}
+
+TEST(IngressRunTest, ATuningSweepMarksTheBestValue) {
+  TempDir dir;
+  const std::string scenario = dir.Write(
+      "one.yaml",
+      std::string(kScenario).replace(std::string(kScenario).find("count: 3"), 8, "count: 1"));
+  const CommandRun tune = Ingress("tune " + scenario + " --out " + dir.File("tune") +
+                                  " --sweep floor.z_max=0.20,0.40 --objective floor_found:rate");
+  ASSERT_EQ(tune.exit_code, 0) << tune.err;
+  const std::string csv = testing::ReadFile(dir.File("tune/tune.csv"));
+  EXPECT_EQ(csv.rfind("floor.z_max,objective,", 0), 0u) << csv;
+  EXPECT_NE(csv.find(",best\n"), std::string::npos) << csv;
+  // A slice up to 0.20 m cannot hold the golf cart's floor at 0.28 m: 0.40 is best.
+  EXPECT_NE(csv.find("\n0.4,1,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(dir.File("tune/tune.png")));
+  EXPECT_TRUE(fs::exists(dir.File("tune/floor.z_max=0.2/metrics.csv")));
+  // One capture, perceived with both values.
+  EXPECT_TRUE(fs::exists(dir.File("tune/captures/scenes/scene_0000/clouds/walkaround.pcd")));
+  EXPECT_EQ(
+      Ingress("tune " + scenario + " --out " + dir.File("t2") + " --sweep floor.z_max=x").exit_code,
+      2);
+  EXPECT_EQ(Ingress("tune " + scenario + " --out " + dir.File("t2") + " --sweep no.such_key=1,2")
+                .exit_code,
+            2);
+}
+
+TEST(IngressRunTest, BadScenariosAndOptionsAreRefused) {
+  TempDir dir;
+  const std::string typo = dir.Write("typo.yaml", "name: x\ncount: 2\nvehicle: [golf_cart]\n");
+  const CommandRun run = Ingress("run " + typo + " --out " + dir.File("o"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(typo + ":3: unknown key 'vehicle'"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir.File("o")));
+  const std::string perception = dir.Write("p.yaml", "name: x\nperception: {floor.z_max: high}\n");
+  const CommandRun bad_set = Ingress("run " + perception + " --out " + dir.File("o"));
+  EXPECT_EQ(bad_set.exit_code, 1);
+  EXPECT_NE(bad_set.err.find(perception + ": perception: "), std::string::npos) << bad_set.err;
+  const std::string ok = dir.Write("ok.yaml", kScenario);
+  EXPECT_EQ(Ingress("run " + ok + " --out " + dir.File("o") + " --shard 3/2").exit_code, 2);
+  EXPECT_EQ(Ingress("run " + ok + " --out " + dir.File("o") + " --shard x").exit_code, 2);
+  EXPECT_EQ(Ingress("run " + dir.File("none.yaml") + " --out " + dir.File("o")).exit_code, 1);
+  EXPECT_EQ(Ingress("gate " + dir.path().string()).exit_code, 2);    // no batch.json: --gates
+  EXPECT_EQ(Ingress("report " + dir.path().string()).exit_code, 1);  // not a batch folder
+}
+
+}  // namespace
+}  // namespace ingress
