@@ -188,6 +188,9 @@ struct PartsConfig {
   double model_height_reach = 0.03;  // m
 };
 
+// The largest seed the configuration accepts (a value a person can type and read back).
+inline constexpr std::uint64_t kMaxConfigSeed = 1'000'000'000;
+
 struct Config {
   GroundConfig ground;
   HeightmapConfig heightmap;

@@ -26,7 +26,7 @@ views:
   random: 1
 
 gates:
-  # measured: 4 of 4 vehicles found; max 17.9 mm, max 0.36 deg
+  # measured: 4 of 4 vehicles found; max 13.6 mm, max 0.26 deg
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1.0}
   - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.04}
   - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 1.5}
@@ -34,19 +34,19 @@ gates:
   - {metric: registered, statistic: rate, sensor: views, min: 0.95}
   - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.025}
   - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.6}
-  # measured: found in 26 of 26 views with >= 30 % of it visible; height p95 8.0 mm; reach p95 24 mm
+  # measured: found in 26 of 26 views with >= 30 % of it visible; height p95 5.7 mm; reach p95 24 mm
   - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.9}
   - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.012}
   - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.04}
-  # measured: found in 24 of 26 views with >= half the rim visible; diameter median 5.7 mm,
-  # centre median 19 mm, tilt median 0.14 deg
+  # measured: found in 24 of 26 views with >= half the rim visible; diameter median 5.3 mm,
+  # centre median 19 mm, tilt median 0.20 deg
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.85}
   - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.01}
   - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.03}
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 1}
-  # measured: seat height median 1.0 mm in the 31 rows that found it; dashboard top median 1.5 mm
+  # measured: seat height median 1.1 mm in the 31 rows that found it; dashboard top median 3.2 mm
   - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.005}
   - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.01}
-  # measured: front right on 4 of 4 models; driver side right in 26 of 27 rows
+  # measured: front right on 4 of 4 models; driver side right in 27 of 27 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1.0}
   - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.9}

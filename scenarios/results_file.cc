@@ -31,6 +31,7 @@ nlohmann::json PlanJson(const ScenePlan& plan) {
   return {{"index", plan.index},
           {"id", plan.id},
           {"seed", plan.seed},
+          {"perception_seed", PerceptionSeed(plan)},
           {"vehicle", plan.vehicle},
           {"right_hand_drive", plan.right_hand_drive},
           {"jitter", plan.jitter},

@@ -109,6 +109,10 @@ Eigen::Isometry3d RandomViewPose(const PlannedView& view, const models::VehicleT
          sensors_sim::LookAt(Eigen::Vector3d(eye.x(), eye.y(), view.height), target);
 }
 
+std::uint64_t PerceptionSeed(const ScenePlan& plan) {
+  return plan.seed % perception::kMaxConfigSeed;
+}
+
 std::vector<int> ShardIndices(int count, int shard, int shards) {
   assert(shards >= 1 && shard >= 0 && shard < shards);
   std::vector<int> indices;

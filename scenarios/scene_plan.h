@@ -13,6 +13,7 @@
 
 #include "models/mjcf.h"
 #include "models/vehicle_truth.h"
+#include "perception/config.h"
 #include "scenarios/scenario.h"
 
 namespace ingress::scenarios {
@@ -58,6 +59,10 @@ struct ScenePlan {
 // "random" draws from (the catalog's vehicle names, sorted).
 ScenePlan PlanScene(const Scenario& scenario, int index,
                     const std::vector<std::string>& catalog_names);
+
+// The perception seed of the scene: its seed within the configuration's range, so that
+// `ingress perceive --set seed=N` on the scene's clouds reproduces what the runner found.
+std::uint64_t PerceptionSeed(const ScenePlan& plan);
 
 // The indices of shard `shard` (0-based) of `shards`: every index i with i mod shards == shard,
 // so shards have sizes within one of each other and their union is the whole scenario.

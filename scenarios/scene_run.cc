@@ -249,7 +249,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   const models::VehicleTruth& truth = capture.truth;
   const Eigen::Isometry3d& gravity_from_world = capture.gravity_from_world;
   perception::Config config = base_config;
-  config.seed = plan.seed;
+  config.seed = PerceptionSeed(plan);
   SceneNotes notes;
   const Eigen::Isometry3d truth_from_world = plan.placement.WorldFromVehicle().inverse();
   const Eigen::Isometry3d truth_from_gravity = truth_from_world * gravity_from_world.inverse();

@@ -89,6 +89,16 @@ TEST(ScenePlanTest, EveryDrawStaysInItsRangeAndCoversIt) {
   EXPECT_GT(x_max, 1.9);
 }
 
+TEST(ScenePlanTest, ThePerceptionSeedIsOneTheConfigurationAccepts) {
+  const Scenario s = Ranged();
+  for (int i = 0; i < 50; ++i) {
+    const std::uint64_t seed = PerceptionSeed(PlanScene(s, i, kNames));
+    perception::Config config;
+    EXPECT_TRUE(perception::ApplyConfigAssignment("seed=" + std::to_string(seed), config).ok());
+    EXPECT_EQ(config.seed, seed);
+  }
+}
+
 TEST(ScenePlanTest, AListOfVehiclesIsSweptInOrder) {
   Scenario s;
   s.count = 7;
