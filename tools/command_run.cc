@@ -121,9 +121,13 @@ int Report(const std::vector<std::string>& batches, const std::string& out,
 
 // Runs the scenario's scenes, captured into `out`, perceived and graded once per variant; prints
 // a progress bar. Returns the exit code.
+// `ran` tells whether the batch ran at all (a failed scene still lets it run; a misspelt vehicle
+// does not).
 int RunScenario(const scenarios::Scenario& scenario,
                 const std::vector<scenarios::BatchVariant>& variants, const std::string& out,
-                int shard, int shards, int workers, bool figures, const std::string& what) {
+                int shard, int shards, int workers, bool figures, const std::string& what,
+                bool& ran) {
+  ran = false;
   std::unique_ptr<ProgressBar> bar;
   scenarios::BatchOptions options;
   options.out = out;
@@ -142,6 +146,7 @@ int RunScenario(const scenarios::Scenario& scenario,
     PrintError(summary.error().Message());
     return kExitFailure;
   }
+  ran = true;
   const scenarios::BatchSummary& s = summary.value();
   std::cout << what << ": " << s.scenes << " scenes: " << s.skipped << " finished before, " << s.ran
             << " run now, " << s.failed << " failed\n";
@@ -187,9 +192,10 @@ int Run(const RunArgs& args) {
     return kExitUsage;
   }
   InstallStopHandlers();
+  bool ran = false;
   const int code = RunScenario(scenario, {{config, args.out}}, args.out, shard - 1, shards,
-                               args.workers, !args.no_figures, "run " + scenario.name);
-  if (code == kExitInterrupted) return code;
+                               args.workers, !args.no_figures, "run " + scenario.name, ran);
+  if (code == kExitInterrupted || !ran) return code;
   const int report = Report({args.out}, args.out, scenario.name);
   return code != kExitOk ? code : report;
 }
@@ -301,9 +307,10 @@ int Tune(const TuneArgs& args) {
     variants.push_back({configs[k], point.folder});
     points.push_back(point);
   }
+  bool ran = false;
   const int code = RunScenario(scenario, variants, (fs::path(args.out) / "captures").string(), 0, 1,
-                               args.workers, /*figures=*/false, "tune " + scenario.name);
-  if (code == kExitInterrupted) return code;
+                               args.workers, /*figures=*/false, "tune " + scenario.name, ran);
+  if (code == kExitInterrupted || !ran) return code;
   for (scenarios::TuningPoint& point : points) {
     auto collected = scenarios::CollectRows({point.folder});
     if (!collected.ok()) {

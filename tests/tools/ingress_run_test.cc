@@ -164,6 +164,13 @@ TEST(IngressRunTest, BadScenariosAndOptionsAreRefused) {
   const CommandRun bad_set = Ingress("run " + perception + " --out " + dir.File("o"));
   EXPECT_EQ(bad_set.exit_code, 1);
   EXPECT_NE(bad_set.err.find(perception + ": perception: "), std::string::npos) << bad_set.err;
+  const std::string missing = dir.Write("missing.yaml", "name: x\nvehicles: [carts/mine.yaml]\n");
+  const CommandRun no_vehicle = Ingress("run " + missing + " --out " + dir.File("o"));
+  EXPECT_EQ(no_vehicle.exit_code, 1);
+  EXPECT_NE(no_vehicle.err.find("vehicles: '" + dir.File("carts/mine.yaml") + "' is not a file"),
+            std::string::npos)
+      << no_vehicle.err;
+  EXPECT_EQ(no_vehicle.err.find("not a batch folder"), std::string::npos) << no_vehicle.err;
   const std::string ok = dir.Write("ok.yaml", kScenario);
   EXPECT_EQ(Ingress("run " + ok + " --out " + dir.File("o") + " --shard 3/2").exit_code, 2);
   EXPECT_EQ(Ingress("run " + ok + " --out " + dir.File("o") + " --shard x").exit_code, 2);
