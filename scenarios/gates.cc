@@ -69,15 +69,16 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
   }
   if (node["when"]) {
     const std::string when = node["when"].Scalar();
-    const auto op = when.find(">=");
+    const bool at_least = when.find(">=") != std::string::npos;
+    const auto op = at_least ? when.find(">=") : when.find("<=");
     const std::string metric = Trim(when.substr(0, op));
     const auto value =
         op == std::string::npos ? std::nullopt : ParseNumber(Trim(when.substr(op + 2)));
     if (op == std::string::npos || !KnownMetric(metric) || !value) {
-      return Error{where, "when: '" + when + "' is not 'METRIC >= NUMBER'"};
+      return Error{where, "when: '" + when + "' is not 'METRIC >= NUMBER' or 'METRIC <= NUMBER'"};
     }
     gate.filter.when_metric = metric;
-    gate.filter.when_min = *value;
+    (at_least ? gate.filter.when_min : gate.filter.when_max) = *value;
   }
   for (auto [key, field] : {std::pair{"max", &gate.max}, std::pair{"min", &gate.min}}) {
     if (!node[key]) continue;
@@ -94,8 +95,11 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
 
 std::string Gate::Describe() const {
   std::string text = std::string(StatisticName(statistic)) + " " + metric + " (" + filter.sensor;
-  if (filter.when_metric)
-    text += ", " + *filter.when_metric + " >= " + FormatNumber(filter.when_min);
+  if (filter.when_metric) {
+    text += ", " + *filter.when_metric +
+            (std::isfinite(filter.when_min) ? " >= " + FormatNumber(filter.when_min)
+                                            : " <= " + FormatNumber(filter.when_max));
+  }
   text += ")";
   if (max) text += " <= " + FormatNumber(*max);
   if (min) text += std::string(max ? " and" : "") + " >= " + FormatNumber(*min);

@@ -6,7 +6,7 @@
 //     - metric: floor_height_error_m   # any name of MetricNames() (grading.h)
 //       statistic: p95                 # median, p95, max, mean or rate
 //       sensor: views                  # walkaround (the model), xtion, hokuyo, views or any
-//       when: floor_visible >= 0.3     # optional: only rows where this holds
+//       when: floor_visible >= 0.3     # optional: only rows where this holds (>= or <=)
 //       max: 0.01                      # the statistic must be <= max (or >= min)
 #ifndef INGRESS_SCENARIOS_GATES_H_
 #define INGRESS_SCENARIOS_GATES_H_

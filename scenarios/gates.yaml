@@ -44,6 +44,8 @@ gates:
   - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.01}
   - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.03}
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 1}
+  # measured: no wheel found in the one view that saw no rim point
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}
   # measured: seat height median 1.1 mm in the 31 rows that found it; dashboard top median 3.2 mm
   - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.005}
   - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.01}

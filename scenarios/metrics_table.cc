@@ -80,7 +80,7 @@ bool RowFilter::Accepts(const MetricRow& row) const {
   }
   if (when_metric) {
     const double v = row.Get(*when_metric);
-    if (!std::isfinite(v) || v < when_min) return false;
+    if (!std::isfinite(v) || v < when_min || v > when_max) return false;
   }
   return true;
 }

@@ -3,6 +3,7 @@
 #ifndef INGRESS_SCENARIOS_METRICS_TABLE_H_
 #define INGRESS_SCENARIOS_METRICS_TABLE_H_
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,12 +29,14 @@ Result<CollectedRows> CollectRows(const std::vector<std::string>& batch_folders)
 std::string MetricsCsv(const std::vector<MetricRow>& rows);
 
 // Which rows a statistic is over: a sensor ("walkaround" is the model's row; "views" every
-// sensor view; "any" everything) and an optional condition metric >= value (e.g. the wheel's
-// detection rate only where at least half of the rim was visible).
+// sensor view; "any" everything) and an optional condition on another metric, at least
+// `when_min` (the wheel's detection rate where at least half of the rim was visible) or at most
+// `when_max` (false wheels where no rim point was seen).
 struct RowFilter {
   std::string sensor = "any";
   std::optional<std::string> when_metric;
-  double when_min = 0;
+  double when_min = -INFINITY;
+  double when_max = INFINITY;
   bool Accepts(const MetricRow& row) const;
 };
 

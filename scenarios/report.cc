@@ -30,17 +30,19 @@ const char* const kSensorTitles[] = {"model (walkaround)", "Xtion views", "Hokuy
 enum class Kind { kError, kRate, kCount };
 struct Line {
   Line(std::string metric_name, std::string line_label, Kind line_kind,
-       std::optional<std::string> when = std::nullopt, double when_at_least = 0)
+       std::optional<std::string> when = std::nullopt, double when_at_least = -INFINITY,
+       double when_at_most = INFINITY)
       : metric(std::move(metric_name)),
         label(std::move(line_label)),
         kind(line_kind),
         when_metric(std::move(when)),
-        when_min(when_at_least) {}
+        when_min(when_at_least),
+        when_max(when_at_most) {}
   std::string metric;
   std::string label;
   Kind kind;
   std::optional<std::string> when_metric;
-  double when_min;
+  double when_min, when_max;
 };
 struct Part {
   std::string title;
@@ -72,7 +74,8 @@ const std::vector<Part>& Parts() {
       {"Steering wheel",
        {{"wheel_found", "found (rim >= 50 % visible)", Kind::kRate, "rim_visible",
          kRimVisibleForDetection},
-        {"wheel_found", "found where no rim is visible (false)", Kind::kRate},
+        {"wheel_found", "found where no rim is visible (false)", Kind::kRate, "rim_visible",
+         -INFINITY, 0},
         {"wheel_diameter_error_m", "diameter error", Kind::kError},
         {"wheel_centre_error_m", "centre error", Kind::kError},
         {"wheel_tilt_error_deg", "tilt error", Kind::kError},
@@ -141,19 +144,9 @@ std::string AccuracyTables(const std::vector<MetricRow>& rows) {
       out << "| " << line.label << Unit(line) << " |";
       for (const char* sensor : kSensors) {
         RowFilter filter = SensorFilter(sensor);
-        filter.when_metric = line.when_metric, filter.when_min = line.when_min;
-        // The false-wheel line: rows where no rim point was seen at all.
-        std::vector<double> values;
-        if (line.label.starts_with("found where no rim")) {
-          for (const MetricRow& row : rows) {
-            if (filter.Accepts(row) && row.Get("rim_visible") == 0 &&
-                std::isfinite(row.Get("wheel_found"))) {
-              values.push_back(row.Get("wheel_found"));
-            }
-          }
-        } else {
-          values = SelectValues(rows, line.metric, filter);
-        }
+        filter.when_metric = line.when_metric;
+        filter.when_min = line.when_min, filter.when_max = line.when_max;
+        const std::vector<double> values = SelectValues(rows, line.metric, filter);
         std::string cell;
         if (line.kind == Kind::kError) {
           cell = ErrorCell(values, line.metric);

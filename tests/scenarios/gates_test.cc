@@ -34,8 +34,12 @@ TEST(GatesTest, AGateAtTheMeasuredValuePassesAndTightenedPastItFails) {
   - {metric: floor_height_error_m, statistic: max, sensor: views, max: 0.01}
   - {metric: wheel_found, statistic: rate, sensor: any, when: rim_visible >= 0.5, min: 0.66}
   - {metric: wheel_found, statistic: rate, sensor: any, when: rim_visible >= 0.5, min: 0.67}
+  - {metric: wheel_found, statistic: max, sensor: any, when: rim_visible <= 0, max: 0}
 )");
-  ASSERT_EQ(outcomes.size(), 5u);
+  ASSERT_EQ(outcomes.size(), 6u);
+  EXPECT_TRUE(outcomes[5].passed);  // no false wheel where no rim was visible
+  EXPECT_EQ(outcomes[5].rows, 2u);
+  EXPECT_EQ(outcomes[5].gate.Describe(), "max wheel_found (any, rim_visible <= 0) <= 0");
   EXPECT_TRUE(outcomes[0].passed);
   EXPECT_DOUBLE_EQ(outcomes[0].value, 0.006);
   EXPECT_FALSE(outcomes[1].passed);
