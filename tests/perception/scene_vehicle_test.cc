@@ -5,6 +5,10 @@
 // walkaround's tracking error (1 to 2 cm mid-loop) fuses some side faces twice, a little apart,
 // and the rectangle takes the outer copy. On an ideal walkaround (true poses, no noise) the golf
 // cart's errors are 0.9 mm and 0.9 mm, so the estimator is not what limits this.
+//
+// CI runs seed 2 (8 scenes) to keep the run short: the rectangle is also gated on the 4 scenes
+// of scenarios/gates.yaml, and found in the scenes of seeds 1 and 3 that the registration and
+// parts suites build. Use seeds {1, 2, 3} below for the 24-scene table the figures above are from.
 #include "perception/scene_vehicle.h"
 
 #include <gtest/gtest.h>
@@ -61,7 +65,7 @@ TEST_P(SceneVehicleAccuracyTest, RectangleOfTheWalkaroundModelMatchesTheTruth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalog, SceneVehicleAccuracyTest,
-                         ::testing::ValuesIn(testing::CatalogCases({1, 2, 3})),
+                         ::testing::ValuesIn(testing::CatalogCases({2})),
                          testing::CatalogCaseName);
 
 }  // namespace
