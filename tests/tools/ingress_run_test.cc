@@ -154,6 +154,12 @@ TEST(IngressRunTest, ATuningSweepMarksTheBestValue) {
 }
 
 TEST(IngressRunTest, BadScenariosAndOptionsAreRefused) {
+  for (const char* help : {"run --help", "report --help", "gate --help", "tune --help"}) {
+    const CommandRun run = Ingress(help);
+    EXPECT_EQ(run.exit_code, 0) << help;
+    EXPECT_NE(run.out.find("Usage:"), std::string::npos) << help;
+  }
+  EXPECT_EQ(Ingress("run").exit_code, 2);  // no scenario, no --out
   TempDir dir;
   const std::string typo = dir.Write("typo.yaml", "name: x\ncount: 2\nvehicle: [golf_cart]\n");
   const CommandRun run = Ingress("run " + typo + " --out " + dir.File("o"));
