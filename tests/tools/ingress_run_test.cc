@@ -1,5 +1,6 @@
 // `ingress run | report | gate | tune` as a user and a CI script see them: a real batch of
-// simulated scenes, stopped with SIGINT (as Ctrl-C) and run again; the report's files; a gate
+// simulated scenes, stopped with SIGINT (as Ctrl-C) and run again, and killed with SIGKILL and
+// run again; the report's files; a gate
 // that passes at the measured value and fails, naming the metric, when tightened past it; a
 // tuning sweep; and bad scenario files and options refused with their exit codes.
 #include <gtest/gtest.h>
@@ -10,8 +11,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "scenarios/gates.h"
 #include "scenarios/metrics_table.h"
@@ -51,23 +55,49 @@ gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1}
 )";
 
-TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
-  TempDir dir;
-  const std::string scenario = dir.Write("cli.yaml", kScenario);
-  const std::string out = dir.File("batch");
-  // Started as a child, stopped with SIGINT once its first scene is finished.
+// `ingress run SCENARIO --out OUT --workers 1` as a child process, its output in `log`.
+pid_t StartRun(const std::string& scenario, const std::string& out, const std::string& log) {
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
   if (child == 0) {
-    const std::string log = dir.File("first.log");
     if (freopen(log.c_str(), "w", stdout) == nullptr ||
-        freopen(log.c_str(), "w", stderr) == nullptr) {
+        freopen(log.c_str(), "a", stderr) == nullptr) {
       _exit(127);
     }
     execl(INGRESS_BINARY, INGRESS_BINARY, "run", scenario.c_str(), "--out", out.c_str(),
           "--workers", "1", static_cast<char*>(nullptr));
     _exit(127);
   }
+  return child;
+}
+
+// metrics.csv without the timing columns, which no two runs share.
+std::vector<std::vector<std::string>> UntimedCsv(const std::string& path) {
+  std::vector<std::vector<std::string>> table;
+  std::istringstream lines(testing::ReadFile(path));
+  std::vector<bool> timing;
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (timing.empty()) {
+      for (const std::string& name : cells) timing.push_back(name.starts_with("time_"));
+    }
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i >= timing.size() || !timing[i]) kept.push_back(cells[i]);
+    }
+    table.push_back(kept);
+  }
+  return table;
+}
+
+TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
+  TempDir dir;
+  const std::string scenario = dir.Write("cli.yaml", kScenario);
+  const std::string out = dir.File("batch");
+  // Started as a child, stopped with SIGINT once its first scene is finished.
+  const pid_t child = StartRun(scenario, out, dir.File("first.log"));
+  ASSERT_GE(child, 0);
   const fs::path first = fs::path(out) / "scenes" / "scene_0000" / "results.json";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   while (!fs::exists(first) && std::chrono::steady_clock::now() < deadline) {
@@ -126,6 +156,21 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   EXPECT_EQ(testing::ReadFile(dir.File("merged/metrics.csv")),
             testing::ReadFile(out + "/metrics.csv"));
+
+  // Killed outright (SIGKILL: no chance to stop cleanly) at a moment drawn with a fixed seed,
+  // inside the first or the second scene, then run again: the same table, timings aside.
+  const std::string killed = dir.File("killed");
+  std::mt19937 rng(5);
+  const int delay_ms = std::uniform_int_distribution<int>(2000, 12000)(rng);
+  const pid_t victim = StartRun(scenario, killed, dir.File("killed.log"));
+  ASSERT_GE(victim, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(victim, SIGKILL);
+  ASSERT_EQ(waitpid(victim, &status, 0), victim);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill, after " << delay_ms << " ms";
+  const CommandRun after_kill = Ingress("run " + scenario + " --out " + killed);
+  ASSERT_EQ(after_kill.exit_code, 0) << after_kill.err;
+  EXPECT_EQ(UntimedCsv(killed + "/metrics.csv"), UntimedCsv(out + "/metrics.csv"));
 }
 
 TEST(IngressRunTest, ATuningSweepMarksTheBestValue) {
