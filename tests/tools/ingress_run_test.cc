@@ -1,8 +1,8 @@
 // `ingress run | report | gate | tune` as a user and a CI script see them: a real batch of
 // simulated scenes, stopped with SIGINT (as Ctrl-C) and run again, and killed with SIGKILL and
-// run again; the report's files; a gate
-// that passes at the measured value and fails, naming the metric, when tightened past it; a
-// tuning sweep; and bad scenario files and options refused with their exit codes.
+// run again; the report's files; a gate that passes at the measured value and fails, naming the
+// metric, when tightened past it; a tuning sweep; and bad scenario files and options refused
+// with their exit codes.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
