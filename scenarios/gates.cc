@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "scenarios/number_text.h"
+
 namespace ingress::scenarios {
 namespace {
 
@@ -18,24 +20,10 @@ bool KnownMetric(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-std::optional<double> ParseNumber(const std::string& text) {
-  std::istringstream in(text);
-  double v = NAN;
-  in >> v;
-  if (in.fail() || !in.eof() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 std::string Trim(const std::string& s) {
   const auto begin = s.find_first_not_of(" \t");
   const auto end = s.find_last_not_of(" \t");
   return begin == std::string::npos ? "" : s.substr(begin, end - begin + 1);
-}
-
-std::string FormatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
 }
 
 Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
@@ -73,7 +61,7 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
     const auto op = at_least ? when.find(">=") : when.find("<=");
     const std::string metric = Trim(when.substr(0, op));
     const auto value =
-        op == std::string::npos ? std::nullopt : ParseNumber(Trim(when.substr(op + 2)));
+        op == std::string::npos ? std::nullopt : ParseFiniteNumber(Trim(when.substr(op + 2)));
     if (op == std::string::npos || !KnownMetric(metric) || !value) {
       return Error{where, "when: '" + when + "' is not 'METRIC >= NUMBER' or 'METRIC <= NUMBER'"};
     }
@@ -82,7 +70,7 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
   }
   for (auto [key, field] : {std::pair{"max", &gate.max}, std::pair{"min", &gate.min}}) {
     if (!node[key]) continue;
-    const auto value = ParseNumber(node[key].Scalar());
+    const auto value = ParseFiniteNumber(node[key].Scalar());
     if (!value)
       return Error{where, std::string(key) + ": '" + node[key].Scalar() + "' is not a number"};
     *field = *value;

@@ -145,11 +145,16 @@ void MetricRow::Set(const std::string& metric, double value) {
   values[static_cast<std::size_t>(found - names.begin())] = value;
 }
 
+Eigen::Isometry3d TruthFromRectangle(const Eigen::Isometry3d& truth_from_input,
+                                     const perception::SceneVehicle& found) {
+  return truth_from_input * found.ground.rectified_from_input.inverse() *
+         perception::RectifiedFromVehicle(found.vehicle.rectangle);
+}
+
 Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
                                  const perception::SceneVehicle& found,
                                  const perception::VehicleParts& model_parts) {
-  Eigen::Isometry3d t = truth_from_input * found.ground.rectified_from_input.inverse() *
-                        perception::RectifiedFromVehicle(found.vehicle.rectangle);
+  Eigen::Isometry3d t = TruthFromRectangle(truth_from_input, found);
   if (model_parts.flipped) t = t * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
   return t;
 }
@@ -157,9 +162,7 @@ Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
 void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
                     const perception::SceneVehicle& found, const models::VehicleTruth& truth,
                     MetricRow& row) {
-  const Eigen::Isometry3d truth_from_vehicle =
-      truth_from_input * found.ground.rectified_from_input.inverse() *
-      perception::RectifiedFromVehicle(found.vehicle.rectangle);
+  const Eigen::Isometry3d truth_from_vehicle = TruthFromRectangle(truth_from_input, found);
   const auto& f = truth.footprint;
   const Eigen::Vector3d centre = truth_from_vehicle.translation();
   row.Set("vehicle_found", 1);

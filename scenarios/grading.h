@@ -36,6 +36,12 @@ struct MetricRow {
   void Set(const std::string& metric, double value);
 };
 
+// The vehicle rectangle's frame (front and back not yet told apart; where a view is registered)
+// seen from the truth's vehicle frame. `truth_from_input` is the truth frame from the frame the
+// model cloud was given in.
+Eigen::Isometry3d TruthFromRectangle(const Eigen::Isometry3d& truth_from_input,
+                                     const perception::SceneVehicle& found);
+
 // The model's frame (the resolved vehicle frame its parts are in) seen from the truth's vehicle
 // frame. `truth_from_input` is the truth frame from the frame the model cloud was given in.
 Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,

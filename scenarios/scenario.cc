@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "models/spec_jitter.h"
+#include "scenarios/number_text.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -71,17 +72,14 @@ class Reader {
   Status Number(const YAML::Node& node, const std::string& key, double low, double high,
                 double& out) const {
     if (!node.IsScalar()) return At(node, key, "must be a number");
-    std::istringstream text(node.Scalar());
-    double value = NAN;
-    text >> value;
-    if (text.fail() || !text.eof()) {
-      return At(node, key, "'" + node.Scalar() + "' is not a number");
+    const std::optional<double> value = ParseFiniteNumber(node.Scalar());
+    if (!value) return At(node, key, "'" + node.Scalar() + "' is not a number");
+    if (*value < low || *value > high) {
+      return At(
+          node, key,
+          node.Scalar() + " is not in [" + FormatNumber(low) + ", " + FormatNumber(high) + "]");
     }
-    if (!std::isfinite(value) || value < low || value > high) {
-      return At(node, key,
-                node.Scalar() + " is not in [" + Format(low) + ", " + Format(high) + "]");
-    }
-    out = value;
+    out = *value;
     return OkStatus();
   }
 
@@ -157,12 +155,6 @@ class Reader {
   Result<Scenario> Read(const YAML::Node& root) const;
 
  private:
-  static std::string Format(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-  }
-
   Status ReadGround(const YAML::Node& node, Scenario::Ground& ground) const;
   Status ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) const;
   Status ReadViews(const YAML::Node& node, Scenario::Views& views) const;

@@ -271,8 +271,9 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   const perception::SceneVehicle& vehicle = found.value();
   const perception::VehicleRectangle& rectangle = vehicle.vehicle.rectangle;
   const perception::VehicleExtent extent{rectangle.length, rectangle.width};
+  const pcl::PointCloud<pcl::PointXYZ> vehicle_points = perception::VehicleFramePoints(vehicle);
   const perception::VehicleParts model_parts =
-      perception::FindVehicleParts(perception::VehicleFramePoints(vehicle), extent, config);
+      perception::FindVehicleParts(vehicle_points, extent, config);
   const Eigen::Isometry3d truth_from_model =
       TruthFromModel(truth_from_gravity, vehicle, model_parts);
   GradeRectangle(truth_from_gravity, vehicle, truth, model_row);
@@ -286,9 +287,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
 
   auto target = perception::RegistrationTarget::FromScene(vehicle, config);
   // The rectangle's own frame (front unknown): where registration puts a view.
-  const Eigen::Isometry3d truth_from_rectangle = truth_from_gravity *
-                                                 vehicle.ground.rectified_from_input.inverse() *
-                                                 perception::RectifiedFromVehicle(rectangle);
+  const Eigen::Isometry3d truth_from_rectangle = TruthFromRectangle(truth_from_gravity, vehicle);
   for (const Capture::View& v : capture.views) {
     if (Stopped(options)) return SceneOutcome{{}, true};
     MetricRow row;
@@ -327,9 +326,8 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
     outcome.rows.push_back(row);
   }
   if (options.figures) {
-    if (Status s = WriteSceneFigure(perception::VehicleFramePoints(vehicle), truth_from_rectangle,
-                                    model_parts, truth_from_model, truth,
-                                    config.heightmap.figure_max_height,
+    if (Status s = WriteSceneFigure(vehicle_points, truth_from_rectangle, model_parts,
+                                    truth_from_model, truth, config.heightmap.figure_max_height,
                                     (out / "figures" / "model.png").string());
         !s.ok()) {
       return s.error();

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "scenarios/gnuplot.h"
+#include "scenarios/number_text.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -14,14 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kMaxSweepValues = 1000;
-
-std::optional<double> Number(const std::string& text) {
-  std::istringstream in(text);
-  double v = NAN;
-  in >> v;
-  if (in.fail() || !in.eof() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 std::vector<std::string> Split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -79,7 +72,8 @@ Result<Sweep> ParseSweep(const std::string& text) {
     const std::vector<std::string> parts = Split(values, ':');
     std::optional<double> first, last, step;
     if (parts.size() == 3)
-      first = Number(parts[0]), last = Number(parts[1]), step = Number(parts[2]);
+      first = ParseFiniteNumber(parts[0]), last = ParseFiniteNumber(parts[1]),
+      step = ParseFiniteNumber(parts[2]);
     if (!first || !last || !step) {
       return Error{"--sweep", "'" + values + "' is not FIRST:LAST:STEP"};
     }
@@ -97,7 +91,7 @@ Result<Sweep> ParseSweep(const std::string& text) {
     }
   } else {
     for (const std::string& part : Split(values, ',')) {
-      const auto v = Number(part);
+      const auto v = ParseFiniteNumber(part);
       if (!v) return Error{"--sweep", "'" + part + "' in '" + values + "' is not a number"};
       sweep.values.push_back(*v);
     }

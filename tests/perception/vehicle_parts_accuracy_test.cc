@@ -5,8 +5,9 @@
 // back as the model has them), taken into the truth's vehicle frame through the model's own
 // rectification and rectangle, and graded there: so rectangle and registration errors count.
 //
-// How much of a part a view holds comes from the simulated labels: the share of the true floor's
-// 2 cm cells with a floor point, and the share of 10 deg sectors of the rim with a rim point.
+// How much of a part a view holds comes from the simulated labels (scenarios::GradeVisibility):
+// the share of the true floor's 2 cm cells with a floor point, and of the rim's 10 deg sectors
+// with a rim point.
 // Each model and view prints a table row (vehicle, view, floor visible, found, height error,
 // overshoot beyond the true floor, worst edge error; rim visible, found, diameter, centre and
 // tilt errors; seat height and front, dashboard rear and top errors, in mm and deg; pedals).
@@ -18,12 +19,12 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
-#include <set>
 
 #include "perception/ground.h"
 #include "perception/scene_vehicle.h"
 #include "perception/vehicle_parts.h"
 #include "perception/view_registration.h"
+#include "scenarios/grading.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/xtion.h"
@@ -33,8 +34,6 @@ namespace ingress::perception {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-constexpr double kFloorCell = 0.02;  // m, for the visible share
-constexpr int kRimSectors = 36;
 // Gates: the issue's targets where they are reached, else what is reached (issue 7's note), so
 // that no change makes them worse.
 constexpr double kFloorHeightGate = 0.01;          // m (issue 7), models and views >= 30 % floor
@@ -60,15 +59,6 @@ struct Grade {
          dash_top_error = NAN;
   int pedals = 0;
 };
-
-// Truth frame from the estimate's resolved frame.
-Eigen::Isometry3d TruthFromEstimate(const testing::WalkaroundScene& s, const VehicleParts& parts) {
-  Eigen::Isometry3d t = s.scene.placement.WorldFromVehicle().inverse() *
-                        s.found->ground.rectified_from_input.inverse() *
-                        RectifiedFromVehicle(s.found->vehicle.rectangle);
-  if (parts.flipped) t = t * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
-  return t;
-}
 
 Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_estimate,
                  const models::VehicleTruth& truth) {
@@ -113,35 +103,6 @@ Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_esti
   return g;
 }
 
-// The shares of the true floor and rim a view holds, from its labelled points.
-void VisibleShares(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                   const std::vector<PartLabel>& labels, const Eigen::Isometry3d& truth_from_sensor,
-                   const models::VehicleTruth& truth, double range, Grade& g) {
-  const auto& f = truth.floor;
-  const auto& w = truth.steering_wheel;
-  const Eigen::Vector3d u = (Eigen::Vector3d::UnitZ() - w.normal * w.normal.z()).normalized();
-  const Eigen::Vector3d v = w.normal.cross(u);
-  std::set<std::pair<int, int>> floor_cells;
-  std::set<int> sectors;
-  for (std::size_t i = 0; i < cloud.size() && i < labels.size(); ++i) {
-    const auto& p = cloud[i];
-    if (!std::isfinite(p.x) || p.getVector3fMap().norm() > range) continue;
-    const Eigen::Vector3d q = truth_from_sensor * p.getVector3fMap().cast<double>();
-    if (labels[i] == PartLabel::kFloor) {
-      floor_cells.insert({static_cast<int>(std::floor((q.x() - f.x_min) / kFloorCell)),
-                          static_cast<int>(std::floor((q.y() - f.y_min) / kFloorCell))});
-    } else if (labels[i] == PartLabel::kSteeringRim) {
-      const Eigen::Vector3d d = q - w.centre;
-      const double angle = std::atan2(d.dot(v), d.dot(u)) + std::numbers::pi;
-      sectors.insert(static_cast<int>(angle / (2 * std::numbers::pi) * kRimSectors) % kRimSectors);
-    }
-  }
-  const double cells =
-      std::round((f.x_max - f.x_min) / kFloorCell) * std::round((f.y_max - f.y_min) / kFloorCell);
-  g.floor_visible = std::min(1.0, static_cast<double>(floor_cells.size()) / cells);
-  g.rim_visible = static_cast<double>(sectors.size()) / kRimSectors;
-}
-
 void PrintRow(const std::string& vehicle, const Grade& g) {
   std::printf(
       "| %-20s | %-9s | %3.0f%% | %-3s | %5.1f | %5.1f | %5.1f | %3.0f%% | %-3s | %5.1f | %5.1f | "
@@ -169,7 +130,9 @@ TEST_P(VehiclePartsAccuracyTest, PartsLandOnTheTruth) {
   // The fused model: front and back, driver side, and the parts.
   const VehicleParts model = FindVehicleParts(VehicleFramePoints(*s.found), extent, config);
   ASSERT_TRUE(model.front_resolved) << model.front_evidence;
-  const Eigen::Isometry3d truth_from_model = TruthFromEstimate(s, model);
+  const Eigen::Isometry3d truth_from_world = s.scene.placement.WorldFromVehicle().inverse();
+  const Eigen::Isometry3d truth_from_model =
+      scenarios::TruthFromModel(truth_from_world, *s.found, model);
   EXPECT_GT((truth_from_model.linear() * Eigen::Vector3d::UnitX()).x(), 0)
       << "front and back swapped: " << model.front_evidence;
   const DriverSide drive =
@@ -196,7 +159,6 @@ TEST_P(VehiclePartsAccuracyTest, PartsLandOnTheTruth) {
   auto target = RegistrationTarget::FromScene(*s.found, config);
   ASSERT_TRUE(target.ok()) << target.error().Message();
   const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
-  const Eigen::Isometry3d truth_from_world = s.scene.placement.WorldFromVehicle().inverse();
   int stream = 0;
   std::vector<double> diameter_errors;
   for (const sensors_sim::ViewPreset preset : sensors_sim::kAllViews) {
@@ -218,7 +180,11 @@ TEST_P(VehiclePartsAccuracyTest, PartsLandOnTheTruth) {
       }
       Grade g;
       g.name = std::string(sensors_sim::ViewShortName(preset)) + (laser ? " hok" : " xtion");
-      VisibleShares(cloud, labels, truth_from_world * head, truth, config.ground.view_max_range, g);
+      scenarios::MetricRow visibility;
+      scenarios::GradeVisibility(cloud, labels, truth_from_world * head, truth,
+                                 config.ground.view_max_range, visibility);
+      g.floor_visible = visibility.Get("floor_visible");
+      g.rim_visible = visibility.Get("rim_visible");
       const sensors_sim::HeadReport report =
           sensors_sim::ReportHead(head, sensors_sim::HeadReportError{}, seed + 500);
       auto view = RectifyView(cloud, {report.height, report.pitch, report.roll}, config.ground);

@@ -12,28 +12,16 @@
 #include "models/vehicle_truth.h"
 #include "perception/cloud_io.h"
 #include "perception/heightmap_png.h"
+#include "tests/support/ingress_command.h"
 #include "tests/support/random_cloud.h"
 #include "tests/support/temp_dir.h"
 
 namespace ingress {
 namespace {
 
+using testing::CommandRun;
+using testing::Ingress;
 using testing::TempDir;
-
-struct CommandRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CommandRun Ingress(const std::string& args) {
-  TempDir dir;
-  const std::string command = std::string(INGRESS_BINARY) + " " + args + " >" + dir.File("out") +
-                              " 2>" + dir.File("err") + " </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::ReadFile(dir.File("out")),
-          testing::ReadFile(dir.File("err"))};
-}
 
 TEST(IngressCliTest, HelpOnEveryLevel) {
   for (const char* args : {"--help", "config --help", "config dump --help", "cloud --help",

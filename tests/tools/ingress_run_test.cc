@@ -19,28 +19,16 @@
 
 #include "scenarios/gates.h"
 #include "scenarios/metrics_table.h"
+#include "tests/support/ingress_command.h"
 #include "tests/support/temp_dir.h"
 
 namespace ingress {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CommandRun;
+using testing::Ingress;
 using testing::TempDir;
-
-struct CommandRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CommandRun Ingress(const std::string& args) {
-  TempDir dir;
-  const std::string command = std::string(INGRESS_BINARY) + " " + args + " >" + dir.File("out") +
-                              " 2>" + dir.File("err") + " </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::ReadFile(dir.File("out")),
-          testing::ReadFile(dir.File("err"))};
-}
 
 // Two golf-cart scenes with one Hokuyo view each: small enough for a test, real all the way.
 constexpr char kScenario[] = R"(name: cli
