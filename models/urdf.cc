@@ -1,15 +1,45 @@
 #include "models/urdf.h"
 
+#include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 namespace ingress::models {
 namespace {
+
+// urdfdom reports what it cannot read through console_bridge, and skips a visual or collision
+// it cannot parse instead of failing the model. While one file is parsed this handler takes
+// those messages, so that the first error refuses the file and is named in ours (and nothing is
+// printed). console_bridge's handler is process-wide, hence the mutex around each parse.
+class UrdfdomErrors : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+struct ParsedUrdf {
+  urdf::ModelInterfaceSharedPtr model;
+  std::string first_error;
+};
+
+ParsedUrdf ParseUrdfCollectingErrors(const std::string& text) {
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  UrdfdomErrors errors;
+  console_bridge::useOutputHandler(&errors);
+  ParsedUrdf parsed{urdf::parseURDF(text), {}};
+  console_bridge::restorePreviousOutputHandler();
+  parsed.first_error = errors.first;
+  return parsed;
+}
 
 std::string Triple(const Eigen::Vector3d& v) {
   char buffer[96];
@@ -89,14 +119,21 @@ Result<std::vector<UrdfLink>> ReadUrdfLinks(const std::string& path) {
   if (!in) return Error{path, "cannot open the URDF file"};
   std::ostringstream text;
   text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) return Error{path, "urdfdom could not parse the URDF"};
+  const ParsedUrdf parsed = ParseUrdfCollectingErrors(text.str());
+  if (!parsed.model || !parsed.first_error.empty()) {
+    return Error{path, "urdfdom could not parse the URDF" +
+                           (parsed.first_error.empty() ? "" : ": " + parsed.first_error)};
+  }
+  const urdf::ModelInterfaceSharedPtr& model = parsed.model;
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root || root->name != "base_link") return Error{path, "the root link is not base_link"};
   std::vector<UrdfLink> links;
   for (const urdf::LinkSharedPtr& child : root->child_links) {
     UrdfLink link{child->name, {}, child->collision_array.size()};
     for (const urdf::VisualSharedPtr& visual : child->visual_array) {
+      const std::string where =
+          "link " + child->name + ", visual " + std::to_string(link.visuals.size() + 1);
+      if (!visual->geometry) return Error{path, where + " has no geometry"};
       UrdfShape shape;
       const urdf::Vector3& p = visual->origin.position;
       shape.position = {p.x, p.y, p.z};
@@ -118,6 +155,13 @@ Result<std::vector<UrdfLink>> ReadUrdfLinks(const std::string& path) {
         }
         default:
           return Error{path, "link " + child->name + " has a geometry ingress does not write"};
+      }
+      // urdfdom reads "nan" and "-1" as numbers: a shape ingress would draw wrong is refused.
+      if (!shape.position.allFinite()) {
+        return Error{path, where + ": the origin is not finite"};
+      }
+      if (!shape.size.allFinite() || (shape.size.array() <= 0).any()) {
+        return Error{path, where + ": the size must be positive and finite"};
       }
       link.visuals.push_back(shape);
     }

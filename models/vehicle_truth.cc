@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "models/json_document.h"
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_layout.h"
 
@@ -22,6 +23,9 @@ json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); 
 json Box(const AxisBox& box) { return {{"min", Vec(box.min)}, {"max", Vec(box.max)}}; }
 
 // Reads with checks: every access names the JSON path that is missing or of the wrong type.
+// The largest size a truth file may give, m: utility vehicles are under 5 m long.
+constexpr double kMaxSize = 20;
+
 class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
@@ -30,6 +34,16 @@ class Reader {
     if (!node.is_number()) return Fail(path, "a number");
     const double value = node.get<double>();
     if (!std::isfinite(value)) return Fail(path, "a finite number");
+    return value;
+  }
+  // A size: positive and at most kMaxSize, so that a file in millimetres or a corrupted number
+  // is refused when read rather than graded against.
+  double Size(const json& node, const std::string& path) {
+    const double value = Number(node, path);
+    if (!failed() && (value <= 0 || value > kMaxSize)) {
+      return Fail(path, "a size in (0, " + std::to_string(static_cast<int>(kMaxSize)) +
+                            "] m, not " + node.dump());
+    }
     return value;
   }
   Eigen::Vector3d Vector(const json& node, const std::string& path) {
@@ -149,20 +163,14 @@ std::string TruthToJson(const VehicleTruth& t) {
 }
 
 Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{source, std::string("not valid JSON: ") + e.what()};
+  Result<json> parsed = ParseJson(text, source);
+  if (!parsed.ok()) return parsed.error();
+  const json& root = parsed.value();
+  if (Status s = CheckFormat(root, source, "ingress.truth", kFormatVersion, "truth file");
+      !s.ok()) {
+    return s.error();
   }
   Reader r(source);
-  if (!root.is_object() || root.value("format", "") != "ingress.truth") {
-    return Error{source, "not an ingress truth file (no \"format\": \"ingress.truth\")"};
-  }
-  if (root.value("version", 0) != kFormatVersion) {
-    return Error{source, "truth format version " + root.value("version", json(0)).dump() +
-                             " is not " + std::to_string(kFormatVersion)};
-  }
   VehicleTruth t;
   const json& vehicle = r.At(root, "vehicle", "");
   if (vehicle.is_string())
@@ -182,10 +190,10 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
   t.footprint = {r.Number(r.At(fp, "x", "footprint"), "footprint.x"),
                  r.Number(r.At(fp, "y", "footprint"), "footprint.y"),
                  r.Number(r.At(fp, "theta", "footprint"), "footprint.theta"),
-                 r.Number(r.At(fp, "length", "footprint"), "footprint.length"),
-                 r.Number(r.At(fp, "width", "footprint"), "footprint.width")};
+                 r.Size(r.At(fp, "length", "footprint"), "footprint.length"),
+                 r.Size(r.At(fp, "width", "footprint"), "footprint.width")};
   const json& floor = r.At(root, "floor", "");
-  t.floor = {r.Number(r.At(floor, "height", "floor"), "floor.height"),
+  t.floor = {r.Size(r.At(floor, "height", "floor"), "floor.height"),
              r.Number(r.At(floor, "x_min", "floor"), "floor.x_min"),
              r.Number(r.At(floor, "x_max", "floor"), "floor.x_max"),
              r.Number(r.At(floor, "y_min", "floor"), "floor.y_min"),
@@ -193,8 +201,8 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
   const json& seat = r.At(root, "seat", "");
   t.seat.cushion = r.BoxAt(r.At(seat, "cushion", "seat"), "seat.cushion");
   t.seat.front_x = r.Number(r.At(seat, "front_x", "seat"), "seat.front_x");
-  t.seat.height = r.Number(r.At(seat, "height", "seat"), "seat.height");
-  t.seat.depth = r.Number(r.At(seat, "depth", "seat"), "seat.depth");
+  t.seat.height = r.Size(r.At(seat, "height", "seat"), "seat.height");
+  t.seat.depth = r.Size(r.At(seat, "depth", "seat"), "seat.depth");
   t.seat.back_angle = r.Number(r.At(seat, "back_angle", "seat"), "seat.back_angle");
   const json& dash = r.At(root, "dashboard", "");
   t.dashboard = {r.Number(r.At(dash, "rear_x", "dashboard"), "dashboard.rear_x"),
@@ -207,10 +215,10 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
   t.steering_wheel.normal =
       r.Vector(r.At(wheel, "normal", "steering_wheel"), "steering_wheel.normal");
   t.steering_wheel.radius =
-      r.Number(r.At(wheel, "radius", "steering_wheel"), "steering_wheel.radius");
+      r.Size(r.At(wheel, "radius", "steering_wheel"), "steering_wheel.radius");
   t.steering_wheel.tilt = r.Number(r.At(wheel, "tilt", "steering_wheel"), "steering_wheel.tilt");
   t.steering_wheel.tube_radius =
-      r.Number(r.At(wheel, "tube_radius", "steering_wheel"), "steering_wheel.tube_radius");
+      r.Size(r.At(wheel, "tube_radius", "steering_wheel"), "steering_wheel.tube_radius");
   const json& spokes = r.At(wheel, "spoke_angles", "steering_wheel");
   if (spokes.is_array()) {
     for (std::size_t i = 0; i < spokes.size(); ++i) {
@@ -229,9 +237,6 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
     r.Fail("pedals", "an array");
   }
   if (r.failed()) return r.error();
-  if (t.footprint.length <= 0 || t.footprint.width <= 0 || t.steering_wheel.radius <= 0) {
-    return Error{source, "footprint length and width and steering_wheel.radius must be positive"};
-  }
   return t;
 }
 

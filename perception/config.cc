@@ -491,6 +491,15 @@ Result<Config> LoadConfigFile(const std::string& path, Config base) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) return Error{path, "cannot read the configuration file"};
+  // A file with no key is most likely a write that did not finish, not a wish for the defaults
+  // (which need no file): refused. A YAML string may still be empty (ParseConfigYaml).
+  std::istringstream lines(text.str());
+  bool has_content = false;
+  for (std::string line; !has_content && std::getline(lines, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    has_content = first != std::string::npos && line[first] != '#';
+  }
+  if (!has_content) return Error{path, "the configuration file is empty (no key in it)"};
   return ParseConfigYaml(text.str(), path, std::move(base));
 }
 

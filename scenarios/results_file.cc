@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "models/json_document.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -89,14 +90,12 @@ Result<std::vector<MetricRow>> ReadSceneResults(const std::string& path) {
   if (!in) return Error{path, "cannot open the results file"};
   std::stringstream text;
   text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) return Error{path, "not valid JSON"};
-  if (!doc.is_object() || doc.value("format", "") != "ingress.results") {
-    return Error{path, "not an ingress results file (format ingress.results)"};
-  }
-  if (doc.value("version", 0) != kFormatVersion) {
-    return Error{path,
-                 "version " + doc["version"].dump() + " is not " + std::to_string(kFormatVersion)};
+  Result<nlohmann::json> parsed = models::ParseJson(text.str(), path);
+  if (!parsed.ok()) return parsed.error();
+  const nlohmann::json& doc = parsed.value();
+  if (Status s = models::CheckFormat(doc, path, "ingress.results", kFormatVersion, "results file");
+      !s.ok()) {
+    return s.error();
   }
   if (!doc.contains("rows") || !doc["rows"].is_array()) return Error{path, "no \"rows\" array"};
   std::vector<MetricRow> rows;

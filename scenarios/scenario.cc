@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "models/spec_jitter.h"
+#include "scenarios/gates.h"
 #include "scenarios/number_text.h"
 
 namespace ingress::scenarios {
@@ -436,7 +437,13 @@ Result<Scenario> ParseScenarioYaml(std::string_view yaml, const std::string& sou
     return Error{e.mark.is_null() ? source : source + ":" + std::to_string(e.mark.line + 1),
                  "not valid YAML: " + e.msg};
   }
-  return Reader(source, folder).Read(root);
+  Result<Scenario> scenario = Reader(source, folder).Read(root);
+  // `ingress gate` reads the gates from this file after the batch; a broken gate is refused now,
+  // before a batch runs for an hour only to fail at the end.
+  if (scenario.ok() && root["gates"]) {
+    if (auto gates = ParseGatesYaml(std::string(yaml), source); !gates.ok()) return gates.error();
+  }
+  return scenario;
 }
 
 Result<Scenario> LoadScenario(const std::string& path) {

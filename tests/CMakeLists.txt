@@ -5,6 +5,12 @@ include(GoogleTest)
 add_library(ingress_test_support INTERFACE)
 target_include_directories(ingress_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 
+# Every test program of one label, so a build can make only those: the sanitizer pass of
+# `tools/run test` builds ingress_unit_tests alone.
+foreach(label unit sim accuracy)
+  add_custom_target(ingress_${label}_tests)
+endforeach()
+
 # ingress_add_test(STEM FOLDER LABEL DEPENDS ...): tests/FOLDER/STEM_test.cc as one GoogleTest
 # program whose tests CTest lists one by one, labelled unit, sim or accuracy.
 function(ingress_add_test stem folder label)
@@ -16,6 +22,7 @@ function(ingress_add_test stem folder label)
   ingress_set_compile_options(${target})
   gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label}
                        TEST_PREFIX ${folder}/)
+  add_dependencies(ingress_${label}_tests ${target})
 endfunction()
 
 ingress_add_test(atomic_file core unit DEPENDS ingress::core)
@@ -62,6 +69,12 @@ ingress_add_test(ingress_run tools sim DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_run_test ingress)
 
+# Robustness (issue 9): broken files for every reader, through the library and the command.
+ingress_add_test(bad_files robustness unit DEPENDS ingress::scenarios ingress_cli
+                 DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
+add_dependencies(robustness_bad_files_test ingress)
+ingress_add_test(bad_clouds robustness unit DEPENDS ingress::perception)
+
 # The accuracy gates of scenarios/gates.yaml on a fresh batch (issue 8).
 add_test(NAME scenarios/gates_scenario
          COMMAND ${CMAKE_COMMAND} -DINGRESS=$<TARGET_FILE:ingress>
@@ -69,6 +82,7 @@ add_test(NAME scenarios/gates_scenario
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/gates_batch
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/gates_scenario_test.cmake)
 set_tests_properties(scenarios/gates_scenario PROPERTIES LABELS accuracy)
+add_dependencies(ingress_accuracy_tests ingress)
 
 # perception installs alone and a separate project finds it with find_package(ingress).
 add_test(NAME package/find_package_perception

@@ -2,11 +2,15 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
+#include <tuple>
 
+#include "models/json_document.h"
 #include "perception/cloud_io.h"
 #include "perception/heightmap_png.h"
 #include "perception/png_image.h"
+#include "scenarios/number_text.h"
 
 namespace ingress::tools {
 namespace {
@@ -84,19 +88,33 @@ Result<perception::HeadReport> ReadHeadReport(const std::string& path) {
   if (!in) return Error{path, "cannot open the head report"};
   std::stringstream text;
   text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) return Error{path, "not valid JSON"};
-  if (!doc.contains("reported_head") || !doc["reported_head"].is_object()) {
+  Result<nlohmann::json> parsed = models::ParseJson(text.str(), path);
+  if (!parsed.ok()) return parsed.error();
+  const nlohmann::json& doc = parsed.value();
+  if (!doc.is_object() || !doc.contains("reported_head") || !doc["reported_head"].is_object()) {
     return Error{path, "no \"reported_head\" object (height, pitch, roll)"};
   }
+  // What a head can report: a height in metres above the ground, angles in radians within a
+  // quarter turn. A report in millimetres or degrees is refused, not used.
+  constexpr double kMinHeadHeight = 0.1, kMaxHeadHeight = 5;  // m
+  constexpr double kMaxAngle = std::numbers::pi / 2;
   const nlohmann::json& head = doc["reported_head"];
   perception::HeadReport report;
-  for (auto [key, field] : {std::pair{"height", &report.height}, std::pair{"pitch", &report.pitch},
-                            std::pair{"roll", &report.roll}}) {
+  for (auto [key, field, low, high, unit] :
+       {std::tuple{"height", &report.height, kMinHeadHeight, kMaxHeadHeight, "m"},
+        std::tuple{"pitch", &report.pitch, -kMaxAngle, kMaxAngle, "rad"},
+        std::tuple{"roll", &report.roll, -kMaxAngle, kMaxAngle, "rad"}}) {
+    const std::string name = std::string("reported_head.") + key;
     if (!head.contains(key) || !head[key].is_number() || !std::isfinite(head[key].get<double>())) {
-      return Error{path, std::string("reported_head.") + key + " must be a finite number"};
+      return Error{path, name + " must be a finite number"};
     }
-    *field = head[key].get<double>();
+    const double value = head[key].get<double>();
+    if (value < low || value > high) {
+      return Error{path, name + " is " + head[key].dump() + ", not in [" +
+                             scenarios::FormatNumber(low) + ", " + scenarios::FormatNumber(high) +
+                             "] " + unit};
+    }
+    *field = value;
   }
   return report;
 }

@@ -22,11 +22,15 @@ struct CommandRun {
   std::string err;
 };
 
-// `ingress ARGS` through the shell, stdin empty; -1 as the exit code when it did not exit.
-inline CommandRun Ingress(const std::string& args) {
+// `ingress ARGS` through the shell, stdin empty; -1 as the exit code when it did not exit. With a
+// time limit, a command still running after it is killed (coreutils' timeout: exit code 124, or
+// 137 when it ignored SIGTERM), so a hang fails the test instead of stalling the suite.
+inline CommandRun Ingress(const std::string& args, int time_limit_seconds = 0) {
   TempDir dir;
-  const std::string command = std::string(INGRESS_BINARY) + " " + args + " >" + dir.File("out") +
-                              " 2>" + dir.File("err") + " </dev/null";
+  const std::string limit =
+      time_limit_seconds > 0 ? "timeout -k 5 " + std::to_string(time_limit_seconds) + " " : "";
+  const std::string command = limit + std::string(INGRESS_BINARY) + " " + args + " >" +
+                              dir.File("out") + " 2>" + dir.File("err") + " </dev/null";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(dir.File("out")),
           ReadFile(dir.File("err"))};

@@ -1,0 +1,264 @@
+// Bad clouds for the perception library (issue 9, point 2): every stage given a cloud it cannot
+// use returns a result that says what it could not find, and a cloud it can use, however odd
+// (far away, duplicated, ten million points, half a vehicle), gives the same answer as the plain
+// one. The oracle is the synthetic scene's known vehicle (tests/robustness/synthetic_scene.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "perception/config.h"
+#include "perception/ground.h"
+#include "perception/scene_vehicle.h"
+#include "perception/vehicle_parts.h"
+#include "perception/view_registration.h"
+#include "tests/robustness/bad_file.h"
+#include "tests/robustness/synthetic_scene.h"
+
+namespace ingress {
+namespace {
+
+using perception::Config;
+using PointCloud = pcl::PointCloud<pcl::PointXYZ>;
+
+PointCloud Finished(PointCloud cloud) {
+  cloud.width = static_cast<std::uint32_t>(cloud.size());
+  cloud.height = 1;
+  return cloud;
+}
+
+PointCloud Transformed(const PointCloud& cloud, const Eigen::Affine3d& transform) {
+  PointCloud out;
+  for (const auto& p : cloud) {
+    const Eigen::Vector3d q = transform * Eigen::Vector3d(p.x, p.y, p.z);
+    out.push_back(testing::Point(q.x(), q.y(), q.z()));
+  }
+  return Finished(std::move(out));
+}
+
+// Each point `copies` times, the copies jittered by `jitter` (0: exact duplicates).
+PointCloud Repeated(const PointCloud& cloud, std::size_t copies, double jitter) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> noise(static_cast<float>(-jitter),
+                                              static_cast<float>(jitter));
+  PointCloud out;
+  out.reserve(cloud.size() * copies);
+  for (const auto& p : cloud) {
+    for (std::size_t k = 0; k < copies; ++k) {
+      out.push_back(pcl::PointXYZ(p.x + noise(rng), p.y + noise(rng), p.z + noise(rng)));
+    }
+  }
+  return Finished(std::move(out));
+}
+
+const testing::SceneLayout& Layout() {
+  static const testing::SceneLayout layout;
+  return layout;
+}
+
+const PointCloud& GoodScene() {
+  static const PointCloud scene = testing::SyntheticScene(Layout());
+  return scene;
+}
+
+void ExpectFailsSaying(const PointCloud& cloud, const std::string& says) {
+  const auto found = perception::FindSceneVehicle(cloud, Config{});
+  ASSERT_FALSE(found.ok()) << "found a vehicle";
+  EXPECT_TRUE(testing::ContainsIgnoringCase(found.error().Message(), says))
+      << found.error().Message() << "\n  should say: " << says;
+}
+
+// The rectangle found in `cloud` is the synthetic vehicle's, and the parts run on it.
+void ExpectFindsTheVehicle(const PointCloud& cloud, double length_tolerance = 0.05) {
+  const auto found = perception::FindSceneVehicle(cloud, Config{});
+  ASSERT_TRUE(found.ok()) << found.error().Message();
+  const auto& r = found.value().vehicle.rectangle;
+  EXPECT_NEAR(r.length, Layout().cabin.length, length_tolerance);
+  EXPECT_NEAR(r.width, Layout().cabin.width, 0.05);
+  const perception::VehicleParts parts = perception::FindVehicleParts(
+      perception::VehicleFramePoints(found.value()), {r.length, r.width}, Config{});
+  EXPECT_EQ(parts.floor.status, perception::PartStatus::kFound);
+  EXPECT_NEAR(parts.floor.height, Layout().cabin.floor_height, 0.01);
+}
+
+TEST(BadClouds, ThePlainSceneIsFound) { ExpectFindsTheVehicle(GoodScene()); }
+
+TEST(BadClouds, EmptyOnePointAndAllNanAreRefused) {
+  ExpectFailsSaying(PointCloud{}, "no finite points");
+  PointCloud one;
+  one.push_back(pcl::PointXYZ(1, 2, 0));
+  ExpectFailsSaying(Finished(one), "plane");
+  PointCloud nan = GoodScene();
+  for (auto& p : nan) p.x = std::numeric_limits<float>::quiet_NaN();
+  ExpectFailsSaying(nan, "no finite points");
+  PointCloud inf = GoodScene();
+  for (auto& p : inf) p.z = std::numeric_limits<float>::infinity();
+  ExpectFailsSaying(inf, "no finite points");
+}
+
+TEST(BadClouds, GroundAloneHasNoVehicle) {
+  testing::SceneLayout layout = Layout();
+  layout.cabin.has_wheel = false;
+  ExpectFailsSaying(testing::SyntheticScene(layout, [](double, double) { return false; }),
+                    "above the ground");
+}
+
+TEST(BadClouds, NoGroundAndAWallAloneHaveNoPlane) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  PointCloud blob;
+  for (int i = 0; i < 20000; ++i) blob.push_back(pcl::PointXYZ(u(rng), u(rng), 1.0f + u(rng)));
+  ExpectFailsSaying(Finished(blob), "plane");
+  PointCloud wall;
+  for (double y = -2; y <= 2; y += 0.01) {
+    for (double z = 0; z <= 2; z += 0.01) wall.push_back(testing::Point(1.5, y, z));
+  }
+  ExpectFailsSaying(Finished(wall), "plane");
+}
+
+TEST(BadClouds, MillimetresAndUpsideDownAreNamed) {
+  ExpectFailsSaying(Transformed(GoodScene(), Eigen::Affine3d(Eigen::Scaling(1000.0))),
+                    "millimetres");
+  ExpectFailsSaying(Transformed(GoodScene(), Eigen::Affine3d(Eigen::AngleAxisd(
+                                                 std::numbers::pi, Eigen::Vector3d::UnitX()))),
+                    "upside down");
+}
+
+TEST(BadClouds, AVehicleFarAwayIsFoundAsNearby) {
+  ExpectFindsTheVehicle(
+      Transformed(GoodScene(), Eigen::Affine3d(Eigen::Translation3d(100, -60, 0))));
+}
+
+TEST(BadClouds, DuplicatedPointsChangeNothing) {
+  ExpectFindsTheVehicle(Repeated(GoodScene(), 5, 0.0));
+}
+
+TEST(BadClouds, TenMillionPointsAreFound) {
+  // 103 copies of the 95,000-point scene, each within 2 mm of the original point.
+  const PointCloud big = Repeated(GoodScene(), 10'000'000 / GoodScene().size() + 1, 0.002);
+  ASSERT_GE(big.size(), 10'000'000u);
+  ExpectFindsTheVehicle(big);
+}
+
+TEST(BadClouds, AVehicleCutInHalfIsBoundedNotInvented) {
+  // The view ends at the vehicle's middle: only its rear half is in the cloud.
+  const PointCloud half =
+      testing::SyntheticScene(Layout(), [](double x, double) { return x < 0.0; });
+  const auto found = perception::FindSceneVehicle(half, Config{});
+  if (!found.ok()) {
+    EXPECT_TRUE(testing::ContainsIgnoringCase(found.error().Message(), "vehicle"))
+        << found.error().Message();
+    return;
+  }
+  const Config config;
+  const auto& r = found.value().vehicle.rectangle;
+  EXPECT_GE(r.length, config.vehicle.length_min - 1e-9);
+  EXPECT_LE(r.length, config.vehicle.length_max + 1e-9);
+  EXPECT_GE(r.width, config.vehicle.width_min - 1e-9);
+  const perception::VehicleParts parts = perception::FindVehicleParts(
+      perception::VehicleFramePoints(found.value()), {r.length, r.width}, config);
+  // The front half (floor, dashboard, wheel) is not in the cloud: no wheel may be made up.
+  EXPECT_NE(parts.wheel.status, perception::PartStatus::kFound);
+}
+
+TEST(BadClouds, PartsOfNothingSayNoData) {
+  const perception::VehicleParts parts =
+      perception::FindVehicleParts(PointCloud{}, {2.4, 1.2}, Config{});
+  EXPECT_EQ(parts.floor.status, perception::PartStatus::kNoData);
+  EXPECT_NE(parts.wheel.status, perception::PartStatus::kFound);
+  EXPECT_FALSE(parts.front_resolved);
+  EXPECT_EQ(parts.driver_side, perception::DriverSide::kUnknown);
+  PointCloud nan;
+  nan.push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0, 0.3f));
+  const perception::VehicleParts of_nan =
+      perception::FindVehicleParts(Finished(nan), {2.4, 1.2}, Config{});
+  EXPECT_EQ(of_nan.floor.status, perception::PartStatus::kNoData);
+}
+
+// --- Views registered to the scene's vehicle -----------------------------------------------------
+
+// A head 1.4 m up, 1.2 m beside the vehicle's left side, looking at it 35 deg down.
+constexpr perception::HeadReport kHead{1.4, 35 * std::numbers::pi / 180, 0};
+
+Eigen::Isometry3d WorldFromHead() {
+  const Eigen::Isometry3d vehicle = testing::WorldFromVehicle(Layout());
+  // In the vehicle frame: at (0, 1.8), looking toward -y (yaw -90 deg), rough rectification's
+  // own height and pitch.
+  const Eigen::Isometry3d rectified_from_body = perception::RoughRectification(kHead);
+  return vehicle * Eigen::Translation3d(0, 1.8, 0) *
+         Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) * rectified_from_body;
+}
+
+PointCloud ViewOf(const PointCloud& world) {
+  return Transformed(world, Eigen::Affine3d(WorldFromHead().inverse().matrix()));
+}
+
+const perception::RegistrationTarget& Target() {
+  static const perception::RegistrationTarget target = [] {
+    auto scene = perception::FindSceneVehicle(GoodScene(), Config{});
+    EXPECT_TRUE(scene.ok()) << scene.error().Message();
+    auto made = perception::RegistrationTarget::FromScene(scene.value(), Config{});
+    EXPECT_TRUE(made.ok()) << made.error().Message();
+    return made.value();
+  }();
+  return target;
+}
+
+perception::RegistrationStatus RegisterStatus(const PointCloud& view, std::string& why) {
+  auto rectified = perception::RectifyView(view, kHead, Config{}.ground);
+  if (!rectified.ok()) {
+    why = rectified.error().Message();
+    return perception::RegistrationStatus::kNotRegistered;
+  }
+  const perception::ViewRegistration registration =
+      perception::RegisterView(Target(), rectified.value().above_ground, Config{});
+  why = registration.reason;
+  if (registration.status == perception::RegistrationStatus::kRegistered) {
+    const perception::VehicleParts parts = perception::FindVehicleParts(
+        registration.trimmed, {Target().length(), Target().width()}, Config{});
+    EXPECT_NE(parts.floor.status, perception::PartStatus::kNotSearched);
+  }
+  return registration.status;
+}
+
+TEST(BadClouds, AGoodViewRegisters) {
+  std::string why;
+  EXPECT_NE(RegisterStatus(ViewOf(GoodScene()), why),
+            perception::RegistrationStatus::kNotRegistered)
+      << why;
+}
+
+TEST(BadClouds, BadViewsAreNotRegisteredAndSayWhy) {
+  std::string why;
+  EXPECT_EQ(RegisterStatus(PointCloud{}, why), perception::RegistrationStatus::kNotRegistered);
+  EXPECT_TRUE(testing::ContainsIgnoringCase(why, "no finite points")) << why;
+
+  PointCloud nan = ViewOf(GoodScene());
+  for (auto& p : nan) p.y = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(RegisterStatus(nan, why), perception::RegistrationStatus::kNotRegistered);
+  EXPECT_TRUE(testing::ContainsIgnoringCase(why, "no finite points")) << why;
+
+  PointCloud one;
+  one.push_back(pcl::PointXYZ(1, 0, 0));
+  EXPECT_EQ(RegisterStatus(Finished(one), why), perception::RegistrationStatus::kNotRegistered);
+  EXPECT_FALSE(why.empty());
+
+  testing::SceneLayout empty_layout = Layout();
+  empty_layout.cabin.has_wheel = false;
+  const PointCloud ground_only =
+      testing::SyntheticScene(empty_layout, [](double, double) { return false; });
+  EXPECT_EQ(RegisterStatus(ViewOf(ground_only), why),
+            perception::RegistrationStatus::kNotRegistered);
+  EXPECT_FALSE(why.empty());
+
+  EXPECT_EQ(RegisterStatus(
+                Transformed(ViewOf(GoodScene()), Eigen::Affine3d(Eigen::Scaling(1000.0))), why),
+            perception::RegistrationStatus::kNotRegistered);
+  EXPECT_FALSE(why.empty());
+}
+
+}  // namespace
+}  // namespace ingress
