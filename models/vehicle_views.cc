@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace ingress::models {
 namespace {
@@ -10,21 +11,85 @@ namespace {
 constexpr double kMargin = 0.05;  // m of empty border around the vehicle
 constexpr int kSamplesPerPixel = 3;
 
-bool Inside(const Primitive& p, const Eigen::Vector3d& local) {
+int Steps(double length, double step) {
+  return std::max(1, static_cast<int>(std::ceil(length / step)));
+}
+
+// Points on a sphere of `radius` about `centre` (local frame), `step` apart or closer; only
+// those with z * z_sign >= 0 when z_sign is not 0 (a capsule's end caps).
+template <typename Emit>
+void SpherePoints(const Eigen::Vector3d& centre, double radius, double step, int z_sign,
+                  Emit emit) {
+  const int rings = Steps(std::numbers::pi * radius, step);
+  for (int i = 0; i <= rings; ++i) {
+    const double polar = std::numbers::pi * i / rings;
+    const double z = radius * std::cos(polar);
+    if (z_sign * z < 0) continue;
+    const int around = Steps(2 * std::numbers::pi * radius * std::sin(polar), step);
+    for (int j = 0; j < around; ++j) {
+      const double azimuth = 2 * std::numbers::pi * j / around;
+      emit(centre + Eigen::Vector3d(radius * std::sin(polar) * std::cos(azimuth),
+                                    radius * std::sin(polar) * std::sin(azimuth), z));
+    }
+  }
+}
+
+// Points on the surface of `p` in its local frame, `step` apart or closer. Every primitive is
+// convex, so the surface holds the point nearest the viewer along any direction and covers the
+// whole silhouette: sampling it gives the same view as sampling the volume, at a cost that grows
+// with the area rather than the volume (a 3 mm grid through a 1 m box is 30 million samples).
+template <typename Emit>
+void SurfacePoints(const Primitive& p, double step, Emit emit) {
   const Eigen::Vector3d& h = p.half_size;
   switch (p.shape) {
     case Shape::kBox:
-      return true;  // the samples span the box exactly
+      for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        const int nu = Steps(2 * h[u], step), nv = Steps(2 * h[v], step);
+        for (const double side : {-1.0, 1.0}) {
+          for (int i = 0; i <= nu; ++i) {
+            for (int j = 0; j <= nv; ++j) {
+              Eigen::Vector3d local;
+              local[axis] = side * h[axis];
+              local[u] = -h[u] + 2 * h[u] * i / nu;
+              local[v] = -h[v] + 2 * h[v] * j / nv;
+              emit(local);
+            }
+          }
+        }
+      }
+      return;
     case Shape::kCylinder:
-      return local.head<2>().squaredNorm() <= h.x() * h.x();
     case Shape::kCapsule: {
-      const double z = std::clamp(local.z(), -h.z(), h.z());
-      return (local - Eigen::Vector3d(0, 0, z)).squaredNorm() <= h.x() * h.x();
+      const double r = h.x(), half_length = h.z();
+      const int around = Steps(2 * std::numbers::pi * r, step),
+                along = Steps(2 * half_length, step);
+      for (int i = 0; i < around; ++i) {
+        const double a = 2 * std::numbers::pi * i / around;
+        for (int j = 0; j <= along; ++j) {
+          emit(Eigen::Vector3d(r * std::cos(a), r * std::sin(a),
+                               -half_length + 2 * half_length * j / along));
+        }
+      }
+      for (const int end : {-1, 1}) {
+        if (p.shape == Shape::kCapsule) {
+          SpherePoints(Eigen::Vector3d(0, 0, end * half_length), r, step, end, emit);
+          continue;
+        }
+        const int n = Steps(2 * r, step);
+        for (int i = 0; i <= n; ++i) {
+          for (int j = 0; j <= n; ++j) {
+            const Eigen::Vector3d local(-r + 2 * r * i / n, -r + 2 * r * j / n, end * half_length);
+            if (local.head<2>().squaredNorm() <= r * r) emit(local);
+          }
+        }
+      }
+      return;
     }
     case Shape::kSphere:
-      return local.squaredNorm() <= h.x() * h.x();
+      SpherePoints(Eigen::Vector3d::Zero(), h.x(), step, 0, emit);
+      return;
   }
-  return false;
 }
 
 }  // namespace
@@ -46,31 +111,18 @@ LabelImage RenderView(const VehicleModel& model, View view, double pixel_size) {
   const double step = pixel_size / kSamplesPerPixel;
   for (const Part& part : model.parts) {
     for (const Primitive& p : part.primitives) {
-      Eigen::Vector3d extent = p.half_size;
-      if (p.shape == Shape::kCapsule) extent.z() += p.half_size.x();
-      const Eigen::Vector3i counts =
-          (2 * extent / step).array().ceil().cast<int>().cwiseMax(1).matrix();
-      for (int i = 0; i <= counts.x(); ++i) {
-        for (int j = 0; j <= counts.y(); ++j) {
-          for (int k = 0; k <= counts.z(); ++k) {
-            const Eigen::Vector3d local =
-                -extent +
-                2 * extent.cwiseProduct(Eigen::Vector3d(
-                        double(i) / counts.x(), double(j) / counts.y(), double(k) / counts.z()));
-            if (!Inside(p, local)) continue;
-            const Eigen::Vector3d world = p.pose * local;
-            const int column = static_cast<int>((world.x() - image.origin_u) / pixel_size);
-            const int row =
-                image.height - 1 - static_cast<int>((world[v_axis] - image.origin_v) / pixel_size);
-            if (column < 0 || row < 0 || column >= image.width || row >= image.height) continue;
-            const std::size_t index = static_cast<std::size_t>(row) * image.width + column;
-            if (world[depth_axis] > depth[index]) {
-              depth[index] = world[depth_axis];
-              image.labels[index] = part.label;
-            }
-          }
+      SurfacePoints(p, step, [&](const Eigen::Vector3d& local) {
+        const Eigen::Vector3d world = p.pose * local;
+        const int column = static_cast<int>((world.x() - image.origin_u) / pixel_size);
+        const int row =
+            image.height - 1 - static_cast<int>((world[v_axis] - image.origin_v) / pixel_size);
+        if (column < 0 || row < 0 || column >= image.width || row >= image.height) return;
+        const std::size_t index = static_cast<std::size_t>(row) * image.width + column;
+        if (world[depth_axis] > depth[index]) {
+          depth[index] = world[depth_axis];
+          image.labels[index] = part.label;
         }
-      }
+      });
     }
   }
   return image;
