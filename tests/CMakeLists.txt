@@ -7,12 +7,13 @@ target_include_directories(ingress_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 
 # Every test program of one label, so a build can make only those: the sanitizer pass of
 # `tools/run test` builds ingress_unit_tests alone.
-foreach(label unit sim accuracy)
+foreach(label unit sim accuracy work)
   add_custom_target(ingress_${label}_tests)
 endforeach()
 
 # ingress_add_test(STEM FOLDER LABEL DEPENDS ...): tests/FOLDER/STEM_test.cc as one GoogleTest
-# program whose tests CTest lists one by one, labelled unit, sim or accuracy.
+# program whose tests CTest lists one by one, labelled unit, sim, accuracy or work (counted
+# under valgrind, so never in the sanitizer pass).
 function(ingress_add_test stem folder label)
   cmake_parse_arguments(ARG "" "" "DEPENDS;DEFINITIONS" ${ARGN})
   set(target ${folder}_${stem}_test)
@@ -74,6 +75,38 @@ ingress_add_test(bad_files robustness unit DEPENDS ingress::scenarios ingress_cl
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(robustness_bad_files_test ingress)
 ingress_add_test(bad_clouds robustness unit DEPENDS ingress::perception)
+
+# The perception's work grows at most linearly with the cloud: instructions counted by callgrind
+# in a probe program.
+add_executable(robustness_work_probe robustness/work_probe.cc)
+target_link_libraries(robustness_work_probe PRIVATE ingress::perception ingress_test_support)
+ingress_set_compile_options(robustness_work_probe)
+ingress_add_test(linear_work robustness work
+                 DEFINITIONS INGRESS_WORK_PROBE="$<TARGET_FILE:robustness_work_probe>")
+add_dependencies(robustness_linear_work_test robustness_work_probe)
+
+# Fuzz targets: tests/robustness/fuzz/NAME_fuzz.cc. Each one's corpus is replayed as a unit test
+# in every build; with INGRESS_BUILD_FUZZERS (the fuzz preset: clang) each is also a libFuzzer
+# program, which `tools/run fuzz` runs for a bounded time.
+set(fuzz_targets pcd_reader config_yaml scenario_yaml vehicle_yaml truth_json perception)
+list(TRANSFORM fuzz_targets PREPEND robustness/fuzz/ OUTPUT_VARIABLE fuzz_sources)
+list(TRANSFORM fuzz_sources APPEND _fuzz.cc)
+ingress_add_test(fuzz_corpus robustness unit DEPENDS ingress::scenarios ingress_cli
+                 DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_sources(robustness_fuzz_corpus_test PRIVATE ${fuzz_sources})
+if(INGRESS_BUILD_FUZZERS)
+  add_custom_target(ingress_fuzzers)
+  foreach(name ${fuzz_targets})
+    add_executable(fuzz_${name} robustness/fuzz/${name}_fuzz.cc)
+    target_link_libraries(fuzz_${name} PRIVATE ingress::scenarios ingress_cli
+                                               ingress_test_support)
+    target_compile_definitions(fuzz_${name} PRIVATE INGRESS_FUZZ_ENTRY)
+    ingress_set_compile_options(fuzz_${name})
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(ingress_fuzzers fuzz_${name})
+  endforeach()
+endif()
 
 # The accuracy gates of scenarios/gates.yaml on a fresh batch (issue 8).
 add_test(NAME scenarios/gates_scenario

@@ -1,0 +1,26 @@
+// Fuzzes the perception pipeline on arbitrary clouds: the input's bytes are read as float
+// (x, y, z) triples, NaN and Inf included; the scene stage runs, and on what it finds the parts.
+#include <cstring>
+
+#include "perception/config.h"
+#include "perception/scene_vehicle.h"
+#include "perception/vehicle_parts.h"
+#include "tests/robustness/fuzz/fuzz_target.h"
+
+INGRESS_FUZZ_TARGET(Perception) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  constexpr std::size_t kPointBytes = 3 * sizeof(float);
+  for (std::size_t offset = 0; offset + kPointBytes <= size; offset += kPointBytes) {
+    float xyz[3];
+    std::memcpy(xyz, data + offset, kPointBytes);
+    cloud.push_back(pcl::PointXYZ(xyz[0], xyz[1], xyz[2]));
+  }
+  cloud.width = static_cast<std::uint32_t>(cloud.size());
+  cloud.height = 1;
+  static const perception::Config config;
+  auto scene = perception::FindSceneVehicle(cloud, config);
+  if (!scene.ok()) return;
+  const auto& r = scene.value().vehicle.rectangle;
+  (void)perception::FindVehicleParts(perception::VehicleFramePoints(scene.value()),
+                                     {r.length, r.width}, config);
+}
