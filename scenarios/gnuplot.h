@@ -11,8 +11,10 @@
 
 namespace ingress::scenarios {
 
-// Runs `script`; an error when gnuplot is missing or reports one.
-Status RunGnuplot(const std::string& script);
+// Runs `script` (its terminal set, no output) with the output going to a temporary file beside
+// `path`, renamed to `path` when gnuplot succeeds (DESIGN.md: every output file is written
+// atomically). An error when gnuplot is missing or reports one.
+Status PlotToFile(const std::string& script, const std::string& path);
 
 // A gnuplot inline data block ($name << EOD ... EOD) of one value per line.
 std::string DataBlock(const std::string& name, const std::vector<double>& values);

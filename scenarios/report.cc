@@ -252,7 +252,7 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
   }
   if (series.empty()) return Error{path, "no values"};
   const double width = std::max(max_value, 1e-3) / 20;
-  script << "set terminal pngcairo noenhanced size 800,500\nset output \"" << Quoted(path) << "\"\n"
+  script << "set terminal pngcairo noenhanced size 800,500\n"
          << "set title \"" << Quoted(h.title) << "\"\nset xlabel \"" << Quoted(h.title)
          << "\"\nset ylabel \"rows\"\nset style fill transparent solid 0.5\n"
          << "set boxwidth " << width << " absolute\n"
@@ -263,7 +263,7 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
            << "title \"" << series[k] << "\"";
   }
   script << "\n";
-  return RunGnuplot(script.str());
+  return PlotToFile(script.str(), path);
 }
 
 }  // namespace

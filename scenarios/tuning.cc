@@ -239,10 +239,9 @@ Result<std::vector<std::string>> WriteTuningReport(const std::vector<Sweep>& swe
                                       {points[best].values[0], points[best].objective}});
     }
     script
-        << "set terminal pngcairo noenhanced size 900,550\nset output \""
-        << Quoted(png.string() + ".tmp") << "\"\nset title \"" << Quoted(objective.Describe())
-        << " against " << sweeps[0].key << "\"\nset xlabel \"" << Quoted(sweeps[0].key)
-        << "\"\nset ylabel \""
+        << "set terminal pngcairo noenhanced size 900,550\nset title \""
+        << Quoted(objective.Describe()) << " against " << sweeps[0].key << "\"\nset xlabel \""
+        << Quoted(sweeps[0].key) << "\"\nset ylabel \""
         << Quoted(objective.metric + " " + std::string(StatisticName(objective.statistic)))
         << "\"\nset y2label \"median ms per row\"\nset ytics nomirror\nset y2tics\n"
         << "set key bottom right box opaque\nset offsets graph 0.03, graph 0.03, graph 0.05, graph "
@@ -250,12 +249,10 @@ Result<std::vector<std::string>> WriteTuningReport(const std::vector<Sweep>& swe
         << "linespoints lw 2 pt 7 title \"objective\", $time using 1:2 axes x1y2 with lines dt 2 "
         << "title \"time\""
         << (best >= 0 ? ", $best using 1:2 with points pt 6 ps 3 lw 2 title \"best\"" : "") << "\n";
-    Status drawn = RunGnuplot(script.str());
+    Status drawn = PlotToFile(script.str(), png.string());
     if (drawn.ok()) {
-      fs::rename(png.string() + ".tmp", png, ec);
       md << "\n![objective and time against " << sweeps[0].key << "](tune.png)\n";
     } else {
-      fs::remove(png.string() + ".tmp", ec);
       warnings.push_back(drawn.error().Message());
     }
   } else {
