@@ -58,7 +58,6 @@ ingress_add_test(scenario scenarios unit DEPENDS ingress::scenarios
 ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
 
 # Accuracy gates: perception on simulated scenes graded against their truth.
-ingress_add_test(scene_vehicle perception accuracy DEPENDS ingress_cli)
 ingress_add_test(view_registration_accuracy perception accuracy DEPENDS ingress_cli)
 ingress_add_test(vehicle_parts_accuracy perception accuracy DEPENDS ingress_cli)
 

@@ -4,6 +4,7 @@
 // are found on the fused model (front and back decided by the parts) and on each view (front and
 // back as the model has them), taken into the truth's vehicle frame through the model's own
 // rectification and rectangle, and graded there: so rectangle and registration errors count.
+// The rectangle itself is graded on each scene first (testing::ExpectRectangleMatchesTheTruth).
 //
 // How much of a part a view holds comes from the simulated labels (scenarios::GradeVisibility):
 // the share of the true floor's 2 cm cells with a floor point, and of the rim's 10 deg sectors
@@ -122,6 +123,7 @@ TEST_P(VehiclePartsAccuracyTest, PartsLandOnTheTruth) {
   std::mt19937_64 rng(c.seed);
   testing::WalkaroundScene s;
   ASSERT_NO_FATAL_FAILURE(testing::MakeWalkaroundScene(c, rng, s));
+  testing::ExpectRectangleMatchesTheTruth(c, s);
   const Config& config = s.config;
   const models::VehicleTruth& truth = s.truth;
   const VehicleRectangle& rectangle = s.found->vehicle.rectangle;

@@ -4,7 +4,7 @@
 // rectified from a noisy head report. The estimate is where the registration puts the sensor in
 // the model's vehicle frame; the truth is the true head pose taken into that same frame through
 // the model's own rectification and rectangle, so the grade is the registration's alone (the
-// rectangle is graded in scene_vehicle_test).
+// rectangle is graded on the same scene first: testing::ExpectRectangleMatchesTheTruth).
 //
 // Issue 6 asks for translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views
 // whose footprint is at least 20 % vehicle, and ambiguous or empty views flagged. That is not
@@ -66,6 +66,7 @@ TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
   std::mt19937_64 rng(c.seed);
   testing::WalkaroundScene s;
   ASSERT_NO_FATAL_FAILURE(testing::MakeWalkaroundScene(c, rng, s));
+  testing::ExpectRectangleMatchesTheTruth(c, s);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const sim::SceneDescription& scene = s.scene;
   const models::VehicleTruth& truth = s.truth;
@@ -169,8 +170,7 @@ TEST_P(ViewRegistrationAccuracyTest, ViewsLandWhereTheSensorStood) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalog, ViewRegistrationAccuracyTest,
-                         ::testing::ValuesIn(testing::CatalogCases({1})),
-                         testing::CatalogCaseName);
+                         ::testing::ValuesIn(testing::CatalogCases({1})), testing::CatalogCaseName);
 
 }  // namespace
 }  // namespace ingress::perception

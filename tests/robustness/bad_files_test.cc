@@ -433,6 +433,7 @@ TEST(BadInputFiles, SceneResultsAreRefusedByTheReportNamingTheRow) {
                          kCommandTimeLimitSeconds);
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_TRUE(ContainsIgnoringCase(run.err, path)) << run.err;
+    EXPECT_TRUE(ContainsIgnoringCase(run.err, bad.says)) << run.err;
     EXPECT_FALSE(testing::LooksLikeACrash(run.err)) << run.err;
   }
 }

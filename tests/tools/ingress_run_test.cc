@@ -30,7 +30,7 @@ using testing::CommandRun;
 using testing::Ingress;
 using testing::TempDir;
 
-// Two golf-cart scenes with one Hokuyo view each: small enough for a test, real all the way.
+// Three golf-cart scenes with one Hokuyo view each: small enough for a test, real all the way.
 constexpr char kScenario[] = R"(name: cli
 seed: 8
 count: 3

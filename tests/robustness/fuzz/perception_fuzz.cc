@@ -1,5 +1,7 @@
 // Fuzzes the perception pipeline on arbitrary clouds: the input's bytes are read as float
 // (x, y, z) triples, NaN and Inf included; the scene stage runs, and on what it finds the parts.
+// The searches run with few particles, iterations and angle bins: the same code on every path,
+// less time per input (crashes, not accuracy, are sought here).
 #include <cstring>
 
 #include "perception/config.h"
@@ -17,7 +19,17 @@ INGRESS_FUZZ_TARGET(Perception) {
   }
   cloud.width = static_cast<std::uint32_t>(cloud.size());
   cloud.height = 1;
-  static const perception::Config config;
+  static const perception::Config config = [] {
+    perception::Config light;
+    for (const char* assignment :
+         {"vehicle.particles=20", "vehicle.iterations=5", "vehicle.angle_bins=18",
+          "floor.particles=10", "floor.iterations=2", "wheel.particles=10", "wheel.iterations=5",
+          "ground.ransac_max_iterations=50", "floor.ransac_max_iterations=50"}) {
+      if (!perception::ApplyConfigAssignment(assignment, light).ok()) __builtin_trap();
+    }
+    if (!perception::ValidateConfig(light).ok()) __builtin_trap();
+    return light;
+  }();
   auto scene = perception::FindSceneVehicle(cloud, config);
   if (!scene.ok()) return;
   const auto& r = scene.value().vehicle.rectangle;
