@@ -22,10 +22,10 @@ constexpr int kFormatVersion = 1;
 json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 json Box(const AxisBox& box) { return {{"min", Vec(box.min)}, {"max", Vec(box.max)}}; }
 
-// Reads with checks: every access names the JSON path that is missing or of the wrong type.
 // The largest size a truth file may give, m: utility vehicles are under 5 m long.
 constexpr double kMaxSize = 20;
 
+// Reads with checks: every access names the JSON path that is missing or of the wrong type.
 class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}

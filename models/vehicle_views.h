@@ -23,7 +23,7 @@ struct LabelImage {
 
 enum class View { kTop, kLeftSide };
 
-// Rasterizes the model by sampling every primitive's volume at a third of a pixel.
+// Rasterizes the model by sampling every primitive's surface at a third of a pixel.
 LabelImage RenderView(const VehicleModel& model, View view, double pixel_size = 0.01);
 
 }  // namespace ingress::models

@@ -21,6 +21,11 @@ function(ingress_add_test stem folder label)
   target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} ingress_test_support GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
   ingress_set_compile_options(${target})
+  if(INGRESS_SANITIZERS)
+    # A test program's own code runs little next to the libraries it calls, which keep their
+    # optimization: unoptimized, the sanitizer pass compiles the tests in two thirds of the time.
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
   gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label}
                        TEST_PREFIX ${folder}/)
   add_dependencies(ingress_${label}_tests ${target})
@@ -35,7 +40,7 @@ foreach(stem cloud_io config correlative_search floor ground heightmap heightmap
 endforeach()
 
 find_package(mujoco 2.2 REQUIRED)
-foreach(stem spec_jitter urdf vehicle_geometry vehicle_spec vehicle_truth)
+foreach(stem spec_jitter urdf vehicle_geometry vehicle_spec vehicle_truth vehicle_views)
   ingress_add_test(${stem} models unit DEPENDS ingress::models)
 endforeach()
 ingress_add_test(catalog models unit DEPENDS ingress::models ingress::perception)
@@ -87,7 +92,8 @@ add_dependencies(robustness_linear_work_test robustness_work_probe)
 # Fuzz targets: tests/robustness/fuzz/NAME_fuzz.cc. Each one's corpus is replayed as a unit test
 # in every build; with INGRESS_BUILD_FUZZERS (the fuzz preset: clang) each is also a libFuzzer
 # program, which `tools/run fuzz` runs for a bounded time.
-set(fuzz_targets pcd_reader config_yaml scenario_yaml vehicle_yaml truth_json perception)
+set(fuzz_targets pcd_reader config_yaml scenario_yaml vehicle_yaml truth_json perception
+                 view_registration)
 list(TRANSFORM fuzz_targets PREPEND robustness/fuzz/ OUTPUT_VARIABLE fuzz_sources)
 list(TRANSFORM fuzz_sources APPEND _fuzz.cc)
 ingress_add_test(fuzz_corpus robustness unit DEPENDS ingress::scenarios ingress_cli

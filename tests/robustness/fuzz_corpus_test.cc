@@ -23,6 +23,7 @@ void ScenarioYaml(const std::uint8_t* data, std::size_t size);
 void VehicleYaml(const std::uint8_t* data, std::size_t size);
 void TruthJson(const std::uint8_t* data, std::size_t size);
 void Perception(const std::uint8_t* data, std::size_t size);
+void ViewRegistration(const std::uint8_t* data, std::size_t size);
 
 namespace {
 
