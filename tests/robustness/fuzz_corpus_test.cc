@@ -55,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(
     Targets, FuzzCorpus,
     ::testing::Values(Target{"pcd_reader", PcdReader}, Target{"config_yaml", ConfigYaml},
                       Target{"scenario_yaml", ScenarioYaml}, Target{"vehicle_yaml", VehicleYaml},
-                      Target{"truth_json", TruthJson}, Target{"perception", Perception}),
+                      Target{"truth_json", TruthJson}, Target{"perception", Perception},
+                      Target{"view_registration", ViewRegistration}),
     [](const auto& target) { return std::string(target.param.corpus); });
 
 }  // namespace
