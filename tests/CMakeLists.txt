@@ -21,11 +21,6 @@ function(ingress_add_test stem folder label)
   target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} ingress_test_support GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
   ingress_set_compile_options(${target})
-  if(INGRESS_SANITIZERS)
-    # A test program's own code runs little next to the libraries it calls, which keep their
-    # optimization: unoptimized, the sanitizer pass compiles the tests in two thirds of the time.
-    target_compile_options(${target} PRIVATE -O0)
-  endif()
   gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label}
                        TEST_PREFIX ${folder}/)
   add_dependencies(ingress_${label}_tests ${target})
