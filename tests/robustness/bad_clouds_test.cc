@@ -3,6 +3,7 @@
 // (far away, duplicated, ten million points, half a vehicle), gives the same answer as the plain
 // one. The oracle is the synthetic scene's known vehicle (tests/robustness/synthetic_scene.h).
 #include <gtest/gtest.h>
+#include <pcl/common/transforms.h>
 
 #include <cmath>
 #include <limits>
@@ -24,19 +25,10 @@ namespace {
 using perception::Config;
 using PointCloud = pcl::PointCloud<pcl::PointXYZ>;
 
-PointCloud Finished(PointCloud cloud) {
-  cloud.width = static_cast<std::uint32_t>(cloud.size());
-  cloud.height = 1;
-  return cloud;
-}
-
 PointCloud Transformed(const PointCloud& cloud, const Eigen::Affine3d& transform) {
   PointCloud out;
-  for (const auto& p : cloud) {
-    const Eigen::Vector3d q = transform * Eigen::Vector3d(p.x, p.y, p.z);
-    out.push_back(testing::Point(q.x(), q.y(), q.z()));
-  }
-  return Finished(std::move(out));
+  pcl::transformPointCloud(cloud, out, transform);
+  return out;
 }
 
 // Each point `copies` times, the copies jittered by `jitter` (0: exact duplicates).
@@ -51,7 +43,7 @@ PointCloud Repeated(const PointCloud& cloud, std::size_t copies, double jitter) 
       out.push_back(pcl::PointXYZ(p.x + noise(rng), p.y + noise(rng), p.z + noise(rng)));
     }
   }
-  return Finished(std::move(out));
+  return out;
 }
 
 const testing::SceneLayout& Layout() {
@@ -90,7 +82,7 @@ TEST(BadClouds, EmptyOnePointAndAllNanAreRefused) {
   ExpectFailsSaying(PointCloud{}, "no finite points");
   PointCloud one;
   one.push_back(pcl::PointXYZ(1, 2, 0));
-  ExpectFailsSaying(Finished(one), "plane");
+  ExpectFailsSaying(one, "plane");
   PointCloud nan = GoodScene();
   for (auto& p : nan) p.x = std::numeric_limits<float>::quiet_NaN();
   ExpectFailsSaying(nan, "no finite points");
@@ -111,12 +103,12 @@ TEST(BadClouds, NoGroundAndAWallAloneHaveNoPlane) {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   PointCloud blob;
   for (int i = 0; i < 20000; ++i) blob.push_back(pcl::PointXYZ(u(rng), u(rng), 1.0f + u(rng)));
-  ExpectFailsSaying(Finished(blob), "plane");
+  ExpectFailsSaying(blob, "plane");
   PointCloud wall;
   for (double y = -2; y <= 2; y += 0.01) {
     for (double z = 0; z <= 2; z += 0.01) wall.push_back(testing::Point(1.5, y, z));
   }
-  ExpectFailsSaying(Finished(wall), "plane");
+  ExpectFailsSaying(wall, "plane");
 }
 
 TEST(BadClouds, MillimetresAndUpsideDownAreNamed) {
@@ -173,8 +165,7 @@ TEST(BadClouds, PartsOfNothingSayNoData) {
   EXPECT_EQ(parts.driver_side, perception::DriverSide::kUnknown);
   PointCloud nan;
   nan.push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0, 0.3f));
-  const perception::VehicleParts of_nan =
-      perception::FindVehicleParts(Finished(nan), {2.4, 1.2}, Config{});
+  const perception::VehicleParts of_nan = perception::FindVehicleParts(nan, {2.4, 1.2}, Config{});
   EXPECT_EQ(of_nan.floor.status, perception::PartStatus::kNoData);
 }
 
@@ -243,7 +234,7 @@ TEST(BadClouds, BadViewsAreNotRegisteredAndSayWhy) {
 
   PointCloud one;
   one.push_back(pcl::PointXYZ(1, 0, 0));
-  EXPECT_EQ(RegisterStatus(Finished(one), why), perception::RegistrationStatus::kNotRegistered);
+  EXPECT_EQ(RegisterStatus(one, why), perception::RegistrationStatus::kNotRegistered);
   EXPECT_FALSE(why.empty());
 
   testing::SceneLayout empty_layout = Layout();

@@ -58,6 +58,24 @@ std::string WithFile(std::string command, const std::string& path) {
   return Replaced(command, "{}", path);
 }
 
+// The reader's error names the file and says what is wrong.
+void ExpectReaderRefuses(const std::optional<Error>& error, const std::string& path,
+                         const BadFile& bad) {
+  ASSERT_TRUE(error.has_value()) << "accepted";
+  EXPECT_TRUE(ContainsIgnoringCase(error->Message(), path)) << error->Message();
+  EXPECT_TRUE(ContainsIgnoringCase(error->Message(), bad.says))
+      << error->Message() << "\n  should say: " << bad.says;
+}
+
+// `ingress ARGS` exits 1 within the time limit, naming the file and what is wrong, no crash.
+void ExpectCommandRefuses(const std::string& args, const std::string& path, const BadFile& bad) {
+  const testing::CommandRun run = testing::Ingress(args, kCommandTimeLimitSeconds);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_TRUE(ContainsIgnoringCase(run.err, path)) << run.err;
+  EXPECT_TRUE(ContainsIgnoringCase(run.err, bad.says)) << run.err;
+  EXPECT_FALSE(testing::LooksLikeACrash(run.err)) << run.err;
+}
+
 void ExpectEveryOneRefused(const std::vector<BadFile>& cases, const std::string& extension,
                            const Reader& reader) {
   TempDir dir;
@@ -65,19 +83,9 @@ void ExpectEveryOneRefused(const std::vector<BadFile>& cases, const std::string&
     SCOPED_TRACE(bad.name + extension);
     const std::string path = dir.Write(bad.name + extension, bad.bytes);
     if (!bad.only_the_command_knows) {
-      const std::optional<Error> error = reader.read(path);
-      ASSERT_TRUE(error.has_value()) << "accepted";
-      EXPECT_TRUE(ContainsIgnoringCase(error->Message(), path)) << error->Message();
-      EXPECT_TRUE(ContainsIgnoringCase(error->Message(), bad.says))
-          << error->Message() << "\n  should say: " << bad.says;
+      ASSERT_NO_FATAL_FAILURE(ExpectReaderRefuses(reader.read(path), path, bad));
     }
-    if (reader.command.empty()) continue;
-    const testing::CommandRun run =
-        testing::Ingress(WithFile(reader.command, path), kCommandTimeLimitSeconds);
-    EXPECT_EQ(run.exit_code, 1) << run.err;
-    EXPECT_TRUE(ContainsIgnoringCase(run.err, path)) << run.err;
-    EXPECT_TRUE(ContainsIgnoringCase(run.err, bad.says)) << run.err;
-    EXPECT_FALSE(testing::LooksLikeACrash(run.err)) << run.err;
+    if (!reader.command.empty()) ExpectCommandRefuses(WithFile(reader.command, path), path, bad);
   }
 }
 
@@ -161,11 +169,7 @@ TEST(BadInputFiles, PcdCloudsWithoutFinitePointsAreExplainedByTheCommand) {
     SCOPED_TRACE(bad.name);
     const std::string path = dir.Write(bad.name + ".pcd", bad.bytes);
     ASSERT_TRUE(perception::ReadPcdXyz(path).ok());
-    const testing::CommandRun run = testing::Ingress("perceive " + path, kCommandTimeLimitSeconds);
-    EXPECT_EQ(run.exit_code, 1) << run.err;
-    EXPECT_TRUE(ContainsIgnoringCase(run.err, path)) << run.err;
-    EXPECT_TRUE(ContainsIgnoringCase(run.err, bad.says)) << run.err;
-    EXPECT_FALSE(testing::LooksLikeACrash(run.err)) << run.err;
+    ExpectCommandRefuses("perceive " + path, path, bad);
   }
 }
 
@@ -424,17 +428,10 @@ TEST(BadInputFiles, SceneResultsAreRefusedByTheReportNamingTheRow) {
       std::ofstream out(path, std::ios::binary);
       out << bad.bytes;
     }
-    auto read = scenarios::ReadSceneResults(path);
-    ASSERT_FALSE(read.ok()) << "accepted";
-    EXPECT_TRUE(ContainsIgnoringCase(read.error().Message(), path)) << read.error().Message();
-    EXPECT_TRUE(ContainsIgnoringCase(read.error().Message(), bad.says)) << read.error().Message();
-    const testing::CommandRun run =
-        testing::Ingress("report " + batches.File(bad.name) + " --out " + dir.File(bad.name),
-                         kCommandTimeLimitSeconds);
-    EXPECT_EQ(run.exit_code, 1) << run.err;
-    EXPECT_TRUE(ContainsIgnoringCase(run.err, path)) << run.err;
-    EXPECT_TRUE(ContainsIgnoringCase(run.err, bad.says)) << run.err;
-    EXPECT_FALSE(testing::LooksLikeACrash(run.err)) << run.err;
+    ASSERT_NO_FATAL_FAILURE(
+        ExpectReaderRefuses(ErrorOf(scenarios::ReadSceneResults(path)), path, bad));
+    ExpectCommandRefuses("report " + batches.File(bad.name) + " --out " + dir.File(bad.name), path,
+                         bad);
   }
 }
 

@@ -42,8 +42,6 @@ inline pcl::PointCloud<pcl::PointXYZ> SyntheticScene(
     const Eigen::Vector3d world = world_from_vehicle * Eigen::Vector3d(p.x, p.y, p.z);
     cloud.push_back(Point(world.x(), world.y(), world.z()));
   }
-  cloud.width = static_cast<std::uint32_t>(cloud.size());
-  cloud.height = 1;
   return cloud;
 }
 

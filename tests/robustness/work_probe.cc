@@ -49,7 +49,5 @@ int main(int argc, char** argv) {
       cloud.push_back(pcl::PointXYZ(p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)));
     }
   }
-  cloud.width = static_cast<std::uint32_t>(cloud.size());
-  cloud.height = 1;
   return ingress::testing::PerceiveOnce(cloud);
 }

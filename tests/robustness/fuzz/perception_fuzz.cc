@@ -17,8 +17,6 @@ INGRESS_FUZZ_TARGET(Perception) {
     std::memcpy(xyz, data + offset, kPointBytes);
     cloud.push_back(pcl::PointXYZ(xyz[0], xyz[1], xyz[2]));
   }
-  cloud.width = static_cast<std::uint32_t>(cloud.size());
-  cloud.height = 1;
   static const perception::Config config = [] {
     perception::Config light;
     for (const char* assignment :

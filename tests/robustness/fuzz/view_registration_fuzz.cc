@@ -49,8 +49,6 @@ INGRESS_FUZZ_TARGET(ViewRegistration) {
     std::memcpy(xyz, data + offset, kPointBytes);
     cloud.push_back(pcl::PointXYZ(xyz[0], xyz[1], xyz[2]));
   }
-  cloud.width = static_cast<std::uint32_t>(cloud.size());
-  cloud.height = 1;
   static const perception::Config config;
   const Model& model = TheModel(config);
   auto view = perception::RectifyView(cloud, {head[0], head[1], head[2]}, config.ground);
