@@ -15,6 +15,10 @@ std::string Rgba(PartLabel label) {
   return MjcfNumbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0});
 }
 
+std::string MeshAssetName(const Part& part, int index) {
+  return part.name + "_" + std::to_string(index);
+}
+
 std::string GeomXml(const Part& part, const Primitive& p, int index) {
   const Eigen::Vector3d t = p.pose.translation();
   const Eigen::Quaterniond q(p.pose.rotation());
@@ -32,6 +36,15 @@ std::string GeomXml(const Part& part, const Primitive& p, int index) {
     case Shape::kSphere:
       type = "sphere", size = MjcfNumbers({p.half_size.x()});
       break;
+    case Shape::kMesh:
+      // Group 2: drawn by MuJoCo's viewers and renderer, left out of mj_ray (the simulator casts
+      // rays at meshes through its own BVH, sim/mesh_ray_caster.h).
+      return "      <geom name=\"" + part.name + "/" + std::to_string(index) +
+             "\" type=\"mesh\" mesh=\"" + MeshAssetName(part, index) + "\" group=\"2\" pos=\"" +
+             MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
+             MjcfNumbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
+             std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) +
+             "\"/>\n";
   }
   return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" type=\"" + type +
          "\" size=\"" + size + "\" pos=\"" + MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
@@ -50,6 +63,19 @@ std::string MjcfNumbers(std::initializer_list<double> values) {
     out += buffer;
   }
   return out;
+}
+
+std::string VehicleMeshAssetsMjcf(const VehicleModel& model) {
+  std::string assets;
+  for (const Part& part : model.parts) {
+    for (std::size_t i = 0; i < part.primitives.size(); ++i) {
+      if (part.primitives[i].shape != Shape::kMesh) continue;
+      const int index = static_cast<int>(i);
+      assets += "    <mesh name=\"" + MeshAssetName(part, index) + "\" file=\"" +
+                MeshFileName(part, index) + "\"/>\n";
+    }
+  }
+  return assets.empty() ? "" : "  <asset>\n" + assets + "  </asset>\n";
 }
 
 std::string GroundGeomMjcf(double half_size) {
@@ -80,7 +106,7 @@ std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& 
       << "  <compiler angle=\"radian\"/>\n"
       << "  <size nuser_geom=\"1\"/>\n"
       << "  <visual><global offwidth=\"640\" offheight=\"480\"/></visual>\n"
-      << "  <worldbody>\n"
+      << VehicleMeshAssetsMjcf(model) << "  <worldbody>\n"
       << "    <light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>\n"
       << GroundGeomMjcf(placement.ground_half_size) << VehicleBodyMjcf(model, placement)
       << "  </worldbody>\n"

@@ -1,7 +1,8 @@
 // The vehicle in a MuJoCo world (MJCF, for MuJoCo 2.2.2): a ground plane and the vehicle as one
 // static body of primitive geoms. Each geom carries its part label twice: as its `user` value
 // (<size nuser_geom="1"/>; the number of models/part_label.h) and in its name, PART/INDEX with
-// PART the part's name (e.g. "steering_rim/7"). The simulator adds clutter and sensors.
+// PART the part's name (e.g. "steering_rim/7"). Mesh geoms name their STL file (MeshFileName),
+// which WriteMeshFiles writes beside the MJCF. The simulator adds clutter and sensors.
 #ifndef INGRESS_MODELS_MJCF_H_
 #define INGRESS_MODELS_MJCF_H_
 
@@ -28,6 +29,8 @@ std::string VehicleWorldToMjcf(const VehicleModel& model, const WorldPlacement& 
 // Pieces for code that writes its own world around the vehicle (the simulator): the ground geom
 // and the vehicle's <body> element, each indented for <worldbody>.
 std::string GroundGeomMjcf(double half_size);
+// The <asset> element naming the vehicle's mesh files (MeshFileName), or "" when it has none.
+std::string VehicleMeshAssetsMjcf(const VehicleModel& model);
 // Numbers as MJCF attribute text: space-separated, 9 significant digits.
 std::string MjcfNumbers(std::initializer_list<double> values);
 std::string VehicleBodyMjcf(const VehicleModel& model, const WorldPlacement& placement);

@@ -67,6 +67,8 @@ std::string GeometryXml(Shape shape, const Eigen::Vector3d& half) {
     case Shape::kSphere:
       std::snprintf(buffer, sizeof buffer, "<sphere radius=\"%.9g\"/>", half.x());
       return buffer;
+    case Shape::kMesh:
+      break;  // written with its file name by VehicleToUrdf
   }
   return "";
 }
@@ -95,7 +97,14 @@ std::string VehicleToUrdf(const VehicleModel& model) {
   for (const Part& part : model.parts) {
     out << "  <link name=\"" << part.name << "\">\n";
     for (const char* element : {"visual", "collision"}) {
-      for (const Primitive& primitive : part.primitives) {
+      for (std::size_t i = 0; i < part.primitives.size(); ++i) {
+        const Primitive& primitive = part.primitives[i];
+        if (primitive.shape == Shape::kMesh) {
+          out << "    <" << element << ">" << Origin(primitive.pose)
+              << "<geometry><mesh filename=\"" << MeshFileName(part, static_cast<int>(i))
+              << "\"/></geometry></" << element << ">\n";
+          continue;
+        }
         for (const auto& [shape, pose] : UrdfPieces(primitive)) {
           const Eigen::Vector3d half = shape == Shape::kSphere
                                            ? Eigen::Vector3d::Constant(primitive.half_size.x())
@@ -112,6 +121,82 @@ std::string VehicleToUrdf(const VehicleModel& model) {
   }
   out << "</robot>\n";
   return out.str();
+}
+
+Result<std::vector<UrdfVisual>> ReadUrdfVisuals(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, "cannot open the URDF file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  const ParsedUrdf parsed = ParseUrdfCollectingErrors(text.str());
+  if (!parsed.model || !parsed.first_error.empty()) {
+    return Error{path, "urdfdom could not parse the URDF" +
+                           (parsed.first_error.empty() ? "" : ": " + parsed.first_error)};
+  }
+  auto isometry = [](const urdf::Pose& pose) {
+    double x = 0, y = 0, z = 0, w = 1;
+    pose.rotation.getQuaternion(x, y, z, w);
+    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+    out.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+    out.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+    return out;
+  };
+  std::vector<UrdfVisual> visuals;
+  std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> pending = {
+      {parsed.model->getRoot(), Eigen::Isometry3d::Identity()}};
+  while (!pending.empty()) {
+    const auto [link, root_from_link] = pending.back();
+    pending.pop_back();
+    for (const urdf::VisualSharedPtr& visual : link->visual_array) {
+      const std::string where =
+          "link " + link->name + ", visual " +
+          (visual->name.empty() ? std::to_string(visuals.size() + 1) : visual->name);
+      if (!visual->geometry) return Error{path, where + " has no geometry"};
+      UrdfVisual v;
+      v.link = link->name;
+      v.name = visual->name;
+      v.root_from_visual = root_from_link * isometry(visual->origin);
+      switch (visual->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& box = dynamic_cast<const urdf::Box&>(*visual->geometry);
+          v.shape = Shape::kBox, v.size = {box.dim.x, box.dim.y, box.dim.z};
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& c = dynamic_cast<const urdf::Cylinder&>(*visual->geometry);
+          v.shape = Shape::kCylinder, v.size = {c.radius, c.radius, c.length};
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& s = dynamic_cast<const urdf::Sphere&>(*visual->geometry);
+          v.shape = Shape::kSphere, v.size = {s.radius, s.radius, s.radius};
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          const auto& m = dynamic_cast<const urdf::Mesh&>(*visual->geometry);
+          v.shape = Shape::kMesh, v.size = {m.scale.x, m.scale.y, m.scale.z};
+          v.mesh_filename = m.filename;
+          break;
+        }
+      }
+      if (!v.root_from_visual.matrix().allFinite()) {
+        return Error{path, where + ": the origin is not finite"};
+      }
+      if (!v.size.allFinite() || (v.size.array() <= 0).any()) {
+        return Error{path, where + ": the size or scale must be positive and finite"};
+      }
+      visuals.push_back(std::move(v));
+    }
+    // Depth first, children in file order: reversed onto the stack.
+    for (auto joint = link->child_joints.rbegin(); joint != link->child_joints.rend(); ++joint) {
+      const urdf::LinkConstSharedPtr child = parsed.model->getLink((*joint)->child_link_name);
+      if (child) {
+        pending.emplace_back(child,
+                             root_from_link * isometry((*joint)->parent_to_joint_origin_transform));
+      }
+    }
+  }
+  return visuals;
 }
 
 Result<std::vector<UrdfLink>> ReadUrdfLinks(const std::string& path) {
@@ -140,17 +225,22 @@ Result<std::vector<UrdfLink>> ReadUrdfLinks(const std::string& path) {
       switch (visual->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& box = dynamic_cast<const urdf::Box&>(*visual->geometry);
-          shape = {Shape::kBox, shape.position, {box.dim.x, box.dim.y, box.dim.z}};
+          shape = {Shape::kBox, shape.position, {box.dim.x, box.dim.y, box.dim.z}, {}};
           break;
         }
         case urdf::Geometry::CYLINDER: {
           const auto& c = dynamic_cast<const urdf::Cylinder&>(*visual->geometry);
-          shape = {Shape::kCylinder, shape.position, {c.radius, c.radius, c.length}};
+          shape = {Shape::kCylinder, shape.position, {c.radius, c.radius, c.length}, {}};
           break;
         }
         case urdf::Geometry::SPHERE: {
           const auto& s = dynamic_cast<const urdf::Sphere&>(*visual->geometry);
-          shape = {Shape::kSphere, shape.position, {s.radius, s.radius, s.radius}};
+          shape = {Shape::kSphere, shape.position, {s.radius, s.radius, s.radius}, {}};
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          const auto& m = dynamic_cast<const urdf::Mesh&>(*visual->geometry);
+          shape = {Shape::kMesh, shape.position, {m.scale.x, m.scale.y, m.scale.z}, m.filename};
           break;
         }
         default:

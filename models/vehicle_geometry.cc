@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "models/vehicle_layout.h"
@@ -284,10 +285,40 @@ Eigen::AlignedBox3d BoundingBox(const Primitive& p) {
   if (p.shape == Shape::kSphere) {
     return {p.pose.translation() - local, p.pose.translation() + local};
   }
+  if (p.shape == Shape::kMesh) {
+    for (const Eigen::Vector3f& v : p.mesh->vertices) box.extend(p.pose * v.cast<double>());
+    return box;
+  }
   // Boxes, cylinders and capsules: the extent of the local box |x| <= hx, ... after rotation
   // (exact for boxes, a slight overestimate for the round shapes).
   const Vector3d extent = rotation.cwiseAbs() * local;
   return {p.pose.translation() - extent, p.pose.translation() + extent};
+}
+
+std::string MeshFileName(const Part& part, int index) {
+  return std::string(kMeshDirectory) + "/" + part.name + "_" + std::to_string(index) + ".stl";
+}
+
+Status WriteMeshFiles(const VehicleModel& model, const std::string& directory) {
+  bool any = false;
+  for (const Part& part : model.parts) {
+    for (std::size_t i = 0; i < part.primitives.size(); ++i) {
+      if (part.primitives[i].shape != Shape::kMesh) continue;
+      if (!any) {
+        std::error_code ec;
+        const std::filesystem::path folder = std::filesystem::path(directory) / kMeshDirectory;
+        std::filesystem::create_directories(folder, ec);
+        if (ec) return Error{folder.string(), "cannot create the folder: " + ec.message()};
+        any = true;
+      }
+      const std::string path =
+          (std::filesystem::path(directory) / MeshFileName(part, static_cast<int>(i))).string();
+      if (Status written = WriteStlFile(path, *part.primitives[i].mesh); !written.ok()) {
+        return written;
+      }
+    }
+  }
+  return OkStatus();
 }
 
 VehicleModel BuildVehicle(const VehicleSpec& spec) {

@@ -8,23 +8,29 @@
 #define INGRESS_MODELS_VEHICLE_GEOMETRY_H_
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "models/part_label.h"
+#include "models/triangle_mesh.h"
 #include "models/vehicle_spec.h"
 
 namespace ingress::models {
 
-enum class Shape { kBox, kCylinder, kCapsule, kSphere };
+// kMesh: a triangle mesh, for vehicles imported from URDF or MJCF (models/vehicle_import.h); the
+// parametric vehicles are primitives only.
+enum class Shape { kBox, kCylinder, kCapsule, kSphere, kMesh };
 
 struct Primitive {
   Shape shape = Shape::kBox;
   // Pose of the shape's centre in the vehicle frame; cylinders and capsules lie along local z.
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   // Box: half sizes along local x, y, z. Cylinder and capsule: (radius, radius, half length of the
-  // axis, caps excluded). Sphere: (radius, radius, radius).
+  // axis, caps excluded). Sphere: (radius, radius, radius). Mesh: unused.
   Eigen::Vector3d half_size = Eigen::Vector3d::Zero();
+  // Mesh: the triangles in the shape's local frame (shared: a mesh is often placed many times).
+  std::shared_ptr<const TriangleMesh> mesh;
 };
 
 struct Part {
@@ -44,6 +50,13 @@ VehicleModel BuildVehicle(const VehicleSpec& spec);
 // The spoke directions in the wheel plane, radians from the wheel's forward axis (12 o'clock for
 // the driver) toward +y: 2 spokes at 3 and 9 o'clock, 3 adds 6 o'clock, 4 are diagonal.
 std::vector<double> SpokeAngles(int spokes);
+
+// Where a mesh primitive goes when the vehicle is written as URDF or MJCF: the file
+// "meshes/<part>_<index>.stl" beside the URDF or MJCF file (index among the part's primitives).
+std::string MeshFileName(const Part& part, int index);
+inline constexpr const char* kMeshDirectory = "meshes";
+// Writes every mesh primitive of `model` as binary STL under `directory`/meshes.
+Status WriteMeshFiles(const VehicleModel& model, const std::string& directory);
 
 // The axis-aligned bounding box of a primitive, for overlap checks and figures.
 Eigen::AlignedBox3d BoundingBox(const Primitive& primitive);

@@ -34,10 +34,10 @@ void SpherePoints(const Eigen::Vector3d& centre, double radius, double step, int
   }
 }
 
-// Points on the surface of `p` in its local frame, `step` apart or closer. Every primitive is
-// convex, so the surface holds the point nearest the viewer along any direction and covers the
-// whole silhouette: sampling it gives the same view as sampling the volume, at a cost that grows
-// with the area rather than the volume (a 3 mm grid through a 1 m box is 30 million samples).
+// Points on the surface of `p` in its local frame, `step` apart or closer. The surface of a
+// solid holds the point nearest the viewer along any direction and covers the whole silhouette:
+// sampling it gives the same view as sampling the volume, at a cost that grows with the area
+// rather than the volume (a 3 mm grid through a 1 m box is 30 million samples).
 template <typename Emit>
 void SurfacePoints(const Primitive& p, double step, Emit emit) {
   const Eigen::Vector3d& h = p.half_size;
@@ -88,6 +88,18 @@ void SurfacePoints(const Primitive& p, double step, Emit emit) {
     }
     case Shape::kSphere:
       SpherePoints(Eigen::Vector3d::Zero(), h.x(), step, 0, emit);
+      return;
+    case Shape::kMesh:
+      // Each triangle on a barycentric grid fine enough along its two longer edges.
+      for (const auto& t : p.mesh->triangles) {
+        const Eigen::Vector3d a = p.mesh->vertices[t[0]].cast<double>();
+        const Eigen::Vector3d ab = p.mesh->vertices[t[1]].cast<double>() - a;
+        const Eigen::Vector3d ac = p.mesh->vertices[t[2]].cast<double>() - a;
+        const int n = Steps(std::max({ab.norm(), ac.norm(), (ac - ab).norm()}), step);
+        for (int i = 0; i <= n; ++i) {
+          for (int j = 0; i + j <= n; ++j) emit(Eigen::Vector3d(a + ab * i / n + ac * j / n));
+        }
+      }
       return;
   }
 }

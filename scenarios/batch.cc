@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/parallel.h"
 #include "models/catalog.h"
+#include "scenarios/catalog_config.h"
 #include "scenarios/results_file.h"
 #include "scenarios/scene_plan.h"
 #include "scenarios/scene_run.h"
@@ -70,6 +71,10 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
       return Error{scenario.source,
                    "vehicles: '" + vehicle + "' is " +
                        (is_file ? "not a file" : "not in the catalog (" + known + ", random)")};
+    }
+    if (IsModelFile(vehicle) && !fs::is_regular_file(LabelsFileFor(vehicle), ec)) {
+      return Error{scenario.source, "vehicles: '" + vehicle + "' has no labels file (" +
+                                        LabelsFileFor(vehicle) + ")"};
     }
   }
   std::vector<std::string> folders = {options.out};

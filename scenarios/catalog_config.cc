@@ -1,6 +1,10 @@
 #include "scenarios/catalog_config.h"
 
+#include <filesystem>
+
 #include "models/spec_jitter.h"
+#include "models/vehicle_import.h"
+#include "models/vehicle_labels.h"
 
 namespace ingress::scenarios {
 
@@ -31,6 +35,35 @@ Result<models::VehicleSpec> ResolveVehicleSpec(const std::string& name_or_file,
   models::VehicleSpec spec = entry.value().spec;
   if (right_hand_drive) spec.drive = models::DriveSide::kRight;
   return models::JitterSpec(spec, jitter, seed);
+}
+
+bool IsModelFile(const std::string& path) {
+  return path.ends_with(".urdf") || path.ends_with(".xml") || path.ends_with(".mjcf");
+}
+
+std::string LabelsFileFor(const std::string& model_path) {
+  const std::filesystem::path model(model_path);
+  const std::filesystem::path own = model.parent_path() / (model.stem().string() + ".labels.yaml");
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(own, ec)) return own.string();
+  return (model.parent_path() / "labels.yaml").string();
+}
+
+Result<SceneVehicle> ResolveSceneVehicle(const std::string& name_or_file,
+                                         const std::string& catalog_directory,
+                                         bool right_hand_drive, double jitter, std::uint64_t seed) {
+  if (IsModelFile(name_or_file)) {
+    auto labels = models::LoadLabelsFile(LabelsFileFor(name_or_file));
+    if (!labels.ok()) return labels.error();
+    auto imported = models::ImportVehicle(name_or_file, labels.value());
+    if (!imported.ok()) return imported.error();
+    return SceneVehicle{std::move(imported.value().model), std::move(imported.value().truth), true};
+  }
+  auto spec = ResolveVehicleSpec(name_or_file, catalog_directory, right_hand_drive, jitter, seed);
+  if (!spec.ok()) return spec.error();
+  SceneVehicle vehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value()),
+                       false};
+  return vehicle;
 }
 
 Result<perception::Config> CatalogDefaultConfig() {

@@ -9,6 +9,8 @@
 
 #include "core/result.h"
 #include "models/catalog.h"
+#include "models/vehicle_geometry.h"
+#include "models/vehicle_truth.h"
 #include "perception/config.h"
 
 namespace ingress::scenarios {
@@ -25,6 +27,22 @@ Result<models::VehicleSpec> ResolveVehicleSpec(const std::string& name_or_file,
                                                const std::string& catalog_directory,
                                                bool right_hand_drive, double jitter,
                                                std::uint64_t seed);
+
+// A scene's vehicle and its truth: a catalog vehicle or vehicle .yaml file made parametric (as
+// ResolveVehicleSpec), or a URDF or MJCF model file (.urdf, .xml, .mjcf) imported with its labels
+// (models/vehicle_import.h): STEM.labels.yaml beside it when there is one, else labels.yaml in
+// its folder. An imported vehicle is used as it is: jitter and forced drive do not apply.
+struct SceneVehicle {
+  models::VehicleModel model;
+  models::VehicleTruth truth;
+  bool imported = false;
+};
+Result<SceneVehicle> ResolveSceneVehicle(const std::string& name_or_file,
+                                         const std::string& catalog_directory,
+                                         bool right_hand_drive, double jitter, std::uint64_t seed);
+// Whether a vehicles: entry names a model file to import, and the labels file it is read with.
+bool IsModelFile(const std::string& path);
+std::string LabelsFileFor(const std::string& model_path);
 
 // perception::Config{} with the bounds of the default catalog applied.
 Result<perception::Config> CatalogDefaultConfig();

@@ -64,12 +64,16 @@ std::string HeadJson(const std::string& view, const Eigen::Isometry3d& head,
   return doc.dump(2) + "\n";
 }
 
-Result<models::VehicleSpec> SceneSpec(const ScenePlan& plan, const std::string& catalog) {
+Result<SceneVehicle> PlanVehicle(const ScenePlan& plan, const std::string& catalog) {
+  if (IsModelFile(plan.vehicle)) {
+    return ResolveSceneVehicle(plan.vehicle, catalog, false, 0, 0);  // used as it is
+  }
   auto spec = ResolveVehicleSpec(plan.vehicle, catalog, plan.right_hand_drive, plan.jitter,
                                  StreamSeed(plan, kJitter));
   if (!spec.ok()) return spec.error();
   if (plan.drive == DriveChoice::kLeft) spec.value().drive = models::DriveSide::kLeft;
-  return spec;
+  return SceneVehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value()),
+                      false};
 }
 
 // Low boxes on the ground around the vehicle, kept off its footprint so its wheels stand on z = 0.
@@ -137,12 +141,12 @@ Result<std::optional<Capture>> CaptureScene(const ScenePlan& plan, const std::st
   if (ec) return Error{folder, "cannot create the scene folder: " + ec.message()};
 
   // The vehicle, the world and the truth.
-  auto spec = SceneSpec(plan, options.catalog_directory);
-  if (!spec.ok()) return Error{plan.id, spec.error().Message()};
+  auto vehicle = PlanVehicle(plan, options.catalog_directory);
+  if (!vehicle.ok()) return Error{plan.id, vehicle.error().Message()};
   sim::SceneDescription scene;
-  scene.vehicle = models::BuildVehicle(spec.value());
+  scene.vehicle = std::move(vehicle.value().model);
   scene.placement = plan.placement;
-  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  models::VehicleTruth truth = std::move(vehicle.value().truth);
   truth.world_x = plan.placement.x, truth.world_y = plan.placement.y;
   truth.world_yaw = plan.placement.yaw;
   sim::ClutterRequest request{.count = plan.clutter, .kinds = plan.clutter_kinds};
@@ -157,7 +161,8 @@ Result<std::optional<Capture>> CaptureScene(const ScenePlan& plan, const std::st
                  models::WriteTruthFile((out / "truth.json").string(), truth),
                  WriteTextFileAtomically((out / "world.xml").string(), sim::SceneToMjcf(scene)),
                  WriteTextFileAtomically((out / "vehicle.urdf").string(),
-                                         models::VehicleToUrdf(scene.vehicle))});
+                                         models::VehicleToUrdf(scene.vehicle)),
+                 models::WriteMeshFiles(scene.vehicle, out.string())});
       !s.ok()) {
     return s.error();
   }
@@ -174,7 +179,7 @@ Result<std::optional<Capture>> CaptureScene(const ScenePlan& plan, const std::st
   const Eigen::Isometry3d gravity_from_world = GravityFromWorld(plan);
   Capture capture;
   capture.truth = truth;
-  capture.vehicle = spec.value().name;
+  capture.vehicle = scene.vehicle.spec.name;
   capture.gravity_from_world = gravity_from_world;
   {
     sensors_sim::WalkaroundConfig walk;

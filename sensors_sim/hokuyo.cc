@@ -30,8 +30,8 @@ double Reflectivity(models::PartLabel label) {
 
 struct Beam {
   double range = -1;  // -1: no return
-  int geom = -1;
   models::PartLabel label = models::PartLabel::kNone;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // of the surface hit, world frame
 };
 
 }  // namespace
@@ -88,7 +88,7 @@ HokuyoSweep HokuyoSimulator::Sweep(const sim::SimWorld& world,
           laser.translation(), laser.rotation() * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
       ++sweep.beams_cast;
       if (hit.distance >= c.min_range && hit.distance <= c.max_range) {
-        beams[b] = {hit.distance, hit.geom, hit.label};
+        beams[b] = {hit.distance, hit.label, hit.normal};
       } else {
         beams[b] = {};
       }
@@ -126,11 +126,9 @@ HokuyoSweep HokuyoSimulator::Sweep(const sim::SimWorld& world,
       const Eigen::Vector3d ideal_in_head = head_from_tilted[b] * (beam.range * direction);
       if (ideal_in_head.norm() > c.keep_range || in_head.norm() > c.keep_range) continue;
 
-      const Eigen::Vector3d hit_world = world_from_head * ideal_in_head;
       const Eigen::Vector3d ray_world =
           (world_from_head.rotation() * head_from_tilted[b].rotation() * direction);
-      const double cos_incidence =
-          std::abs(world.SurfaceNormal(beam.geom, hit_world).dot(ray_world));
+      const double cos_incidence = std::abs(beam.normal.dot(ray_world));
       const float intensity =
           static_cast<float>(c.intensity_scale * Reflectivity(beam.label) * cos_incidence);
       pcl::PointXYZI point;

@@ -7,8 +7,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -42,6 +44,33 @@ std::string ClutterXml(const ClutterObject& object, int index) {
          "\" rgba=\"" + models::MjcfNumbers({c.r / 255.0, c.g / 255.0, c.b / 255.0, 1}) + "\"/>\n";
 }
 
+// The geom group of mesh geoms (models/mjcf.h): left out of mj_ray, cast at through Embree.
+constexpr int kMeshGroup = 2;
+
+// The vehicle's meshes as in-memory binary STL files, under the names the MJCF gives them.
+struct MeshFiles {
+  MeshFiles() { mj_defaultVFS(&vfs); }
+  ~MeshFiles() { mj_deleteVFS(&vfs); }
+  MeshFiles(const MeshFiles&) = delete;
+  MeshFiles& operator=(const MeshFiles&) = delete;
+  mjVFS vfs;
+};
+
+Status AddMeshFiles(const models::VehicleModel& vehicle, mjVFS& vfs) {
+  for (const models::Part& part : vehicle.parts) {
+    for (std::size_t i = 0; i < part.primitives.size(); ++i) {
+      if (part.primitives[i].shape != models::Shape::kMesh) continue;
+      const std::string name = models::MeshFileName(part, static_cast<int>(i));
+      const std::string bytes = models::BinaryStl(*part.primitives[i].mesh);
+      if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(bytes.size())) != 0) {
+        return Error{name, "MuJoCo's virtual file system is full or has the name twice"};
+      }
+      std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name.c_str())], bytes.data(), bytes.size());
+    }
+  }
+  return OkStatus();
+}
+
 // The camera in the mount: its -z along the body's +x, its +y along the body's +z.
 std::string CameraQuat() {
   Eigen::Matrix3d body_from_camera;
@@ -65,7 +94,7 @@ std::string SceneToMjcf(const SceneDescription& scene) {
       << "  <visual><global offwidth=\"" << scene.camera_width << "\" offheight=\""
       << scene.camera_height << "\"/><map znear=\"" << kNearPlane << "\" zfar=\"" << kFarPlane
       << "\"/><quality shadowsize=\"0\" offsamples=\"0\"/></visual>\n"
-      << "  <worldbody>\n"
+      << models::VehicleMeshAssetsMjcf(scene.vehicle) << "  <worldbody>\n"
       << "    <light pos=\"0 0 8\" dir=\"0 0 -1\" directional=\"true\" castshadow=\"false\"/>\n"
       << models::GroundGeomMjcf(scene.placement.ground_half_size)
       << models::VehicleBodyMjcf(scene.vehicle, scene.placement);
@@ -93,6 +122,11 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene
     out << SceneToMjcf(scene);
     if (!out) return Error{path.string(), "cannot write the temporary world file"};
   }
+  // mjVFS holds 2000 names of 1000 bytes: on the heap.
+  const auto meshes = std::make_unique<MeshFiles>();
+  if (Status added = AddMeshFiles(scene.vehicle, meshes->vfs); !added.ok()) {
+    return added.error();
+  }
   char error[1024] = "";
   // MuJoCo 2.2 documents no thread safety for its XML parser and compiler, and a batch builds
   // worlds on several threads: one at a time.
@@ -100,13 +134,20 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene
   mjModel* model = nullptr;
   {
     const std::lock_guard<std::mutex> lock(compile_mutex);
-    model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+    model = mj_loadXML(path.c_str(), &meshes->vfs, error, sizeof error);
   }
   std::error_code ec;
   std::filesystem::remove(path, ec);
   if (model == nullptr) return Error{"MuJoCo", std::string("cannot compile the world: ") + error};
   mjData* data = mj_makeData(model);
   std::unique_ptr<SimWorld> world(new SimWorld(scene, model, data));
+  bool has_meshes = false;
+  for (int g = 0; g < model->ngeom; ++g) has_meshes |= model->geom_type[g] == mjGEOM_MESH;
+  if (has_meshes) {
+    auto caster = MeshRayCaster::Create(model, data, kMeshGroup);
+    if (!caster.ok()) return caster.error();
+    world->meshes_ = std::move(caster).value();
+  }
   return world;
 }
 
@@ -146,10 +187,26 @@ RayHit SimWorld::CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
   const mjtNum vector[3] = {unit.x(), unit.y(), unit.z()};
   int geom = -1;
   RayHit hit;
-  hit.distance = mj_ray(model_, data_, point, vector, nullptr, 1, sensor_body_, &geom);
+  // Every group but the meshes' (MuJoCo's groups 0 to 5).
+  const mjtByte primitive_groups[mjNGROUP] = {1, 1, 0, 1, 1, 1};
+  static_assert(kMeshGroup == 2 && mjNGROUP == 6);
+  hit.distance = mj_ray(model_, data_, point, vector, meshes_ ? primitive_groups : nullptr, 1,
+                        sensor_body_, &geom);
   if (geom >= 0) {
     hit.geom = geom;
     hit.label = geom_labels_[geom];
+    hit.normal = SurfaceNormal(geom, origin + hit.distance * unit);
+  }
+  if (meshes_) {
+    const double limit = hit.distance >= 0 ? hit.distance : std::numeric_limits<double>::max();
+    const MeshHit mesh = meshes_->Cast(origin, unit, limit);
+    if (mesh.geom >= 0 && (hit.distance < 0 || mesh.distance < hit.distance)) {
+      hit.distance = mesh.distance;
+      hit.geom = mesh.geom;
+      hit.label = geom_labels_[mesh.geom];
+      // Outward: against the ray (the meshes' winding is not trusted to say which side is out).
+      hit.normal = mesh.normal.dot(unit) > 0 ? -mesh.normal : mesh.normal;
+    }
   }
   return hit;
 }

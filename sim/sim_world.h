@@ -1,5 +1,6 @@
 // The MuJoCo world of one scene: ground, vehicle, clutter, and a sensor mount (a mocap body that
-// carries the depth camera). Geometry stays primitive so mj_ray is exact and fast.
+// carries the depth camera). Primitive geoms are cast at with mj_ray, which is exact and fast
+// for them; mesh geoms (imported vehicles) through Embree (sim/mesh_ray_caster.h).
 //
 // The sensor body frame is REP-103 (+x forward, +y left, +z up). MuJoCo cameras look along their
 // -z with +y up, so the camera sits in the mount rotated to look along the body's +x.
@@ -15,6 +16,7 @@
 #include "models/mjcf.h"
 #include "models/part_label.h"
 #include "models/vehicle_geometry.h"
+#include "sim/mesh_ray_caster.h"
 
 struct mjModel_;
 struct mjData_;
@@ -44,6 +46,7 @@ struct RayHit {
   double distance = -1;  // metres along the unit direction; -1 when nothing is hit
   models::PartLabel label = models::PartLabel::kNone;
   int geom = -1;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // the surface's outward unit normal there
 };
 
 class SimWorld {
@@ -55,12 +58,15 @@ class SimWorld {
 
   // Moves the sensor mount (and the camera on it) and updates the kinematics.
   void SetSensorPose(const Eigen::Isometry3d& world_from_sensor);
-  // The first surface along origin + t direction (t >= 0), the sensor mount excluded.
+  // The first surface along origin + t direction (t >= 0), the sensor mount excluded, with its
+  // normal. Safe to call from several threads at once between SetSensorPose calls.
   RayHit CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
   models::PartLabel GeomLabel(int geom) const;
   // The outward unit normal of a primitive geom at a point on (or very near) its surface, exact
   // from the geom's shape (mj_ray reports no normal).
   Eigen::Vector3d SurfaceNormal(int geom, const Eigen::Vector3d& point) const;
+  // The triangles the mesh ray caster holds (0 for a world of primitives).
+  std::size_t mesh_triangles() const { return meshes_ ? meshes_->triangles() : 0; }
 
   const mjModel_* model() const { return model_; }
   mjData_* data() const { return data_; }
@@ -77,6 +83,7 @@ class SimWorld {
   int sensor_body_ = -1;
   int sensor_mocap_ = -1;
   std::vector<models::PartLabel> geom_labels_;
+  std::unique_ptr<MeshRayCaster> meshes_;  // null when the world has no mesh geom
 };
 
 }  // namespace ingress::sim

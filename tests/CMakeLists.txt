@@ -35,7 +35,8 @@ foreach(stem cloud_io config correlative_search floor ground heightmap heightmap
 endforeach()
 
 find_package(mujoco 2.2 REQUIRED)
-foreach(stem spec_jitter urdf vehicle_geometry vehicle_spec vehicle_truth vehicle_views)
+foreach(stem spec_jitter triangle_mesh urdf vehicle_geometry vehicle_import vehicle_labels
+             vehicle_spec vehicle_truth vehicle_views)
   ingress_add_test(${stem} models unit DEPENDS ingress::models)
 endforeach()
 ingress_add_test(catalog models unit DEPENDS ingress::models ingress::perception)
@@ -44,6 +45,7 @@ ingress_add_test(mjcf models sim DEPENDS ingress::models mujoco::mujoco)
 
 ingress_add_test(clutter sim sim DEPENDS ingress::sim)
 ingress_add_test(depth_renderer sim sim DEPENDS ingress::sim)
+ingress_add_test(mesh_ray_caster sim sim DEPENDS ingress::sim mujoco::mujoco)
 ingress_add_test(xtion sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(hokuyo sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)

@@ -1,4 +1,6 @@
-// ingress model: one vehicle's files: vehicle.urdf, world.xml (MJCF), truth.json, figure.png.
+// ingress model: one vehicle's files: vehicle.urdf, world.xml (MJCF), truth.json, figure.png;
+// with --as-mesh the vehicle as triangle meshes with a labels file; `ingress model import` reads
+// such a mesh vehicle (a user's own URDF or MJCF with labels.yaml) and writes the same files.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -7,12 +9,16 @@
 
 #include "core/atomic_file.h"
 #include "models/catalog.h"
+#include "models/mesh_export.h"
 #include "models/mjcf.h"
 #include "models/spec_jitter.h"
 #include "models/urdf.h"
 #include "models/vehicle_geometry.h"
+#include "models/vehicle_import.h"
+#include "models/vehicle_labels.h"
 #include "models/vehicle_truth.h"
 #include "scenarios/catalog_config.h"
+#include "sim/sim_world.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -29,41 +35,110 @@ struct ModelArgs {
   double jitter = 0;
   bool right_hand_drive = false;
   bool figure = false;
+  bool as_mesh = false;
 };
 
-int Run(const ModelArgs& args) {
-  auto jittered =
-      scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive, args.jitter, args.seed);
-  if (!jittered.ok()) {
-    PrintError(jittered.error().Message());
-    return kExitFailure;
-  }
-  const models::VehicleModel model = models::BuildVehicle(jittered.value());
+struct ImportArgs {
+  std::string model;
+  std::string labels;
+  std::string out;
+};
 
+// The vehicle's files in `out`: vehicle.urdf, world.xml and the meshes they name, truth.json,
+// and when `figure` figure.png with the truth drawn over the geometry.
+int WriteVehicleFiles(const models::VehicleModel& model, const models::VehicleTruth& truth,
+                      const std::string& out_folder, bool figure) {
   std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
+  std::filesystem::create_directories(out_folder, ec);
   if (ec) {
-    PrintError(args.out + ": cannot create the folder: " + ec.message());
+    PrintError(out_folder + ": cannot create the folder: " + ec.message());
     return kExitFailure;
   }
-  const std::filesystem::path out(args.out);
+  const std::filesystem::path out(out_folder);
   for (const Status& status :
-       {WriteTextFileAtomically((out / "vehicle.urdf").string(), models::VehicleToUrdf(model)),
+       {models::WriteMeshFiles(model, out_folder),
+        WriteTextFileAtomically((out / "vehicle.urdf").string(), models::VehicleToUrdf(model)),
         WriteTextFileAtomically((out / "world.xml").string(), models::VehicleWorldToMjcf(model)),
-        models::WriteTruthFile((out / "truth.json").string(), models::ComputeTruth(model.spec))}) {
+        models::WriteTruthFile((out / "truth.json").string(), truth)}) {
     if (!status.ok()) {
       PrintError(status.error().Message());
       return kExitFailure;
     }
   }
-  if (args.figure) {
-    if (Status status = WriteVehicleFigure(model, (out / "figure.png").string()); !status.ok()) {
+  if (figure) {
+    if (Status status = WriteVehicleFigure(model, (out / "figure.png").string(), 0.005, &truth);
+        !status.ok()) {
+      PrintError(status.error().Message());
+      return kExitFailure;
+    }
+  }
+  return kExitOk;
+}
+
+int Run(const ModelArgs& args) {
+  auto jittered = scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive,
+                                                args.jitter, args.seed);
+  if (!jittered.ok()) {
+    PrintError(jittered.error().Message());
+    return kExitFailure;
+  }
+  models::VehicleModel model = models::BuildVehicle(jittered.value());
+  if (args.as_mesh) model = models::TriangulatedVehicle(model);
+  const models::VehicleTruth truth = models::ComputeTruth(model.spec);
+  if (const int code = WriteVehicleFiles(model, truth, args.out, args.figure); code != kExitOk) {
+    return code;
+  }
+  const std::filesystem::path out(args.out);
+  if (args.as_mesh) {
+    if (Status status = WriteTextFileAtomically((out / "labels.yaml").string(),
+                                                models::LabelsYaml(truth, model, "vehicle.urdf"));
+        !status.ok()) {
       PrintError(status.error().Message());
       return kExitFailure;
     }
   }
   std::cout << "wrote " << (out / "vehicle.urdf").string() << ", world.xml, truth.json"
-            << (args.figure ? ", figure.png" : "") << " (" << model.parts.size() << " parts)\n";
+            << (args.as_mesh ? ", labels.yaml, meshes/" : "") << (args.figure ? ", figure.png" : "")
+            << " (" << model.parts.size() << " parts)\n";
+  return kExitOk;
+}
+
+int RunImport(const ImportArgs& args) {
+  auto labels = models::LoadLabelsFile(args.labels);
+  if (!labels.ok()) {
+    PrintError(labels.error().Message());
+    return kExitFailure;
+  }
+  auto imported = models::ImportVehicle(args.model, labels.value());
+  if (!imported.ok()) {
+    PrintError(imported.error().Message());
+    return kExitFailure;
+  }
+  const models::ImportedVehicle& vehicle = imported.value();
+  // MuJoCo must compile it, and the laser's BVH must hold it, as a scene will.
+  sim::SceneDescription scene;
+  scene.vehicle = vehicle.model;
+  auto world = sim::SimWorld::Create(scene);
+  if (!world.ok()) {
+    PrintError(args.model + ": " + world.error().Message());
+    return kExitFailure;
+  }
+  if (const int code = WriteVehicleFiles(vehicle.model, vehicle.truth, args.out, true);
+      code != kExitOk) {
+    return code;
+  }
+  const auto& f = vehicle.truth.footprint;
+  std::printf("imported %s: %zu parts, %zu triangles; footprint %.3f x %.3f m (%s)\n",
+              labels.value().vehicle.c_str(), vehicle.model.parts.size(), vehicle.triangles,
+              f.length, f.width,
+              vehicle.footprint_from_geometry ? "the model's bounding box" : "from the labels");
+  std::printf("origin moved by (%.3f, %.3f, %.3f) m to the ground under the footprint centre\n",
+              vehicle.origin_shift.x(), vehicle.origin_shift.y(), vehicle.origin_shift.z());
+  for (const std::string& piece : vehicle.unlabelled) {
+    std::printf("note: %s has no label; imported as body\n", piece.c_str());
+  }
+  std::printf("wrote %s: vehicle.urdf, world.xml, meshes/, truth.json, figure.png\n",
+              args.out.c_str());
   return kExitOk;
 }
 
@@ -73,12 +148,9 @@ void AddModelCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ModelArgs>();
   CLI::App* command =
       app.add_subcommand("model", "write one vehicle's URDF, MuJoCo world (MJCF) and ground truth");
-  command
-      ->add_option("vehicle", args->vehicle,
-                   "catalog name (see `ingress vehicles`) or a "
-                   "vehicle .yaml file")
-      ->required();
-  command->add_option("--out", args->out, "output folder (created if missing)")->required();
+  command->add_option("vehicle", args->vehicle,
+                      "catalog name (see `ingress vehicles`) or a vehicle .yaml file");
+  command->add_option("--out", args->out, "output folder (created if missing)");
   command->add_option("--seed", args->seed, "seed of the jitter")->capture_default_str();
   command
       ->add_option("--jitter", args->jitter,
@@ -87,8 +159,31 @@ void AddModelCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command->add_flag("--rhd", args->right_hand_drive, "right-hand drive (steering wheel at -y)");
   command->add_flag("--figure", args->figure, "also write figure.png (top and side views)");
+  command->add_flag("--as-mesh", args->as_mesh,
+                    "write the vehicle as triangle meshes (meshes/*.stl) with labels.yaml: a "
+                    "mesh vehicle `ingress model import` reads");
   command->add_option("--catalog", args->catalog, "catalog folder")->capture_default_str();
-  command->callback([args, &exit_code] { exit_code = Run(*args); });
-}
+
+  auto import_args = std::make_shared<ImportArgs>();
+  CLI::App* import = command->add_subcommand(
+      "import", "check a URDF or MJCF vehicle with its labels.yaml and write its scene files");
+  import->add_option("file", import_args->model, "the model: .urdf, or MJCF as .xml or .mjcf")
+      ->required();
+  import->add_option("--labels", import_args->labels, "the part-label file (labels.yaml)")
+      ->required();
+  import->add_option("--out", import_args->out, "output folder (created if missing)")->required();
+  import->callback([import_args, &exit_code] { exit_code = RunImport(*import_args);
+});
+
+command->callback([args, import, command, &exit_code] {
+  if (import->parsed()) return;  // `ingress model import ...` ran its own callback
+  if (args->vehicle.empty() || args->out.empty()) {
+    std::cerr << command->help() << "\nneeds a vehicle and --out\n";
+    exit_code = kExitUsage;
+    return;
+  }
+  exit_code = Run(*args);
+});
+}  // namespace ingress::tools
 
 }  // namespace ingress::tools

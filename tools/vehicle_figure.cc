@@ -1,6 +1,7 @@
 #include "tools/vehicle_figure.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -31,10 +32,71 @@ void Paint(const models::LabelImage& view, int top, int width, std::vector<std::
   }
 }
 
+constexpr models::Rgb kLabelColour = {0, 235, 235};  // cyan: no part label has it
+constexpr int kLabelLineWidth = 2;                   // pixels
+
+// Draws a line between two points of the view's plane (metres) on the figure.
+struct Canvas {
+  const models::LabelImage& view;
+  int top, width;
+  std::vector<std::uint8_t>& rgb;
+
+  void Line(double u0, double v0, double u1, double v1) const {
+    const double length = std::hypot(u1 - u0, v1 - v0);
+    const int steps = std::max(1, static_cast<int>(2 * length / view.pixel_size));
+    for (int k = 0; k <= steps; ++k) {
+      const double u = u0 + (u1 - u0) * k / steps, v = v0 + (v1 - v0) * k / steps;
+      const int column = static_cast<int>((u - view.origin_u) / view.pixel_size);
+      const int row = view.height - 1 - static_cast<int>((v - view.origin_v) / view.pixel_size);
+      for (int dc = 0; dc < kLabelLineWidth; ++dc) {
+        for (int dr = 0; dr < kLabelLineWidth; ++dr) {
+          const int c = column + dc, r = row + dr;
+          if (c < 0 || r < 0 || c >= width || r >= view.height) continue;
+          std::uint8_t* pixel = &rgb[(static_cast<std::size_t>(top + r) * width + c) * 3];
+          pixel[0] = kLabelColour.r, pixel[1] = kLabelColour.g, pixel[2] = kLabelColour.b;
+        }
+      }
+    }
+  }
+  void Rectangle(double u0, double v0, double u1, double v1) const {
+    Line(u0, v0, u1, v0), Line(u1, v0, u1, v1), Line(u1, v1, u0, v1), Line(u0, v1, u0, v0);
+  }
+};
+
+// The labelled parts: `vertical` is the view's up axis (1 = y for the top view, 2 = z for the
+// side view).
+void DrawTruth(const models::VehicleTruth& t, const Canvas& canvas, int vertical) {
+  auto box = [&](const models::AxisBox& b) {
+    canvas.Rectangle(b.min.x(), b.min[vertical], b.max.x(), b.max[vertical]);
+  };
+  if (vertical == 1) {
+    const auto& f = t.footprint;
+    canvas.Rectangle(f.x - f.length / 2, f.y - f.width / 2, f.x + f.length / 2, f.y + f.width / 2);
+    canvas.Rectangle(t.floor.x_min, t.floor.y_min, t.floor.x_max, t.floor.y_max);
+    canvas.Line(t.dashboard.rear_x, t.dashboard.y_min, t.dashboard.rear_x, t.dashboard.y_max);
+  } else {
+    canvas.Line(t.floor.x_min, t.floor.height, t.floor.x_max, t.floor.height);
+    canvas.Line(t.dashboard.rear_x, t.floor.height, t.dashboard.rear_x, t.dashboard.top_z);
+  }
+  box(t.seat.cushion);
+  for (const models::AxisBox& pedal : t.pedals) box(pedal);
+  // The wheel's rim: a circle in its plane, projected.
+  const auto& w = t.steering_wheel;
+  if (w.radius <= 0) return;
+  const Eigen::Vector3d a = w.normal.unitOrthogonal(), b = w.normal.cross(a);
+  constexpr int kSegments = 72;
+  for (int k = 0; k < kSegments; ++k) {
+    const double s0 = 2 * M_PI * k / kSegments, s1 = 2 * M_PI * (k + 1) / kSegments;
+    const Eigen::Vector3d p0 = w.centre + w.radius * (std::cos(s0) * a + std::sin(s0) * b);
+    const Eigen::Vector3d p1 = w.centre + w.radius * (std::cos(s1) * a + std::sin(s1) * b);
+    canvas.Line(p0.x(), p0[vertical], p1.x(), p1[vertical]);
+  }
+}
+
 }  // namespace
 
 Status WriteVehicleFigure(const models::VehicleModel& model, const std::string& path,
-                          double pixel_size) {
+                          double pixel_size, const models::VehicleTruth* truth) {
   const models::LabelImage top = models::RenderView(model, models::View::kTop, pixel_size);
   const models::LabelImage side = models::RenderView(model, models::View::kLeftSide, pixel_size);
   const int width = std::max(top.width, side.width);
@@ -48,6 +110,10 @@ Status WriteVehicleFigure(const models::VehicleModel& model, const std::string& 
   for (int column = 0; column < width && ground_row < height; ++column) {
     std::uint8_t* pixel = &rgb[(static_cast<std::size_t>(ground_row) * width + column) * 3];
     pixel[0] = pixel[1] = pixel[2] = 90;
+  }
+  if (truth != nullptr) {
+    DrawTruth(*truth, Canvas{top, 0, width, rgb}, 1);
+    DrawTruth(*truth, Canvas{side, top.height + kGap, width, rgb}, 2);
   }
   return perception::WriteRgbPng(path, width, height, rgb);
 }

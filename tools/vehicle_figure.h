@@ -8,11 +8,15 @@
 
 #include "core/result.h"
 #include "models/vehicle_geometry.h"
+#include "models/vehicle_truth.h"
 
 namespace ingress::tools {
 
+// With `truth`, its parts are drawn over the views in cyan (footprint, floor, seat cushion,
+// dashboard face, steering wheel, pedals): what `ingress model import` writes so a user can see
+// that the labels sit on the geometry they name.
 Status WriteVehicleFigure(const models::VehicleModel& model, const std::string& path,
-                          double pixel_size = 0.005);
+                          double pixel_size = 0.005, const models::VehicleTruth* truth = nullptr);
 
 }  // namespace ingress::tools
 

@@ -21,20 +21,23 @@ std::vector<UrdfShape> ExpectedShapes(const Part& part) {
     const double r = p.half_size.x();
     switch (p.shape) {
       case Shape::kBox:
-        shapes.push_back({Shape::kBox, centre, 2 * p.half_size});
+        shapes.push_back({Shape::kBox, centre, 2 * p.half_size, {}});
         break;
       case Shape::kCylinder:
-        shapes.push_back({Shape::kCylinder, centre, {r, r, 2 * p.half_size.z()}});
+        shapes.push_back({Shape::kCylinder, centre, {r, r, 2 * p.half_size.z()}, {}});
         break;
       case Shape::kCapsule: {
         const Eigen::Vector3d end = p.pose.rotation() * Eigen::Vector3d(0, 0, p.half_size.z());
-        shapes.push_back({Shape::kCylinder, centre, {r, r, 2 * p.half_size.z()}});
-        shapes.push_back({Shape::kSphere, centre + end, {r, r, r}});
-        shapes.push_back({Shape::kSphere, centre - end, {r, r, r}});
+        shapes.push_back({Shape::kCylinder, centre, {r, r, 2 * p.half_size.z()}, {}});
+        shapes.push_back({Shape::kSphere, centre + end, {r, r, r}, {}});
+        shapes.push_back({Shape::kSphere, centre - end, {r, r, r}, {}});
         break;
       }
       case Shape::kSphere:
-        shapes.push_back({Shape::kSphere, centre, {r, r, r}});
+        shapes.push_back({Shape::kSphere, centre, {r, r, r}, {}});
+        break;
+      case Shape::kMesh:  // the catalog vehicles have none
+        ADD_FAILURE() << part.name << " has a mesh";
         break;
     }
   }

@@ -1,8 +1,9 @@
 find_package(benchmark REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
 
 # One program for every benchmark: tools/run bench [--benchmark_filter=REGEX].
-add_executable(ingress_bench heightmap_bench.cc parts_bench.cc perception_bench.cc registration_bench.cc
-                             sensors_bench.cc)
+add_executable(ingress_bench heightmap_bench.cc mesh_sensors_bench.cc parts_bench.cc
+                             perception_bench.cc registration_bench.cc sensors_bench.cc)
 target_link_libraries(ingress_bench PRIVATE ingress::perception ingress::sensors_sim
-                                            benchmark::benchmark_main)
+                                            mujoco::mujoco benchmark::benchmark_main)
 ingress_set_compile_options(ingress_bench)
