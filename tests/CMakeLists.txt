@@ -58,6 +58,8 @@ endforeach()
 ingress_add_test(scenario scenarios unit DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
+# An imported mesh vehicle through a whole scene beside the parametric one.
+ingress_add_test(mesh_vehicle scenarios accuracy DEPENDS ingress::scenarios)
 
 # Accuracy gates: perception on simulated scenes graded against their truth.
 ingress_add_test(view_registration_accuracy perception accuracy DEPENDS ingress_cli)
