@@ -33,10 +33,14 @@ VehicleModel TriangulatedVehicle(const VehicleModel& model, int segments) {
     for (const Primitive& primitive : part.primitives) {
       Append(mesh, TriangulatePrimitive(primitive, segments));
     }
-    Primitive primitive;
-    primitive.shape = Shape::kMesh;
-    primitive.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
-    out.parts.push_back({part.label, part.name, {primitive}});
+    Part triangulated{part.label, part.name, {}};
+    for (TriangleMesh& piece : SplitMesh(mesh)) {
+      Primitive primitive;
+      primitive.shape = Shape::kMesh;
+      primitive.mesh = std::make_shared<const TriangleMesh>(std::move(piece));
+      triangulated.primitives.push_back(std::move(primitive));
+    }
+    out.parts.push_back(std::move(triangulated));
   }
   return out;
 }

@@ -11,7 +11,8 @@
 
 namespace ingress::models {
 
-// One mesh primitive per part, round shapes with `segments` facets around.
+// One mesh primitive per part (several where MuJoCo's STL limit needs it), round shapes with
+// `segments` facets around.
 VehicleModel TriangulatedVehicle(const VehicleModel& model, int segments = 48);
 
 // labels.yaml (models/vehicle_labels.h) for `truth`, naming `model_file` and mapping each part

@@ -3,8 +3,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <bit>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -172,6 +174,30 @@ double SurfaceArea(const TriangleMesh& mesh) {
                       .norm();
   }
   return area;
+}
+
+std::vector<TriangleMesh> SplitMesh(const TriangleMesh& mesh, std::size_t max_triangles) {
+  if (mesh.size() <= max_triangles) return {mesh};
+  std::vector<TriangleMesh> pieces;
+  for (std::size_t first = 0; first < mesh.size(); first += max_triangles) {
+    TriangleMesh piece;
+    std::vector<std::uint32_t> index(mesh.vertices.size(), UINT32_MAX);
+    const std::size_t last = std::min(mesh.size(), first + max_triangles);
+    for (std::size_t t = first; t < last; ++t) {
+      std::array<std::uint32_t, 3> triangle;
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t& mapped = index[mesh.triangles[t][k]];
+        if (mapped == UINT32_MAX) {
+          mapped = static_cast<std::uint32_t>(piece.vertices.size());
+          piece.vertices.push_back(mesh.vertices[mesh.triangles[t][k]]);
+        }
+        triangle[k] = mapped;
+      }
+      piece.triangles.push_back(triangle);
+    }
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
 }
 
 TriangleMesh TriangulatePrimitive(const Primitive& primitive, int segments) {

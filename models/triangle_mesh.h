@@ -42,6 +42,13 @@ Eigen::AlignedBox3d Bounds(const TriangleMesh& mesh);
 // Total surface area (m^2 for a mesh in metres).
 double SurfaceArea(const TriangleMesh& mesh);
 
+// MuJoCo 2.2.2 refuses an STL file of more faces than this (its user_mesh.cc).
+inline constexpr std::size_t kMujocoMaxStlTriangles = 200000;
+// The mesh cut into pieces of at most `max_triangles` each (in triangle order, each piece with
+// only the vertices it uses): one mesh MuJoCo would refuse becomes several it reads.
+std::vector<TriangleMesh> SplitMesh(const TriangleMesh& mesh,
+                                    std::size_t max_triangles = kMujocoMaxStlTriangles);
+
 // The surface of a box, cylinder, capsule or sphere primitive as a closed mesh in the frame the
 // primitive's pose maps into; round shapes with `segments` facets around (at least 8).
 TriangleMesh TriangulatePrimitive(const Primitive& primitive, int segments = 32);

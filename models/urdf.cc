@@ -41,6 +41,20 @@ ParsedUrdf ParseUrdfCollectingErrors(const std::string& text) {
   return parsed;
 }
 
+// The URDF file parsed by urdfdom, or what is wrong with it.
+Result<urdf::ModelInterfaceSharedPtr> ParseUrdfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, "cannot open the URDF file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  const ParsedUrdf parsed = ParseUrdfCollectingErrors(text.str());
+  if (!parsed.model || !parsed.first_error.empty()) {
+    return Error{path, "urdfdom could not parse the URDF" +
+                           (parsed.first_error.empty() ? "" : ": " + parsed.first_error)};
+  }
+  return parsed.model;
+}
+
 std::string Triple(const Eigen::Vector3d& v) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g", v.x(), v.y(), v.z());
@@ -124,15 +138,8 @@ std::string VehicleToUrdf(const VehicleModel& model) {
 }
 
 Result<std::vector<UrdfVisual>> ReadUrdfVisuals(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, "cannot open the URDF file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  const ParsedUrdf parsed = ParseUrdfCollectingErrors(text.str());
-  if (!parsed.model || !parsed.first_error.empty()) {
-    return Error{path, "urdfdom could not parse the URDF" +
-                           (parsed.first_error.empty() ? "" : ": " + parsed.first_error)};
-  }
+  auto parsed = ParseUrdfFile(path);
+  if (!parsed.ok()) return parsed.error();
   auto isometry = [](const urdf::Pose& pose) {
     double x = 0, y = 0, z = 0, w = 1;
     pose.rotation.getQuaternion(x, y, z, w);
@@ -143,7 +150,7 @@ Result<std::vector<UrdfVisual>> ReadUrdfVisuals(const std::string& path) {
   };
   std::vector<UrdfVisual> visuals;
   std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> pending = {
-      {parsed.model->getRoot(), Eigen::Isometry3d::Identity()}};
+      {parsed.value()->getRoot(), Eigen::Isometry3d::Identity()}};
   while (!pending.empty()) {
     const auto [link, root_from_link] = pending.back();
     pending.pop_back();
@@ -189,7 +196,7 @@ Result<std::vector<UrdfVisual>> ReadUrdfVisuals(const std::string& path) {
     }
     // Depth first, children in file order: reversed onto the stack.
     for (auto joint = link->child_joints.rbegin(); joint != link->child_joints.rend(); ++joint) {
-      const urdf::LinkConstSharedPtr child = parsed.model->getLink((*joint)->child_link_name);
+      const urdf::LinkConstSharedPtr child = parsed.value()->getLink((*joint)->child_link_name);
       if (child) {
         pending.emplace_back(child,
                              root_from_link * isometry((*joint)->parent_to_joint_origin_transform));
@@ -200,16 +207,9 @@ Result<std::vector<UrdfVisual>> ReadUrdfVisuals(const std::string& path) {
 }
 
 Result<std::vector<UrdfLink>> ReadUrdfLinks(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, "cannot open the URDF file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  const ParsedUrdf parsed = ParseUrdfCollectingErrors(text.str());
-  if (!parsed.model || !parsed.first_error.empty()) {
-    return Error{path, "urdfdom could not parse the URDF" +
-                           (parsed.first_error.empty() ? "" : ": " + parsed.first_error)};
-  }
-  const urdf::ModelInterfaceSharedPtr& model = parsed.model;
+  auto parsed = ParseUrdfFile(path);
+  if (!parsed.ok()) return parsed.error();
+  const urdf::ModelInterfaceSharedPtr& model = parsed.value();
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root || root->name != "base_link") return Error{path, "the root link is not base_link"};
   std::vector<UrdfLink> links;

@@ -147,11 +147,15 @@ Result<ImportedVehicle> ImportVehicle(const std::string& model_path, const Vehic
     std::string name = base;
     for (int k = 2; names.contains(name); ++k) name = base + "_" + std::to_string(k);
     names.insert(name);
-    Primitive primitive;
-    primitive.shape = Shape::kMesh;
-    primitive.mesh = std::make_shared<const TriangleMesh>(Transformed(piece.mesh, shift));
-    imported.triangles += primitive.mesh->size();
-    model.parts.push_back({*label, name, {primitive}});
+    Part part{*label, name, {}};
+    for (TriangleMesh& chunk : SplitMesh(Transformed(piece.mesh, shift))) {
+      Primitive primitive;
+      primitive.shape = Shape::kMesh;
+      imported.triangles += chunk.size();
+      primitive.mesh = std::make_shared<const TriangleMesh>(std::move(chunk));
+      part.primitives.push_back(std::move(primitive));
+    }
+    model.parts.push_back(std::move(part));
   }
   for (const auto& [key, label] : labels.part_of) {
     if (!used_keys.contains(key)) {

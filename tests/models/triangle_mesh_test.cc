@@ -96,6 +96,27 @@ TEST(TriangleMeshTest, BadMeshFilesAreRefusedByName) {
   EXPECT_NE(missing.error().Message().find("no such mesh file"), std::string::npos);
 }
 
+TEST(TriangleMeshTest, SplitKeepsEveryTriangleInPiecesMujocoReads) {
+  const TriangleMesh mesh = TriangulatePrimitive(Make(Shape::kSphere, {0.2, 0.2, 0.2}), 40);
+  ASSERT_GT(mesh.size(), 1000u);
+  const std::vector<TriangleMesh> pieces = SplitMesh(mesh, 300);
+  EXPECT_EQ(pieces.size(), (mesh.size() + 299) / 300);
+  std::size_t triangles = 0;
+  double area = 0;
+  for (const TriangleMesh& piece : pieces) {
+    EXPECT_LE(piece.size(), 300u);
+    EXPECT_LE(piece.vertices.size(), 3 * piece.size());
+    for (const auto& t : piece.triangles) {
+      for (const std::uint32_t v : t) EXPECT_LT(v, piece.vertices.size());
+    }
+    triangles += piece.size();
+    area += SurfaceArea(piece);
+  }
+  EXPECT_EQ(triangles, mesh.size());
+  EXPECT_NEAR(area, SurfaceArea(mesh), 1e-9);
+  EXPECT_EQ(SplitMesh(mesh).size(), 1u);  // under MuJoCo's limit: as it is
+}
+
 TEST(TriangleMeshTest, MirroringKeepsTheWindingOutward) {
   const Primitive box = Make(Shape::kBox, {0.5, 0.2, 0.1});
   const TriangleMesh mesh = TriangulatePrimitive(box, 8);

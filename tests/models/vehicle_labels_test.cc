@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "models/catalog.h"
 #include "models/mesh_export.h"
 #include "tests/support/catalog.h"
 #include "tests/support/temp_dir.h"
@@ -58,6 +61,17 @@ TEST_F(VehicleLabelsTest, ReadsBackTheTruthItWasWrittenFrom) {
   EXPECT_EQ(t.pedals.size(), truth_.pedals.size());
   EXPECT_EQ(l.part_of.size(), model_.parts.size());
   EXPECT_EQ(l.part_of.at("steering_rim"), PartLabel::kSteeringRim);
+}
+
+TEST_F(VehicleLabelsTest, TheDocumentedExampleIsTheGolfCartsTruth) {
+  const std::string example =
+      (std::filesystem::path(DefaultCatalogDirectory()).parent_path() / "example_labels.yaml")
+          .string();
+  auto labels = LoadLabelsFile(example);
+  ASSERT_TRUE(labels.ok()) << labels.error().Message();
+  EXPECT_NEAR(labels.value().parts.floor.height, truth_.floor.height, 1e-6);
+  EXPECT_NEAR(labels.value().parts.steering_wheel.tilt, truth_.steering_wheel.tilt, 1e-5);
+  EXPECT_EQ(labels.value().part_of.size(), model_.parts.size());
 }
 
 TEST_F(VehicleLabelsTest, AxesTurnTheModelIntoRep103) {

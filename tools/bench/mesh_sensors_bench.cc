@@ -17,14 +17,24 @@ namespace {
 
 using namespace ingress;
 
-// The golf cart with `segments` facets around every round part, in its own world.
-std::unique_ptr<sim::SimWorld> MeshGolfCart(int segments) {
+// The golf cart with `segments` facets around every round part, in its own world; null (and the
+// benchmark skipped with the reason) when it cannot be made.
+std::unique_ptr<sim::SimWorld> MeshGolfCart(int segments, benchmark::State& state) {
   auto catalog = models::LoadCatalog(models::DefaultCatalogDirectory());
+  if (!catalog.ok()) {
+    state.SkipWithError(catalog.error().Message().c_str());
+    return nullptr;
+  }
   sim::SceneDescription scene;
   scene.vehicle = models::TriangulatedVehicle(
       models::BuildVehicle(models::FindVehicle(catalog.value(), "golf_cart").value().spec),
       segments);
-  return std::move(sim::SimWorld::Create(scene)).value();
+  auto world = sim::SimWorld::Create(scene);
+  if (!world.ok()) {
+    state.SkipWithError(world.error().Message().c_str());
+    return nullptr;
+  }
+  return std::move(world).value();
 }
 
 const Eigen::Isometry3d kHead = Eigen::Translation3d(0.2, -1.8, 1.3) *
@@ -33,7 +43,8 @@ const Eigen::Isometry3d kHead = Eigen::Translation3d(0.2, -1.8, 1.3) *
 // A full sweep (566 scans of 721 kept beams, noise and mixed pixels), as BM_HokuyoSweepAllEffects
 // on the parametric cart.
 void BM_HokuyoSweepMeshVehicle(benchmark::State& state) {
-  const auto world = MeshGolfCart(static_cast<int>(state.range(0)));
+  const auto world = MeshGolfCart(static_cast<int>(state.range(0)), state);
+  if (!world) return;
   const sensors_sim::HokuyoSimulator hokuyo{sensors_sim::HokuyoConfig{}};
   std::uint64_t seed = 0;
   std::size_t beams = 0;
@@ -46,7 +57,7 @@ void BM_HokuyoSweepMeshVehicle(benchmark::State& state) {
   state.counters["beams_per_second"] =
       benchmark::Counter(static_cast<double>(beams), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_HokuyoSweepMeshVehicle)->Arg(48)->Arg(96)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HokuyoSweepMeshVehicle)->Arg(48)->Arg(96)->Arg(160)->Unit(benchmark::kMillisecond);
 
 // Rays from the laser's position at the vehicle, one per iteration: through Embree (CastRay) or
 // through mj_ray on the mesh geoms (what the laser would cost without the BVH).
@@ -62,7 +73,8 @@ std::vector<Eigen::Vector3d> Directions() {
 }
 
 void BM_MeshRayEmbree(benchmark::State& state) {
-  const auto world = MeshGolfCart(static_cast<int>(state.range(0)));
+  const auto world = MeshGolfCart(static_cast<int>(state.range(0)), state);
+  if (!world) return;
   const std::vector<Eigen::Vector3d> directions = Directions();
   std::size_t k = 0;
   for (auto _ : state) {
@@ -74,7 +86,8 @@ void BM_MeshRayEmbree(benchmark::State& state) {
 BENCHMARK(BM_MeshRayEmbree)->Arg(96);
 
 void BM_MeshRayMujoco(benchmark::State& state) {
-  const auto world = MeshGolfCart(static_cast<int>(state.range(0)));
+  const auto world = MeshGolfCart(static_cast<int>(state.range(0)), state);
+  if (!world) return;
   const std::vector<Eigen::Vector3d> directions = Directions();
   const mjtByte meshes_only[mjNGROUP] = {0, 0, 1, 0, 0, 0};
   std::size_t k = 0;
