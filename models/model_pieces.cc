@@ -223,7 +223,7 @@ Status ReadBody(const tinyxml2::XMLElement& body, const Eigen::Isometry3d& world
 Result<std::vector<ModelPiece>> ReadUrdfPieces(const std::string& path) {
   auto visuals = ReadUrdfVisuals(path);
   if (!visuals.ok()) return visuals.error();
-  const fs::path folder = fs::path(path).parent_path();
+  const fs::path folder = fs::absolute(fs::path(path)).parent_path();
   std::vector<ModelPiece> pieces;
   for (const UrdfVisual& visual : visuals.value()) {
     ModelPiece piece;
@@ -261,7 +261,7 @@ Result<std::vector<ModelPiece>> ReadMjcfPieces(const std::string& path) {
   }
   MjcfContext context;
   context.path = path;
-  context.mesh_folder = fs::path(path).parent_path();
+  context.mesh_folder = fs::absolute(fs::path(path)).parent_path();
   if (const tinyxml2::XMLElement* compiler = root->FirstChildElement("compiler")) {
     if (const char* meshdir = compiler->Attribute("meshdir")) context.mesh_folder /= meshdir;
     if (const char* angle = compiler->Attribute("angle")) {

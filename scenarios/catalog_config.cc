@@ -57,13 +57,11 @@ Result<SceneVehicle> ResolveSceneVehicle(const std::string& name_or_file,
     if (!labels.ok()) return labels.error();
     auto imported = models::ImportVehicle(name_or_file, labels.value());
     if (!imported.ok()) return imported.error();
-    return SceneVehicle{std::move(imported.value().model), std::move(imported.value().truth), true};
+    return SceneVehicle{std::move(imported.value().model), std::move(imported.value().truth)};
   }
   auto spec = ResolveVehicleSpec(name_or_file, catalog_directory, right_hand_drive, jitter, seed);
   if (!spec.ok()) return spec.error();
-  SceneVehicle vehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value()),
-                       false};
-  return vehicle;
+  return SceneVehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value())};
 }
 
 Result<perception::Config> CatalogDefaultConfig() {

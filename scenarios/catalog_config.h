@@ -35,7 +35,6 @@ Result<models::VehicleSpec> ResolveVehicleSpec(const std::string& name_or_file,
 struct SceneVehicle {
   models::VehicleModel model;
   models::VehicleTruth truth;
-  bool imported = false;
 };
 Result<SceneVehicle> ResolveSceneVehicle(const std::string& name_or_file,
                                          const std::string& catalog_directory,

@@ -72,8 +72,7 @@ Result<SceneVehicle> PlanVehicle(const ScenePlan& plan, const std::string& catal
                                  StreamSeed(plan, kJitter));
   if (!spec.ok()) return spec.error();
   if (plan.drive == DriveChoice::kLeft) spec.value().drive = models::DriveSide::kLeft;
-  return SceneVehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value()),
-                      false};
+  return SceneVehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value())};
 }
 
 // Low boxes on the ground around the vehicle, kept off its footprint so its wheels stand on z = 0.

@@ -109,7 +109,12 @@ int RunImport(const ImportArgs& args) {
     PrintError(labels.error().Message());
     return kExitFailure;
   }
-  auto imported = models::ImportVehicle(args.model, labels.value());
+  const std::string model = args.model.empty() ? labels.value().model : args.model;
+  if (model.empty()) {
+    PrintError(args.labels + ": names no model: give the model file, or `model:` in the labels");
+    return kExitUsage;
+  }
+  auto imported = models::ImportVehicle(model, labels.value());
   if (!imported.ok()) {
     PrintError(imported.error().Message());
     return kExitFailure;
@@ -120,7 +125,7 @@ int RunImport(const ImportArgs& args) {
   scene.vehicle = vehicle.model;
   auto world = sim::SimWorld::Create(scene);
   if (!world.ok()) {
-    PrintError(args.model + ": " + world.error().Message());
+    PrintError(model + ": " + world.error().Message());
     return kExitFailure;
   }
   if (const int code = WriteVehicleFiles(vehicle.model, vehicle.truth, args.out, true);
@@ -167,8 +172,8 @@ void AddModelCommand(CLI::App& app, int& exit_code) {
   auto import_args = std::make_shared<ImportArgs>();
   CLI::App* import = command->add_subcommand(
       "import", "check a URDF or MJCF vehicle with its labels.yaml and write its scene files");
-  import->add_option("file", import_args->model, "the model: .urdf, or MJCF as .xml or .mjcf")
-      ->required();
+  import->add_option("file", import_args->model,
+                     "the model: .urdf, or MJCF as .xml or .mjcf (default: the labels' model:)");
   import->add_option("--labels", import_args->labels, "the part-label file (labels.yaml)")
       ->required();
   import->add_option("--out", import_args->out, "output folder (created if missing)")->required();

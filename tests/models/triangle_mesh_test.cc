@@ -83,7 +83,7 @@ TEST(TriangleMeshTest, BadMeshFilesAreRefusedByName) {
   testing::TempDir dir;
   for (const auto& [name, contents] : std::vector<std::pair<std::string, std::string>>{
            {"empty.stl", ""},
-           {"noise.stl", std::string("\x01\x02\x03 not a mesh", 17)},
+           {"noise.stl", std::string("\x01\x02\x03 not a mesh")},
            {"points.obj", "v 0 0 0\nv 1 0 0\n"},
            {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"}}) {
     const std::string path = dir.Write(name, contents);

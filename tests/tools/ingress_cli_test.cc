@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -183,6 +184,49 @@ TEST(IngressCliTest, ModelErrors) {
   run = Ingress("model " + bad + " --out " + dir.File("y"));
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
+}
+
+// The golf cart as meshes and imported back: the same truth, a URDF check_urdf passes, a figure;
+// a label off the model is refused naming the field, with the documented exit code.
+TEST(IngressCliTest, ModelAsMeshThenImportGivesTheSameTruth) {
+  TempDir dir;
+  const std::string mesh = dir.File("mesh"), imported = dir.File("imported");
+  CommandRun run = Ingress("model golf_cart --as-mesh --out " + mesh);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = Ingress("model import " + mesh + "/vehicle.urdf --labels " + mesh + "/labels.yaml --out " +
+                imported);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("17 parts, 68604 triangles"), std::string::npos) << run.out;
+  for (const char* file :
+       {"vehicle.urdf", "world.xml", "truth.json", "figure.png", "meshes/steering_rim_0.stl"}) {
+    EXPECT_TRUE(std::filesystem::exists(imported + "/" + file)) << file;
+  }
+  auto original = models::ReadTruthFile(mesh + "/truth.json");
+  auto back = models::ReadTruthFile(imported + "/truth.json");
+  ASSERT_TRUE(original.ok() && back.ok());
+  EXPECT_NEAR(back.value().floor.height, original.value().floor.height, 1e-6);
+  EXPECT_NEAR((back.value().steering_wheel.centre - original.value().steering_wheel.centre).norm(),
+              0, 1e-5);
+  EXPECT_EQ(std::system(("check_urdf " + imported + "/vehicle.urdf > /dev/null").c_str()), 0);
+
+  std::string labels;
+  {
+    std::ifstream in(mesh + "/labels.yaml");
+    labels.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  labels.replace(labels.find("centre: ["), 9, "centre: [9, 0, 1] #");
+  const std::string bad = dir.Write("bad_labels.yaml", labels);
+  run =
+      Ingress("model import " + mesh + "/vehicle.urdf --labels " + bad + " --out " + dir.File("x"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(bad + ": steering_wheel.centre at (9.000, 0.000, 1.000) m lies outside"),
+            std::string::npos)
+      << run.err;
+  run = Ingress("model import " + mesh + "/vehicle.urdf --out " + dir.File("x"));
+  EXPECT_EQ(run.exit_code, 2);  // --labels is required
+  // The model file may be left to the labels' `model:`.
+  run = Ingress("model import --labels " + mesh + "/labels.yaml --out " + dir.File("again"));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
 }
 
 // A scene folder that PCL's own tools read: pcl_convert_pcd_ascii_binary from pcl-tools rewrites
