@@ -90,14 +90,28 @@ void SurfacePoints(const Primitive& p, double step, Emit emit) {
       SpherePoints(Eigen::Vector3d::Zero(), h.x(), step, 0, emit);
       return;
     case Shape::kMesh:
-      // Each triangle on a barycentric grid fine enough along its two longer edges.
+      // Each triangle on a grid `step` apart along its two shorter edges, from the corner between
+      // them (a box face's two triangles then hold as many points as the face sampled whole).
       for (const auto& t : p.mesh->triangles) {
-        const Eigen::Vector3d a = p.mesh->vertices[t[0]].cast<double>();
-        const Eigen::Vector3d ab = p.mesh->vertices[t[1]].cast<double>() - a;
-        const Eigen::Vector3d ac = p.mesh->vertices[t[2]].cast<double>() - a;
-        const int n = Steps(std::max({ab.norm(), ac.norm(), (ac - ab).norm()}), step);
-        for (int i = 0; i <= n; ++i) {
-          for (int j = 0; i + j <= n; ++j) emit(Eigen::Vector3d(a + ab * i / n + ac * j / n));
+        Eigen::Vector3d vertex[3];
+        for (int k = 0; k < 3; ++k) vertex[k] = p.mesh->vertices[t[k]].cast<double>();
+        int corner = 0;  // opposite the longest edge
+        double longest = -1;
+        for (int k = 0; k < 3; ++k) {
+          const double opposite = (vertex[(k + 1) % 3] - vertex[(k + 2) % 3]).squaredNorm();
+          if (opposite > longest) longest = opposite, corner = k;
+        }
+        const Eigen::Vector3d a = vertex[corner];
+        const Eigen::Vector3d ab = vertex[(corner + 1) % 3] - a;
+        const Eigen::Vector3d ac = vertex[(corner + 2) % 3] - a;
+        const int nb = Steps(ab.norm(), step), nc = Steps(ac.norm(), step);
+        for (int i = 0; i <= nb; ++i) {
+          const double u = static_cast<double>(i) / nb;
+          for (int j = 0; j <= nc; ++j) {
+            const double v = static_cast<double>(j) / nc;
+            if (u + v > 1 + 1e-12) break;
+            emit(Eigen::Vector3d(a + ab * u + ac * v));
+          }
         }
       }
       return;

@@ -1,12 +1,15 @@
 // The orthographic label images against closed forms: a box, a cylinder lying across the view and
 // a sphere, each alone, cover the pixels their exact silhouettes do (to a pixel's rim), and the
-// nearer of two overlapping parts wins.
+// nearer of two overlapping parts wins; a mesh vehicle draws as the primitives it was made from.
 #include "models/vehicle_views.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "models/mesh_export.h"
+#include "tests/support/catalog.h"
 
 namespace ingress::models {
 namespace {
@@ -66,6 +69,27 @@ TEST(VehicleViewsTest, TheNearerPartHidesTheFartherOne) {
   const LabelImage top = RenderView(model, View::kTop, kPixel);
   ExpectArea(top, PartLabel::kPedal, 0.2 * 0.2, 0.8);
   ExpectArea(top, PartLabel::kFloor, 0.8 * 0.8 - 0.2 * 0.2, 3.2 + 0.8);
+}
+
+// A mesh vehicle draws as the primitives it was triangulated from: the parametric golf cart is
+// the oracle for the triangle sampling.
+TEST(VehicleViewsTest, TheMeshGolfCartDrawsAsTheParametricOne) {
+  const VehicleModel parametric = BuildVehicle(testing::CatalogSpec("golf_cart"));
+  const VehicleModel mesh = TriangulatedVehicle(parametric);
+  for (const View view : {View::kTop, View::kLeftSide}) {
+    const LabelImage a = RenderView(parametric, view, 0.02);
+    const LabelImage b = RenderView(mesh, view, 0.02);
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    std::size_t same = 0, drawn = 0;
+    for (std::size_t k = 0; k < a.labels.size(); ++k) {
+      drawn += a.labels[k] != PartLabel::kNone;
+      same += a.labels[k] != PartLabel::kNone && a.labels[k] == b.labels[k];
+    }
+    EXPECT_GT(drawn, 2500u);  // the side view at 2 cm holds about 3,400 pixels of cart
+    // Pixels on a part's edge may fall either way: the facets are chords of the round shapes.
+    EXPECT_GE(static_cast<double>(same), 0.98 * static_cast<double>(drawn));
+  }
 }
 
 }  // namespace

@@ -187,7 +187,8 @@ TEST(IngressCliTest, ModelErrors) {
 }
 
 // The golf cart as meshes and imported back: the same truth, a URDF check_urdf passes, a figure;
-// a label off the model is refused naming the field, with the documented exit code.
+// a label off the model is refused naming the field, with the documented exit code (the model
+// then taken from the labels' `model:`).
 TEST(IngressCliTest, ModelAsMeshThenImportGivesTheSameTruth) {
   TempDir dir;
   const std::string mesh = dir.File("mesh"), imported = dir.File("imported");
@@ -215,18 +216,19 @@ TEST(IngressCliTest, ModelAsMeshThenImportGivesTheSameTruth) {
     labels.assign(std::istreambuf_iterator<char>(in), {});
   }
   labels.replace(labels.find("centre: ["), 9, "centre: [9, 0, 1] #");
-  const std::string bad = dir.Write("bad_labels.yaml", labels);
-  run =
-      Ingress("model import " + mesh + "/vehicle.urdf --labels " + bad + " --out " + dir.File("x"));
+  // Beside the model, so that its `model: vehicle.urdf` names it: no FILE needed.
+  const std::string bad = mesh + "/bad_labels.yaml";
+  {
+    std::ofstream out(bad);
+    out << labels;
+  }
+  run = Ingress("model import --labels " + bad + " --out " + dir.File("x"));
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(bad + ": steering_wheel.centre at (9.000, 0.000, 1.000) m lies outside"),
             std::string::npos)
       << run.err;
   run = Ingress("model import " + mesh + "/vehicle.urdf --out " + dir.File("x"));
   EXPECT_EQ(run.exit_code, 2);  // --labels is required
-  // The model file may be left to the labels' `model:`.
-  run = Ingress("model import --labels " + mesh + "/labels.yaml --out " + dir.File("again"));
-  EXPECT_EQ(run.exit_code, 0) << run.err;
 }
 
 // A scene folder that PCL's own tools read: pcl_convert_pcd_ascii_binary from pcl-tools rewrites
