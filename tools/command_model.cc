@@ -170,25 +170,26 @@ void AddModelCommand(CLI::App& app, int& exit_code) {
   command->add_option("--catalog", args->catalog, "catalog folder")->capture_default_str();
 
   auto import_args = std::make_shared<ImportArgs>();
-  CLI::App* import = command->add_subcommand(
+  CLI::App* import_command = command->add_subcommand(
       "import", "check a URDF or MJCF vehicle with its labels.yaml and write its scene files");
-  import->add_option("file", import_args->model,
-                     "the model: .urdf, or MJCF as .xml or .mjcf (default: the labels' model:)");
-  import->add_option("--labels", import_args->labels, "the part-label file (labels.yaml)")
+  import_command->add_option(
+      "file", import_args->model,
+      "the model: .urdf, or MJCF as .xml or .mjcf (default: the labels' model:)");
+  import_command->add_option("--labels", import_args->labels, "the part-label file (labels.yaml)")
       ->required();
-  import->add_option("--out", import_args->out, "output folder (created if missing)")->required();
-  import->callback([import_args, &exit_code] { exit_code = RunImport(*import_args);
-});
+  import_command->add_option("--out", import_args->out, "output folder (created if missing)")
+      ->required();
+  import_command->callback([import_args, &exit_code] { exit_code = RunImport(*import_args); });
 
-command->callback([args, import, command, &exit_code] {
-  if (import->parsed()) return;  // `ingress model import ...` ran its own callback
-  if (args->vehicle.empty() || args->out.empty()) {
-    std::cerr << command->help() << "\nneeds a vehicle and --out\n";
-    exit_code = kExitUsage;
-    return;
-  }
-  exit_code = Run(*args);
-});
-}  // namespace ingress::tools
+  command->callback([args, import_command, &exit_code] {
+    if (import_command->parsed()) return;  // `ingress model import ...` ran its own callback
+    if (args->vehicle.empty() || args->out.empty()) {
+      PrintError("model: needs a vehicle and --out (or `ingress model import`; see --help)");
+      exit_code = kExitUsage;
+      return;
+    }
+    exit_code = Run(*args);
+  });
+}
 
 }  // namespace ingress::tools
