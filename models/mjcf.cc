@@ -22,32 +22,31 @@ std::string MeshAssetName(const Part& part, int index) {
 std::string GeomXml(const Part& part, const Primitive& p, int index) {
   const Eigen::Vector3d t = p.pose.translation();
   const Eigen::Quaterniond q(p.pose.rotation());
-  std::string type, size;
+  auto sized = [](const char* type, const std::string& size) {
+    return std::string("type=\"") + type + "\" size=\"" + size + "\"";
+  };
+  std::string shape;  // the attributes that say what the geom is
   switch (p.shape) {
     case Shape::kBox:
-      type = "box", size = MjcfNumbers({p.half_size.x(), p.half_size.y(), p.half_size.z()});
+      shape = sized("box", MjcfNumbers({p.half_size.x(), p.half_size.y(), p.half_size.z()}));
       break;
     case Shape::kCylinder:
-      type = "cylinder", size = MjcfNumbers({p.half_size.x(), p.half_size.z()});
+      shape = sized("cylinder", MjcfNumbers({p.half_size.x(), p.half_size.z()}));
       break;
     case Shape::kCapsule:
-      type = "capsule", size = MjcfNumbers({p.half_size.x(), p.half_size.z()});
+      shape = sized("capsule", MjcfNumbers({p.half_size.x(), p.half_size.z()}));
       break;
     case Shape::kSphere:
-      type = "sphere", size = MjcfNumbers({p.half_size.x()});
+      shape = sized("sphere", MjcfNumbers({p.half_size.x()}));
       break;
     case Shape::kMesh:
       // Group 2: drawn by MuJoCo's viewers and renderer, left out of mj_ray (the simulator casts
       // rays at meshes through its own BVH, sim/mesh_ray_caster.h).
-      return "      <geom name=\"" + part.name + "/" + std::to_string(index) +
-             "\" type=\"mesh\" mesh=\"" + MeshAssetName(part, index) + "\" group=\"2\" pos=\"" +
-             MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
-             MjcfNumbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
-             std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) +
-             "\"/>\n";
+      shape = "type=\"mesh\" mesh=\"" + MeshAssetName(part, index) + "\" group=\"2\"";
+      break;
   }
-  return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" type=\"" + type +
-         "\" size=\"" + size + "\" pos=\"" + MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
+  return "      <geom name=\"" + part.name + "/" + std::to_string(index) + "\" " + shape +
+         " pos=\"" + MjcfNumbers({t.x(), t.y(), t.z()}) + "\" quat=\"" +
          MjcfNumbers({q.w(), q.x(), q.y(), q.z()}) + "\" user=\"" +
          std::to_string(static_cast<int>(part.label)) + "\" rgba=\"" + Rgba(part.label) + "\"/>\n";
 }
