@@ -62,8 +62,8 @@ ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
 ingress_add_test(mesh_vehicle scenarios accuracy DEPENDS ingress::scenarios)
 
 # Accuracy gates: perception on simulated scenes graded against their truth.
-ingress_add_test(view_registration_accuracy perception accuracy DEPENDS ingress_cli)
-ingress_add_test(vehicle_parts_accuracy perception accuracy DEPENDS ingress_cli)
+# One walkaround per vehicle grades the rectangle, the registration of twelve views and the parts.
+ingress_add_test(walkaround_accuracy perception accuracy DEPENDS ingress_cli)
 
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")

@@ -1,0 +1,350 @@
+// Perception on simulated scenes graded against their truth (issues 5, 6 and 7): every catalog
+// vehicle at a random pose with clutter and its 100-frame walkaround model, on which the rectangle
+// is graded (testing::ExpectRectangleMatchesTheTruth) and the parts are found (front and back
+// decided by the parts); then twelve views of it, the paper's four presets and two random
+// placements, each with the Xtion and the tilting Hokuyo, rectified from a noisy head report and
+// registered to the model; on the four presets the parts are found too (front and back as the
+// model has them). One walkaround serves all three stages: it is most of a scene's cost.
+//
+// Registration (issue 6): the estimate is where the registration puts the sensor in the model's
+// vehicle frame; the truth is the true head pose taken into that frame through the model's own
+// rectification and rectangle, so the grade is the registration's alone. The issue asks for
+// translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views whose footprint is
+// at least 20 % vehicle, and ambiguous or empty views flagged. That is not reached yet (issue 6's
+// note: about 70 % are). Gated at what is reached, so that it does not get worse: per scene, the
+// median translation error under 3 cm and at most one view that says "registered" while more
+// than 10 cm or 2 deg off (marked SILENT in its row).
+//
+// Parts (issue 7): taken into the truth's vehicle frame through the model's own rectification and
+// rectangle, so rectangle and registration errors count. How much of a part a view holds comes
+// from the simulated labels (scenarios::GradeVisibility): the share of the true floor's 2 cm
+// cells with a floor point, and of the rim's 10 deg sectors with a rim point. Each model and
+// preset view prints a row: vehicle, view, floor visible, found, height error, overshoot beyond
+// the true floor, worst edge error; rim visible, found, diameter, centre and tilt errors; seat
+// height and front, dashboard rear and top errors, in mm and deg; pedals.
+//
+// CI runs seed 1. For the issues' tables run the program with more seeds (CatalogCases below).
+#include <gtest/gtest.h>
+#include <pcl/common/io.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <random>
+
+#include "perception/ground.h"
+#include "perception/scene_vehicle.h"
+#include "perception/vehicle_parts.h"
+#include "perception/view_registration.h"
+#include "scenarios/grading.h"
+#include "sensors_sim/hokuyo.h"
+#include "sensors_sim/sensor_poses.h"
+#include "sensors_sim/xtion.h"
+#include "tests/support/walkaround_scene.h"
+
+namespace ingress::perception {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+// Gates: the issue's targets where they are reached, else what is reached (issue 7's note), so
+// that no change makes them worse.
+constexpr double kFloorHeightGate = 0.01;          // m (issue 7), models and views >= 30 % floor
+constexpr double kFloorVisibleShare = 0.3;         // (issue 7)
+constexpr double kModelFloorBeyondGate = 0.03;     // m (issue 7)
+constexpr double kViewFloorBeyondGate = 0.05;      // m (reached: 4.6 cm; the issue asks 3 cm)
+constexpr double kModelWheelDiameterGate = 0.015;  // m (reached: 8.6 mm; the issue asks 5 mm)
+constexpr double kWheelCentreGate = 0.03;          // m, models (issue 7 asks 2 cm)
+constexpr double kWheelTiltGate = 3 * kDeg;        // models (issue 7)
+// m, per scene (reached: 25 mm on bobcat_4200, whose model has no wheel to bound its views)
+constexpr double kViewDiameterMedianGate = 0.03;
+// Registration (issue 6's targets, and the gates at what is reached).
+constexpr double kTranslationTarget = 0.02;  // m
+constexpr double kYawTarget = 0.5 * kDeg;
+constexpr double kGrossTranslation = 0.10;  // m: a "registered" view this wrong is a lie
+constexpr double kGrossYaw = 2 * kDeg;
+constexpr double kEligibleVehicleShare = 0.2;
+constexpr double kMedianTranslationGate = 0.03;  // m
+
+using models::PartLabel;
+using testing::CatalogCase;
+
+// The share of a view's non-ground points within the view range that lie on the vehicle.
+double VehicleShare(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                    const std::vector<PartLabel>& labels, double range) {
+  std::size_t vehicle = 0, total = 0;
+  for (std::size_t i = 0; i < cloud.size() && i < labels.size(); ++i) {
+    const auto& p = cloud[i];
+    if (!std::isfinite(p.x) || p.getVector3fMap().norm() > range) continue;
+    if (labels[i] == PartLabel::kNone || labels[i] == PartLabel::kGround) continue;
+    ++total;
+    vehicle += labels[i] != PartLabel::kClutter;
+  }
+  return total == 0 ? 0.0 : static_cast<double>(vehicle) / static_cast<double>(total);
+}
+
+struct RegistrationGrade {
+  double translation_error = NAN, yaw_error = NAN;
+  bool silent = false;    // says "registered" while grossly off
+  bool accurate = false;  // registered within issue 6's targets
+};
+
+// `actual` is the true head pose in the model's vehicle frame.
+RegistrationGrade GradeRegistration(const ViewRegistration& r,
+                                    const Eigen::Isometry3d& rectified_from_input,
+                                    const Eigen::Isometry3d& actual) {
+  RegistrationGrade g;
+  const Eigen::Isometry3d estimate = r.vehicle_from_view.ToIsometry() * rectified_from_input;
+  g.translation_error = (estimate.translation() - actual.translation()).head<2>().norm();
+  g.yaw_error = std::abs(AngleDifference(Transform2D::FromIsometry(estimate).theta,
+                                         Transform2D::FromIsometry(actual).theta));
+  const bool registered = r.status == RegistrationStatus::kRegistered;
+  g.silent = registered && (g.translation_error > kGrossTranslation || g.yaw_error > kGrossYaw);
+  g.accurate = registered && g.translation_error < kTranslationTarget && g.yaw_error < kYawTarget;
+  return g;
+}
+
+void PrintRegistrationRow(const CatalogCase& c, const std::string& view, double share,
+                          const ViewRegistration& r, const RegistrationGrade& g) {
+  std::printf("| %-26s | %llu | %-9s | %4.0f%% | %-14s | %6.1f | %5.2f | %4.2f | %5.1f |%s\n",
+              c.vehicle.c_str(), static_cast<unsigned long long>(c.seed), view.c_str(), 100 * share,
+              std::string(RegistrationStatusName(r.status)).c_str(), g.translation_error * 1000,
+              g.yaw_error / kDeg, r.peak_ratio,
+              r.timing.search_ms + r.timing.second_peak_ms + r.timing.icp_ms,
+              g.silent ? " SILENT" : "");
+}
+
+struct Grade {
+  std::string name;
+  double floor_visible = 1, rim_visible = 1;
+  bool floor_found = false, wheel_found = false;
+  double floor_height_error = NAN, floor_beyond = NAN, floor_edge_error = NAN;
+  double wheel_diameter_error = NAN, wheel_centre_error = NAN, wheel_tilt_error = NAN;
+  double seat_height_error = NAN, seat_front_error = NAN, dash_rear_error = NAN,
+         dash_top_error = NAN;
+  int pedals = 0;
+};
+
+Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_estimate,
+                 const models::VehicleTruth& truth) {
+  Grade g;
+  if (p.floor.status == PartStatus::kFound) {
+    g.floor_found = true;
+    const PartRectangle& r = p.floor.rectangle;
+    double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+    for (const double x : {r.x_min, r.x_max}) {
+      for (const double y : {r.y_min, r.y_max}) {
+        const Eigen::Vector3d q = truth_from_estimate * Eigen::Vector3d(x, y, p.floor.height);
+        x_min = std::min(x_min, q.x()), x_max = std::max(x_max, q.x());
+        y_min = std::min(y_min, q.y()), y_max = std::max(y_max, q.y());
+      }
+    }
+    const Eigen::Vector3d centre =
+        truth_from_estimate * Eigen::Vector3d(r.CentreX(), r.CentreY(), p.floor.height);
+    const auto& f = truth.floor;
+    g.floor_height_error = centre.z() - f.height;
+    g.floor_beyond =
+        std::max({f.x_min - x_min, x_max - f.x_max, f.y_min - y_min, y_max - f.y_max, 0.0});
+    g.floor_edge_error = std::max({std::abs(f.x_min - x_min), std::abs(x_max - f.x_max),
+                                   std::abs(f.y_min - y_min), std::abs(y_max - f.y_max)});
+  }
+  if (p.wheel.status == PartStatus::kFound) {
+    g.wheel_found = true;
+    const auto& w = truth.steering_wheel;
+    g.wheel_diameter_error = 2 * (p.wheel.radius - w.radius);
+    g.wheel_centre_error = (truth_from_estimate * p.wheel.centre - w.centre).norm();
+    g.wheel_tilt_error = (p.wheel.tilt - w.tilt) / kDeg;
+  }
+  auto x_in_truth = [&](double x) { return (truth_from_estimate * Eigen::Vector3d(x, 0, 0)).x(); };
+  if (p.seat.status == PartStatus::kFound) {
+    g.seat_height_error = p.seat.height - truth.seat.height;
+    g.seat_front_error = x_in_truth(p.seat.front_x) - truth.seat.front_x;
+  }
+  if (p.dashboard.status == PartStatus::kFound) {
+    g.dash_rear_error = x_in_truth(p.dashboard.rear_x) - truth.dashboard.rear_x;
+    g.dash_top_error = p.dashboard.top_z - truth.dashboard.top_z;
+  }
+  g.pedals = static_cast<int>(p.pedals.pedals.size());
+  return g;
+}
+
+void PrintPartsRow(const std::string& vehicle, const Grade& g) {
+  std::printf(
+      "| %-20s | %-9s | %3.0f%% | %-3s | %5.1f | %5.1f | %5.1f | %3.0f%% | %-3s | %5.1f | %5.1f | "
+      "%5.1f "
+      "| %5.1f | %5.1f | %5.1f | %5.1f | %d |\n",
+      vehicle.c_str(), g.name.c_str(), 100 * g.floor_visible, g.floor_found ? "yes" : "no",
+      g.floor_height_error * 1000, g.floor_beyond * 1000, g.floor_edge_error * 1000,
+      100 * g.rim_visible, g.wheel_found ? "yes" : "no", g.wheel_diameter_error * 1000,
+      g.wheel_centre_error * 1000, g.wheel_tilt_error, g.seat_height_error * 1000,
+      g.seat_front_error * 1000, g.dash_rear_error * 1000, g.dash_top_error * 1000, g.pedals);
+}
+
+class WalkaroundAccuracyTest : public ::testing::TestWithParam<CatalogCase> {};
+
+TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
+  const CatalogCase& c = GetParam();
+  std::mt19937_64 rng(c.seed);
+  testing::WalkaroundScene s;
+  ASSERT_NO_FATAL_FAILURE(testing::MakeWalkaroundScene(c, rng, s));
+  testing::ExpectRectangleMatchesTheTruth(c, s);
+  const Config& config = s.config;
+  const models::VehicleTruth& truth = s.truth;
+  const VehicleRectangle& rectangle = s.found->vehicle.rectangle;
+  const VehicleExtent extent{rectangle.length, rectangle.width};
+
+  // The fused model: front and back, driver side, and the parts.
+  const VehicleParts model = FindVehicleParts(VehicleFramePoints(*s.found), extent, config);
+  ASSERT_TRUE(model.front_resolved) << model.front_evidence;
+  const Eigen::Isometry3d truth_from_world = s.scene.placement.WorldFromVehicle().inverse();
+  const Eigen::Isometry3d truth_from_model =
+      scenarios::TruthFromModel(truth_from_world, *s.found, model);
+  EXPECT_GT((truth_from_model.linear() * Eigen::Vector3d::UnitX()).x(), 0)
+      << "front and back swapped: " << model.front_evidence;
+  const DriverSide drive =
+      truth.drive == models::DriveSide::kLeft ? DriverSide::kLeft : DriverSide::kRight;
+  Grade model_grade = GradeParts(model, truth_from_model, truth);
+  model_grade.name = "model";
+  PrintPartsRow(c.vehicle, model_grade);
+  EXPECT_TRUE(model_grade.floor_found) << model.floor.reason;
+  if (model_grade.floor_found) {
+    EXPECT_LT(std::abs(model_grade.floor_height_error), kFloorHeightGate);
+    EXPECT_LT(model_grade.floor_beyond, kModelFloorBeyondGate);
+  }
+  // Found in 7 of the 8 models (measured); where it is, it must be right.
+  if (model_grade.wheel_found) {
+    EXPECT_EQ(model.driver_side, drive);
+    EXPECT_LT(std::abs(model_grade.wheel_diameter_error), kModelWheelDiameterGate);
+    EXPECT_LT(model_grade.wheel_centre_error, kWheelCentreGate);
+    EXPECT_LT(std::abs(model_grade.wheel_tilt_error), kWheelTiltGate / kDeg);
+  } else {
+    std::printf("%s: no wheel in the model: %s\n", c.vehicle.c_str(), model.wheel.reason.c_str());
+  }
+
+  // The views: the four presets (parts graded too), then two random placements looking at it.
+  auto target = RegistrationTarget::FromScene(*s.found, config);
+  ASSERT_TRUE(target.ok()) << target.error().Message();
+  const Eigen::Isometry3d vehicle_from_world =
+      RectifiedFromVehicle(rectangle).inverse() * s.found->ground.rectified_from_input;
+  struct Head {
+    std::string name;
+    Eigen::Isometry3d pose;
+    bool preset;
+  };
+  std::vector<Head> heads;
+  for (const sensors_sim::ViewPreset view : sensors_sim::kAllViews) {
+    heads.push_back({std::string(sensors_sim::ViewShortName(view)),
+                     sensors_sim::PresetPose(view, truth, s.scene.placement), true});
+  }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::Isometry3d world_from_vehicle = s.scene.placement.WorldFromVehicle();
+  for (int k = 0; k < 2; ++k) {
+    const double angle = 2 * std::numbers::pi * u(rng);
+    const double reach = 0.7 + 0.5 * u(rng);
+    const Eigen::Vector3d eye(std::cos(angle) * (truth.footprint.length / 2 + reach),
+                              std::sin(angle) * (truth.footprint.width / 2 + reach),
+                              1.2 + 0.3 * u(rng));
+    const Eigen::Vector3d look(truth.footprint.length * (u(rng) - 0.5) / 2,
+                               truth.footprint.width * (u(rng) - 0.5) / 2, 0.5);
+    heads.push_back({"R" + std::to_string(k + 1),
+                     sensors_sim::LookAt(world_from_vehicle * eye, world_from_vehicle * look),
+                     false});
+  }
+
+  const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+  int eligible = 0, eligible_missed = 0, silent_views = 0, stream = 0;
+  std::vector<double> translation_errors, diameter_errors;
+  for (const Head& head : heads) {
+    for (const bool laser : {false, true}) {
+      const std::string name = head.name + (laser ? " hok" : " xtion");
+      pcl::PointCloud<pcl::PointXYZ> cloud;
+      std::vector<PartLabel> labels;
+      const std::uint64_t seed = c.seed * 1000 + stream++;
+      if (laser) {
+        const sensors_sim::HokuyoSweep sweep = sensors_sim::HokuyoSimulator{
+            sensors_sim::HokuyoConfig{}}.Sweep(*s.rendered.world, head.pose, seed);
+        pcl::copyPointCloud(sweep.cloud, cloud);
+        labels = sweep.labels;
+      } else {
+        auto frame = xtion.Capture(*s.rendered.world, *s.rendered.renderer, head.pose, seed);
+        ASSERT_TRUE(frame.ok()) << frame.error().Message();
+        cloud = frame.value().cloud;
+        labels = frame.value().labels;
+      }
+      const double share = VehicleShare(cloud, labels, config.ground.view_max_range);
+      const sensors_sim::HeadReport report =
+          sensors_sim::ReportHead(head.pose, sensors_sim::HeadReportError{}, seed + 500);
+      auto view = RectifyView(cloud, {report.height, report.pitch, report.roll}, config.ground);
+      std::optional<ViewRegistration> registration;
+      if (view.ok()) {
+        registration = RegisterView(target.value(), view.value().above_ground, config);
+        const RegistrationGrade g = GradeRegistration(
+            *registration, view.value().rectified_from_input, vehicle_from_world * head.pose);
+        PrintRegistrationRow(c, name, share, *registration, g);
+        translation_errors.push_back(g.translation_error);
+        silent_views += g.silent;
+        if (share >= kEligibleVehicleShare) {
+          ++eligible;
+          eligible_missed += !g.accurate;
+        }
+      } else {
+        std::printf("| %-26s | %llu | %-9s | %4.0f%% | %s |\n", c.vehicle.c_str(),
+                    static_cast<unsigned long long>(c.seed), name.c_str(), 100 * share,
+                    view.error().Message().c_str());
+        eligible += share >= kEligibleVehicleShare;
+        eligible_missed += share >= kEligibleVehicleShare;
+      }
+      if (!head.preset) continue;
+
+      // The parts of a preset view.
+      ASSERT_TRUE(view.ok()) << name << ": " << view.error().Message();
+      scenarios::MetricRow visibility;
+      scenarios::GradeVisibility(cloud, labels, truth_from_world * head.pose, truth,
+                                 config.ground.view_max_range, visibility);
+      if (registration->status == RegistrationStatus::kNotRegistered) {
+        std::printf("| %-20s | %-9s | not registered: %s |\n", c.vehicle.c_str(), name.c_str(),
+                    registration->reason.c_str());
+        continue;
+      }
+      const VehicleParts parts = FindVehicleParts(registration->trimmed, extent, config, &model);
+      Grade graded = GradeParts(parts, truth_from_model, truth);
+      graded.name = name;
+      graded.floor_visible = visibility.Get("floor_visible");
+      graded.rim_visible = visibility.Get("rim_visible");
+      PrintPartsRow(c.vehicle, graded);
+      if (graded.floor_visible >= kFloorVisibleShare) {
+        EXPECT_TRUE(graded.floor_found) << name << ": " << parts.floor.reason;
+        if (graded.floor_found) {
+          EXPECT_LT(std::abs(graded.floor_height_error), kFloorHeightGate) << name;
+        }
+      }
+      if (graded.floor_found) {
+        EXPECT_LT(graded.floor_beyond, kViewFloorBeyondGate) << name;
+      }
+      if (graded.rim_visible == 0) {
+        EXPECT_FALSE(graded.wheel_found) << name << ": a false wheel";
+      }
+      if (graded.wheel_found) diameter_errors.push_back(std::abs(graded.wheel_diameter_error));
+    }
+  }
+
+  EXPECT_GE(eligible, 6);
+  std::printf("%s seed %llu: %d of %d eligible views within 2 cm and 0.5 deg, %d silent\n",
+              c.vehicle.c_str(), static_cast<unsigned long long>(c.seed),
+              eligible - eligible_missed, eligible, silent_views);
+  EXPECT_LE(silent_views, 1);
+  ASSERT_FALSE(translation_errors.empty());
+  std::sort(translation_errors.begin(), translation_errors.end());
+  EXPECT_LT(translation_errors[translation_errors.size() / 2], kMedianTranslationGate);
+  if (!diameter_errors.empty()) {
+    std::sort(diameter_errors.begin(), diameter_errors.end());
+    EXPECT_LT(diameter_errors[diameter_errors.size() / 2], kViewDiameterMedianGate);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, WalkaroundAccuracyTest,
+                         ::testing::ValuesIn(testing::CatalogCases({1})), testing::CatalogCaseName);
+
+}  // namespace
+}  // namespace ingress::perception
