@@ -4,6 +4,10 @@ include(GoogleTest)
 # Helpers shared by the tests (temporary folders, random clouds); header-only.
 add_library(ingress_test_support INTERFACE)
 target_include_directories(ingress_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+# The test programs' main: GoogleTest's, with the allocator set as the ingress command sets it.
+add_library(ingress_test_main STATIC support/test_main.cc)
+target_link_libraries(ingress_test_main PUBLIC GTest::gtest ingress::core ingress_test_support)
+ingress_set_compile_options(ingress_test_main)
 
 # Every test program of one label, so a build can make only those: the sanitizer pass of
 # `tools/run test` builds ingress_unit_tests alone.
@@ -18,7 +22,7 @@ function(ingress_add_test stem folder label)
   cmake_parse_arguments(ARG "" "" "DEPENDS;DEFINITIONS" ${ARGN})
   set(target ${folder}_${stem}_test)
   add_executable(${target} ${folder}/${stem}_test.cc)
-  target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} ingress_test_support GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} ingress_test_main)
   target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
   ingress_set_compile_options(${target})
   gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label}
@@ -26,7 +30,9 @@ function(ingress_add_test stem folder label)
   add_dependencies(ingress_${label}_tests ${target})
 endfunction()
 
-ingress_add_test(atomic_file core unit DEPENDS ingress::core)
+foreach(stem allocator atomic_file)
+  ingress_add_test(${stem} core unit DEPENDS ingress::core)
+endforeach()
 
 foreach(stem cloud_io config correlative_search floor ground heightmap heightmap_png pcd_header
              steering_wheel summed_area_table torus_fit vehicle_parts vehicle_rectangle

@@ -1,6 +1,7 @@
 // The ingress command: the harness and the perception library from the shell.
 #include <CLI/CLI.hpp>
 
+#include "core/allocator.h"
 #include "tools/commands.h"
 #include "tools/exit_codes.h"
 
@@ -9,6 +10,7 @@
 #endif
 
 int main(int argc, char** argv) {
+  ingress::KeepFreedMemoryForReuse();  // frame-sized buffers are reused, not mapped anew
   using namespace ingress::tools;
   CLI::App app{"ingress: functional parts of utility vehicles in 3-D point clouds"};
   app.set_version_flag("--version", "ingress " INGRESS_VERSION);
