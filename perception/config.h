@@ -159,6 +159,20 @@ struct WheelConfig {
   double tube_radius_max = 0.04;   // m
   double fit_outlier = 0.015;      // m
   int min_fit_points = 30;
+  // ours (issue 7, 3(d)): spokes are the points within spoke_band of the fitted rim's plane,
+  // from spoke_inner x the radius (clear of the hub: 4 cm on the catalog's wheels, 0.28 of the
+  // smallest) to spoke_rim_clearance inside the tube. Their directions in the plane are binned
+  // every spoke_bin; a run of three bins holding at least spoke_min_points, and spoke_min_share
+  // of the fullest run, that is the fullest within spoke_separation either way and whose points
+  // cover spoke_min_length of the span is a spoke.
+  double spoke_band = 0.02;                // m
+  double spoke_inner = 0.35;               // of the radius
+  double spoke_rim_clearance = 0.01;       // m
+  double spoke_bin = 0.08726646259971647;  // rad (5 deg)
+  int spoke_min_points = 4;
+  double spoke_min_share = 0.2;
+  double spoke_min_length = 0.5;  // of the span from spoke_inner to the tube the points must cover
+  double spoke_separation = 0.5235987755982988;  // rad (30 deg)
 };
 
 // Beyond the paper (issue 7, 3): seat, dashboard, pedals, front and back, all ours.

@@ -2,6 +2,7 @@
 
 #include <pcl/common/point_tests.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -162,6 +163,79 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
   out.fit_rms = best->rms;
 }
 
+// The spokes of a fitted rim (ours, see the header): directions in the rim's plane of the
+// points between the hub and the tube, in bins; a spoke is a run of three bins that is the
+// fullest within the separation either way and holds enough points.
+std::vector<double> FindSpokes(const pcl::PointCloud<pcl::PointXYZ>& slice,
+                               const SteeringWheelEstimate& wheel, const WheelConfig& config) {
+  const Eigen::Vector3d& n = wheel.normal;
+  const Eigen::Vector3d up = (Eigen::Vector3d::UnitZ() - n.z() * n).normalized();  // 12 o'clock
+  const Eigen::Vector3d side = n.cross(up);  // +y for a wheel facing -x, as the truth's axes
+  const double inner = config.spoke_inner * wheel.radius;
+  const double outer = wheel.radius - wheel.tube_radius - config.spoke_rim_clearance;
+  const int bins =
+      std::max(3, static_cast<int>(std::lround(2 * std::numbers::pi / config.spoke_bin)));
+  const double bin = 2 * std::numbers::pi / bins;
+  std::vector<int> counts(bins, 0);
+  std::vector<std::vector<Eigen::Vector2d>> in_bin(bins);  // in-plane positions
+  for (const auto& p : slice) {
+    const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - wheel.centre;
+    const double off_plane = d.dot(n);
+    if (std::abs(off_plane) > config.spoke_band) continue;
+    const Eigen::Vector2d q(d.dot(up), d.dot(side));
+    const double rho = q.norm();
+    if (rho < inner || rho > outer) continue;
+    double angle = std::atan2(q.y(), q.x());
+    if (angle < 0) angle += 2 * std::numbers::pi;
+    const int k = std::min(bins - 1, static_cast<int>(angle / bin));
+    ++counts[k];
+    in_bin[k].push_back(q);
+  }
+  auto at = [&](int k) { return (k % bins + bins) % bins; };
+  std::vector<int> runs(bins);
+  for (int k = 0; k < bins; ++k) runs[k] = counts[at(k - 1)] + counts[k] + counts[at(k + 1)];
+  const int fullest = *std::max_element(runs.begin(), runs.end());
+  const double needed = std::max<double>(config.spoke_min_points, config.spoke_min_share * fullest);
+  const int reach =
+      std::clamp(static_cast<int>(std::floor(config.spoke_separation / bin)), 1, (bins - 1) / 2);
+  std::vector<double> angles;
+  for (int k = 0; k < bins; ++k) {
+    if (runs[k] < needed) continue;
+    bool peak = true;  // the fullest within reach; of equal runs the first one
+    for (int j = 1; j <= reach && peak; ++j) {
+      peak = runs[at(k - j)] < runs[k] && runs[at(k + j)] <= runs[k];
+    }
+    if (!peak) continue;
+    // The spoke's direction is its points' principal axis: a sensor sees one side of the rod,
+    // whose points lie a constant distance off its axis, which would turn their mean direction
+    // by up to 3 deg toward the sensor (measured on the synthetic cabin); the axis is parallel.
+    std::vector<Eigen::Vector2d> spoke;
+    for (const int j : {at(k - 1), k, at(k + 1)}) {
+      spoke.insert(spoke.end(), in_bin[j].begin(), in_bin[j].end());
+    }
+    // A spoke runs from the hub to the rim; a clump near either end (noise off the rim's inside,
+    // mixed pixels) does not.
+    double rho_min = INFINITY, rho_max = 0;
+    for (const Eigen::Vector2d& q : spoke) {
+      rho_min = std::min(rho_min, q.norm()), rho_max = std::max(rho_max, q.norm());
+    }
+    if (rho_max - rho_min < config.spoke_min_length * (outer - inner)) continue;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& q : spoke) mean += q;
+    mean /= static_cast<double>(spoke.size());
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const Eigen::Vector2d& q : spoke) scatter += (q - mean) * (q - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
+    Eigen::Vector2d axis = eigen.eigenvectors().col(1);  // the largest eigenvalue's
+    if (axis.dot(mean) < 0) axis = -axis;                // outward from the hub
+    double angle = std::atan2(axis.y(), axis.x());
+    if (angle < 0) angle += 2 * std::numbers::pi;
+    angles.push_back(angle);
+  }
+  std::sort(angles.begin(), angles.end());
+  return angles;
+}
+
 }  // namespace
 
 WheelScorer::WheelScorer(const Heightmap& slice, const WheelConfig& config)
@@ -194,12 +268,14 @@ double WheelScorer::Score(const WheelHypothesis& h) const {
     const bool outside_lower = !Heightmap::HasData(outside) || rim - outside >= contrast;
     if (config_.ridge_test) {
       // Ours: the rim must also stand above the point as far inside it, which a steep face (a
-      // seat back, a windscreen) does not: one of its two sides is uphill.
+      // seat back, a windscreen) does not: one of its two sides is uphill. A sample whose inside
+      // is as high as the rim but whose outside is lower (a spoke, or a plateau's edge) is
+      // neither for nor against; as in the paper, only a level outside counts against.
       const float inside = HeightAt(ex - nx * scale, ey - ny * scale);
       const bool inside_lower = !Heightmap::HasData(inside) || rim - inside >= contrast;
       if (outside_lower && inside_lower) {
         ++for_wheel;
-      } else if (std::abs(rim - outside) < contrast || (std::abs(rim - inside) < contrast)) {
+      } else if (std::abs(rim - outside) < contrast) {
         ++against;
       }
       continue;
@@ -321,6 +397,7 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
   }
   start = Clock::now();
   FitRim(slice, box, config, out);
+  if (out.fitted) out.spoke_angles = FindSpokes(slice, out, config);
   out.timing.fit_ms = MillisecondsSince(start);
   out.status = PartStatus::kFound;
   return out;

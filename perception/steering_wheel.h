@@ -17,6 +17,12 @@
 // (torus_fit.h), which gives the centre, the plane's normal, the radius and the tube radius off
 // the grid. The normal is reported pointing up; its horizontal part points toward the driver
 // (the rim's front edge is the higher one), which is what tells front from back.
+//
+// Then (ours, issue 7 3(d)) the spokes, so a hand can grip between them: the slice's points in the
+// fitted rim's plane between the hub and the tube, binned by their direction in the plane; each
+// well-filled bin that is the fullest within wheel.spoke_separation is a spoke, its angle the
+// mean direction of its points. The angles are the wheel's own (from its normal), so they do not
+// change when the vehicle frame is turned around.
 #ifndef INGRESS_PERCEPTION_STEERING_WHEEL_H_
 #define INGRESS_PERCEPTION_STEERING_WHEEL_H_
 
@@ -53,6 +59,10 @@ struct SteeringWheelEstimate {
   double radius = 0;
   double tilt = 0;         // rad: the plane from the ground
   double tube_radius = 0;  // 0 when not fitted
+  // The spokes seen (fitted rims only), ascending: rad in the rim's plane from its 12 o'clock
+  // (the in-plane direction pointing up, i.e. forward, away from the driver) toward +y, as the
+  // vehicle models' truth gives them. Empty when none is seen.
+  std::vector<double> spoke_angles;
   int fit_points = 0;
   double fit_rms = 0;
   int scores_evaluated = 0;

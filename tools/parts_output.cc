@@ -126,6 +126,9 @@ nlohmann::json WheelJson(const perception::SteeringWheelEstimate& w) {
   j["tube_radius"] = w.tube_radius;
   j["fit_points"] = w.fit_points;
   j["fit_rms"] = w.fit_rms;
+  nlohmann::json spokes = nlohmann::json::array();
+  for (const double angle : w.spoke_angles) spokes.push_back(angle * kDegreesPerRadian);
+  j["spoke_angles_deg"] = spokes;  // from the rim's 12 o'clock toward +y
   j["side"] = w.centre.y() >= 0 ? "+y" : "-y";
   j["timing_ms"] = {
       {"slice", w.timing.slice_ms}, {"search", w.timing.search_ms}, {"fit", w.timing.fit_ms}};

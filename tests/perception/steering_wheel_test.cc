@@ -1,11 +1,13 @@
 // The steering-wheel detector on synthetic cabins (tests/support/synthetic_cabin.h) whose wheel is
-// exactly known: found and fitted in 3-D, absent, cut to less than half, on the right, and the
-// ridge test that keeps a steep face from passing for a rim.
+// exactly known: found and fitted in 3-D with its spokes, absent, cut to less than half, on the
+// right, and the ridge test that keeps a steep face from passing for a rim.
 #include "perception/steering_wheel.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
+#include <vector>
 
 #include "tests/support/synthetic_cabin.h"
 
@@ -35,9 +37,44 @@ void ExpectWheel(const SyntheticCabin& cabin, const SteeringWheelEstimate& w) {
   EXPECT_LT(w.normal.x(), 0);
 }
 
+// Every spoke found, each within 2 deg of where it is, and no other.
+void ExpectSpokes(const SyntheticCabin& cabin, const SteeringWheelEstimate& w) {
+  ASSERT_EQ(w.spoke_angles.size(), cabin.spoke_angles.size());
+  std::vector<double> truth = cabin.spoke_angles;
+  std::sort(truth.begin(), truth.end());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    EXPECT_NEAR(w.spoke_angles[i], truth[i], 2 * kDeg) << "spoke " << i;
+  }
+}
+
 TEST(SteeringWheelTest, FindsAndFitsTheWheel) {
   const SyntheticCabin cabin;
-  ExpectWheel(cabin, Find(cabin, CabinCloud(cabin)));
+  const SteeringWheelEstimate w = Find(cabin, CabinCloud(cabin));
+  ExpectWheel(cabin, w);
+  ExpectSpokes(cabin, w);
+}
+
+TEST(SteeringWheelTest, SpokeAnglesOfTwoThreeAndFourSpokeWheelsAndNone) {
+  // The vehicle models' layouts (models::SpokeAngles), a lopsided one, and a rim alone.
+  constexpr double q = std::numbers::pi / 2;
+  for (const std::vector<double>& spokes : std::vector<std::vector<double>>{
+           {q, 3 * q}, {q / 2, 3 * q / 2, 5 * q / 2, 7 * q / 2}, {0.3, 2.0, 4.1}, {}}) {
+    SyntheticCabin cabin;
+    cabin.spoke_angles = spokes;
+    const SteeringWheelEstimate w = Find(cabin, CabinCloud(cabin));
+    ExpectWheel(cabin, w);
+    ExpectSpokes(cabin, w);
+  }
+}
+
+TEST(SteeringWheelTest, SpokeAnglesAreTheWheelsOwnSeenFromEitherEnd) {
+  // The cabin turned around: the wheel faces +x and sits at -y, its spokes are where they were.
+  SyntheticCabin cabin;
+  cabin.spoke_angles = {0.3, 2.0, 4.1};
+  const SteeringWheelEstimate w = Find(cabin, testing::TurnedAround(CabinCloud(cabin)));
+  ASSERT_EQ(w.status, PartStatus::kFound) << w.reason;
+  EXPECT_GT(w.normal.x(), 0);
+  ExpectSpokes(cabin, w);
 }
 
 TEST(SteeringWheelTest, FindsARightHandWheel) {
@@ -45,6 +82,7 @@ TEST(SteeringWheelTest, FindsARightHandWheel) {
   cabin.wheel_centre.y() = -0.25;
   const SteeringWheelEstimate w = Find(cabin, CabinCloud(cabin));
   ExpectWheel(cabin, w);
+  ExpectSpokes(cabin, w);
   EXPECT_LT(w.centre.y(), 0);
 }
 
@@ -94,8 +132,8 @@ TEST(SteeringWheelTest, TooFewPointsAtWheelHeightIsNoData) {
   EXPECT_NE(w.reason.find("wheel height"), std::string::npos) << w.reason;
 }
 
-TEST(SteeringWheelTest, ScoreIsOneOnTheTrueEllipseAndLowBesideIt) {
-  const SyntheticCabin cabin;
+// P of hypotheses on the cabin's wheel-height slice.
+double ScoreOn(const SyntheticCabin& cabin, const WheelHypothesis& h) {
   const auto cloud = CabinCloud(cabin);
   const WheelConfig config;
   HeightmapConfig grid;
@@ -105,14 +143,24 @@ TEST(SteeringWheelTest, ScoreIsOneOnTheTrueEllipseAndLowBesideIt) {
     if (p.z >= config.z_min && p.z <= config.z_max) slice.push_back(p);
   }
   auto map = BuildHeightmap(slice, grid, GroundBox{-1.2, -0.6, 1.2, 0.6});
-  ASSERT_TRUE(map.ok());
-  const WheelScorer scorer(map.value().heightmap, config);
+  EXPECT_TRUE(map.ok());
+  if (!map.ok()) return NAN;
+  return WheelScorer(map.value().heightmap, config).Score(h);
+}
+
+TEST(SteeringWheelTest, ScoreIsOneOnTheTrueEllipseAndLowBesideIt) {
+  SyntheticCabin cabin;
+  cabin.spoke_angles.clear();
   const WheelHypothesis truth{cabin.wheel_centre.x(), cabin.wheel_centre.y(), cabin.wheel_radius,
                               cabin.wheel_tilt};
-  EXPECT_GE(scorer.Score(truth), 0.9);
+  EXPECT_GE(ScoreOn(cabin, truth), 0.9);
   WheelHypothesis beside = truth;
   beside.y -= 0.15;
-  EXPECT_LT(scorer.Score(beside), 0.5);
+  EXPECT_LT(ScoreOn(cabin, beside), 0.5);
+  // Three spokes: the samples where a spoke meets the rim have a high inside and count neither
+  // way (about 4 of the 64 each), none counts against.
+  cabin.spoke_angles = {std::numbers::pi / 2, std::numbers::pi, 3 * std::numbers::pi / 2};
+  EXPECT_GE(ScoreOn(cabin, truth), 0.75);
 }
 
 }  // namespace

@@ -20,8 +20,9 @@
 // from the simulated labels (scenarios::GradeVisibility): the share of the true floor's 2 cm
 // cells with a floor point, and of the rim's 10 deg sectors with a rim point. Each model and
 // preset view prints a row: vehicle, view, floor visible, found, height error, overshoot beyond
-// the true floor, worst edge error; rim visible, found, diameter, centre and tilt errors; seat
-// height and front, dashboard rear and top errors, in mm and deg; pedals.
+// the true floor, worst edge error; rim visible, found, diameter, centre and tilt errors, spokes
+// found and the worst one's angle error; seat height and front, dashboard rear and top errors, in
+// mm and deg; pedals.
 //
 // CI runs seed 1. For the issues' tables run the program with more seeds (CatalogCases below).
 #include <gtest/gtest.h>
@@ -59,6 +60,9 @@ constexpr double kWheelCentreGate = 0.03;          // m, models (issue 7 asks 2 
 constexpr double kWheelTiltGate = 3 * kDeg;        // models (issue 7)
 // m, per scene (reached: 25 mm on bobcat_4200, whose model has no wheel to bound its views)
 constexpr double kViewDiameterMedianGate = 0.03;
+// deg: every spoke found from the driver's side (where the robot grips the wheel) lies this close
+// to a true one (measured on seed 1: at most 7.5 deg, median 2.3; the issue sets no target).
+constexpr double kDriverSideSpokeGate = 10;
 // Registration (issue 6's targets, and the gates at what is reached).
 constexpr double kTranslationTarget = 0.02;  // m
 constexpr double kYawTarget = 0.5 * kDeg;
@@ -124,6 +128,8 @@ struct Grade {
   double seat_height_error = NAN, seat_front_error = NAN, dash_rear_error = NAN,
          dash_top_error = NAN;
   int pedals = 0;
+  int spokes = 0;            // found
+  double spoke_error = NAN;  // deg: the worst found spoke's distance to the nearest true one
 };
 
 Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_estimate,
@@ -155,6 +161,15 @@ Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_esti
     g.wheel_diameter_error = 2 * (p.wheel.radius - w.radius);
     g.wheel_centre_error = (truth_from_estimate * p.wheel.centre - w.centre).norm();
     g.wheel_tilt_error = (p.wheel.tilt - w.tilt) / kDeg;
+    g.spokes = static_cast<int>(p.wheel.spoke_angles.size());
+    for (const double found : p.wheel.spoke_angles) {
+      double nearest = INFINITY;
+      for (const double angle : w.spoke_angles) {
+        nearest = std::min(nearest, std::abs(AngleDifference(found, angle)));
+      }
+      g.spoke_error =
+          std::isnan(g.spoke_error) ? nearest / kDeg : std::max(g.spoke_error, nearest / kDeg);
+    }
   }
   auto x_in_truth = [&](double x) { return (truth_from_estimate * Eigen::Vector3d(x, 0, 0)).x(); };
   if (p.seat.status == PartStatus::kFound) {
@@ -173,12 +188,13 @@ void PrintPartsRow(const std::string& vehicle, const Grade& g) {
   std::printf(
       "| %-20s | %-9s | %3.0f%% | %-3s | %5.1f | %5.1f | %5.1f | %3.0f%% | %-3s | %5.1f | %5.1f | "
       "%5.1f "
-      "| %5.1f | %5.1f | %5.1f | %5.1f | %d |\n",
+      "| %d %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %d |\n",
       vehicle.c_str(), g.name.c_str(), 100 * g.floor_visible, g.floor_found ? "yes" : "no",
       g.floor_height_error * 1000, g.floor_beyond * 1000, g.floor_edge_error * 1000,
       100 * g.rim_visible, g.wheel_found ? "yes" : "no", g.wheel_diameter_error * 1000,
-      g.wheel_centre_error * 1000, g.wheel_tilt_error, g.seat_height_error * 1000,
-      g.seat_front_error * 1000, g.dash_rear_error * 1000, g.dash_top_error * 1000, g.pedals);
+      g.wheel_centre_error * 1000, g.wheel_tilt_error, g.spokes, g.spoke_error,
+      g.seat_height_error * 1000, g.seat_front_error * 1000, g.dash_rear_error * 1000,
+      g.dash_top_error * 1000, g.pedals);
 }
 
 class WalkaroundAccuracyTest : public ::testing::TestWithParam<CatalogCase> {};
@@ -326,6 +342,10 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
         EXPECT_FALSE(graded.wheel_found) << name << ": a false wheel";
       }
       if (graded.wheel_found) diameter_errors.push_back(std::abs(graded.wheel_diameter_error));
+      if (head.name == sensors_sim::ViewShortName(sensors_sim::ViewPreset::kDriverSteering) &&
+          graded.spokes > 0) {
+        EXPECT_LT(graded.spoke_error, kDriverSideSpokeGate) << name;
+      }
     }
   }
 

@@ -35,6 +35,10 @@ struct SyntheticCabin {
   bool has_wheel = true;
   Eigen::Vector3d wheel_centre{0.2, 0.25, 1.1};
   double wheel_radius = 0.173, wheel_tilt = 50 * std::numbers::pi / 180, tube_radius = 0.014;
+  // As the vehicle models' truth: rad in the rim's plane from its 12 o'clock toward +y; each a
+  // rod of 0.6 tube radii from the hub (4 cm) to the tube.
+  std::vector<double> spoke_angles = {std::numbers::pi / 2, std::numbers::pi,
+                                      3 * std::numbers::pi / 2};
   // The top surface at (x, y); nothing outside the vehicle.
   std::optional<double> TopAt(double x, double y) const {
     if (std::abs(x) > length / 2 || std::abs(y) > width / 2) return std::nullopt;
@@ -85,6 +89,20 @@ inline pcl::PointCloud<pcl::PointXYZ> CabinCloud(
         const Eigen::Vector3d p = on_rim + c.tube_radius * out;
         if (keep && !keep(p.x(), p.y())) continue;
         cloud.push_back(Point(p.x(), p.y(), p.z()));
+      }
+    }
+    const double spoke_radius = 0.6 * c.tube_radius;
+    for (const double angle : c.spoke_angles) {
+      const Eigen::Vector3d along = std::cos(angle) * forward + std::sin(angle) * left;
+      const Eigen::Vector3d across = normal.cross(along);
+      for (double r = 0.04; r <= c.wheel_radius - c.tube_radius; r += step / 2) {
+        for (double s = 0; s < 2 * std::numbers::pi; s += 0.4) {
+          const Eigen::Vector3d out = std::cos(s) * across + std::sin(s) * normal;
+          if (out.z() < 0) continue;
+          const Eigen::Vector3d p = c.wheel_centre + r * along + spoke_radius * out;
+          if (keep && !keep(p.x(), p.y())) continue;
+          cloud.push_back(Point(p.x(), p.y(), p.z()));
+        }
       }
     }
   }
