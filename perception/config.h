@@ -188,6 +188,11 @@ struct PartsConfig {
   // pedal_height_max above it.
   double pedal_zone = 0.2;         // m
   double pedal_height_max = 0.25;  // m
+  // ... and, when there is a wheel, within this of its centre across the vehicle (the catalog's
+  // pedals are 0.16 m apart, centred under the wheel).
+  double pedal_lateral_reach = 0.3;  // m
+  // The seat's front edge is sought up to this far behind the floor's rear edge.
+  double seat_gap = 0.3;  // m
   // A wheel whose normal leans less than this from vertical does not say where the driver sits.
   double min_lean = 0.17453292519943295;  // rad (10 deg)
   double min_offset = 0.05;  // m; a wheel this close to the centreline gives no driver side

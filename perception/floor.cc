@@ -362,9 +362,7 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
       Bound(cells, {w.col_end, w.row_begin, w.col_end + band, w.row_end}, w.col_end == grid.cols),
       Bound(cells, {w.col_begin, w.row_begin - band, w.col_end, w.row_begin}, w.row_begin == 0),
       Bound(cells, {w.col_begin, w.row_end, w.col_end, w.row_end + band}, w.row_end == grid.rows)};
-  out.complete = std::all_of(out.edges.begin(), out.edges.end(), [](EdgeBound b) {
-    return b == EdgeBound::kStructure || b == EdgeBound::kVehicleEdge;
-  });
+  out.complete = EdgesAreComplete(out.edges);
 
   // Step 5.
   out.impingements = Impingements(points, out, config);

@@ -78,6 +78,15 @@ struct FloorImpingement {
 // The cells' classes (step 2), exposed for figures and tests.
 enum class FloorCell : std::uint8_t { kEmpty, kFloor, kObstacle, kOther };
 
+// A floor is complete when structure or the vehicle's edge bounds each of its edges, else
+// conservative (bounded by missing data or the search's limit somewhere).
+inline bool EdgesAreComplete(const std::array<EdgeBound, 4>& edges) {
+  for (const EdgeBound e : edges) {
+    if (e != EdgeBound::kStructure && e != EdgeBound::kVehicleEdge) return false;
+  }
+  return true;
+}
+
 struct FloorEstimate {
   PartStatus status = PartStatus::kNoData;
   std::string reason;  // why it is not found, or empty

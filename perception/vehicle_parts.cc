@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/format.h"
 #include "core/stopwatch.h"
 
 namespace ingress::perception {
@@ -122,34 +123,62 @@ DashboardEstimate FindDashboard(const Heightmap& top, const FloorEstimate& floor
   return out;
 }
 
-SeatEstimate FindSeat(const Heightmap& top, const FloorEstimate& floor, double vehicle_rear,
+// The seat's front edge (issue 7, 3(g): the seat bounds the floor): scanning the top view's
+// columns across the floor's width from parts.band inside the floor's rear edge backward, the
+// first one whose median top rises parts.seat_tolerance above the floor, up to parts.seat_gap
+// behind the edge (across missing data: a rear edge bounded by a gap in the data still finds the
+// seat behind it). Nothing when the profile stays level or holds no data.
+std::optional<double> SeatFrontEdge(const Heightmap& top, const FloorEstimate& floor,
+                                    const PartsConfig& config, bool& saw_data) {
+  const PartRectangle& r = floor.rectangle;
+  const double step = top.resolution();
+  saw_data = false;
+  for (double x = r.x_min + config.band; x > r.x_min - config.seat_gap; x -= step) {
+    const auto h = MedianHeight(top, x - step, x, r.y_min, r.y_max);
+    if (!h) continue;
+    saw_data = saw_data || x <= r.x_min;
+    if (*h > floor.height + config.seat_tolerance) return x;
+  }
+  return std::nullopt;
+}
+
+SeatEstimate FindSeat(const Heightmap& top, FloorEstimate& floor, double vehicle_rear,
                       const PartsConfig& config) {
   SeatEstimate out;
   if (floor.status != PartStatus::kFound) {
     out.reason = "needs the floor";
     return out;
   }
-  if (floor.edges[0] != EdgeBound::kStructure) {
-    out.status = PartStatus::kNoData;
-    out.reason =
-        "the floor's rear edge is bounded by " + std::string(EdgeBoundName(floor.edges[0]));
+  bool saw_data = false;
+  const std::optional<double> front = SeatFrontEdge(top, floor, config, saw_data);
+  if (!front) {
+    out.status = saw_data ? PartStatus::kNoEvidence : PartStatus::kNoData;
+    out.reason = saw_data ? "nothing higher than the floor behind it"
+                          : Format("no points within parts.seat_gap = %.2f m behind the floor",
+                                   config.seat_gap);
     return out;
   }
-  const PartRectangle& r = floor.rectangle;
-  const auto cushion = MedianHeight(top, r.x_min - config.band, r.x_min, r.y_min, r.y_max);
+  PartRectangle& r = floor.rectangle;
+  const auto cushion = MedianHeight(top, *front - config.band, *front, r.y_min, r.y_max);
   if (!cushion || *cushion < floor.height + config.seat_tolerance) {
-    out.status = cushion ? PartStatus::kNoEvidence : PartStatus::kNoData;
-    out.reason = cushion ? "nothing higher than the floor behind it" : "no points behind the floor";
+    out.status = PartStatus::kNoEvidence;
+    out.reason = "the rise behind the floor is not a cushion";
     return out;
+  }
+  // The floor ends where the seat begins.
+  if (*front > r.x_min) {
+    r.x_min = *front;
+    floor.edges[0] = EdgeBound::kStructure;
+    floor.complete = EdgesAreComplete(floor.edges);
   }
   out.status = PartStatus::kFound;
-  out.front_x = r.x_min;
+  out.front_x = *front;
   out.height = *cushion;
   // Follow the profile back, one column at a time, while it stays the cushion.
   const double step = top.resolution();
-  const double stop = std::max(vehicle_rear, r.x_min - config.seat_depth_max);
-  double last_cushion = r.x_min;
-  for (double x = r.x_min - step; x >= stop; x -= step) {
+  const double stop = std::max(vehicle_rear, out.front_x - config.seat_depth_max);
+  double last_cushion = out.front_x;
+  for (double x = out.front_x - step; x >= stop; x -= step) {
     const auto h = MedianHeight(top, x, x + step, r.y_min, r.y_max);
     if (!h) continue;
     if (*h > *cushion + config.back_rise) {
@@ -164,22 +193,31 @@ SeatEstimate FindSeat(const Heightmap& top, const FloorEstimate& floor, double v
   return out;
 }
 
-PedalsEstimate FindPedals(const FloorEstimate& floor, const PartsConfig& config) {
+// Pedals (issue 7, 3(c) and (g)): the floor's impingements at its front edge, and when there is a
+// wheel, under it: within parts.pedal_lateral_reach of the wheel's centre across the vehicle.
+PedalsEstimate FindPedals(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
+                          const PartsConfig& config) {
   PedalsEstimate out;
   if (floor.status != PartStatus::kFound) {
     out.reason = "needs the floor";
     return out;
   }
+  const bool has_wheel = wheel.status == PartStatus::kFound;
   for (const FloorImpingement& i : floor.impingements) {
+    const double y = (i.box.min.y() + i.box.max.y()) / 2;
     if (i.box.max.x() >= floor.rectangle.x_max - config.pedal_zone &&
-        i.box.max.z() - floor.height <= config.pedal_height_max) {
+        i.box.max.z() - floor.height <= config.pedal_height_max &&
+        (!has_wheel || std::abs(y - wheel.centre.y()) <= config.pedal_lateral_reach)) {
       out.pedals.push_back(i.box);
     }
   }
   std::sort(out.pedals.begin(), out.pedals.end(),
             [](const PartBox& a, const PartBox& b) { return a.min.y() < b.min.y(); });
   out.status = out.pedals.empty() ? PartStatus::kNoEvidence : PartStatus::kFound;
-  if (out.pedals.empty()) out.reason = "no impingement at the floor's front edge";
+  if (out.pedals.empty()) {
+    out.reason = has_wheel ? "no impingement at the floor's front edge under the wheel"
+                           : "no impingement at the floor's front edge";
+  }
   return out;
 }
 
@@ -261,9 +299,9 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   }
   if (out.front_resolved) {
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
-    out.dashboard = FindDashboard(top, out.floor, config.parts);
     out.seat = FindSeat(top, out.floor, -vehicle.length / 2, config.parts);
-    out.pedals = FindPedals(out.floor, config.parts);
+    out.dashboard = FindDashboard(top, out.floor, config.parts);
+    out.pedals = FindPedals(out.floor, out.wheel, config.parts);
     if (out.wheel.status == PartStatus::kFound &&
         std::abs(out.wheel.centre.y()) >= config.parts.min_offset) {
       out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;

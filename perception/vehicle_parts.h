@@ -13,8 +13,10 @@
 // Every estimate is then turned into the resolved frame (+x toward the front) if needed, and the
 // parts that need a front are measured: the dashboard in front of the floor, the seat behind it
 // (cushion height, front edge, depth, back rest), the pedals among the floor's impingements at
-// its front edge, the driver's side from the wheel's lateral offset. The seat's front and the
-// dashboard's rear are the floor's rear and front edges when those are bounded by structure.
+// its front edge and under the wheel (parts.pedal_lateral_reach), the driver's side from the
+// wheel's lateral offset. The seat's front edge is where the profile behind the floor rises
+// (sought across a gap in the data, parts.seat_gap); a floor reaching past it is cut back to it.
+// The dashboard's rear is the floor's front edge when structure bounds it.
 #ifndef INGRESS_PERCEPTION_VEHICLE_PARTS_H_
 #define INGRESS_PERCEPTION_VEHICLE_PARTS_H_
 

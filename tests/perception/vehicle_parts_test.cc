@@ -1,6 +1,7 @@
 // The whole-vehicle result on synthetic cabins with exactly known parts: front and back told apart
 // either way round, left- and right-hand drive, a vehicle seen from behind (no wheel, no
-// dashboard), seat, dashboard and pedals measured, and a given front overriding the votes.
+// dashboard), seat, dashboard and pedals measured (pedals under the wheel, the seat behind an
+// unseen strip of floor), and a given front overriding the votes.
 #include "perception/vehicle_parts.h"
 
 #include <gtest/gtest.h>
@@ -93,6 +94,38 @@ TEST(VehiclePartsTest, SeenFromBehindTheFloorStillSaysWhichWayIsFront) {
   EXPECT_EQ(p.dashboard.status, PartStatus::kNoData);
   EXPECT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
   EXPECT_EQ(p.driver_side, DriverSide::kUnknown);
+}
+
+TEST(VehiclePartsTest, PedalsAreTheImpingementsUnderTheWheel) {
+  // A box at the floor's front edge on the passenger side (a cup holder, a bag): 0.56 m across
+  // from the wheel's centre, so not a pedal; without a wheel nothing says it is not one.
+  SyntheticCabin cabin;
+  cabin.pedals.push_back({0.36, 0.39, -0.35, -0.27, 0.12});
+  const VehicleParts p = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(p.wheel.status, PartStatus::kFound) << p.wheel.reason;
+  ASSERT_EQ(p.pedals.status, PartStatus::kFound) << p.pedals.reason;
+  ASSERT_EQ(p.pedals.pedals.size(), 2u);
+  EXPECT_GT(p.pedals.pedals[0].min.y(), 0.1);
+  cabin.has_wheel = false;
+  const VehicleParts no_wheel = Find(cabin, CabinCloud(cabin));
+  ASSERT_TRUE(no_wheel.front_resolved) << no_wheel.front_evidence;
+  EXPECT_EQ(no_wheel.pedals.pedals.size(), 3u);
+}
+
+TEST(VehiclePartsTest, TheSeatIsFoundBehindAFloorWhoseRearEdgeIsUnseen) {
+  // The floor's rear 10 cm hidden (the cushion's shadow from a low view): the floor ends at
+  // missing data, and the seat's front edge is found behind the gap.
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin, [&](double x, double) {
+    return x < cabin.floor_x_min || x >= cabin.floor_x_min + 0.1;
+  });
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  EXPECT_EQ(p.floor.edges[0], EdgeBound::kMissingData);
+  EXPECT_NEAR(p.floor.rectangle.x_min, cabin.floor_x_min + 0.1, kCell);
+  ASSERT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
+  EXPECT_NEAR(p.seat.front_x, cabin.floor_x_min, kCell);
+  EXPECT_NEAR(p.seat.height, cabin.seat_height, 1e-6);
 }
 
 TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
