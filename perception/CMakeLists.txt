@@ -16,6 +16,7 @@ ingress_add_layer(perception
     heightmap.cc
     heightmap_png.cc
     png_image.cc
+    part_visibility.cc
     pcd_header.cc
     planar_icp.cc
     scene_vehicle.cc
@@ -47,6 +48,7 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
   ${CMAKE_CURRENT_SOURCE_DIR}/particle_filter.h
   ${CMAKE_CURRENT_SOURCE_DIR}/part_status.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/part_visibility.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
   ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h

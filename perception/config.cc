@@ -290,6 +290,11 @@ const std::array kFields = {
     FieldSpec{"parts.model_height_reach", Unit::kMetres, INGRESS_FIELD(parts, model_height_reach),
               0.001, 5.0,
               "a view's floor plane is sought this close to the model's floor height (ours)"},
+    FieldSpec{"parts.visibility_bin_deg", Unit::kDegrees, INGRESS_FIELD(parts, visibility_bin),
+              0.05, 10.0,
+              "a view's sensor rays are binned this finely to say why a part is missing (ours)"},
+    FieldSpec{"parts.visibility_margin", Unit::kMetres, INGRESS_FIELD(parts, visibility_margin),
+              0.0, 1.0, "a view point this much nearer than a part's place occludes it (ours)"},
     FieldSpec{"seed", Unit::kSeed, &SeedOf, 0, static_cast<double>(kMaxConfigSeed),
               "seed of every random choice"},
 };

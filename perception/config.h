@@ -205,6 +205,10 @@ struct PartsConfig {
   // ... and its floor plane among the points this close to the model's floor height (the chassis
   // beside a floor is 4 cm lower).
   double model_height_reach = 0.03;  // m
+  // Why a view misses a part the model has (part_visibility.h): the sensor's rays in bins of
+  // visibility_bin, and a point this much nearer than the part's place hides it.
+  double visibility_bin = 0.017453292519943295;  // rad (1 deg)
+  double visibility_margin = 0.05;               // m
 };
 
 // The largest seed the configuration accepts (a value a person can type and read back).

@@ -367,6 +367,7 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   // Step 5.
   out.impingements = Impingements(points, out, config);
   out.status = PartStatus::kFound;
+  out.confidence = out.inlier_fraction;
   return out;
 }
 

@@ -96,6 +96,7 @@ struct FloorEstimate {
   PartRectangle rectangle;
   double score = 0;            // the paper's (N_in - N_out) / A, in [-1, 1]
   double inlier_fraction = 0;  // floor cells / cells in the rectangle
+  double confidence = 0;       // in [0, 1] (part_status.h)
   // Edges in the order x_min, x_max, y_min, y_max.
   std::array<EdgeBound, 4> edges{EdgeBound::kMissingData, EdgeBound::kMissingData,
                                  EdgeBound::kMissingData, EdgeBound::kMissingData};

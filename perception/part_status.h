@@ -17,7 +17,9 @@ struct VehicleExtent {
 
 enum class PartStatus {
   kFound,
-  kNoData,       // nothing was measured where the part can be: out of view or occluded
+  kNoData,       // nothing was measured where the part can be (no sensor to say why)
+  kOutOfView,    // where the vehicle model has it lies outside what the view's sensor saw
+  kOccluded,     // ... and something nearer the sensor stands in front of it
   kNoEvidence,   // there are points, but they do not look like the part
   kNotSearched,  // a part it depends on was not found
 };
@@ -28,6 +30,10 @@ constexpr std::string_view PartStatusName(PartStatus status) {
       return "found";
     case PartStatus::kNoData:
       return "no data";
+    case PartStatus::kOutOfView:
+      return "out of view";
+    case PartStatus::kOccluded:
+      return "occluded";
     case PartStatus::kNoEvidence:
       return "no evidence";
     case PartStatus::kNotSearched:
@@ -35,6 +41,16 @@ constexpr std::string_view PartStatusName(PartStatus status) {
   }
   return "unknown";
 }
+
+// Every part's `confidence`, in [0, 1] and 0 when not found, is how much of the evidence the
+// part's own measure holds:
+//   floor      the share of its rectangle's cells that are floor (inlier_fraction);
+//   wheel      the ellipse score P (at least wheel.min_score when found);
+//   seat       the share of the cushion's band (parts.band behind its front edge, across the
+//              floor) whose top lies within parts.seat_tolerance of the cushion height;
+//   dashboard  the share of the band in front of the floor that holds data;
+//   pedals     the share of the pedal zone (parts.pedal_zone deep at the floor's front edge, under
+//              the wheel when there is one) that holds data.
 
 // An axis-aligned box in the vehicle frame.
 struct PartBox {

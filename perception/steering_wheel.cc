@@ -400,6 +400,7 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
   if (out.fitted) out.spoke_angles = FindSpokes(slice, out, config);
   out.timing.fit_ms = MillisecondsSince(start);
   out.status = PartStatus::kFound;
+  out.confidence = std::clamp(out.score, 0.0, 1.0);
   return out;
 }
 

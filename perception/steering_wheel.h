@@ -52,6 +52,7 @@ struct SteeringWheelEstimate {
   std::string reason;
   WheelHypothesis footprint;  // the search's best
   double score = 0;           // its P
+  double confidence = 0;      // in [0, 1] (part_status.h)
   // The 3-D rim (when fitted; else from the footprint, at the rim points' median height).
   bool fitted = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "core/format.h"
@@ -95,6 +96,21 @@ std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, d
   return heights[heights.size() / 2];
 }
 
+// The share of the cells over x in [x0, x1), y in [y0, y1] that hold data and pass `keep`.
+template <typename Keep>
+double ShareOfCells(const Heightmap& map, double x0, double x1, double y0, double y1, Keep keep) {
+  int cells = 0, kept = 0;
+  for (int row = 0; row < map.rows(); ++row) {
+    for (int col = 0; col < map.cols(); ++col) {
+      const Eigen::Vector2d c = map.CellCenter(col, row);
+      if (c.x() < x0 || c.x() >= x1 || c.y() < y0 || c.y() > y1) continue;
+      ++cells;
+      kept += map.has_data(col, row) && keep(map.at(col, row));
+    }
+  }
+  return cells == 0 ? 0.0 : static_cast<double>(kept) / cells;
+}
+
 DashboardEstimate FindDashboard(const Heightmap& top, const FloorEstimate& floor,
                                 const PartsConfig& config) {
   DashboardEstimate out;
@@ -118,6 +134,8 @@ DashboardEstimate FindDashboard(const Heightmap& top, const FloorEstimate& floor
   out.status = PartStatus::kFound;
   out.rear_x = r.x_max;
   out.top_z = *height;
+  out.confidence = ShareOfCells(top, r.x_max, r.x_max + config.band, r.y_min, r.y_max,
+                                [](float) { return true; });
   out.y_min = r.y_min;
   out.y_max = r.y_max;
   return out;
@@ -174,6 +192,9 @@ SeatEstimate FindSeat(const Heightmap& top, FloorEstimate& floor, double vehicle
   out.status = PartStatus::kFound;
   out.front_x = *front;
   out.height = *cushion;
+  out.confidence = ShareOfCells(top, *front - config.band, *front, r.y_min, r.y_max, [&](float h) {
+    return std::abs(h - *cushion) <= config.seat_tolerance;
+  });
   // Follow the profile back, one column at a time, while it stays the cushion.
   const double step = top.resolution();
   const double stop = std::max(vehicle_rear, out.front_x - config.seat_depth_max);
@@ -195,8 +216,8 @@ SeatEstimate FindSeat(const Heightmap& top, FloorEstimate& floor, double vehicle
 
 // Pedals (issue 7, 3(c) and (g)): the floor's impingements at its front edge, and when there is a
 // wheel, under it: within parts.pedal_lateral_reach of the wheel's centre across the vehicle.
-PedalsEstimate FindPedals(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
-                          const PartsConfig& config) {
+PedalsEstimate FindPedals(const Heightmap& top, const FloorEstimate& floor,
+                          const SteeringWheelEstimate& wheel, const PartsConfig& config) {
   PedalsEstimate out;
   if (floor.status != PartStatus::kFound) {
     out.reason = "needs the floor";
@@ -214,11 +235,74 @@ PedalsEstimate FindPedals(const FloorEstimate& floor, const SteeringWheelEstimat
   std::sort(out.pedals.begin(), out.pedals.end(),
             [](const PartBox& a, const PartBox& b) { return a.min.y() < b.min.y(); });
   out.status = out.pedals.empty() ? PartStatus::kNoEvidence : PartStatus::kFound;
+  if (!out.pedals.empty()) {
+    const PartRectangle& r = floor.rectangle;
+    const double y0 =
+        has_wheel ? std::max(r.y_min, wheel.centre.y() - config.pedal_lateral_reach) : r.y_min;
+    const double y1 =
+        has_wheel ? std::min(r.y_max, wheel.centre.y() + config.pedal_lateral_reach) : r.y_max;
+    out.confidence =
+        ShareOfCells(top, r.x_max - config.pedal_zone, r.x_max, y0, y1, [](float) { return true; });
+  }
   if (out.pedals.empty()) {
     out.reason = has_wheel ? "no impingement at the floor's front edge under the wheel"
                            : "no impingement at the floor's front edge";
   }
   return out;
+}
+
+// Where the model has its parts, in the view's search frame (`sign` -1 when the model's resolved
+// frame is turned around from it): a few places on each part's surface.
+std::vector<Eigen::Vector3d> FloorPlaces(const FloorEstimate& f, double sign) {
+  std::vector<Eigen::Vector3d> places;
+  const PartRectangle& r = f.rectangle;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const double x = r.x_min + (r.x_max - r.x_min) * (i + 0.5) / 4;
+      const double y = r.y_min + (r.y_max - r.y_min) * (j + 0.5) / 4;
+      places.emplace_back(sign * x, sign * y, f.height);
+    }
+  }
+  return places;
+}
+
+std::vector<Eigen::Vector3d> RimPlaces(const SteeringWheelEstimate& w, double sign) {
+  const Eigen::Vector3d n = w.normal;
+  const Eigen::Vector3d up = (Eigen::Vector3d::UnitZ() - n.z() * n).normalized();
+  const Eigen::Vector3d side = n.cross(up);
+  std::vector<Eigen::Vector3d> places;
+  for (int k = 0; k < 12; ++k) {
+    const double t = 2 * std::numbers::pi * k / 12;
+    const Eigen::Vector3d p = w.centre + w.radius * (std::cos(t) * up + std::sin(t) * side);
+    places.emplace_back(sign * p.x(), sign * p.y(), p.z());
+  }
+  return places;
+}
+
+std::vector<Eigen::Vector3d> BoxPlaces(double x0, double x1, double y0, double y1, double z,
+                                       double sign) {
+  std::vector<Eigen::Vector3d> places;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      places.emplace_back(sign * (x0 + (x1 - x0) * (i + 0.5) / 3),
+                          sign * (y0 + (y1 - y0) * (j + 0.5) / 3), z);
+    }
+  }
+  return places;
+}
+
+// A missing part whose places are mostly out of view or occluded says so, keeping what the
+// detector said after it.
+template <typename Estimate>
+void ExplainMissing(const DirectionMap& map, const std::vector<Eigen::Vector3d>& places,
+                    Estimate& part) {
+  if (part.status == PartStatus::kFound) return;
+  if (const auto why = map.WhyMissing(places)) {
+    part.status = *why;
+    part.reason = std::string("where the vehicle model has it is ") +
+                  std::string(PartStatusName(*why)) + " from this view" +
+                  (part.reason.empty() ? "" : "; " + part.reason);
+  }
 }
 
 }  // namespace
@@ -245,7 +329,7 @@ void TurnAround(SteeringWheelEstimate& wheel) {
 
 VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
                               const VehicleExtent& vehicle, const Config& config,
-                              const VehicleParts* model) {
+                              const VehicleParts* model, const ViewSensor* sensor) {
   VehicleParts out;
   Clock::time_point start = Clock::now();
   // The model's parts in this search frame (they are reported in the resolved one).
@@ -301,7 +385,7 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
     out.seat = FindSeat(top, out.floor, -vehicle.length / 2, config.parts);
     out.dashboard = FindDashboard(top, out.floor, config.parts);
-    out.pedals = FindPedals(out.floor, out.wheel, config.parts);
+    out.pedals = FindPedals(top, out.floor, out.wheel, config.parts);
     if (out.wheel.status == PartStatus::kFound &&
         std::abs(out.wheel.centre.y()) >= config.parts.min_offset) {
       out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;
@@ -311,6 +395,31 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     out.dashboard.reason = out.seat.reason = out.pedals.reason = why;
   }
   out.entry_side = out.driver_side;  // the robot climbs in on the driver's side
+
+  if (model && sensor) {
+    const DirectionMap map(*sensor, config.parts.visibility_bin, config.parts.visibility_margin);
+    // The model's parts are in its resolved frame; the view's sensor in this search frame.
+    if (model->floor.status == PartStatus::kFound) {
+      ExplainMissing(map, FloorPlaces(model->floor, model_sign), out.floor);
+      ExplainMissing(map, FloorPlaces(model->floor, model_sign), out.pedals);
+    }
+    if (model->wheel.status == PartStatus::kFound) {
+      ExplainMissing(map, RimPlaces(model->wheel, model_sign), out.wheel);
+    }
+    if (const SeatEstimate& s = model->seat; s.status == PartStatus::kFound) {
+      const PartRectangle& r = model->floor.rectangle;
+      ExplainMissing(map,
+                     BoxPlaces(s.front_x - std::min(s.depth, config.parts.band), s.front_x, r.y_min,
+                               r.y_max, s.height, model_sign),
+                     out.seat);
+    }
+    if (const DashboardEstimate& d = model->dashboard; d.status == PartStatus::kFound) {
+      ExplainMissing(
+          map,
+          BoxPlaces(d.rear_x, d.rear_x + config.parts.band, d.y_min, d.y_max, d.top_z, model_sign),
+          out.dashboard);
+    }
+  }
   out.timing.rest_ms = MillisecondsSince(start);
   return out;
 }

@@ -30,6 +30,7 @@
 #include "perception/config.h"
 #include "perception/floor.h"
 #include "perception/part_status.h"
+#include "perception/part_visibility.h"
 #include "perception/steering_wheel.h"
 
 namespace ingress::perception {
@@ -37,9 +38,10 @@ namespace ingress::perception {
 struct SeatEstimate {
   PartStatus status = PartStatus::kNotSearched;
   std::string reason;
-  double front_x = 0;  // the cushion's front edge
-  double height = 0;   // the cushion's top
-  double depth = 0;    // front edge to the back rest (or as far as the cushion was seen)
+  double confidence = 0;  // in [0, 1] (part_status.h)
+  double front_x = 0;     // the cushion's front edge
+  double height = 0;      // the cushion's top
+  double depth = 0;       // front edge to the back rest (or as far as the cushion was seen)
   bool back_found = false;
   double back_x = 0;  // where the back rest starts
 };
@@ -47,7 +49,8 @@ struct SeatEstimate {
 struct DashboardEstimate {
   PartStatus status = PartStatus::kNotSearched;
   std::string reason;
-  double rear_x = 0;  // the face toward the driver: the floor's front limit
+  double confidence = 0;  // in [0, 1] (part_status.h)
+  double rear_x = 0;      // the face toward the driver: the floor's front limit
   double top_z = 0;
   double y_min = 0, y_max = 0;
 };
@@ -55,6 +58,7 @@ struct DashboardEstimate {
 struct PedalsEstimate {
   PartStatus status = PartStatus::kNotSearched;
   std::string reason;
+  double confidence = 0;        // in [0, 1] (part_status.h)
   std::vector<PartBox> pedals;  // ordered by y
 };
 
@@ -95,10 +99,13 @@ struct VehicleParts {
 // registered to the whole vehicle model, is what the model's parts are (in the same rectangle):
 // its front and back stand instead of the view's votes, its floor height and x range bound the
 // view's floor (parts.model_height_reach, parts.model_reach), and its wheel bounds where the
-// view's wheel is sought (parts.model_reach).
+// view's wheel is sought (parts.model_reach). With the view's `sensor` as well, a part the model
+// has and the view does not find is said to be out of view or occluded when most of the places
+// where the model has it are (part_visibility.h).
 VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
                               const VehicleExtent& vehicle, const Config& config,
-                              const VehicleParts* model = nullptr);
+                              const VehicleParts* model = nullptr,
+                              const ViewSensor* sensor = nullptr);
 
 // 180 deg about +z: (x, y) -> (-x, -y), for every estimate and its rasters.
 void TurnAround(FloorEstimate& floor);

@@ -324,8 +324,10 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
       outcome.rows.push_back(row);
       continue;
     }
+    const perception::ViewSensor sensor =
+        perception::SensorOfView(rectified.value(), registration, config.ground);
     const perception::VehicleParts parts =
-        perception::FindVehicleParts(registration.trimmed, extent, config, &model_parts);
+        perception::FindVehicleParts(registration.trimmed, extent, config, &model_parts, &sensor);
     GradeParts(parts, truth_from_model, truth, row);
     outcome.rows.push_back(row);
   }

@@ -171,8 +171,10 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
     const perception::VehicleRectangle& r = scene.value().vehicle.rectangle;
     const perception::VehicleParts model_parts = perception::FindVehicleParts(
         perception::VehicleFramePoints(scene.value()), {r.length, r.width}, config);
+    const perception::ViewSensor sensor =
+        perception::SensorOfView(view.value(), registration, config.ground);
     parts = perception::FindVehicleParts(registration.trimmed, {r.length, r.width}, config,
-                                         &model_parts);
+                                         &model_parts, &sensor);
     result["parts"] = PartsJson(*parts);
   }
   if (!registered) result["error"] = args.cloud + ": not registered: " + registration.reason;

@@ -77,14 +77,14 @@ nlohmann::json BoxJson(const perception::PartBox& box) {
   return {{"min", Vector(box.min)}, {"max", Vector(box.max)}};
 }
 
-nlohmann::json StatusJson(PartStatus status, const std::string& reason) {
-  nlohmann::json j = {{"status", PartStatusName(status)}};
+nlohmann::json StatusJson(PartStatus status, const std::string& reason, double confidence) {
+  nlohmann::json j = {{"status", PartStatusName(status)}, {"confidence", confidence}};
   if (!reason.empty()) j["reason"] = reason;
   return j;
 }
 
 nlohmann::json FloorJson(const perception::FloorEstimate& f) {
-  nlohmann::json j = StatusJson(f.status, f.reason);
+  nlohmann::json j = StatusJson(f.status, f.reason, f.confidence);
   if (f.status != PartStatus::kFound) return j;
   const perception::PartRectangle& r = f.rectangle;
   j["height"] = f.height;
@@ -110,7 +110,7 @@ nlohmann::json FloorJson(const perception::FloorEstimate& f) {
 }
 
 nlohmann::json WheelJson(const perception::SteeringWheelEstimate& w) {
-  nlohmann::json j = StatusJson(w.status, w.reason);
+  nlohmann::json j = StatusJson(w.status, w.reason, w.confidence);
   j["score"] = w.score;
   j["footprint"] = {{"x", w.footprint.x},
                     {"y", w.footprint.y},
@@ -164,7 +164,7 @@ Status WheelFigure(const perception::SteeringWheelEstimate& w, double max_height
       canvas.FillCell(col, row, {grey[i], grey[i + 1], grey[i + 2]});
     }
   }
-  if (w.status != PartStatus::kNoData) {
+  if (w.scores_evaluated > 0) {  // the search ran: its best hypothesis
     const perception::WheelHypothesis& h = w.footprint;
     const double a = h.radius * std::cos(h.tilt), b = h.radius;
     canvas.Rectangle(h.x - a, h.x + a, h.y - b, h.y + b, kBlue);
@@ -181,7 +181,7 @@ Status WheelFigure(const perception::SteeringWheelEstimate& w, double max_height
 nlohmann::json PartsJson(const perception::VehicleParts& p) {
   using perception::DriverSideName;
   const auto& seat = p.seat;
-  nlohmann::json seat_json = StatusJson(seat.status, seat.reason);
+  nlohmann::json seat_json = StatusJson(seat.status, seat.reason, seat.confidence);
   if (seat.status == PartStatus::kFound) {
     seat_json["front_x"] = seat.front_x;
     seat_json["height"] = seat.height;
@@ -190,14 +190,14 @@ nlohmann::json PartsJson(const perception::VehicleParts& p) {
     if (seat.back_found) seat_json["back_x"] = seat.back_x;
   }
   const auto& dash = p.dashboard;
-  nlohmann::json dash_json = StatusJson(dash.status, dash.reason);
+  nlohmann::json dash_json = StatusJson(dash.status, dash.reason, dash.confidence);
   if (dash.status == PartStatus::kFound) {
     dash_json["rear_x"] = dash.rear_x;
     dash_json["top_z"] = dash.top_z;
     dash_json["y_min"] = dash.y_min;
     dash_json["y_max"] = dash.y_max;
   }
-  nlohmann::json pedals = StatusJson(p.pedals.status, p.pedals.reason);
+  nlohmann::json pedals = StatusJson(p.pedals.status, p.pedals.reason, p.pedals.confidence);
   pedals["boxes"] = nlohmann::json::array();
   for (const auto& box : p.pedals.pedals) pedals["boxes"].push_back(BoxJson(box));
   return {

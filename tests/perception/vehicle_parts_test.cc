@@ -45,6 +45,13 @@ void ExpectCabin(const SyntheticCabin& cabin, const VehicleParts& p) {
     EXPECT_NEAR(p.pedals.pedals[i].min.y(), cabin.pedals[i].y_min, 0.011);
     EXPECT_NEAR(p.pedals.pedals[i].max.y(), cabin.pedals[i].y_max, 0.011);
   }
+  // Everything in full view: each part's own measure holds nearly all of its evidence.
+  EXPECT_GT(p.floor.confidence, 0.9);
+  EXPECT_GE(p.wheel.confidence, 0.75);
+  EXPECT_LE(p.wheel.confidence, 1.0);
+  EXPECT_GT(p.seat.confidence, 0.9);
+  EXPECT_GT(p.dashboard.confidence, 0.9);
+  EXPECT_GT(p.pedals.confidence, 0.9);
 }
 
 TEST(VehiclePartsTest, FindsEveryPartOfALeftHandDriveCabin) {
@@ -136,6 +143,8 @@ TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
   EXPECT_EQ(p.wheel.status, PartStatus::kNoData);
   EXPECT_EQ(p.seat.status, PartStatus::kNotSearched);
   EXPECT_FALSE(p.seat.reason.empty());
+  EXPECT_EQ(p.floor.confidence, 0);
+  EXPECT_EQ(p.wheel.confidence, 0);
 }
 
 TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {

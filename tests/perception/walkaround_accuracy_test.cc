@@ -123,6 +123,7 @@ struct Grade {
   std::string name;
   double floor_visible = 1, rim_visible = 1;
   bool floor_found = false, wheel_found = false;
+  std::string floor_status, wheel_status;
   double floor_height_error = NAN, floor_beyond = NAN, floor_edge_error = NAN;
   double wheel_diameter_error = NAN, wheel_centre_error = NAN, wheel_tilt_error = NAN;
   double seat_height_error = NAN, seat_front_error = NAN, dash_rear_error = NAN,
@@ -135,6 +136,8 @@ struct Grade {
 Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_estimate,
                  const models::VehicleTruth& truth) {
   Grade g;
+  g.floor_status = PartStatusName(p.floor.status);
+  g.wheel_status = PartStatusName(p.wheel.status);
   if (p.floor.status == PartStatus::kFound) {
     g.floor_found = true;
     const PartRectangle& r = p.floor.rectangle;
@@ -186,12 +189,13 @@ Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_esti
 
 void PrintPartsRow(const std::string& vehicle, const Grade& g) {
   std::printf(
-      "| %-20s | %-9s | %3.0f%% | %-3s | %5.1f | %5.1f | %5.1f | %3.0f%% | %-3s | %5.1f | %5.1f | "
+      "| %-20s | %-9s | %3.0f%% | %-11s | %5.1f | %5.1f | %5.1f | %3.0f%% | %-11s | %5.1f | %5.1f "
+      "| "
       "%5.1f "
       "| %d %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %d |\n",
-      vehicle.c_str(), g.name.c_str(), 100 * g.floor_visible, g.floor_found ? "yes" : "no",
+      vehicle.c_str(), g.name.c_str(), 100 * g.floor_visible, g.floor_status.c_str(),
       g.floor_height_error * 1000, g.floor_beyond * 1000, g.floor_edge_error * 1000,
-      100 * g.rim_visible, g.wheel_found ? "yes" : "no", g.wheel_diameter_error * 1000,
+      100 * g.rim_visible, g.wheel_status.c_str(), g.wheel_diameter_error * 1000,
       g.wheel_centre_error * 1000, g.wheel_tilt_error, g.spokes, g.spoke_error,
       g.seat_height_error * 1000, g.seat_front_error * 1000, g.dash_rear_error * 1000,
       g.dash_top_error * 1000, g.pedals);
@@ -323,7 +327,9 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
                     registration->reason.c_str());
         continue;
       }
-      const VehicleParts parts = FindVehicleParts(registration->trimmed, extent, config, &model);
+      const ViewSensor sensor = SensorOfView(view.value(), *registration, config.ground);
+      const VehicleParts parts =
+          FindVehicleParts(registration->trimmed, extent, config, &model, &sensor);
       Grade graded = GradeParts(parts, truth_from_model, truth);
       graded.name = name;
       graded.floor_visible = visibility.Get("floor_visible");
