@@ -144,6 +144,22 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
     }
     if (!best || cost < best_cost) best = fit, best_cost = cost;
   }
+  // Spokes and the hub meet the rim inside its tube, within the band and close enough to the
+  // torus to count as rim, and pull the fit inward (ours): the points nearer the centre, in the
+  // fitted plane, than the tube's inside by wheel.spoke_rim_clearance are dropped and the rim
+  // fitted again from the first fit.
+  {
+    const Torus& first = best->torus;
+    std::vector<Eigen::Vector3d> rim;
+    for (const Eigen::Vector3d& p : subset) {
+      const Eigen::Vector3d d = p - first.centre;
+      const double rho = (d - d.dot(first.normal) * first.normal).norm();
+      if (rho >= first.radius - first.tube_radius - config.spoke_rim_clearance) rim.push_back(p);
+    }
+    if (rim.size() < subset.size() && static_cast<int>(rim.size()) >= config.min_fit_points) {
+      best = FitTorus(rim, first, options);
+    }
+  }
   const Torus& t = best->torus;
   const double tilt = std::acos(std::clamp(t.normal.z(), -1.0, 1.0));
   const double radius_slack = kFitRadiusSlack * (box.radius.hi - box.radius.lo + h.radius);
