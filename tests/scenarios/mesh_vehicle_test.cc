@@ -150,8 +150,9 @@ TEST(MeshVehicleTest, ImportedGolfCartScenesLikeTheParametricOne) {
       const auto target = targets.find(names[i]);
       if (target == targets.end() || std::isnan(x) || std::isnan(y)) continue;
       // Where the parametric cart meets the target the mesh cart must be as close to it; where
-      // both miss it (a detector's weak view) there is nothing to hold the mesh to.
-      if (x >= target->second && y >= target->second) continue;
+      // the parametric one misses it (a detector's weak view) there is nothing to hold the mesh
+      // to (seen: the fused model's wheel diameter, 9.6 mm off parametric, 1.0 mm mesh).
+      if (x >= target->second) continue;
       EXPECT_LT(std::abs(x - y), target->second) << ra.source << " " << names[i] << ": " << x
                                                   << " (parametric) vs " << y << " (mesh)";
       ++compared;
