@@ -1,6 +1,5 @@
 #include "core/allocator.h"
 
-#include <cstdlib>  // defines __GLIBC__ on glibc
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -8,6 +7,7 @@
 namespace ingress {
 
 bool KeepFreedMemoryForReuse() {
+  if constexpr (!kAllocatorKeepsFreedMemory) return false;
 #if defined(__GLIBC__)
   // glibc's largest mmap threshold on 64-bit (DEFAULT_MMAP_THRESHOLD_MAX, mallopt(3)): blocks up
   // to 32 MiB come from the heap. Setting it also stops glibc moving the threshold on its own.

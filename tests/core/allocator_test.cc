@@ -9,14 +9,10 @@
 namespace ingress {
 namespace {
 
-// On glibc the setting takes (mallopt accepts both values); buffers then still allocate, fill
-// and free as before.
+// With glibc's allocator the setting takes (mallopt accepts both values); under AddressSanitizer
+// (the sanitizer pass) it says it does not. Buffers then allocate, fill and free as before.
 TEST(AllocatorTest, FreedLargeBuffersAreKeptForReuseOnGlibc) {
-#if defined(__GLIBC__)
-  EXPECT_TRUE(KeepFreedMemoryForReuse());
-#else
-  EXPECT_FALSE(KeepFreedMemoryForReuse());
-#endif
+  EXPECT_EQ(KeepFreedMemoryForReuse(), kAllocatorKeepsFreedMemory);
   for (int round = 0; round < 3; ++round) {
     constexpr std::size_t kSize = 8 << 20;  // a frame-sized buffer
     std::unique_ptr<char[]> buffer(new char[kSize]);
