@@ -192,7 +192,6 @@ std::vector<double> FindSpokes(const pcl::PointCloud<pcl::PointXYZ>& slice,
   const int bins =
       std::max(3, static_cast<int>(std::lround(2 * std::numbers::pi / config.spoke_bin)));
   const double bin = 2 * std::numbers::pi / bins;
-  std::vector<int> counts(bins, 0);
   std::vector<std::vector<Eigen::Vector2d>> in_bin(bins);  // in-plane positions
   for (const auto& p : slice) {
     const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - wheel.centre;
@@ -204,19 +203,20 @@ std::vector<double> FindSpokes(const pcl::PointCloud<pcl::PointXYZ>& slice,
     double angle = std::atan2(q.y(), q.x());
     if (angle < 0) angle += 2 * std::numbers::pi;
     const int k = std::min(bins - 1, static_cast<int>(angle / bin));
-    ++counts[k];
     in_bin[k].push_back(q);
   }
   auto at = [&](int k) { return (k % bins + bins) % bins; };
-  std::vector<int> runs(bins);
-  for (int k = 0; k < bins; ++k) runs[k] = counts[at(k - 1)] + counts[k] + counts[at(k + 1)];
-  const int fullest = *std::max_element(runs.begin(), runs.end());
+  std::vector<std::size_t> runs(bins);
+  for (int k = 0; k < bins; ++k) {
+    runs[k] = in_bin[at(k - 1)].size() + in_bin[k].size() + in_bin[at(k + 1)].size();
+  }
+  const double fullest = static_cast<double>(*std::max_element(runs.begin(), runs.end()));
   const double needed = std::max<double>(config.spoke_min_points, config.spoke_min_share * fullest);
   const int reach =
       std::clamp(static_cast<int>(std::floor(config.spoke_separation / bin)), 1, (bins - 1) / 2);
   std::vector<double> angles;
   for (int k = 0; k < bins; ++k) {
-    if (runs[k] < needed) continue;
+    if (static_cast<double>(runs[k]) < needed) continue;
     bool peak = true;  // the fullest within reach; of equal runs the first one
     for (int j = 1; j <= reach && peak; ++j) {
       peak = runs[at(k - j)] < runs[k] && runs[at(k + j)] <= runs[k];
