@@ -43,13 +43,15 @@ DirectionMap::DirectionMap(const ViewSensor& sensor, double bin, double margin)
     const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - origin_;
     const double range = d.norm();
     if (range <= 0) continue;
-    const int a =
-        static_cast<int>(std::floor((std::atan2(d.y(), d.x()) + std::numbers::pi) / bin_));
-    const int e =
-        static_cast<int>(std::floor((std::asin(d.z() / range) + std::numbers::pi / 2) / bin_));
+    const auto [a, e] = Bin(d, range);
     float& nearest = nearest_[Index(a, e)];
     nearest = std::min(nearest, static_cast<float>(range));
   }
+}
+
+std::pair<int, int> DirectionMap::Bin(const Eigen::Vector3d& d, double range) const {
+  return {static_cast<int>(std::floor((std::atan2(d.y(), d.x()) + std::numbers::pi) / bin_)),
+          static_cast<int>(std::floor((std::asin(d.z() / range) + std::numbers::pi / 2) / bin_))};
 }
 
 int DirectionMap::Index(int azimuth, int elevation) const {
@@ -63,9 +65,7 @@ Visibility DirectionMap::At(const Eigen::Vector3d& place) const {
   const double range = d.norm();
   if (range > max_range_) return Visibility::kOutOfView;
   if (range <= 0) return Visibility::kSeen;
-  const int a = static_cast<int>(std::floor((std::atan2(d.y(), d.x()) + std::numbers::pi) / bin_));
-  const int e =
-      static_cast<int>(std::floor((std::asin(d.z() / range) + std::numbers::pi / 2) / bin_));
+  const auto [a, e] = Bin(d, range);
   if (nearest_[Index(a, e)] < range - margin_) return Visibility::kOccluded;
   bool any = false;
   for (int de = -1; de <= 1 && !any; ++de) {

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "perception/ground.h"
@@ -48,6 +49,8 @@ class DirectionMap {
   std::optional<PartStatus> WhyMissing(const std::vector<Eigen::Vector3d>& places) const;
 
  private:
+  // (azimuth, elevation) bin of direction `d` (length `range` > 0) from the sensor.
+  std::pair<int, int> Bin(const Eigen::Vector3d& d, double range) const;
   int Index(int azimuth, int elevation) const;
   Eigen::Vector3d origin_;
   double max_range_, bin_, margin_;

@@ -185,8 +185,7 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
 std::vector<double> FindSpokes(const pcl::PointCloud<pcl::PointXYZ>& slice,
                                const SteeringWheelEstimate& wheel, const WheelConfig& config) {
   const Eigen::Vector3d& n = wheel.normal;
-  const Eigen::Vector3d up = (Eigen::Vector3d::UnitZ() - n.z() * n).normalized();  // 12 o'clock
-  const Eigen::Vector3d side = n.cross(up);  // +y for a wheel facing -x, as the truth's axes
+  const auto [up, side] = PlaneAxes(n);
   const double inner = config.spoke_inner * wheel.radius;
   const double outer = wheel.radius - wheel.tube_radius - config.spoke_rim_clearance;
   const int bins =
@@ -253,6 +252,11 @@ std::vector<double> FindSpokes(const pcl::PointCloud<pcl::PointXYZ>& slice,
 }
 
 }  // namespace
+
+WheelPlaneAxes PlaneAxes(const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d up = (Eigen::Vector3d::UnitZ() - normal.z() * normal).normalized();
+  return {up, normal.cross(up)};
+}
 
 WheelScorer::WheelScorer(const Heightmap& slice, const WheelConfig& config)
     : slice_(slice), config_(config), cells_per_metre_(1 / slice.resolution()) {

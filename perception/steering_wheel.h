@@ -73,6 +73,14 @@ struct SteeringWheelEstimate {
   Heightmap slice{{0, 0}, 1, 0, 0};  // the wheel-height slice's heightmap (paper Fig. 11)
 };
 
+// The rim plane's axes for a wheel `normal` that points up (not vertical): `up` is 12 o'clock, the
+// in-plane direction pointing up (forward, away from the driver), `side` the direction at 90 deg
+// from it (+y for a wheel facing -x); spoke angles run from `up` toward `side`.
+struct WheelPlaneAxes {
+  Eigen::Vector3d up, side;
+};
+WheelPlaneAxes PlaneAxes(const Eigen::Vector3d& normal);
+
 // Optional limits from the other parts: the footprint's centre within [x_min, x_max] (e.g. over
 // the floor) and [y_min, y_max] (e.g. near where the whole vehicle model has its wheel).
 struct WheelLimits {

@@ -77,20 +77,25 @@ Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExt
   return map;
 }
 
+// Calls visit(col, row) for every cell whose centre lies in x in [x0, x1), y in [y0, y1].
+template <typename Visit>
+void ForEachCellIn(const Heightmap& map, double x0, double x1, double y0, double y1, Visit visit) {
+  for (int row = 0; row < map.rows(); ++row) {
+    for (int col = 0; col < map.cols(); ++col) {
+      const Eigen::Vector2d c = map.CellCenter(col, row);
+      if (c.x() >= x0 && c.x() < x1 && c.y() >= y0 && c.y() <= y1) visit(col, row);
+    }
+  }
+}
+
 // The median of the highest points over x in [x0, x1), y in [y0, y1]; nothing when no cell has
 // data.
 std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, double y0,
                                    double y1) {
   std::vector<float> heights;
-  for (int row = 0; row < map.rows(); ++row) {
-    for (int col = 0; col < map.cols(); ++col) {
-      const Eigen::Vector2d c = map.CellCenter(col, row);
-      if (c.x() < x0 || c.x() >= x1 || c.y() < y0 || c.y() > y1 || !map.has_data(col, row)) {
-        continue;
-      }
-      heights.push_back(map.at(col, row));
-    }
-  }
+  ForEachCellIn(map, x0, x1, y0, y1, [&](int col, int row) {
+    if (map.has_data(col, row)) heights.push_back(map.at(col, row));
+  });
   if (heights.empty()) return std::nullopt;
   std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
   return heights[heights.size() / 2];
@@ -100,14 +105,10 @@ std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, d
 template <typename Keep>
 double ShareOfCells(const Heightmap& map, double x0, double x1, double y0, double y1, Keep keep) {
   int cells = 0, kept = 0;
-  for (int row = 0; row < map.rows(); ++row) {
-    for (int col = 0; col < map.cols(); ++col) {
-      const Eigen::Vector2d c = map.CellCenter(col, row);
-      if (c.x() < x0 || c.x() >= x1 || c.y() < y0 || c.y() > y1) continue;
-      ++cells;
-      kept += map.has_data(col, row) && keep(map.at(col, row));
-    }
-  }
+  ForEachCellIn(map, x0, x1, y0, y1, [&](int col, int row) {
+    ++cells;
+    kept += map.has_data(col, row) && keep(map.at(col, row));
+  });
   return cells == 0 ? 0.0 : static_cast<double>(kept) / cells;
 }
 
@@ -267,9 +268,7 @@ std::vector<Eigen::Vector3d> FloorPlaces(const FloorEstimate& f, double sign) {
 }
 
 std::vector<Eigen::Vector3d> RimPlaces(const SteeringWheelEstimate& w, double sign) {
-  const Eigen::Vector3d n = w.normal;
-  const Eigen::Vector3d up = (Eigen::Vector3d::UnitZ() - n.z() * n).normalized();
-  const Eigen::Vector3d side = n.cross(up);
+  const auto [up, side] = PlaneAxes(w.normal);
   std::vector<Eigen::Vector3d> places;
   for (int k = 0; k < 12; ++k) {
     const double t = 2 * std::numbers::pi * k / 12;
@@ -400,8 +399,9 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     const DirectionMap map(*sensor, config.parts.visibility_bin, config.parts.visibility_margin);
     // The model's parts are in its resolved frame; the view's sensor in this search frame.
     if (model->floor.status == PartStatus::kFound) {
-      ExplainMissing(map, FloorPlaces(model->floor, model_sign), out.floor);
-      ExplainMissing(map, FloorPlaces(model->floor, model_sign), out.pedals);
+      const std::vector<Eigen::Vector3d> floor = FloorPlaces(model->floor, model_sign);
+      ExplainMissing(map, floor, out.floor);
+      ExplainMissing(map, floor, out.pedals);  // the pedals stand on the floor's front
     }
     if (model->wheel.status == PartStatus::kFound) {
       ExplainMissing(map, RimPlaces(model->wheel, model_sign), out.wheel);
