@@ -28,6 +28,17 @@ constexpr double kRollBarRadius = 0.025;
 constexpr double kRollBarSetback = 0.12;  // behind the seat back's foot
 constexpr int kRimSegments = 24;          // capsules approximating the torus of the rim
 
+// The radius to put the rim's polygon corners at so that the capsules' axes lie at `radius` on
+// average (the torus the truth states): a chord of half-angle a between corners at R lies at
+// R (1 + (cos^2 a / sin a) asinh(tan a)) / 2 from the centre on average, 0.9943 R for 24 chords.
+// With the corners on the circle the rim was 2.2 mm smaller in diameter than its truth, a bias
+// every wheel estimate inherited.
+double RimCornerRadius(double radius) {
+  const double a = std::numbers::pi / kRimSegments;
+  const double c = std::cos(a), s = std::sin(a);
+  return radius / ((1 + c * c / s * std::asinh(std::tan(a))) / 2);
+}
+
 Primitive Box(const AlignedBox3d& box) {
   Primitive p;
   p.shape = Shape::kBox;
@@ -199,7 +210,10 @@ class Builder {
     hub.primitives.push_back(
         Along(Shape::kCylinder, c - n * kHubHalfLength, c + n * kHubHalfLength, kHubRadius));
 
-    auto on_rim = [&](double angle) { return c + r * (std::cos(angle) * u + std::sin(angle) * v); };
+    const double corner = RimCornerRadius(r);
+    auto on_rim = [&](double angle) {
+      return c + corner * (std::cos(angle) * u + std::sin(angle) * v);
+    };
     Part& rim = NewPart(PartLabel::kSteeringRim, "steering_rim");
     for (int i = 0; i < kRimSegments; ++i) {
       const double a0 = 2 * std::numbers::pi * i / kRimSegments;

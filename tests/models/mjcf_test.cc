@@ -80,15 +80,17 @@ TEST(MjcfTest, SteeringWheelMatchesTruth) {
       EXPECT_EQ(wheel.centre.y() > 0, drive == DriveSide::kLeft);
       const Eigen::Vector3d u = Eigen::Vector3d::UnitY().cross(wheel.normal).normalized();
       const Eigen::Vector3d v = wheel.normal.cross(u);
-      // Angles between the spokes and between the 24 rim capsules' joints (where the capsule
-      // chain is exactly on the circle).
+      // Angles between the spokes, at the 24 rim capsules' joints. The chain lies within 1.1 mm
+      // of the truth's circle (its joints just outside, its chords' middles just inside, so that
+      // it is the circle on average: vehicle_geometry.cc), so the tube's top, seen along the
+      // normal, is within 0.1 mm of where the truth puts it.
       for (double angle : {M_PI / 12 * 1, M_PI / 12 * 5, M_PI / 12 * 9, M_PI / 12 * 13}) {
         const Eigen::Vector3d on_rim =
             wheel.centre + wheel.radius * (std::cos(angle) * u + std::sin(angle) * v);
         const Eigen::Vector3d from = on_rim + 0.5 * wheel.normal;
         const auto hit = world.Ray(from, -wheel.normal);
         EXPECT_EQ(hit.label, Label(PartLabel::kSteeringRim)) << spec.name << ": " << hit.geom;
-        EXPECT_NEAR(hit.distance, 0.5 - wheel.tube_radius, 1e-6) << spec.name;
+        EXPECT_NEAR(hit.distance, 0.5 - wheel.tube_radius, 1e-4) << spec.name;
       }
       const auto hub = world.Ray(wheel.centre + 0.5 * wheel.normal, -wheel.normal);
       EXPECT_EQ(hub.label, Label(PartLabel::kSteeringHub)) << spec.name;

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "models/catalog.h"
+#include "models/vehicle_truth.h"
 #include "tests/support/catalog.h"
 
 namespace ingress::models {
@@ -72,6 +73,36 @@ TEST(VehicleGeometryTest, NothingInterpenetratesTheRoadWheels) {
         }
       }
     }
+  }
+}
+
+// The rim's capsules stand for the truth's torus: their axes, sampled along their length, lie at
+// the truth's radius from its centre on average (the corners outside it, the chords' middles
+// inside), in its plane, and the tube is the truth's.
+TEST(VehicleGeometryTest, RimCapsulesLieOnTheTruthsCircleOnAverage) {
+  for (const CatalogEntry& entry : Catalog()) {
+    const VehicleModel model = BuildVehicle(entry.spec);
+    const auto wheel = ComputeTruth(entry.spec).steering_wheel;
+    double sum = 0;
+    int samples = 0;
+    for (const Part& part : model.parts) {
+      if (part.label != PartLabel::kSteeringRim) continue;
+      for (const Primitive& p : part.primitives) {
+        ASSERT_EQ(p.shape, Shape::kCapsule);
+        EXPECT_NEAR(p.half_size.x(), wheel.tube_radius, 1e-12);
+        constexpr int kAlongAxis = 100;  // at the middles of equal steps along the axis
+        for (int k = 0; k < kAlongAxis; ++k) {
+          const double t = -1 + (2.0 * k + 1) / kAlongAxis;
+          const Eigen::Vector3d q =
+              p.pose * Eigen::Vector3d(0, 0, t * p.half_size.z()) - wheel.centre;
+          EXPECT_NEAR(q.dot(wheel.normal), 0, 1e-9) << entry.spec.name;
+          sum += q.norm();
+          ++samples;
+        }
+      }
+    }
+    ASSERT_GT(samples, 0) << entry.spec.name;
+    EXPECT_NEAR(sum / samples, wheel.radius, 1e-5) << entry.spec.name;
   }
 }
 

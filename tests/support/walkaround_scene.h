@@ -94,9 +94,10 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
 // model against the truth footprint, in the world frame. The targets are centre under 5 cm,
 // heading under 1.5 deg (modulo 180: front and back are resolved later), length and width under
 // 5 cm. Length and width are gated at 6 cm: the walkaround's tracking error (1 to 2 cm mid-loop)
-// fuses some side faces twice, a little apart, and the rectangle takes the outer copy (5.2 cm
-// the worst of 24 scenes; on an ideal walkaround, true poses and no noise, the golf cart's errors
-// are 0.9 mm and 0.9 mm, so the estimator is not what limits this). The registration and parts
+// fuses some side faces twice, a little apart, and the rectangle takes the outer copy (on seed 1
+// the worst is 5.4 cm; on seeds 2 and 3 one scene of 16 reaches 7.9 cm; on an ideal walkaround,
+// true poses and no noise, the golf cart's errors are 0.9 mm and 0.9 mm, so the estimator is not
+// what limits this). The registration and parts
 // suites call this on each of their scenes, so the rectangle is graded on their 16 walkarounds
 // without rendering any of its own. Prints one row of the table the issue asks for.
 inline void ExpectRectangleMatchesTheTruth(const CatalogCase& c, const WalkaroundScene& s) {
