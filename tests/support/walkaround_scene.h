@@ -97,9 +97,9 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
 // fuses some side faces twice, a little apart, and the rectangle takes the outer copy (on seed 1
 // the worst is 5.4 cm; on seeds 2 and 3 one scene of 16 reaches 7.9 cm; on an ideal walkaround,
 // true poses and no noise, the golf cart's errors are 0.9 mm and 0.9 mm, so the estimator is not
-// what limits this). The registration and parts
-// suites call this on each of their scenes, so the rectangle is graded on their 16 walkarounds
-// without rendering any of its own. Prints one row of the table the issue asks for.
+// what limits this). The walkaround accuracy suite calls this on each of its scenes, so the
+// rectangle is graded on its walkarounds without rendering any of its own. Prints one row of the
+// table the issue asks for.
 inline void ExpectRectangleMatchesTheTruth(const CatalogCase& c, const WalkaroundScene& s) {
   ASSERT_TRUE(s.found.has_value());
   constexpr double kDeg = std::numbers::pi / 180;
