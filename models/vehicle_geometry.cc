@@ -31,8 +31,8 @@ constexpr int kRimSegments = 24;          // capsules approximating the torus of
 // The radius to put the rim's polygon corners at so that the capsules' axes lie at `radius` on
 // average (the torus the truth states): a chord of half-angle a between corners at R lies at
 // R (1 + (cos^2 a / sin a) asinh(tan a)) / 2 from the centre on average, 0.9943 R for 24 chords.
-// With the corners on the circle the rim was 2.2 mm smaller in diameter than its truth, a bias
-// every wheel estimate inherited.
+// With the corners on the circle the rim was 0.57 % (2.0 mm on the catalog's 0.35 m wheels)
+// smaller in diameter than its truth, a bias every wheel estimate inherited.
 double RimCornerRadius(double radius) {
   const double a = std::numbers::pi / kRimSegments;
   const double c = std::cos(a), s = std::sin(a);
