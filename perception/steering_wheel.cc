@@ -149,7 +149,7 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
   // fitted plane, than the tube's inside by wheel.spoke_rim_clearance are dropped and the rim
   // fitted again from the first fit.
   {
-    const Torus& first = best->torus;
+    const Torus first = best->torus;  // a copy: `best` is assigned the refit below
     std::vector<Eigen::Vector3d> rim;
     for (const Eigen::Vector3d& p : subset) {
       const Eigen::Vector3d d = p - first.centre;
