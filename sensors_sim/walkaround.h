@@ -45,13 +45,7 @@ struct WalkaroundConfig {
   // 2012: 10 mm at 2.5 m, 26 mm at 4 m), and with the far points the pose error doubled here.
   double icp_max_depth = 2.5;            // m (ours, measured on the golf cart walkaround)
   double icp_source_voxel = 0.04;        // m
-  // m (ours). Wider pairs pull the frame: at 0.08 the golf cart's sides doubled by 5 cm, and at
-  // 0.05 the frames facing an end slid 2-3 cm sideways and held the far side there; with the
-  // exact odometry as the guess the slide was the same (far side 19-32 mm out on the golf cart
-  // and the Kawasaki, seed 1), so it is a bias of ICP's pairs, not the guess's drift. At 0.03 the
-  // accuracy suite's seed 1 models are 12-36 mm too wide (at 0.05: 25-54 mm over seeds 1-3);
-  // at 0.025 they were narrower still but one came out 65 mm long.
-  double icp_max_correspondence = 0.03;
+  double icp_max_correspondence = 0.05;  // m (ours: at 0.08 the golf cart's sides doubled by 5 cm)
   int icp_max_iterations = 30;
   double icp_transformation_epsilon = 1e-6;  // PCL's stop test on the squared change
   double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands
