@@ -3,11 +3,14 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane_lls.h>
+#include <pcl/search/kdtree.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "sensors_sim/sensor_poses.h"
 
@@ -67,40 +70,41 @@ pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::P
 struct IcpOutcome {
   Eigen::Isometry3d pose;
   bool tracked = false;
+  bool widened = false;
   double inlier_fraction = 0;
   double rms_error = 0;
 };
 
-// Aligns the thinned frame (sensor body frame) to the fused surface (world frame), starting from
-// `guess`, by PCL's point-to-plane ICP.
-IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
-                      const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
-                      const Eigen::Isometry3d& guess, const WalkaroundConfig& config) {
-  IcpOutcome outcome{guess};
-  if (source->empty() || target->size() < 3) return outcome;
+using SurfaceTree = pcl::search::KdTree<pcl::PointNormal>;
+
+// One run of PCL's point-to-plane ICP of the thinned frame (sensor body frame) onto the fused
+// surface (world frame, its k-d tree built once per frame), from `start`, pairing points up to
+// `gate` apart. Inliers: frame points whose nearest surface point lies within the gate.
+IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                     const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
+                     const SurfaceTree::Ptr& tree, const Eigen::Isometry3d& start, double gate,
+                     const WalkaroundConfig& config) {
+  IcpOutcome outcome{start};
   pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
   icp.setTransformationEstimation(
       pcl::make_shared<pcl::registration::TransformationEstimationPointToPlaneLLS<
           pcl::PointNormal, pcl::PointNormal>>());
   icp.setInputSource(source);
   icp.setInputTarget(target);
-  icp.setMaxCorrespondenceDistance(config.icp_max_correspondence);
+  icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
+  icp.setMaxCorrespondenceDistance(gate);
   icp.setMaximumIterations(config.icp_max_iterations);
   icp.setTransformationEpsilon(config.icp_transformation_epsilon);
   pcl::PointCloud<pcl::PointNormal> aligned;
-  icp.align(aligned, guess.matrix().cast<float>());
+  icp.align(aligned, start.matrix().cast<float>());
   if (!icp.hasConverged()) return outcome;
 
-  const Eigen::Isometry3d pose(icp.getFinalTransformation().cast<double>());
-  // Inliers: frame points whose nearest surface point lies within the correspondence distance.
-  const auto tree = icp.getSearchMethodTarget();
   std::vector<int> index(1);
   std::vector<float> squared(1);
   std::size_t inliers = 0;
   double sum = 0;
-  const double limit = config.icp_max_correspondence * config.icp_max_correspondence;
   for (const auto& p : aligned) {
-    if (tree->nearestKSearch(p, 1, index, squared) == 1 && squared[0] <= limit) {
+    if (tree->nearestKSearch(p, 1, index, squared) == 1 && squared[0] <= gate * gate) {
       ++inliers;
       sum += squared[0];
     }
@@ -108,10 +112,41 @@ IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
   outcome.inlier_fraction = static_cast<double>(inliers) / static_cast<double>(aligned.size());
   outcome.rms_error = inliers > 0 ? std::sqrt(sum / static_cast<double>(inliers)) : 0;
   if (outcome.inlier_fraction >= config.icp_min_inlier_fraction) {
-    outcome.pose = pose;
+    outcome.pose = Eigen::Isometry3d(icp.getFinalTransformation().cast<double>());
     outcome.tracked = true;
   }
   return outcome;
+}
+
+// Aligns the thinned frame to the fused surface, starting from the odometry's `guess`. The tight
+// gate first: wide pairs pull a frame that faces a flat end sideways, off a right start (measured
+// on the golf cart and the Kawasaki with exact odometry: 2-3 cm at 5 cm pairs, under 1.5 cm at
+// 2.5-3 cm). A frame the tight gate loses (its guess too far off, as in a sparse walkaround) is
+// tried at each wider gate in turn until one holds it, then settled gate by gate back down to the
+// tight one; it keeps the pose of the finest gate that held it.
+IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                      const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
+                      const Eigen::Isometry3d& guess, const WalkaroundConfig& config) {
+  if (source->empty() || target->size() < 3) return IcpOutcome{guess};
+  const SurfaceTree::Ptr tree(new SurfaceTree);
+  tree->setInputCloud(target);
+  std::vector<double> gates{config.icp_max_correspondence};
+  gates.insert(gates.end(), config.icp_fallback_correspondences.begin(),
+               config.icp_fallback_correspondences.end());
+  const IcpOutcome first = AlignOnce(source, target, tree, guess, gates[0], config);
+  if (first.tracked) return first;
+  for (std::size_t wide = 1; wide < gates.size(); ++wide) {
+    IcpOutcome held = AlignOnce(source, target, tree, guess, gates[wide], config);
+    if (!held.tracked) continue;
+    for (std::size_t finer = wide; finer-- > 0;) {
+      const IcpOutcome settled = AlignOnce(source, target, tree, held.pose, gates[finer], config);
+      if (!settled.tracked) break;
+      held = settled;
+    }
+    held.widened = true;
+    return held;
+  }
+  return first;
 }
 
 pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float min_weight,
@@ -232,6 +267,19 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
                                           const WalkaroundConfig& config, std::uint64_t seed,
                                           const std::function<void(int, int)>& progress) {
   if (config.frames < 2) return Error{"walkaround", "needs at least 2 frames"};
+  if (!(config.icp_max_correspondence > 0)) {
+    return Error{"walkaround.icp_max_correspondence",
+                 "must be positive, got " + std::to_string(config.icp_max_correspondence) + " m"};
+  }
+  double finer_gate = config.icp_max_correspondence;
+  for (const double gate : config.icp_fallback_correspondences) {
+    if (!(gate > finer_gate)) {
+      return Error{"walkaround.icp_fallback_correspondences",
+                   "must ascend from icp_max_correspondence, got " + std::to_string(gate) +
+                       " m after " + std::to_string(finer_gate) + " m"};
+    }
+    finer_gate = gate;
+  }
   auto volume = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
   if (!volume.ok()) return volume.error();
   const std::vector<Eigen::Isometry3d> path = WalkaroundPath(truth, placement, config);
@@ -258,6 +306,7 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
           guess, config);
       record.tracked_pose = outcome.pose;
       record.tracked = outcome.tracked;
+      record.widened = outcome.widened;
       record.inlier_fraction = outcome.inlier_fraction;
       record.rms_error = outcome.rms_error;
     }

@@ -43,9 +43,14 @@ struct WalkaroundConfig {
   // The frame is cut at icp_max_depth and thinned to one point per icp_source_voxel. The cut is
   // what keeps tracking accurate: axial noise grows with the square of range (Nguyen et al.
   // 2012: 10 mm at 2.5 m, 26 mm at 4 m), and with the far points the pose error doubled here.
-  double icp_max_depth = 2.5;            // m (ours, measured on the golf cart walkaround)
-  double icp_source_voxel = 0.04;        // m
-  double icp_max_correspondence = 0.05;  // m (ours: at 0.08 the golf cart's sides doubled by 5 cm)
+  double icp_max_depth = 2.5;      // m (ours, measured on the golf cart walkaround)
+  double icp_source_voxel = 0.04;  // m
+  // Pairs up to icp_max_correspondence apart (ours: at 5 cm the frames facing an end slid 2-3 cm
+  // sideways, at 2.5 cm the Kawasaki's model came out 6.5 cm long). A frame that keeps too few
+  // inliers so is retried from its guess at each wider gate in turn (ours: a sparse walkaround's
+  // guess is 10-30 cm off), then settled back down to the tight gate.
+  double icp_max_correspondence = 0.03;                                // m
+  std::vector<double> icp_fallback_correspondences{0.05, 0.10, 0.20};  // m, ascending
   int icp_max_iterations = 30;
   double icp_transformation_epsilon = 1e-6;  // PCL's stop test on the squared change
   double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands
@@ -62,6 +67,7 @@ struct WalkaroundFrame {
   Eigen::Isometry3d odometry_pose = Eigen::Isometry3d::Identity();  // the drifting guess
   Eigen::Isometry3d tracked_pose = Eigen::Isometry3d::Identity();   // after ICP
   bool tracked = false;        // ICP converged with enough inliers (frame 0: the anchor)
+  bool widened = false;        // the tight gate lost it; a wider one pulled it in
   double inlier_fraction = 0;  // of the thinned frame within the correspondence distance
   double rms_error = 0;        // m, over those inliers
 };

@@ -98,6 +98,7 @@ nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
                       {"odometry_pose", PoseJson(f.odometry_pose)},
                       {"tracked_pose", PoseJson(f.tracked_pose)},
                       {"tracked", f.tracked},
+                      {"widened", f.widened},
                       {"inlier_fraction", f.inlier_fraction},
                       {"rms_error", f.rms_error}});
   }

@@ -53,14 +53,15 @@ constexpr double kDeg = std::numbers::pi / 180;
 // that no change makes them worse.
 constexpr double kFloorHeightGate = 0.01;   // m (issue 7), models and views >= 30 % floor
 constexpr double kFloorVisibleShare = 0.3;  // (issue 7)
-// m (reached: 30.2 mm, kawasaki_mule_4000 seed 1, and 29.8 on honda_big_red seed 3: the fused
-// model's sides lie out by its width error, issue 5, and the floor's sides with them; the issue
-// asks 3 cm)
-constexpr double kModelFloorBeyondGate = 0.04;
-constexpr double kViewFloorBeyondGate = 0.05;      // m (reached: 4.6 cm; the issue asks 3 cm)
-constexpr double kModelWheelDiameterGate = 0.015;  // m (reached: 8.6 mm; the issue asks 5 mm)
-constexpr double kWheelCentreGate = 0.03;          // m, models (issue 7 asks 2 cm)
-constexpr double kWheelTiltGate = 3 * kDeg;        // models (issue 7)
+// m (issue 7; reached on seeds 1 to 3: 17.8 mm)
+constexpr double kModelFloorBeyondGate = 0.03;
+constexpr double kViewFloorBeyondGate = 0.05;  // m (reached: 4.6 cm; the issue asks 3 cm)
+// m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 8.8 mm, the rim
+// always small; worst 11.6 mm on seed 1, 17.2 mm on cushman_hauler_800 seed 3)
+constexpr double kModelWheelDiameterGate = 0.015;
+// m, models (issue 7 asks 2 cm; reached on seeds 1 to 3: median 8.0 mm, worst 20.7)
+constexpr double kWheelCentreGate = 0.03;
+constexpr double kWheelTiltGate = 3 * kDeg;  // models (issue 7)
 // m, per scene (reached: 25 mm on bobcat_4200, whose model has no wheel to bound its views)
 constexpr double kViewDiameterMedianGate = 0.03;
 // deg: every spoke found from the driver's side (where the robot grips the wheel) lies this close
@@ -235,7 +236,8 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
     EXPECT_LT(std::abs(model_grade.floor_height_error), kFloorHeightGate);
     EXPECT_LT(model_grade.floor_beyond, kModelFloorBeyondGate);
   }
-  // Found in 7 of the 8 models (measured); where it is, it must be right.
+  // Found in 23 of the 24 models of seeds 1 to 3 (not golf_cart seed 1); where it is, it must be
+  // right.
   if (model_grade.wheel_found) {
     EXPECT_EQ(model.driver_side, drive);
     EXPECT_LT(std::abs(model_grade.wheel_diameter_error), kModelWheelDiameterGate);

@@ -108,5 +108,70 @@ TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
   EXPECT_LE(lost, config.frames / 10);
 }
 
+// A sparse walkaround (12 frames, about 1.2 m apart, as the batch tests capture): the odometry's
+// guess is then 10 to 30 cm off, more than the tight 3 cm gate pulls in, and the wider gates must
+// catch such frames. The oracle is the true path: every frame is kept, and the tracker ends nearer
+// the truth than the odometry and than the tight gate alone (measured: 330 mm, against 682 and
+// 554 mm; frames this far apart overlap the model too little for ICP to be accurate, which is why
+// the walkaround takes 100).
+TEST(WalkaroundTest, ASparseWalkaroundIsPulledInByTheWiderGates) {
+  sim::SceneDescription scene;
+  scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
+  scene.placement = {0.4, -0.3, 0.5};
+  const models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
+  ASSERT_TRUE(rendered.ok());
+  const XtionSimulator xtion{XtionConfig{}};
+
+  WalkaroundConfig config;
+  config.frames = 12;
+  WalkaroundConfig tight_only = config;
+  tight_only.icp_fallback_correspondences.clear();
+  auto both = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
+                                config, 1);
+  auto tight = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
+                                 tight_only, 1);
+  ASSERT_TRUE(both.ok()) << both.error().Message();
+  ASSERT_TRUE(tight.ok()) << tight.error().Message();
+
+  const auto count = [](const WalkaroundModel& m, bool WalkaroundFrame::*flag) {
+    return std::count_if(m.frames.begin(), m.frames.end(),
+                         [flag](const WalkaroundFrame& f) { return f.*flag; });
+  };
+  const WalkaroundDrift drift = FinalDrift(both.value().frames);
+  const WalkaroundDrift tight_drift = FinalDrift(tight.value().frames);
+  std::cout << "widened " << count(both.value(), &WalkaroundFrame::widened) << " of "
+            << config.frames << ", drift odometry " << drift.odometry * 1000 << " mm, tracked "
+            << drift.tracked * 1000 << " mm, tight gate alone " << tight_drift.tracked * 1000
+            << " mm (lost " << config.frames - count(tight.value(), &WalkaroundFrame::tracked)
+            << ")\n";
+  EXPECT_GT(count(both.value(), &WalkaroundFrame::widened), 0);
+  EXPECT_EQ(count(both.value(), &WalkaroundFrame::tracked), config.frames);
+  EXPECT_EQ(count(tight.value(), &WalkaroundFrame::widened), 0);
+  EXPECT_LT(drift.tracked, drift.odometry);
+  EXPECT_LT(drift.tracked, tight_drift.tracked);
+}
+
+TEST(WalkaroundTest, GatesThatDoNotAscendAreRefusedByName) {
+  sim::SceneDescription scene;
+  scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
+  const models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
+  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
+  ASSERT_TRUE(rendered.ok());
+  const XtionSimulator xtion{XtionConfig{}};
+  WalkaroundConfig config;
+  config.icp_fallback_correspondences = {0.1, 0.05};
+  auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
+                                 config, 1);
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.error().where, "walkaround.icp_fallback_correspondences");
+  config.icp_fallback_correspondences = {};
+  config.icp_max_correspondence = std::nan("");
+  model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
+                            config, 1);
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.error().where, "walkaround.icp_max_correspondence");
+}
+
 }  // namespace
 }  // namespace ingress::sensors_sim

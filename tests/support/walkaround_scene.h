@@ -91,15 +91,14 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
 }
 
 // The first perception stage graded on the scene (issue 5): the rectangle found in the walkaround
-// model against the truth footprint, in the world frame. The targets are centre under 5 cm,
-// heading under 1.5 deg (modulo 180: front and back are resolved later), length and width under
-// 5 cm. Length and width are gated at 6 cm: the walkaround's tracking error (1 to 2 cm mid-loop)
-// fuses some side faces twice, a little apart, and the rectangle takes the outer copy (on seed 1
-// the worst is 5.4 cm; on seeds 2 and 3 one scene of 16 reaches 7.9 cm; on an ideal walkaround,
-// true poses and no noise, the golf cart's errors are 0.9 mm and 0.9 mm, so the estimator is not
-// what limits this). The walkaround accuracy suite calls this on each of its scenes, so the
-// rectangle is graded on its walkarounds without rendering any of its own. Prints one row of the
-// table the issue asks for.
+// model against the truth footprint, in the world frame, at the issue's targets: centre under
+// 5 cm, heading under 1.5 deg (modulo 180: front and back are resolved later), length and width
+// under 5 cm. Measured on seeds 1 to 3, all eight vehicles: length +15.8 to +34.2 mm, width +11.7
+// to +35.8 mm, always over (the fused surface lies a little outside the true one; on an ideal
+// walkaround, true poses and no noise, the golf cart's errors are 0.9 mm and 0.9 mm, so the
+// estimator is not what limits this). The walkaround accuracy suite calls this on each of its
+// scenes, so the rectangle is graded on its walkarounds without rendering any of its own. Prints
+// one row of the table the issue asks for.
 inline void ExpectRectangleMatchesTheTruth(const CatalogCase& c, const WalkaroundScene& s) {
   ASSERT_TRUE(s.found.has_value());
   constexpr double kDeg = std::numbers::pi / 180;
@@ -124,8 +123,8 @@ inline void ExpectRectangleMatchesTheTruth(const CatalogCase& c, const Walkaroun
       heading_error / kDeg, length_error * 1000, width_error * 1000, s.found->timing.vehicle_ms);
   EXPECT_LT(centre_error, 0.05);
   EXPECT_LT(heading_error, 1.5 * kDeg);
-  EXPECT_LT(std::abs(length_error), 0.06);
-  EXPECT_LT(std::abs(width_error), 0.06);
+  EXPECT_LT(std::abs(length_error), 0.05);
+  EXPECT_LT(std::abs(width_error), 0.05);
 }
 
 }  // namespace ingress::testing
