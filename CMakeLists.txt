@@ -7,8 +7,6 @@ project(ingress VERSION 0.1.0 LANGUAGES C CXX)
 option(INGRESS_BUILD_HARNESS "Build the harness layers, the ingress command and the tests" ON)
 option(INGRESS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(INGRESS_SANITIZERS "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
-set(INGRESS_SANITIZERS_EXCLUDED "" CACHE STRING
-    "Checks left out of INGRESS_SANITIZERS, e.g. vptr (-fno-sanitize=...)")
 option(INGRESS_BUILD_FUZZERS "Build the libFuzzer programs (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

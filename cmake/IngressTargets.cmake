@@ -10,9 +10,6 @@ function(ingress_set_compile_options target)
     target_compile_options(${target} PRIVATE -fsanitize=${INGRESS_SANITIZERS}
                                              -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PUBLIC -fsanitize=${INGRESS_SANITIZERS})
-    if(INGRESS_SANITIZERS_EXCLUDED)
-      target_compile_options(${target} PRIVATE -fno-sanitize=${INGRESS_SANITIZERS_EXCLUDED})
-    endif()
   endif()
 endfunction()
 
