@@ -32,6 +32,13 @@ struct GroundConfig {
   int ransac_max_iterations = 1000;      // ours: PCL's SACSegmentation default
   double min_inlier_fraction = 0.05;     // ours: a ground plane holds at least this share of points
   double max_extent = 200;               // m; a wider cloud is not a vehicle scene in metres (ours)
+  // ours: a view's ground plane weighs the head report's tilt as a prior of this standard
+  // deviation (a MEMS IMU at rest: 0.5 deg, as sensors_sim::HeadReportError has it), and counts
+  // its points as one measurement per noise_cell square. The Xtion's preset views see ground only
+  // in a strip 3.3-3.9 m away; fitted alone it tipped the view by up to 3.2 deg (measured on the
+  // eight vehicles' views), with the prior at most 0.9 deg.
+  double head_tilt_sigma = 0.0087266462599716474;  // rad (0.5 deg)
+  double noise_cell = 0.3;                         // m
 };
 
 // Step 2: the heightmap (paper III-A).

@@ -140,7 +140,11 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   out.rectified_from_input = rough;
   out.ransac_used = false;
   if (const auto fit = FitHorizontalPlane(rough_ground, PlaneSearch(config))) {
-    out.rectified_from_input = RectifyingTransform(fit->plane) * rough;
+    // RANSAC picks the ground's points; their plane is weighed against the report's tilt, which
+    // is level in the rough frame.
+    const GroundPlane plane = PlaneWithTiltPrior(*rough_ground, fit->inliers,
+                                                 {config.head_tilt_sigma, config.noise_cell});
+    out.rectified_from_input = RectifyingTransform(plane) * rough;
     out.ground_inliers = fit->inliers.size();
     out.ransac_used = true;
   }

@@ -5,8 +5,10 @@
 // rigid transform that puts that plane at z = 0 with +z up, and the points above the removal
 // height. A single view (a cloud in the sensor body frame): first a rough rectification from the
 // head's reported height, pitch and roll; rough ground points |z| <= rough_band; if there are any,
-// RANSAC at ransac_threshold on them corrects the rough plane, else the rough plane stands; then
-// the points farther than view_max_range from the sensor are dropped.
+// RANSAC at ransac_threshold on them finds the ground's points and their plane corrects the rough
+// one, its tilt weighed against the report's (PlaneWithTiltPrior: a narrow strip of ground moves
+// the tilt across it little), else the rough plane stands; then the points farther than
+// view_max_range from the sensor are dropped.
 //
 // Nothing here throws on bad data: an empty cloud, a cloud without a horizontal plane, an
 // upside-down cloud, a cloud in millimetres each give an Error that says so.
@@ -54,7 +56,8 @@ struct HeadReport {
 // The rough rectification alone: rectified frame from sensor body frame, yaw 0.
 Eigen::Isometry3d RoughRectification(const HeadReport& head);
 
-// The rectified view: rough rectification, RANSAC correction if rough ground exists, range crop.
+// The rectified view: rough rectification, the ground's correction if rough ground exists, range
+// crop.
 Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                    const HeadReport& head, const GroundConfig& config);
 

@@ -5,9 +5,14 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 namespace ingress::perception {
 
@@ -58,6 +63,46 @@ GroundPlane LeastSquaresPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   GroundPlane plane;
   plane.normal = normal;
   plane.offset = -normal.dot(centroid.head<3>().cast<double>());
+  return plane;
+}
+
+GroundPlane PlaneWithTiltPrior(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                               const std::vector<int>& indices, const TiltPrior& prior) {
+  assert(indices.size() >= 3 && prior.sigma > 0 && prior.noise_cell > 0);
+  const double n = static_cast<double>(indices.size());
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const int i : indices) mean += cloud[i].getVector3fMap().cast<double>();
+  mean /= n;
+  // The normal equations of the centred heights, z - zbar = a (x - xbar) + b (y - ybar).
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  std::unordered_set<std::uint64_t> cells;
+  for (const int i : indices) {
+    const Eigen::Vector3d d = cloud[i].getVector3fMap().cast<double>() - mean;
+    spread += d.head<2>() * d.head<2>().transpose();
+    moment += d.head<2>() * d.z();
+    const auto cx = static_cast<std::int32_t>(std::floor(cloud[i].x / prior.noise_cell));
+    const auto cy = static_cast<std::int32_t>(std::floor(cloud[i].y / prior.noise_cell));
+    cells.insert(static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32 |
+                 static_cast<std::uint32_t>(cy));
+  }
+  // The noise variance from the residuals of the plain least-squares plane (a zero spread, all
+  // the points on one spot, leaves the prior alone to decide).
+  const Eigen::Vector2d plain = spread.completeOrthogonalDecomposition().solve(moment);
+  double squared = 0;
+  for (const int i : indices) {
+    const Eigen::Vector3d d = cloud[i].getVector3fMap().cast<double>() - mean;
+    squared += std::pow(d.z() - plain.dot(d.head<2>()), 2);
+  }
+  constexpr double kFloorVariance = 1e-10;  // m^2: exact synthetic points still weigh finitely
+  const double variance = std::max(squared / n, kFloorVariance);
+  const double weight = static_cast<double>(cells.size()) / n / variance;
+  const Eigen::Matrix2d information =
+      weight * spread + Eigen::Matrix2d::Identity() / (prior.sigma * prior.sigma);
+  const Eigen::Vector2d slope = information.ldlt().solve(weight * moment);
+  GroundPlane plane;
+  plane.normal = Eigen::Vector3d(-slope.x(), -slope.y(), 1).normalized();
+  plane.offset = -plane.normal.dot(mean);
   return plane;
 }
 

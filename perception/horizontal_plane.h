@@ -39,6 +39,23 @@ struct HorizontalPlaneFit {
 GroundPlane LeastSquaresPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                               const std::vector<int>& indices);
 
+// How much a prior belief in level ground weighs against the points (PlaneWithTiltPrior).
+struct TiltPrior {
+  double sigma = 0;       // rad, > 0: the standard deviation of the tilt believed a priori
+  double noise_cell = 0;  // m, > 0: points closer than this are counted as one measurement
+};
+
+// The plane z = a x + b y + c through the points `indices` by least squares on their heights,
+// with a zero-mean Gaussian prior of standard deviation prior.sigma on the slopes a and b: level,
+// in the cloud's frame, is believed a priori. Where the points spread widely they decide the tilt;
+// where they lie along a narrow strip, the tilt across it stays near level. The points' noise
+// variance is their mean squared height residual, and their information is scaled to one
+// measurement per occupied prior.noise_cell square, because nearby points of a depth camera share
+// their error (disparity quantization, the correlation window) and would otherwise claim a
+// precision they do not have. Contract: three or more indices, a positive sigma and cell.
+GroundPlane PlaneWithTiltPrior(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                               const std::vector<int>& indices, const TiltPrior& prior);
+
 // Nothing when the cloud has fewer than three points or no plane within the tilt holds three.
 // Deterministic: PCL seeds its sampler with a constant.
 std::optional<HorizontalPlaneFit> FitHorizontalPlane(

@@ -34,7 +34,8 @@ foreach(stem allocator atomic_file)
   ingress_add_test(${stem} core unit DEPENDS ingress::core)
 endforeach()
 
-foreach(stem cloud_io config correlative_search floor ground heightmap heightmap_png part_visibility
+foreach(stem cloud_io config correlative_search floor ground heightmap heightmap_png horizontal_plane
+             part_visibility
              pcd_header steering_wheel summed_area_table torus_fit vehicle_parts vehicle_rectangle
              view_registration)
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
