@@ -161,7 +161,7 @@ const std::array kFields = {
               "peaks farther apart in angle than this are distinct (ours)"},
     FieldSpec{"registration.ambiguity_ratio", Unit::kRatio,
               INGRESS_FIELD(registration, ambiguity_ratio), 0.0, 1.0,
-              "second peak / best at or above this: the view is ambiguous (ours)"},
+              "second peak / best at or above this: it is refined too and ICP decides (ours)"},
     FieldSpec{"registration.icp_max_distance", Unit::kMetres,
               INGRESS_FIELD(registration, icp_max_distance), 1e-4, 10.0,
               "ICP correspondence distance limit (ours)"},
@@ -173,6 +173,10 @@ const std::array kFields = {
               INGRESS_FIELD(registration, min_icp_fitness), 0.0, 1.0,
               "share of the view within the ICP distance of the model below which it is not "
               "registered (ours)"},
+    FieldSpec{"registration.icp_fitness_margin", Unit::kRatio,
+              INGRESS_FIELD(registration, icp_fitness_margin), 0.0, 1.0,
+              "a refined second peak wins or loses by this much ICP fitness, else the view is "
+              "ambiguous (ours)"},
     FieldSpec{"registration.model_margin", Unit::kMetres, INGRESS_FIELD(registration, model_margin),
               0.0, 5.0, "ICP's model points reach this far beyond the vehicle rectangle (ours)"},
     FieldSpec{"floor.z_min", Unit::kMetres, INGRESS_FIELD(floor, z_min), 0.0, 5.0,

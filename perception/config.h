@@ -88,7 +88,8 @@ struct RegistrationConfig {
   int rotation_group = 16;
   // Deciding (ours): fewer matching cells than this area means too little vehicle in view; peaks
   // this far apart in position or angle are distinct; a second peak scoring at least
-  // ambiguity_ratio of the best makes the view ambiguous.
+  // ambiguity_ratio of the best is refined too, and the one whose ICP fitness is higher by
+  // icp_fitness_margin wins; within it the view is ambiguous (view_registration.h).
   double min_matched_area = 0.15;                     // m^2
   double peak_separation = 0.3;                       // m
   double peak_separation_angle = 0.3490658503988659;  // rad (20 deg)
@@ -99,7 +100,8 @@ struct RegistrationConfig {
   double icp_voxel = 0.04;       // m; the view is thinned to this first (2 cm: 4x the time,
                                  // no better on the paper's views)
   double min_icp_fitness = 0.3;  // share of the view's points within icp_max_distance of the model
-  double model_margin = 0.15;    // m; ICP's model points reach this far beyond the rectangle
+  double icp_fitness_margin = 0.02;  // (ours: the right peak led by 0.033 to 0.38 on seed 1)
+  double model_margin = 0.15;        // m; ICP's model points reach this far beyond the rectangle
 };
 
 // Step 5: the floor (paper IV-A).

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/format.h"
@@ -33,6 +34,15 @@ double Extent(const std::vector<ViewCell>& cells, const Eigen::Vector2d& pivot) 
   return extent;
 }
 
+// The farthest any of the cells lands apart under the two transforms.
+double LargestMove(const std::vector<ViewCell>& cells, const Transform2D& a, const Transform2D& b) {
+  double largest = 0;
+  for (const ViewCell& cell : cells) {
+    largest = std::max(largest, (a.Apply(cell.centre) - b.Apply(cell.centre)).norm());
+  }
+  return largest;
+}
+
 // The angular step at which the farthest cell moves at most one cell.
 double StepForExtent(double extent, double resolution) {
   return extent > resolution ? resolution / extent : 1.0;
@@ -41,6 +51,7 @@ double StepForExtent(double extent, double resolution) {
 struct SearchOutcome {
   RegistrationPeak best, coarse, second;
   int view_cells = 0;  // at the fine resolution
+  std::vector<ViewCell> fine_cells;
   int rotations = 0;
   SearchStats stats;
   double second_peak_ms = 0;
@@ -51,6 +62,37 @@ Candidate Solve(const CorrelativeMatcher& matcher, SearchMethod method,
                 SearchStats& stats) {
   if (method != SearchMethod::kBranchAndBound) return matcher.Exhaustive(exclude);
   return matcher.BranchAndBound({config.root_level, config.rotation_group}, exclude, &stats);
+}
+
+// Stage 2 near a stage-1 peak: rotations within fine_angle_range of its angle, translations within
+// fine_translation_range of where it put the pivot (with rotations about the pivot, (u, v) is
+// where it lands), at 1/fine_downsample resolution. Adds its rotations to `rotations`.
+RegistrationPeak FineSearch(const RegistrationTarget& target,
+                            const std::vector<ViewCell>& fine_cells, const Transform2D& start,
+                            const RegistrationConfig& config, SearchMethod method,
+                            SearchStats& stats, int& rotations) {
+  const bool paper = method == SearchMethod::kPaperExhaustive;
+  const MatchModel& fine_model = target.fine_model();
+  const double fine_res = fine_model.heights().resolution();
+  SearchSpace fine_space;
+  fine_space.pivot = Centroid(fine_cells);
+  const double fine_step = paper ? config.fine_angle_step
+                                 : StepForExtent(Extent(fine_cells, fine_space.pivot), fine_res);
+  const int half_steps = static_cast<int>(std::ceil(config.fine_angle_range / fine_step - 1e-9));
+  for (int k = -half_steps; k <= half_steps; ++k) {
+    fine_space.angles.push_back(start.theta + k * fine_step);
+  }
+  const Eigen::Vector2d moved = (start.Apply(fine_space.pivot) - fine_space.pivot) / fine_res;
+  const int reach = static_cast<int>(std::ceil(config.fine_translation_range / fine_res));
+  const int u = static_cast<int>(std::lround(moved.x()));
+  const int v = static_cast<int>(std::lround(moved.y()));
+  fine_space.windows.assign(fine_space.angles.size(),
+                            TranslationWindow{u - reach, u + reach, v - reach, v + reach});
+  const CorrelativeMatcher fine(fine_model, fine_cells, fine_space);
+  const Candidate best = Solve(fine, method, config, std::nullopt, stats);
+  rotations += static_cast<int>(fine_space.angles.size());
+  return best.rotation >= 0 ? RegistrationPeak{fine.TransformOf(best), best.score, fine_res}
+                            : RegistrationPeak{start, 0, fine_res};
 }
 
 // Stage 1 over the whole turn at 1/coarse_downsample resolution, with the second distinct peak
@@ -66,8 +108,7 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
   out.view_cells = static_cast<int>(fine_cells.size());
   const MatchModel& coarse_model = target.coarse_model();
   const double coarse_res = coarse_model.heights().resolution();
-  const MatchModel& fine_model = target.fine_model();
-  const double fine_res = fine_model.heights().resolution();
+  const double fine_res = target.fine_model().heights().resolution();
   out.best.resolution = fine_res;
   out.coarse.resolution = out.second.resolution = coarse_res;
   if (coarse_cells.empty()) return out;
@@ -93,29 +134,9 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
     out.second_peak_ms = MillisecondsSince(start);
   }
 
-  // Stage 2: rotations within fine_angle_range of stage 1's, translations within
-  // fine_translation_range of where stage 1 put the pivot (with rotations about the pivot, (u, v)
-  // is where it lands).
-  SearchSpace fine_space;
-  fine_space.pivot = Centroid(fine_cells);
-  const double fine_step = paper ? config.fine_angle_step
-                                 : StepForExtent(Extent(fine_cells, fine_space.pivot), fine_res);
-  const int half_steps = static_cast<int>(std::ceil(config.fine_angle_range / fine_step - 1e-9));
-  for (int k = -half_steps; k <= half_steps; ++k) {
-    fine_space.angles.push_back(first_transform.theta + k * fine_step);
-  }
-  const Eigen::Vector2d moved =
-      (first_transform.Apply(fine_space.pivot) - fine_space.pivot) / fine_res;
-  const int reach = static_cast<int>(std::ceil(config.fine_translation_range / fine_res));
-  const int u = static_cast<int>(std::lround(moved.x()));
-  const int v = static_cast<int>(std::lround(moved.y()));
-  fine_space.windows.assign(fine_space.angles.size(),
-                            TranslationWindow{u - reach, u + reach, v - reach, v + reach});
-  const CorrelativeMatcher fine(fine_model, fine_cells, fine_space);
-  const Candidate best = Solve(fine, method, config, std::nullopt, out.stats);
-  out.rotations += static_cast<int>(fine_space.angles.size());
-  out.best = best.rotation >= 0 ? RegistrationPeak{fine.TransformOf(best), best.score, fine_res}
-                                : RegistrationPeak{first_transform, 0, fine_res};
+  out.best =
+      FineSearch(target, fine_cells, first_transform, config, method, out.stats, out.rotations);
+  out.fine_cells = fine_cells;
   return out;
 }
 
@@ -278,6 +299,39 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   out.vehicle_from_view = out.icp.target_from_source;
   out.timing.icp_ms = MillisecondsSince(start);
 
+  // Ours: a second peak that scores nearly as well is refined as the best was, and ICP's fitness
+  // decides between them. On the accuracy suite's seed 1 the right peak held 3.3 to 38 % more of
+  // the view within icp_max_distance than the wrong one, every time.
+  bool tie = false;
+  if (out.second.score > 0 && out.peak_ratio >= settings.ambiguity_ratio) {
+    start = Clock::now();
+    SearchStats stats;
+    int rotations = 0;
+    const RegistrationPeak second_fine =
+        FineSearch(target, search.fine_cells, out.second.vehicle_from_view, settings, method, stats,
+                   rotations);
+    out.second_icp = target.icp().Align(
+        view, second_fine.vehicle_from_view,
+        {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});
+    // A peak on the best one's flank slides into it: the same pose, not a second one.
+    out.second_distinct =
+        LargestMove(search.fine_cells, out.icp.target_from_source,
+                    out.second_icp.target_from_source) > settings.icp_max_distance;
+    if (out.second_distinct) {
+      const double lead = out.icp.fitness - out.second_icp.fitness;
+      if (lead <= -settings.icp_fitness_margin) {
+        std::swap(out.icp, out.second_icp);
+        std::swap(out.coarse, out.second);
+        out.best = second_fine;
+        out.peak_ratio = static_cast<double>(out.second.score) / out.coarse.score;
+        out.vehicle_from_view = out.icp.target_from_source;
+      } else {
+        tie = lead < settings.icp_fitness_margin;
+      }
+    }
+    out.timing.second_peak_ms += MillisecondsSince(start);
+  }
+
   start = Clock::now();
   TrimToVehicle(target, view, out.vehicle_from_view, out.trimmed, out.trimmed_heightmap);
   out.height_offset = HeightOffset(target.heightmap(), out.trimmed_heightmap,
@@ -300,12 +354,16 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
         100 * out.icp.fitness, settings.icp_max_distance, 100 * settings.min_icp_fitness);
     return out;
   }
-  if (out.second.score > 0 && out.peak_ratio >= settings.ambiguity_ratio) {
-    const Transform2D& s = out.second.vehicle_from_view;
+  if (tie) {
+    const Transform2D& s = out.second_icp.target_from_source;
     out.status = RegistrationStatus::kAmbiguous;
     out.reason =
         Format("a distinct second peak at (%.2f m, %.2f m, ", s.x, s.y) +
-        Format("%.1f deg) scores %.0f%% of the best", s.theta * 180 / M_PI, 100 * out.peak_ratio);
+        Format("%.1f deg) scores %.0f%% of the best, ", s.theta * 180 / M_PI,
+               100 * out.peak_ratio) +
+        Format("and ICP fits %.1f%% of the view there against %.1f%% ",
+               100 * out.second_icp.fitness, 100 * out.icp.fitness) +
+        Format("(registration.icp_fitness_margin = %.1f%%)", 100 * settings.icp_fitness_margin);
     return out;
   }
   out.status = RegistrationStatus::kRegistered;

@@ -14,8 +14,9 @@
 //  - the default: each stage an exact branch and bound, its angular step chosen from the view's
 //    extent so that the farthest cell moves at most one cell per step; after stage 1, the best
 //    peak at least registration.peak_separation or peak_separation_angle away from its optimum
-//    (the second peak), whose score over the optimum's says whether the view is ambiguous (a
-//    symmetric vehicle seen from the side);
+//    (the second peak); when it scores nearly as well, it is refined too and ICP's fitness
+//    decides between the two, or, when they fit alike, says the view is ambiguous (a symmetric
+//    vehicle seen from the side);
 //  - exhaustive: the same candidates, every one scored: the oracle the default must equal;
 //  - the paper's: exhaustive, in the paper's fixed steps of 1 deg and 0.5 deg; no second peak.
 //
@@ -75,7 +76,7 @@ class RegistrationTarget {
 
 enum class RegistrationStatus {
   kRegistered,
-  kAmbiguous,      // registered, but a distinct second peak scores nearly as well
+  kAmbiguous,      // registered, but a distinct second peak scores and fits nearly as well
   kNotRegistered,  // too little of the vehicle in view; `reason` says what was missing
 };
 std::string_view RegistrationStatusName(RegistrationStatus status);  // "registered", ...
@@ -96,11 +97,18 @@ struct ViewRegistration {
   RegistrationPeak best;          // the search's optimum (stage 2), before ICP
   RegistrationPeak coarse;        // stage 1's optimum
   RegistrationPeak second;        // stage 1's best distinct peak (score 0: none, or not searched)
-  double peak_ratio = 0;          // second.score / coarse.score
+  double peak_ratio = 0;          // second.score / coarse.score (over 1: ICP chose the lower)
   int view_cells = 0;             // view cells with data at stage 2's resolution
   int rotations = 0;              // rotations searched (both stages for the paper's search)
   SearchStats search_stats;       // for the branch and bound
   PlanarFit icp;
+  // A second peak scoring at least registration.ambiguity_ratio of the best contends: it is
+  // refined as the best was (stage 2, then ICP), fitness 0 otherwise. When it ends more than
+  // registration.icp_max_distance from the best anywhere in the view, it is distinct, and the
+  // higher ICP fitness wins by registration.icp_fitness_margin, else the view is ambiguous. When
+  // the second wins, `coarse`, `best` and `icp` are its and `second`, `second_icp` the loser's.
+  PlanarFit second_icp;
+  bool second_distinct = false;
   // Ours: added to the view's heights so that they match the model's (the median difference over
   // the cells where both hold data within the height tolerance). A view that sees little ground
   // keeps its rough rectification, and with it the error of the reported head height.
@@ -108,7 +116,8 @@ struct ViewRegistration {
   pcl::PointCloud<pcl::PointXYZ> trimmed;  // view points in the vehicle frame, in the rectangle
   Heightmap trimmed_heightmap{{0, 0}, 1, 0, 0};  // those on H_veh's grid
   struct Timing {
-    double heightmap_ms = 0, search_ms = 0, second_peak_ms = 0, icp_ms = 0, trim_ms = 0;
+    double heightmap_ms = 0, search_ms = 0, icp_ms = 0, trim_ms = 0;
+    double second_peak_ms = 0;  // its search, and its refinement when it contends
   } timing;
 };
 

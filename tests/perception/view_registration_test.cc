@@ -239,6 +239,37 @@ TEST(RegisterView, ASymmetricVehicleSeenWholeIsAmbiguous) {
   EXPECT_NE(r.reason.find("second peak"), std::string::npos);
 }
 
+TEST(RegisterView, APeakTheScoreCannotTellFromTheRightOneIsDecidedByIcp) {
+  Config config = TestConfig();
+  // A flat-bed whose front quarter is 7 cm higher: within the score's 0.1 m height tolerance the
+  // half turn matches as many cells, but ICP pairs within 5 cm and the raised deck then fits
+  // nothing.
+  std::mt19937 rng(8);
+  pcl::PointCloud<pcl::PointXYZ> stepped;
+  AddPatch(rng, stepped, -1.2, 0.6, -0.6, 0.6, 0.8);
+  AddPatch(rng, stepped, 0.6, 1.2, -0.6, 0.6, 0.87);
+  auto target = RegistrationTarget::Build(stepped, kLength, kWidth, config);
+  ASSERT_TRUE(target.ok());
+  const Transform2D truth{0.2, -1.3, 90 * kDeg};
+  const ViewRegistration r = RegisterView(target.value(), ViewOf(stepped, truth, 3.5, 4), config);
+  EXPECT_EQ(r.status, RegistrationStatus::kRegistered) << r.reason;
+  EXPECT_GE(std::min(r.peak_ratio, 1 / r.peak_ratio), config.registration.ambiguity_ratio);
+  EXPECT_TRUE(r.second_distinct);
+  EXPECT_GT(r.icp.fitness, r.second_icp.fitness + config.registration.icp_fitness_margin);
+  // The right peak (a plate has little but its rim and the step to hold ICP in x, y and yaw).
+  ExpectNear(r.vehicle_from_view, truth, 0.03, 1 * kDeg);
+  // The loser is the half turn.
+  EXPECT_NEAR(std::abs(AngleDifference(r.second_icp.target_from_source.theta, truth.theta)),
+              180 * kDeg, 2 * kDeg);
+
+  // With a margin no fit can clear, the same view is ambiguous and says why.
+  config.registration.icp_fitness_margin = 1;
+  const ViewRegistration tied =
+      RegisterView(target.value(), ViewOf(stepped, truth, 3.5, 4), config);
+  EXPECT_EQ(tied.status, RegistrationStatus::kAmbiguous);
+  EXPECT_NE(tied.reason.find("registration.icp_fitness_margin"), std::string::npos) << tied.reason;
+}
+
 TEST(PlanarIcp, RecoversASmallPlanarOffsetAndLeavesHeightAlone) {
   const PlanarIcp icp(SyntheticVehicle(1));
   const Transform2D truth{0.02, -0.015, 1.0 * kDeg};

@@ -10,10 +10,11 @@
 // vehicle frame; the truth is the true head pose taken into that frame through the model's own
 // rectification and rectangle, so the grade is the registration's alone. The issue asks for
 // translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views whose footprint is
-// at least 20 % vehicle, and ambiguous or empty views flagged. That is not reached yet (issue 6's
-// note: about 70 % are). Gated at what is reached, so that it does not get worse: per scene, the
-// median translation error under 3 cm and at most one view that says "registered" while more
-// than 10 cm or 2 deg off (marked SILENT in its row).
+// at least 20 % vehicle, and ambiguous or empty views flagged. That is not reached yet (seeds 1
+// to 3: 224 of 288, 78 %). Gated at what is reached, so that it does not get worse: per scene, the
+// median translation error under 3 cm, at least 5 eligible views within the targets (the fewest
+// on seeds 1 to 3), and at most one view that says "registered" while more than 10 cm or 2 deg
+// off (marked SILENT in its row).
 //
 // Parts (issue 7): taken into the truth's vehicle frame through the model's own rectification and
 // rectangle, so rectangle and registration errors count. How much of a part a view holds comes
@@ -55,7 +56,7 @@ constexpr double kFloorHeightGate = 0.01;   // m (issue 7), models and views >= 
 constexpr double kFloorVisibleShare = 0.3;  // (issue 7)
 // m (issue 7; reached on seeds 1 to 3: 17.8 mm)
 constexpr double kModelFloorBeyondGate = 0.03;
-constexpr double kViewFloorBeyondGate = 0.05;  // m (reached: 4.6 cm; the issue asks 3 cm)
+constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 26.7 mm)
 // m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 8.8 mm, the rim
 // always small; worst 11.6 mm on seed 1, 17.2 mm on cushman_hauler_800 seed 3)
 constexpr double kModelWheelDiameterGate = 0.015;
@@ -74,6 +75,7 @@ constexpr double kGrossTranslation = 0.10;  // m: a "registered" view this wrong
 constexpr double kGrossYaw = 2 * kDeg;
 constexpr double kEligibleVehicleShare = 0.2;
 constexpr double kMedianTranslationGate = 0.03;  // m
+constexpr int kMinAccurateViews = 5;             // per scene, of 12
 
 using models::PartLabel;
 using testing::CatalogCase;
@@ -361,6 +363,7 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
   }
 
   EXPECT_GE(eligible, 6);
+  EXPECT_GE(eligible - eligible_missed, kMinAccurateViews);
   std::printf("%s seed %llu: %d of %d eligible views within 2 cm and 0.5 deg, %d silent\n",
               c.vehicle.c_str(), static_cast<unsigned long long>(c.seed),
               eligible - eligible_missed, eligible, silent_views);

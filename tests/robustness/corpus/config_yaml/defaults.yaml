@@ -42,11 +42,12 @@ registration:
   min_matched_area: 0.15  # m^2; a view matching less area than this is not registered (ours)
   peak_separation: 0.3  # m; peaks farther apart than this are distinct (ours)
   peak_separation_angle_deg: 20  # deg; peaks farther apart in angle than this are distinct (ours)
-  ambiguity_ratio: 0.9  # ratio; second peak / best at or above this: the view is ambiguous (ours)
+  ambiguity_ratio: 0.9  # ratio; second peak / best at or above this: it is refined too and ICP decides (ours)
   icp_max_distance: 0.05  # m; ICP correspondence distance limit (ours)
   icp_iterations: 30  # count; ICP iterations (ours)
   icp_voxel: 0.04  # m; the view is thinned to this voxel size for ICP; 0: not thinned (ours)
   min_icp_fitness: 0.3  # ratio; share of the view within the ICP distance of the model below which it is not registered (ours)
+  icp_fitness_margin: 0.02  # ratio; a refined second peak wins or loses by this much ICP fitness, else the view is ambiguous (ours)
   model_margin: 0.15  # m; ICP's model points reach this far beyond the vehicle rectangle (ours)
 floor:
   z_min: 0.15  # m; bottom of the floor-height slice (paper IV-A)
