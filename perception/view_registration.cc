@@ -300,16 +300,14 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   out.timing.icp_ms = MillisecondsSince(start);
 
   // Ours: a second peak that scores nearly as well is refined as the best was, and ICP's fitness
-  // decides between them. On the accuracy suite's seed 1 the right peak held 3.3 to 38 % more of
-  // the view within icp_max_distance than the wrong one, every time.
+  // decides between them. On the accuracy suite's seed 1 (23 such views) the right peak held a
+  // share of the view within icp_max_distance larger by 0.033 to 0.38 than the wrong one's.
   bool tie = false;
   if (out.second.score > 0 && out.peak_ratio >= settings.ambiguity_ratio) {
     start = Clock::now();
-    SearchStats stats;
-    int rotations = 0;
     const RegistrationPeak second_fine =
-        FineSearch(target, search.fine_cells, out.second.vehicle_from_view, settings, method, stats,
-                   rotations);
+        FineSearch(target, search.fine_cells, out.second.vehicle_from_view, settings, method,
+                   out.search_stats, out.rotations);
     out.second_icp = target.icp().Align(
         view, second_fine.vehicle_from_view,
         {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});

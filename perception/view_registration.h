@@ -99,8 +99,8 @@ struct ViewRegistration {
   RegistrationPeak second;        // stage 1's best distinct peak (score 0: none, or not searched)
   double peak_ratio = 0;          // second.score / coarse.score (over 1: ICP chose the lower)
   int view_cells = 0;             // view cells with data at stage 2's resolution
-  int rotations = 0;              // rotations searched (both stages for the paper's search)
-  SearchStats search_stats;       // for the branch and bound
+  int rotations = 0;  // rotations searched: both stages (and a contending second peak's stage 2)
+  SearchStats search_stats;  // for the branch and bound
   PlanarFit icp;
   // A second peak scoring at least registration.ambiguity_ratio of the best contends: it is
   // refined as the best was (stage 2, then ICP), fitness 0 otherwise. When it ends more than
