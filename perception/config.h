@@ -100,7 +100,7 @@ struct RegistrationConfig {
   double icp_voxel = 0.04;       // m; the view is thinned to this first (2 cm: 4x the time,
                                  // no better on the paper's views)
   double min_icp_fitness = 0.3;  // share of the view's points within icp_max_distance of the model
-  double icp_fitness_margin = 0.02;  // (ours: the right peak led by 0.033 to 0.38 on seed 1)
+  double icp_fitness_margin = 0.02;  // (ours: the right peak led by 0.033 to 0.57 on seed 1)
   double model_margin = 0.15;        // m; ICP's model points reach this far beyond the rectangle
 };
 

@@ -301,7 +301,7 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
 
   // Ours: a second peak that scores nearly as well is refined as the best was, and ICP's fitness
   // decides between them. On the accuracy suite's seed 1 (23 such views) the right peak held a
-  // share of the view within icp_max_distance larger by 0.033 to 0.38 than the wrong one's.
+  // share of the view within icp_max_distance larger by 0.033 to 0.57 than the wrong one's.
   bool tie = false;
   if (out.second.score > 0 && out.peak_ratio >= settings.ambiguity_ratio) {
     start = Clock::now();

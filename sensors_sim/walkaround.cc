@@ -260,12 +260,7 @@ WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames) {
           (last.tracked_pose.translation() - last.true_pose.translation()).norm()};
 }
 
-Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
-                                          const XtionSimulator& xtion,
-                                          const models::VehicleTruth& truth,
-                                          const models::WorldPlacement& placement,
-                                          const WalkaroundConfig& config, std::uint64_t seed,
-                                          const std::function<void(int, int)>& progress) {
+Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
   if (config.frames < 2) return Error{"walkaround", "needs at least 2 frames"};
   if (!(config.icp_max_correspondence > 0)) {
     return Error{"walkaround.icp_max_correspondence",
@@ -280,6 +275,16 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
     }
     finer_gate = gate;
   }
+  return OkStatus();
+}
+
+Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
+                                          const XtionSimulator& xtion,
+                                          const models::VehicleTruth& truth,
+                                          const models::WorldPlacement& placement,
+                                          const WalkaroundConfig& config, std::uint64_t seed,
+                                          const std::function<void(int, int)>& progress) {
+  if (const Status valid = ValidateWalkaroundConfig(config); !valid.ok()) return valid.error();
   auto volume = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
   if (!volume.ok()) return volume.error();
   const std::vector<Eigen::Isometry3d> path = WalkaroundPath(truth, placement, config);

@@ -95,9 +95,14 @@ struct WalkaroundDrift {
 };
 WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames);
 
-// Captures the walkaround in `world` and fuses it. The fused volume spans the footprint plus the
-// margin and the vehicle's height plus the headroom (from the world's vehicle). `progress`, when
-// given, is called after each frame with (frames done, frames in all).
+// The configuration's own errors, named by key: fewer than 2 frames, a correspondence gate that is
+// not positive, fallback gates that do not ascend from it.
+Status ValidateWalkaroundConfig(const WalkaroundConfig& config);
+
+// Captures the walkaround in `world` and fuses it (a configuration ValidateWalkaroundConfig
+// refuses is refused first). The fused volume spans the footprint plus the margin and the
+// vehicle's height plus the headroom (from the world's vehicle). `progress`, when given, is called
+// after each frame with (frames done, frames in all).
 Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
                                           const XtionSimulator& xtion,
                                           const models::VehicleTruth& truth,

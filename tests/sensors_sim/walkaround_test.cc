@@ -16,6 +16,21 @@
 namespace ingress::sensors_sim {
 namespace {
 
+// The golf cart on flat ground at `placement`, rendered.
+struct GolfCartScene {
+  sim::SceneDescription scene;
+  models::VehicleTruth truth;
+  testing::RenderedScene rendered;
+};
+GolfCartScene RenderGolfCart(const models::WorldPlacement& placement) {
+  GolfCartScene out;
+  out.scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
+  out.scene.placement = placement;
+  out.truth = models::ComputeTruth(out.scene.vehicle.spec);
+  out.rendered = testing::MakeRenderedScene(out.scene);
+  return out;
+}
+
 double Median(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
   return values[values.size() / 2];
@@ -68,17 +83,15 @@ TEST(WalkaroundTest, OdometryStartsExactAndDriftsWithTheBias) {
 }
 
 TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
-  sim::SceneDescription scene;
-  scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
-  scene.placement = {0.4, -0.3, 0.5};
-  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
-  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
-  ASSERT_TRUE(rendered.ok());
+  const GolfCartScene cart = RenderGolfCart({0.4, -0.3, 0.5});
+  ASSERT_TRUE(cart.rendered.ok());
+  const sim::SceneDescription& scene = cart.scene;
+  const testing::RenderedScene& rendered = cart.rendered;
 
   const WalkaroundConfig config;
   const XtionSimulator xtion{XtionConfig{}};
-  auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
-                                 config, 3);
+  auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, cart.truth,
+                                 scene.placement, config, 3);
   ASSERT_TRUE(model.ok()) << model.error().Message();
   ASSERT_EQ(model.value().frames.size(), static_cast<std::size_t>(config.frames));
 
@@ -115,12 +128,11 @@ TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
 // 554 mm; frames this far apart overlap the model too little for ICP to be accurate, which is why
 // the walkaround takes 100).
 TEST(WalkaroundTest, ASparseWalkaroundIsPulledInByTheWiderGates) {
-  sim::SceneDescription scene;
-  scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
-  scene.placement = {0.4, -0.3, 0.5};
-  const models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
-  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
-  ASSERT_TRUE(rendered.ok());
+  const GolfCartScene cart = RenderGolfCart({0.4, -0.3, 0.5});
+  ASSERT_TRUE(cart.rendered.ok());
+  const sim::SceneDescription& scene = cart.scene;
+  const testing::RenderedScene& rendered = cart.rendered;
+  const models::VehicleTruth& truth = cart.truth;
   const XtionSimulator xtion{XtionConfig{}};
 
   WalkaroundConfig config;
@@ -153,24 +165,34 @@ TEST(WalkaroundTest, ASparseWalkaroundIsPulledInByTheWiderGates) {
 }
 
 TEST(WalkaroundTest, GatesThatDoNotAscendAreRefusedByName) {
-  sim::SceneDescription scene;
-  scene.vehicle = models::BuildVehicle(testing::CatalogSpec("golf_cart"));
-  const models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
-  testing::RenderedScene rendered = testing::MakeRenderedScene(scene);
-  ASSERT_TRUE(rendered.ok());
-  const XtionSimulator xtion{XtionConfig{}};
   WalkaroundConfig config;
+  EXPECT_TRUE(ValidateWalkaroundConfig(config).ok());
   config.icp_fallback_correspondences = {0.1, 0.05};
-  auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
-                                 config, 1);
-  ASSERT_FALSE(model.ok());
-  EXPECT_EQ(model.error().where, "walkaround.icp_fallback_correspondences");
+  Status valid = ValidateWalkaroundConfig(config);
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().where, "walkaround.icp_fallback_correspondences");
+  config.icp_fallback_correspondences = {0.02};  // below the 3 cm gate
+  EXPECT_FALSE(ValidateWalkaroundConfig(config).ok());
   config.icp_fallback_correspondences = {};
   config.icp_max_correspondence = std::nan("");
-  model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
-                            config, 1);
+  valid = ValidateWalkaroundConfig(config);
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().where, "walkaround.icp_max_correspondence");
+  config = WalkaroundConfig{};
+  config.frames = 1;
+  EXPECT_FALSE(ValidateWalkaroundConfig(config).ok());
+
+  // The capture refuses it before rendering anything: a world is needed to call it, but no
+  // frame is taken.
+  const GolfCartScene cart = RenderGolfCart({});
+  ASSERT_TRUE(cart.rendered.ok());
+  config = WalkaroundConfig{};
+  config.icp_fallback_correspondences = {0.1, 0.05};
+  auto model =
+      CaptureWalkaround(*cart.rendered.world, *cart.rendered.renderer,
+                        XtionSimulator{XtionConfig{}}, cart.truth, cart.scene.placement, config, 1);
   ASSERT_FALSE(model.ok());
-  EXPECT_EQ(model.error().where, "walkaround.icp_max_correspondence");
+  EXPECT_EQ(model.error().where, "walkaround.icp_fallback_correspondences");
 }
 
 }  // namespace
