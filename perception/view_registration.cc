@@ -293,9 +293,9 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   }
 
   start = Clock::now();
-  out.icp =
-      target.icp().Align(view, search.best.vehicle_from_view,
-                         {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});
+  const PlanarIcpSettings icp_settings{settings.icp_max_distance, settings.icp_iterations,
+                                       settings.icp_voxel};
+  out.icp = target.icp().Align(view, search.best.vehicle_from_view, icp_settings);
   out.vehicle_from_view = out.icp.target_from_source;
   out.timing.icp_ms = MillisecondsSince(start);
 
@@ -308,9 +308,7 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
     const RegistrationPeak second_fine =
         FineSearch(target, search.fine_cells, out.second.vehicle_from_view, settings, method,
                    out.search_stats, out.rotations);
-    out.second_icp = target.icp().Align(
-        view, second_fine.vehicle_from_view,
-        {settings.icp_max_distance, settings.icp_iterations, settings.icp_voxel});
+    out.second_icp = target.icp().Align(view, second_fine.vehicle_from_view, icp_settings);
     // A peak on the best one's flank slides into it: the same pose, not a second one.
     out.second_distinct =
         LargestMove(search.fine_cells, out.icp.target_from_source,
