@@ -1,5 +1,5 @@
-# The perception library: Eigen, PCL and yaml-cpp only (DESIGN.md, Layers), plus core/ (standard
-# library only). libpng comes with PCL.
+# The perception library: Eigen, PCL (and FLANN, which PCL is built on) and yaml-cpp only (DESIGN.md,
+# Layers), plus core/ (standard library only). libpng comes with PCL.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.10 REQUIRED COMPONENTS common features filters io kdtree registration sample_consensus search segmentation)
 find_package(yaml-cpp REQUIRED)
@@ -30,7 +30,7 @@ ingress_add_layer(perception
     ingress::core Eigen3::Eigen pcl_common
   PRIVATE_DEPENDS
     pcl_features pcl_filters pcl_io pcl_kdtree pcl_registration pcl_sample_consensus pcl_search
-    pcl_segmentation yaml-cpp PNG::PNG)
+    pcl_segmentation FLANN::FLANN yaml-cpp PNG::PNG)
 
 # GCC 12 at -O2 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a
 # Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.

@@ -162,6 +162,10 @@ const std::array kFields = {
     FieldSpec{"registration.ambiguity_ratio", Unit::kRatio,
               INGRESS_FIELD(registration, ambiguity_ratio), 0.0, 1.0,
               "second peak / best at or above this: it is refined too and ICP decides (ours)"},
+    FieldSpec{"registration.second_peak_floor", Unit::kRatio,
+              INGRESS_FIELD(registration, second_peak_floor), 0.0, 1.0,
+              "a second peak is looked for only among those scoring at least this share of the "
+              "best; 0: whatever its score (ours)"},
     FieldSpec{"registration.icp_max_distance", Unit::kMetres,
               INGRESS_FIELD(registration, icp_max_distance), 1e-4, 10.0,
               "ICP correspondence distance limit (ours)"},
@@ -437,6 +441,7 @@ constexpr std::array kOrderings = {
     Ordering{"wheel.tilt_min_deg", "wheel.tilt_max_deg", false},
     Ordering{"wheel.radius_min", "wheel.radius_max", false},
     Ordering{"registration.fine_downsample", "registration.coarse_downsample", false},
+    Ordering{"registration.second_peak_floor", "registration.ambiguity_ratio", false},
 };
 
 double NumericValue(const FieldSpec& field, Config& config) {

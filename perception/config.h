@@ -83,8 +83,9 @@ struct RegistrationConfig {
   double fine_angle_step = 0.0087266462599716474;   // rad (0.5 deg) (paper III-B)
   double fine_translation_range = 0.06;  // m; second search within +- this (ours: not in the paper)
   // The default search's branch and bound (ours): from blocks of 2^root_level cells,
-  // rotation_group rotations bounded together.
-  int root_level = 6;
+  // rotation_group rotations bounded together. 4 and 16 searched the golf cart's preset views in
+  // 11.7 ms each, 6 and 16 in 20.9 (BM_RegistrationSearchTuning).
+  int root_level = 4;
   int rotation_group = 16;
   // Deciding (ours): fewer matching cells than this area means too little vehicle in view; peaks
   // this far apart in position or angle are distinct; a second peak scoring at least
@@ -94,6 +95,9 @@ struct RegistrationConfig {
   double peak_separation = 0.3;                       // m
   double peak_separation_angle = 0.3490658503988659;  // rad (20 deg)
   double ambiguity_ratio = 0.9;
+  // The second peak is looked for only among peaks scoring at least this share of the best (the
+  // search prunes the rest); 0 finds the second peak whatever its score. At most ambiguity_ratio.
+  double second_peak_floor = 0.9;
   // ICP in (x, y, yaw) after the search (paper III-B; the values are ours).
   double icp_max_distance = 0.05;  // m
   int icp_iterations = 30;

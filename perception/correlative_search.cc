@@ -145,14 +145,6 @@ bool MatchModel::Matches(int col, int row, float h) const {
   return std::abs(heights_.at(col, row) - h) <= static_cast<float>(tolerance_);
 }
 
-std::uint64_t MatchModel::WindowMask(int level, int col, int row) const {
-  const Level& grid = pooled_[static_cast<std::size_t>(level)];
-  const unsigned c = static_cast<unsigned>(col + grid.pad);
-  const unsigned r = static_cast<unsigned>(row + grid.pad);
-  if (c >= static_cast<unsigned>(grid.cols) || r >= static_cast<unsigned>(grid.rows)) return 0;
-  return grid.masks[static_cast<std::size_t>(r) * grid.cols + c];
-}
-
 // ---------------------------------------------------------------------------------------------
 // CorrelativeMatcher
 
@@ -232,13 +224,21 @@ int CorrelativeMatcher::RangeBound(int first, int last, int u, int v, int level)
     // than its chord) from where the middle rotation puts it, so its landing cell moves at most
     // floor of that plus one in each axis.
     const int pad = static_cast<int>(radius_cells_[i] * spread) + 1;
-    const int window_level = std::bit_width(static_cast<unsigned>(size + 2 * pad - 1));
+    // The window of width size + 2 pad is the union of four of the widest pooled windows that
+    // fit in it, overlapping: exact, where the next power of two would be up to twice as wide.
+    const int width = size + 2 * pad;
+    const int window_level = std::bit_width(static_cast<unsigned>(width)) - 1;
     if (window_level >= model_.levels()) {
       ++count;  // no pooled grid that wide: assume it matches
       continue;
     }
-    count += (model_.WindowMask(window_level, cell_cols[i] + u - pad, cell_rows[i] + v - pad) &
-              bins_[i]) != 0;
+    const int c = cell_cols[i] + u - pad, r = cell_rows[i] + v - pad;
+    const int far = width - (1 << window_level);
+    const std::uint64_t mask = model_.WindowMask(window_level, c, r) |
+                               model_.WindowMask(window_level, c + far, r) |
+                               model_.WindowMask(window_level, c, r + far) |
+                               model_.WindowMask(window_level, c + far, r + far);
+    count += (mask & bins_[i]) != 0;
   }
   return count;
 }
@@ -284,8 +284,10 @@ int CorrelativeMatcher::NodeBound(const Node& node) const {
   return Bound(node.first, node.u, node.v, node.level);
 }
 
-Candidate CorrelativeMatcher::Exhaustive(const std::optional<PeakExclusion>& exclude) const {
+Candidate CorrelativeMatcher::Exhaustive(const std::optional<PeakExclusion>& exclude,
+                                         int min_score) const {
   Candidate best;
+  best.score = min_score;
   for (int j = 0; j < static_cast<int>(space_.angles.size()); ++j) {
     const TranslationWindow& w = windows_[j];
     if (w.empty()) continue;
@@ -297,6 +299,7 @@ Candidate CorrelativeMatcher::Exhaustive(const std::optional<PeakExclusion>& exc
       }
     }
   }
+  if (best.rotation < 0) best.score = 0;
   return best;
 }
 
@@ -330,8 +333,11 @@ Candidate CorrelativeMatcher::BranchAndBound(const BranchAndBoundOptions& option
       }
     }
   }
+  // Starting from min_score, every block that cannot beat it is pruned at once.
   Candidate best;
+  best.score = options.min_score;
   Descend(roots, exclude, best, counts);
+  if (best.rotation < 0) best.score = 0;
   return best;
 }
 

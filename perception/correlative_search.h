@@ -72,8 +72,14 @@ class MatchModel {
   // Whether model cell (col, row) holds data within tolerance of h; false outside the grid.
   bool Matches(int col, int row, float h) const;
   // The OR of the bin masks of the cells [col, col + 2^level) x [row, row + 2^level); 0 when the
-  // window misses the grid.
-  std::uint64_t WindowMask(int level, int col, int row) const;
+  // window misses the grid. Inline: it is the inner loop of every bound.
+  std::uint64_t WindowMask(int level, int col, int row) const {
+    const Level& grid = pooled_[static_cast<std::size_t>(level)];
+    const unsigned c = static_cast<unsigned>(col + grid.pad);
+    const unsigned r = static_cast<unsigned>(row + grid.pad);
+    if (c >= static_cast<unsigned>(grid.cols) || r >= static_cast<unsigned>(grid.rows)) return 0;
+    return grid.masks[static_cast<std::size_t>(r) * grid.cols + c];
+  }
   // The bins a model height within tolerance of h can fall in.
   std::uint64_t MatchingBins(float h) const;
   int Bin(float h) const;
@@ -137,6 +143,7 @@ struct SearchStats {
 struct BranchAndBoundOptions {
   int top_level = 6;
   int rotation_group = 16;
+  int min_score = 0;  // only candidates scoring above this are looked for
 };
 
 class CorrelativeMatcher {
@@ -161,8 +168,9 @@ class CorrelativeMatcher {
   Transform2D TransformOf(const Candidate& c) const;
 
   // The best candidate (ties: the first in rotation, then v, then u order), leaving out those an
-  // exclusion covers.
-  Candidate Exhaustive(const std::optional<PeakExclusion>& exclude = std::nullopt) const;
+  // exclusion covers; none (rotation -1, score 0) when no candidate scores above min_score.
+  Candidate Exhaustive(const std::optional<PeakExclusion>& exclude = std::nullopt,
+                       int min_score = 0) const;
   // A candidate of the same score as Exhaustive's (ties may differ).
   Candidate BranchAndBound(const BranchAndBoundOptions& options,
                            const std::optional<PeakExclusion>& exclude = std::nullopt,

@@ -1,19 +1,94 @@
 #include "perception/planar_icp.h"
 
+#include <flann/algorithms/dist.h>
+#include <flann/algorithms/kdtree_single_index.h>
+#include <flann/util/matrix.h>
 #include <pcl/common/io.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/filter.h>
 #include <pcl/filters/voxel_grid.h>
+#include <pcl/registration/correspondence_estimation.h>
 #include <pcl/registration/default_convergence_criteria.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane.h>
 #include <pcl/registration/warp_point_rigid_3d.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace ingress::perception {
+
+// The target's nearest point to a query, from FLANN's single KD-tree index queried directly.
+// Written here because PCL's KdTreeFLANN wraps every query in vectors and an index map: on 15,000
+// points (the golf cart's model has 15,208) a nearest-neighbour query took 1.9 us through it and
+// 0.7 us through the same FLANN index (a scratch benchmark here, 100,000 queries), and those
+// queries are nearly all of ICP's time.
+class NearestTargetPoint {
+ public:
+  explicit NearestTargetPoint(const pcl::PointCloud<pcl::PointNormal>& target) {
+    xyz_.reserve(3 * target.size());
+    for (const auto& p : target) xyz_.insert(xyz_.end(), {p.x, p.y, p.z});
+    if (target.empty()) return;
+    const flann::Matrix<float> points(xyz_.data(), target.size(), 3);
+    index_ = std::make_unique<Index>(points, flann::KDTreeSingleIndexParams());
+    index_->buildIndex();
+  }
+
+  // The index of the nearest target point to p and its squared distance; -1 when there is none.
+  std::pair<int, float> Nearest(const Eigen::Vector3f& p) const {
+    if (!index_) return {-1, 0.0f};
+    float query[3] = {p.x(), p.y(), p.z()};
+    int index = -1;
+    float squared = 0;
+    flann::Matrix<float> q(query, 1, 3);
+    flann::Matrix<int> indices(&index, 1, 1);
+    flann::Matrix<float> distances(&squared, 1, 1);
+    // Exact search (no check limit, eps 0), as PCL's KdTreeFLANN does by default.
+    index_->knnSearch(q, indices, distances, 1, flann::SearchParams(-1, 0.0f, false));
+    return {index, squared};
+  }
+
+ private:
+  using Index = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
+  std::vector<float> xyz_;
+  std::unique_ptr<Index> index_;
+};
+
 namespace {
+
+// PCL's correspondence estimation with its queries sent to NearestTargetPoint; the rest of PCL's
+// ICP (the estimate, the convergence criteria) is unchanged.
+class NearestPointCorrespondences
+    : public pcl::registration::CorrespondenceEstimation<pcl::PointNormal, pcl::PointNormal> {
+ public:
+  explicit NearestPointCorrespondences(std::shared_ptr<const NearestTargetPoint> nearest)
+      : nearest_(std::move(nearest)) {
+    corr_name_ = "NearestPointCorrespondences";
+  }
+
+  void determineCorrespondences(pcl::Correspondences& correspondences,
+                                double max_distance) override {
+    correspondences.clear();
+    if (!initCompute()) return;
+    const double max_squared = max_distance * max_distance;
+    correspondences.reserve(indices_->size());
+    for (const auto index : *indices_) {
+      const auto [match, squared] = nearest_->Nearest((*input_)[index].getVector3fMap());
+      if (match < 0 || squared > max_squared) continue;
+      correspondences.emplace_back(index, match, squared);
+    }
+    deinitCompute();
+  }
+
+  pcl::registration::CorrespondenceEstimationBase<pcl::PointNormal, pcl::PointNormal>::Ptr clone()
+      const override {
+    return pcl::make_shared<NearestPointCorrespondences>(*this);
+  }
+
+ private:
+  std::shared_ptr<const NearestTargetPoint> nearest_;
+};
 
 pcl::PointCloud<pcl::PointNormal>::Ptr FiniteThinned(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                                      double voxel) {
@@ -36,15 +111,14 @@ pcl::PointCloud<pcl::PointNormal>::Ptr FiniteThinned(const pcl::PointCloud<pcl::
   return out;
 }
 
-}  // namespace
-
-PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius)
-    : target_(new pcl::PointCloud<pcl::PointNormal>),
-      tree_(new pcl::search::KdTree<pcl::PointNormal>) {
+// The cloud's finite points that have a normal, with it.
+pcl::PointCloud<pcl::PointNormal>::Ptr WithNormals(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                                   double normal_radius) {
+  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
   pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::Indices kept;
-  pcl::removeNaNFromPointCloud(target, *finite, kept);
-  if (finite->empty()) return;
+  pcl::removeNaNFromPointCloud(cloud, *finite, kept);
+  if (finite->empty()) return out;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setInputCloud(finite);
@@ -57,9 +131,22 @@ PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal
     q.x = (*finite)[i].x, q.y = (*finite)[i].y, q.z = (*finite)[i].z;
     q.normal_x = normals[i].normal_x, q.normal_y = normals[i].normal_y;
     q.normal_z = normals[i].normal_z, q.curvature = normals[i].curvature;
-    target_->push_back(q);
+    out->push_back(q);
   }
+  return out;
+}
+
+}  // namespace
+
+PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius)
+    : target_(WithNormals(target, normal_radius)),
+      tree_(new pcl::search::KdTree<pcl::PointNormal>),
+      nearest_(std::make_shared<const NearestTargetPoint>(*target_)) {
   if (!target_->empty()) tree_->setInputCloud(target_);
+}
+
+PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double voxel) {
+  return {FiniteThinned(source, voxel), voxel};
 }
 
 void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
@@ -68,17 +155,13 @@ void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
   fit.rms = 0;
   if (source.empty() || target_->empty()) return;
   const Eigen::Isometry3f pose = transform.ToIsometry().cast<float>();
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
   std::size_t inliers = 0;
   double sum = 0;
   for (const auto& p : source) {
-    pcl::PointNormal q;
-    q.getVector3fMap() = pose * p.getVector3fMap();
-    if (tree_->nearestKSearch(q, 1, index, squared) == 1 &&
-        squared[0] <= max_distance * max_distance) {
+    const auto [match, squared] = nearest_->Nearest(pose * p.getVector3fMap());
+    if (match >= 0 && squared <= max_distance * max_distance) {
       ++inliers;
-      sum += squared[0];
+      sum += squared;
     }
   }
   fit.fitness = static_cast<double>(inliers) / static_cast<double>(source.size());
@@ -87,10 +170,20 @@ void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
 
 PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
                            const PlanarIcpSettings& settings) const {
+  return Align(ThinForIcp(source, settings.voxel), initial, settings);
+}
+
+PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& initial,
+                           const PlanarIcpSettings& settings) const {
   PlanarFit fit;
   fit.target_from_source = initial;
-  const pcl::PointCloud<pcl::PointNormal>::Ptr thinned = FiniteThinned(source, settings.voxel);
-  if (thinned->empty() || target_->empty()) return fit;
+  const pcl::PointCloud<pcl::PointNormal>::Ptr& thinned = source.points;
+  if (!thinned || thinned->empty() || target_->empty()) return fit;
+  if (settings.iterations <= 0) {  // PCL's ICP would still run one iteration
+    fit.hit_iteration_limit = true;
+    Measure(*thinned, fit.target_from_source, settings.max_distance, fit);
+    return fit;
+  }
 
   using Estimation =
       pcl::registration::TransformationEstimationPointToPlane<pcl::PointNormal, pcl::PointNormal>;
@@ -99,6 +192,7 @@ PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const T
       pcl::make_shared<pcl::registration::WarpPointRigid3D<pcl::PointNormal, pcl::PointNormal>>());
   pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
   icp.setTransformationEstimation(estimation);
+  icp.setCorrespondenceEstimation(pcl::make_shared<NearestPointCorrespondences>(nearest_));
   icp.setSearchMethodTarget(tree_, /*force_no_recompute=*/true);
   icp.setInputTarget(target_);
   icp.setInputSource(thinned);

@@ -6,8 +6,9 @@
 // pull at random in x and y and hold the estimate back (measured: 8 mm and 0.3 deg left of a 2 cm,
 // 1 deg offset after 50 iterations), while a plane residual only pulls across the faces that fix
 // x, y and yaw. Correspondences are nearest neighbours in 3-D within a distance limit, so height
-// still tells parts apart. The time goes to the KD-tree queries (about 3 us each here), so the
-// source is thinned first.
+// still tells parts apart. The time goes to the nearest-neighbour queries, so the source is thinned
+// first, and they go to FLANN's index directly rather than through PCL's KD-tree wrapper (see
+// planar_icp.cc).
 #ifndef INGRESS_PERCEPTION_PLANAR_ICP_H_
 #define INGRESS_PERCEPTION_PLANAR_ICP_H_
 
@@ -15,14 +16,16 @@
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 
+#include <memory>
+
 #include "perception/correlative_search.h"
 
 namespace ingress::perception {
 
 struct PlanarIcpSettings {
   double max_distance = 0.05;  // m; farther pairs are not correspondences
-  int iterations = 30;
-  double voxel = 0.02;  // m; the source is thinned to this before aligning (0: not thinned)
+  int iterations = 30;         // 0: no ICP, the initial transform is measured
+  double voxel = 0.02;         // m; the source is thinned to this before aligning (0: not thinned)
 };
 
 struct PlanarFit {
@@ -32,6 +35,16 @@ struct PlanarFit {
   bool converged = false;
   bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
 };
+
+// A source cloud as Align uses it: its finite points, voxel-thinned. A view aligned from several
+// starts is thinned once.
+struct PlanarIcpSource {
+  pcl::PointCloud<pcl::PointNormal>::Ptr points;
+  double voxel = 0;  // m; what it was thinned to (0: not thinned)
+};
+PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double voxel);
+
+class NearestTargetPoint;  // planar_icp.cc
 
 class PlanarIcp {
  public:
@@ -43,13 +56,18 @@ class PlanarIcp {
   // none, gives the initial transform with fitness 0.
   PlanarFit Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
                   const PlanarIcpSettings& settings) const;
+  // The same on a source already thinned (settings.voxel is not used: the source's own is).
+  PlanarFit Align(const PlanarIcpSource& source, const Transform2D& initial,
+                  const PlanarIcpSettings& settings) const;
 
  private:
   void Measure(const pcl::PointCloud<pcl::PointNormal>& source, const Transform2D& transform,
                double max_distance, PlanarFit& fit) const;
 
   pcl::PointCloud<pcl::PointNormal>::Ptr target_;
+  // PCL's ICP is handed this tree so that it never builds one; the queries go to `nearest_`.
   pcl::search::KdTree<pcl::PointNormal>::Ptr tree_;
+  std::shared_ptr<const NearestTargetPoint> nearest_;
 };
 
 }  // namespace ingress::perception

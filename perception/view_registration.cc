@@ -59,9 +59,10 @@ struct SearchOutcome {
 
 Candidate Solve(const CorrelativeMatcher& matcher, SearchMethod method,
                 const RegistrationConfig& config, const std::optional<PeakExclusion>& exclude,
-                SearchStats& stats) {
-  if (method != SearchMethod::kBranchAndBound) return matcher.Exhaustive(exclude);
-  return matcher.BranchAndBound({config.root_level, config.rotation_group}, exclude, &stats);
+                SearchStats& stats, int min_score = 0) {
+  if (method != SearchMethod::kBranchAndBound) return matcher.Exhaustive(exclude, min_score);
+  return matcher.BranchAndBound({config.root_level, config.rotation_group, min_score}, exclude,
+                                &stats);
 }
 
 // Stage 2 near a stage-1 peak: rotations within fine_angle_range of its angle, translations within
@@ -129,7 +130,11 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
     const PeakExclusion exclusion{coarse.space().angles[first.rotation], first.u, first.v,
                                   config.peak_separation_angle,
                                   config.peak_separation / coarse_res};
-    const Candidate second = Solve(coarse, method, config, exclusion, out.stats);
+    // Only a second peak scoring at least second_peak_floor of the best is looked for (the search
+    // keeps candidates above min_score): the branch and bound prunes the rest at once. A floor
+    // of 0.9 cut this search 3-5 fold on the golf cart's preset views.
+    const int floor = static_cast<int>(std::ceil(config.second_peak_floor * first.score)) - 1;
+    const Candidate second = Solve(coarse, method, config, exclusion, out.stats, floor);
     out.second = {coarse.TransformOf(second), second.score, coarse_res};
     out.second_peak_ms = MillisecondsSince(start);
   }
@@ -295,7 +300,8 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   start = Clock::now();
   const PlanarIcpSettings icp_settings{settings.icp_max_distance, settings.icp_iterations,
                                        settings.icp_voxel};
-  out.icp = target.icp().Align(view, search.best.vehicle_from_view, icp_settings);
+  const PlanarIcpSource icp_source = ThinForIcp(view, settings.icp_voxel);
+  out.icp = target.icp().Align(icp_source, search.best.vehicle_from_view, icp_settings);
   out.vehicle_from_view = out.icp.target_from_source;
   out.timing.icp_ms = MillisecondsSince(start);
 
@@ -308,7 +314,7 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
     const RegistrationPeak second_fine =
         FineSearch(target, search.fine_cells, out.second.vehicle_from_view, settings, method,
                    out.search_stats, out.rotations);
-    out.second_icp = target.icp().Align(view, second_fine.vehicle_from_view, icp_settings);
+    out.second_icp = target.icp().Align(icp_source, second_fine.vehicle_from_view, icp_settings);
     // A peak on the best one's flank slides into it: the same pose, not a second one.
     out.second_distinct =
         LargestMove(search.fine_cells, out.icp.target_from_source,

@@ -96,9 +96,11 @@ struct ViewRegistration {
   Transform2D vehicle_from_view;  // the final estimate, after ICP
   RegistrationPeak best;          // the search's optimum (stage 2), before ICP
   RegistrationPeak coarse;        // stage 1's optimum
-  RegistrationPeak second;        // stage 1's best distinct peak (score 0: none, or not searched)
-  double peak_ratio = 0;          // second.score / coarse.score (over 1: ICP chose the lower)
-  int view_cells = 0;             // view cells with data at stage 2's resolution
+  // Stage 1's best distinct peak among those scoring at least registration.second_peak_floor of
+  // the best (score 0: none, or not searched).
+  RegistrationPeak second;
+  double peak_ratio = 0;  // second.score / coarse.score (over 1: ICP chose the lower)
+  int view_cells = 0;     // view cells with data at stage 2's resolution
   int rotations = 0;  // rotations searched: both stages (and a contending second peak's stage 2)
   SearchStats search_stats;  // for the branch and bound
   PlanarFit icp;

@@ -231,6 +231,35 @@ TEST(CorrelativeMatcher, BranchAndBoundHonoursAnExclusionLikeTheExhaustiveSearch
   }
 }
 
+TEST(CorrelativeMatcher, AFloorFindsTheSameOptimumWhenItIsAboveTheFloorAndNoneBelow) {
+  int above = 0, below = 0;
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const Instance instance = RandomInstance(seed + 700);
+    const MatchModel model(instance.model_heights, kTolerance, 6);
+    const CorrelativeMatcher matcher(model, instance.view,
+                                     {Centroid(instance.view), FullTurn(36), {}});
+    const Candidate best = matcher.Exhaustive();
+    const PeakExclusion exclusion{matcher.space().angles[best.rotation], best.u, best.v, 0.35, 6};
+    const Candidate second = matcher.Exhaustive(exclusion);
+    // Floors on both sides of the second peak's score, and at it (strictly above is required).
+    for (const int floor : {second.score - 1, second.score, (best.score * 9) / 10}) {
+      const Candidate exhaustive = matcher.Exhaustive(exclusion, floor);
+      const Candidate fast = matcher.BranchAndBound({3, 4, floor}, exclusion);
+      ASSERT_EQ(fast.score, exhaustive.score) << "seed " << seed << " floor " << floor;
+      if (second.score > floor) {
+        ASSERT_EQ(fast.score, second.score) << "seed " << seed;
+        ++above;
+      } else {
+        ASSERT_EQ(fast.rotation, -1) << "seed " << seed;
+        ASSERT_EQ(fast.score, 0) << "seed " << seed;
+        ++below;
+      }
+    }
+  }
+  EXPECT_GE(above, 60);
+  EXPECT_GE(below, 60);
+}
+
 TEST(CorrelativeMatcher, RecoversTheTransformAViewWasMadeWith) {
   int recovered = 0;
   for (std::uint32_t seed = 1; seed <= 30; ++seed) {

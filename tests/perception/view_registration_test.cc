@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -155,8 +156,19 @@ TEST(RegisterView, RecoversTheTransformOfAViewFromTheSide) {
   ExpectNear(r.best.vehicle_from_view, truth, 0.05, 2 * kDeg);
   ExpectNear(r.vehicle_from_view, truth, 0.01, 0.3 * kDeg);
   EXPECT_GT(r.icp.fitness, 0.9);
-  EXPECT_LT(r.peak_ratio, config.registration.ambiguity_ratio);
-  EXPECT_GT(r.second.score, 0);
+  // The second peak scores under second_peak_floor of the best: not looked for. With no floor it
+  // is found, and it is the same registration.
+  EXPECT_EQ(r.second.score, 0);
+  EXPECT_EQ(r.peak_ratio, 0);
+  Config unfloored = config;
+  unfloored.registration.second_peak_floor = 0;
+  const ViewRegistration full =
+      RegisterView(target, ViewOf(SyntheticVehicle(101), truth, 2.0, 1), unfloored);
+  EXPECT_GT(full.second.score, 0);
+  EXPECT_GT(full.peak_ratio, 0);
+  EXPECT_LT(full.peak_ratio, config.registration.second_peak_floor);
+  EXPECT_EQ(full.best.score, r.best.score);
+  ExpectNear(full.vehicle_from_view, r.vehicle_from_view, 1e-9, 1e-9);
   // Trimmed: only points inside the rectangle, all on H_veh's grid.
   ASSERT_FALSE(r.trimmed.empty());
   for (const auto& p : r.trimmed) {
@@ -285,6 +297,51 @@ TEST(PlanarIcp, RecoversASmallPlanarOffsetAndLeavesHeightAlone) {
   EXPECT_GT(fit.fitness, 0.99);
   // Two independent samplings 2.5 cm apart on average: their nearest points lie about 1 cm apart.
   EXPECT_LT(fit.rms, 0.016);
+}
+
+TEST(PlanarIcp, FitnessAndRmsAreThoseOfABruteForceNearestNeighbourSearch) {
+  const pcl::PointCloud<pcl::PointXYZ> target = SyntheticVehicle(3);
+  const PlanarIcp icp(target);
+  // A view offset by more than the distance limit in places, so that some points are in reach
+  // and some are not; no iterations: the fit is measured where it starts.
+  pcl::PointCloud<pcl::PointXYZ> source = ViewOf(SyntheticVehicle(4), {0.0, 0.0, 0.0}, 1.5, 5);
+  const Transform2D start{0.03, -0.02, 2 * kDeg};
+  const double reach = 0.04;
+  const PlanarFit fit = icp.Align(source, start, {reach, 0, 0.0});
+  std::size_t inliers = 0;
+  double sum = 0;
+  for (const auto& p : source) {
+    const Eigen::Vector2d q = start.Apply(Eigen::Vector2d(p.x, p.y));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& t : target) {
+      nearest = std::min(
+          nearest,
+          (Eigen::Vector3d(q.x(), q.y(), p.z) - Eigen::Vector3d(t.x, t.y, t.z)).squaredNorm());
+    }
+    if (nearest <= reach * reach) ++inliers, sum += nearest;
+  }
+  ASSERT_GT(inliers, source.size() / 10);
+  ASSERT_LT(inliers, source.size() * 9 / 10);
+  // Every target point has a normal here (the patches are dense), so all are candidates.
+  EXPECT_NEAR(fit.fitness, static_cast<double>(inliers) / source.size(), 1e-12);
+  EXPECT_NEAR(fit.rms, std::sqrt(sum / inliers), 1e-4);
+}
+
+TEST(PlanarIcp, ASourceThinnedOnceAlignsAsTheCloudItCameFrom) {
+  const PlanarIcp icp(SyntheticVehicle(1));
+  const pcl::PointCloud<pcl::PointXYZ> source =
+      ViewOf(SyntheticVehicle(2), {0.0, 0.0, 0.0}, 2.0, 6);
+  const PlanarIcpSettings settings{0.05, 30, 0.04};
+  const PlanarIcpSource thinned = ThinForIcp(source, settings.voxel);
+  EXPECT_LT(thinned.points->size(), source.size() / 2);
+  for (const Transform2D& start : {Transform2D{0.02, 0.01, 1 * kDeg}, Transform2D{-0.03, 0, 0}}) {
+    const PlanarFit a = icp.Align(source, start, settings);
+    const PlanarFit b = icp.Align(thinned, start, settings);
+    EXPECT_EQ(a.fitness, b.fitness);
+    EXPECT_EQ(a.target_from_source.x, b.target_from_source.x);
+    EXPECT_EQ(a.target_from_source.theta, b.target_from_source.theta);
+    ExpectNear(b.target_from_source, {0, 0, 0}, 0.005, 0.2 * kDeg);
+  }
 }
 
 TEST(HeightOffsetTest, IsTheMedianDifferenceOverCellsThatAgree) {
