@@ -25,7 +25,8 @@
 // found and the worst one's angle error; seat height and front, dashboard rear and top errors, in
 // mm and deg; pedals.
 //
-// CI runs seed 1. For the issues' tables run the program with more seeds (CatalogCases below).
+// CI runs seed 1. For the issues' tables run the program with more seeds:
+// INGRESS_ACCURACY_SEEDS=1,2,3 build/dev/tests/perception_walkaround_accuracy_test
 #include <gtest/gtest.h>
 #include <pcl/common/io.h>
 
@@ -378,7 +379,8 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalog, WalkaroundAccuracyTest,
-                         ::testing::ValuesIn(testing::CatalogCases({1})), testing::CatalogCaseName);
+                         ::testing::ValuesIn(testing::CatalogCases(testing::AccuracySeeds({1}))),
+                         testing::CatalogCaseName);
 
 }  // namespace
 }  // namespace ingress::perception

@@ -10,11 +10,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <initializer_list>
 #include <numbers>
 #include <optional>
 #include <ostream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,8 +39,31 @@ struct CatalogCase {
 inline void PrintTo(const CatalogCase& c, std::ostream* out) {
   *out << c.vehicle << " seed " << c.seed;
 }
+// The seeds an accuracy suite runs: those INGRESS_ACCURACY_SEEDS lists ("1,2,3", for the issues'
+// tables) when it is set, else `defaults` (what CI runs). A malformed list stops the program with
+// the value it could not read: the cases are made before any test runs.
+inline std::vector<std::uint64_t> AccuracySeeds(std::initializer_list<std::uint64_t> defaults) {
+  const char* listed = std::getenv("INGRESS_ACCURACY_SEEDS");
+  if (listed == nullptr || *listed == '\0') return defaults;
+  std::vector<std::uint64_t> seeds;
+  std::stringstream items(listed);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    // Digits only (std::stoull alone would take "-1" and " 2"), and no more than 19 of them.
+    if (item.empty() || item.size() > 19 ||
+        item.find_first_not_of("0123456789") != std::string::npos) {
+      std::fprintf(stderr,
+                   "INGRESS_ACCURACY_SEEDS=\"%s\": \"%s\" is not a seed (want e.g. 1,2,3)\n",
+                   listed, item.c_str());
+      std::exit(2);
+    }
+    const std::uint64_t seed = std::stoull(item);
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
 // Every catalog vehicle with each seed.
-inline std::vector<CatalogCase> CatalogCases(std::initializer_list<std::uint64_t> seeds) {
+inline std::vector<CatalogCase> CatalogCases(const std::vector<std::uint64_t>& seeds) {
   std::vector<CatalogCase> cases;
   for (const models::CatalogEntry& entry : Catalog()) {
     for (const std::uint64_t seed : seeds) cases.push_back({entry.spec.name, seed});
