@@ -259,6 +259,9 @@ const std::array kFields = {
               "points farther than this from the fitted rim are dropped (ours)"},
     FieldSpec{"wheel.min_fit_points", Unit::kCount, INGRESS_FIELD(wheel, min_fit_points), 7, 1e6,
               "fewest rim points for the 3-D fit (ours)"},
+    FieldSpec{"wheel.fit_max_shift", Unit::kMetres, INGRESS_FIELD(wheel, fit_max_shift), 1e-4, 1.0,
+              "a fitted rim whose centre moved farther than this from the footprint's is not kept "
+              "(ours)"},
     FieldSpec{"wheel.spoke_band", Unit::kMetres, INGRESS_FIELD(wheel, spoke_band), 1e-3, 0.2,
               "spoke points lie this close to the fitted rim's plane (ours)"},
     FieldSpec{"wheel.spoke_inner", Unit::kRatio, INGRESS_FIELD(wheel, spoke_inner), 0.0, 0.95,

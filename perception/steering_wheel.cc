@@ -25,8 +25,8 @@ constexpr double kFinalDiffusion = 0.1;
 // The pattern search's first steps (half a cell, 5 mm, 2 deg), halved each round.
 constexpr double kRefineRadius = 0.005, kRefineTilt = 2 * kDeg;
 constexpr int kRefineRounds = 5, kMaxPassesPerRound = 20;
-// A fitted rim is kept only if it stays this close to the footprint it started from.
-constexpr double kFitMaxShift = 0.1;         // m
+// A fitted rim is kept only if it stays this close to the footprint's bounds (and within
+// wheel.fit_max_shift of its centre).
 constexpr double kFitRadiusSlack = 0.2;      // share of the radius bounds
 constexpr double kFitTiltSlack = 10 * kDeg;  // beyond the tilt bounds
 constexpr std::size_t kMaxFitPoints = 800;
@@ -167,7 +167,7 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
       best->points >= config.min_fit_points && t.tube_radius > 0 &&
       t.radius >= box.radius.lo - radius_slack && t.radius <= box.radius.hi + radius_slack &&
       tilt >= box.tilt.lo - kFitTiltSlack && tilt <= box.tilt.hi + kFitTiltSlack &&
-      (t.centre - out.centre).head<2>().norm() <= kFitMaxShift;
+      (t.centre - out.centre).head<2>().norm() <= config.fit_max_shift;
   if (!plausible) return;
   out.fitted = true;
   out.centre = t.centre;

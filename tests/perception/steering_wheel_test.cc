@@ -1,11 +1,13 @@
 // The steering-wheel detector on synthetic cabins (tests/support/synthetic_cabin.h) whose wheel is
 // exactly known: found and fitted in 3-D with its spokes, absent, cut to less than half, on the
-// right, and the ridge test that keeps a steep face from passing for a rim.
+// right, a fit kept from straying off its footprint, and the ridge test that keeps a steep face
+// from passing for a rim.
 #include "perception/steering_wheel.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -101,6 +103,30 @@ TEST(SteeringWheelTest, LessThanHalfARimIsNoEvidence) {
     return y > cabin.wheel_centre.y() + 0.5 * cabin.wheel_radius;
   });
   EXPECT_NE(Find(cabin, cloud).status, PartStatus::kFound);
+}
+
+TEST(SteeringWheelTest, AFitThatMovesFartherThanFitMaxShiftFromTheFootprintIsNotKept) {
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin);
+  const SteeringWheelEstimate fitted = Find(cabin, cloud);
+  ASSERT_TRUE(fitted.fitted);
+  const double shift =
+      std::hypot(fitted.centre.x() - fitted.footprint.x, fitted.centre.y() - fitted.footprint.y);
+  ASSERT_GT(shift, 2e-4);  // the 3-D fit moved the centre (the footprint is on the 2 cm slice)
+  WheelConfig config;
+  config.fit_max_shift = 2 * shift;
+  EXPECT_TRUE(Find(cabin, cloud, config).fitted);
+  config.fit_max_shift = shift / 2;
+  const SteeringWheelEstimate kept = Find(cabin, cloud, config);
+  ASSERT_EQ(kept.status, PartStatus::kFound) << kept.reason;
+  EXPECT_FALSE(kept.fitted);
+  // The footprint stands: its centre, radius and tilt, no tube and no spokes.
+  EXPECT_EQ(kept.centre.x(), kept.footprint.x);
+  EXPECT_EQ(kept.centre.y(), kept.footprint.y);
+  EXPECT_EQ(kept.radius, kept.footprint.radius);
+  EXPECT_EQ(kept.tilt, kept.footprint.tilt);
+  EXPECT_EQ(kept.tube_radius, 0);
+  EXPECT_TRUE(kept.spoke_angles.empty());
 }
 
 TEST(SteeringWheelTest, ASteepFaceIsNotARimWithTheRidgeTest) {

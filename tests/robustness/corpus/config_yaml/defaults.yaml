@@ -89,6 +89,7 @@ wheel:
   tube_radius_max: 0.04  # m; largest rim tube radius the fit may reach (ours)
   fit_outlier: 0.015  # m; points farther than this from the fitted rim are dropped (ours)
   min_fit_points: 30  # count; fewest rim points for the 3-D fit (ours)
+  fit_max_shift: 0.05  # m; a fitted rim whose centre moved farther than this from the footprint's is not kept (ours)
   spoke_band: 0.02  # m; spoke points lie this close to the fitted rim's plane (ours)
   spoke_inner: 0.35  # ratio; spoke points lie this share of the radius or more from the centre (ours)
   spoke_rim_clearance: 0.01  # m; spoke points lie this far or more inside the rim's tube (ours)
