@@ -112,7 +112,7 @@ TEST(SteeringWheelTest, AFitThatMovesFartherThanFitMaxShiftFromTheFootprintIsNot
   ASSERT_TRUE(fitted.fitted);
   const double shift =
       std::hypot(fitted.centre.x() - fitted.footprint.x, fitted.centre.y() - fitted.footprint.y);
-  ASSERT_GT(shift, 2e-4);  // the 3-D fit moved the centre (the footprint is on the 2 cm slice)
+  ASSERT_GT(shift, 2e-4);  // the 3-D fit moved the centre off the footprint's
   WheelConfig config;
   config.fit_max_shift = 2 * shift;
   EXPECT_TRUE(Find(cabin, cloud, config).fitted);

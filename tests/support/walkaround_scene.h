@@ -57,8 +57,7 @@ inline std::vector<std::uint64_t> AccuracySeeds(std::initializer_list<std::uint6
                    listed, item.c_str());
       std::exit(2);
     }
-    const std::uint64_t seed = std::stoull(item);
-    seeds.push_back(seed);
+    seeds.push_back(std::stoull(item));
   }
   return seeds;
 }
