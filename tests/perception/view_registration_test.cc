@@ -323,8 +323,9 @@ TEST(PlanarIcp, FitnessAndRmsAreThoseOfABruteForceNearestNeighbourSearch) {
   ASSERT_GT(inliers, source.size() / 10);
   ASSERT_LT(inliers, source.size() * 9 / 10);
   // Every target point has a normal here (the patches are dense), so all are candidates.
-  EXPECT_NEAR(fit.fitness, static_cast<double>(inliers) / source.size(), 1e-12);
-  EXPECT_NEAR(fit.rms, std::sqrt(sum / inliers), 1e-4);
+  const double matched = static_cast<double>(inliers);
+  EXPECT_NEAR(fit.fitness, matched / static_cast<double>(source.size()), 1e-12);
+  EXPECT_NEAR(fit.rms, std::sqrt(sum / matched), 1e-4);
 }
 
 TEST(PlanarIcp, ASourceThinnedOnceAlignsAsTheCloudItCameFrom) {
