@@ -12,6 +12,7 @@
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane.h>
 #include <pcl/registration/warp_point_rigid_3d.h>
+#include <pcl/search/kdtree.h>
 
 #include <cmath>
 #include <utility>
@@ -140,13 +141,10 @@ pcl::PointCloud<pcl::PointNormal>::Ptr WithNormals(const pcl::PointCloud<pcl::Po
 
 PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius)
     : target_(WithNormals(target, normal_radius)),
-      tree_(new pcl::search::KdTree<pcl::PointNormal>),
-      nearest_(std::make_shared<const NearestTargetPoint>(*target_)) {
-  if (!target_->empty()) tree_->setInputCloud(target_);
-}
+      nearest_(std::make_shared<const NearestTargetPoint>(*target_)) {}
 
 PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double voxel) {
-  return {FiniteThinned(source, voxel), voxel};
+  return {FiniteThinned(source, voxel)};
 }
 
 void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
@@ -193,7 +191,10 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
   pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
   icp.setTransformationEstimation(estimation);
   icp.setCorrespondenceEstimation(pcl::make_shared<NearestPointCorrespondences>(nearest_));
-  icp.setSearchMethodTarget(tree_, /*force_no_recompute=*/true);
+  // The correspondences come from `nearest_`; an empty tree PCL is told never to build keeps its
+  // ICP from indexing the target a second time on every call.
+  icp.setSearchMethodTarget(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>(),
+                            /*force_no_recompute=*/true);
   icp.setInputTarget(target_);
   icp.setInputSource(thinned);
   icp.setMaxCorrespondenceDistance(settings.max_distance);

@@ -14,7 +14,6 @@
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
 
 #include <memory>
 
@@ -40,7 +39,6 @@ struct PlanarFit {
 // starts is thinned once.
 struct PlanarIcpSource {
   pcl::PointCloud<pcl::PointNormal>::Ptr points;
-  double voxel = 0;  // m; what it was thinned to (0: not thinned)
 };
 PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double voxel);
 
@@ -48,15 +46,15 @@ class NearestTargetPoint;  // planar_icp.cc
 
 class PlanarIcp {
  public:
-  // The target's normals (PCL NormalEstimation over `normal_radius`) and KD-tree are computed
-  // once here and reused by every Align.
+  // The target's normals (PCL NormalEstimation over `normal_radius`) and its nearest-point index
+  // are computed once here and reused by every Align.
   explicit PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius = 0.06);
 
   // Aligns `source` starting from `initial`. A source with no finite point, or a target with
   // none, gives the initial transform with fitness 0.
   PlanarFit Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
                   const PlanarIcpSettings& settings) const;
-  // The same on a source already thinned (settings.voxel is not used: the source's own is).
+  // The same on a source ThinForIcp made (settings.voxel is not used: it was thinned already).
   PlanarFit Align(const PlanarIcpSource& source, const Transform2D& initial,
                   const PlanarIcpSettings& settings) const;
 
@@ -65,8 +63,6 @@ class PlanarIcp {
                double max_distance, PlanarFit& fit) const;
 
   pcl::PointCloud<pcl::PointNormal>::Ptr target_;
-  // PCL's ICP is handed this tree so that it never builds one; the queries go to `nearest_`.
-  pcl::search::KdTree<pcl::PointNormal>::Ptr tree_;
   std::shared_ptr<const NearestTargetPoint> nearest_;
 };
 

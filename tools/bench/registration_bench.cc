@@ -39,7 +39,8 @@ BENCHMARK(BM_RegistrationFast)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 // The branch and bound's two tunables (registration.root_level, registration.rotation_group) over
 // the four views: the search's time per view (both stages and the second peak, no ICP) and the
-// bounds and leaves it evaluated. The defaults are the fastest here.
+// bounds and leaves it evaluated. The default (4, 16) is not the fastest here: (5, 1) was 12 %
+// faster, but bounds no rotation range (config.h, RegistrationConfig).
 void BM_RegistrationSearchTuning(benchmark::State& state) {
   bench::GolfCartViews& g = Views();
   perception::Config config = g.config;
