@@ -1,5 +1,6 @@
 #include "sensors_sim/walkaround.h"
 
+#include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane_lls.h>
@@ -10,8 +11,10 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "sensors_sim/pose_graph.h"
 #include "sensors_sim/sensor_poses.h"
 
 namespace ingress::sensors_sim {
@@ -165,6 +168,120 @@ pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float 
   return out;
 }
 
+// The frame's points up to `max_depth`, thinned to one per voxel, with their normals (over 2.5
+// voxels): what another frame is aligned to in a pose-graph pair.
+pcl::PointCloud<pcl::PointNormal>::Ptr FrameSurface(const pcl::PointCloud<pcl::PointXYZ>& frame,
+                                                    double max_depth, double voxel) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : frame) {
+    if (std::isfinite(p.x) && p.x <= max_depth) finite->push_back(p);
+  }
+  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
+  if (finite->empty()) return out;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud(finite);
+  grid.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
+  grid.filter(*thinned);
+  pcl::PointCloud<pcl::Normal> normals;
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+  estimation.setInputCloud(thinned);
+  estimation.setRadiusSearch(2.5 * voxel);
+  estimation.compute(normals);
+  out->reserve(thinned->size());
+  for (std::size_t i = 0; i < thinned->size(); ++i) {
+    if (!std::isfinite(normals[i].normal_x)) continue;  // too isolated for a plane
+    pcl::PointNormal q;
+    q.getVector3fMap() = (*thinned)[i].getVector3fMap();
+    q.getNormalVector3fMap() = normals[i].getNormalVector3fMap();
+    q.curvature = normals[i].curvature;
+    out->push_back(q);
+  }
+  return out;
+}
+
+// A frame's clouds kept for the pose graph, and its depth image for fusing it again.
+struct KeptFrame {
+  pcl::PointCloud<pcl::PointNormal>::Ptr source;   // ThinnedFrame
+  pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // FrameSurface, with its k-d tree
+  SurfaceTree::Ptr tree;
+  std::vector<float> depth;
+};
+
+// Frame `to` aligned to frame `from` from the tracked poses' relative pose, at the tight gate; the
+// edge's information is the point-to-plane fit's J^T J over the pairs within the gate, over their
+// residuals' variance (at least the noise floor's). False when the alignment does not hold.
+bool MeasurePair(const KeptFrame& from, const KeptFrame& to, const Eigen::Isometry3d& guess,
+                 const WalkaroundConfig& config, PoseGraphEdge& edge) {
+  if (to.source->empty() || from.surface->size() < 3) return false;
+  const double gate = config.icp_max_correspondence;
+  const IcpOutcome aligned = AlignOnce(to.source, from.surface, from.tree, guess, gate, config);
+  if (!aligned.tracked) return false;
+  const Eigen::Isometry3f pose = aligned.pose.cast<float>();
+  Matrix6d normal_matrix = Matrix6d::Zero();
+  double squared_sum = 0;
+  std::size_t pairs = 0;
+  std::vector<int> index(1);
+  std::vector<float> squared(1);
+  for (const auto& p : *to.source) {
+    pcl::PointNormal moved;
+    moved.getVector3fMap() = pose * p.getVector3fMap();
+    if (from.tree->nearestKSearch(moved, 1, index, squared) != 1 || squared[0] > gate * gate) {
+      continue;
+    }
+    const auto& q = (*from.surface)[index[0]];
+    const Eigen::Vector3d n = q.getNormalVector3fMap().cast<double>();
+    // The residual n . (pose exp(step) p - q): its gradient in to's frame is (m, p x m), m the
+    // normal taken into to's frame.
+    const Eigen::Vector3d m = aligned.pose.linear().transpose() * n;
+    const Eigen::Vector3d source = p.getVector3fMap().cast<double>();
+    Vector6d gradient;
+    gradient << m, source.cross(m);
+    normal_matrix += gradient * gradient.transpose();
+    const double r = n.dot((moved.getVector3fMap() - q.getVector3fMap()).cast<double>());
+    squared_sum += r * r;
+    ++pairs;
+  }
+  if (pairs == 0) return false;
+  const double floor = config.pose_graph_noise_floor;
+  const double variance = std::max(squared_sum / static_cast<double>(pairs), floor * floor);
+  edge.measured = aligned.pose;
+  edge.information = normal_matrix / variance;
+  return true;
+}
+
+// The pose graph over the kept frames (walkaround.h, pose_graph_reach): the frames' fused poses.
+std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept,
+                                              const std::vector<WalkaroundFrame>& frames,
+                                              const WalkaroundConfig& config, int& pairs) {
+  const int n = static_cast<int>(frames.size());
+  std::vector<Eigen::Isometry3d> tracked;
+  for (const WalkaroundFrame& f : frames) tracked.push_back(f.tracked_pose);
+  std::vector<PoseGraphEdge> edges;
+  const int reach = std::min(config.pose_graph_reach, n - 1);
+  for (int i = 0; i < n; ++i) {
+    for (int d = 1; d <= reach; ++d) {
+      const int j = (i + d) % n;
+      // A short loop would measure a pair twice, once each way round.
+      if (2 * d > n || (2 * d == n && j < i)) continue;
+      PoseGraphEdge edge;
+      edge.from = i;
+      edge.to = j;
+      if (MeasurePair(kept[i], kept[j], tracked[i].inverse() * tracked[j], config, edge)) {
+        edges.push_back(edge);
+      }
+    }
+  }
+  pairs = static_cast<int>(edges.size());
+  PoseGraphOptions options;
+  options.anchor = 0;
+  options.iterations = config.pose_graph_iterations;
+  const double t = config.pose_graph_prior_translation, r = config.pose_graph_prior_rotation;
+  options.prior.diagonal() << Eigen::Vector3d::Constant(1 / (t * t)),
+      Eigen::Vector3d::Constant(1 / (r * r));
+  return OptimizePoseGraph(tracked, edges, options);
+}
+
 }  // namespace
 
 std::vector<Eigen::Isometry3d> WalkaroundPath(const models::VehicleTruth& truth,
@@ -257,7 +374,8 @@ WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames) {
   if (frames.empty()) return {};
   const WalkaroundFrame& last = frames.back();
   return {(last.odometry_pose.translation() - last.true_pose.translation()).norm(),
-          (last.tracked_pose.translation() - last.true_pose.translation()).norm()};
+          (last.tracked_pose.translation() - last.true_pose.translation()).norm(),
+          (last.fused_pose.translation() - last.true_pose.translation()).norm()};
 }
 
 Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
@@ -265,6 +383,18 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
   if (!(config.icp_max_correspondence > 0)) {
     return Error{"walkaround.icp_max_correspondence",
                  "must be positive, got " + std::to_string(config.icp_max_correspondence) + " m"};
+  }
+  if (config.pose_graph_reach < 0) {
+    return Error{"walkaround.pose_graph_reach", "must be 0 (no pose graph) or more, got " +
+                                                    std::to_string(config.pose_graph_reach)};
+  }
+  const std::pair<const char*, double> positive[] = {
+      {"walkaround.pose_graph_target_voxel", config.pose_graph_target_voxel},
+      {"walkaround.pose_graph_noise_floor", config.pose_graph_noise_floor},
+      {"walkaround.pose_graph_prior_translation", config.pose_graph_prior_translation},
+      {"walkaround.pose_graph_prior_rotation", config.pose_graph_prior_rotation}};
+  for (const auto& [key, value] : positive) {
+    if (!(value > 0)) return Error{key, "must be positive, got " + std::to_string(value)};
   }
   double finer_gate = config.icp_max_correspondence;
   for (const double gate : config.icp_fallback_correspondences) {
@@ -291,9 +421,13 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
   const std::vector<Eigen::Isometry3d> odometry = DriftingOdometry(path, config, seed);
 
   WalkaroundModel model;
+  const bool pose_graph = config.pose_graph_reach > 0;
+  std::vector<KeptFrame> kept;
   for (int k = 0; k < config.frames; ++k) {
     auto frame = xtion.Capture(world, renderer, path[k], seed * kFrameSeedStride + k);
     if (!frame.ok()) return frame.error();
+    const pcl::PointCloud<pcl::PointNormal>::Ptr source =
+        ThinnedFrame(frame.value().cloud, config.icp_max_depth, config.icp_source_voxel);
     WalkaroundFrame record;
     record.true_pose = path[k];
     record.odometry_pose = odometry[k];
@@ -306,19 +440,37 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
           model.frames.back().tracked_pose * (odometry[k - 1].inverse() * odometry[k]);
       const pcl::PointCloud<pcl::PointNormal>::Ptr surface(
           new pcl::PointCloud<pcl::PointNormal>(volume.value().ExtractSurface(1)));
-      const IcpOutcome outcome = TrackFrame(
-          ThinnedFrame(frame.value().cloud, config.icp_max_depth, config.icp_source_voxel), surface,
-          guess, config);
+      const IcpOutcome outcome = TrackFrame(source, surface, guess, config);
       record.tracked_pose = outcome.pose;
       record.tracked = outcome.tracked;
       record.widened = outcome.widened;
       record.inlier_fraction = outcome.inlier_fraction;
       record.rms_error = outcome.rms_error;
     }
-    volume.value().Integrate(DepthFromOrganizedCloud(frame.value().cloud), renderer.camera(),
-                             record.tracked_pose);
+    std::vector<float> depth = DepthFromOrganizedCloud(frame.value().cloud);
+    volume.value().Integrate(depth, renderer.camera(), record.tracked_pose);
+    record.fused_pose = record.tracked_pose;
+    if (pose_graph) {
+      KeptFrame keep{
+          source,
+          FrameSurface(frame.value().cloud, config.icp_max_depth, config.pose_graph_target_voxel),
+          SurfaceTree::Ptr(new SurfaceTree), std::move(depth)};
+      if (!keep.surface->empty()) keep.tree->setInputCloud(keep.surface);
+      kept.push_back(std::move(keep));
+    }
     model.frames.push_back(record);
     if (progress) progress(k + 1, config.frames);
+  }
+  if (pose_graph) {
+    const std::vector<Eigen::Isometry3d> poses =
+        PoseGraphPoses(kept, model.frames, config, model.pose_graph_pairs);
+    auto again = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
+    if (!again.ok()) return again.error();
+    for (int k = 0; k < config.frames; ++k) {
+      model.frames[k].fused_pose = poses[k];
+      again.value().Integrate(kept[k].depth, renderer.camera(), poses[k]);
+    }
+    volume = std::move(again);
   }
   model.cloud = VoxelizedSurface(volume.value(), config.output_min_weight, config.output_voxel);
   return model;

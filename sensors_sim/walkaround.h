@@ -1,8 +1,9 @@
 // The walkaround model: the paper's KinFu scan (Section II, Fig. 3), a minute-long handheld Xtion
 // sweep around the vehicle fused into one cloud. Here: a loop around the vehicle at eye height,
 // Xtion frames along it, odometry with drift as each frame's first guess, frame-to-model ICP
-// tracking against the surface fused so far, TSDF fusion at the tracked pose, and the final
-// surface voxelized at 0.025 m (paper, Section II).
+// tracking against the surface fused so far, TSDF fusion at the tracked pose; then (ours) a pose
+// graph over pairs of neighbouring frames that closes the loop, the frames fused again at its
+// poses, and the final surface voxelized at 0.025 m (paper, Section II).
 #ifndef INGRESS_SENSORS_SIM_WALKAROUND_H_
 #define INGRESS_SENSORS_SIM_WALKAROUND_H_
 
@@ -54,6 +55,26 @@ struct WalkaroundConfig {
   int icp_max_iterations = 30;
   double icp_transformation_epsilon = 1e-6;  // PCL's stop test on the squared change
   double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands
+  // The pose graph (ours; KinFu has none, sensors_sim/pose_graph.h): after tracking, each frame
+  // is aligned to the next pose_graph_reach frames around the loop (the last ones to the first:
+  // the loop closes), by the same ICP and gate as the tracking, onto the other frame thinned to
+  // pose_graph_target_voxel; the poses that agree best with all those pairs are what the model is
+  // fused at. 0 (the default) fuses at the tracked poses, as KinFu does. Off by default for now:
+  // at 3, on the accuracy suite's seeds 1 to 3 (eight vehicles, 288 views) the views registered
+  // within 2 cm and 0.5 deg went from 224 to 268, but the models' steering wheels moved 12-21 mm
+  // towards the side the walk starts on (wheel centre median 8.0 -> 18.9 mm, diameter 8.8 -> 12.2
+  // mm): the loop comes out a little small, a bias of the pairwise alignments not yet found (it
+  // stays without the Xtion's noise, and with uniform rather than voxel sampling).
+  int pose_graph_reach = 0;
+  double pose_graph_target_voxel = 0.02;  // m; normals over 2.5 of these
+  // A pair's point-to-plane residuals count as at least this noise (ours: so that a pair that
+  // fits unusually well does not outweigh all the others).
+  double pose_graph_noise_floor = 0.003;  // m
+  // Each pose is also held to its tracked pose by a prior this loose (ours: it decides only what
+  // no pair does, such as where a frame that no pair holds stays).
+  double pose_graph_prior_translation = 0.1;       // m
+  double pose_graph_prior_rotation = 0.034906585;  // rad (2 deg)
+  int pose_graph_iterations = 20;
   // Fusion and output.
   TsdfConfig tsdf;
   double volume_margin = 0.8;    // m of ground kept around the footprint (the paper's model has it)
@@ -66,6 +87,7 @@ struct WalkaroundFrame {
   Eigen::Isometry3d true_pose = Eigen::Isometry3d::Identity();      // world from sensor body
   Eigen::Isometry3d odometry_pose = Eigen::Isometry3d::Identity();  // the drifting guess
   Eigen::Isometry3d tracked_pose = Eigen::Isometry3d::Identity();   // after ICP
+  Eigen::Isometry3d fused_pose = Eigen::Isometry3d::Identity();     // after the pose graph
   bool tracked = false;        // ICP converged with enough inliers (frame 0: the anchor)
   bool widened = false;        // the tight gate lost it; a wider one pulled it in
   double inlier_fraction = 0;  // of the thinned frame within the correspondence distance
@@ -75,6 +97,7 @@ struct WalkaroundFrame {
 struct WalkaroundModel {
   pcl::PointCloud<pcl::PointXYZ> cloud;  // world frame, voxelized at output_voxel
   std::vector<WalkaroundFrame> frames;
+  int pose_graph_pairs = 0;  // frame pairs whose alignment held and tied their poses
 };
 
 // The true path: `config.frames` poses around the vehicle at equal steps, counter-clockwise seen
@@ -88,15 +111,18 @@ std::vector<Eigen::Isometry3d> WalkaroundPath(const models::VehicleTruth& truth,
 std::vector<Eigen::Isometry3d> DriftingOdometry(const std::vector<Eigen::Isometry3d>& path,
                                                 const WalkaroundConfig& config, std::uint64_t seed);
 
-// The translation error of the last frame, in metres, for the odometry and for the tracker.
+// The translation error of the last frame, in metres, for the odometry, for the tracker and
+// after the pose graph.
 struct WalkaroundDrift {
   double odometry = 0;
   double tracked = 0;
+  double fused = 0;
 };
 WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames);
 
 // The configuration's own errors, named by key: fewer than 2 frames, a correspondence gate that is
-// not positive, fallback gates that do not ascend from it.
+// not positive, fallback gates that do not ascend from it, a negative pose-graph reach or a pose
+// graph's voxel, noise floor or priors that are not positive.
 Status ValidateWalkaroundConfig(const WalkaroundConfig& config);
 
 // Captures the walkaround in `world` and fuses it (a configuration ValidateWalkaroundConfig

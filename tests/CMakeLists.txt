@@ -56,6 +56,7 @@ ingress_add_test(mesh_ray_caster sim sim DEPENDS ingress::sim mujoco::mujoco)
 ingress_add_test(xtion sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(hokuyo sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
+ingress_add_test(pose_graph sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
 

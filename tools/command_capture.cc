@@ -97,6 +97,7 @@ nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
     frames.push_back({{"true_pose", PoseJson(f.true_pose)},
                       {"odometry_pose", PoseJson(f.odometry_pose)},
                       {"tracked_pose", PoseJson(f.tracked_pose)},
+                      {"fused_pose", PoseJson(f.fused_pose)},
                       {"tracked", f.tracked},
                       {"widened", f.widened},
                       {"inlier_fraction", f.inlier_fraction},
@@ -105,7 +106,9 @@ nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
   const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(model.frames);
   return {{"frame", "world"},
           {"points", model.cloud.size()},
-          {"final_drift_m", {{"odometry", drift.odometry}, {"tracked", drift.tracked}}},
+          {"pose_graph_pairs", model.pose_graph_pairs},
+          {"final_drift_m",
+           {{"odometry", drift.odometry}, {"tracked", drift.tracked}, {"fused", drift.fused}}},
           {"frames", frames}};
 }
 

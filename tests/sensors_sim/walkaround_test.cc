@@ -82,13 +82,15 @@ TEST(WalkaroundTest, OdometryStartsExactAndDriftsWithTheBias) {
   EXPECT_TRUE(DriftingOdometry(path, config, 5).back().isApprox(path.back(), 1e-9));
 }
 
-TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
+// The golf cart's walkaround fused with `config`: the surface lies on the vehicle's primitives
+// (issue 4: within 1.5 cm) and the ground, and the poses it was fused at end nearer the truth
+// than the odometry.
+void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
   const GolfCartScene cart = RenderGolfCart({0.4, -0.3, 0.5});
   ASSERT_TRUE(cart.rendered.ok());
   const sim::SceneDescription& scene = cart.scene;
   const testing::RenderedScene& rendered = cart.rendered;
 
-  const WalkaroundConfig config;
   const XtionSimulator xtion{XtionConfig{}};
   auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, cart.truth,
                                  scene.placement, config, 3);
@@ -111,14 +113,39 @@ TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
   const WalkaroundDrift drift = FinalDrift(model.value().frames);
   const auto lost = std::count_if(model.value().frames.begin(), model.value().frames.end(),
                                   [](const WalkaroundFrame& f) { return !f.tracked; });
-  std::cout << "fused points " << model.value().cloud.size() << ", vehicle median " << median * 1000
+  std::cout << "pose graph reach " << config.pose_graph_reach << " ("
+            << model.value().pose_graph_pairs << " pairs): fused points "
+            << model.value().cloud.size() << ", vehicle median " << median * 1000
             << " mm, ground median " << ground * 1000 << " mm, drift odometry "
-            << drift.odometry * 1000 << " mm, tracked " << drift.tracked * 1000 << " mm, lost "
-            << lost << "\n";
-  EXPECT_LT(median, 0.015);  // issue 4: within 1.5 cm
+            << drift.odometry * 1000 << " mm, tracked " << drift.tracked * 1000 << " mm, fused "
+            << drift.fused * 1000 << " mm, lost " << lost << "\n";
+  EXPECT_LT(median, 0.015);
   EXPECT_LT(ground, 0.015);
   EXPECT_LT(drift.tracked, drift.odometry);
+  EXPECT_LT(drift.fused, drift.odometry);
   EXPECT_LE(lost, config.frames / 10);
+  // The first frame is the anchor: the world frame is where the scan began.
+  EXPECT_TRUE(
+      model.value().frames.front().fused_pose.isApprox(model.value().frames.front().true_pose));
+  if (config.pose_graph_reach == 0) {
+    EXPECT_EQ(model.value().pose_graph_pairs, 0);
+    for (const WalkaroundFrame& f : model.value().frames) {
+      EXPECT_TRUE(f.fused_pose.isApprox(f.tracked_pose));
+    }
+  } else {
+    // Neighbouring frames overlap: nearly every pair's alignment holds.
+    EXPECT_GE(model.value().pose_graph_pairs, config.frames * config.pose_graph_reach * 9 / 10);
+  }
+}
+
+TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
+  ExpectFusedGolfCartOnItsGeometry(WalkaroundConfig{});
+}
+
+TEST(WalkaroundTest, FusedAtThePoseGraphsPosesTheGolfCartStillLiesOnItsGeometry) {
+  WalkaroundConfig config;
+  config.pose_graph_reach = 3;
+  ExpectFusedGolfCartOnItsGeometry(config);
 }
 
 // A sparse walkaround (12 frames, about 1.2 m apart, as the batch tests capture): the odometry's
@@ -181,6 +208,17 @@ TEST(WalkaroundTest, GatesThatDoNotAscendAreRefusedByName) {
   config = WalkaroundConfig{};
   config.frames = 1;
   EXPECT_FALSE(ValidateWalkaroundConfig(config).ok());
+  config = WalkaroundConfig{};
+  config.pose_graph_reach = -1;
+  valid = ValidateWalkaroundConfig(config);
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().where, "walkaround.pose_graph_reach");
+  config.pose_graph_reach = 0;  // no pose graph
+  EXPECT_TRUE(ValidateWalkaroundConfig(config).ok());
+  config.pose_graph_noise_floor = 0;
+  valid = ValidateWalkaroundConfig(config);
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().where, "walkaround.pose_graph_noise_floor");
 
   // The capture refuses it before rendering anything: a world is needed to call it, but no
   // frame is taken.

@@ -284,6 +284,9 @@ TEST(IngressCliTest, CaptureWalkaroundWritesTheFusedModelAndTrajectory) {
   EXPECT_EQ(trajectory["frames"].size(), 6u);
   EXPECT_EQ(trajectory["points"].get<std::size_t>(), model.value().cloud.size());
   EXPECT_TRUE(trajectory["final_drift_m"].contains("tracked"));
+  EXPECT_TRUE(trajectory["final_drift_m"].contains("fused"));
+  EXPECT_TRUE(trajectory["frames"][0].contains("fused_pose"));
+  EXPECT_EQ(trajectory["pose_graph_pairs"].get<int>(), 0);  // off by default
 }
 
 // A simulated view registered to a simulated walkaround model from the command line, with the
