@@ -1,9 +1,9 @@
 // The walkaround model: the paper's KinFu scan (Section II, Fig. 3), a minute-long handheld Xtion
 // sweep around the vehicle fused into one cloud. Here: a loop around the vehicle at eye height,
 // Xtion frames along it, odometry with drift as each frame's first guess, frame-to-model ICP
-// tracking against the surface fused so far, TSDF fusion at the tracked pose; then (ours) a pose
-// graph over pairs of neighbouring frames that closes the loop, the frames fused again at its
-// poses, and the final surface voxelized at 0.025 m (paper, Section II).
+// tracking against the surface fused so far, TSDF fusion at the tracked pose; optionally (ours,
+// off by default) a pose graph over pairs of neighbouring frames that closes the loop, the frames
+// fused again at its poses; and the final surface voxelized at 0.025 m (paper, Section II).
 #ifndef INGRESS_SENSORS_SIM_WALKAROUND_H_
 #define INGRESS_SENSORS_SIM_WALKAROUND_H_
 
@@ -74,7 +74,7 @@ struct WalkaroundConfig {
   // no pair does, such as where a frame that no pair holds stays).
   double pose_graph_prior_translation = 0.1;       // m
   double pose_graph_prior_rotation = 0.034906585;  // rad (2 deg)
-  int pose_graph_iterations = 20;
+  int pose_graph_iterations = 20;                  // Gauss-Newton steps at most (ours)
   // Fusion and output.
   TsdfConfig tsdf;
   double volume_margin = 0.8;    // m of ground kept around the footprint (the paper's model has it)
