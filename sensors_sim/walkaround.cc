@@ -46,21 +46,29 @@ VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth
   return bounds;
 }
 
-// The frame's points up to `max_depth`, thinned to one per voxel: ICP's source.
-pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::PointXYZ>& frame,
-                                                    double max_depth, double voxel) {
+// The frame's finite points up to `max_depth`, thinned to one per voxel (empty when none is left).
+pcl::PointCloud<pcl::PointXYZ>::Ptr NearPointsThinned(const pcl::PointCloud<pcl::PointXYZ>& frame,
+                                                      double max_depth, double voxel) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& p : frame) {
     if (std::isfinite(p.x) && p.x <= max_depth) finite->push_back(p);
   }
-  pcl::PointCloud<pcl::PointXYZ> thinned;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(new pcl::PointCloud<pcl::PointXYZ>);
+  if (finite->empty()) return thinned;
   pcl::VoxelGrid<pcl::PointXYZ> grid;
   grid.setInputCloud(finite);
   grid.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
-  grid.filter(thinned);
+  grid.filter(*thinned);
+  return thinned;
+}
+
+// The frame's points up to `max_depth`, thinned to one per voxel: ICP's source.
+pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::PointXYZ>& frame,
+                                                    double max_depth, double voxel) {
+  const pcl::PointCloud<pcl::PointXYZ>::Ptr thinned = NearPointsThinned(frame, max_depth, voxel);
   pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  out->reserve(thinned.size());
-  for (const auto& p : thinned) {
+  out->reserve(thinned->size());
+  for (const auto& p : *thinned) {
     pcl::PointNormal q;
     q.getVector3fMap() = p.getVector3fMap();
     q.getNormalVector3fMap() = Eigen::Vector3f::Zero();  // point-to-plane uses the target's
@@ -71,11 +79,15 @@ pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::P
 }
 
 struct IcpOutcome {
+  explicit IcpOutcome(const Eigen::Isometry3d& start) : pose(start) {}  // untracked, at start
   Eigen::Isometry3d pose;
   bool tracked = false;
   bool widened = false;
   double inlier_fraction = 0;
   double rms_error = 0;
+  // (source index, target index) of the source points whose nearest target point lies within
+  // the gate at the final pose.
+  std::vector<std::pair<int, int>> inliers;
 };
 
 using SurfaceTree = pcl::search::KdTree<pcl::PointNormal>;
@@ -104,16 +116,16 @@ IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
 
   std::vector<int> index(1);
   std::vector<float> squared(1);
-  std::size_t inliers = 0;
   double sum = 0;
-  for (const auto& p : aligned) {
-    if (tree->nearestKSearch(p, 1, index, squared) == 1 && squared[0] <= gate * gate) {
-      ++inliers;
+  for (std::size_t k = 0; k < aligned.size(); ++k) {
+    if (tree->nearestKSearch(aligned[k], 1, index, squared) == 1 && squared[0] <= gate * gate) {
+      outcome.inliers.emplace_back(static_cast<int>(k), index[0]);
       sum += squared[0];
     }
   }
-  outcome.inlier_fraction = static_cast<double>(inliers) / static_cast<double>(aligned.size());
-  outcome.rms_error = inliers > 0 ? std::sqrt(sum / static_cast<double>(inliers)) : 0;
+  const auto inliers = static_cast<double>(outcome.inliers.size());
+  outcome.inlier_fraction = inliers / static_cast<double>(aligned.size());
+  outcome.rms_error = inliers > 0 ? std::sqrt(sum / inliers) : 0;
   if (outcome.inlier_fraction >= config.icp_min_inlier_fraction) {
     outcome.pose = Eigen::Isometry3d(icp.getFinalTransformation().cast<double>());
     outcome.tracked = true;
@@ -172,17 +184,9 @@ pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float 
 // voxels): what another frame is aligned to in a pose-graph pair.
 pcl::PointCloud<pcl::PointNormal>::Ptr FrameSurface(const pcl::PointCloud<pcl::PointXYZ>& frame,
                                                     double max_depth, double voxel) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : frame) {
-    if (std::isfinite(p.x) && p.x <= max_depth) finite->push_back(p);
-  }
   pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  if (finite->empty()) return out;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud(finite);
-  grid.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
-  grid.filter(*thinned);
+  const pcl::PointCloud<pcl::PointXYZ>::Ptr thinned = NearPointsThinned(frame, max_depth, voxel);
+  if (thinned->empty()) return out;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setInputCloud(thinned);
@@ -220,28 +224,20 @@ bool MeasurePair(const KeptFrame& from, const KeptFrame& to, const Eigen::Isomet
   const Eigen::Isometry3f pose = aligned.pose.cast<float>();
   Matrix6d normal_matrix = Matrix6d::Zero();
   double squared_sum = 0;
-  std::size_t pairs = 0;
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
-  for (const auto& p : *to.source) {
-    pcl::PointNormal moved;
-    moved.getVector3fMap() = pose * p.getVector3fMap();
-    if (from.tree->nearestKSearch(moved, 1, index, squared) != 1 || squared[0] > gate * gate) {
-      continue;
-    }
-    const auto& q = (*from.surface)[index[0]];
+  for (const auto& [source_index, target_index] : aligned.inliers) {
+    const Eigen::Vector3f p = (*to.source)[source_index].getVector3fMap();
+    const auto& q = (*from.surface)[target_index];
     const Eigen::Vector3d n = q.getNormalVector3fMap().cast<double>();
     // The residual n . (pose exp(step) p - q): its gradient in to's frame is (m, p x m), m the
     // normal taken into to's frame.
     const Eigen::Vector3d m = aligned.pose.linear().transpose() * n;
-    const Eigen::Vector3d source = p.getVector3fMap().cast<double>();
     Vector6d gradient;
-    gradient << m, source.cross(m);
+    gradient << m, p.cast<double>().cross(m);
     normal_matrix += gradient * gradient.transpose();
-    const double r = n.dot((moved.getVector3fMap() - q.getVector3fMap()).cast<double>());
+    const double r = n.dot((pose * p - q.getVector3fMap()).cast<double>());
     squared_sum += r * r;
-    ++pairs;
   }
+  const std::size_t pairs = aligned.inliers.size();
   if (pairs == 0) return false;
   const double floor = config.pose_graph_noise_floor;
   const double variance = std::max(squared_sum / static_cast<double>(pairs), floor * floor);
