@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel.h"
 #include "sensors_sim/pose_graph.h"
 #include "sensors_sim/sensor_poses.h"
 
@@ -180,12 +181,11 @@ pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float 
   return out;
 }
 
-// The frame's points up to `max_depth`, thinned to one per voxel, with their normals (over 2.5
-// voxels): what another frame is aligned to in a pose-graph pair.
-pcl::PointCloud<pcl::PointNormal>::Ptr FrameSurface(const pcl::PointCloud<pcl::PointXYZ>& frame,
-                                                    double max_depth, double voxel) {
+// The thinned points of a frame (NearPointsThinned at `voxel`) with their normals, over 2.5
+// voxels: what another frame is aligned to in a pose-graph pair.
+pcl::PointCloud<pcl::PointNormal>::Ptr SurfaceWithNormals(
+    const pcl::PointCloud<pcl::PointXYZ>::Ptr& thinned, double voxel) {
   pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  const pcl::PointCloud<pcl::PointXYZ>::Ptr thinned = NearPointsThinned(frame, max_depth, voxel);
   if (thinned->empty()) return out;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
@@ -204,28 +204,78 @@ pcl::PointCloud<pcl::PointNormal>::Ptr FrameSurface(const pcl::PointCloud<pcl::P
   return out;
 }
 
-// A frame's clouds kept for the pose graph, and its depth image for fusing it again.
+// A frame's clouds kept for the pose graph, and its depth image: what it saw, and what is fused
+// again.
 struct KeptFrame {
   pcl::PointCloud<pcl::PointNormal>::Ptr source;   // ThinnedFrame
-  pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // FrameSurface, with its k-d tree
+  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned;     // NearPointsThinned at the pose graph's voxel
+  pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // SurfaceWithNormals of it, and its k-d tree
   SurfaceTree::Ptr tree;
   std::vector<float> depth;
 };
 
-// Frame `to` aligned to frame `from` from the tracked poses' relative pose, at the tight gate; the
-// edge's information is the point-to-plane fit's J^T J over the pairs within the gate, over their
-// residuals' variance (at least the noise floor's). False when the alignment does not hold.
+// The kept frames' surfaces and k-d trees, over the cores (each frame's are its own).
+void BuildSurfaces(std::vector<KeptFrame>& kept, double voxel) {
+  ParallelForRanges(static_cast<int>(kept.size()), [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      kept[k].surface = SurfaceWithNormals(kept[k].thinned, voxel);
+      kept[k].thinned.reset();
+      kept[k].tree.reset(new SurfaceTree);
+      if (!kept[k].surface->empty()) kept[k].tree->setInputCloud(kept[k].surface);
+    }
+  });
+}
+
+// The points of `to`'s thinned frame that `from` could have seen, `to` placed at `guess` in
+// `from`'s body frame: inside `from`'s image and nearer than its depth cut, by the gate's width at
+// least, and not hidden behind what `from` saw there (nor where it saw nothing). The others have
+// no counterpart in `from`, yet the nearest of `from`'s points to them are the ones at the edge of
+// its view, on the side the camera moved away from: a pair aligned on every point comes out
+// short (measured on the golf cart walkaround against the true poses: 1.5 mm short per 0.15 m
+// step, 1 %; with this cut 0.0 to 0.6 mm over one to three steps). Found by projection, as in
+// KinectFusion's projective data association (Newcombe et al. 2011, Section 3.5), since `from`'s
+// depth image is at hand.
+pcl::PointCloud<pcl::PointNormal>::Ptr SeenFrom(const KeptFrame& from, const KeptFrame& to,
+                                                const Eigen::Isometry3d& guess,
+                                                const sim::PinholeCamera& camera,
+                                                const WalkaroundConfig& config) {
+  const double gate = config.icp_max_correspondence, focal = camera.focal();
+  const Eigen::Isometry3d optical_from_to =
+      Eigen::Isometry3d(sim::BodyFromOptical().transpose()) * guess;
+  pcl::PointCloud<pcl::PointNormal>::Ptr seen(new pcl::PointCloud<pcl::PointNormal>);
+  for (const auto& p : *to.source) {
+    const Eigen::Vector3d q = optical_from_to * p.getVector3fMap().cast<double>();
+    if (!(q.z() > 0 && q.z() <= config.icp_max_depth - gate)) continue;
+    const double margin = focal * gate / q.z();  // pixels
+    const double u = focal * q.x() / q.z() + camera.cx(), v = focal * q.y() / q.z() + camera.cy();
+    if (!(u >= margin && u < camera.width - margin && v >= margin && v < camera.height - margin)) {
+      continue;
+    }
+    const float depth =
+        from.depth[static_cast<std::size_t>(v) * camera.width + static_cast<std::size_t>(u)];
+    if (std::isfinite(depth) && depth >= q.z() - gate) seen->push_back(p);
+  }
+  return seen;
+}
+
+// Frame `to` aligned to frame `from` from the tracked poses' relative pose, at the tight gate, on
+// the points of `to` that `from` could have seen; the edge's information is the point-to-plane
+// fit's J^T J over the pairs within the gate, over their residuals' variance (at least the noise
+// floor's). False when the alignment does not hold.
 bool MeasurePair(const KeptFrame& from, const KeptFrame& to, const Eigen::Isometry3d& guess,
-                 const WalkaroundConfig& config, PoseGraphEdge& edge) {
-  if (to.source->empty() || from.surface->size() < 3) return false;
+                 const sim::PinholeCamera& camera, const WalkaroundConfig& config,
+                 PoseGraphEdge& edge) {
+  if (from.surface->size() < 3) return false;
+  const pcl::PointCloud<pcl::PointNormal>::Ptr source = SeenFrom(from, to, guess, camera, config);
+  if (source->empty()) return false;
   const double gate = config.icp_max_correspondence;
-  const IcpOutcome aligned = AlignOnce(to.source, from.surface, from.tree, guess, gate, config);
+  const IcpOutcome aligned = AlignOnce(source, from.surface, from.tree, guess, gate, config);
   if (!aligned.tracked) return false;
   const Eigen::Isometry3f pose = aligned.pose.cast<float>();
   Matrix6d normal_matrix = Matrix6d::Zero();
   double squared_sum = 0;
   for (const auto& [source_index, target_index] : aligned.inliers) {
-    const Eigen::Vector3f p = (*to.source)[source_index].getVector3fMap();
+    const Eigen::Vector3f p = (*source)[source_index].getVector3fMap();
     const auto& q = (*from.surface)[target_index];
     const Eigen::Vector3d n = q.getNormalVector3fMap().cast<double>();
     // The residual n . (pose exp(step) p - q): its gradient in to's frame is (m, p x m), m the
@@ -249,24 +299,35 @@ bool MeasurePair(const KeptFrame& from, const KeptFrame& to, const Eigen::Isomet
 // The pose graph over the kept frames (walkaround.h, pose_graph_reach): the frames' fused poses.
 std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept,
                                               const std::vector<WalkaroundFrame>& frames,
+                                              const sim::PinholeCamera& camera,
                                               const WalkaroundConfig& config, int& pairs) {
   const int n = static_cast<int>(frames.size());
   std::vector<Eigen::Isometry3d> tracked;
   for (const WalkaroundFrame& f : frames) tracked.push_back(f.tracked_pose);
-  std::vector<PoseGraphEdge> edges;
   const int reach = std::min(config.pose_graph_reach, n - 1);
-  for (int i = 0; i < n; ++i) {
-    for (int d = 1; d <= reach; ++d) {
-      const int j = (i + d) % n;
-      // A short loop would measure a pair twice, once each way round.
-      if (2 * d > n || (2 * d == n && j < i)) continue;
-      PoseGraphEdge edge;
-      edge.from = i;
-      edge.to = j;
-      if (MeasurePair(kept[i], kept[j], tracked[i].inverse() * tracked[j], config, edge)) {
-        edges.push_back(edge);
+  // Each frame's pairs to the frames after it, measured over the cores; frame i's alignments use
+  // only its own surface and tree, and the edges are gathered in frame order, so the result does
+  // not depend on the number of threads.
+  std::vector<std::vector<PoseGraphEdge>> from_frame(n);
+  ParallelForRanges(n, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      for (int d = 1; d <= reach; ++d) {
+        const int j = (i + d) % n;
+        // A short loop would measure a pair twice, once each way round.
+        if (2 * d > n || (2 * d == n && j < i)) continue;
+        PoseGraphEdge edge;
+        edge.from = i;
+        edge.to = j;
+        if (MeasurePair(kept[i], kept[j], tracked[i].inverse() * tracked[j], camera, config,
+                        edge)) {
+          from_frame[i].push_back(edge);
+        }
       }
     }
+  });
+  std::vector<PoseGraphEdge> edges;
+  for (const auto& frame_edges : from_frame) {
+    edges.insert(edges.end(), frame_edges.begin(), frame_edges.end());
   }
   pairs = static_cast<int>(edges.size());
   PoseGraphOptions options;
@@ -447,19 +508,18 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
     volume.value().Integrate(depth, renderer.camera(), record.tracked_pose);
     record.fused_pose = record.tracked_pose;
     if (pose_graph) {
-      KeptFrame keep{
-          source,
-          FrameSurface(frame.value().cloud, config.icp_max_depth, config.pose_graph_target_voxel),
-          SurfaceTree::Ptr(new SurfaceTree), std::move(depth)};
-      if (!keep.surface->empty()) keep.tree->setInputCloud(keep.surface);
-      kept.push_back(std::move(keep));
+      kept.push_back(KeptFrame{source,
+                               NearPointsThinned(frame.value().cloud, config.icp_max_depth,
+                                                 config.pose_graph_target_voxel),
+                               nullptr, nullptr, std::move(depth)});
     }
     model.frames.push_back(record);
     if (progress) progress(k + 1, config.frames);
   }
   if (pose_graph) {
+    BuildSurfaces(kept, config.pose_graph_target_voxel);
     const std::vector<Eigen::Isometry3d> poses =
-        PoseGraphPoses(kept, model.frames, config, model.pose_graph_pairs);
+        PoseGraphPoses(kept, model.frames, renderer.camera(), config, model.pose_graph_pairs);
     auto again = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
     if (!again.ok()) return again.error();
     for (int k = 0; k < config.frames; ++k) {

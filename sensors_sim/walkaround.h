@@ -1,9 +1,9 @@
 // The walkaround model: the paper's KinFu scan (Section II, Fig. 3), a minute-long handheld Xtion
 // sweep around the vehicle fused into one cloud. Here: a loop around the vehicle at eye height,
 // Xtion frames along it, odometry with drift as each frame's first guess, frame-to-model ICP
-// tracking against the surface fused so far, TSDF fusion at the tracked pose; optionally (ours,
-// off by default) a pose graph over pairs of neighbouring frames that closes the loop, the frames
-// fused again at its poses; and the final surface voxelized at 0.025 m (paper, Section II).
+// tracking against the surface fused so far, TSDF fusion at the tracked pose; then (ours) a pose
+// graph over pairs of neighbouring frames that closes the loop, the frames fused again at its
+// poses; and the final surface voxelized at 0.025 m (paper, Section II).
 #ifndef INGRESS_SENSORS_SIM_WALKAROUND_H_
 #define INGRESS_SENSORS_SIM_WALKAROUND_H_
 
@@ -57,15 +57,16 @@ struct WalkaroundConfig {
   double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands
   // The pose graph (ours; KinFu has none, sensors_sim/pose_graph.h): after tracking, each frame
   // is aligned to the next pose_graph_reach frames around the loop (the last ones to the first:
-  // the loop closes), by the same ICP and gate as the tracking, onto the other frame thinned to
-  // pose_graph_target_voxel; the poses that agree best with all those pairs are what the model is
-  // fused at. 0 (the default) fuses at the tracked poses, as KinFu does. Off by default for now:
-  // at 3, on the accuracy suite's seeds 1 to 3 (eight vehicles, 288 views) the views registered
-  // within 2 cm and 0.5 deg went from 224 to 268, but the models' steering wheels moved 12-21 mm
-  // towards the side the walk starts on (wheel centre median 8.0 -> 18.9 mm, diameter 8.8 -> 12.2
-  // mm): the loop comes out a little small, a bias of the pairwise alignments not yet found (it
-  // stays without the Xtion's noise, and with uniform rather than voxel sampling).
-  int pose_graph_reach = 0;
+  // the loop closes), by the same ICP and gate as the tracking, on its points the other frame
+  // could have seen, onto the other frame thinned to pose_graph_target_voxel; the poses that
+  // agree best with all those pairs are what the model is fused at. 0 fuses at the tracked poses,
+  // as KinFu does. Measured at 3 against 0, on the accuracy suite's seeds 1 to 3 (eight vehicles,
+  // 288 views): views registered within 2 cm and 0.5 deg 270 against 224 (a model fused at the
+  // true poses gives 271), the views' floors no more than 19 mm past the true floor (27 mm), but
+  // the models' steering wheels 15-17 mm off in the median (8 mm), 6-17 mm towards the side the
+  // walk starts on: with the Xtion's noise each pair is still about 0.4 mm off sideways and
+  // upwards, and the loop closes a little small.
+  int pose_graph_reach = 3;
   double pose_graph_target_voxel = 0.02;  // m; normals over 2.5 of these
   // A pair's point-to-plane residuals count as at least this noise (ours: so that a pair that
   // fits unusually well does not outweigh all the others).

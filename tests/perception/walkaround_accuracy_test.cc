@@ -11,10 +11,10 @@
 // rectification and rectangle, so the grade is the registration's alone. The issue asks for
 // translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views whose footprint is
 // at least 20 % vehicle, and ambiguous or empty views flagged. That is not reached yet (seeds 1
-// to 3: 224 of 288, 78 %). Gated at what is reached, so that it does not get worse: per scene, the
-// median translation error under 3 cm, at least 5 eligible views within the targets (the fewest
-// on seeds 1 to 3), and at most one view that says "registered" while more than 10 cm or 2 deg
-// off (marked SILENT in its row).
+// to 3: 270 of 288, 93.8 %). Gated at what is reached, so that it does not get worse: per scene,
+// the median translation error under 3 cm, at least 10 eligible views within the targets (the
+// fewest on seeds 1 to 3), and at most one view that says "registered" while more than 10 cm or 2
+// deg off (marked SILENT in its row).
 //
 // Parts (issue 7): taken into the truth's vehicle frame through the model's own rectification and
 // rectangle, so rectangle and registration errors count. How much of a part a view holds comes
@@ -55,13 +55,13 @@ constexpr double kDeg = std::numbers::pi / 180;
 // that no change makes them worse.
 constexpr double kFloorHeightGate = 0.01;   // m (issue 7), models and views >= 30 % floor
 constexpr double kFloorVisibleShare = 0.3;  // (issue 7)
-// m (issue 7; reached on seeds 1 to 3: 17.8 mm)
+// m (issue 7; reached on seeds 1 to 3: 9.2 mm)
 constexpr double kModelFloorBeyondGate = 0.03;
-constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 26.7 mm)
-// m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 8.8 mm, the rim
-// always small; worst 11.6 mm on seed 1, 17.2 mm on cushman_hauler_800 seed 3)
+constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 18.7 mm)
+// m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 11.8 mm, the rim
+// always small; worst 13.9 mm on seed 1, 14.6 mm on cushman_hauler_800 seed 2)
 constexpr double kModelWheelDiameterGate = 0.015;
-// m, models (issue 7 asks 2 cm; reached on seeds 1 to 3: median 8.0 mm, worst 20.7)
+// m, models (issue 7 asks 2 cm; reached on seeds 1 to 3: median 15.5 mm, worst 21.8)
 constexpr double kWheelCentreGate = 0.03;
 constexpr double kWheelTiltGate = 3 * kDeg;  // models (issue 7)
 // m, per scene (reached: 25 mm on bobcat_4200, whose model has no wheel to bound its views)
@@ -76,7 +76,7 @@ constexpr double kGrossTranslation = 0.10;  // m: a "registered" view this wrong
 constexpr double kGrossYaw = 2 * kDeg;
 constexpr double kEligibleVehicleShare = 0.2;
 constexpr double kMedianTranslationGate = 0.03;  // m
-constexpr int kMinAccurateViews = 5;             // per scene, of 12
+constexpr int kMinAccurateViews = 10;            // per scene, of 12
 
 using models::PartLabel;
 using testing::CatalogCase;

@@ -113,12 +113,19 @@ void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
   const WalkaroundDrift drift = FinalDrift(model.value().frames);
   const auto lost = std::count_if(model.value().frames.begin(), model.value().frames.end(),
                                   [](const WalkaroundFrame& f) { return !f.tracked; });
+  std::vector<double> tracked_error, fused_error;
+  for (const WalkaroundFrame& f : model.value().frames) {
+    tracked_error.push_back((f.tracked_pose.translation() - f.true_pose.translation()).norm());
+    fused_error.push_back((f.fused_pose.translation() - f.true_pose.translation()).norm());
+  }
   std::cout << "pose graph reach " << config.pose_graph_reach << " ("
             << model.value().pose_graph_pairs << " pairs): fused points "
             << model.value().cloud.size() << ", vehicle median " << median * 1000
             << " mm, ground median " << ground * 1000 << " mm, drift odometry "
             << drift.odometry * 1000 << " mm, tracked " << drift.tracked * 1000 << " mm, fused "
-            << drift.fused * 1000 << " mm, lost " << lost << "\n";
+            << drift.fused * 1000 << " mm, lost " << lost << ", pose error median tracked "
+            << Median(tracked_error) * 1000 << " mm, fused " << Median(fused_error) * 1000
+            << " mm\n";
   EXPECT_LT(median, 0.015);
   EXPECT_LT(ground, 0.015);
   EXPECT_LT(drift.tracked, drift.odometry);
@@ -133,19 +140,22 @@ void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
       EXPECT_TRUE(f.fused_pose.isApprox(f.tracked_pose));
     }
   } else {
-    // Neighbouring frames overlap: nearly every pair's alignment holds.
+    // Neighbouring frames overlap: nearly every pair's alignment holds, and the loop they close
+    // brings the poses nearer the truth than the tracking alone.
     EXPECT_GE(model.value().pose_graph_pairs, config.frames * config.pose_graph_reach * 9 / 10);
+    EXPECT_LT(Median(fused_error), Median(tracked_error));
   }
 }
 
-TEST(WalkaroundTest, FusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
-  ExpectFusedGolfCartOnItsGeometry(WalkaroundConfig{});
+TEST(WalkaroundTest, TrackedOnlyTheFusedGolfCartLiesOnItsGeometryAndTrackingBeatsOdometry) {
+  WalkaroundConfig config;
+  config.pose_graph_reach = 0;
+  ExpectFusedGolfCartOnItsGeometry(config);
 }
 
-TEST(WalkaroundTest, FusedAtThePoseGraphsPosesTheGolfCartStillLiesOnItsGeometry) {
-  WalkaroundConfig config;
-  config.pose_graph_reach = 3;
-  ExpectFusedGolfCartOnItsGeometry(config);
+TEST(WalkaroundTest, FusedAtThePoseGraphsPosesByDefaultTheGolfCartLiesOnItsGeometry) {
+  ASSERT_GT(WalkaroundConfig{}.pose_graph_reach, 0);
+  ExpectFusedGolfCartOnItsGeometry(WalkaroundConfig{});
 }
 
 // A sparse walkaround (12 frames, about 1.2 m apart, as the batch tests capture): the odometry's
@@ -164,6 +174,7 @@ TEST(WalkaroundTest, ASparseWalkaroundIsPulledInByTheWiderGates) {
 
   WalkaroundConfig config;
   config.frames = 12;
+  config.pose_graph_reach = 0;  // what is tested is the tracking
   WalkaroundConfig tight_only = config;
   tight_only.icp_fallback_correspondences.clear();
   auto both = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
