@@ -296,6 +296,12 @@ bool MeasurePair(const KeptFrame& from, const KeptFrame& to, const Eigen::Isomet
   return true;
 }
 
+// How far apart the two ways of a pair put a point at `depth` in front of the camera, at most:
+// `loop` is one way composed with the other (the identity when they agree).
+double Disagreement(const Eigen::Isometry3d& loop, double depth) {
+  return loop.translation().norm() + Eigen::AngleAxisd(loop.linear()).angle() * depth;
+}
+
 // The pose graph over the kept frames (walkaround.h, pose_graph_reach): the frames' fused poses.
 std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept,
                                               const std::vector<WalkaroundFrame>& frames,
@@ -305,22 +311,31 @@ std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept
   std::vector<Eigen::Isometry3d> tracked;
   for (const WalkaroundFrame& f : frames) tracked.push_back(f.tracked_pose);
   const int reach = std::min(config.pose_graph_reach, n - 1);
-  // Each frame's pairs to the frames after it, measured over the cores; frame i's alignments use
-  // only its own surface and tree, and the edges are gathered in frame order, so the result does
-  // not depend on the number of threads.
+  // Each frame's pairs to the frames after it, measured over the cores (the frames' clouds and
+  // trees are only read) and gathered in frame order, so the result does not depend on the number
+  // of threads. Each pair is measured both ways, each frame aligned onto the other: with the
+  // Xtion's noise an alignment places the aligned frame a little inward and upward of the other,
+  // whichever it is, so one way round the loop closes small and the two ways cancel (measured on
+  // the golf cart walkaround against the true poses: one way, 0.3-0.4 mm per pair and the fused
+  // poses 8.9 mm off in the median; both ways, 5.3 mm, and 4.7 mm when a pair is used only if
+  // both ways hold and agree, pose_graph_max_disagreement; without the noise, 0.1-0.2 mm one way).
   std::vector<std::vector<PoseGraphEdge>> from_frame(n);
   ParallelForRanges(n, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       for (int d = 1; d <= reach; ++d) {
         const int j = (i + d) % n;
-        // A short loop would measure a pair twice, once each way round.
+        // A short loop would meet a pair twice, once each way round.
         if (2 * d > n || (2 * d == n && j < i)) continue;
-        PoseGraphEdge edge;
-        edge.from = i;
-        edge.to = j;
-        if (MeasurePair(kept[i], kept[j], tracked[i].inverse() * tracked[j], camera, config,
-                        edge)) {
-          from_frame[i].push_back(edge);
+        PoseGraphEdge forth, back;
+        forth.from = back.to = i;
+        forth.to = back.from = j;
+        const Eigen::Isometry3d guess = tracked[i].inverse() * tracked[j];
+        if (MeasurePair(kept[i], kept[j], guess, camera, config, forth) &&
+            MeasurePair(kept[j], kept[i], guess.inverse(), camera, config, back) &&
+            Disagreement(forth.measured * back.measured, config.icp_max_depth) <=
+                config.pose_graph_max_disagreement) {
+          from_frame[i].push_back(forth);
+          from_frame[i].push_back(back);
         }
       }
     }
@@ -448,6 +463,7 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
   const std::pair<const char*, double> positive[] = {
       {"walkaround.pose_graph_target_voxel", config.pose_graph_target_voxel},
       {"walkaround.pose_graph_noise_floor", config.pose_graph_noise_floor},
+      {"walkaround.pose_graph_max_disagreement", config.pose_graph_max_disagreement},
       {"walkaround.pose_graph_prior_translation", config.pose_graph_prior_translation},
       {"walkaround.pose_graph_prior_rotation", config.pose_graph_prior_rotation}};
   for (const auto& [key, value] : positive) {

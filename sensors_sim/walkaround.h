@@ -56,18 +56,22 @@ struct WalkaroundConfig {
   double icp_transformation_epsilon = 1e-6;  // PCL's stop test on the squared change
   double icp_min_inlier_fraction = 0.3;      // below it the frame is "lost": the guess stands
   // The pose graph (ours; KinFu has none, sensors_sim/pose_graph.h): after tracking, each frame
-  // is aligned to the next pose_graph_reach frames around the loop (the last ones to the first:
-  // the loop closes), by the same ICP and gate as the tracking, on its points the other frame
-  // could have seen, onto the other frame thinned to pose_graph_target_voxel; the poses that
-  // agree best with all those pairs are what the model is fused at. 0 fuses at the tracked poses,
-  // as KinFu does. Measured at 3 against 0, on the accuracy suite's seeds 1 to 3 (eight vehicles,
-  // 288 views): views registered within 2 cm and 0.5 deg 270 against 224 (a model fused at the
-  // true poses gives 271), the views' floors no more than 19 mm past the true floor (27 mm), but
-  // the models' steering wheels 15-17 mm off in the median (8 mm), 6-17 mm towards the side the
-  // walk starts on: with the Xtion's noise each pair is still about 0.4 mm off sideways and
-  // upwards, and the loop closes a little small.
+  // and each of the next pose_graph_reach frames around the loop (the last ones and the first:
+  // the loop closes) are aligned onto each other, both ways, by the same ICP and gate as the
+  // tracking, on the points the other frame could have seen, onto the other frame thinned to
+  // pose_graph_target_voxel; the poses that agree best with all those alignments are what the
+  // model is fused at. 0 fuses at the tracked poses, as KinFu does. Measured at 3 against 0, on
+  // the accuracy suite's seeds 1 to 3 (eight vehicles, 288 views): views registered within 2 cm
+  // and 0.5 deg 269 against 224 (a model fused at the true poses gives 271); the models' floors
+  // never past the true floor (18 mm), the views' at most 20 mm (27 mm); but the models' steering
+  // wheels 14.3 mm off in the median (8.0 mm).
   int pose_graph_reach = 3;
   double pose_graph_target_voxel = 0.02;  // m; normals over 2.5 of these
+  // A pair whose two ways put a point at icp_max_depth further apart than this is not used (ours:
+  // on seed 2's walkarounds the two ways' translations alone differ by 2.6 mm in the median, 5-6
+  // mm at the 90th percentile; the golf cart test's walkaround keeps 265 of its 300 pairs; a wrong
+  // reverse alignment on polaris_ranger_ev seed 2, 24-42 mm off the truth, differed by 24-41 mm).
+  double pose_graph_max_disagreement = 0.01;  // m
   // A pair's point-to-plane residuals count as at least this noise (ours: so that a pair that
   // fits unusually well does not outweigh all the others).
   double pose_graph_noise_floor = 0.003;  // m
@@ -98,7 +102,8 @@ struct WalkaroundFrame {
 struct WalkaroundModel {
   pcl::PointCloud<pcl::PointXYZ> cloud;  // world frame, voxelized at output_voxel
   std::vector<WalkaroundFrame> frames;
-  int pose_graph_pairs = 0;  // frame pairs whose alignment held and tied their poses
+  int pose_graph_pairs = 0;  // alignments that held and tied two poses (each pair is aligned
+                             // both ways)
 };
 
 // The true path: `config.frames` poses around the vehicle at equal steps, counter-clockwise seen

@@ -140,9 +140,10 @@ void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
       EXPECT_TRUE(f.fused_pose.isApprox(f.tracked_pose));
     }
   } else {
-    // Neighbouring frames overlap: nearly every pair's alignment holds, and the loop they close
-    // brings the poses nearer the truth than the tracking alone.
-    EXPECT_GE(model.value().pose_graph_pairs, config.frames * config.pose_graph_reach * 9 / 10);
+    // Neighbouring frames overlap: most pairs' alignments hold both ways and agree (measured:
+    // 265 of 300 pairs), and the loop they close brings the poses nearer the truth than the
+    // tracking alone.
+    EXPECT_GE(model.value().pose_graph_pairs, 2 * config.frames * config.pose_graph_reach * 8 / 10);
     EXPECT_LT(Median(fused_error), Median(tracked_error));
   }
 }
@@ -230,6 +231,11 @@ TEST(WalkaroundTest, GatesThatDoNotAscendAreRefusedByName) {
   valid = ValidateWalkaroundConfig(config);
   ASSERT_FALSE(valid.ok());
   EXPECT_EQ(valid.error().where, "walkaround.pose_graph_noise_floor");
+  config.pose_graph_noise_floor = WalkaroundConfig{}.pose_graph_noise_floor;
+  config.pose_graph_max_disagreement = std::nan("");
+  valid = ValidateWalkaroundConfig(config);
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().where, "walkaround.pose_graph_max_disagreement");
 
   // The capture refuses it before rendering anything: a world is needed to call it, but no
   // frame is taken.

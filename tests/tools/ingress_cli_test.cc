@@ -286,11 +286,11 @@ TEST(IngressCliTest, CaptureWalkaroundWritesTheFusedModelAndTrajectory) {
   EXPECT_TRUE(trajectory["final_drift_m"].contains("tracked"));
   EXPECT_TRUE(trajectory["final_drift_m"].contains("fused"));
   EXPECT_TRUE(trajectory["frames"][0].contains("fused_pose"));
-  // Six frames at the default reach of 3 make 6 + 6 + 3 pairs (the opposite frames once); the
-  // graph uses those whose alignment held.
+  // Six frames at the default reach of 3 make 6 + 6 + 3 pairs (the opposite frames once), each
+  // aligned both ways; the graph uses the alignments that held.
   const int pairs = trajectory["pose_graph_pairs"].get<int>();
   EXPECT_GT(pairs, 0);
-  EXPECT_LE(pairs, 15);
+  EXPECT_LE(pairs, 30);
 }
 
 // A simulated view registered to a simulated walkaround model from the command line, with the
