@@ -469,6 +469,11 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
   for (const auto& [key, value] : positive) {
     if (!(value > 0)) return Error{key, "must be positive, got " + std::to_string(value)};
   }
+  if (!(config.output_truncation >= config.tsdf.voxel_size)) {
+    return Error{"walkaround.output_truncation",
+                 "must be at least tsdf.voxel_size (" + std::to_string(config.tsdf.voxel_size) +
+                     " m), got " + std::to_string(config.output_truncation) + " m"};
+  }
   double finer_gate = config.icp_max_correspondence;
   for (const double gate : config.icp_fallback_correspondences) {
     if (!(gate > finer_gate)) {
@@ -488,8 +493,13 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
                                           const WalkaroundConfig& config, std::uint64_t seed,
                                           const std::function<void(int, int)>& progress) {
   if (const Status valid = ValidateWalkaroundConfig(config); !valid.ok()) return valid.error();
-  auto volume = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
+  const VolumeBounds bounds = FusionBounds(world, truth, placement, config);
+  auto volume = TsdfVolume::Create(bounds, config.tsdf);
   if (!volume.ok()) return volume.error();
+  TsdfConfig output_tsdf = config.tsdf;
+  output_tsdf.truncation = config.output_truncation;
+  auto output = TsdfVolume::Create(bounds, output_tsdf);
+  if (!output.ok()) return output.error();
   const std::vector<Eigen::Isometry3d> path = WalkaroundPath(truth, placement, config);
   const std::vector<Eigen::Isometry3d> odometry = DriftingOdometry(path, config, seed);
 
@@ -523,6 +533,7 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
     std::vector<float> depth = DepthFromOrganizedCloud(frame.value().cloud);
     volume.value().Integrate(depth, renderer.camera(), record.tracked_pose);
     record.fused_pose = record.tracked_pose;
+    if (!pose_graph) output.value().Integrate(depth, renderer.camera(), record.tracked_pose);
     if (pose_graph) {
       kept.push_back(KeptFrame{source,
                                NearPointsThinned(frame.value().cloud, config.icp_max_depth,
@@ -536,15 +547,12 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
     BuildSurfaces(kept, config.pose_graph_target_voxel);
     const std::vector<Eigen::Isometry3d> poses =
         PoseGraphPoses(kept, model.frames, renderer.camera(), config, model.pose_graph_pairs);
-    auto again = TsdfVolume::Create(FusionBounds(world, truth, placement, config), config.tsdf);
-    if (!again.ok()) return again.error();
     for (int k = 0; k < config.frames; ++k) {
       model.frames[k].fused_pose = poses[k];
-      again.value().Integrate(kept[k].depth, renderer.camera(), poses[k]);
+      output.value().Integrate(kept[k].depth, renderer.camera(), poses[k]);
     }
-    volume = std::move(again);
   }
-  model.cloud = VoxelizedSurface(volume.value(), config.output_min_weight, config.output_voxel);
+  model.cloud = VoxelizedSurface(output.value(), config.output_min_weight, config.output_voxel);
   return model;
 }
 

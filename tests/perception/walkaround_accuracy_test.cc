@@ -11,8 +11,8 @@
 // rectification and rectangle, so the grade is the registration's alone. The issue asks for
 // translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views whose footprint is
 // at least 20 % vehicle, and ambiguous or empty views flagged. That is not reached yet (seeds 1
-// to 3: 269 of 288, 93.4 %). Gated at what is reached, so that it does not get worse: per scene,
-// the median translation error under 3 cm, at least 9 eligible views within the targets (the
+// to 3: 273 of 288, 94.8 %). Gated at what is reached, so that it does not get worse: per scene,
+// the median translation error under 3 cm, at least 10 eligible views within the targets (the
 // fewest on seeds 1 to 3), and at most one view that says "registered" while more than 10 cm or 2
 // deg off (marked SILENT in its row).
 //
@@ -55,14 +55,14 @@ constexpr double kDeg = std::numbers::pi / 180;
 // that no change makes them worse.
 constexpr double kFloorHeightGate = 0.01;   // m (issue 7), models and views >= 30 % floor
 constexpr double kFloorVisibleShare = 0.3;  // (issue 7)
-// m (issue 7; reached on seeds 1 to 3: 0 mm)
+// m (issue 7; reached on seeds 1 to 3: 3.9 mm)
 constexpr double kModelFloorBeyondGate = 0.03;
-constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 19.8 mm)
-// m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 10.8 mm, the rim
-// always small; worst 13.9 mm on seed 1, 14.7 mm on cushman_hauler_800 seed 2)
-constexpr double kModelWheelDiameterGate = 0.015;
-// m, models (issue 7 asks 2 cm; reached on seeds 1 to 3: median 14.3 mm, worst 16.8)
-constexpr double kWheelCentreGate = 0.03;
+constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 19.2 mm)
+// m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 4.3 mm, the rim
+// always small; worst 5.7 mm on kawasaki_mule_4000 seed 1)
+constexpr double kModelWheelDiameterGate = 0.008;
+// m, models (issue 7; reached on seeds 1 to 3: median 6.9 mm, worst 10.2)
+constexpr double kWheelCentreGate = 0.02;
 constexpr double kWheelTiltGate = 3 * kDeg;  // models (issue 7)
 // m, per scene (reached: 25 mm on bobcat_4200, whose model has no wheel to bound its views)
 constexpr double kViewDiameterMedianGate = 0.03;
@@ -76,7 +76,7 @@ constexpr double kGrossTranslation = 0.10;  // m: a "registered" view this wrong
 constexpr double kGrossYaw = 2 * kDeg;
 constexpr double kEligibleVehicleShare = 0.2;
 constexpr double kMedianTranslationGate = 0.03;  // m
-constexpr int kMinAccurateViews = 9;             // per scene, of 12
+constexpr int kMinAccurateViews = 10;            // per scene, of 12
 
 using models::PartLabel;
 using testing::CatalogCase;
@@ -239,15 +239,13 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
     EXPECT_LT(std::abs(model_grade.floor_height_error), kFloorHeightGate);
     EXPECT_LT(model_grade.floor_beyond, kModelFloorBeyondGate);
   }
-  // Found in 23 of the 24 models of seeds 1 to 3 (not golf_cart seed 1); where it is, it must be
-  // right.
+  // Found in every model of seeds 1 to 3.
+  EXPECT_TRUE(model_grade.wheel_found) << model.wheel.reason;
   if (model_grade.wheel_found) {
     EXPECT_EQ(model.driver_side, drive);
     EXPECT_LT(std::abs(model_grade.wheel_diameter_error), kModelWheelDiameterGate);
     EXPECT_LT(model_grade.wheel_centre_error, kWheelCentreGate);
     EXPECT_LT(std::abs(model_grade.wheel_tilt_error), kWheelTiltGate / kDeg);
-  } else {
-    std::printf("%s: no wheel in the model: %s\n", c.vehicle.c_str(), model.wheel.reason.c_str());
   }
 
   // The views: the four presets (parts graded too), then two random placements looking at it.

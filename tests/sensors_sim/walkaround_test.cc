@@ -236,6 +236,11 @@ TEST(WalkaroundTest, GatesThatDoNotAscendAreRefusedByName) {
   valid = ValidateWalkaroundConfig(config);
   ASSERT_FALSE(valid.ok());
   EXPECT_EQ(valid.error().where, "walkaround.pose_graph_max_disagreement");
+  config = WalkaroundConfig{};
+  config.output_truncation = config.tsdf.voxel_size / 2;  // the zero crossing needs two voxels
+  valid = ValidateWalkaroundConfig(config);
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().where, "walkaround.output_truncation");
 
   // The capture refuses it before rendering anything: a world is needed to call it, but no
   // frame is taken.
