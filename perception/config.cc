@@ -183,6 +183,17 @@ const std::array kFields = {
               "ambiguous (ours)"},
     FieldSpec{"registration.model_margin", Unit::kMetres, INGRESS_FIELD(registration, model_margin),
               0.0, 5.0, "ICP's model points reach this far beyond the vehicle rectangle (ours)"},
+    FieldSpec{"registration.tilt_icp_iterations", Unit::kCount,
+              INGRESS_FIELD(registration, tilt_icp_iterations), 0, 1000,
+              "iterations of the six-degree ICP that corrects the view's tilt and height; 0: not "
+              "run (ours)"},
+    FieldSpec{"registration.max_tilt_correction_deg", Unit::kDegrees,
+              INGRESS_FIELD(registration, max_tilt_correction), 0.0, 45.0,
+              "the six-degree ICP is kept only if it tilts the view by at most this (ours)"},
+    FieldSpec{"registration.max_height_correction", Unit::kMetres,
+              INGRESS_FIELD(registration, max_height_correction), 0.0, 10.0,
+              "the six-degree ICP is kept only if it moves the view up or down by at most this "
+              "(ours)"},
     FieldSpec{"floor.z_min", Unit::kMetres, INGRESS_FIELD(floor, z_min), 0.0, 5.0,
               "bottom of the floor-height slice (paper IV-A)"},
     FieldSpec{"floor.z_max", Unit::kMetres, INGRESS_FIELD(floor, z_max), 0.0, 5.0,

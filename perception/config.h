@@ -106,6 +106,16 @@ struct RegistrationConfig {
   double min_icp_fitness = 0.3;  // share of the view's points within icp_max_distance of the model
   double icp_fitness_margin = 0.02;  // (ours: the right peak led by 0.033 to 0.57 on seed 1)
   double model_margin = 0.15;        // m; ICP's model points reach this far beyond the rectangle
+  // Ours: then a point-to-plane ICP in all six degrees of freedom from that result corrects the
+  // view's rectification, which a view that sees a narrow strip of ground takes mostly from the
+  // head report (tilt 0.5 deg, height 2 cm, 1 sigma): a tilt of 1 deg moves a sensor 1.3 m up by
+  // 23 mm. Kept when it converges, moves the tilt and the height by at most these, and fits at
+  // least as much of the view; 0 iterations: not run. Measured on the accuracy suite's seeds 1
+  // to 3 (288 views): 279 within 2 cm and 0.5 deg against 273, none lost; the median translation
+  // error 4.0 mm against 4.5.
+  int tilt_icp_iterations = 30;
+  double max_tilt_correction = 0.034906585039886591;  // rad (2 deg: 4 sigma of the report's)
+  double max_height_correction = 0.1;                 // m (5 sigma of the report's)
 };
 
 // Step 5: the floor (paper IV-A).

@@ -17,7 +17,7 @@ constexpr float kEmpty = std::numeric_limits<float>::infinity();
 ViewSensor SensorOfView(const RectifiedCloud& view, const ViewRegistration& registration,
                         const GroundConfig& ground) {
   ViewSensor out;
-  const Eigen::Isometry3d vehicle_from_rectified = registration.vehicle_from_view.ToIsometry();
+  const Eigen::Isometry3d& vehicle_from_rectified = registration.vehicle_from_rectified;
   out.origin = vehicle_from_rectified * view.rectified_from_input.translation();
   out.points.reserve(view.above_ground.size());
   const Eigen::Isometry3f transform = vehicle_from_rectified.cast<float>();

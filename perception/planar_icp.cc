@@ -11,6 +11,7 @@
 #include <pcl/registration/default_convergence_criteria.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane.h>
+#include <pcl/registration/transformation_estimation_point_to_plane_lls.h>
 #include <pcl/registration/warp_point_rigid_3d.h>
 #include <pcl/search/kdtree.h>
 
@@ -137,6 +138,27 @@ pcl::PointCloud<pcl::PointNormal>::Ptr WithNormals(const pcl::PointCloud<pcl::Po
   return out;
 }
 
+using Icp = pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal>;
+
+// PCL's ICP on `source` with the correspondences from `nearest` and the settings' limits.
+void ConfigureIcp(Icp& icp, const Icp::TransformationEstimationPtr& estimation,
+                  const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
+                  const std::shared_ptr<const NearestTargetPoint>& nearest,
+                  const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                  const PlanarIcpSettings& settings) {
+  icp.setTransformationEstimation(estimation);
+  icp.setCorrespondenceEstimation(pcl::make_shared<NearestPointCorrespondences>(nearest));
+  // The correspondences come from `nearest`; an empty tree PCL is told never to build keeps its
+  // ICP from indexing the target a second time on every call.
+  icp.setSearchMethodTarget(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>(),
+                            /*force_no_recompute=*/true);
+  icp.setInputTarget(target);
+  icp.setInputSource(source);
+  icp.setMaxCorrespondenceDistance(settings.max_distance);
+  icp.setMaximumIterations(settings.iterations);
+  icp.setTransformationEpsilon(1e-8);
+}
+
 }  // namespace
 
 PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius)
@@ -148,22 +170,23 @@ PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double 
 }
 
 void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
-                        const Transform2D& transform, double max_distance, PlanarFit& fit) const {
-  fit.fitness = 0;
-  fit.rms = 0;
+                        const Eigen::Isometry3d& pose, double max_distance, double& fitness,
+                        double& rms) const {
+  fitness = 0;
+  rms = 0;
   if (source.empty() || target_->empty()) return;
-  const Eigen::Isometry3f pose = transform.ToIsometry().cast<float>();
+  const Eigen::Isometry3f pose_f = pose.cast<float>();
   std::size_t inliers = 0;
   double sum = 0;
   for (const auto& p : source) {
-    const auto [match, squared] = nearest_->Nearest(pose * p.getVector3fMap());
+    const auto [match, squared] = nearest_->Nearest(pose_f * p.getVector3fMap());
     if (match >= 0 && squared <= max_distance * max_distance) {
       ++inliers;
       sum += squared;
     }
   }
-  fit.fitness = static_cast<double>(inliers) / static_cast<double>(source.size());
-  fit.rms = inliers > 0 ? std::sqrt(sum / static_cast<double>(inliers)) : 0.0;
+  fitness = static_cast<double>(inliers) / static_cast<double>(source.size());
+  rms = inliers > 0 ? std::sqrt(sum / static_cast<double>(inliers)) : 0.0;
 }
 
 PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
@@ -179,7 +202,8 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
   if (!thinned || thinned->empty() || target_->empty()) return fit;
   if (settings.iterations <= 0) {  // PCL's ICP would still run one iteration
     fit.hit_iteration_limit = true;
-    Measure(*thinned, fit.target_from_source, settings.max_distance, fit);
+    Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit.fitness,
+            fit.rms);
     return fit;
   }
 
@@ -188,18 +212,8 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
   auto estimation = pcl::make_shared<Estimation>();
   estimation->setWarpFunction(
       pcl::make_shared<pcl::registration::WarpPointRigid3D<pcl::PointNormal, pcl::PointNormal>>());
-  pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
-  icp.setTransformationEstimation(estimation);
-  icp.setCorrespondenceEstimation(pcl::make_shared<NearestPointCorrespondences>(nearest_));
-  // The correspondences come from `nearest_`; an empty tree PCL is told never to build keeps its
-  // ICP from indexing the target a second time on every call.
-  icp.setSearchMethodTarget(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>(),
-                            /*force_no_recompute=*/true);
-  icp.setInputTarget(target_);
-  icp.setInputSource(thinned);
-  icp.setMaxCorrespondenceDistance(settings.max_distance);
-  icp.setMaximumIterations(settings.iterations);
-  icp.setTransformationEpsilon(1e-8);
+  Icp icp;
+  ConfigureIcp(icp, estimation, target_, nearest_, thinned, settings);
   pcl::PointCloud<pcl::PointNormal> aligned;
   icp.align(aligned, initial.ToIsometry().matrix().cast<float>());
   fit.converged = icp.hasConverged();
@@ -210,7 +224,31 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
     fit.target_from_source =
         Transform2D::FromIsometry(Eigen::Isometry3d(icp.getFinalTransformation().cast<double>()));
   }
-  Measure(*thinned, fit.target_from_source, settings.max_distance, fit);
+  Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit.fitness,
+          fit.rms);
+  return fit;
+}
+
+RigidFit PlanarIcp::AlignRigid(const PlanarIcpSource& source, const Eigen::Isometry3d& initial,
+                               const PlanarIcpSettings& settings) const {
+  RigidFit fit;
+  fit.target_from_source = initial;
+  const pcl::PointCloud<pcl::PointNormal>::Ptr& thinned = source.points;
+  if (!thinned || thinned->empty() || target_->empty()) return fit;
+  if (settings.iterations > 0) {
+    Icp icp;
+    ConfigureIcp(icp,
+                 pcl::make_shared<pcl::registration::TransformationEstimationPointToPlaneLLS<
+                     pcl::PointNormal, pcl::PointNormal>>(),
+                 target_, nearest_, thinned, settings);
+    pcl::PointCloud<pcl::PointNormal> aligned;
+    icp.align(aligned, initial.matrix().cast<float>());
+    fit.converged = icp.hasConverged();
+    if (fit.converged) {
+      fit.target_from_source = Eigen::Isometry3d(icp.getFinalTransformation().cast<double>());
+    }
+  }
+  Measure(*thinned, fit.target_from_source, settings.max_distance, fit.fitness, fit.rms);
   return fit;
 }
 

@@ -8,13 +8,15 @@
 // x, y and yaw. Correspondences are nearest neighbours in 3-D within a distance limit, so height
 // still tells parts apart. The time goes to the nearest-neighbour queries, so the source is thinned
 // first, and they go to FLANN's index directly rather than through PCL's KD-tree wrapper (see
-// planar_icp.cc).
+// planar_icp.cc). AlignRigid is the same ICP free in all six degrees of freedom, for what the
+// rectification left: the view's tilt and height (view_registration.h).
 #ifndef INGRESS_PERCEPTION_PLANAR_ICP_H_
 #define INGRESS_PERCEPTION_PLANAR_ICP_H_
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <Eigen/Geometry>
 #include <memory>
 
 #include "perception/correlative_search.h"
@@ -33,6 +35,13 @@ struct PlanarFit {
   double rms = 0;      // m; point-to-point, over those points
   bool converged = false;
   bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
+};
+
+struct RigidFit {
+  Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();
+  double fitness = 0;  // as PlanarFit's
+  double rms = 0;      // m
+  bool converged = false;
 };
 
 // A source cloud as Align uses it: its finite points, voxel-thinned. A view aligned from several
@@ -57,10 +66,15 @@ class PlanarIcp {
   // The same on a source ThinForIcp made (settings.voxel is not used: it was thinned already).
   PlanarFit Align(const PlanarIcpSource& source, const Transform2D& initial,
                   const PlanarIcpSettings& settings) const;
+  // Point-to-plane in x, y, z, roll, pitch and yaw (PCL's linearised least squares), with the
+  // same correspondences; the initial transform with fitness 0 when either cloud is empty.
+  RigidFit AlignRigid(const PlanarIcpSource& source, const Eigen::Isometry3d& initial,
+                      const PlanarIcpSettings& settings) const;
 
  private:
-  void Measure(const pcl::PointCloud<pcl::PointNormal>& source, const Transform2D& transform,
-               double max_distance, PlanarFit& fit) const;
+  // The share of `source` within max_distance of the target after `pose`, and their rms.
+  void Measure(const pcl::PointCloud<pcl::PointNormal>& source, const Eigen::Isometry3d& pose,
+               double max_distance, double& fitness, double& rms) const;
 
   pcl::PointCloud<pcl::PointNormal>::Ptr target_;
   std::shared_ptr<const NearestTargetPoint> nearest_;

@@ -232,12 +232,12 @@ double HeightOffset(const Heightmap& model, const Heightmap& view, double tolera
 }
 
 void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::PointXYZ>& view,
-                   const Transform2D& vehicle_from_view, pcl::PointCloud<pcl::PointXYZ>& trimmed,
-                   Heightmap& trimmed_heightmap) {
+                   const Eigen::Isometry3d& vehicle_from_view,
+                   pcl::PointCloud<pcl::PointXYZ>& trimmed, Heightmap& trimmed_heightmap) {
   const Heightmap& grid = target.heightmap();
   trimmed_heightmap = Heightmap(grid.origin(), grid.resolution(), grid.cols(), grid.rows());
   trimmed.clear();
-  const Eigen::Isometry3f pose = vehicle_from_view.ToIsometry().cast<float>();
+  const Eigen::Isometry3f pose = vehicle_from_view.cast<float>();
   for (const auto& p : view) {
     if (!pcl::isFinite(p)) continue;
     pcl::PointXYZ q;
@@ -249,6 +249,26 @@ void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::
   trimmed.width = static_cast<std::uint32_t>(trimmed.size());
   trimmed.height = 1;
   trimmed.is_dense = true;
+}
+
+// The six-degree ICP from the planar result (RegistrationConfig::tilt_icp_iterations), kept when
+// it converges within the tilt and height limits and fits at least as much of the view.
+void CorrectTilt(const RegistrationTarget& target, const PlanarIcpSource& source,
+                 const RegistrationConfig& settings, ViewRegistration& out) {
+  const PlanarIcpSettings rigid_settings{settings.icp_max_distance, settings.tilt_icp_iterations,
+                                         settings.icp_voxel};
+  out.rigid_icp = target.icp().AlignRigid(source, out.vehicle_from_rectified, rigid_settings);
+  const Eigen::Isometry3d correction =
+      out.vehicle_from_rectified.inverse() * out.rigid_icp.target_from_source;
+  out.tilt_correction = std::acos(std::clamp(correction.linear()(2, 2), -1.0, 1.0));
+  out.height_correction = out.rigid_icp.target_from_source.translation().z();
+  out.tilt_corrected = out.rigid_icp.converged &&
+                       out.tilt_correction <= settings.max_tilt_correction &&
+                       std::abs(out.height_correction) <= settings.max_height_correction &&
+                       out.rigid_icp.fitness >= out.icp.fitness;
+  if (!out.tilt_corrected) return;
+  out.vehicle_from_rectified = out.rigid_icp.target_from_source;
+  out.vehicle_from_view = Transform2D::FromIsometry(out.vehicle_from_rectified);
 }
 
 ViewRegistration RegisterView(const RegistrationTarget& target,
@@ -278,6 +298,7 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   out.rotations = search.rotations;
   out.search_stats = search.stats;
   out.vehicle_from_view = search.best.vehicle_from_view;
+  out.vehicle_from_rectified = out.vehicle_from_view.ToIsometry();
 
   const double cell_area = search.best.resolution * search.best.resolution;
   const double min_cells = settings.min_matched_area / std::max(cell_area, 1e-12);
@@ -334,8 +355,15 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
     out.timing.second_peak_ms += MillisecondsSince(start);
   }
 
+  out.vehicle_from_rectified = out.vehicle_from_view.ToIsometry();
+  if (settings.tilt_icp_iterations > 0) {
+    start = Clock::now();
+    CorrectTilt(target, icp_source, settings, out);
+    out.timing.tilt_icp_ms = MillisecondsSince(start);
+  }
+
   start = Clock::now();
-  TrimToVehicle(target, view, out.vehicle_from_view, out.trimmed, out.trimmed_heightmap);
+  TrimToVehicle(target, view, out.vehicle_from_rectified, out.trimmed, out.trimmed_heightmap);
   out.height_offset = HeightOffset(target.heightmap(), out.trimmed_heightmap,
                                    settings.height_tolerance, kMinHeightCells);
   if (out.height_offset != 0) {

@@ -4,7 +4,8 @@
 // rectangle (x along the length, the ground at z = 0). A view is a rectified cloud (RectifyView:
 // ground at z = 0, yaw unknown). The registration finds T = (dx, dy, dtheta), the vehicle frame
 // from the view frame, that maximises the number of matching heightmap cells
-// (correlative_search.h), refines it by ICP in (x, y, yaw) on the points (planar_icp.h), and trims
+// (correlative_search.h), refines it by ICP in (x, y, yaw) on the points (planar_icp.h), then
+// (ours) by ICP in all six degrees for the tilt and height the rectification got wrong, and trims
 // the view to the vehicle rectangle: the paper's H_s^DS, H_s^PS, H_s^PR, H_s^PM.
 //
 // The search has the paper's two stages (III-B): over the whole turn at 1/4 resolution (1 cell
@@ -92,10 +93,14 @@ struct RegistrationPeak {
 
 struct ViewRegistration {
   RegistrationStatus status = RegistrationStatus::kNotRegistered;
-  std::string reason;             // why not registered or why ambiguous; empty when registered
-  Transform2D vehicle_from_view;  // the final estimate, after ICP
-  RegistrationPeak best;          // the search's optimum (stage 2), before ICP
-  RegistrationPeak coarse;        // stage 1's optimum
+  std::string reason;  // why not registered or why ambiguous; empty when registered
+  // The final estimate: vehicle frame from the rectified view frame, after ICP and, when it was
+  // kept, the six-degree ICP's tilt and height correction; vehicle_from_view is its planar part.
+  // The sensor's pose in the vehicle frame is vehicle_from_rectified * rectified_from_input.
+  Eigen::Isometry3d vehicle_from_rectified = Eigen::Isometry3d::Identity();
+  Transform2D vehicle_from_view;
+  RegistrationPeak best;    // the search's optimum (stage 2), before ICP
+  RegistrationPeak coarse;  // stage 1's optimum
   // Stage 1's best distinct peak among those scoring at least registration.second_peak_floor of
   // the best (score 0: none, or not searched).
   RegistrationPeak second;
@@ -111,15 +116,24 @@ struct ViewRegistration {
   // the second wins, `coarse`, `best` and `icp` are its and `second`, `second_icp` the loser's.
   PlanarFit second_icp;
   bool second_distinct = false;
-  // Ours: added to the view's heights so that they match the model's (the median difference over
-  // the cells where both hold data within the height tolerance). A view that sees little ground
-  // keeps its rough rectification, and with it the error of the reported head height.
+  // The six-degree ICP from the planar result (registration.tilt_icp_iterations): how far it
+  // tilted and raised the view, and whether that was kept (within registration.max_tilt_correction
+  // and max_height_correction, and fitting no less of the view).
+  RigidFit rigid_icp;
+  double tilt_correction = 0;    // rad
+  double height_correction = 0;  // m, upward, of the rectified frame's origin (under the sensor)
+  bool tilt_corrected = false;
+  // Ours: added to the trimmed view's heights so that they match the model's (the median
+  // difference over the cells where both hold data within the height tolerance): what the
+  // six-degree ICP left or, when it was not kept, the reported head height's error that a view
+  // seeing little ground keeps from its rough rectification.
   double height_offset = 0;
   pcl::PointCloud<pcl::PointXYZ> trimmed;  // view points in the vehicle frame, in the rectangle
   Heightmap trimmed_heightmap{{0, 0}, 1, 0, 0};  // those on H_veh's grid
   struct Timing {
     double heightmap_ms = 0, search_ms = 0, icp_ms = 0, trim_ms = 0;
     double second_peak_ms = 0;  // its search, and its refinement when it contends
+    double tilt_icp_ms = 0;
   } timing;
 };
 
@@ -131,8 +145,8 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
 // The view's points in the vehicle frame that lie inside the rectangle, and their heightmap on
 // the grid of `target.heightmap()`, without a height correction.
 void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::PointXYZ>& view,
-                   const Transform2D& vehicle_from_view, pcl::PointCloud<pcl::PointXYZ>& trimmed,
-                   Heightmap& trimmed_heightmap);
+                   const Eigen::Isometry3d& vehicle_from_view,
+                   pcl::PointCloud<pcl::PointXYZ>& trimmed, Heightmap& trimmed_heightmap);
 
 // The median of (model - view) heights over the cells where both hold data and differ by at
 // most `tolerance`; 0 when fewer than `min_cells` such cells exist.

@@ -212,7 +212,7 @@ void GradeRegistration(const perception::ViewRegistration& registration,
   row.Set("registered", Bool(registered));
   const auto& t = registration.timing;
   row.Set("time_registration_ms",
-          t.heightmap_ms + t.search_ms + t.second_peak_ms + t.icp_ms + t.trim_ms);
+          t.heightmap_ms + t.search_ms + t.second_peak_ms + t.icp_ms + t.tilt_icp_ms + t.trim_ms);
   if (!registered) return;
   row.Set("reg_translation_error_m",
           (truth_from_sensor_estimate.translation() - truth_from_sensor.translation())

@@ -316,7 +316,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
     const perception::ViewRegistration registration =
         perception::RegisterView(target.value(), rectified.value().above_ground, config);
     const Eigen::Isometry3d sensor_estimate = truth_from_rectangle *
-                                              registration.vehicle_from_view.ToIsometry() *
+                                              registration.vehicle_from_rectified *
                                               rectified.value().rectified_from_input;
     GradeRegistration(registration, sensor_estimate, truth_from_world * v.world_from_head, row);
     if (registration.status == perception::RegistrationStatus::kNotRegistered) {

@@ -49,7 +49,7 @@ Result<perception::SceneVehicle> FindVehicleInFile(const std::string& path,
 nlohmann::json RegistrationJson(const perception::RectifiedCloud& view,
                                 const perception::ViewRegistration& r) {
   const Eigen::Isometry3d vehicle_from_sensor =
-      r.vehicle_from_view.ToIsometry() * view.rectified_from_input;
+      r.vehicle_from_rectified * view.rectified_from_input;
   return {{"status", perception::RegistrationStatusName(r.status)},
           {"reason", r.reason},
           {"vehicle_from_view", TransformJson(r.vehicle_from_view)},
@@ -64,6 +64,12 @@ nlohmann::json RegistrationJson(const perception::RectifiedCloud& view,
               {"icp_fitness", r.second_icp.fitness},
               {"distinct", r.second_distinct}}}}},
           {"height_offset", r.height_offset},
+          {"tilt_correction",
+           {{"kept", r.tilt_corrected},
+            {"tilt_deg", r.tilt_correction * 180 / std::numbers::pi},
+            {"height", r.height_correction},
+            {"icp_fitness", r.rigid_icp.fitness},
+            {"converged", r.rigid_icp.converged}}},
           {"icp",
            {{"fitness", r.icp.fitness},
             {"rms", r.icp.rms},
@@ -84,6 +90,7 @@ nlohmann::json RegistrationJson(const perception::RectifiedCloud& view,
             {"search", r.timing.search_ms},
             {"second_peak", r.timing.second_peak_ms},
             {"icp", r.timing.icp_ms},
+            {"tilt_icp", r.timing.tilt_icp_ms},
             {"trim", r.timing.trim_ms}}}};
 }
 

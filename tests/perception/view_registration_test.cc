@@ -282,6 +282,50 @@ TEST(RegisterView, APeakTheScoreCannotTellFromTheRightOneIsDecidedByIcp) {
   EXPECT_NE(tied.reason.find("registration.icp_fitness_margin"), std::string::npos) << tied.reason;
 }
 
+// A view whose rectification is 1 deg off in roll about a sensor 1.4 m up, and 3 cm low: the
+// planar registration cannot undo it, the six-degree ICP after it does.
+TEST(RegisterView, TheSixDegreeIcpUndoesTheRectificationsTiltAndHeight) {
+  const Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  const Transform2D truth{0.1, -1.35, 95 * kDeg};
+  const Eigen::Vector3d sensor(0, 0, 1.4);  // in the true rectified frame
+  const Eigen::Isometry3d miss = Eigen::Translation3d(sensor - Eigen::Vector3d(0, 0, 0.03)) *
+                                 Eigen::AngleAxisd(1 * kDeg, Eigen::Vector3d::UnitX()) *
+                                 Eigen::Translation3d(-sensor);
+  pcl::PointCloud<pcl::PointXYZ> tilted = ViewOf(SyntheticVehicle(101), truth, 2.0, 1);
+  for (auto& p : tilted)
+    p.getVector3fMap() = (miss * p.getVector3fMap().cast<double>()).cast<float>();
+  const Eigen::Vector3d true_sensor = truth.ToIsometry() * sensor;
+  auto sensor_error = [&](const ViewRegistration& r) {
+    return ((r.vehicle_from_rectified * (miss * sensor)) - true_sensor).head<2>().norm();
+  };
+
+  const ViewRegistration r = RegisterView(target, tilted, config);
+  ASSERT_EQ(r.status, RegistrationStatus::kRegistered) << r.reason;
+  EXPECT_TRUE(r.tilt_corrected);
+  EXPECT_NEAR(r.tilt_correction, 1 * kDeg, 0.2 * kDeg);
+  EXPECT_NEAR(((r.vehicle_from_rectified * miss) * sensor - true_sensor).z(), 0, 0.005);
+  EXPECT_LT(sensor_error(r), 0.006);
+  // Its planar part is what vehicle_from_view reports.
+  const Transform2D planar = Transform2D::FromIsometry(r.vehicle_from_rectified);
+  ExpectNear(r.vehicle_from_view, planar, 1e-9, 1e-9);
+
+  Config planar_only = config;
+  planar_only.registration.tilt_icp_iterations = 0;
+  const ViewRegistration p = RegisterView(target, tilted, planar_only);
+  ASSERT_EQ(p.status, RegistrationStatus::kRegistered) << p.reason;
+  EXPECT_FALSE(p.tilt_corrected);
+  EXPECT_GT(sensor_error(p), 2 * sensor_error(r));
+
+  // A correction beyond the limit is not kept: the planar result stands.
+  Config limited = config;
+  limited.registration.max_tilt_correction = 0.5 * kDeg;
+  const ViewRegistration l = RegisterView(target, tilted, limited);
+  EXPECT_FALSE(l.tilt_corrected);
+  EXPECT_GT(l.tilt_correction, 0.5 * kDeg);
+  EXPECT_TRUE(l.vehicle_from_rectified.isApprox(p.vehicle_from_rectified, 1e-12));
+}
+
 TEST(PlanarIcp, RecoversASmallPlanarOffsetAndLeavesHeightAlone) {
   const PlanarIcp icp(SyntheticVehicle(1));
   const Transform2D truth{0.02, -0.015, 1.0 * kDeg};

@@ -10,11 +10,10 @@
 // vehicle frame; the truth is the true head pose taken into that frame through the model's own
 // rectification and rectangle, so the grade is the registration's alone. The issue asks for
 // translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views whose footprint is
-// at least 20 % vehicle, and ambiguous or empty views flagged. That is not reached yet (seeds 1
-// to 3: 273 of 288, 94.8 %). Gated at what is reached, so that it does not get worse: per scene,
-// the median translation error under 3 cm, at least 10 eligible views within the targets (the
-// fewest on seeds 1 to 3), and at most one view that says "registered" while more than 10 cm or 2
-// deg off (marked SILENT in its row).
+// at least 20 % vehicle, and ambiguous or empty views flagged: reached on seeds 1 to 3 (279 of 288,
+// 96.9 %). Gated per scene, so that it does not get worse: the median translation error under 3
+// cm, at least 11 eligible views within the targets (the fewest on seeds 1 to 3), and at most one
+// view that says "registered" while more than 10 cm or 2 deg off (marked SILENT in its row).
 //
 // Parts (issue 7): taken into the truth's vehicle frame through the model's own rectification and
 // rectangle, so rectangle and registration errors count. How much of a part a view holds comes
@@ -64,11 +63,12 @@ constexpr double kModelWheelDiameterGate = 0.008;
 // m, models (issue 7; reached on seeds 1 to 3: median 6.9 mm, worst 10.2)
 constexpr double kWheelCentreGate = 0.02;
 constexpr double kWheelTiltGate = 3 * kDeg;  // models (issue 7)
-// m, per scene (reached: 25 mm on bobcat_4200, whose model has no wheel to bound its views)
-constexpr double kViewDiameterMedianGate = 0.03;
+// m, per scene (the issue asks 5 mm over all; reached on seeds 1 to 3: at most 6.9 mm)
+constexpr double kViewDiameterMedianGate = 0.01;
 // deg: every spoke found from the driver's side (where the robot grips the wheel) lies this close
-// to a true one (measured on seed 1: at most 7.5 deg, median 2.3; the issue sets no target).
-constexpr double kDriverSideSpokeGate = 10;
+// to a true one (measured on seeds 1 to 3: at most 10.0 deg, on honda_big_red seed 3; the issue
+// sets no target).
+constexpr double kDriverSideSpokeGate = 12;
 // Registration (issue 6's targets, and the gates at what is reached).
 constexpr double kTranslationTarget = 0.02;  // m
 constexpr double kYawTarget = 0.5 * kDeg;
@@ -76,7 +76,7 @@ constexpr double kGrossTranslation = 0.10;  // m: a "registered" view this wrong
 constexpr double kGrossYaw = 2 * kDeg;
 constexpr double kEligibleVehicleShare = 0.2;
 constexpr double kMedianTranslationGate = 0.03;  // m
-constexpr int kMinAccurateViews = 10;            // per scene, of 12
+constexpr int kMinAccurateViews = 11;            // per scene, of 12
 
 using models::PartLabel;
 using testing::CatalogCase;
@@ -106,7 +106,7 @@ RegistrationGrade GradeRegistration(const ViewRegistration& r,
                                     const Eigen::Isometry3d& rectified_from_input,
                                     const Eigen::Isometry3d& actual) {
   RegistrationGrade g;
-  const Eigen::Isometry3d estimate = r.vehicle_from_view.ToIsometry() * rectified_from_input;
+  const Eigen::Isometry3d estimate = r.vehicle_from_rectified * rectified_from_input;
   g.translation_error = (estimate.translation() - actual.translation()).head<2>().norm();
   g.yaw_error = std::abs(AngleDifference(Transform2D::FromIsometry(estimate).theta,
                                          Transform2D::FromIsometry(actual).theta));
@@ -122,7 +122,7 @@ void PrintRegistrationRow(const CatalogCase& c, const std::string& view, double 
               c.vehicle.c_str(), static_cast<unsigned long long>(c.seed), view.c_str(), 100 * share,
               std::string(RegistrationStatusName(r.status)).c_str(), g.translation_error * 1000,
               g.yaw_error / kDeg, r.peak_ratio,
-              r.timing.search_ms + r.timing.second_peak_ms + r.timing.icp_ms,
+              r.timing.search_ms + r.timing.second_peak_ms + r.timing.icp_ms + r.timing.tilt_icp_ms,
               g.silent ? " SILENT" : "");
 }
 

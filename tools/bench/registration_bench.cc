@@ -30,6 +30,7 @@ void BM_RegistrationFast(benchmark::State& state) {
   state.counters["search_ms"] = r.timing.search_ms;
   state.counters["second_peak_ms"] = r.timing.second_peak_ms;
   state.counters["icp_ms"] = r.timing.icp_ms;
+  state.counters["tilt_icp_ms"] = r.timing.tilt_icp_ms;
   state.counters["bounds"] = static_cast<double>(r.search_stats.bounds);
   state.counters["leaves"] = static_cast<double>(r.search_stats.leaves);
   state.counters["rotations"] = r.rotations;

@@ -50,6 +50,9 @@ registration:
   min_icp_fitness: 0.3  # ratio; share of the view within the ICP distance of the model below which it is not registered (ours)
   icp_fitness_margin: 0.02  # ratio; a refined second peak wins or loses by this much ICP fitness, else the view is ambiguous (ours)
   model_margin: 0.15  # m; ICP's model points reach this far beyond the vehicle rectangle (ours)
+  tilt_icp_iterations: 30  # count; iterations of the six-degree ICP that corrects the view's tilt and height; 0: not run (ours)
+  max_tilt_correction_deg: 2  # deg; the six-degree ICP is kept only if it tilts the view by at most this (ours)
+  max_height_correction: 0.1  # m; the six-degree ICP is kept only if it moves the view up or down by at most this (ours)
 floor:
   z_min: 0.15  # m; bottom of the floor-height slice (paper IV-A)
   z_max: 0.4  # m; top of the floor-height slice (paper IV-A)
