@@ -194,6 +194,10 @@ const std::array kFields = {
               INGRESS_FIELD(registration, max_height_correction), 0.0, 10.0,
               "the six-degree ICP is kept only if it moves the view up or down by at most this "
               "(ours)"},
+    FieldSpec{"registration.min_translation_constraint", Unit::kRatio,
+              INGRESS_FIELD(registration, min_translation_constraint), 0.0, 0.5,
+              "a view whose matched normals fix its position less than this in some horizontal "
+              "direction is ambiguous (ours)"},
     FieldSpec{"floor.z_min", Unit::kMetres, INGRESS_FIELD(floor, z_min), 0.0, 5.0,
               "bottom of the floor-height slice (paper IV-A)"},
     FieldSpec{"floor.z_max", Unit::kMetres, INGRESS_FIELD(floor, z_max), 0.0, 5.0,

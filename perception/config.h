@@ -116,6 +116,12 @@ struct RegistrationConfig {
   int tilt_icp_iterations = 30;
   double max_tilt_correction = 0.034906585039886591;  // rad (2 deg: 4 sigma of the report's)
   double max_height_correction = 0.1;                 // m (5 sigma of the report's)
+  // Ours: a registered view whose matched surfaces fix its position this poorly in some horizontal
+  // direction (TranslationConstraint::weakest, planar_icp.h) is ambiguous: it may have slid along
+  // it. Measured on the accuracy suite's seeds 1 and 2: registered views at least 0.0139, the one
+  // view registered 214 mm off (a close-up of a side panel) 0.0026. It looks at the faces'
+  // normals only: a view held by height steps alone (flat decks, no upright face) counts as loose.
+  double min_translation_constraint = 0.007;
 };
 
 // Step 5: the floor (paper IV-A).

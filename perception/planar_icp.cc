@@ -15,6 +15,7 @@
 #include <pcl/registration/warp_point_rigid_3d.h>
 #include <pcl/search/kdtree.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -250,6 +251,27 @@ RigidFit PlanarIcp::AlignRigid(const PlanarIcpSource& source, const Eigen::Isome
   }
   Measure(*thinned, fit.target_from_source, settings.max_distance, fit.fitness, fit.rms);
   return fit;
+}
+
+TranslationConstraint PlanarIcp::ConstraintAt(const PlanarIcpSource& source,
+                                              const Eigen::Isometry3d& pose,
+                                              double max_distance) const {
+  TranslationConstraint out;
+  if (!source.points || source.points->empty() || target_->empty()) return out;
+  const Eigen::Isometry3f pose_f = pose.cast<float>();
+  Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
+  for (const auto& p : *source.points) {
+    const auto [match, squared] = nearest_->Nearest(pose_f * p.getVector3fMap());
+    if (match < 0 || squared > max_distance * max_distance) continue;
+    const Eigen::Vector2d n = (*target_)[match].getNormalVector3fMap().head<2>().cast<double>();
+    sum += n * n.transpose();
+    ++out.matched;
+  }
+  if (out.matched == 0) return out;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(sum / out.matched);
+  out.weakest = eigen.eigenvalues()(0);  // ascending
+  out.weakest_direction = eigen.eigenvectors().col(0);
+  return out;
 }
 
 }  // namespace ingress::perception

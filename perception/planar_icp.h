@@ -44,6 +44,17 @@ struct RigidFit {
   bool converged = false;
 };
 
+// How well a view's matched surfaces fix its horizontal position: the smaller eigenvalue of the
+// mean of n_xy n_xy^T over the source points with a target point within reach, n that target
+// point's normal, and its direction. A view that sees only surfaces facing one way (a side panel)
+// has ~0 and slides along `weakest_direction` (the degenerate direction of ICP's normal equations:
+// Zhang, Kaess and Singh 2016, "On degeneracy of optimization-based state estimation problems").
+struct TranslationConstraint {
+  double weakest = 0;                                            // in [0, 0.5]
+  Eigen::Vector2d weakest_direction = Eigen::Vector2d::UnitX();  // unit, target frame
+  int matched = 0;                                               // source points within reach
+};
+
 // A source cloud as Align uses it: its finite points, voxel-thinned. A view aligned from several
 // starts is thinned once.
 struct PlanarIcpSource {
@@ -70,6 +81,9 @@ class PlanarIcp {
   // same correspondences; the initial transform with fitness 0 when either cloud is empty.
   RigidFit AlignRigid(const PlanarIcpSource& source, const Eigen::Isometry3d& initial,
                       const PlanarIcpSettings& settings) const;
+  // The constraint on `source` placed by `pose`, pairs up to max_distance (weakest 0 when none).
+  TranslationConstraint ConstraintAt(const PlanarIcpSource& source, const Eigen::Isometry3d& pose,
+                                     double max_distance) const;
 
  private:
   // The share of `source` within max_distance of the target after `pose`, and their rms.

@@ -362,6 +362,9 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
     out.timing.tilt_icp_ms = MillisecondsSince(start);
   }
 
+  out.constraint =
+      target.icp().ConstraintAt(icp_source, out.vehicle_from_rectified, settings.icp_max_distance);
+
   start = Clock::now();
   TrimToVehicle(target, view, out.vehicle_from_rectified, out.trimmed, out.trimmed_heightmap);
   out.height_offset = HeightOffset(target.heightmap(), out.trimmed_heightmap,
@@ -394,6 +397,18 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
         Format("and ICP fits %.1f%% of the view there against %.1f%% ",
                100 * out.second_icp.fitness, 100 * out.icp.fitness) +
         Format("(registration.icp_fitness_margin = %.1f%%)", 100 * settings.icp_fitness_margin);
+    return out;
+  }
+  if (out.constraint.weakest < settings.min_translation_constraint) {
+    const Eigen::Vector2d& d = out.constraint.weakest_direction;
+    out.status = RegistrationStatus::kAmbiguous;
+    out.reason =
+        Format("the view's surfaces hold it poorly along (%.2f, %.2f) in the vehicle frame: ",
+               d.x(), d.y()) +
+        Format(
+            "%.4f of the matched normals' weight lies that way, less than "
+            "registration.min_translation_constraint = %.4f",
+            out.constraint.weakest, settings.min_translation_constraint);
     return out;
   }
   out.status = RegistrationStatus::kRegistered;

@@ -77,7 +77,8 @@ class RegistrationTarget {
 
 enum class RegistrationStatus {
   kRegistered,
-  kAmbiguous,      // registered, but a distinct second peak scores and fits nearly as well
+  kAmbiguous,      // registered, but a distinct second peak scores and fits nearly as well, or
+                   // the view's surfaces leave it free to slide in some direction
   kNotRegistered,  // too little of the vehicle in view; `reason` says what was missing
 };
 std::string_view RegistrationStatusName(RegistrationStatus status);  // "registered", ...
@@ -123,6 +124,9 @@ struct ViewRegistration {
   double tilt_correction = 0;    // rad
   double height_correction = 0;  // m, upward, of the rectified frame's origin (under the sensor)
   bool tilt_corrected = false;
+  // How well the final estimate's matched surfaces fix the view's horizontal position
+  // (planar_icp.h); under registration.min_translation_constraint the view is ambiguous.
+  TranslationConstraint constraint;
   // Ours: added to the trimmed view's heights so that they match the model's (the median
   // difference over the cells where both hold data within the height tolerance): what the
   // six-degree ICP left or, when it was not kept, the reported head height's error that a view

@@ -255,7 +255,9 @@ TEST(RegisterView, APeakTheScoreCannotTellFromTheRightOneIsDecidedByIcp) {
   Config config = TestConfig();
   // A flat-bed whose front quarter is 7 cm higher: within the score's 0.1 m height tolerance the
   // half turn matches as many cells, but ICP pairs within 5 cm and the raised deck then fits
-  // nothing.
+  // nothing. Only horizontal faces: the search's height steps hold its position, the faces'
+  // normals do not, so the translation-constraint test would call it loose; it is off here.
+  config.registration.min_translation_constraint = 0;
   std::mt19937 rng(8);
   pcl::PointCloud<pcl::PointXYZ> stepped;
   AddPatch(rng, stepped, -1.2, 0.6, -0.6, 0.6, 0.8);
@@ -324,6 +326,60 @@ TEST(RegisterView, TheSixDegreeIcpUndoesTheRectificationsTiltAndHeight) {
   EXPECT_FALSE(l.tilt_corrected);
   EXPECT_GT(l.tilt_correction, 0.5 * kDeg);
   EXPECT_TRUE(l.vehicle_from_rectified.isApprox(p.vehicle_from_rectified, 1e-12));
+}
+
+// A grid of points on the plane through `origin` spanned by u and v, 1 cm apart over 0.6 x 0.6 m.
+void AddPlane(pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3f& origin,
+              const Eigen::Vector3f& u, const Eigen::Vector3f& v) {
+  for (int i = 0; i <= 60; ++i) {
+    for (int j = 0; j <= 60; ++j) {
+      const Eigen::Vector3f p = origin + 0.01f * (i * u + j * v);
+      cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    }
+  }
+}
+
+// Closed form: a wall facing +x alone gives mean n n^T = diag(1, 0): weakest 0, along y; two
+// equal walls facing x and y give diag(0.5, 0.5).
+TEST(PlanarIcp, TheTranslationConstraintOfOneWallIsZeroAlongItAndOfTwoIsOneHalf) {
+  pcl::PointCloud<pcl::PointXYZ> wall;
+  AddPlane(wall, {1, -0.3f, 0.2f}, Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ());
+  const PlanarIcp one(wall);
+  const TranslationConstraint c1 =
+      one.ConstraintAt(ThinForIcp(wall, 0.0), Eigen::Isometry3d::Identity(), 0.05);
+  EXPECT_EQ(c1.matched, static_cast<int>(wall.size()));
+  EXPECT_NEAR(c1.weakest, 0, 1e-6);
+  EXPECT_NEAR(std::abs(c1.weakest_direction.y()), 1, 1e-6);
+
+  pcl::PointCloud<pcl::PointXYZ> corner = wall;
+  AddPlane(corner, {-0.3f, 1, 0.2f}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ());
+  const PlanarIcp two(corner);
+  const TranslationConstraint c2 =
+      two.ConstraintAt(ThinForIcp(corner, 0.0), Eigen::Isometry3d::Identity(), 0.05);
+  EXPECT_NEAR(c2.weakest, 0.5, 1e-3);
+
+  // Nothing within reach: no constraint.
+  EXPECT_EQ(one.ConstraintAt(ThinForIcp(wall, 0.0),
+                             Eigen::Isometry3d(Eigen::Translation3d(0, 0, 5)), 0.05)
+                .matched,
+            0);
+}
+
+TEST(RegisterView, AViewItsSurfacesHoldTooLooselyIsAmbiguous) {
+  Config config = TestConfig();
+  const RegistrationTarget target = Target(config);
+  const Transform2D truth{0.1, -1.35, 95 * kDeg};
+  const pcl::PointCloud<pcl::PointXYZ> view = ViewOf(SyntheticVehicle(101), truth, 2.0, 1);
+  const ViewRegistration r = RegisterView(target, view, config);
+  ASSERT_EQ(r.status, RegistrationStatus::kRegistered) << r.reason;
+  EXPECT_GT(r.constraint.weakest, config.registration.min_translation_constraint);
+  EXPECT_LE(r.constraint.weakest, 0.5);
+  config.registration.min_translation_constraint = 0.5;  // no view has more
+  const ViewRegistration strict = RegisterView(target, view, config);
+  EXPECT_EQ(strict.status, RegistrationStatus::kAmbiguous);
+  EXPECT_NE(strict.reason.find("registration.min_translation_constraint"), std::string::npos)
+      << strict.reason;
+  ExpectNear(strict.vehicle_from_view, r.vehicle_from_view, 1e-9, 1e-9);  // still the estimate
 }
 
 TEST(PlanarIcp, RecoversASmallPlanarOffsetAndLeavesHeightAlone) {
