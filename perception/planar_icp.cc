@@ -171,23 +171,31 @@ PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double 
 }
 
 void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
-                        const Eigen::Isometry3d& pose, double max_distance, double& fitness,
-                        double& rms) const {
-  fitness = 0;
-  rms = 0;
+                        const Eigen::Isometry3d& pose, double max_distance,
+                        FitQuality& quality) const {
+  quality.fitness = 0;
+  quality.rms = 0;
+  quality.constraint = {};
   if (source.empty() || target_->empty()) return;
   const Eigen::Isometry3f pose_f = pose.cast<float>();
-  std::size_t inliers = 0;
+  int inliers = 0;
   double sum = 0;
+  Eigen::Matrix2d normal_moment = Eigen::Matrix2d::Zero();
   for (const auto& p : source) {
     const auto [match, squared] = nearest_->Nearest(pose_f * p.getVector3fMap());
-    if (match >= 0 && squared <= max_distance * max_distance) {
-      ++inliers;
-      sum += squared;
-    }
+    if (match < 0 || squared > max_distance * max_distance) continue;
+    ++inliers;
+    sum += squared;
+    const Eigen::Vector2d n = (*target_)[match].getNormalVector3fMap().head<2>().cast<double>();
+    normal_moment += n * n.transpose();
   }
-  fitness = static_cast<double>(inliers) / static_cast<double>(source.size());
-  rms = inliers > 0 ? std::sqrt(sum / static_cast<double>(inliers)) : 0.0;
+  quality.fitness = static_cast<double>(inliers) / static_cast<double>(source.size());
+  quality.constraint.matched = inliers;
+  if (inliers == 0) return;
+  quality.rms = std::sqrt(sum / inliers);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(normal_moment / inliers);
+  quality.constraint.weakest = eigen.eigenvalues()(0);  // ascending
+  quality.constraint.weakest_direction = eigen.eigenvectors().col(0);
 }
 
 PlanarFit PlanarIcp::Align(const pcl::PointCloud<pcl::PointXYZ>& source, const Transform2D& initial,
@@ -203,8 +211,7 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
   if (!thinned || thinned->empty() || target_->empty()) return fit;
   if (settings.iterations <= 0) {  // PCL's ICP would still run one iteration
     fit.hit_iteration_limit = true;
-    Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit.fitness,
-            fit.rms);
+    Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit);
     return fit;
   }
 
@@ -225,8 +232,7 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
     fit.target_from_source =
         Transform2D::FromIsometry(Eigen::Isometry3d(icp.getFinalTransformation().cast<double>()));
   }
-  Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit.fitness,
-          fit.rms);
+  Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit);
   return fit;
 }
 
@@ -249,29 +255,8 @@ RigidFit PlanarIcp::AlignRigid(const PlanarIcpSource& source, const Eigen::Isome
       fit.target_from_source = Eigen::Isometry3d(icp.getFinalTransformation().cast<double>());
     }
   }
-  Measure(*thinned, fit.target_from_source, settings.max_distance, fit.fitness, fit.rms);
+  Measure(*thinned, fit.target_from_source, settings.max_distance, fit);
   return fit;
-}
-
-TranslationConstraint PlanarIcp::ConstraintAt(const PlanarIcpSource& source,
-                                              const Eigen::Isometry3d& pose,
-                                              double max_distance) const {
-  TranslationConstraint out;
-  if (!source.points || source.points->empty() || target_->empty()) return out;
-  const Eigen::Isometry3f pose_f = pose.cast<float>();
-  Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
-  for (const auto& p : *source.points) {
-    const auto [match, squared] = nearest_->Nearest(pose_f * p.getVector3fMap());
-    if (match < 0 || squared > max_distance * max_distance) continue;
-    const Eigen::Vector2d n = (*target_)[match].getNormalVector3fMap().head<2>().cast<double>();
-    sum += n * n.transpose();
-    ++out.matched;
-  }
-  if (out.matched == 0) return out;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(sum / out.matched);
-  out.weakest = eigen.eigenvalues()(0);  // ascending
-  out.weakest_direction = eigen.eigenvectors().col(0);
-  return out;
 }
 
 }  // namespace ingress::perception

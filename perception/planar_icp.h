@@ -29,21 +29,6 @@ struct PlanarIcpSettings {
   double voxel = 0.02;         // m; the source is thinned to this before aligning (0: not thinned)
 };
 
-struct PlanarFit {
-  Transform2D target_from_source;
-  double fitness = 0;  // share of the (thinned) source points with a target point within reach
-  double rms = 0;      // m; point-to-point, over those points
-  bool converged = false;
-  bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
-};
-
-struct RigidFit {
-  Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();
-  double fitness = 0;  // as PlanarFit's
-  double rms = 0;      // m
-  bool converged = false;
-};
-
 // How well a view's matched surfaces fix its horizontal position: the smaller eigenvalue of the
 // mean of n_xy n_xy^T over the source points with a target point within reach, n that target
 // point's normal, and its direction. A view that sees only surfaces facing one way (a side panel)
@@ -53,6 +38,24 @@ struct TranslationConstraint {
   double weakest = 0;                                            // in [0, 0.5]
   Eigen::Vector2d weakest_direction = Eigen::Vector2d::UnitX();  // unit, target frame
   int matched = 0;                                               // source points within reach
+};
+
+// How the (thinned) source lies on the target at the final transform, measured in one pass.
+struct FitQuality {
+  double fitness = 0;  // share of the (thinned) source points with a target point within reach
+  double rms = 0;      // m; point-to-point, over those points
+  TranslationConstraint constraint;
+};
+
+struct PlanarFit : FitQuality {
+  Transform2D target_from_source;
+  bool converged = false;
+  bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
+};
+
+struct RigidFit : FitQuality {
+  Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();
+  bool converged = false;
 };
 
 // A source cloud as Align uses it: its finite points, voxel-thinned. A view aligned from several
@@ -81,14 +84,11 @@ class PlanarIcp {
   // same correspondences; the initial transform with fitness 0 when either cloud is empty.
   RigidFit AlignRigid(const PlanarIcpSource& source, const Eigen::Isometry3d& initial,
                       const PlanarIcpSettings& settings) const;
-  // The constraint on `source` placed by `pose`, pairs up to max_distance (weakest 0 when none).
-  TranslationConstraint ConstraintAt(const PlanarIcpSource& source, const Eigen::Isometry3d& pose,
-                                     double max_distance) const;
 
  private:
-  // The share of `source` within max_distance of the target after `pose`, and their rms.
+  // `source` after `pose` against the target, pairs up to max_distance.
   void Measure(const pcl::PointCloud<pcl::PointNormal>& source, const Eigen::Isometry3d& pose,
-               double max_distance, double& fitness, double& rms) const;
+               double max_distance, FitQuality& quality) const;
 
   pcl::PointCloud<pcl::PointNormal>::Ptr target_;
   std::shared_ptr<const NearestTargetPoint> nearest_;

@@ -362,8 +362,8 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
     out.timing.tilt_icp_ms = MillisecondsSince(start);
   }
 
-  out.constraint =
-      target.icp().ConstraintAt(icp_source, out.vehicle_from_rectified, settings.icp_max_distance);
+  // Measured by the fit that gave the final estimate.
+  out.constraint = out.tilt_corrected ? out.rigid_icp.constraint : out.icp.constraint;
 
   start = Clock::now();
   TrimToVehicle(target, view, out.vehicle_from_rectified, out.trimmed, out.trimmed_heightmap);

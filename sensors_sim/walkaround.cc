@@ -533,12 +533,13 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
     std::vector<float> depth = DepthFromOrganizedCloud(frame.value().cloud);
     volume.value().Integrate(depth, renderer.camera(), record.tracked_pose);
     record.fused_pose = record.tracked_pose;
-    if (!pose_graph) output.value().Integrate(depth, renderer.camera(), record.tracked_pose);
     if (pose_graph) {
       kept.push_back(KeptFrame{source,
                                NearPointsThinned(frame.value().cloud, config.icp_max_depth,
                                                  config.pose_graph_target_voxel),
                                nullptr, nullptr, std::move(depth)});
+    } else {
+      output.value().Integrate(depth, renderer.camera(), record.tracked_pose);
     }
     model.frames.push_back(record);
     if (progress) progress(k + 1, config.frames);

@@ -340,13 +340,13 @@ void AddPlane(pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3f& orig
 }
 
 // Closed form: a wall facing +x alone gives mean n n^T = diag(1, 0): weakest 0, along y; two
-// equal walls facing x and y give diag(0.5, 0.5).
+// equal walls facing x and y give diag(0.5, 0.5). Measured where each fit starts (no iteration).
 TEST(PlanarIcp, TheTranslationConstraintOfOneWallIsZeroAlongItAndOfTwoIsOneHalf) {
+  const PlanarIcpSettings measure_only{0.05, 0, 0.0};
   pcl::PointCloud<pcl::PointXYZ> wall;
   AddPlane(wall, {1, -0.3f, 0.2f}, Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ());
   const PlanarIcp one(wall);
-  const TranslationConstraint c1 =
-      one.ConstraintAt(ThinForIcp(wall, 0.0), Eigen::Isometry3d::Identity(), 0.05);
+  const TranslationConstraint c1 = one.Align(wall, {}, measure_only).constraint;
   EXPECT_EQ(c1.matched, static_cast<int>(wall.size()));
   EXPECT_NEAR(c1.weakest, 0, 1e-6);
   EXPECT_NEAR(std::abs(c1.weakest_direction.y()), 1, 1e-6);
@@ -354,15 +354,20 @@ TEST(PlanarIcp, TheTranslationConstraintOfOneWallIsZeroAlongItAndOfTwoIsOneHalf)
   pcl::PointCloud<pcl::PointXYZ> corner = wall;
   AddPlane(corner, {-0.3f, 1, 0.2f}, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitZ());
   const PlanarIcp two(corner);
-  const TranslationConstraint c2 =
-      two.ConstraintAt(ThinForIcp(corner, 0.0), Eigen::Isometry3d::Identity(), 0.05);
+  const TranslationConstraint c2 = two.Align(corner, {}, measure_only).constraint;
   EXPECT_NEAR(c2.weakest, 0.5, 1e-3);
+  // The six-degree fit measures the same way.
+  const TranslationConstraint c2_rigid =
+      two.AlignRigid(ThinForIcp(corner, 0.0), Eigen::Isometry3d::Identity(), measure_only)
+          .constraint;
+  EXPECT_EQ(c2_rigid.matched, c2.matched);
+  EXPECT_NEAR(c2_rigid.weakest, c2.weakest, 1e-12);
 
   // Nothing within reach: no constraint.
-  EXPECT_EQ(one.ConstraintAt(ThinForIcp(wall, 0.0),
-                             Eigen::Isometry3d(Eigen::Translation3d(0, 0, 5)), 0.05)
-                .matched,
-            0);
+  const RigidFit far = one.AlignRigid(
+      ThinForIcp(wall, 0.0), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 5)), measure_only);
+  EXPECT_EQ(far.constraint.matched, 0);
+  EXPECT_EQ(far.constraint.weakest, 0);
 }
 
 TEST(RegisterView, AViewItsSurfacesHoldTooLooselyIsAmbiguous) {
