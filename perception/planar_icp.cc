@@ -38,9 +38,10 @@ class NearestTargetPoint {
     index_->buildIndex();
   }
 
-  // The index of the nearest target point to p and its squared distance; -1 when there is none.
+  // The index of the nearest target point to p and its squared distance; -1 when there is none
+  // (or p is not finite: FLANN then returns an index it never set).
   std::pair<int, float> Nearest(const Eigen::Vector3f& p) const {
-    if (!index_) return {-1, 0.0f};
+    if (!index_ || !p.allFinite()) return {-1, 0.0f};
     float query[3] = {p.x(), p.y(), p.z()};
     int index = -1;
     float squared = 0;
@@ -224,13 +225,14 @@ PlanarFit PlanarIcp::Align(const PlanarIcpSource& source, const Transform2D& ini
   ConfigureIcp(icp, estimation, target_, nearest_, thinned, settings);
   pcl::PointCloud<pcl::PointNormal> aligned;
   icp.align(aligned, initial.ToIsometry().matrix().cast<float>());
-  fit.converged = icp.hasConverged();
+  const Eigen::Matrix4f final_transform = icp.getFinalTransformation();
+  fit.converged = icp.hasConverged() && final_transform.allFinite();
   fit.hit_iteration_limit =
       icp.getConvergeCriteria()->getConvergenceState() ==
       pcl::registration::DefaultConvergenceCriteria<float>::CONVERGENCE_CRITERIA_ITERATIONS;
   if (fit.converged) {
     fit.target_from_source =
-        Transform2D::FromIsometry(Eigen::Isometry3d(icp.getFinalTransformation().cast<double>()));
+        Transform2D::FromIsometry(Eigen::Isometry3d(final_transform.cast<double>()));
   }
   Measure(*thinned, fit.target_from_source.ToIsometry(), settings.max_distance, fit);
   return fit;
@@ -250,10 +252,11 @@ RigidFit PlanarIcp::AlignRigid(const PlanarIcpSource& source, const Eigen::Isome
                  target_, nearest_, thinned, settings);
     pcl::PointCloud<pcl::PointNormal> aligned;
     icp.align(aligned, initial.matrix().cast<float>());
-    fit.converged = icp.hasConverged();
-    if (fit.converged) {
-      fit.target_from_source = Eigen::Isometry3d(icp.getFinalTransformation().cast<double>());
-    }
+    // The linearized estimate of a view that holds no direction (a symmetric vehicle seen
+    // whole) can come out not finite, and PCL still reports convergence.
+    const Eigen::Matrix4d final_transform = icp.getFinalTransformation().cast<double>();
+    fit.converged = icp.hasConverged() && final_transform.allFinite();
+    if (fit.converged) fit.target_from_source = Eigen::Isometry3d(final_transform);
   }
   Measure(*thinned, fit.target_from_source, settings.max_distance, fit);
   return fit;
