@@ -68,7 +68,8 @@ double EllipseDistance(const WheelHypothesis& h, double px, double py) {
   const double a = SemiAxisX(h), b = h.radius;
   const double dx = px - h.x, dy = py - h.y;
   const double f = dx * dx / (a * a) + dy * dy / (b * b) - 1;
-  const double g = 2 * std::hypot(dx / (a * a), dy / (b * b));
+  const double gx = dx / (a * a), gy = dy / (b * b);
+  const double g = 2 * std::sqrt(gx * gx + gy * gy);
   return g > 0 ? std::abs(f) / g : b;
 }
 
@@ -259,22 +260,29 @@ WheelPlaneAxes PlaneAxes(const Eigen::Vector3d& normal) {
 }
 
 WheelScorer::WheelScorer(const Heightmap& slice, const WheelConfig& config)
-    : slice_(slice), config_(config), cells_per_metre_(1 / slice.resolution()) {
+    : slice_(slice),
+      config_(config),
+      cells_per_metre_(1 / slice.resolution()),
+      origin_x_(slice.origin().x()),
+      origin_y_(slice.origin().y()),
+      cols_(slice.cols()),
+      rows_(slice.rows()) {
   for (int k = 0; k < config.samples; ++k) {
     const double t = 2 * std::numbers::pi * k / config.samples;
     directions_.emplace_back(std::cos(t), std::sin(t));
   }
 }
 
-float WheelScorer::HeightAt(double x, double y) const {
-  const double col = std::floor((x - slice_.origin().x()) * cells_per_metre_);
-  const double row = std::floor((y - slice_.origin().y()) * cells_per_metre_);
-  if (col < 0 || row < 0 || col >= slice_.cols() || row >= slice_.rows()) return Heightmap::kNoData;
+inline float WheelScorer::HeightAt(double x, double y) const {
+  // Truncation is the floor here: the negative side is refused first.
+  const double col = (x - origin_x_) * cells_per_metre_;
+  const double row = (y - origin_y_) * cells_per_metre_;
+  if (!(col >= 0 && row >= 0 && col < cols_ && row < rows_)) return Heightmap::kNoData;
   return slice_.at(static_cast<int>(col), static_cast<int>(row));
 }
 
 double WheelScorer::Score(const WheelHypothesis& h) const {
-  const double a = SemiAxisX(h), b = h.radius;
+  const double a = SemiAxisX(h), b = h.radius, inverse_a = 1 / a, inverse_b = 1 / b;
   const double offset = config_.contrast_offset;
   const float contrast = static_cast<float>(config_.height_contrast);
   int for_wheel = 0, against = 0;
@@ -283,7 +291,9 @@ double WheelScorer::Score(const WheelHypothesis& h) const {
     const float rim = HeightAt(ex, ey);
     if (!Heightmap::HasData(rim) || rim == kAboveSlice) continue;
     // The ellipse's outward normal at the sample.
-    const double nx = d.x() / a, ny = d.y() / b, scale = offset / std::hypot(nx, ny);
+    // (std::sqrt: std::hypot's guard against overflow costs more than the rest of the sample.)
+    const double nx = d.x() * inverse_a, ny = d.y() * inverse_b;
+    const double scale = offset / std::sqrt(nx * nx + ny * ny);
     const float outside = HeightAt(ex + nx * scale, ey + ny * scale);
     const bool outside_lower = !Heightmap::HasData(outside) || rim - outside >= contrast;
     if (config_.ridge_test) {

@@ -102,7 +102,8 @@ class WheelScorer {
   float HeightAt(double x, double y) const;
   const Heightmap& slice_;
   const WheelConfig& config_;
-  double cells_per_metre_;
+  double cells_per_metre_, origin_x_, origin_y_;
+  double cols_, rows_;
   std::vector<Eigen::Vector2d> directions_;  // (cos t, sin t) of the N samples
 };
 

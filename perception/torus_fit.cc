@@ -4,7 +4,6 @@
 #include <cassert>
 #include <cmath>
 #include <unsupported/Eigen/LevenbergMarquardt>
-#include <unsupported/Eigen/NumericalDiff>
 
 namespace ingress::perception {
 namespace {
@@ -47,19 +46,47 @@ class Parameterization {
   double min_, max_;
 };
 
+// The residuals and their Jacobian (DistanceGradient, chained through the parameterization).
 struct Residuals : Eigen::DenseFunctor<double> {
-  Residuals(const std::vector<Eigen::Vector3d>& points, const Parameterization& map)
+  Residuals(const std::vector<Eigen::Vector3d>& points, const Parameterization& map,
+            const TorusFitOptions& options)
       : DenseFunctor<double>(kParameters, static_cast<int>(points.size())),
         points_(points),
-        map_(map) {}
+        map_(map),
+        tube_span_(options.max_tube_radius - options.min_tube_radius) {}
   int operator()(const InputType& x, ValueType& f) const {
     const Torus t = map_.FromParameters(x);
     for (std::size_t i = 0; i < points_.size(); ++i)
       f[static_cast<int>(i)] = t.Distance(points_[i]);
     return 0;
   }
+  int df(const InputType& x, JacobianType& jacobian) const {
+    const double polar = x[3], azimuth = x[4], radius = x[5];
+    const Eigen::Vector3d n = NormalOf(polar, azimuth);  // the sign of n does not change d
+    const Eigen::Vector3d dn_dpolar(std::cos(polar) * std::cos(azimuth),
+                                    std::cos(polar) * std::sin(azimuth), -std::sin(polar));
+    const Eigen::Vector3d dn_dazimuth(-std::sin(polar) * std::sin(azimuth),
+                                      std::sin(polar) * std::cos(azimuth), 0);
+    const double share = 1 / (1 + std::exp(-x[6]));
+    const double dt_dx6 = tube_span_ * share * (1 - share);
+    Torus t;
+    t.centre = x.head<3>();
+    t.normal = n;
+    t.radius = radius;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      const TorusDistanceGradient g = DistanceGradient(t, points_[i]);
+      const int row = static_cast<int>(i);
+      jacobian.block<1, 3>(row, 0) = g.centre.transpose();
+      jacobian(row, 3) = g.normal.dot(dn_dpolar);
+      jacobian(row, 4) = g.normal.dot(dn_dazimuth);
+      jacobian(row, 5) = g.radius;
+      jacobian(row, 6) = -dt_dx6;
+    }
+    return 0;
+  }
   const std::vector<Eigen::Vector3d>& points_;
   const Parameterization& map_;
+  double tube_span_;
 };
 
 std::vector<Eigen::Vector3d> Near(const std::vector<Eigen::Vector3d>& points, const Torus& t,
@@ -77,7 +104,25 @@ double Torus::Distance(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d q = p - centre;
   const double along = q.dot(normal);
   const double across = (q - along * normal).norm();
-  return std::hypot(across - radius, along) - tube_radius;
+  const double u = across - radius;
+  return std::sqrt(u * u + along * along) - tube_radius;
+}
+
+TorusDistanceGradient DistanceGradient(const Torus& t, const Eigen::Vector3d& p) {
+  // Below these (m) a point is taken to lie on the axis or on the tube's centreline, where the
+  // distance is not differentiable; its derivatives there are those of a point just off it.
+  constexpr double kMinRadial = 1e-9, kMinTube = 1e-9;
+  const Eigen::Vector3d q = p - t.centre;
+  const double a = q.dot(t.normal);
+  const Eigen::Vector3d radial = q - a * t.normal;
+  const double rho = std::max(radial.norm(), kMinRadial);
+  const double u = rho - t.radius;
+  const double s = std::max(std::sqrt(u * u + a * a), kMinTube);
+  TorusDistanceGradient g;
+  g.centre = -((u / rho) / s * radial + (a / s) * t.normal);
+  g.normal = (a / s) * ((t.radius / rho) * radial + a * t.normal);
+  g.radius = -u / s;
+  return g;
 }
 
 TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
@@ -92,9 +137,8 @@ TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initi
   // distance of it.
   std::vector<Eigen::Vector3d> kept = Near(points, fit.torus, 2 * options.outlier_distance);
   for (int round = 0; round < options.rounds && kept.size() >= kParameters; ++round) {
-    Residuals residuals(kept, map);
-    Eigen::NumericalDiff<Residuals> numeric(residuals);
-    Eigen::LevenbergMarquardt<Eigen::NumericalDiff<Residuals>> solver(numeric);
+    Residuals residuals(kept, map, options);
+    Eigen::LevenbergMarquardt<Residuals> solver(residuals);
     solver.setMaxfev(options.max_evaluations);
     Eigen::VectorXd x = map.ToParameters(fit.torus);
     const auto status = solver.minimize(x);

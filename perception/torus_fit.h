@@ -43,6 +43,19 @@ struct TorusFitOptions {
   int max_evaluations = 400;  // per round
 };
 
+// The derivatives of t.Distance(p) in the centre, the normal (as a free 3-vector, not kept unit)
+// and the radius; in the tube radius it is -1. With q = p - c, a = q.n, rho = |q - a n|,
+// u = rho - R and s = sqrt(u^2 + a^2):
+//   dd/dc = -(u (q - a n) / rho + a n) / s,   dd/dn = a (R (q - a n) / rho + a n) / s,
+//   dd/dR = -u / s   (n unit).
+// The fit's Jacobian, in closed form: numerical differences cost seven more passes over the
+// points per step.
+struct TorusDistanceGradient {
+  Eigen::Vector3d centre, normal;
+  double radius = 0;
+};
+TorusDistanceGradient DistanceGradient(const Torus& t, const Eigen::Vector3d& p);
+
 // Fits from `initial`, using the points within twice the outlier distance of it first.
 TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
                   const TorusFitOptions& options);

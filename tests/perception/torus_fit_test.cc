@@ -56,6 +56,30 @@ TEST(TorusFitTest, DistanceIsZeroOnTheSurfaceAndTubeRadiusOnTheCentreline) {
   EXPECT_NEAR(t.Distance(on_centreline), -t.tube_radius, 1e-12);
 }
 
+// The closed-form gradient against central differences of Distance, at points inside and outside
+// the tube, above and below the wheel's plane.
+TEST(TorusFitTest, DistanceGradientMatchesCentralDifferences) {
+  const Torus t = Wheel();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> offset(-0.25, 0.25);
+  constexpr double kStep = 1e-6, kTolerance = 1e-6;
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Vector3d p = t.centre + Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
+    const TorusDistanceGradient g = DistanceGradient(t, p);
+    for (int axis = 0; axis < 3; ++axis) {
+      Torus plus = t, minus = t;
+      plus.centre[axis] += kStep, minus.centre[axis] -= kStep;
+      EXPECT_NEAR(g.centre[axis], (plus.Distance(p) - minus.Distance(p)) / (2 * kStep), kTolerance);
+      plus = t, minus = t;
+      plus.normal[axis] += kStep, minus.normal[axis] -= kStep;  // Distance takes n as given
+      EXPECT_NEAR(g.normal[axis], (plus.Distance(p) - minus.Distance(p)) / (2 * kStep), kTolerance);
+    }
+    Torus plus = t, minus = t;
+    plus.radius += kStep, minus.radius -= kStep;
+    EXPECT_NEAR(g.radius, (plus.Distance(p) - minus.Distance(p)) / (2 * kStep), kTolerance);
+  }
+}
+
 TEST(TorusFitTest, RecoversAnExactTorusFromARoughStart) {
   const Torus truth = Wheel();
   const TorusFit fit = FitTorus(UpperSurface(truth, 0.0, 1), RoughStart(truth), {});
