@@ -129,13 +129,26 @@ struct FloorConfig {
   double z_min = 0.15;                     // m; floor-height slice (paper IV-A)
   double z_max = 0.40;                     // m (paper IV-A)
   double max_tilt = 0.087266462599716474;  // rad (5 deg); plane normal vs. vertical (paper IV-A)
-  int iterations = 10;                     // particle-filter iterations (paper IV-A)
+  // ours: RANSAC's sampled planes tilt no more than this; the refit may tilt up to max_tilt. At
+  // 5 deg a plane tilted across the vehicle, through part of the floor and part of the sill 4 cm
+  // below it, holds more slice points than the level floor (golf cart PassengerMid Xtion view:
+  // 43.0k against 35.8k within 2 cm), and the floor came out tilted 3-5 deg and narrow.
+  double sample_max_tilt = 0.034906585039886591;  // rad (2 deg)
+  int iterations = 10;                            // particle-filter iterations (paper IV-A)
   // ours: the paper gives no particle count; 10 x 50 hypotheses over (x_floor, l_floor).
   int particles = 50;
   // ours: plane inliers within this of the RANSAC plane; the Xtion's depth noise at 2 m is about
   // 7 mm (../shared/specs/sensors.md), and the chassis under a floor's edge is 4 cm lower.
   double ransac_threshold = 0.02;  // m
   int ransac_max_iterations = 500;
+  // ours: RANSAC draws and scores its planes on an even subset of at most this many slice points
+  // (the inliers are then every slice point near the plane); 0 uses them all. A registered Xtion
+  // view puts 77-98k points in the slice, and RANSAC on all of them took 7-9 ms.
+  int ransac_max_points = 5000;
+  // ours: the plane is fitted again to the slice points within the RANSAC threshold of it, up to
+  // this many times, until they stay the same (horizontal_plane.h). Seeds 1-3 of the accuracy
+  // suite: the models' floors' worst edge 33 mm off at most, against 556 mm with no refit.
+  int refit_rounds = 3;
   // ours: the rectangle is scored on cells this size; each holds floor, something else, or nothing.
   double cell_size = 0.02;  // m
   // ours: a point up to this far above the floor makes its cell an obstacle even where the floor

@@ -1,9 +1,6 @@
 #include "perception/floor.h"
 
-#include <pcl/common/common.h>
 #include <pcl/common/point_tests.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,10 +58,24 @@ struct Grid {
   double Y(int row) const { return origin.y() + row * cell; }
 };
 
-// Step 2: classify every cell of the vehicle rectangle against the plane.
+// The points of one cell that impinge on the floor (step 5): higher than the plane threshold,
+// up to the clearance.
+struct ImpingingPoints {
+  int count = 0;
+  Eigen::Vector3f min, max;
+  void Add(const Eigen::Vector3f& p) {
+    min = count == 0 ? p : min.cwiseMin(p);
+    max = count == 0 ? p : max.cwiseMax(p);
+    ++count;
+  }
+};
+
+// Step 2: classify every cell of the vehicle rectangle against the plane; `impinging` receives
+// each cell's impinging points, for step 5, from the same pass over the points.
 std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& points,
                                      const GroundPlane& plane, const Grid& grid,
-                                     const FloorConfig& config) {
+                                     const FloorConfig& config,
+                                     std::vector<ImpingingPoints>& impinging) {
   // Per cell: the points near the plane (within twice the threshold) and their mean offset, and
   // whether any point is clearly above it (up to the clearance, or higher) or below it. A cell is
   // floor by the mean, not by any one point, so that sensor noise does not make the chassis 4 cm
@@ -74,16 +85,29 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
   std::vector<double> sum(n, 0);
   std::vector<int> count(n, 0);
   std::vector<std::uint8_t> above(n, 0), high(n, 0), below(n, 0);
+  impinging.assign(n, {});
+  // The plane as z = slope_x x + slope_y y + z0, and the cell index, in single precision: this
+  // pass over every point of the view is most of the detector's time.
+  const float slope_x = static_cast<float>(-plane.normal.x() / plane.normal.z());
+  const float slope_y = static_cast<float>(-plane.normal.y() / plane.normal.z());
+  const float z0 = static_cast<float>(-plane.offset / plane.normal.z());
+  const float x0 = static_cast<float>(grid.origin.x()), y0 = static_cast<float>(grid.origin.y());
+  const float per_cell = static_cast<float>(1 / grid.cell);
+  const float threshold = static_cast<float>(config.ransac_threshold);
+  const float clearance = static_cast<float>(config.clearance);
   for (const auto& p : points) {
     if (!pcl::isFinite(p)) continue;
-    const int col = static_cast<int>(std::floor((p.x - grid.origin.x()) / grid.cell));
-    const int row = static_cast<int>(std::floor((p.y - grid.origin.y()) / grid.cell));
-    if (col < 0 || row < 0 || col >= grid.cols || row >= grid.rows) continue;
-    const double d = p.z - plane.HeightAt(p.x, p.y);
+    const float u = (p.x - x0) * per_cell, v = (p.y - y0) * per_cell;
+    if (u < 0 || v < 0 || u >= static_cast<float>(grid.cols) || v >= static_cast<float>(grid.rows))
+      continue;
+    const int col = std::min(grid.cols - 1, static_cast<int>(u));
+    const int row = std::min(grid.rows - 1, static_cast<int>(v));
+    const float d = p.z - (slope_x * p.x + slope_y * p.y + z0);
     const std::size_t i = static_cast<std::size_t>(row) * grid.cols + col;
+    if (d > threshold && d <= clearance) impinging[i].Add(p.getVector3fMap());
     if (std::abs(d) <= near) {
       sum[i] += d, ++count[i];
-    } else if (d > 0 && d <= config.clearance) {
+    } else if (d > 0 && d <= clearance) {
       above[i] = 1;
     } else if (d > 0) {
       high[i] = 1;
@@ -217,34 +241,52 @@ EdgeBound Bound(const FloorCells& cells, const CellWindow& band, bool at_vehicle
   return blocked >= empty ? EdgeBound::kStructure : EdgeBound::kMissingData;
 }
 
-// Step 5: the obstacle points over the rectangle, clustered.
-std::vector<FloorImpingement> Impingements(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                           const FloorEstimate& floor, const FloorConfig& config) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
-  const PartRectangle& r = floor.rectangle;
-  for (const auto& p : points) {
-    if (!pcl::isFinite(p) || p.x < r.x_min || p.x > r.x_max || p.y < r.y_min || p.y > r.y_max) {
-      continue;
-    }
-    const double d = p.z - floor.plane.HeightAt(p.x, p.y);
-    if (d > config.ransac_threshold && d <= config.clearance) above->push_back(p);
-  }
+// Step 5: the impinging points over the rectangle, clustered. The clusters are the connected
+// sets of the rectangle's cells that hold impinging points, a cell joined to those within
+// impingement_cluster (at least its eight neighbours). Written here rather than PCL's Euclidean
+// clustering of the points: the cells are filled by the classification's pass over the points
+// already, and a KD-tree over a view's impinging points took 2-2.5 ms, half the detector's
+// budget (BM_Floor).
+std::vector<FloorImpingement> Impingements(const std::vector<ImpingingPoints>& impinging,
+                                           const Grid& grid, const CellWindow& w,
+                                           const FloorConfig& config) {
+  const int reach = std::max(1, static_cast<int>(config.impingement_cluster / grid.cell));
+  const int cols = w.col_end - w.col_begin, rows = w.row_end - w.row_begin;
+  auto cell = [&](int col, int row) -> const ImpingingPoints& {
+    return impinging[static_cast<std::size_t>(row) * grid.cols + col];
+  };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(cols) * rows, 0);
+  auto mark = [&](int col, int row) -> std::uint8_t& {
+    return seen[static_cast<std::size_t>(row - w.row_begin) * cols + (col - w.col_begin)];
+  };
   std::vector<FloorImpingement> out;
-  if (above->size() < static_cast<std::size_t>(config.impingement_min_points)) return out;
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(above);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> clustering;
-  clustering.setClusterTolerance(config.impingement_cluster);
-  clustering.setMinClusterSize(config.impingement_min_points);
-  clustering.setSearchMethod(tree);
-  clustering.setInputCloud(above);
-  std::vector<pcl::PointIndices> clusters;
-  clustering.extract(clusters);
-  for (const pcl::PointIndices& cluster : clusters) {
-    Eigen::Vector4f min, max;
-    pcl::getMinMax3D(*above, cluster.indices, min, max);
-    out.push_back({{min.head<3>().cast<double>(), max.head<3>().cast<double>()},
-                   static_cast<int>(cluster.indices.size())});
+  std::vector<std::pair<int, int>> stack;
+  for (int row = w.row_begin; row < w.row_end; ++row) {
+    for (int col = w.col_begin; col < w.col_end; ++col) {
+      if (cell(col, row).count == 0 || mark(col, row)) continue;
+      ImpingingPoints cluster;
+      mark(col, row) = 1;
+      stack.assign(1, {col, row});
+      while (!stack.empty()) {
+        const auto [c, r] = stack.back();
+        stack.pop_back();
+        const ImpingingPoints& here = cell(c, r);
+        cluster.min = cluster.count == 0 ? here.min : cluster.min.cwiseMin(here.min);
+        cluster.max = cluster.count == 0 ? here.max : cluster.max.cwiseMax(here.max);
+        cluster.count += here.count;
+        for (int rr = std::max(w.row_begin, r - reach); rr <= std::min(w.row_end - 1, r + reach);
+             ++rr) {
+          for (int cc = std::max(w.col_begin, c - reach); cc <= std::min(w.col_end - 1, c + reach);
+               ++cc) {
+            if (cell(cc, rr).count == 0 || mark(cc, rr)) continue;
+            mark(cc, rr) = 1;
+            stack.emplace_back(cc, rr);
+          }
+        }
+      }
+      if (cluster.count < config.impingement_min_points) continue;
+      out.push_back({{cluster.min.cast<double>(), cluster.max.cast<double>()}, cluster.count});
+    }
   }
   return out;
 }
@@ -293,12 +335,14 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
                         config.z_min, config.z_max);
     return out;
   }
-  const auto fit = FitHorizontalPlane(
-      slice, {config.max_tilt, config.ransac_threshold, config.ransac_max_iterations});
+  const auto fit =
+      FitHorizontalPlane(slice, {config.max_tilt, config.sample_max_tilt, config.ransac_threshold,
+                                 config.ransac_max_iterations, config.ransac_max_points,
+                                 config.ransac_threshold, config.refit_rounds});
   if (!fit) {
     out.status = PartStatus::kNoEvidence;
     out.reason = Format("no plane within %.1f deg of level among the floor-height points",
-                        config.max_tilt * 180 / M_PI);
+                        std::min(config.sample_max_tilt, config.max_tilt) * 180 / M_PI);
     return out;
   }
   out.plane = fit->plane;
@@ -310,7 +354,8 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   out.grid_cell = grid.cell;
   out.grid_cols = grid.cols;
   out.grid_rows = grid.rows;
-  out.cells = ClassifyCells(points, out.plane, grid, config);
+  std::vector<ImpingingPoints> impinging;
+  out.cells = ClassifyCells(points, out.plane, grid, config, impinging);
   const FloorCells cells(grid.cols, grid.rows, out.cells);
   const ColumnBounds bounds = Bounds(grid, config, limits);
   if (bounds.hi - bounds.lo < bounds.min_length) {
@@ -365,7 +410,7 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   out.complete = EdgesAreComplete(out.edges);
 
   // Step 5.
-  out.impingements = Impingements(points, out, config);
+  out.impingements = Impingements(impinging, grid, w, config);
   out.status = PartStatus::kFound;
   out.confidence = out.inlier_fraction;
   return out;

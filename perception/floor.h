@@ -4,7 +4,11 @@
 // 1. The floor-height slice z in [z_min, z_max] and a RANSAC horizontal plane in it (normal within
 //    max_tilt of vertical), refitted by least squares: the floor's height. Ours: the slice reaches
 //    twice the plane threshold past its bounds, or a floor at 0.40 m loses half its points to
-//    noise and the chassis 4 cm below it wins.
+//    noise and the chassis 4 cm below it wins. RANSAC samples only planes within sample_max_tilt
+//    of level, on at most ransac_max_points of the slice (the inliers are then all of the slice's),
+//    since a plane tilted by max_tilt through the floor and a sill beside it can hold more points
+//    than the floor; the refit may tilt up to max_tilt, and is repeated on its own inliers until
+//    they stay the same (refit_rounds).
 // 2. Cells of cell_size over the vehicle rectangle, each one of: obstacle (a point between the
 //    plane and `clearance` above it, such as a pedal or the seat's front face, or a point higher
 //    than that with no floor seen under it, such as the dashboard or the cushion; the steering
@@ -22,8 +26,9 @@
 //    end stands.
 // 4. What bounds each edge (the cells just beyond it): structure, missing data, or the vehicle's
 //    own edge. A floor bounded by missing data anywhere is conservative, else complete.
-// 5. Impingements: the obstacle points inside the rectangle, clustered (PCL Euclidean clusters),
-//    with their boxes: pedals, cup holders, the column.
+// 5. Impingements: the points inside the rectangle from the plane threshold up to `clearance`
+//    above the plane, clustered by their cells (connected within impingement_cluster), with
+//    their boxes: pedals, cup holders, the column.
 #ifndef INGRESS_PERCEPTION_FLOOR_H_
 #define INGRESS_PERCEPTION_FLOOR_H_
 

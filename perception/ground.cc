@@ -14,7 +14,10 @@ namespace {
 constexpr const char* kWhere = "ground";
 
 HorizontalPlaneSearch PlaneSearch(const GroundConfig& config) {
-  return {config.max_tilt, config.ransac_threshold, config.ransac_max_iterations};
+  return {config.max_tilt,         /*sample_max_tilt=*/0,
+          config.ransac_threshold, config.ransac_max_iterations,
+          /*max_sample_points=*/0, /*refit_threshold=*/0,
+          /*refit_rounds=*/0};
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr FinitePoints(const pcl::PointCloud<pcl::PointXYZ>& cloud) {

@@ -26,15 +26,36 @@ std::optional<HorizontalPlaneFit> FitHorizontalPlane(
   ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
   ransac.setMethodType(pcl::SAC_RANSAC);
   ransac.setAxis(Eigen::Vector3f::UnitZ());
-  ransac.setEpsAngle(search.max_tilt);
+  ransac.setEpsAngle(search.sample_max_tilt > 0 ? std::min(search.sample_max_tilt, search.max_tilt)
+                                                : search.max_tilt);
   ransac.setDistanceThreshold(search.threshold);
   ransac.setMaxIterations(search.max_iterations);
   ransac.setOptimizeCoefficients(false);  // the least-squares refit below does it
   ransac.setInputCloud(cloud);
+  const bool sampled = search.max_sample_points > 0 &&
+                       cloud->size() > static_cast<std::size_t>(search.max_sample_points);
+  if (sampled) {
+    pcl::IndicesPtr subset(new pcl::Indices);
+    const std::size_t stride = (cloud->size() + search.max_sample_points - 1) /
+                               static_cast<std::size_t>(search.max_sample_points);
+    for (std::size_t i = 0; i < cloud->size(); i += stride) subset->push_back(static_cast<int>(i));
+    ransac.setIndices(subset);
+  }
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
   ransac.segment(inliers, coefficients);
   if (inliers.indices.size() < 3) return std::nullopt;
+  if (sampled) {
+    // PCL's plane coefficients have a unit normal.
+    const Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1],
+                                coefficients.values[2], coefficients.values[3]);
+    const float threshold = static_cast<float>(search.threshold);
+    inliers.indices.clear();
+    for (std::size_t i = 0; i < cloud->size(); ++i) {
+      const Eigen::Vector4f p((*cloud)[i].x, (*cloud)[i].y, (*cloud)[i].z, 1.0f);
+      if (std::abs(plane.dot(p)) <= threshold) inliers.indices.push_back(static_cast<int>(i));
+    }
+  }
 
   HorizontalPlaneFit fit;
   fit.plane = LeastSquaresPlane(*cloud, inliers.indices);
@@ -46,6 +67,25 @@ std::optional<HorizontalPlaneFit> FitHorizontalPlane(
     if (n.z() < 0) n = -n, d = -d;
     fit.plane.normal = n / n.norm();
     fit.plane.offset = d / n.norm();
+  }
+  // Local optimization (ours): the plane fitted again to the points within refit_threshold of
+  // the last fit, until they stay the same. The first fit's points are those of the sampled plane,
+  // whose band, tilted, also crosses the edges of surfaces beside the floor and tips the fit;
+  // each refit's band follows the plane onto the floor.
+  std::vector<int> near;
+  for (int round = 0; round < search.refit_rounds; ++round) {
+    std::vector<int> now;
+    for (std::size_t i = 0; i < cloud->size(); ++i) {
+      const Eigen::Vector3d p = (*cloud)[i].getVector3fMap().cast<double>();
+      if (std::abs(fit.plane.Distance(p)) <= search.refit_threshold) {
+        now.push_back(static_cast<int>(i));
+      }
+    }
+    if (now.size() < 3 || now == near) break;
+    const GroundPlane refit = LeastSquaresPlane(*cloud, now);
+    if (std::acos(std::min(1.0, refit.normal.z())) > search.max_tilt) break;
+    fit.plane = refit;
+    near = std::move(now);
   }
   fit.inliers = std::move(inliers.indices);
   return fit;

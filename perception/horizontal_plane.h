@@ -25,14 +25,25 @@ struct GroundPlane {
 };
 
 struct HorizontalPlaneSearch {
-  double max_tilt = 0;     // rad, > 0: the normal within this of +z (0 would disable the test)
+  double max_tilt = 0;  // rad, > 0: the normal within this of +z (0 would disable the test)
+  // rad, in (0, max_tilt]: the sampled planes' normals within this of +z; 0 is max_tilt. The
+  // refitted plane may tilt up to max_tilt.
+  double sample_max_tilt = 0;
   double threshold = 0;    // m: RANSAC inlier distance
   int max_iterations = 0;  // RANSAC iterations
+  // > 0: RANSAC hypothesizes and scores on an even subset of at most this many points, and the
+  // plane's inliers are then taken from the whole cloud; 0: on every point. The plane's support
+  // is a share of the cloud, which a subset keeps, and the time is proportional to the points.
+  int max_sample_points = 0;
+  // > 0 with refit_rounds > 0: the refitted plane is fitted again, up to refit_rounds times, to
+  // the points within refit_threshold of it, until they stay the same.
+  double refit_threshold = 0;
+  int refit_rounds = 0;
 };
 
 struct HorizontalPlaneFit {
   GroundPlane plane;
-  std::vector<int> inliers;  // indices into the cloud, of the RANSAC plane
+  std::vector<int> inliers;  // indices into the cloud, of the RANSAC plane (all of the cloud's)
 };
 
 // The least-squares plane through the points `indices` (normal up). Contract: three or more.
