@@ -55,9 +55,13 @@ constexpr double kDeg = std::numbers::pi / 180;
 // that no change makes them worse.
 constexpr double kFloorHeightGate = 0.01;   // m (issue 7), models and views >= 30 % floor
 constexpr double kFloorVisibleShare = 0.3;  // (issue 7)
-// m (issue 7; reached on seeds 1 to 3: 3.9 mm)
+// m (issue 7; reached on seeds 1 to 3: 4.0 mm)
 constexpr double kModelFloorBeyondGate = 0.03;
-constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 19.2 mm)
+constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 16.4 mm)
+// m: every edge of a model's floor rectangle this close to the true floor's (the issue asks 5 cm
+// when the floor is fully visible; the walkaround sees the models' floors but for strips at the
+// seat front and under the dashboard; reached on seeds 1 to 3: at most 33 mm, median 17.6 mm).
+constexpr double kModelFloorEdgeGate = 0.05;
 // m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 4.3 mm, the rim
 // always small; worst 5.7 mm on kawasaki_mule_4000 seed 1)
 constexpr double kModelWheelDiameterGate = 0.008;
@@ -240,6 +244,7 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
   if (model_grade.floor_found) {
     EXPECT_LT(std::abs(model_grade.floor_height_error), kFloorHeightGate);
     EXPECT_LT(model_grade.floor_beyond, kModelFloorBeyondGate);
+    EXPECT_LT(model_grade.floor_edge_error, kModelFloorEdgeGate);
   }
   // Found in every model of seeds 1 to 3.
   EXPECT_TRUE(model_grade.wheel_found) << model.wheel.reason;
