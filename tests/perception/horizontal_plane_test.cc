@@ -1,7 +1,8 @@
 // The ground plane with a prior on its tilt (PlaneWithTiltPrior) against two independent oracles:
 // the plain least-squares plane where the points are many and spread (the prior must not matter),
 // and a brute-force minimisation of the stated posterior, the sum of squared height residuals
-// weighted per noise cell plus the prior's term, over a fine grid of slopes.
+// weighted per noise cell plus the prior's term, over a fine grid of slopes. The RANSAC search
+// (FitHorizontalPlane) against the plane of the whole cloud and a floor of known height.
 #include "perception/horizontal_plane.h"
 
 #include <gtest/gtest.h>
@@ -125,6 +126,56 @@ TEST(HorizontalPlaneTest, PointsOnOneSpotLeaveTheTiltToThePrior) {
   const GroundPlane plane = PlaneWithTiltPrior(patch.cloud, patch.indices, {0.5 * kDeg, 0.3});
   EXPECT_NEAR(plane.normal.z(), 1, 1e-12);
   EXPECT_NEAR(plane.HeightAt(1, 2), 0.03, 1e-6);
+}
+
+// A plane found on an even subset of the cloud is the plane found on all of it (the oracle), and
+// its inliers are the whole cloud's: a level floor's 60k points 5 mm noisy, among 40k scattered
+// through the slab around it.
+TEST(HorizontalPlaneTest, ASampledSearchFindsThePlaneOfTheWholeCloud) {
+  Patch floor = SlopedPatch(-0.6, 0.6, -0.5, 0.5, 0, 0, 0.005, 60000, 3);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(-0.5, 0.5), uz(-0.2, 0.2);
+  for (int i = 0; i < 40000; ++i) {
+    floor.cloud.push_back(pcl::PointXYZ(static_cast<float>(ux(rng)), static_cast<float>(uy(rng)),
+                                        static_cast<float>(uz(rng))));
+  }
+  const auto cloud = floor.cloud.makeShared();
+  HorizontalPlaneSearch search{5 * kDeg, 0, 0.02, 500, 0, 0, 0};
+  const auto whole = FitHorizontalPlane(cloud, search);
+  search.max_sample_points = 2000;
+  const auto sampled = FitHorizontalPlane(cloud, search);
+  ASSERT_TRUE(whole && sampled);
+  EXPECT_NEAR(sampled->plane.HeightAt(0, 0), whole->plane.HeightAt(0, 0), 1e-3);
+  EXPECT_NEAR(sampled->plane.HeightAt(0, 0), 0.02, 1e-3);
+  EXPECT_LT(std::acos(sampled->plane.normal.dot(whole->plane.normal)), 0.2 * kDeg);
+  // Every point of the cloud within the threshold of the plane is an inlier, not the subset's.
+  int near = 0;
+  for (const auto& p : cloud->points) {
+    near += std::abs(sampled->plane.Distance(p.getVector3fMap().cast<double>())) <= 0.02;
+  }
+  EXPECT_GT(static_cast<int>(sampled->inliers.size()), 55000);
+  EXPECT_NEAR(static_cast<double>(sampled->inliers.size()), near, 0.01 * near);
+}
+
+// The refit settles on the level surface: a floor and, beside it, a step 4.2 cm up (as far as the
+// golf cart's sill lies below its floor) that the sampled plane, tilted across both, takes in
+// part; refitted to its own inliers until they stay the same, the plane is the floor's, and
+// without the refits it is not. (A step of 3 cm up still tips it by 1.4 deg: within twice the
+// threshold, a plane can hold both.)
+TEST(HorizontalPlaneTest, RefittingToItsOwnInliersSettlesOnTheFloor) {
+  Patch scene = SlopedPatch(-0.5, 0.5, -0.6, 0.2, 0, 0, 0.003, 40000, 5);
+  const Patch step = SlopedPatch(-0.5, 0.5, 0.2, 0.35, 0, 0, 0.003, 8000, 6);
+  for (const auto& p : step.cloud) scene.cloud.push_back(pcl::PointXYZ(p.x, p.y, p.z + 0.042f));
+  const auto cloud = scene.cloud.makeShared();
+  HorizontalPlaneSearch search{5 * kDeg, 2 * kDeg, 0.02, 500, 0, 0.02, 3};
+  const auto fit = FitHorizontalPlane(cloud, search);
+  ASSERT_TRUE(fit);
+  EXPECT_LT(std::acos(fit->plane.normal.z()), 0.1 * kDeg);
+  EXPECT_NEAR(fit->plane.HeightAt(0, -0.2), 0.02, 1e-3);
+  search.refit_rounds = 0;
+  const auto once = FitHorizontalPlane(cloud, search);
+  ASSERT_TRUE(once);
+  EXPECT_GT(std::acos(once->plane.normal.z()), 0.3 * kDeg);
 }
 
 }  // namespace
