@@ -62,12 +62,14 @@ struct Grid {
 // up to the clearance.
 struct ImpingingPoints {
   int count = 0;
-  Eigen::Vector3f min, max;
-  void Add(const Eigen::Vector3f& p) {
-    min = count == 0 ? p : min.cwiseMin(p);
-    max = count == 0 ? p : max.cwiseMax(p);
-    ++count;
+  Eigen::Vector3f min, max;  // set once count > 0
+  void Merge(const ImpingingPoints& other) {
+    if (other.count == 0) return;
+    min = count == 0 ? other.min : min.cwiseMin(other.min);
+    max = count == 0 ? other.max : max.cwiseMax(other.max);
+    count += other.count;
   }
+  void Add(const Eigen::Vector3f& p) { Merge({1, p, p}); }
 };
 
 // Step 2: classify every cell of the vehicle rectangle against the plane; `impinging` receives
@@ -270,10 +272,7 @@ std::vector<FloorImpingement> Impingements(const std::vector<ImpingingPoints>& i
       while (!stack.empty()) {
         const auto [c, r] = stack.back();
         stack.pop_back();
-        const ImpingingPoints& here = cell(c, r);
-        cluster.min = cluster.count == 0 ? here.min : cluster.min.cwiseMin(here.min);
-        cluster.max = cluster.count == 0 ? here.max : cluster.max.cwiseMax(here.max);
-        cluster.count += here.count;
+        cluster.Merge(cell(c, r));
         for (int rr = std::max(w.row_begin, r - reach); rr <= std::min(w.row_end - 1, r + reach);
              ++rr) {
           for (int cc = std::max(w.col_begin, c - reach); cc <= std::min(w.col_end - 1, c + reach);

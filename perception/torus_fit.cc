@@ -30,6 +30,11 @@ class Parameterization {
     if (t.normal.z() < 0) t.normal = -t.normal;
     return t;
   }
+  // d tube_radius / d x[6], of the logistic map in FromParameters.
+  double TubeRadiusSlope(double x6) const {
+    const double share = 1 / (1 + std::exp(-x6));
+    return (max_ - min_) * share * (1 - share);
+  }
   Eigen::VectorXd ToParameters(const Torus& t) const {
     Eigen::VectorXd x(kParameters);
     const Eigen::Vector3d n = t.normal.normalized();
@@ -48,12 +53,10 @@ class Parameterization {
 
 // The residuals and their Jacobian (DistanceGradient, chained through the parameterization).
 struct Residuals : Eigen::DenseFunctor<double> {
-  Residuals(const std::vector<Eigen::Vector3d>& points, const Parameterization& map,
-            const TorusFitOptions& options)
+  Residuals(const std::vector<Eigen::Vector3d>& points, const Parameterization& map)
       : DenseFunctor<double>(kParameters, static_cast<int>(points.size())),
         points_(points),
-        map_(map),
-        tube_span_(options.max_tube_radius - options.min_tube_radius) {}
+        map_(map) {}
   int operator()(const InputType& x, ValueType& f) const {
     const Torus t = map_.FromParameters(x);
     for (std::size_t i = 0; i < points_.size(); ++i)
@@ -67,8 +70,7 @@ struct Residuals : Eigen::DenseFunctor<double> {
                                     std::cos(polar) * std::sin(azimuth), -std::sin(polar));
     const Eigen::Vector3d dn_dazimuth(-std::sin(polar) * std::sin(azimuth),
                                       std::sin(polar) * std::cos(azimuth), 0);
-    const double share = 1 / (1 + std::exp(-x[6]));
-    const double dt_dx6 = tube_span_ * share * (1 - share);
+    const double dt_dx6 = map_.TubeRadiusSlope(x[6]);
     Torus t;
     t.centre = x.head<3>();
     t.normal = n;
@@ -86,7 +88,6 @@ struct Residuals : Eigen::DenseFunctor<double> {
   }
   const std::vector<Eigen::Vector3d>& points_;
   const Parameterization& map_;
-  double tube_span_;
 };
 
 std::vector<Eigen::Vector3d> Near(const std::vector<Eigen::Vector3d>& points, const Torus& t,
@@ -137,7 +138,7 @@ TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initi
   // distance of it.
   std::vector<Eigen::Vector3d> kept = Near(points, fit.torus, 2 * options.outlier_distance);
   for (int round = 0; round < options.rounds && kept.size() >= kParameters; ++round) {
-    Residuals residuals(kept, map, options);
+    Residuals residuals(kept, map);
     Eigen::LevenbergMarquardt<Residuals> solver(residuals);
     solver.setMaxfev(options.max_evaluations);
     Eigen::VectorXd x = map.ToParameters(fit.torus);
