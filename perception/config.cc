@@ -285,6 +285,13 @@ const std::array kFields = {
     FieldSpec{"wheel.fit_max_shift", Unit::kMetres, INGRESS_FIELD(wheel, fit_max_shift), 1e-4, 1.0,
               "a fitted rim whose centre moved farther than this from the footprint's is not kept "
               "(ours)"},
+    FieldSpec{"wheel.fit_along_rays", Unit::kCount, INGRESS_FIELD(wheel, fit_along_rays), 0, 1,
+              "1: a view's rim is fitted by the depth below the surface its rays enter; 0: by the "
+              "distance to the nearest surface, as the whole model's (ours)"},
+    FieldSpec{"wheel.fit_ray_outlier", Unit::kMetres, INGRESS_FIELD(wheel, fit_ray_outlier), 1e-4,
+              0.5,
+              "a view's rim points farther than this along their ray from the rim are dropped "
+              "(ours)"},
     FieldSpec{"wheel.spoke_band", Unit::kMetres, INGRESS_FIELD(wheel, spoke_band), 1e-3, 0.2,
               "spoke points lie this close to the fitted rim's plane (ours)"},
     FieldSpec{"wheel.spoke_inner", Unit::kRatio, INGRESS_FIELD(wheel, spoke_inner), 0.0, 0.95,
@@ -301,6 +308,12 @@ const std::array kFields = {
               1.0, "a spoke's points cover this share of the hub-to-rim span (ours)"},
     FieldSpec{"wheel.spoke_separation_deg", Unit::kDegrees, INGRESS_FIELD(wheel, spoke_separation),
               1.0, 180.0, "two spokes are at least this far apart (ours)"},
+    FieldSpec{"wheel.spoke_max_width", Unit::kRatio, INGRESS_FIELD(wheel, spoke_max_width), 0.0,
+              1.0,
+              "a spoke's points spread across its axis at most this share of their spread along it "
+              "(ours)"},
+    FieldSpec{"wheel.spoke_max_offset", Unit::kMetres, INGRESS_FIELD(wheel, spoke_max_offset), 1e-3,
+              0.5, "a spoke's axis passes this close to the rim's centre (ours)"},
     FieldSpec{"parts.band", Unit::kMetres, INGRESS_FIELD(parts, band), 0.01, 1.0,
               "seat and dashboard are measured this deep beyond the floor's edges (ours)"},
     FieldSpec{"parts.seat_tolerance", Unit::kMetres, INGRESS_FIELD(parts, seat_tolerance), 1e-3,

@@ -206,12 +206,24 @@ struct WheelConfig {
   // right fits moved 35 mm at most, the one astray (deere_r_gator seed 2 PM Xtion, 42 % of the rim
   // in view, 90 mm small) 63 mm.
   double fit_max_shift = 0.05;  // m
+  // ours: a view's rim is fitted by the depth of its points below the surface their rays enter
+  // (torus_fit.h) when fit_along_rays is 1, dropping the points farther along their ray than
+  // fit_ray_outlier from where it enters (3 sigma of the Hokuyo's range noise, datasheet) or
+  // whose ray passes farther than fit_outlier beside the tube.
+  int fit_along_rays = 1;
+  double fit_ray_outlier = 0.03;  // m
   // ours (issue 7, 3(d)): spokes are the points within spoke_band of the fitted rim's plane,
   // from spoke_inner x the radius (clear of the hub: 4 cm on the catalog's wheels, 0.28 of the
   // smallest) to spoke_rim_clearance inside the tube. Their directions in the plane are binned
   // every spoke_bin; a run of three bins holding at least spoke_min_points, and spoke_min_share
   // of the fullest run, that is the fullest within spoke_separation either way and whose points
-  // cover spoke_min_length of the span is a spoke.
+  // cover spoke_min_length of the span is a spoke, if they lie as a rod to the hub: their spread
+  // across their principal axis at most spoke_max_width of their spread along it (standard
+  // deviations), and the axis within spoke_max_offset of the rim's centre (the rod's radius, 1 cm
+  // on the catalog's wheels, and the centre's error). On the accuracy suite's driver-side Hokuyo
+  // views (seeds 1 to 3), a few points near the rim where a spoke seen end-on meets it passed for
+  // it 13-19 deg off: 0.38-0.67 as wide as long, or with an axis 2.6-3.1 cm past the centre; the
+  // spokes were at most 0.28 as wide as long.
   double spoke_band = 0.02;                // m
   double spoke_inner = 0.35;               // of the radius
   double spoke_rim_clearance = 0.01;       // m
@@ -220,6 +232,8 @@ struct WheelConfig {
   double spoke_min_share = 0.2;
   double spoke_min_length = 0.5;  // of the span from spoke_inner to the tube the points must cover
   double spoke_separation = 0.5235987755982988;  // rad (30 deg)
+  double spoke_max_width = 0.33;
+  double spoke_max_offset = 0.02;  // m
 };
 
 // Beyond the paper (issue 7, 3): seat, dashboard, pedals, front and back, all ours.

@@ -100,7 +100,8 @@ WheelHypothesis Refine(const WheelScorer& scorer, const SearchBox& box, WheelHyp
 
 // The 3-D rim from the slice's points near the footprint (ours, see the header).
 void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
-            const WheelConfig& config, SteeringWheelEstimate& out) {
+            const WheelConfig& config, const std::optional<Eigen::Vector3d>& viewpoint,
+            SteeringWheelEstimate& out) {
   const WheelHypothesis& h = out.footprint;
   std::vector<Eigen::Vector3d> band;
   for (const auto& p : slice) {
@@ -139,10 +140,7 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
     initial.radius = h.radius;
     initial.tube_radius = config.tube_radius;
     const TorusFit fit = FitTorus(subset, initial, options);
-    double cost = 0;
-    for (const Eigen::Vector3d& p : subset) {
-      cost += std::min(std::pow(fit.torus.Distance(p), 2), std::pow(config.fit_outlier, 2));
-    }
+    const double cost = TruncatedCost(subset, fit.torus, options);
     if (!best || cost < best_cost) best = fit, best_cost = cost;
   }
   // Spokes and the hub meet the rim inside its tube, within the band and close enough to the
@@ -159,6 +157,16 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
     }
     if (rim.size() < subset.size() && static_cast<int>(rim.size()) >= config.min_fit_points) {
       best = FitTorus(rim, first, options);
+    } else {
+      rim = std::move(subset);
+    }
+    // One view's points: fitted once more from its sensor (torus_fit.h), from this fit; the
+    // choices above take the distance's fits, which are the cheaper.
+    if (viewpoint && viewpoint->allFinite() && config.fit_along_rays == 1) {
+      TorusFitOptions from_viewpoint = options;
+      from_viewpoint.viewpoint = viewpoint;
+      from_viewpoint.ray_outlier = config.fit_ray_outlier;
+      best = FitTorus(rim, best->torus, from_viewpoint);
     }
   }
   const Torus& t = best->torus;
@@ -244,6 +252,11 @@ std::vector<double> FindSpokes(const pcl::PointCloud<pcl::PointXYZ>& slice,
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
     Eigen::Vector2d axis = eigen.eigenvectors().col(1);  // the largest eigenvalue's
     if (axis.dot(mean) < 0) axis = -axis;                // outward from the hub
+    // A rod, not a clump: narrow across its axis; and one to the hub: its axis through the
+    // points' mean passes near the centre (the in-plane origin).
+    const Eigen::Vector2d spread = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+    if (spread[0] > config.spoke_max_width * spread[1]) continue;
+    if (std::abs(mean.x() * axis.y() - mean.y() * axis.x()) > config.spoke_max_offset) continue;
     double angle = std::atan2(axis.y(), axis.x());
     if (angle < 0) angle += 2 * std::numbers::pi;
     angles.push_back(angle);
@@ -321,7 +334,8 @@ double WheelScorer::Score(const WheelHypothesis& h) const {
 
 SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
                                         const VehicleExtent& vehicle, const WheelConfig& config,
-                                        std::uint64_t seed, const WheelLimits& limits) {
+                                        std::uint64_t seed, const WheelLimits& limits,
+                                        const std::optional<Eigen::Vector3d>& viewpoint) {
   SteeringWheelEstimate out;
   Clock::time_point start = Clock::now();
   pcl::PointCloud<pcl::PointXYZ> slice;
@@ -426,7 +440,7 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
     return out;
   }
   start = Clock::now();
-  FitRim(slice, box, config, out);
+  FitRim(slice, box, config, viewpoint, out);
   if (out.fitted) out.spoke_angles = FindSpokes(slice, out, config);
   out.timing.fit_ms = MillisecondsSince(start);
   out.status = PartStatus::kFound;

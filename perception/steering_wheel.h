@@ -15,13 +15,16 @@
 //
 // Then (ours) the rim in 3-D: the slice's points near the ellipse are fitted with a torus
 // (torus_fit.h), which gives the centre, the plane's normal, the radius and the tube radius off
-// the grid. The normal is reported pointing up; its horizontal part points toward the driver
-// (the rim's front edge is the higher one), which is what tells front from back.
+// the grid; for one view's points, by their depth below the surface their rays from the sensor
+// enter, not by their distance to the nearest surface. The normal is reported pointing up; its
+// horizontal part points toward the driver (the rim's front edge is the higher one), which is what
+// tells front from back.
 //
 // Then (ours, issue 7 3(d)) the spokes, so a hand can grip between them: the slice's points in the
 // fitted rim's plane between the hub and the tube, binned by their direction in the plane; each
 // well-filled bin that is the fullest within wheel.spoke_separation is a spoke, its angle the
-// mean direction of its points. The angles are the wheel's own (from its normal), so they do not
+// principal axis of its points, which must lie as a rod to the hub (wheel.spoke_max_width and
+// spoke_max_offset). The angles are the wheel's own (from its normal), so they do not
 // change when the vehicle frame is turned around.
 #ifndef INGRESS_PERCEPTION_STEERING_WHEEL_H_
 #define INGRESS_PERCEPTION_STEERING_WHEEL_H_
@@ -87,10 +90,13 @@ struct WheelLimits {
   std::optional<double> x_min, x_max, y_min, y_max;
 };
 
-// `points` are the vehicle's points in the vehicle frame.
-SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                        const VehicleExtent& vehicle, const WheelConfig& config,
-                                        std::uint64_t seed, const WheelLimits& limits = {});
+// `points` are the vehicle's points in the vehicle frame. `viewpoint` is where the sensor stood,
+// in that frame, when they are one view's: the rim is then fitted from it, by each point's depth
+// below the surface its ray enters (wheel.fit_along_rays).
+SteeringWheelEstimate FindSteeringWheel(
+    const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
+    const WheelConfig& config, std::uint64_t seed, const WheelLimits& limits = {},
+    const std::optional<Eigen::Vector3d>& viewpoint = std::nullopt);
 
 // P of hypotheses on one slice heightmap. Keeps references to both arguments.
 class WheelScorer {

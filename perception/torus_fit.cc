@@ -1,5 +1,6 @@
 #include "perception/torus_fit.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -51,50 +52,75 @@ class Parameterization {
   double min_, max_;
 };
 
-// The residuals and their Jacobian (DistanceGradient, chained through the parameterization).
+// Below this |grad d . u| a ray is taken as tangent to the surface: no Newton step along it.
+constexpr double kMinIncidence = 1e-3;
+
+// A point's residual: its depth seen from the viewpoint, or its distance.
+double Residual(const Torus& t, const Eigen::Vector3d& p,
+                const std::optional<Eigen::Vector3d>& viewpoint) {
+  return viewpoint ? NearSurfaceDepth(t, p, *viewpoint).depth : t.Distance(p);
+}
+
+// The residuals and their Jacobian (DistanceGradient or NearSurfaceDepthGradient, chained through
+// the parameterization).
 struct Residuals : Eigen::DenseFunctor<double> {
-  Residuals(const std::vector<Eigen::Vector3d>& points, const Parameterization& map)
+  Residuals(const std::vector<Eigen::Vector3d>& points, const Parameterization& map,
+            const std::optional<Eigen::Vector3d>& viewpoint)
       : DenseFunctor<double>(kParameters, static_cast<int>(points.size())),
         points_(points),
-        map_(map) {}
+        map_(map),
+        viewpoint_(viewpoint) {}
   int operator()(const InputType& x, ValueType& f) const {
     const Torus t = map_.FromParameters(x);
-    for (std::size_t i = 0; i < points_.size(); ++i)
-      f[static_cast<int>(i)] = t.Distance(points_[i]);
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      f[static_cast<int>(i)] = Residual(t, points_[i], viewpoint_);
+    }
     return 0;
   }
   int df(const InputType& x, JacobianType& jacobian) const {
-    const double polar = x[3], azimuth = x[4], radius = x[5];
-    const Eigen::Vector3d n = NormalOf(polar, azimuth);  // the sign of n does not change d
+    const double polar = x[3], azimuth = x[4];
     const Eigen::Vector3d dn_dpolar(std::cos(polar) * std::cos(azimuth),
                                     std::cos(polar) * std::sin(azimuth), -std::sin(polar));
     const Eigen::Vector3d dn_dazimuth(-std::sin(polar) * std::sin(azimuth),
                                       std::sin(polar) * std::cos(azimuth), 0);
     const double dt_dx6 = map_.TubeRadiusSlope(x[6]);
-    Torus t;
-    t.centre = x.head<3>();
-    t.normal = n;
-    t.radius = radius;
+    // The normal as the angles give it, unflipped, so that its derivatives are these (the sign
+    // of n does not change d).
+    Torus t = map_.FromParameters(x);
+    t.normal = NormalOf(polar, azimuth);
     for (std::size_t i = 0; i < points_.size(); ++i) {
-      const TorusDistanceGradient g = DistanceGradient(t, points_[i]);
       const int row = static_cast<int>(i);
+      const Eigen::Vector3d& p = points_[i];
+      const TorusDistanceGradient g =
+          viewpoint_ ? NearSurfaceDepthGradient(t, NearSurfaceDepth(t, p, *viewpoint_))
+                     : DistanceGradient(t, p);
       jacobian.block<1, 3>(row, 0) = g.centre.transpose();
       jacobian(row, 3) = g.normal.dot(dn_dpolar);
       jacobian(row, 4) = g.normal.dot(dn_dazimuth);
       jacobian(row, 5) = g.radius;
-      jacobian(row, 6) = -dt_dx6;
+      jacobian(row, 6) = g.tube_radius * dt_dx6;
     }
     return 0;
   }
   const std::vector<Eigen::Vector3d>& points_;
   const Parameterization& map_;
+  const std::optional<Eigen::Vector3d>& viewpoint_;
 };
 
+// The points within `scale` times the outlier bounds of t.
 std::vector<Eigen::Vector3d> Near(const std::vector<Eigen::Vector3d>& points, const Torus& t,
-                                  double distance) {
+                                  const TorusFitOptions& o, double scale) {
   std::vector<Eigen::Vector3d> near;
   for (const Eigen::Vector3d& p : points) {
-    if (std::abs(t.Distance(p)) <= distance) near.push_back(p);
+    bool kept = false;
+    if (!o.viewpoint) {
+      kept = std::abs(t.Distance(p)) <= scale * o.outlier_distance;
+    } else {
+      const NearSurfaceHit hit = NearSurfaceDepth(t, p, *o.viewpoint);
+      kept = std::abs(hit.along) <= scale * o.ray_outlier &&
+             (hit.meets || -hit.depth <= scale * o.outlier_distance);
+    }
+    if (kept) near.push_back(p);
   }
   return near;
 }
@@ -126,19 +152,93 @@ TorusDistanceGradient DistanceGradient(const Torus& t, const Eigen::Vector3d& p)
   return g;
 }
 
-TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
-                  const TorusFitOptions& options) {
-  assert(options.min_tube_radius < options.max_tube_radius);
+NearSurfaceHit NearSurfaceDepth(const Torus& t, const Eigen::Vector3d& p,
+                                const Eigen::Vector3d& viewpoint) {
+  NearSurfaceHit out;
+  const Eigen::Vector3d u = (p - viewpoint).normalized();
+  // p's nearest centreline point k, and the centreline's direction there.
+  const Eigen::Vector3d q = p - t.centre;
+  Eigen::Vector3d radial = q - q.dot(t.normal) * t.normal;
+  const double rho = radial.norm();
+  radial = rho > 0 ? Eigen::Vector3d(radial / rho) : t.normal.unitOrthogonal();
+  const Eigen::Vector3d k = t.centre + t.radius * radial;
+  const Eigen::Vector3d tangent = t.normal.cross(radial).normalized();
+  // The cylinder's cross-section: the ray and the tube's circle, projected along the centreline;
+  // a length along the projected ray is `scale` times the length along the ray.
+  Eigen::Vector3d to_k = k - p;
+  to_k -= to_k.dot(tangent) * tangent;
+  const Eigen::Vector3d across = u - u.dot(tangent) * tangent;
+  const double scale = across.norm();
+  const double m = scale > 0 ? to_k.dot(across) / scale : 0.0;  // to the closest approach
+  const double h2 = std::max(to_k.squaredNorm() - m * m, 0.0);
+  const double r2 = t.tube_radius * t.tube_radius;
+  if (h2 > r2 || scale < kMinIncidence) {
+    out.along = scale > 0 ? -m / scale : 0.0;
+    out.surface = p - out.along * u;
+    out.depth = -(std::sqrt(h2) - t.tube_radius);
+    return out;
+  }
+  // How far p lies beyond the cylinder's near side along the ray, then a Newton step on
+  // d(p - along u) = 0; a step that leaves the tube's reach keeps the cylinder's.
+  const double cylinder = (std::sqrt(r2 - h2) - m) / scale;
+  auto incidence = [&](double a) { return -DistanceGradient(t, p - a * u).centre.dot(u); };
+  double along = cylinder;
+  if (const double slope = incidence(along); std::abs(slope) >= kMinIncidence) {
+    along += t.Distance(p - along * u) / slope;
+  }
+  // A ray that grazes the tube has its two roots close together, and Newton may land on the one
+  // where it leaves: the cylinder's root stands then, as it does for a step out of the tube's
+  // reach.
+  out.incidence = incidence(along);
+  if (!std::isfinite(along) || std::abs(along - cylinder) > t.tube_radius || out.incidence >= 0) {
+    along = cylinder;
+    out.incidence = incidence(along);
+    if (out.incidence >= 0) {  // grazing: as a ray that passes it by nothing
+      out.along = along;
+      out.surface = p - along * u;
+      out.depth = 0;
+      return out;
+    }
+  }
+  out.meets = true;
+  out.along = along;
+  out.surface = p - along * u;
+  out.depth = along * std::abs(out.incidence);
+  return out;
+}
+
+TorusDistanceGradient NearSurfaceDepthGradient(const Torus& t, const NearSurfaceHit& hit) {
+  TorusDistanceGradient g = DistanceGradient(t, hit.surface);
+  g.centre = -g.centre;
+  g.normal = -g.normal;
+  g.radius = -g.radius;
+  g.tube_radius = -g.tube_radius;
+  return g;
+}
+
+double TruncatedCost(const std::vector<Eigen::Vector3d>& points, const Torus& t,
+                     const TorusFitOptions& options) {
+  const double bound = options.outlier_distance * options.outlier_distance;
+  double cost = 0;
+  for (const Eigen::Vector3d& p : points)
+    cost += std::min(std::pow(Residual(t, p, options.viewpoint), 2), bound);
+  return cost;
+}
+
+namespace {
+
+TorusFit FitInRounds(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
+                     const TorusFitOptions& options) {
   const Parameterization map(options);
   TorusFit fit;
   fit.torus = initial;
   fit.torus.tube_radius =
       std::clamp(initial.tube_radius, options.min_tube_radius, options.max_tube_radius);
   // The first round starts from a rough guess: it takes the points within twice the outlier
-  // distance of it.
-  std::vector<Eigen::Vector3d> kept = Near(points, fit.torus, 2 * options.outlier_distance);
+  // bounds of it.
+  std::vector<Eigen::Vector3d> kept = Near(points, fit.torus, options, 2);
   for (int round = 0; round < options.rounds && kept.size() >= kParameters; ++round) {
-    Residuals residuals(kept, map);
+    Residuals residuals(kept, map, options.viewpoint);
     Eigen::LevenbergMarquardt<Residuals> solver(residuals);
     solver.setMaxfev(options.max_evaluations);
     Eigen::VectorXd x = map.ToParameters(fit.torus);
@@ -146,15 +246,36 @@ TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initi
     fit.converged = status != Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation &&
                     status != Eigen::LevenbergMarquardtSpace::ImproperInputParameters;
     fit.torus = map.FromParameters(x);
-    std::vector<Eigen::Vector3d> inliers = Near(points, fit.torus, options.outlier_distance);
+    std::vector<Eigen::Vector3d> inliers = Near(points, fit.torus, options, 1);
     const bool unchanged = inliers.size() == kept.size();
     kept = std::move(inliers);
     if (unchanged) break;
   }
   double sum_sq = 0;
-  for (const Eigen::Vector3d& p : kept) sum_sq += std::pow(fit.torus.Distance(p), 2);
+  for (const Eigen::Vector3d& p : kept) {
+    sum_sq += std::pow(Residual(fit.torus, p, options.viewpoint), 2);
+  }
   fit.points = static_cast<int>(kept.size());
   fit.rms = kept.empty() ? 0.0 : std::sqrt(sum_sq / static_cast<double>(kept.size()));
+  return fit;
+}
+
+}  // namespace
+
+TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
+                  const TorusFitOptions& options) {
+  assert(options.min_tube_radius < options.max_tube_radius);
+  if (!options.viewpoint) return FitInRounds(points, initial, options);
+  // The depth's basin is the narrower (a ray that enters the tube in one guess passes beside it in
+  // another): the distance's fit first, then the depth's from there.
+  TorusFitOptions nearest = options;
+  nearest.viewpoint.reset();
+  const TorusFit first = FitInRounds(points, initial, nearest);
+  TorusFit fit = FitInRounds(points, first.torus, options);
+  // The depth's fit undoes where the range noise moved the first one; moved farther than the
+  // noise's bound, it has strayed on a short arc (on the accuracy suite, 61 mm off with 44 % of
+  // the rim in view, where the first was 16 mm off): the first stands.
+  if ((fit.torus.centre - first.torus.centre).norm() > options.ray_outlier) return first;
   return fit;
 }
 

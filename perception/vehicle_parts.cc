@@ -357,7 +357,9 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     limits.x_min = out.floor.rectangle.x_min - config.parts.wheel_reach;
     limits.x_max = out.floor.rectangle.x_max + config.parts.wheel_reach;
   }
-  out.wheel = FindSteeringWheel(points, vehicle, config.wheel, config.seed, limits);
+  out.wheel =
+      FindSteeringWheel(points, vehicle, config.wheel, config.seed, limits,
+                        sensor ? std::optional<Eigen::Vector3d>(sensor->origin) : std::nullopt);
   out.timing.wheel_ms = MillisecondsSince(start);
 
   start = Clock::now();

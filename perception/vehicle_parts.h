@@ -101,7 +101,8 @@ struct VehicleParts {
 // view's floor (parts.model_height_reach, parts.model_reach), and its wheel bounds where the
 // view's wheel is sought (parts.model_reach). With the view's `sensor` as well, a part the model
 // has and the view does not find is said to be out of view or occluded when most of the places
-// where the model has it are (part_visibility.h).
+// where the model has it are (part_visibility.h), and the wheel's rim is fitted along the sensor's
+// rays (wheel.fit_along_rays).
 VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
                               const VehicleExtent& vehicle, const Config& config,
                               const VehicleParts* model = nullptr,

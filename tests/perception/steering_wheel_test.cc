@@ -1,7 +1,8 @@
 // The steering-wheel detector on synthetic cabins (tests/support/synthetic_cabin.h) whose wheel is
-// exactly known: found and fitted in 3-D with its spokes, absent, cut to less than half, on the
-// right, a fit kept from straying off its footprint, and the ridge test that keeps a steep face
-// from passing for a rim.
+// exactly known: found and fitted in 3-D with its spokes (and not a rod that misses the hub nor a
+// clump by the rim),
+// absent, cut to less than half, on the right, a fit kept from straying off its footprint, and the
+// ridge test that keeps a steep face from passing for a rim.
 #include "perception/steering_wheel.h"
 
 #include <gtest/gtest.h>
@@ -67,6 +68,59 @@ TEST(SteeringWheelTest, SpokeAnglesOfTwoThreeAndFourSpokeWheelsAndNone) {
     ExpectWheel(cabin, w);
     ExpectSpokes(cabin, w);
   }
+}
+
+// The point in the cabin wheel's plane `rho` from its centre, `angle_deg` from its 12 o'clock
+// toward its side (the spokes' convention).
+Eigen::Vector3d InWheelPlane(const SyntheticCabin& cabin, double rho, double angle_deg) {
+  const WheelPlaneAxes axes =
+      PlaneAxes(Eigen::Vector3d(-std::sin(cabin.wheel_tilt), 0, std::cos(cabin.wheel_tilt)));
+  return cabin.wheel_centre +
+         rho * (std::cos(angle_deg * kDeg) * axes.up + std::sin(angle_deg * kDeg) * axes.side);
+}
+
+// The cabin with `extra` points: the wheel and its spokes are found as they are, and with the
+// spoke bounds `lifted` the extra points pass for one more spoke.
+void ExpectNoSpokeOf(const SyntheticCabin& cabin, const std::vector<Eigen::Vector3d>& extra,
+                     const WheelConfig& lifted) {
+  pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin);
+  for (const Eigen::Vector3d& q : extra) {
+    pcl::PointXYZ p;
+    p.getVector3fMap() = q.cast<float>();
+    cloud.push_back(p);
+  }
+  const SteeringWheelEstimate w = Find(cabin, cloud);
+  ExpectWheel(cabin, w);
+  ExpectSpokes(cabin, w);
+  EXPECT_EQ(Find(cabin, cloud, lifted).spoke_angles.size(), cabin.spoke_angles.size() + 1);
+}
+
+// A rod in the wheel's plane between hub and rim that does not run to the hub (its axis passes
+// 4.1 cm from the centre, past wheel.spoke_max_offset) is not a spoke.
+TEST(SteeringWheelTest, ARodThatMissesTheHubIsNoSpoke) {
+  const SyntheticCabin cabin;
+  const Eigen::Vector3d from = InWheelPlane(cabin, 0.07, 340), to = InWheelPlane(cabin, 0.15, 320);
+  std::vector<Eigen::Vector3d> rod;
+  for (double s = 0; s <= 1; s += 0.02) rod.push_back(from + s * (to - from));
+  WheelConfig lifted;
+  lifted.spoke_max_offset = 1.0;
+  ExpectNoSpokeOf(cabin, rod, lifted);
+}
+
+// A clump of points in the wheel's plane next to the rim, 5.5 cm deep and 15 deg wide, is not a
+// spoke: it is about half as wide as long (wheel.spoke_max_width).
+TEST(SteeringWheelTest, AClumpByTheRimIsNoSpoke) {
+  const SyntheticCabin cabin;
+  std::vector<Eigen::Vector3d> clump;
+  for (double rho = 0.095; rho <= 0.15; rho += 0.005) {
+    for (double angle = 307.5; angle <= 322.5; angle += 2.5) {
+      clump.push_back(InWheelPlane(cabin, rho, angle));
+    }
+  }
+  WheelConfig lifted;
+  lifted.spoke_max_width = 1.0;
+  lifted.spoke_max_offset = 1.0;
+  ExpectNoSpokeOf(cabin, clump, lifted);
 }
 
 TEST(SteeringWheelTest, SpokeAnglesAreTheWheelsOwnSeenFromEitherEnd) {

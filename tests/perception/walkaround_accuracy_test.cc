@@ -23,7 +23,8 @@
 // preset view prints a row: vehicle, view, floor visible, found, height error, overshoot beyond
 // the true floor, worst edge error; rim visible, found, diameter, centre and tilt errors, spokes
 // found and the worst one's angle error; seat height and front, dashboard rear and top errors, in
-// mm and deg; pedals.
+// mm and deg; pedals. A view's wheel is fitted from its sensor (FindVehicleParts with the view's
+// sensor), as ingress perceive does.
 //
 // CI runs seed 1. For the issues' tables run the program with more seeds:
 // INGRESS_ACCURACY_SEEDS=1,2,3 build/dev/tests/perception_walkaround_accuracy_test
@@ -65,16 +66,17 @@ constexpr double kModelFloorEdgeGate = 0.05;
 // m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 4.3 mm, the rim
 // always small; worst 5.7 mm on kawasaki_mule_4000 seed 1)
 constexpr double kModelWheelDiameterGate = 0.008;
-// m, models (issue 7; reached on seeds 1 to 3: median 6.9 mm, worst 10.2)
+// m, models and preset views with at least half the rim in view (issue 7; reached on seeds 1 to
+// 3: models median 6.9 mm, worst 10.2; views median 7.1 mm Xtion, 6.8 mm Hokuyo, worst 13.8)
 constexpr double kWheelCentreGate = 0.02;
-constexpr double kWheelTiltGate = 3 * kDeg;  // models (issue 7)
-// m, per scene, the upper median of its preset views' (the issue asks 5 mm over all; reached on
-// seeds 1 to 3: at most 11.9 mm, on honda_big_red seed 2)
-constexpr double kViewDiameterMedianGate = 0.015;
+constexpr double kWheelTiltGate = 3 * kDeg;  // models and views (issue 7; views at most 0.7 deg)
+constexpr double kRimVisibleShare = 0.5;     // (issue 7)
+// m, per scene, the upper median of its preset views' (the issue asks 5 mm over all, reached:
+// median 0.5 mm Xtion, 2.5 mm Hokuyo; per scene at most 8.0 mm, on deere_r_gator seed 1)
+constexpr double kViewDiameterMedianGate = 0.010;
 // deg: every spoke found from the driver's side (where the robot grips the wheel) lies this close
-// to a true one (measured on seeds 1 to 3: at most 10.0 deg, on honda_big_red seed 3; the issue
-// sets no target).
-constexpr double kDriverSideSpokeGate = 12;
+// to a true one (measured on seeds 1 to 3: at most 5.9 deg; the issue sets no target).
+constexpr double kDriverSideSpokeGate = 10;
 // Registration (issue 6's targets, and the gates at what is reached).
 constexpr double kTranslationTarget = 0.02;  // m
 constexpr double kYawTarget = 0.5 * kDeg;
@@ -361,6 +363,10 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
         EXPECT_FALSE(graded.wheel_found) << name << ": a false wheel";
       }
       if (graded.wheel_found) diameter_errors.push_back(std::abs(graded.wheel_diameter_error));
+      if (graded.wheel_found && graded.rim_visible >= kRimVisibleShare) {
+        EXPECT_LT(graded.wheel_centre_error, kWheelCentreGate) << name;
+        EXPECT_LT(std::abs(graded.wheel_tilt_error), kWheelTiltGate / kDeg) << name;
+      }
       if (head.name == sensors_sim::ViewShortName(sensors_sim::ViewPreset::kDriverSteering) &&
           graded.spokes > 0) {
         EXPECT_LT(graded.spoke_error, kDriverSideSpokeGate) << name;

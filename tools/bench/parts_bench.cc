@@ -1,6 +1,6 @@
 // The part detectors (paper IV) on the golf cart: each of its four preset Xtion views registered
-// to its 100-frame walkaround model and trimmed (once), then timed per view, and the whole
-// model's parts:
+// to its 100-frame walkaround model and trimmed (once), then timed per view (the wheel's rim
+// fitted from the view's sensor, as FindVehicleParts does), and the whole model's parts:
 //   tools/run bench --benchmark_filter='Floor|SteeringWheel|VehicleParts'
 // Views: 0 PassengerMid, 1 PassengerRear, 2 DriverSteering, 3 PassengerSteering.
 #include <benchmark/benchmark.h>
@@ -20,13 +20,18 @@ struct TrimmedViews {
     const perception::VehicleRectangle& r = g.found->vehicle.rectangle;
     extent = {r.length, r.width};
     model = perception::VehicleFramePoints(*g.found);
-    for (const auto& view : g.views) {
-      views.push_back(perception::RegisterView(*g.target, view, g.config).trimmed);
+    for (std::size_t i = 0; i < g.views.size(); ++i) {
+      const perception::ViewRegistration registration =
+          perception::RegisterView(*g.target, g.views[i], g.config);
+      views.push_back(registration.trimmed);
+      viewpoints.push_back(registration.vehicle_from_rectified *
+                           g.rectified_from_input[i].translation());
     }
   }
   perception::VehicleExtent extent;
   pcl::PointCloud<pcl::PointXYZ> model;
   std::vector<pcl::PointCloud<pcl::PointXYZ>> views;
+  std::vector<Eigen::Vector3d> viewpoints;  // each view's sensor, as the views' wheels fit from
 };
 
 TrimmedViews& Trimmed() {
@@ -52,11 +57,13 @@ BENCHMARK(BM_Floor)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 void BM_SteeringWheel(benchmark::State& state) {
   TrimmedViews& t = Trimmed();
-  const auto& view = t.views[static_cast<std::size_t>(state.range(0))];
+  const auto index = static_cast<std::size_t>(state.range(0));
+  const auto& view = t.views[index];
   const perception::Config config;
   perception::SteeringWheelEstimate wheel;
   for (auto _ : state) {
-    wheel = perception::FindSteeringWheel(view, t.extent, config.wheel, config.seed);
+    wheel = perception::FindSteeringWheel(view, t.extent, config.wheel, config.seed, {},
+                                          t.viewpoints[index]);
     benchmark::DoNotOptimize(&wheel);
   }
   state.counters["found"] = wheel.status == perception::PartStatus::kFound;

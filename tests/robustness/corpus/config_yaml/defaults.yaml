@@ -97,6 +97,8 @@ wheel:
   fit_outlier: 0.015  # m; points farther than this from the fitted rim are dropped (ours)
   min_fit_points: 30  # count; fewest rim points for the 3-D fit (ours)
   fit_max_shift: 0.05  # m; a fitted rim whose centre moved farther than this from the footprint's is not kept (ours)
+  fit_along_rays: 1  # count; 1: a view's rim is fitted by the depth below the surface its rays enter; 0: by the distance to the nearest surface, as the whole model's (ours)
+  fit_ray_outlier: 0.03  # m; a view's rim points farther than this along their ray from the rim are dropped (ours)
   spoke_band: 0.02  # m; spoke points lie this close to the fitted rim's plane (ours)
   spoke_inner: 0.35  # ratio; spoke points lie this share of the radius or more from the centre (ours)
   spoke_rim_clearance: 0.01  # m; spoke points lie this far or more inside the rim's tube (ours)
@@ -105,6 +107,8 @@ wheel:
   spoke_min_share: 0.2  # ratio; a spoke holds at least this share of the fullest spoke's points (ours)
   spoke_min_length: 0.5  # ratio; a spoke's points cover this share of the hub-to-rim span (ours)
   spoke_separation_deg: 30  # deg; two spokes are at least this far apart (ours)
+  spoke_max_width: 0.33  # ratio; a spoke's points spread across its axis at most this share of their spread along it (ours)
+  spoke_max_offset: 0.02  # m; a spoke's axis passes this close to the rim's centre (ours)
 parts:
   band: 0.12  # m; seat and dashboard are measured this deep beyond the floor's edges (ours)
   seat_tolerance: 0.04  # m; heights this close to the cushion's are the cushion (ours)
