@@ -166,7 +166,7 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
       TorusFitOptions from_viewpoint = options;
       from_viewpoint.viewpoint = viewpoint;
       from_viewpoint.ray_outlier = config.fit_ray_outlier;
-      best = FitTorus(rim, best->torus, from_viewpoint);
+      best = RefineFromViewpoint(rim, *best, from_viewpoint);
     }
   }
   const Torus& t = best->torus;

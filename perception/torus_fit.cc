@@ -72,8 +72,17 @@ struct Residuals : Eigen::DenseFunctor<double> {
         viewpoint_(viewpoint) {}
   int operator()(const InputType& x, ValueType& f) const {
     const Torus t = map_.FromParameters(x);
+    if (viewpoint_) {
+      hits_.resize(points_.size());
+      hits_at_ = x;
+    }
     for (std::size_t i = 0; i < points_.size(); ++i) {
-      f[static_cast<int>(i)] = Residual(t, points_[i], viewpoint_);
+      if (viewpoint_) {
+        hits_[i] = NearSurfaceDepth(t, points_[i], *viewpoint_);
+        f[static_cast<int>(i)] = hits_[i].depth;
+      } else {
+        f[static_cast<int>(i)] = t.Distance(points_[i]);
+      }
     }
     return 0;
   }
@@ -88,12 +97,17 @@ struct Residuals : Eigen::DenseFunctor<double> {
     // of n does not change d).
     Torus t = map_.FromParameters(x);
     t.normal = NormalOf(polar, azimuth);
+    // Levenberg-Marquardt takes the Jacobian where it last evaluated the residuals (the start, or
+    // the step it accepted): the hits are those. The flipped normal above meets the same surface.
+    const bool cached = viewpoint_ && hits_.size() == points_.size() &&
+                        hits_at_.size() == x.size() && hits_at_ == x;
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const int row = static_cast<int>(i);
       const Eigen::Vector3d& p = points_[i];
       const TorusDistanceGradient g =
-          viewpoint_ ? NearSurfaceDepthGradient(t, NearSurfaceDepth(t, p, *viewpoint_))
-                     : DistanceGradient(t, p);
+          !viewpoint_ ? DistanceGradient(t, p)
+                      : NearSurfaceDepthGradient(
+                            t, cached ? hits_[i] : NearSurfaceDepth(t, p, *viewpoint_));
       jacobian.block<1, 3>(row, 0) = g.centre.transpose();
       jacobian(row, 3) = g.normal.dot(dn_dpolar);
       jacobian(row, 4) = g.normal.dot(dn_dazimuth);
@@ -105,6 +119,9 @@ struct Residuals : Eigen::DenseFunctor<double> {
   const std::vector<Eigen::Vector3d>& points_;
   const Parameterization& map_;
   const std::optional<Eigen::Vector3d>& viewpoint_;
+  // The last evaluation's hits from the viewpoint, and where it was.
+  mutable std::vector<NearSurfaceHit> hits_;
+  mutable Eigen::VectorXd hits_at_;
 };
 
 // The points within `scale` times the outlier bounds of t.
@@ -270,12 +287,17 @@ TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initi
   // another): the distance's fit first, then the depth's from there.
   TorusFitOptions nearest = options;
   nearest.viewpoint.reset();
-  const TorusFit first = FitInRounds(points, initial, nearest);
-  TorusFit fit = FitInRounds(points, first.torus, options);
+  return RefineFromViewpoint(points, FitInRounds(points, initial, nearest), options);
+}
+
+TorusFit RefineFromViewpoint(const std::vector<Eigen::Vector3d>& points, const TorusFit& nearest,
+                             const TorusFitOptions& options) {
+  assert(options.viewpoint);
+  TorusFit fit = FitInRounds(points, nearest.torus, options);
   // The depth's fit undoes where the range noise moved the first one; moved farther than the
   // noise's bound, it has strayed on a short arc (on the accuracy suite, 61 mm off with 44 % of
   // the rim in view, where the first was 16 mm off): the first stands.
-  if ((fit.torus.centre - first.torus.centre).norm() > options.ray_outlier) return first;
+  if ((fit.torus.centre - nearest.torus.centre).norm() > options.ray_outlier) return nearest;
   return fit;
 }
 

@@ -99,10 +99,15 @@ double TruncatedCost(const std::vector<Eigen::Vector3d>& points, const Torus& t,
                      const TorusFitOptions& options);
 
 // Fits from `initial`, using the points within twice the outlier distance of it first. With a
-// viewpoint, fits by the distance first, then by the depth from that fit, which is kept if its
-// centre stays within ray_outlier of the first's (the first's rms is then of the distance).
+// viewpoint, fits by the distance first, then RefineFromViewpoint from that fit.
 TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
                   const TorusFitOptions& options);
+
+// The depth's fit from options.viewpoint (which must be set), from `nearest`, a fit of the same
+// points by the distance: kept if its centre stays within ray_outlier of nearest's, else nearest
+// stands (its rms then of the distance).
+TorusFit RefineFromViewpoint(const std::vector<Eigen::Vector3d>& points, const TorusFit& nearest,
+                             const TorusFitOptions& options);
 
 }  // namespace ingress::perception
 
