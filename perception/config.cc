@@ -194,6 +194,14 @@ const std::array kFields = {
               INGRESS_FIELD(registration, max_height_correction), 0.0, 10.0,
               "the six-degree ICP is kept only if it moves the view up or down by at most this "
               "(ours)"},
+    FieldSpec{"registration.tilt_icp_fitness_slack", Unit::kRatio,
+              INGRESS_FIELD(registration, tilt_icp_fitness_slack), 0.0, 1.0,
+              "the six-degree ICP is kept only if it fits at least the planar ICP's share of the "
+              "view less this (ours)"},
+    FieldSpec{"registration.height_offset_spread", Unit::kMetres,
+              INGRESS_FIELD(registration, height_offset_spread), 0.0, 1.0,
+              "the trimmed view's height is matched to the model's on the cells where its points "
+              "spread by at most this, tenth to tenth (ours)"},
     FieldSpec{"registration.min_translation_constraint", Unit::kRatio,
               INGRESS_FIELD(registration, min_translation_constraint), 0.0, 0.5,
               "a view whose matched normals fix its position less than this in some horizontal "

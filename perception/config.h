@@ -109,13 +109,23 @@ struct RegistrationConfig {
   // Ours: then a point-to-plane ICP in all six degrees of freedom from that result corrects the
   // view's rectification, which a view that sees a narrow strip of ground takes mostly from the
   // head report (tilt 0.5 deg, height 2 cm, 1 sigma): a tilt of 1 deg moves a sensor 1.3 m up by
-  // 23 mm. Kept when it converges, moves the tilt and the height by at most these, and fits at
-  // least as much of the view; 0 iterations: not run. Measured on the accuracy suite's seeds 1
+  // 23 mm. Kept when it converges, moves the tilt and the height by at most these, and fits about
+  // as much of the view; 0 iterations: not run. Measured on the accuracy suite's seeds 1
   // to 3 (288 views): 279 within 2 cm and 0.5 deg against 273, none lost; the median translation
   // error 4.0 mm against 4.5.
   int tilt_icp_iterations = 30;
   double max_tilt_correction = 0.034906585039886591;  // rad (2 deg: 4 sigma of the report's)
   double max_height_correction = 0.1;                 // m (5 sigma of the report's)
+  // ... and when it fits at least the planar ICP's share of the view less this: a view whose
+  // rigid fit held 0.1 % less (deere_r_gator seed 1 DS Hokuyo, 0.967 against 0.968) kept a
+  // 0.5 deg tilt, which put its floor 11 mm low. With it, seeds 1 to 3: 280 views of 288 within
+  // 2 cm and 0.5 deg (279 without), none silent.
+  double tilt_icp_fitness_slack = 0.005;
+  // Ours: the trimmed view's remaining height error is measured on the cells where its points lie
+  // level (HeightOffset): from the lowest tenth to the highest tenth within this, 2.5 standard
+  // deviations of the Hokuyo's range noise (1 cm, datasheet) and a little more; a side face seen
+  // in a cell spans the whole height tolerance.
+  double height_offset_spread = 0.03;  // m
   // Ours: a registered view whose matched surfaces fix its position this poorly in some horizontal
   // direction (TranslationConstraint::weakest, planar_icp.h) is ambiguous: it may have slid along
   // it. Measured on the accuracy suite's seeds 1 and 2: registered views at least 0.0139, the one

@@ -21,6 +21,9 @@ namespace {
 // The height correction needs this many cells where view and model agree (ours: 0.05 m^2 at
 // 1 cm, well under registration.min_matched_area).
 constexpr int kMinHeightCells = 500;
+// A cell's view points are compared with the model's height there when there are at least this
+// many (for their spread to mean something).
+constexpr std::ptrdiff_t kMinCellPoints = 5;
 
 using Clock = std::chrono::steady_clock;
 
@@ -216,14 +219,45 @@ Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& sce
   return Build(points, r.length, r.width, config);
 }
 
-double HeightOffset(const Heightmap& model, const Heightmap& view, double tolerance,
-                    int min_cells) {
-  assert(model.cols() == view.cols() && model.rows() == view.rows());
+double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>& view,
+                    double tolerance, double max_spread, int min_cells) {
+  // The view's points within tolerance of the model's height in their cell, grouped by cell
+  // (a counting sort: the grid is small and the points many).
+  const std::size_t cells =
+      static_cast<std::size_t>(model.cols()) * static_cast<std::size_t>(model.rows());
+  std::vector<std::uint32_t> start(cells + 1, 0);
+  std::vector<std::uint32_t> cell_of(view.size(), std::numeric_limits<std::uint32_t>::max());
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    const auto& p = view[i];
+    if (!pcl::isFinite(p)) continue;
+    const std::optional<CellIndex> cell = model.CellAt(p.x, p.y);
+    if (!cell || !model.has_data(cell->col, cell->row)) continue;
+    if (std::abs(model.at(cell->col, cell->row) - p.z) > tolerance) continue;
+    cell_of[i] = static_cast<std::uint32_t>(cell->row * model.cols() + cell->col);
+    ++start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  std::vector<float> heights(start[cells]);
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    if (cell_of[i] != std::numeric_limits<std::uint32_t>::max()) {
+      heights[next[cell_of[i]]++] = view[i].z;
+    }
+  }
+  // Each level cell's difference: the model's height less the median of the view's points.
   std::vector<float> differences;
-  for (std::size_t i = 0; i < model.heights().size(); ++i) {
-    const float m = model.heights()[i], v = view.heights()[i];
-    if (!Heightmap::HasData(m) || !Heightmap::HasData(v) || std::abs(m - v) > tolerance) continue;
-    differences.push_back(m - v);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const auto first = heights.begin() + start[c], last = heights.begin() + start[c + 1];
+    const auto n = last - first;
+    if (n < kMinCellPoints) continue;
+    auto at_share = [&](double share) {
+      const auto k = first + static_cast<std::ptrdiff_t>(share * static_cast<double>(n - 1));
+      std::nth_element(first, k, last);
+      return *k;
+    };
+    const float low = at_share(0.1), high = at_share(0.9), median = at_share(0.5);
+    if (high - low > max_spread) continue;
+    differences.push_back(model.heights()[c] - median);
   }
   if (static_cast<int>(differences.size()) < min_cells) return 0;
   std::nth_element(differences.begin(), differences.begin() + differences.size() / 2,
@@ -252,7 +286,7 @@ void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::
 }
 
 // The six-degree ICP from the planar result (RegistrationConfig::tilt_icp_iterations), kept when
-// it converges within the tilt and height limits and fits at least as much of the view.
+// it converges within the tilt and height limits and fits about as much of the view.
 void CorrectTilt(const RegistrationTarget& target, const PlanarIcpSource& source,
                  const RegistrationConfig& settings, ViewRegistration& out) {
   const PlanarIcpSettings rigid_settings{settings.icp_max_distance, settings.tilt_icp_iterations,
@@ -265,7 +299,7 @@ void CorrectTilt(const RegistrationTarget& target, const PlanarIcpSource& source
   out.tilt_corrected = out.rigid_icp.converged &&
                        out.tilt_correction <= settings.max_tilt_correction &&
                        std::abs(out.height_correction) <= settings.max_height_correction &&
-                       out.rigid_icp.fitness >= out.icp.fitness;
+                       out.rigid_icp.fitness >= out.icp.fitness - settings.tilt_icp_fitness_slack;
   if (!out.tilt_corrected) return;
   out.vehicle_from_rectified = out.rigid_icp.target_from_source;
   out.vehicle_from_view = Transform2D::FromIsometry(out.vehicle_from_rectified);
@@ -367,8 +401,8 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
 
   start = Clock::now();
   TrimToVehicle(target, view, out.vehicle_from_rectified, out.trimmed, out.trimmed_heightmap);
-  out.height_offset = HeightOffset(target.heightmap(), out.trimmed_heightmap,
-                                   settings.height_tolerance, kMinHeightCells);
+  out.height_offset = HeightOffset(target.heightmap(), out.trimmed, settings.height_tolerance,
+                                   settings.height_offset_spread, kMinHeightCells);
   if (out.height_offset != 0) {
     const float dz = static_cast<float>(out.height_offset);
     for (auto& p : out.trimmed) p.z += dz;

@@ -119,7 +119,7 @@ struct ViewRegistration {
   bool second_distinct = false;
   // The six-degree ICP from the planar result (registration.tilt_icp_iterations): how far it
   // tilted and raised the view, and whether that was kept (within registration.max_tilt_correction
-  // and max_height_correction, and fitting no less of the view).
+  // and max_height_correction, and fitting as much of the view to within tilt_icp_fitness_slack).
   RigidFit rigid_icp;
   double tilt_correction = 0;    // rad
   double height_correction = 0;  // m, upward, of the rectified frame's origin (under the sensor)
@@ -127,8 +127,8 @@ struct ViewRegistration {
   // How well the final estimate's matched surfaces fix the view's horizontal position
   // (planar_icp.h); under registration.min_translation_constraint the view is ambiguous.
   TranslationConstraint constraint;
-  // Ours: added to the trimmed view's heights so that they match the model's (the median
-  // difference over the cells where both hold data within the height tolerance): what the
+  // Ours: added to the trimmed view's heights so that they match the model's (HeightOffset: the
+  // median difference over the cells where the view's points are level): what the
   // six-degree ICP left or, when it was not kept, the reported head height's error that a view
   // seeing little ground keeps from its rough rectification.
   double height_offset = 0;
@@ -152,9 +152,15 @@ void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::
                    const Eigen::Isometry3d& vehicle_from_view,
                    pcl::PointCloud<pcl::PointXYZ>& trimmed, Heightmap& trimmed_heightmap);
 
-// The median of (model - view) heights over the cells where both hold data and differ by at
-// most `tolerance`; 0 when fewer than `min_cells` such cells exist.
-double HeightOffset(const Heightmap& model, const Heightmap& view, double tolerance, int min_cells);
+// The median over the model's cells of the model's height less the median height of the view's
+// points (in the model's frame) in the cell within `tolerance` of it, over the cells where those
+// points are level: at least 5, from the lowest tenth to the highest within `max_spread` (not a
+// side face). 0 when fewer than `min_cells` such cells exist. A cell's height is its highest
+// point: the highest of a view's many noisy points in a cell stands above the surface (on the
+// accuracy suite's views by about 4 mm, which made every view's floor that much low), while the
+// fused model's point or two in a cell, nearly free of noise, do not.
+double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>& view,
+                    double tolerance, double max_spread, int min_cells);
 
 }  // namespace ingress::perception
 

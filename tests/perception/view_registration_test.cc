@@ -450,18 +450,36 @@ TEST(PlanarIcp, ASourceThinnedOnceAlignsAsTheCloudItCameFrom) {
   }
 }
 
-TEST(HeightOffsetTest, IsTheMedianDifferenceOverCellsThatAgree) {
-  Heightmap model({0, 0}, 0.01, 40, 40), view({0, 0}, 0.01, 40, 40);
-  for (int row = 0; row < 40; ++row) {
-    for (int col = 0; col < 40; ++col) {
-      model.at(col, row) = 0.5f + 0.01f * static_cast<float>(col);
-      // The view 3 cm low everywhere, and a few cells far off (something the model lacks).
-      view.at(col, row) = model.at(col, row) - 0.03f + (col == 7 ? 0.4f : 0.0f);
+TEST(HeightOffsetTest, IsTheMedianOverTheCellsWhereTheViewIsLevel) {
+  // The model: a deck at 0.5 m, and from column 15 on the top of a side face at 0.6 m. The view
+  // 3 cm low: on the deck 21 points a cell spread +-6 mm, whose highest stands 6 mm above their
+  // median (where a comparison of the two heightmaps would put the view); on the face 200 points
+  // a cell down to 8 cm below its top.
+  constexpr int kCells = 40, kFaceFrom = 15;
+  Heightmap model({0, 0}, 0.01, kCells, kCells);
+  pcl::PointCloud<pcl::PointXYZ> view;
+  auto centre = [](int cell) { return static_cast<float>(0.01 * (cell + 0.5)); };
+  for (int row = 0; row < kCells; ++row) {
+    for (int col = 0; col < kCells; ++col) {
+      const bool face = col >= kFaceFrom;
+      model.at(col, row) = face ? 0.6f : 0.5f;
+      for (int k = 0; k < (face ? 200 : 21); ++k) {
+        const float z = face ? 0.59f - 0.0004f * static_cast<float>(k)
+                             : 0.47f + 0.0006f * static_cast<float>(k - 10);
+        view.emplace_back(centre(col), centre(row), z);
+      }
     }
   }
-  EXPECT_NEAR(HeightOffset(model, view, 0.1, 500), 0.03, 1e-6);
-  // Too few agreeing cells: no correction.
-  EXPECT_EQ(HeightOffset(model, view, 0.1, 2000), 0.0);
+  ASSERT_EQ(model.CellAt(centre(0), centre(0)).value_or(CellIndex{-1, -1}).col, 0);
+  // Something the model lacks, far above it, and a point off the grid.
+  for (int row = 0; row < kCells; ++row) view.emplace_back(centre(5), centre(row), 0.9f);
+  view.emplace_back(5.0f, 5.0f, 0.0f);
+  const int deck_cells = kFaceFrom * kCells;
+  EXPECT_NEAR(HeightOffset(model, view, 0.1, 0.03, deck_cells), 0.03, 1e-5);
+  // Counting the face's cells (spread 8 cm), mostly face: the median is theirs, 5 cm.
+  EXPECT_NEAR(HeightOffset(model, view, 0.1, 0.2, deck_cells), 0.05, 1e-3);
+  // Too few level cells: no correction.
+  EXPECT_EQ(HeightOffset(model, view, 0.1, 0.03, deck_cells + 1), 0.0);
 }
 
 }  // namespace

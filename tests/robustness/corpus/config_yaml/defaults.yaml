@@ -53,6 +53,8 @@ registration:
   tilt_icp_iterations: 30  # count; iterations of the six-degree ICP that corrects the view's tilt and height; 0: not run (ours)
   max_tilt_correction_deg: 2  # deg; the six-degree ICP is kept only if it tilts the view by at most this (ours)
   max_height_correction: 0.1  # m; the six-degree ICP is kept only if it moves the view up or down by at most this (ours)
+  tilt_icp_fitness_slack: 0.005  # ratio; the six-degree ICP is kept only if it fits at least the planar ICP's share of the view less this (ours)
+  height_offset_spread: 0.03  # m; the trimmed view's height is matched to the model's on the cells where its points spread by at most this, tenth to tenth (ours)
   min_translation_constraint: 0.007  # ratio; a view whose matched normals fix its position less than this in some horizontal direction is ambiguous (ours)
 floor:
   z_min: 0.15  # m; bottom of the floor-height slice (paper IV-A)
