@@ -101,6 +101,24 @@ std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, d
   return heights[heights.size() / 2];
 }
 
+// The median height of the points over x in [x0, x1), y in [y0, y1] that lie within `tolerance`
+// of `around`: a level surface's height, which the median of its cells' highest points is not.
+// The highest of a cell's many noisy points stands above the surface (on the accuracy suite's
+// Xtion views, by 5-6 mm at a cushion).
+std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points, double x0,
+                                    double x1, double y0, double y1, double around,
+                                    double tolerance) {
+  std::vector<float> heights;
+  for (const auto& p : points) {
+    if (p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1 && std::abs(p.z - around) <= tolerance) {
+      heights.push_back(p.z);
+    }
+  }
+  if (heights.empty()) return std::nullopt;
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
+}
+
 // The share of the cells over x in [x0, x1), y in [y0, y1] that hold data and pass `keep`.
 template <typename Keep>
 double ShareOfCells(const Heightmap& map, double x0, double x1, double y0, double y1, Keep keep) {
@@ -161,8 +179,8 @@ std::optional<double> SeatFrontEdge(const Heightmap& top, const FloorEstimate& f
   return std::nullopt;
 }
 
-SeatEstimate FindSeat(const Heightmap& top, FloorEstimate& floor, double vehicle_rear,
-                      const PartsConfig& config) {
+SeatEstimate FindSeat(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
+                      FloorEstimate& floor, double vehicle_rear, const PartsConfig& config) {
   SeatEstimate out;
   if (floor.status != PartStatus::kFound) {
     out.reason = "needs the floor";
@@ -192,7 +210,10 @@ SeatEstimate FindSeat(const Heightmap& top, FloorEstimate& floor, double vehicle
   }
   out.status = PartStatus::kFound;
   out.front_x = *front;
-  out.height = *cushion;
+  // The top view's cells find the cushion; its points measure it.
+  out.height = SurfaceHeight(points, *front - config.band, *front, r.y_min, r.y_max, *cushion,
+                             config.seat_tolerance)
+                   .value_or(*cushion);
   out.confidence = ShareOfCells(top, *front - config.band, *front, r.y_min, r.y_max, [&](float h) {
     return std::abs(h - *cushion) <= config.seat_tolerance;
   });
@@ -384,7 +405,7 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   }
   if (out.front_resolved) {
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
-    out.seat = FindSeat(top, out.floor, -vehicle.length / 2, config.parts);
+    out.seat = FindSeat(*frame, top, out.floor, -vehicle.length / 2, config.parts);
     out.dashboard = FindDashboard(top, out.floor, config.parts);
     out.pedals = FindPedals(top, out.floor, out.wheel, config.parts);
     if (out.wheel.status == PartStatus::kFound &&

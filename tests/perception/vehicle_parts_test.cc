@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "tests/support/synthetic_cabin.h"
 
 namespace ingress::perception {
@@ -133,6 +135,21 @@ TEST(VehiclePartsTest, TheSeatIsFoundBehindAFloorWhoseRearEdgeIsUnseen) {
   ASSERT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
   EXPECT_NEAR(p.seat.front_x, cabin.floor_x_min, kCell);
   EXPECT_NEAR(p.seat.height, cabin.seat_height, 1e-6);
+}
+
+TEST(VehiclePartsTest, TheCushionIsMeasuredByItsPointsNotItsCellsHighest) {
+  // A dense cloud (25 points in each 2 cm cell) with 3 mm of noise in height, as an Xtion's at
+  // 1.5 m: each cell's highest point stands about 6 mm above the surface.
+  const SyntheticCabin cabin;
+  pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin, nullptr, 0.004);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.003f);
+  for (auto& p : cloud) p.z += noise(rng);
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
+  EXPECT_NEAR(p.seat.height, cabin.seat_height, 0.001);
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  EXPECT_NEAR(p.floor.height, cabin.floor_height, 0.001);
 }
 
 TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
