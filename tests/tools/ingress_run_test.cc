@@ -124,7 +124,15 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
                          scenarios::SelectValues(collected.value().rows, "floor_height_error_m",
                                                  scenarios::SensorFilter("any")));
   ASSERT_TRUE(std::isfinite(height));
-  const std::string at = std::to_string(height * 1.0001), past = std::to_string(height * 0.9);
+  // Every digit the margin needs: std::to_string keeps six decimals, which rounds a floor error
+  // of a few tenths of a millimetre by more than 0.01 % of it.
+  auto exact = [](double value) {
+    std::ostringstream text;
+    text.precision(17);
+    text << value;
+    return text.str();
+  };
+  const std::string at = exact(height * 1.0001), past = exact(height * 0.9);
   const std::string passes = dir.Write(
       "pass.yaml", "gates:\n  - {metric: floor_height_error_m, statistic: max, max: " + at + "}\n");
   const std::string fails =
