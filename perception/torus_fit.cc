@@ -99,8 +99,7 @@ struct Residuals : Eigen::DenseFunctor<double> {
     t.normal = NormalOf(polar, azimuth);
     // Levenberg-Marquardt takes the Jacobian where it last evaluated the residuals (the start, or
     // the step it accepted): the hits are those. The flipped normal above meets the same surface.
-    const bool cached = viewpoint_ && hits_.size() == points_.size() &&
-                        hits_at_.size() == x.size() && hits_at_ == x;
+    const bool cached = viewpoint_ && hits_at_.size() == x.size() && hits_at_ == x;
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const int row = static_cast<int>(i);
       const Eigen::Vector3d& p = points_[i];
@@ -119,7 +118,8 @@ struct Residuals : Eigen::DenseFunctor<double> {
   const std::vector<Eigen::Vector3d>& points_;
   const Parameterization& map_;
   const std::optional<Eigen::Vector3d>& viewpoint_;
-  // The last evaluation's hits from the viewpoint, and where it was.
+  // The last evaluation's hits from the viewpoint, one a point, and where it was (empty before
+  // the first).
   mutable std::vector<NearSurfaceHit> hits_;
   mutable Eigen::VectorXd hits_at_;
 };

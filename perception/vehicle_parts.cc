@@ -88,6 +88,13 @@ void ForEachCellIn(const Heightmap& map, double x0, double x1, double y0, double
   }
 }
 
+// The upper median of `values` (reordered); nothing when there are none.
+std::optional<double> MedianOf(std::vector<float>& values) {
+  if (values.empty()) return std::nullopt;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
 // The median of the highest points over x in [x0, x1), y in [y0, y1]; nothing when no cell has
 // data.
 std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, double y0,
@@ -96,9 +103,7 @@ std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, d
   ForEachCellIn(map, x0, x1, y0, y1, [&](int col, int row) {
     if (map.has_data(col, row)) heights.push_back(map.at(col, row));
   });
-  if (heights.empty()) return std::nullopt;
-  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-  return heights[heights.size() / 2];
+  return MedianOf(heights);
 }
 
 // The median height of the points over x in [x0, x1), y in [y0, y1] that lie within `tolerance`
@@ -114,9 +119,7 @@ std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points
       heights.push_back(p.z);
     }
   }
-  if (heights.empty()) return std::nullopt;
-  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-  return heights[heights.size() / 2];
+  return MedianOf(heights);
 }
 
 // The share of the cells over x in [x0, x1), y in [y0, y1] that hold data and pass `keep`.

@@ -1,8 +1,7 @@
 // The steering-wheel detector on synthetic cabins (tests/support/synthetic_cabin.h) whose wheel is
 // exactly known: found and fitted in 3-D with its spokes (and not a rod that misses the hub nor a
-// clump by the rim),
-// absent, cut to less than half, on the right, a fit kept from straying off its footprint, and the
-// ridge test that keeps a steep face from passing for a rim.
+// clump by the rim), absent, cut to less than half, on the right, a fit kept from straying off its
+// footprint, and the ridge test that keeps a steep face from passing for a rim.
 #include "perception/steering_wheel.h"
 
 #include <gtest/gtest.h>

@@ -44,8 +44,7 @@ inline GolfCartScene& SharedGolfCartScene() {
 }
 
 // The golf cart's 100-frame walkaround model, the vehicle found in it, and its four preset Xtion
-// views rectified from the true head pose (their points above the ground, and where the
-// rectification took them from); built once.
+// views rectified from the true head pose; built once.
 struct GolfCartViews {
   GolfCartViews() {
     GolfCartScene& s = SharedGolfCartScene();
@@ -59,19 +58,16 @@ struct GolfCartViews {
       const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, s.truth, s.scene.placement);
       const auto frame = xtion.Capture(*s.world, *s.renderer, head, 7);
       const sensors_sim::HeadReport report = sensors_sim::ReportHead(head, {0, 0}, 1);
-      perception::RectifiedCloud view =
-          perception::RectifyView(frame.value().cloud, {report.height, report.pitch, report.roll},
-                                  config.ground)
-              .value();
-      rectified_from_input.push_back(view.rectified_from_input);
-      views.push_back(std::move(view.above_ground));
+      views.push_back(perception::RectifyView(frame.value().cloud,
+                                              {report.height, report.pitch, report.roll},
+                                              config.ground)
+                          .value());
     }
   }
   perception::Config config;
   std::optional<perception::SceneVehicle> found;
   std::unique_ptr<perception::RegistrationTarget> target;
-  std::vector<pcl::PointCloud<pcl::PointXYZ>> views;
-  std::vector<Eigen::Isometry3d> rectified_from_input;  // each view's
+  std::vector<perception::RectifiedCloud> views;
 };
 
 inline GolfCartViews& SharedGolfCartViews() {

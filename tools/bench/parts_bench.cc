@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "perception/floor.h"
+#include "perception/part_visibility.h"
 #include "perception/steering_wheel.h"
 #include "perception/vehicle_parts.h"
 #include "tools/bench/golf_cart_scene.h"
@@ -20,12 +21,11 @@ struct TrimmedViews {
     const perception::VehicleRectangle& r = g.found->vehicle.rectangle;
     extent = {r.length, r.width};
     model = perception::VehicleFramePoints(*g.found);
-    for (std::size_t i = 0; i < g.views.size(); ++i) {
+    for (const perception::RectifiedCloud& view : g.views) {
       const perception::ViewRegistration registration =
-          perception::RegisterView(*g.target, g.views[i], g.config);
+          perception::RegisterView(*g.target, view.above_ground, g.config);
       views.push_back(registration.trimmed);
-      viewpoints.push_back(registration.vehicle_from_rectified *
-                           g.rectified_from_input[i].translation());
+      viewpoints.push_back(perception::SensorOfView(view, registration, g.config.ground).origin);
     }
   }
   perception::VehicleExtent extent;

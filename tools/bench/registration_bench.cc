@@ -20,7 +20,7 @@ bench::GolfCartViews& Views() { return bench::SharedGolfCartViews(); }
 
 void BM_RegistrationFast(benchmark::State& state) {
   bench::GolfCartViews& g = Views();
-  const auto& view = g.views[static_cast<std::size_t>(state.range(0))];
+  const auto& view = g.views[static_cast<std::size_t>(state.range(0))].above_ground;
   perception::ViewRegistration r;
   for (auto _ : state) {
     r = perception::RegisterView(*g.target, view, g.config);
@@ -50,7 +50,7 @@ void BM_RegistrationSearchTuning(benchmark::State& state) {
   double search_ms = 0, bounds = 0, leaves = 0, runs = 0;
   for (auto _ : state) {
     for (const auto& view : g.views) {
-      const auto r = perception::RegisterView(*g.target, view, config);
+      const auto r = perception::RegisterView(*g.target, view.above_ground, config);
       search_ms += r.timing.search_ms + r.timing.second_peak_ms;
       bounds += static_cast<double>(r.search_stats.bounds);
       leaves += static_cast<double>(r.search_stats.leaves);
@@ -79,7 +79,7 @@ void BM_RegistrationPaperVsFast(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
   auto run = [&](const auto& view, perception::SearchMethod method, Totals& totals) {
     const Clock::time_point start = Clock::now();
-    const auto r = perception::RegisterView(*g.target, view, g.config, method);
+    const auto r = perception::RegisterView(*g.target, view.above_ground, g.config, method);
     totals.Add(r, std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   };
   for (auto _ : state) {
