@@ -336,8 +336,21 @@ const std::array kFields = {
               2.0, "pedals rise at most this far above the floor (ours)"},
     FieldSpec{"parts.pedal_lateral_reach", Unit::kMetres, INGRESS_FIELD(parts, pedal_lateral_reach),
               0.0, 3.0, "pedals lie this close to the wheel's centre across the vehicle (ours)"},
+    FieldSpec{"parts.rise_depth", Unit::kMetres, INGRESS_FIELD(parts, rise_depth), 0.0, 1.0,
+              "a rise behind or in front of the floor stays raised this far to be the seat or the "
+              "dashboard (ours)"},
+    FieldSpec{"parts.top_quantile", Unit::kRatio, INGRESS_FIELD(parts, top_quantile), 0.0, 1.0,
+              "the dashboard's top is near this quantile of the raised cells in front of its face "
+              "(ours)"},
+    FieldSpec{"parts.level_spread", Unit::kMetres, INGRESS_FIELD(parts, level_spread), 0.0, 1.0,
+              "a cell is level when its points' 10th to 90th percentile lie this close (ours)"},
+    FieldSpec{"parts.level_min_points", Unit::kCount, INGRESS_FIELD(parts, level_min_points), 1,
+              1e6, "a cell is level only with at least this many points (ours)"},
     FieldSpec{"parts.seat_gap", Unit::kMetres, INGRESS_FIELD(parts, seat_gap), 0.0, 2.0,
               "the seat's front is sought this far behind the floor's rear edge (ours)"},
+    FieldSpec{"parts.dashboard_gap", Unit::kMetres, INGRESS_FIELD(parts, dashboard_gap), 0.0, 2.0,
+              "the dashboard's rear face is sought this far in front of the floor's front edge "
+              "(ours)"},
     FieldSpec{"parts.min_lean_deg", Unit::kDegrees, INGRESS_FIELD(parts, min_lean), 0.0, 90.0,
               "a wheel leaning less than this gives no front or back (ours)"},
     FieldSpec{"parts.min_offset", Unit::kMetres, INGRESS_FIELD(parts, min_offset), 0.0, 2.0,

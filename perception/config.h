@@ -253,8 +253,18 @@ struct PartsConfig {
   // the back rest starts where the profile rises more than back_rise above it.
   double band = 0.12;            // m
   double seat_tolerance = 0.04;  // m
-  double back_rise = 0.1;        // m
-  double seat_depth_max = 0.8;   // m; the cushion profile is followed at most this far back
+  // The seat's front and the dashboard's face are where the profile rises seat_tolerance above
+  // the floor and stays raised, or unseen, for rise_depth beyond (the catalog's pedals are 3 cm
+  // thick).
+  double rise_depth = 0.06;  // m
+  // The dashboard's top is the band's raised cells within seat_tolerance of their top_quantile,
+  // measured on the points of those of its cells that are level: at least level_min_points
+  // points, their 10th to 90th percentile within level_spread.
+  double top_quantile = 0.9;
+  double level_spread = 0.03;  // m
+  int level_min_points = 5;
+  double back_rise = 0.1;       // m
+  double seat_depth_max = 0.8;  // m; the cushion profile is followed at most this far back
   // Pedals are the floor's impingements within pedal_zone of its front edge and no higher than
   // pedal_height_max above it.
   double pedal_zone = 0.2;         // m
@@ -264,6 +274,8 @@ struct PartsConfig {
   double pedal_lateral_reach = 0.3;  // m
   // The seat's front edge is sought up to this far behind the floor's rear edge.
   double seat_gap = 0.3;  // m
+  // The dashboard's rear face is sought up to this far in front of the floor's front edge.
+  double dashboard_gap = 0.3;  // m
   // A wheel whose normal leans less than this from vertical does not say where the driver sits.
   double min_lean = 0.17453292519943295;  // rad (10 deg)
   double min_offset = 0.05;  // m; a wheel this close to the centreline gives no driver side

@@ -48,7 +48,8 @@ constexpr std::string_view PartStatusName(PartStatus status) {
 //   wheel      the ellipse score P (at least wheel.min_score when found);
 //   seat       the share of the cushion's band (parts.band behind its front edge, across the
 //              floor) whose top lies within parts.seat_tolerance of the cushion height;
-//   dashboard  the share of the band in front of the floor that holds data;
+//   dashboard  the share of the band in front of its rear face (parts.band deep, across the
+//              floor) whose top stands more than parts.seat_tolerance above the floor;
 //   pedals     the share of the pedal zone (parts.pedal_zone deep at the floor's front edge, under
 //              the wheel when there is one) that holds data.
 

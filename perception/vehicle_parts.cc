@@ -122,6 +122,36 @@ std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points
   return MedianOf(heights);
 }
 
+// The median height of the points over x in [x0, x1), y in [y0, y1] in the top view's cells that
+// are level and high: at least parts.level_min_points points, their 10th to 90th percentile
+// within parts.level_spread, the lowest tenth at or above `floor_of_surface`. A horizontal
+// surface's height, which neither a face below its edge (every height in one cell) nor its cells'
+// highest points (lifted by the noise) give; nothing when no cell is level.
+std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                         const Heightmap& top, double x0, double x1, double y0,
+                                         double y1, double floor_of_surface,
+                                         const PartsConfig& config) {
+  std::vector<std::vector<float>> cells(top.cell_count());
+  for (const auto& p : points) {
+    if (!(p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1)) continue;
+    if (const auto cell = top.CellAt(p.x, p.y)) {
+      const std::size_t row = static_cast<std::size_t>(cell->row);
+      cells[row * static_cast<std::size_t>(top.cols()) + static_cast<std::size_t>(cell->col)]
+          .push_back(p.z);
+    }
+  }
+  std::vector<float> level;
+  for (std::vector<float>& z : cells) {
+    if (z.size() < static_cast<std::size_t>(config.level_min_points)) continue;
+    std::sort(z.begin(), z.end());
+    const float p10 = z[(z.size() - 1) / 10], p90 = z[(z.size() - 1) * 9 / 10];
+    if (p90 - p10 <= config.level_spread && p10 >= floor_of_surface) {
+      level.insert(level.end(), z.begin(), z.end());
+    }
+  }
+  return MedianOf(level);
+}
+
 // The share of the cells over x in [x0, x1), y in [y0, y1] that hold data and pass `keep`.
 template <typename Keep>
 double ShareOfCells(const Heightmap& map, double x0, double x1, double y0, double y1, Keep keep) {
@@ -133,53 +163,119 @@ double ShareOfCells(const Heightmap& map, double x0, double x1, double y0, doubl
   return cells == 0 ? 0.0 : static_cast<double>(kept) / cells;
 }
 
-DashboardEstimate FindDashboard(const Heightmap& top, const FloorEstimate& floor,
-                                const PartsConfig& config) {
+// The first column of the top view, one cell wide across the floor's width, whose median top
+// rises parts.seat_tolerance above the floor and stays above it, or unseen, for parts.rise_depth
+// beyond (a wall and what it holds up, not a pedal on the floor), scanning from x_begin toward
+// x_end one cell at a time (across missing data: an edge bounded by a gap in the data still finds
+// the part beyond it): the column's boundary on the floor's side. `saw_data` says whether a column
+// past the floor's `edge` held data. Nothing when the profile stays level or holds no data.
+std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor, double x_begin,
+                                double x_end, double edge, const PartsConfig& config,
+                                bool& saw_data) {
+  const PartRectangle& r = floor.rectangle;
+  const double step = top.resolution();
+  const double direction = x_end > x_begin ? 1.0 : -1.0;
+  // The column from x one cell onward, in the scan's direction.
+  const auto column = [&](double x) {
+    const double far_side = x + direction * step;
+    return MedianHeight(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max);
+  };
+  const auto rises = [&](double h) { return h > floor.height + config.seat_tolerance; };
+  const int hold = static_cast<int>(std::lround(config.rise_depth / step));
+  saw_data = false;
+  for (double x = x_begin; (x_end - x) * direction > 0; x += direction * step) {
+    const auto h = column(x);
+    if (!h) continue;
+    saw_data = saw_data || (x - edge) * direction >= 0;
+    if (!rises(*h)) continue;
+    bool holds = true;
+    for (int k = 1; k <= hold && holds; ++k) {
+      const auto beyond = column(x + direction * k * step);
+      holds = !beyond || rises(*beyond);
+    }
+    if (holds) return x;
+  }
+  return std::nullopt;
+}
+
+// The dashboard (issue 7, 3(b) and (g)): its rear face is the first rise in front of the floor,
+// sought from parts.band inside the floor's front edge (at most from its middle, so that a short
+// floor's scan does not start on the seat) to parts.dashboard_gap beyond it; a floor reaching
+// past it is cut back to it. Its top is the highest level of the band in front of the face,
+// measured on its points where they lie level.
+DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
+                                FloorEstimate& floor, const PartsConfig& config) {
   DashboardEstimate out;
   if (floor.status != PartStatus::kFound) {
     out.reason = "needs the floor";
     return out;
   }
-  if (floor.edges[1] != EdgeBound::kStructure) {
-    out.status = PartStatus::kNoData;
-    out.reason =
-        "the floor's front edge is bounded by " + std::string(EdgeBoundName(floor.edges[1]));
+  PartRectangle& r = floor.rectangle;
+  bool saw_data = false;
+  const std::optional<double> rear =
+      FirstRise(top, floor, std::max(r.x_max - config.band, r.CentreX()),
+                r.x_max + config.dashboard_gap, r.x_max, config, saw_data);
+  if (!rear) {
+    out.status = saw_data ? PartStatus::kNoEvidence : PartStatus::kNoData;
+    out.reason = saw_data ? "nothing higher than the floor in front of it"
+                          : Format(
+                                "no points within parts.dashboard_gap = %.2f m in front of "
+                                "the floor",
+                                config.dashboard_gap);
     return out;
   }
-  const PartRectangle& r = floor.rectangle;
-  const auto height = MedianHeight(top, r.x_max, r.x_max + config.band, r.y_min, r.y_max);
-  if (!height) {
-    out.status = PartStatus::kNoData;
-    out.reason = "no points in front of the floor";
+  const double front = *rear + config.band;
+  const auto raised = [&](float h) { return h > floor.height + config.seat_tolerance; };
+  std::vector<float> heights;
+  ForEachCellIn(top, *rear, front, r.y_min, r.y_max, [&](int col, int row) {
+    if (top.has_data(col, row) && raised(top.at(col, row))) heights.push_back(top.at(col, row));
+  });
+  if (heights.empty()) {  // a band narrower than a cell misses the rise's own column
+    out.status = PartStatus::kNoEvidence;
+    out.reason = Format(
+        "no cell within parts.band = %.2f m in front of the rise stands above the "
+        "floor",
+        config.band);
     return out;
+  }
+  // The top is the band's highest level: the raised cells near their parts.top_quantile, not the
+  // lower ones (a tyre in its wheel well beside the dashboard, a face whose top is hidden).
+  const auto upper =
+      heights.begin() +
+      static_cast<std::ptrdiff_t>(config.top_quantile * static_cast<double>(heights.size() - 1));
+  std::nth_element(heights.begin(), upper, heights.end());
+  const double top_floor = *upper - config.seat_tolerance;
+  std::vector<float> top_cells;
+  for (const float h : heights) {
+    if (h >= top_floor) top_cells.push_back(h);
+  }
+  const double cells_top = *MedianOf(top_cells);
+  // The floor ends where the dashboard begins.
+  if (*rear < r.x_max) {
+    r.x_max = *rear;
+    floor.edges[1] = EdgeBound::kStructure;
+    floor.complete = EdgesAreComplete(floor.edges);
   }
   out.status = PartStatus::kFound;
-  out.rear_x = r.x_max;
-  out.top_z = *height;
-  out.confidence = ShareOfCells(top, r.x_max, r.x_max + config.band, r.y_min, r.y_max,
-                                [](float) { return true; });
+  out.rear_x = *rear;
+  // Measured on the level cells' points where the top surface is seen, else the cells' highest
+  // points (the face's top edge).
+  out.top_z = LevelSurfaceHeight(points, top, *rear, front, r.y_min, r.y_max, top_floor, config)
+                  .value_or(cells_top);
+  out.confidence = ShareOfCells(top, *rear, front, r.y_min, r.y_max, raised);
   out.y_min = r.y_min;
   out.y_max = r.y_max;
   return out;
 }
 
-// The seat's front edge (issue 7, 3(g): the seat bounds the floor): scanning the top view's
-// columns across the floor's width from parts.band inside the floor's rear edge backward, the
-// first one whose median top rises parts.seat_tolerance above the floor, up to parts.seat_gap
-// behind the edge (across missing data: a rear edge bounded by a gap in the data still finds the
-// seat behind it). Nothing when the profile stays level or holds no data.
+// The seat's front edge (issue 7, 3(g): the seat bounds the floor): the first rise behind the
+// floor, from parts.band inside its rear edge (at most from its middle) to parts.seat_gap behind
+// it.
 std::optional<double> SeatFrontEdge(const Heightmap& top, const FloorEstimate& floor,
                                     const PartsConfig& config, bool& saw_data) {
   const PartRectangle& r = floor.rectangle;
-  const double step = top.resolution();
-  saw_data = false;
-  for (double x = r.x_min + config.band; x > r.x_min - config.seat_gap; x -= step) {
-    const auto h = MedianHeight(top, x - step, x, r.y_min, r.y_max);
-    if (!h) continue;
-    saw_data = saw_data || x <= r.x_min;
-    if (*h > floor.height + config.seat_tolerance) return x;
-  }
-  return std::nullopt;
+  return FirstRise(top, floor, std::min(r.x_min + config.band, r.CentreX()),
+                   r.x_min - config.seat_gap, r.x_min, config, saw_data);
 }
 
 SeatEstimate FindSeat(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
@@ -239,21 +335,22 @@ SeatEstimate FindSeat(const pcl::PointCloud<pcl::PointXYZ>& points, const Height
   return out;
 }
 
-// Pedals (issue 7, 3(c) and (g)): the floor's impingements at its front edge, and when there is a
-// wheel, under it: within parts.pedal_lateral_reach of the wheel's centre across the vehicle.
+// Pedals (issue 7, 3(c) and (g)): the floor's impingements at its front edge, and when the
+// wheel's place across the vehicle is known (`wheel_y`), under it: within
+// parts.pedal_lateral_reach of the wheel's centre.
 PedalsEstimate FindPedals(const Heightmap& top, const FloorEstimate& floor,
-                          const SteeringWheelEstimate& wheel, const PartsConfig& config) {
+                          std::optional<double> wheel_y, const PartsConfig& config) {
   PedalsEstimate out;
   if (floor.status != PartStatus::kFound) {
     out.reason = "needs the floor";
     return out;
   }
-  const bool has_wheel = wheel.status == PartStatus::kFound;
+  const double reach = config.pedal_lateral_reach;
   for (const FloorImpingement& i : floor.impingements) {
     const double y = (i.box.min.y() + i.box.max.y()) / 2;
     if (i.box.max.x() >= floor.rectangle.x_max - config.pedal_zone &&
         i.box.max.z() - floor.height <= config.pedal_height_max &&
-        (!has_wheel || std::abs(y - wheel.centre.y()) <= config.pedal_lateral_reach)) {
+        (!wheel_y || std::abs(y - *wheel_y) <= reach)) {
       out.pedals.push_back(i.box);
     }
   }
@@ -262,18 +359,27 @@ PedalsEstimate FindPedals(const Heightmap& top, const FloorEstimate& floor,
   out.status = out.pedals.empty() ? PartStatus::kNoEvidence : PartStatus::kFound;
   if (!out.pedals.empty()) {
     const PartRectangle& r = floor.rectangle;
-    const double y0 =
-        has_wheel ? std::max(r.y_min, wheel.centre.y() - config.pedal_lateral_reach) : r.y_min;
-    const double y1 =
-        has_wheel ? std::min(r.y_max, wheel.centre.y() + config.pedal_lateral_reach) : r.y_max;
+    const double y0 = wheel_y ? std::max(r.y_min, *wheel_y - reach) : r.y_min;
+    const double y1 = wheel_y ? std::min(r.y_max, *wheel_y + reach) : r.y_max;
     out.confidence =
         ShareOfCells(top, r.x_max - config.pedal_zone, r.x_max, y0, y1, [](float) { return true; });
   }
   if (out.pedals.empty()) {
-    out.reason = has_wheel ? "no impingement at the floor's front edge under the wheel"
-                           : "no impingement at the floor's front edge";
+    out.reason = wheel_y ? "no impingement at the floor's front edge under the wheel"
+                         : "no impingement at the floor's front edge";
   }
   return out;
+}
+
+// Where the pedals are sought across the vehicle, in the resolved frame: under the view's wheel,
+// else under the model's (a view that misses the wheel may still see the floor's front, and
+// every impingement across it would be a pedal); nothing when neither has one.
+std::optional<double> PedalsWheelY(const VehicleParts& view, const VehicleParts* model,
+                                   double model_sign) {
+  if (view.wheel.status == PartStatus::kFound) return view.wheel.centre.y();
+  if (!model || model->wheel.status != PartStatus::kFound) return std::nullopt;
+  const double search_y = model_sign * model->wheel.centre.y();
+  return view.flipped ? -search_y : search_y;
 }
 
 // Where the model has its parts, in the view's search frame (`sign` -1 when the model's resolved
@@ -409,8 +515,8 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   if (out.front_resolved) {
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
     out.seat = FindSeat(*frame, top, out.floor, -vehicle.length / 2, config.parts);
-    out.dashboard = FindDashboard(top, out.floor, config.parts);
-    out.pedals = FindPedals(top, out.floor, out.wheel, config.parts);
+    out.dashboard = FindDashboard(*frame, top, out.floor, config.parts);
+    out.pedals = FindPedals(top, out.floor, PedalsWheelY(out, model, model_sign), config.parts);
     if (out.wheel.status == PartStatus::kFound &&
         std::abs(out.wheel.centre.y()) >= config.parts.min_offset) {
       out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;

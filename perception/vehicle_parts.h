@@ -13,10 +13,12 @@
 // Every estimate is then turned into the resolved frame (+x toward the front) if needed, and the
 // parts that need a front are measured: the dashboard in front of the floor, the seat behind it
 // (cushion height, front edge, depth, back rest), the pedals among the floor's impingements at
-// its front edge and under the wheel (parts.pedal_lateral_reach), the driver's side from the
-// wheel's lateral offset. The seat's front edge is where the profile behind the floor rises
-// (sought across a gap in the data, parts.seat_gap); a floor reaching past it is cut back to it.
-// The dashboard's rear is the floor's front edge when structure bounds it.
+// its front edge and under the wheel (parts.pedal_lateral_reach; the model's wheel for a view
+// that does not find its own), the driver's side from the wheel's lateral offset. The seat's
+// front edge is where the profile behind the floor rises (sought across a gap in the data,
+// parts.seat_gap); a floor reaching past it is cut back to it. The dashboard's rear face is where
+// the profile in front of the floor rises, the same way (parts.dashboard_gap), and its top is
+// measured on the points in front of that face.
 #ifndef INGRESS_PERCEPTION_VEHICLE_PARTS_H_
 #define INGRESS_PERCEPTION_VEHICLE_PARTS_H_
 
@@ -99,10 +101,10 @@ struct VehicleParts {
 // registered to the whole vehicle model, is what the model's parts are (in the same rectangle):
 // its front and back stand instead of the view's votes, its floor height and x range bound the
 // view's floor (parts.model_height_reach, parts.model_reach), and its wheel bounds where the
-// view's wheel is sought (parts.model_reach). With the view's `sensor` as well, a part the model
-// has and the view does not find is said to be out of view or occluded when most of the places
-// where the model has it are (part_visibility.h), and the wheel's rim is fitted along the sensor's
-// rays (wheel.fit_along_rays).
+// view's wheel is sought (parts.model_reach) and, when the view finds none, where its pedals are.
+// With the view's `sensor` as well, a part the model has and the view does not find is said to be
+// out of view or occluded when most of the places where the model has it are (part_visibility.h),
+// and the wheel's rim is fitted along the sensor's rays (wheel.fit_along_rays).
 VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
                               const VehicleExtent& vehicle, const Config& config,
                               const VehicleParts* model = nullptr,

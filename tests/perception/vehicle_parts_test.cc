@@ -1,7 +1,8 @@
 // The whole-vehicle result on synthetic cabins with exactly known parts: front and back told apart
 // either way round, left- and right-hand drive, a vehicle seen from behind (no wheel, no
-// dashboard), seat, dashboard and pedals measured (pedals under the wheel, the seat behind an
-// unseen strip of floor), and a given front overriding the votes.
+// dashboard), seat, dashboard and pedals measured (pedals under the wheel, the model's when a view
+// misses it; the seat and the dashboard beyond unseen strips of floor), and a given front
+// overriding the votes.
 #include "perception/vehicle_parts.h"
 
 #include <gtest/gtest.h>
@@ -137,7 +138,58 @@ TEST(VehiclePartsTest, TheSeatIsFoundBehindAFloorWhoseRearEdgeIsUnseen) {
   EXPECT_NEAR(p.seat.height, cabin.seat_height, 1e-6);
 }
 
-TEST(VehiclePartsTest, TheCushionIsMeasuredByItsPointsNotItsCellsHighest) {
+TEST(VehiclePartsTest, TheDashboardIsFoundBeyondAFloorWhoseFrontEdgeIsUnseen) {
+  // The floor's front 15 cm hidden (the pedals' shadow from behind): the floor ends at missing
+  // data, and the dashboard's face is found beyond the gap.
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin, [&](double x, double) {
+    return x < cabin.floor_x_max - 0.15 || x >= cabin.floor_x_max;
+  });
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  EXPECT_EQ(p.floor.edges[1], EdgeBound::kMissingData);
+  EXPECT_NEAR(p.floor.rectangle.x_max, cabin.floor_x_max - 0.15, kCell);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 1e-6);
+}
+
+TEST(VehiclePartsTest, APedalIsNotTheDashboardsFace) {
+  // Only the driver's strip of the cabin in view, half of it pedals across: the profile rises at
+  // the pedals, but falls back to the floor behind them; the face is further on.
+  const SyntheticCabin cabin;
+  const auto cloud = CabinCloud(cabin, [](double, double y) { return y >= 0.1 && y <= 0.4; });
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 1e-6);
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  EXPECT_NEAR(p.floor.rectangle.x_max, cabin.floor_x_max, kCell);
+  ASSERT_EQ(p.pedals.status, PartStatus::kFound) << p.pedals.reason;
+  EXPECT_EQ(p.pedals.pedals.size(), cabin.pedals.size());
+}
+
+TEST(VehiclePartsTest, TheDashboardsTopIsItsHighestLevel) {
+  // Over two thirds of the dashboard's width, lower surfaces stand in front of its face instead
+  // of its top (tyres in their wells, a top hidden from a low sensor): they are raised above the
+  // floor, but the top is the highest level.
+  const SyntheticCabin cabin;
+  const auto lower = [&](double x, double y) {
+    return x >= cabin.floor_x_max && x < cabin.dash_x_max && y < 0.2;
+  };
+  auto cloud = CabinCloud(cabin, [&](double x, double y) { return !lower(x, y); });
+  for (double x = cabin.floor_x_max + 0.005; x < cabin.dash_x_max; x += 0.01) {
+    for (double y = -cabin.width / 2 + 0.005; y < 0.2; y += 0.01) {
+      cloud.push_back(testing::Point(x, y, cabin.floor_height + 0.3));
+    }
+  }
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 1e-6);
+}
+
+TEST(VehiclePartsTest, TheCushionAndTheDashboardAreMeasuredByTheirPointsNotTheirCellsHighest) {
   // A dense cloud (25 points in each 2 cm cell) with 3 mm of noise in height, as an Xtion's at
   // 1.5 m: each cell's highest point stands about 6 mm above the surface.
   const SyntheticCabin cabin;
@@ -148,6 +200,8 @@ TEST(VehiclePartsTest, TheCushionIsMeasuredByItsPointsNotItsCellsHighest) {
   const VehicleParts p = Find(cabin, cloud);
   ASSERT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
   EXPECT_NEAR(p.seat.height, cabin.seat_height, 0.001);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.001);
   ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
   EXPECT_NEAR(p.floor.height, cabin.floor_height, 0.001);
 }
@@ -176,6 +230,24 @@ TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
   EXPECT_EQ(view.front_evidence, "from the vehicle model");
   ASSERT_EQ(view.floor.status, PartStatus::kFound);
   EXPECT_NEAR(view.floor.height, cabin.floor_height, 1e-6);
+}
+
+TEST(VehiclePartsTest, AViewWithoutItsWheelSeeksThePedalsUnderTheModels) {
+  // The cup holder of PedalsAreTheImpingementsUnderTheWheel, in a view that does not see the
+  // wheel, with front and back given by a model seen the other way round.
+  SyntheticCabin cabin;
+  cabin.pedals.push_back({0.36, 0.39, -0.35, -0.27, 0.12});
+  const VehicleParts model = Find(cabin, TurnedAround(CabinCloud(cabin)));
+  ASSERT_TRUE(model.flipped);
+  ASSERT_EQ(model.wheel.status, PartStatus::kFound) << model.wheel.reason;
+  cabin.has_wheel = false;
+  const VehicleParts view = Find(cabin, TurnedAround(CabinCloud(cabin)), &model);
+  ASSERT_TRUE(view.flipped);
+  ASSERT_NE(view.wheel.status, PartStatus::kFound);
+  ASSERT_EQ(view.pedals.status, PartStatus::kFound) << view.pedals.reason;
+  ASSERT_EQ(view.pedals.pedals.size(), 2u);
+  EXPECT_NEAR(view.pedals.pedals[0].min.y(), cabin.pedals[0].y_min, 0.011);
+  EXPECT_NEAR(view.pedals.pedals[1].max.y(), cabin.pedals[1].y_max, 0.011);
 }
 
 TEST(VehiclePartsTest, AViewSeeksItsWheelWhereTheModelHasIt) {

@@ -23,8 +23,8 @@
 // preset view prints a row: vehicle, view, floor visible, found, height error, overshoot beyond
 // the true floor, worst edge error; rim visible, found, diameter, centre and tilt errors, spokes
 // found and the worst one's angle error; seat height and front, dashboard rear and top errors, in
-// mm and deg; pedals. A view's wheel is fitted from its sensor (FindVehicleParts with the view's
-// sensor), as ingress perceive does.
+// mm and deg; pedals found of the true ones and their mean centre error (mm). A view's wheel is
+// fitted from its sensor (FindVehicleParts with the view's sensor), as ingress perceive does.
 //
 // CI runs seed 1. For the issues' tables run the program with more seeds:
 // INGRESS_ACCURACY_SEEDS=1,2,3 build/dev/tests/perception_walkaround_accuracy_test
@@ -143,7 +143,8 @@ struct Grade {
   double wheel_diameter_error = NAN, wheel_centre_error = NAN, wheel_tilt_error = NAN;
   double seat_height_error = NAN, seat_front_error = NAN, dash_rear_error = NAN,
          dash_top_error = NAN;
-  int pedals = 0;
+  int pedals = 0, true_pedals = 0;
+  double pedal_error = NAN;  // the mean distance from a pedal found to the nearest true one
   int spokes = 0;            // found
   double spoke_error = NAN;  // deg: the worst found spoke's distance to the nearest true one
 };
@@ -198,7 +199,12 @@ Grade GradeParts(const VehicleParts& p, const Eigen::Isometry3d& truth_from_esti
     g.dash_rear_error = x_in_truth(p.dashboard.rear_x) - truth.dashboard.rear_x;
     g.dash_top_error = p.dashboard.top_z - truth.dashboard.top_z;
   }
-  g.pedals = static_cast<int>(p.pedals.pedals.size());
+  // The pedals as the harness grades them (scenarios/grading.h), the oracle of metrics.csv.
+  scenarios::MetricRow row;
+  scenarios::GradeParts(p, truth_from_estimate, truth, row);
+  g.pedals = static_cast<int>(row.Get("pedals_found"));
+  g.true_pedals = static_cast<int>(row.Get("pedals_true"));
+  g.pedal_error = row.Get("pedal_centre_error_m");
   return g;
 }
 
@@ -207,13 +213,13 @@ void PrintPartsRow(const std::string& vehicle, const Grade& g) {
       "| %-20s | %-9s | %3.0f%% | %-11s | %5.1f | %5.1f | %5.1f | %3.0f%% | %-11s | %5.1f | %5.1f "
       "| "
       "%5.1f "
-      "| %d %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %d |\n",
+      "| %d %5.1f | %5.1f | %5.1f | %5.1f | %5.1f | %d/%d %5.1f |\n",
       vehicle.c_str(), g.name.c_str(), 100 * g.floor_visible, g.floor_status.c_str(),
       g.floor_height_error * 1000, g.floor_beyond * 1000, g.floor_edge_error * 1000,
       100 * g.rim_visible, g.wheel_status.c_str(), g.wheel_diameter_error * 1000,
       g.wheel_centre_error * 1000, g.wheel_tilt_error, g.spokes, g.spoke_error,
       g.seat_height_error * 1000, g.seat_front_error * 1000, g.dash_rear_error * 1000,
-      g.dash_top_error * 1000, g.pedals);
+      g.dash_top_error * 1000, g.pedals, g.true_pedals, g.pedal_error * 1000);
 }
 
 class WalkaroundAccuracyTest : public ::testing::TestWithParam<CatalogCase> {};
