@@ -18,6 +18,7 @@ ingress_add_layer(perception
     png_image.cc
     part_visibility.cc
     pcd_header.cc
+    pcl_console.cc
     planar_icp.cc
     scene_vehicle.cc
     steering_wheel.cc
@@ -50,6 +51,7 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/part_status.h
   ${CMAKE_CURRENT_SOURCE_DIR}/part_visibility.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/pcl_console.h
   ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h

@@ -8,6 +8,7 @@
 #include <initializer_list>
 
 #include "core/atomic_file.h"
+#include "perception/pcl_console.h"
 
 namespace ingress::perception {
 namespace {
@@ -58,6 +59,7 @@ Result<LoadedCloud<PointT>> ReadPcd(const std::string& path, const CloudReadOpti
         Eigen::Quaternionf(float(v[3]), float(v[4]), float(v[5]), float(v[6]));
     return loaded;
   }
+  QuietPclConsole();  // our error names the file and the fault (pcl_console.h)
   try {
     pcl::PCDReader reader;
     if (reader.read(path, loaded.cloud) < 0) {
@@ -103,6 +105,7 @@ Status Write(const std::string& path, const pcl::PointCloud<PointT>& cloud, PcdE
   }
   return WriteFileAtomically(path, [&](const std::string& temporary) -> Status {
     if (cloud.empty()) return WriteEmptyPcd(path, temporary, cloud, encoding);
+    QuietPclConsole();
     pcl::PCDWriter writer;
     int rc = -1;
     try {

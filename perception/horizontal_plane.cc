@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <unordered_set>
 
+#include "perception/pcl_console.h"
+
 namespace ingress::perception {
 
 // PCL names models by the plane's relation to the axis: SACMODEL_PERPENDICULAR_PLANE is a plane
@@ -22,6 +24,7 @@ namespace ingress::perception {
 std::optional<HorizontalPlaneFit> FitHorizontalPlane(
     const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const HorizontalPlaneSearch& search) {
   if (cloud->size() < 3) return std::nullopt;
+  QuietPclConsole();  // degenerate samples are our result's business (pcl_console.h)
   pcl::SACSegmentation<pcl::PointXYZ> ransac;
   ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
   ransac.setMethodType(pcl::SAC_RANSAC);

@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include "perception/pcl_console.h"
+
 namespace ingress::perception {
 
 // The target's nearest point to a query, from FLANN's single KD-tree index queried directly.
@@ -148,6 +150,7 @@ void ConfigureIcp(Icp& icp, const Icp::TransformationEstimationPtr& estimation,
                   const std::shared_ptr<const NearestTargetPoint>& nearest,
                   const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                   const PlanarIcpSettings& settings) {
+  QuietPclConsole();  // pcl_console.h
   icp.setTransformationEstimation(estimation);
   icp.setCorrespondenceEstimation(pcl::make_shared<NearestPointCorrespondences>(nearest));
   // The correspondences come from `nearest`; an empty tree PCL is told never to build keeps its

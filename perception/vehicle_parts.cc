@@ -42,7 +42,8 @@ void DecideFront(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
   std::string evidence;
   auto vote = [&](int votes, const std::string& why) {
     out.front_votes += votes;
-    evidence += (evidence.empty() ? "" : "; ") + why;
+    out.front_votes_cast += std::abs(votes);
+    evidence += (evidence.empty() ? "" : "; ") + why + Format(" (%+.0f)", votes);
   };
   if (wheel.status == PartStatus::kFound && wheel.fitted) {
     const double lean = std::asin(std::min(1.0, wheel.normal.head<2>().norm()));
@@ -60,9 +61,20 @@ void DecideFront(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
     const int sign = wheel.centre.x() > 0 ? 1 : -1;
     vote(sign * kWheelPositionVotes, std::string("the wheel lies at ") + (sign > 0 ? "+x" : "-x"));
   }
-  out.front_resolved = out.front_votes != 0;
   out.flipped = out.front_votes < 0;
-  out.front_evidence = evidence.empty() ? "no floor and no wheel" : evidence;
+  if (out.front_votes_cast == 0) {
+    out.front_status = FrontStatus::kNoCues;
+    out.front_evidence = "no floor and no wheel";
+  } else if (out.front_votes == 0) {
+    out.front_status = FrontStatus::kTied;
+    out.front_evidence =
+        Format("the votes cancelled (%.0f for +x, %.0f for -x): ", out.front_votes_cast / 2,
+               out.front_votes_cast / 2) +
+        evidence;
+  } else {
+    out.front_status = FrontStatus::kVoted;
+    out.front_evidence = evidence;
+  }
 }
 
 // The per-cell highest point over the vehicle, for the seat and dashboard profiles.
@@ -493,9 +505,11 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   out.timing.wheel_ms = MillisecondsSince(start);
 
   start = Clock::now();
-  if (model && model->front_resolved) {
-    out.front_votes = model->flipped ? -1 : 1;
-    out.front_resolved = true;
+  if (model && model->front_resolved()) {
+    // The model's votes (its search frame is this one: the vehicle rectangle's).
+    out.front_status = FrontStatus::kFromModel;
+    out.front_votes = model->front_votes;
+    out.front_votes_cast = model->front_votes_cast;
     out.flipped = model->flipped;
     out.front_evidence = "from the vehicle model";
   } else {
@@ -512,7 +526,7 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     for (const auto& p : points) resolved.push_back(pcl::PointXYZ(-p.x, -p.y, p.z));
     frame = &resolved;
   }
-  if (out.front_resolved) {
+  if (out.front_resolved()) {
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
     out.seat = FindSeat(*frame, top, out.floor, -vehicle.length / 2, config.parts);
     out.dashboard = FindDashboard(*frame, top, out.floor, config.parts);
@@ -522,7 +536,7 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
       out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;
     }
   } else {
-    const char* why = "front and back are not resolved";
+    const std::string why = "front and back are not resolved (" + out.front_evidence + ")";
     out.dashboard.reason = out.seat.reason = out.pedals.reason = why;
   }
   out.entry_side = out.driver_side;  // the robot climbs in on the driver's side

@@ -77,14 +77,41 @@ constexpr std::string_view DriverSideName(DriverSide side) {
   return "unknown";
 }
 
+// How front and back were told apart, or why they were not.
+enum class FrontStatus {
+  kVoted,      // the view's or the model's own cues voted one way
+  kFromModel,  // a view registered to a model that resolved it took the model's decision
+  kTied,       // cues were seen but their votes cancelled
+  kNoCues,     // neither a floor nor a wheel to vote with
+};
+constexpr std::string_view FrontStatusName(FrontStatus status) {
+  switch (status) {
+    case FrontStatus::kVoted:
+      return "voted";
+    case FrontStatus::kFromModel:
+      return "from the vehicle model";
+    case FrontStatus::kTied:
+      return "tied";
+    case FrontStatus::kNoCues:
+      return "no cues";
+  }
+  return "unknown";
+}
+
 struct VehicleParts {
-  // Front and back: whether the parts told them apart, the votes (positive: the search frame's
-  // +x is the front), and whether the estimates below were turned by 180 deg to put the front
-  // at +x. When not resolved, everything stays in the search frame.
-  bool front_resolved = false;
+  // Front and back: how they were decided, the votes (net: positive when the search frame's +x
+  // is the front; cast: the weight of every vote, either way), and whether the estimates below
+  // were turned by 180 deg to put the front at +x. When not resolved, everything stays in the
+  // search frame, and the parts that need a front (seat, dashboard, pedals, driver side) are not
+  // searched; `front_evidence` lists every vote with its signed weight.
+  FrontStatus front_status = FrontStatus::kNoCues;
   int front_votes = 0;
+  int front_votes_cast = 0;
   bool flipped = false;
   std::string front_evidence;
+  bool front_resolved() const {
+    return front_status == FrontStatus::kVoted || front_status == FrontStatus::kFromModel;
+  }
   FloorEstimate floor;
   SteeringWheelEstimate wheel;
   SeatEstimate seat;

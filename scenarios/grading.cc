@@ -18,6 +18,10 @@ constexpr int kRimSectors = 36;      // 10 deg sectors of the rim
 // A floor rectangle that reaches no further than this past the true floor is conservative: a
 // foot placed inside it lands on floor (ours: about one heightmap cell and a half).
 constexpr double kConservativeTolerance = 0.02;  // m
+// A true pedal counts as found when a found pedal's centre lies this near its centre on the ground
+// plane: on the pad (half a typical 8 cm pad, and a cell), well under the spacing of two pedals
+// (0.12-0.25 m), so that one found pedal between two counts for neither.
+constexpr double kPedalMatchDistance = 0.05;  // m
 
 // Wraps an angle to (-pi, pi].
 double Wrap(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
@@ -94,7 +98,21 @@ void GradePedals(const perception::PedalsEstimate& pedals,
                  MetricRow& row) {
   row.Set("pedals_true", static_cast<double>(truth.pedals.size()));
   row.Set("pedals_found", static_cast<double>(pedals.pedals.size()));
-  if (pedals.pedals.empty() || truth.pedals.empty()) return;
+  if (truth.pedals.empty()) return;
+  // The share of the true pedals that a found pedal stands on.
+  int matched = 0;
+  for (const models::AxisBox& t : truth.pedals) {
+    const Eigen::Vector2d centre = ((t.min + t.max) / 2).head<2>();
+    for (const perception::PartBox& box : pedals.pedals) {
+      const Eigen::Vector2d found = (truth_from_estimate * ((box.min + box.max) / 2)).head<2>();
+      if ((found - centre).norm() <= kPedalMatchDistance) {
+        ++matched;
+        break;
+      }
+    }
+  }
+  row.Set("pedals_found_share", matched / static_cast<double>(truth.pedals.size()));
+  if (pedals.pedals.empty()) return;
   // Each pedal found against the nearest true pedal, on the ground plane.
   double sum = 0;
   for (const perception::PartBox& box : pedals.pedals) {
@@ -124,8 +142,9 @@ const std::vector<std::string>& MetricNames() {
       "floor_conservative", "floor_complete", "wheel_found", "wheel_diameter_m",
       "wheel_diameter_error_m", "wheel_centre_error_m", "wheel_tilt_error_deg",
       "wheel_tube_error_m", "seat_found", "seat_height_error_m", "seat_front_error_m", "dash_found",
-      "dash_rear_error_m", "dash_top_error_m", "pedals_true", "pedals_found",
-      "pedal_centre_error_m", "front_correct", "driver_side_correct",
+      "dash_rear_error_m", "dash_top_error_m", "pedals_true", "pedals_found", "pedals_found_share",
+      "pedal_centre_error_m", "front_resolved", "front_votes", "front_margin", "front_correct",
+      "driver_side_resolved", "driver_side_correct",
       // Time per stage, ms.
       "time_ground_ms", "time_heightmap_ms", "time_vehicle_ms", "time_registration_ms",
       "time_floor_ms", "time_wheel_ms", "time_parts_rest_ms"};
@@ -151,12 +170,16 @@ Eigen::Isometry3d TruthFromRectangle(const Eigen::Isometry3d& truth_from_input,
          perception::RectifiedFromVehicle(found.vehicle.rectangle);
 }
 
+Eigen::Isometry3d TruthFromParts(const Eigen::Isometry3d& truth_from_rectangle,
+                                 const perception::VehicleParts& parts) {
+  if (!parts.flipped) return truth_from_rectangle;
+  return truth_from_rectangle * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
+}
+
 Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
                                  const perception::SceneVehicle& found,
                                  const perception::VehicleParts& model_parts) {
-  Eigen::Isometry3d t = TruthFromRectangle(truth_from_input, found);
-  if (model_parts.flipped) t = t * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
-  return t;
+  return TruthFromParts(TruthFromRectangle(truth_from_input, found), model_parts);
 }
 
 void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
@@ -193,9 +216,13 @@ void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& 
     row.Set("dash_top_error_m", std::abs(parts.dashboard.top_z - truth.dashboard.top_z));
   }
   GradePedals(parts.pedals, truth_from_estimate, truth, row);
-  if (parts.front_resolved) {
+  row.Set("front_resolved", Bool(parts.front_resolved()));
+  row.Set("front_votes", parts.front_votes_cast);
+  row.Set("front_margin", std::abs(parts.front_votes));
+  if (parts.front_resolved()) {
     row.Set("front_correct", Bool((truth_from_estimate.linear().col(0)).x() > 0));
   }
+  row.Set("driver_side_resolved", Bool(parts.driver_side != perception::DriverSide::kUnknown));
   if (parts.driver_side != perception::DriverSide::kUnknown) {
     const bool left = parts.driver_side == perception::DriverSide::kLeft;
     row.Set("driver_side_correct", Bool(left == (truth.drive == models::DriveSide::kLeft)));

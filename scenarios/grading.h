@@ -42,6 +42,13 @@ struct MetricRow {
 Eigen::Isometry3d TruthFromRectangle(const Eigen::Isometry3d& truth_from_input,
                                      const perception::SceneVehicle& found);
 
+// The frame a source's parts are reported in, seen from the truth's vehicle frame: the vehicle
+// rectangle's, turned by 180 deg when the source's own front/back decision turned it. Each source
+// (the model, every view) is graded in its own frame: a view that resolves front and back where
+// the model did not is graded by its own decision, not mirrored by the model's.
+Eigen::Isometry3d TruthFromParts(const Eigen::Isometry3d& truth_from_rectangle,
+                                 const perception::VehicleParts& parts);
+
 // The model's frame (the resolved vehicle frame its parts are in) seen from the truth's vehicle
 // frame. `truth_from_input` is the truth frame from the frame the model cloud was given in.
 Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
@@ -54,7 +61,10 @@ void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
                     const perception::SceneVehicle& found, const models::VehicleTruth& truth,
                     MetricRow& row);
 
-// Every part, into the truth frame by `truth_from_estimate`.
+// Every part, into the truth frame by `truth_from_estimate` (TruthFromParts), and how front and
+// back were decided: front_resolved (0/1), front_votes (the weight of every vote cast, either
+// way), front_margin (|for - against|), front_correct only when resolved; driver_side_resolved
+// (0/1) and driver_side_correct only when resolved.
 void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& truth_from_estimate,
                 const models::VehicleTruth& truth, MetricRow& row);
 

@@ -49,6 +49,7 @@ Result<CollectedRows> CollectRows(const std::vector<std::string>& batch_folders)
       auto rows = ReadSceneResults(file.string());
       if (!rows.ok()) return rows.error();
       scenes[id] = std::move(rows).value();
+      collected.scene_folders[id] = file.parent_path().string();
     }
   }
   for (auto& [id, rows] : scenes) {

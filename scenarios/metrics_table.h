@@ -4,6 +4,7 @@
 #define INGRESS_SCENARIOS_METRICS_TABLE_H_
 
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct CollectedRows {
   int scenes = 0;               // with a results.json
   int failed_scenes = 0;        // whose results.json holds no row (the scene could not be made)
   std::vector<std::string> duplicates;  // scenes found in more than one folder (first kept)
+  std::map<std::string, std::string> scene_folders;  // scene id -> DIR/scenes/<id>
 };
 
 // Every DIR/scenes/*/results.json. A folder with no scenes, or a results file that cannot be read,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "core/atomic_file.h"
 #include "scenarios/gnuplot.h"
@@ -82,19 +83,27 @@ const std::vector<Part>& Parts() {
         {"wheel_tube_error_m", "tube radius error", Kind::kError}}},
       {"Seat",
        {{"seat_found", "found", Kind::kRate},
+        {"seat_found", "found (front/back resolved)", Kind::kRate, "front_resolved", 1},
         {"seat_height_error_m", "cushion height error", Kind::kError},
         {"seat_front_error_m", "front edge error", Kind::kError}}},
       {"Dashboard",
        {{"dash_found", "found", Kind::kRate},
+        {"dash_found", "found (front/back resolved)", Kind::kRate, "front_resolved", 1},
         {"dash_rear_error_m", "rear face error", Kind::kError},
         {"dash_top_error_m", "top error", Kind::kError}}},
       {"Pedals",
        {{"pedals_found", "pedals found (mean)", Kind::kCount},
         {"pedals_true", "pedals in the truth (mean)", Kind::kCount},
+        {"pedals_found_share", "true pedals found (a found centre within 5 cm; mean share)",
+         Kind::kCount},
         {"pedal_centre_error_m", "centre error", Kind::kError}}},
       {"Front/back and driver side",
-       {{"front_correct", "front correct", Kind::kRate},
-        {"driver_side_correct", "driver side correct", Kind::kRate}}},
+       {{"front_resolved", "front/back resolved", Kind::kRate},
+        {"front_correct", "front correct (where resolved)", Kind::kRate},
+        {"front_votes", "votes cast (mean)", Kind::kCount},
+        {"front_margin", "vote margin (mean)", Kind::kCount},
+        {"driver_side_resolved", "driver side resolved", Kind::kRate},
+        {"driver_side_correct", "driver side correct (where resolved)", Kind::kRate}}},
   };
   return kParts;
 }
@@ -266,6 +275,92 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
   return PlotToFile(script.str(), path);
 }
 
+// The parts' errors whose worst row the summary names.
+const std::pair<const char*, const char*> kWorstOf[] = {
+    {"rect_centre_error_m", "vehicle rectangle centre"},
+    {"reg_translation_error_m", "registration translation"},
+    {"floor_height_error_m", "floor height"},
+    {"floor_beyond_m", "floor reach past the truth"},
+    {"wheel_centre_error_m", "steering wheel centre"},
+    {"wheel_diameter_error_m", "steering wheel diameter"},
+    {"seat_front_error_m", "seat front edge"},
+    {"seat_height_error_m", "seat height"},
+    {"dash_rear_error_m", "dashboard face"},
+    {"dash_top_error_m", "dashboard top"},
+    {"pedal_centre_error_m", "pedal centre"},
+};
+constexpr std::size_t kMaxRowsListed = 8;
+
+// "[scene_0003 PassengerMid xtion](scenes/scene_0003) ([figure](.../PassengerMid_xtion.png))".
+std::string RowLink(const MetricRow& row, const CollectedRows& collected,
+                    const std::string& report_folder) {
+  std::string text = row.scene + " " + row.source + " " + row.sensor;
+  const auto folder = collected.scene_folders.find(row.scene);
+  if (folder == collected.scene_folders.end() || report_folder.empty()) return text;
+  std::error_code ec;
+  const fs::path scene = fs::relative(folder->second, report_folder, ec);
+  if (ec) return text;
+  text = "[" + text + "](" + scene.string() + ")";
+  const std::string figure =
+      row.sensor == "walkaround" ? "model.png" : row.source + "_" + row.sensor + ".png";
+  if (fs::exists(fs::path(folder->second) / "figures" / figure, ec)) {
+    text += " ([figure](" + (scene / "figures" / figure).string() + "))";
+  }
+  return text;
+}
+
+std::string Summary(const CollectedRows& collected, const ReportContext& context) {
+  std::ostringstream out;
+  out << "## Summary\n\n";
+  if (!context.gates.empty()) {
+    std::size_t missed = 0;
+    for (const GateOutcome& o : context.gates) missed += !o.passed;
+    out << "**Gates: " << (context.gates.size() - missed) << " of " << context.gates.size()
+        << " passed" << (missed ? ", " + std::to_string(missed) + " missed" : "") << ".**\n\n";
+    if (missed) {
+      out << "| missed gate | measured | rows | where |\n|---|---|---|---|\n";
+      for (const GateOutcome& o : context.gates) {
+        if (o.passed) continue;
+        out << "| " << o.gate.Describe() << " | " << Fixed(o.value, 4) << " | " << o.rows << " | "
+            << o.gate.where << " |\n";
+      }
+      out << '\n';
+    }
+  }
+  out << "The worst row of each part (errors in mm, or deg):\n\n"
+      << "| part | worst | row |\n|---|---|---|\n";
+  for (const auto& [metric, label] : kWorstOf) {
+    const MetricRow* worst = nullptr;
+    for (const MetricRow& row : collected.rows) {
+      const double v = row.Get(metric);
+      if (std::isfinite(v) && (!worst || v > worst->Get(metric))) worst = &row;
+    }
+    if (!worst) continue;
+    const double scale = InMetres(metric) ? 1000 : 1;
+    out << "| " << label << " | " << Fixed(scale * worst->Get(metric), 1) << " | "
+        << RowLink(*worst, collected, context.report_folder) << " |\n";
+  }
+  out << '\n';
+  // Front and back: the rows that left them open, and the rows that got them wrong.
+  for (const auto& [metric, value, what] :
+       {std::tuple{"front_resolved", 0.0,
+                   "front/back unresolved (seat, dashboard, pedals and "
+                   "driver side not searched)"},
+        std::tuple{"front_correct", 0.0, "front/back wrong"}}) {
+    std::vector<const MetricRow*> listed;
+    for (const MetricRow& row : collected.rows) {
+      if (row.Get(metric) == value) listed.push_back(&row);
+    }
+    out << "- " << what << ": " << listed.size() << " of " << collected.rows.size() << " rows";
+    for (std::size_t k = 0; k < listed.size() && k < kMaxRowsListed; ++k) {
+      out << (k ? ", " : ": ") << RowLink(*listed[k], collected, context.report_folder);
+    }
+    out << (listed.size() > kMaxRowsListed ? ", ..." : "") << "\n";
+  }
+  out << '\n';
+  return out.str();
+}
+
 }  // namespace
 
 std::string ReportMarkdown(const CollectedRows& collected, const ReportContext& context) {
@@ -286,6 +381,7 @@ std::string ReportMarkdown(const CollectedRows& collected, const ReportContext& 
     out << "Scenes found in more than one folder (the first kept): " << collected.duplicates.size()
         << ".\n\n";
   }
+  out << Summary(collected, context);
   out << "## Accuracy per part and sensor\n\n" << AccuracyTables(collected.rows);
   out << "## Time per stage\n\n" << TimingTable(collected.rows) << '\n';
   out << PaperComparison(collected.rows);
@@ -297,7 +393,8 @@ std::string ReportMarkdown(const CollectedRows& collected, const ReportContext& 
       out << (first ? "" : ", ") << "[" << h.title << "](figures/" << h.file << ")";
       first = false;
     }
-    out << ".\n\nEach scene's model heightmap, truth in blue and estimates in green:\n\n";
+    out << ".\n\nEach scene's model heightmap, truth in blue and estimates in orange (each view's "
+           "figure is beside it, figures/VIEW_SENSOR.png):\n\n";
     for (const std::string& figure : context.scene_figures) {
       out << "- [" << figure << "](" << figure << ")\n";
     }

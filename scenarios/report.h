@@ -1,7 +1,9 @@
-// A batch's report (DESIGN.md, Files on disk): metrics.csv (every graded row), report.md (the
+// A batch's report (DESIGN.md, Files on disk): metrics.csv (every graded row), report.md (first a
+// summary a reviewer reads at a glance: the gates missed, the worst row of every part with links
+// to its scene folder and figure, the rows whose front/back was unresolved or wrong; then the
 // accuracy table per part and sensor: median, 95th percentile and detection rates; the time per
 // stage; the paper's own figures beside ours where it gives them) and figures/ (error
-// histograms, and links to each scene's heightmap with the estimates drawn over the truth).
+// histograms, and links to each scene's heightmaps with the estimates drawn over the truth).
 #ifndef INGRESS_SCENARIOS_REPORT_H_
 #define INGRESS_SCENARIOS_REPORT_H_
 
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "scenarios/gates.h"
 #include "scenarios/metrics_table.h"
 
 namespace ingress::scenarios {
@@ -19,6 +22,8 @@ struct ReportContext {
   // Scene figures to link, relative to the report's folder (scenes/<id>/figures/model.png).
   std::vector<std::string> scene_figures;
   std::string report_folder;  // where figures/ is (WriteReport sets it)
+  // The scenario's gates evaluated on the rows (empty when it has none).
+  std::vector<GateOutcome> gates;
 };
 
 // report.md's text.

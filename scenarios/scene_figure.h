@@ -1,7 +1,14 @@
-// The scene's figure: the model's vehicle points seen from above as a heightmap (the paper's Fig.
-// 4(b), on a grid as coarse as the walkaround's voxels so it has no holes, enlarged) with the
-// truth drawn in blue over it (footprint, floor, steering wheel) and the estimates from the model
-// in green (floor rectangle, wheel), so a reader sees at once where an estimate is off.
+// A scene's figures (the paper's Figs. 8-11, issue 30 point 4): a source's vehicle points seen from
+// above as a heightmap in the truth's vehicle frame (+x front to the right, +y left up, metres on
+// both axes, a colour bar of the height in metres, a 0.5 m scale bar, cells without data left
+// white), with the truth drawn in blue and the source's estimates in orange over it: the vehicle
+// rectangle (where the model's outline lies for a view), the floor rectangle with its outlier
+// cells, the seat's front edge, the dashboard's face, the steering wheel's footprint ellipse and
+// the pedal boxes. The heights that a view from above cannot show (floor, seat, dashboard top,
+// wheel centre) are printed under the plot, estimate against truth. Drawn by gnuplot.
+//
+//   figures/model.png             the walkaround model and its parts
+//   figures/VIEW_SENSOR.png       one registered view, its points and its own parts
 #ifndef INGRESS_SCENARIOS_SCENE_FIGURE_H_
 #define INGRESS_SCENARIOS_SCENE_FIGURE_H_
 
@@ -13,18 +20,27 @@
 
 #include "core/result.h"
 #include "models/vehicle_truth.h"
-#include "perception/heightmap.h"
 #include "perception/vehicle_parts.h"
 
 namespace ingress::scenarios {
 
-// `points` are in the rectangle's frame (perception::VehicleFramePoints); `truth_from_rectangle`
-// and `truth_from_parts` take that frame and the parts' resolved frame into the truth's.
-Status WriteSceneFigure(const pcl::PointCloud<pcl::PointXYZ>& points,
-                        const Eigen::Isometry3d& truth_from_rectangle,
-                        const perception::VehicleParts& parts,
-                        const Eigen::Isometry3d& truth_from_parts,
-                        const models::VehicleTruth& truth, double max_height,
+struct SceneFigure {
+  std::string title;  // "scene_0000 PassengerMid_xtion: registered 4.1 mm, 0.12 deg"
+  // The source's points, in the frame `truth_from_points` takes into the truth's.
+  const pcl::PointCloud<pcl::PointXYZ>* points = nullptr;
+  Eigen::Isometry3d truth_from_points = Eigen::Isometry3d::Identity();
+  // The vehicle rectangle found on the model (length x width, centred in its frame).
+  double rectangle_length = 0, rectangle_width = 0;
+  Eigen::Isometry3d truth_from_rectangle = Eigen::Isometry3d::Identity();
+  // The source's parts, in the frame TruthFromParts (grading.h) gives.
+  const perception::VehicleParts* parts = nullptr;
+  Eigen::Isometry3d truth_from_parts = Eigen::Isometry3d::Identity();
+  double cell = 0.02;       // m, the heightmap's cell
+  double max_height = 1.5;  // m, the colour bar's top
+};
+
+// Writes the figure to `path` (PNG, atomically).
+Status WriteSceneFigure(const SceneFigure& figure, const models::VehicleTruth& truth,
                         const std::string& path);
 
 }  // namespace ingress::scenarios

@@ -37,6 +37,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The figures' heightmap cells. The model's points are the walkaround's 2.5 cm voxels
+// (sensors_sim/walkaround.h) on a lattice turned against the vehicle frame: a cell at least the
+// voxel times sqrt(2) holds one of them wherever the surface is seen, so its gaps are real ones.
+// A view's points are denser: 2 cm.
+constexpr double kModelFigureCell = 0.036, kViewFigureCell = 0.02;
+
 // Seeds of the scene's draws, one stream each, all from the scene's seed.
 enum Stream : std::uint64_t { kJitter = 1, kClutter, kBumps, kWalkaround, kViews };
 
@@ -101,6 +107,13 @@ std::vector<sim::ClutterObject> Bumps(const ScenePlan& plan, const models::Vehic
     bumps.push_back(bump);
   }
   return bumps;
+}
+
+// The note results.json keeps for a source whose front and back stayed unresolved: that it is
+// unresolved, why, and what was not searched because of it.
+std::string UnresolvedNote(const perception::VehicleParts& parts) {
+  return "front/back unresolved: " + parts.front_evidence +
+         "; not searched because of it: seat, dashboard, pedals, driver side";
 }
 
 bool Stopped(const SceneRunOptions& options) {
@@ -278,20 +291,35 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   const pcl::PointCloud<pcl::PointXYZ> vehicle_points = perception::VehicleFramePoints(vehicle);
   const perception::VehicleParts model_parts =
       perception::FindVehicleParts(vehicle_points, extent, config);
-  const Eigen::Isometry3d truth_from_model =
-      TruthFromModel(truth_from_gravity, vehicle, model_parts);
+  // The rectangle's own frame (front unknown): where registration puts a view.
+  const Eigen::Isometry3d truth_from_rectangle = TruthFromRectangle(truth_from_gravity, vehicle);
+  const Eigen::Isometry3d truth_from_model = TruthFromParts(truth_from_rectangle, model_parts);
   GradeRectangle(truth_from_gravity, vehicle, truth, model_row);
   model_row.Set("floor_visible", 1), model_row.Set("rim_visible", 1);
   GradeParts(model_parts, truth_from_model, truth, model_row);
   model_row.Set("time_ground_ms", vehicle.timing.ground_ms);
   model_row.Set("time_heightmap_ms", vehicle.timing.heightmap_ms);
   model_row.Set("time_vehicle_ms", vehicle.timing.vehicle_ms);
-  if (!model_parts.front_resolved) notes.notes.push_back({"model", model_parts.front_evidence});
+  if (!model_parts.front_resolved()) notes.notes.push_back({"model", UnresolvedNote(model_parts)});
   outcome.rows.push_back(model_row);
 
+  // The model's figure, and what every view's figure shares with it.
+  SceneFigure model_figure;
+  model_figure.title = plan.id + " " + capture.vehicle + ": the walkaround model";
+  model_figure.points = &vehicle_points, model_figure.truth_from_points = truth_from_rectangle;
+  model_figure.rectangle_length = rectangle.length, model_figure.rectangle_width = rectangle.width;
+  model_figure.truth_from_rectangle = truth_from_rectangle;
+  model_figure.parts = &model_parts, model_figure.truth_from_parts = truth_from_model;
+  model_figure.cell = kModelFigureCell;
+  model_figure.max_height = config.heightmap.figure_max_height;
+  if (options.figures) {
+    if (Status s = WriteSceneFigure(model_figure, truth, (out / "figures" / "model.png").string());
+        !s.ok()) {
+      return s.error();
+    }
+  }
+
   auto target = perception::RegistrationTarget::FromScene(vehicle, config);
-  // The rectangle's own frame (front unknown): where registration puts a view.
-  const Eigen::Isometry3d truth_from_rectangle = TruthFromRectangle(truth_from_gravity, vehicle);
   for (const Capture::View& v : capture.views) {
     if (Stopped(options)) return SceneOutcome{{}, true};
     MetricRow row;
@@ -328,16 +356,26 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
         perception::SensorOfView(rectified.value(), registration, config.ground);
     const perception::VehicleParts parts =
         perception::FindVehicleParts(registration.trimmed, extent, config, &model_parts, &sensor);
-    GradeParts(parts, truth_from_model, truth, row);
-    outcome.rows.push_back(row);
-  }
-  if (options.figures) {
-    if (Status s = WriteSceneFigure(vehicle_points, truth_from_rectangle, model_parts,
-                                    truth_from_model, truth, config.heightmap.figure_max_height,
-                                    (out / "figures" / "model.png").string());
-        !s.ok()) {
-      return s.error();
+    // In the view's own frame: where the model left front/back open, the view decides itself.
+    const Eigen::Isometry3d truth_from_parts = TruthFromParts(truth_from_rectangle, parts);
+    GradeParts(parts, truth_from_parts, truth, row);
+    if (!parts.front_resolved()) notes.notes.push_back({v.name, UnresolvedNote(parts)});
+    if (options.figures) {
+      SceneFigure figure = model_figure;
+      figure.title = plan.id + " " + v.name + ": registered " +
+                     Format("%.1f mm, %.2f deg", 1000 * row.Get("reg_translation_error_m"),
+                            row.Get("reg_yaw_error_deg"));
+      figure.points = &rectified.value().above_ground;
+      figure.truth_from_points = truth_from_rectangle * registration.vehicle_from_rectified;
+      figure.parts = &parts, figure.truth_from_parts = truth_from_parts;
+      figure.cell = kViewFigureCell;
+      if (Status s =
+              WriteSceneFigure(figure, truth, (out / "figures" / (v.name + ".png")).string());
+          !s.ok()) {
+        return s.error();
+      }
     }
+    outcome.rows.push_back(row);
   }
   if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
       !s.ok()) {

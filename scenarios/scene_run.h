@@ -34,7 +34,8 @@ struct SceneRunOptions {
 //   truth.json, world.xml, vehicle.urdf
 //   clouds/walkaround.pcd the fused model (gravity frame), clouds/VIEW_SENSOR.pcd (sensor body
 //                         frame, VIEWPOINT set), VIEW_SENSOR_labels.pcd, VIEW.json (head report)
-//   figures/model.png     the model's heightmap, truth in blue, estimates in green
+//   figures/model.png     the model's heightmap, truth in blue, its estimates in orange
+//   figures/VIEW_SENSOR.png  each registered view's, with its own estimates (scene_figure.h)
 //   results.json          last, atomically: the graded rows and the estimates
 // A scene whose results.json exists is finished (a resumed batch skips it).
 struct SceneOutcome {

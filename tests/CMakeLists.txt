@@ -120,13 +120,20 @@ if(INGRESS_BUILD_FUZZERS)
   endforeach()
 endif()
 
-# The accuracy gates of scenarios/gates.yaml on a fresh batch (issue 8).
-add_test(NAME scenarios/gates_scenario
-         COMMAND ${CMAKE_COMMAND} -DINGRESS=$<TARGET_FILE:ingress>
-                 -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/gates.yaml
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/gates_batch
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/gates_scenario_test.cmake)
-set_tests_properties(scenarios/gates_scenario PROPERTIES LABELS accuracy)
+# The accuracy gates of scenarios/gates.yaml (issue 8) and of the paper's scenario, the demo's
+# (issue 30: every built-in scenario CI can afford), each on a fresh batch.
+foreach(gated gates paper_golf_cart)
+  set(test_name scenarios/gates_scenario)
+  if(NOT gated STREQUAL "gates")
+    set(test_name scenarios/${gated}_gates)
+  endif()
+  add_test(NAME ${test_name}
+           COMMAND ${CMAKE_COMMAND} -DINGRESS=$<TARGET_FILE:ingress>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/${gated}.yaml
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${gated}_batch
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/gates_scenario_test.cmake)
+  set_tests_properties(${test_name} PROPERTIES LABELS accuracy)
+endforeach()
 add_dependencies(ingress_accuracy_tests ingress)
 
 # perception installs alone and a separate project finds it with find_package(ingress).

@@ -97,7 +97,14 @@ int Report(const std::vector<std::string>& batches, const std::string& out,
     PrintError(collected.error().Message());
     return kExitFailure;
   }
-  scenarios::ReportContext context{title, batches, {}, {}};
+  scenarios::ReportContext context{title, batches, {}, {}, {}};
+  // The scenario's gates, for the summary (a scenario without gates has none to show).
+  const std::string source = BatchInfo(batches.front()).value("source", "");
+  if (!source.empty()) {
+    if (auto gates = scenarios::LoadGates(source); gates.ok()) {
+      context.gates = scenarios::EvaluateGates(gates.value(), collected.value().rows);
+    }
+  }
   for (const std::string& batch : batches) {
     for (const std::string& figure : SceneFigures(batch)) {
       std::error_code ec;

@@ -201,12 +201,14 @@ nlohmann::json PartsJson(const perception::VehicleParts& p) {
   pedals["boxes"] = nlohmann::json::array();
   for (const auto& box : p.pedals.pedals) pedals["boxes"].push_back(BoxJson(box));
   return {
-      {"frame", p.front_resolved ? "vehicle frame, +x toward the front"
-                                 : "vehicle rectangle frame, front not resolved"},
+      {"frame", p.front_resolved() ? "vehicle frame, +x toward the front"
+                                   : "vehicle rectangle frame, front not resolved"},
       {"front",
-       {{"resolved", p.front_resolved},
+       {{"resolved", p.front_resolved()},
+        {"status", perception::FrontStatusName(p.front_status)},
         {"turned_around", p.flipped},
         {"votes", p.front_votes},
+        {"votes_cast", p.front_votes_cast},
         {"evidence", p.front_evidence}}},
       {"driver_side", DriverSideName(p.driver_side)},
       {"entry_side", DriverSideName(p.entry_side)},

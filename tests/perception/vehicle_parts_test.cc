@@ -26,7 +26,7 @@ VehicleParts Find(const SyntheticCabin& cabin, const pcl::PointCloud<pcl::PointX
 }
 
 void ExpectCabin(const SyntheticCabin& cabin, const VehicleParts& p) {
-  ASSERT_TRUE(p.front_resolved) << p.front_evidence;
+  ASSERT_TRUE(p.front_resolved()) << p.front_evidence;
   ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
   EXPECT_NEAR(p.floor.rectangle.x_min, cabin.floor_x_min, kCell);
   EXPECT_NEAR(p.floor.rectangle.x_max, cabin.floor_x_max, kCell);
@@ -97,7 +97,7 @@ TEST(VehiclePartsTest, SeenFromBehindTheFloorStillSaysWhichWayIsFront) {
   EXPECT_NE(p.wheel.status, PartStatus::kFound)
       << "P " << p.wheel.score << " at (" << p.wheel.footprint.x << ", " << p.wheel.footprint.y
       << ") r " << p.wheel.footprint.radius << " tilt " << p.wheel.footprint.tilt;
-  EXPECT_TRUE(p.front_resolved);
+  EXPECT_TRUE(p.front_resolved());
   EXPECT_TRUE(p.flipped);
   EXPECT_EQ(p.floor.edges[1], EdgeBound::kMissingData);
   EXPECT_FALSE(p.floor.complete);
@@ -118,7 +118,7 @@ TEST(VehiclePartsTest, PedalsAreTheImpingementsUnderTheWheel) {
   EXPECT_GT(p.pedals.pedals[0].min.y(), 0.1);
   cabin.has_wheel = false;
   const VehicleParts no_wheel = Find(cabin, CabinCloud(cabin));
-  ASSERT_TRUE(no_wheel.front_resolved) << no_wheel.front_evidence;
+  ASSERT_TRUE(no_wheel.front_resolved()) << no_wheel.front_evidence;
   EXPECT_EQ(no_wheel.pedals.pedals.size(), 3u);
 }
 
@@ -209,13 +209,44 @@ TEST(VehiclePartsTest, TheCushionAndTheDashboardAreMeasuredByTheirPointsNotTheir
 TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
   const SyntheticCabin cabin;
   const VehicleParts p = Find(cabin, pcl::PointCloud<pcl::PointXYZ>{});
-  EXPECT_FALSE(p.front_resolved);
+  EXPECT_FALSE(p.front_resolved());
+  EXPECT_EQ(p.front_status, FrontStatus::kNoCues);
+  EXPECT_EQ(p.front_votes_cast, 0);
   EXPECT_EQ(p.floor.status, PartStatus::kNoData);
   EXPECT_EQ(p.wheel.status, PartStatus::kNoData);
   EXPECT_EQ(p.seat.status, PartStatus::kNotSearched);
   EXPECT_FALSE(p.seat.reason.empty());
   EXPECT_EQ(p.floor.confidence, 0);
   EXPECT_EQ(p.wheel.confidence, 0);
+}
+
+TEST(VehiclePartsTest, CuesThatCancelLeaveFrontUnresolvedAndSayWhichWay) {
+  // Floor and wheel behind the vehicle's middle (1 + 1 vote for -x), the wheel leaning toward -x
+  // as a driver's does (2 votes for +x): the votes cancel.
+  SyntheticCabin cabin;
+  cabin.floor_x_min = -0.6, cabin.floor_x_max = -0.15;
+  cabin.seat_x_min = -0.95, cabin.back_x = -0.95;
+  cabin.dash_x_max = 0.1;
+  cabin.pedals.clear();
+  cabin.wheel_centre = {-0.35, 0.25, 1.1};
+  const VehicleParts p = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  ASSERT_EQ(p.wheel.status, PartStatus::kFound) << p.wheel.reason;
+  EXPECT_FALSE(p.front_resolved());
+  EXPECT_EQ(p.front_status, FrontStatus::kTied);
+  EXPECT_EQ(p.front_votes, 0);
+  EXPECT_EQ(p.front_votes_cast, 4);
+  EXPECT_NE(p.front_evidence.find("the votes cancelled (2 for +x, 2 for -x)"), std::string::npos)
+      << p.front_evidence;
+  EXPECT_NE(p.front_evidence.find("the wheel faces -x (toward the driver) (+2)"), std::string::npos)
+      << p.front_evidence;
+  for (const std::string* reason : {&p.seat.reason, &p.dashboard.reason, &p.pedals.reason}) {
+    EXPECT_NE(reason->find("front and back are not resolved (the votes cancelled"),
+              std::string::npos)
+        << *reason;
+  }
+  EXPECT_EQ(p.seat.status, PartStatus::kNotSearched);
+  EXPECT_EQ(p.driver_side, DriverSide::kUnknown);
 }
 
 TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
@@ -228,6 +259,8 @@ TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
       cabin, TurnedAround(CabinCloud(cabin, [](double x, double) { return x < 0.07; })), &model);
   EXPECT_TRUE(view.flipped);
   EXPECT_EQ(view.front_evidence, "from the vehicle model");
+  EXPECT_EQ(view.front_status, FrontStatus::kFromModel);
+  EXPECT_EQ(view.front_votes, model.front_votes);
   ASSERT_EQ(view.floor.status, PartStatus::kFound);
   EXPECT_NEAR(view.floor.height, cabin.floor_height, 1e-6);
 }

@@ -237,7 +237,7 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
 
   // The fused model: front and back, driver side, and the parts.
   const VehicleParts model = FindVehicleParts(VehicleFramePoints(*s.found), extent, config);
-  ASSERT_TRUE(model.front_resolved) << model.front_evidence;
+  ASSERT_TRUE(model.front_resolved()) << model.front_evidence;
   const Eigen::Isometry3d truth_from_world = s.scene.placement.WorldFromVehicle().inverse();
   const Eigen::Isometry3d truth_from_model =
       scenarios::TruthFromModel(truth_from_world, *s.found, model);
@@ -351,7 +351,11 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
       const ViewSensor sensor = SensorOfView(view.value(), *registration, config.ground);
       const VehicleParts parts =
           FindVehicleParts(registration->trimmed, extent, config, &model, &sensor);
-      Grade graded = GradeParts(parts, truth_from_model, truth);
+      Grade graded =
+          GradeParts(parts,
+                     scenarios::TruthFromParts(
+                         scenarios::TruthFromRectangle(truth_from_world, *s.found), parts),
+                     truth);
       graded.name = name;
       graded.floor_visible = visibility.Get("floor_visible");
       graded.rim_visible = visibility.Get("rim_visible");

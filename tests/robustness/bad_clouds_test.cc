@@ -91,6 +91,30 @@ TEST(BadClouds, EmptyOnePointAndAllNanAreRefused) {
   ExpectFailsSaying(inf, "no finite points");
 }
 
+// The library says what is wrong through its results; PCL's own console stays silent (issue 30,
+// point 5: RANSAC on three points printed a thousand "[pcl::SampleConsensusModelPlane::
+// isSampleGood] Sample points too similar or collinear!" lines).
+TEST(BadClouds, DegenerateCloudsLeaveStderrEmpty) {
+  PointCloud three, collinear, identical;
+  three.push_back(pcl::PointXYZ(0, 0, 0));
+  three.push_back(pcl::PointXYZ(1, 0, 0));
+  three.push_back(pcl::PointXYZ(0, 1, 0));
+  for (int i = 0; i < 200; ++i)
+    collinear.push_back(pcl::PointXYZ(0.01f * static_cast<float>(i), 0, 0));
+  for (int i = 0; i < 200; ++i) identical.push_back(pcl::PointXYZ(1, 2, 0.5f));
+  for (const PointCloud* cloud : {&three, &collinear, &identical}) {
+    ::testing::internal::CaptureStderr();
+    const auto found = perception::FindSceneVehicle(*cloud, Config{});
+    const auto rectified = perception::RectifyView(*cloud, {1.3, 0.5, 0}, Config{}.ground);
+    if (rectified.ok()) {
+      (void)perception::FindVehicleParts(rectified.value().above_ground, {2.4, 1.2}, Config{});
+    }
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_FALSE(found.ok()) << "a vehicle in " << cloud->size() << " degenerate points";
+    EXPECT_EQ(err, "") << cloud->size() << " points";
+  }
+}
+
 TEST(BadClouds, GroundAloneHasNoVehicle) {
   testing::SceneLayout layout = Layout();
   layout.cabin.has_wheel = false;
@@ -161,7 +185,7 @@ TEST(BadClouds, PartsOfNothingSayNoData) {
       perception::FindVehicleParts(PointCloud{}, {2.4, 1.2}, Config{});
   EXPECT_EQ(parts.floor.status, perception::PartStatus::kNoData);
   EXPECT_NE(parts.wheel.status, perception::PartStatus::kFound);
-  EXPECT_FALSE(parts.front_resolved);
+  EXPECT_FALSE(parts.front_resolved());
   EXPECT_EQ(parts.driver_side, perception::DriverSide::kUnknown);
   PointCloud nan;
   nan.push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0, 0.3f));

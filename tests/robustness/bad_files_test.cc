@@ -5,6 +5,7 @@
 // `tools/run test` runs this suite too, so a leak or an invalid read on any of them fails it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -174,6 +175,19 @@ TEST(BadInputFiles, PcdCloudsWithoutFinitePointsAreExplainedByTheCommand) {
 }
 
 // --- YAML: the perception configuration ---------------------------------------------------------
+
+// A cloud the reader takes but perception cannot use: one line on stderr, ours (issue 30, point 5:
+// PCL's RANSAC printed a thousand lines of its own before it).
+TEST(BadInputFiles, PerceiveOnThreePointsSaysOneLine) {
+  TempDir dir;
+  const std::string path =
+      dir.Write("three.pcd", PcdHeader("x y z", "4 4 4", "F F F", "1 1 1", "3", "3", "ascii") +
+                                 "0 0 0\n1 0 0\n0 1 0\n");
+  const testing::CommandRun run = testing::Ingress("perceive " + path, kCommandTimeLimitSeconds);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_TRUE(ContainsIgnoringCase(run.err, path)) << run.err;
+}
 
 TEST(BadInputFiles, ConfigurationFilesAreRefusedNamingTheKey) {
   const std::string good =

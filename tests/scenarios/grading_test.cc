@@ -9,6 +9,7 @@
 
 #include "models/vehicle_geometry.h"
 #include "tests/support/catalog.h"
+#include "tests/support/synthetic_cabin.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -22,7 +23,7 @@ models::VehicleTruth GolfCart() {
 // The parts as a perfect detector would report them, in the truth's frame.
 perception::VehicleParts PerfectParts(const models::VehicleTruth& t) {
   perception::VehicleParts p;
-  p.front_resolved = true;
+  p.front_status = perception::FrontStatus::kVoted;
   p.floor.status = perception::PartStatus::kFound;
   p.floor.height = t.floor.height;
   p.floor.rectangle = {t.floor.x_min, t.floor.x_max, t.floor.y_min, t.floor.y_max};
@@ -57,7 +58,8 @@ TEST(GradingTest, APerfectEstimateGradesAsExact) {
   }
   for (const char* one :
        {"floor_found", "floor_iou", "floor_conservative", "floor_complete", "wheel_found",
-        "seat_found", "dash_found", "front_correct", "driver_side_correct"}) {
+        "seat_found", "dash_found", "pedals_found_share", "front_resolved", "front_correct",
+        "driver_side_resolved", "driver_side_correct"}) {
     EXPECT_NEAR(row.Get(one), 1, 1e-12) << one;
   }
   EXPECT_EQ(row.Get("pedals_found"), row.Get("pedals_true"));
@@ -92,11 +94,92 @@ TEST(GradingTest, FrontAndDriverSideAreGradedAgainstTheTruth) {
   wrong_side.driver_side = wrong_side.driver_side == perception::DriverSide::kLeft
                                ? perception::DriverSide::kRight
                                : perception::DriverSide::kLeft;
-  wrong_side.front_resolved = false;
+  wrong_side.front_status = perception::FrontStatus::kTied;
   MetricRow row;
   GradeParts(wrong_side, Eigen::Isometry3d::Identity(), truth, row);
   EXPECT_EQ(row.Get("driver_side_correct"), 0);
   EXPECT_TRUE(std::isnan(row.Get("front_correct")));  // not resolved: not graded
+}
+
+// The synthetic cabin's parts as a vehicle truth (vehicle frame, +x front).
+models::VehicleTruth CabinTruth(const testing::SyntheticCabin& c) {
+  models::VehicleTruth t;
+  t.drive = c.wheel_centre.y() > 0 ? models::DriveSide::kLeft : models::DriveSide::kRight;
+  t.footprint = {0, 0, 0, c.length, c.width};
+  t.floor = {c.floor_height, c.floor_x_min, c.floor_x_max, -c.floor_half_width, c.floor_half_width};
+  t.seat.front_x = c.floor_x_min, t.seat.height = c.seat_height;
+  t.dashboard = {c.floor_x_max, c.dash_height, -c.floor_half_width, c.floor_half_width};
+  t.steering_wheel.centre = c.wheel_centre;
+  t.steering_wheel.normal = {-std::sin(c.wheel_tilt), 0, std::cos(c.wheel_tilt)};
+  t.steering_wheel.radius = c.wheel_radius, t.steering_wheel.tilt = c.wheel_tilt;
+  t.steering_wheel.tube_radius = c.tube_radius;
+  for (const auto& p : c.pedals) {
+    t.pedals.push_back(
+        {{p.x_min, p.y_min, c.floor_height}, {p.x_max, p.y_max, c.floor_height + p.height}});
+  }
+  return t;
+}
+
+TEST(GradingTest, AViewIsGradedInItsOwnFrameWhereTheModelLeftFrontAndBackOpen) {
+  // The model holds nothing that tells front from back; the view, registered into the vehicle
+  // rectangle's frame whose +x is the truth's rear, tells them apart by itself.
+  const testing::SyntheticCabin cabin;
+  const models::VehicleTruth truth = CabinTruth(cabin);
+  const perception::VehicleExtent extent{cabin.length, cabin.width};
+  const perception::Config config;
+  const perception::VehicleParts model =
+      perception::FindVehicleParts(pcl::PointCloud<pcl::PointXYZ>{}, extent, config);
+  ASSERT_FALSE(model.front_resolved());
+  const perception::VehicleParts view = perception::FindVehicleParts(
+      testing::TurnedAround(testing::CabinCloud(cabin)), extent, config, &model);
+  ASSERT_TRUE(view.front_resolved()) << view.front_evidence;
+  ASSERT_TRUE(view.flipped);
+  const Eigen::Isometry3d truth_from_rectangle(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
+
+  MetricRow own;
+  GradeParts(view, TruthFromParts(truth_from_rectangle, view), truth, own);
+  EXPECT_EQ(own.Get("front_resolved"), 1);
+  EXPECT_EQ(own.Get("front_correct"), 1);
+  EXPECT_EQ(own.Get("front_votes"), 4);  // the wheel's lean (2), the floor and the wheel (1 each)
+  EXPECT_EQ(own.Get("front_margin"), 4);
+  EXPECT_EQ(own.Get("driver_side_resolved"), 1);
+  EXPECT_EQ(own.Get("driver_side_correct"), 1);
+  EXPECT_EQ(own.Get("pedals_found_share"), 1);
+  for (const char* small : {"seat_front_error_m", "dash_rear_error_m", "floor_edge_error_m",
+                            "wheel_centre_error_m", "pedal_centre_error_m"}) {
+    EXPECT_LT(own.Get(small), 0.02) << small;
+  }
+  // In the model's frame (not turned) the same estimates would be graded mirrored.
+  MetricRow mirrored;
+  GradeParts(view, TruthFromParts(truth_from_rectangle, model), truth, mirrored);
+  EXPECT_GT(mirrored.Get("dash_rear_error_m"), 0.8);  // the face at -0.45 m for +0.45 m
+  EXPECT_EQ(mirrored.Get("front_correct"), 0);
+
+  // A view that decided the other way reports the same numbers in the frame turned round: its
+  // front is wrong and its parts are far off.
+  perception::VehicleParts wrong = view;
+  wrong.flipped = false;
+  MetricRow wrong_row;
+  GradeParts(wrong, TruthFromParts(truth_from_rectangle, wrong), truth, wrong_row);
+  EXPECT_EQ(wrong_row.Get("front_resolved"), 1);
+  EXPECT_EQ(wrong_row.Get("front_correct"), 0);
+  for (const char* large : {"dash_rear_error_m", "wheel_centre_error_m", "pedal_centre_error_m"}) {
+    EXPECT_GT(wrong_row.Get(large), 0.3) << large;
+  }
+}
+
+TEST(GradingTest, AnUnresolvedFrontIsGradedAsUnresolvedWithItsVotes) {
+  perception::VehicleParts parts;
+  parts.front_status = perception::FrontStatus::kTied;
+  parts.front_votes = 0, parts.front_votes_cast = 4;
+  MetricRow row;
+  GradeParts(parts, Eigen::Isometry3d::Identity(), GolfCart(), row);
+  EXPECT_EQ(row.Get("front_resolved"), 0);
+  EXPECT_EQ(row.Get("front_votes"), 4);
+  EXPECT_EQ(row.Get("front_margin"), 0);
+  EXPECT_TRUE(std::isnan(row.Get("front_correct")));
+  EXPECT_EQ(row.Get("driver_side_resolved"), 0);  // not searched without a front
+  EXPECT_EQ(row.Get("pedals_found_share"), 0);
 }
 
 TEST(GradingTest, AMissingPartHasNoErrorOnlyNotFound) {

@@ -1,8 +1,8 @@
 // `ingress run | report | gate | tune` as a user and a CI script see them: a real batch of
 // simulated scenes, stopped with SIGINT (as Ctrl-C) and run again, and killed with SIGKILL and
 // run again; the report's files; a gate that passes at the measured value and fails, naming the
-// metric, when tightened past it; a tuning sweep; and bad scenario files and options refused
-// with their exit codes.
+// metric, when tightened past it, and a seat gate that a seat detector 10 cm off misses; a tuning
+// sweep; and bad scenario files and options refused with their exit codes.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -111,6 +113,11 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
     EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
   }
   EXPECT_TRUE(fs::exists(fs::path(out) / "scenes" / "scene_0001" / "figures" / "model.png"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "scenes" / "scene_0001" / "figures" /
+                         "DriverSteering_hokuyo.png"));
+  const std::string report = testing::ReadFile(out + "/report.md");
+  EXPECT_NE(report.find("## Summary\n\n**Gates: 1 of 1 passed.**"), std::string::npos) << report;
+  EXPECT_NE(report.find("| steering wheel centre |"), std::string::npos) << report;
   EXPECT_NE(testing::ReadFile(out + "/report.md").find("## Accuracy per part and sensor"),
             std::string::npos);
 
@@ -146,6 +153,40 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
   EXPECT_NE(missed.out.find("MISS  max floor_height_error_m"), std::string::npos) << missed.out;
   EXPECT_NE(missed.out.find("pass  rate vehicle_found"), std::string::npos) << missed.out;
   EXPECT_NE(missed.err.find("1 of 2 gates missed"), std::string::npos) << missed.err;
+
+  // A seat detector broken by 10 cm: the same batch with every row's seat front 0.1 m further
+  // from the truth (what such a detector grades as) misses the seat's gate, naming it, and no
+  // other.
+  const std::string broken = dir.File("broken");
+  fs::copy(out, broken, fs::copy_options::recursive);
+  int shifted = 0;
+  for (const auto& scene : fs::directory_iterator(fs::path(broken) / "scenes")) {
+    const fs::path file = scene.path() / "results.json";
+    nlohmann::json doc = nlohmann::json::parse(testing::ReadFile(file.string()));
+    for (nlohmann::json& row : doc["rows"]) {
+      nlohmann::json& metrics = row["metrics"];
+      if (!metrics.contains("seat_front_error_m")) continue;
+      metrics["seat_front_error_m"] = metrics["seat_front_error_m"].get<double>() + 0.1;
+      ++shifted;
+    }
+    std::ofstream(file) << doc.dump(2);
+  }
+  ASSERT_GT(shifted, 0);
+  const double seat_front =
+      scenarios::Compute(scenarios::Statistic::kMedian,
+                         scenarios::SelectValues(collected.value().rows, "seat_front_error_m",
+                                                 scenarios::SensorFilter("any")));
+  const std::string seat_gates = dir.Write(
+      "seat.yaml", "gates:\n  - {metric: seat_front_error_m, statistic: median, max: " +
+                       exact(seat_front * 1.5 + 0.01) + "}\n" +
+                       "  - {metric: floor_height_error_m, statistic: max, max: " + at + "}\n");
+  EXPECT_EQ(Ingress("gate " + out + " --gates " + seat_gates).exit_code, 0);
+  const CommandRun seat_missed = Ingress("gate " + broken + " --gates " + seat_gates);
+  EXPECT_EQ(seat_missed.exit_code, 1);
+  EXPECT_NE(seat_missed.out.find("MISS  median seat_front_error_m"), std::string::npos)
+      << seat_missed.out;
+  EXPECT_NE(seat_missed.out.find("pass  max floor_height_error_m"), std::string::npos)
+      << seat_missed.out;
 
   // A report merged from the batch equals the batch's own table.
   const CommandRun merged = Ingress("report " + out + " --out " + dir.File("merged"));
