@@ -3,9 +3,14 @@
 # four views and one random head, both sensors; then `ingress gate` on the batch against the
 # gates below. The format's reference is scenarios/paper_golf_cart.yaml.
 #
-# Each threshold is the value measured on this scenario (seed 5, the numbers in each comment)
-# with a margin, so that a change that makes an estimate worse fails CI. Tighten a gate past its
-# measured value and `ingress gate` fails naming it (tests/tools/ingress_run_test.cc shows it).
+# Every part the harness grades has gates (issue 30): the vehicle rectangle, registration, floor,
+# steering wheel, seat, dashboard, pedals, front/back and driver side. Each is set at the value
+# this scenario gives now (in each comment: the measured value and the rows it is over) with a
+# stated margin, so that a change that makes any part worse fails:
+#   errors: 1.5 times the measured value, and at least 2 mm (0.2 deg) more, rounded up to 0.5 mm
+#           (0.05 deg); medians and, over 30 rows or more, the 95th percentile, else the maximum;
+#   rates and mean shares: one more miss than measured over 10 rows or more (rate - 1/rows,
+#           rounded down to 0.01), none over fewer; no wheel where no rim point was seen.
 name: gates
 seed: 5
 count: 4
@@ -26,29 +31,55 @@ views:
   random: 1
 
 gates:
-  # measured: 4 of 4 vehicles found; max 13.6 mm, max 0.26 deg
-  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1.0}
-  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.04}
-  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 1.5}
-  # measured: 40 of 40 views registered, median 12.5 mm and 0.26 deg
-  - {metric: registered, statistic: rate, sensor: views, min: 0.95}
-  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.025}
-  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.6}
-  # measured: found in 26 of 26 views with >= 30 % of it visible; height p95 5.7 mm; reach p95 24 mm
-  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.9}
-  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.012}
-  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.04}
-  # measured: found in 24 of 26 views with >= half the rim visible; diameter median 5.3 mm,
-  # centre median 19 mm, tilt median 0.20 deg
-  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.85}
-  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.01}
-  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.03}
-  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 1}
-  # measured: no wheel found in the one view that saw no rim point
-  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}
-  # measured: seat height median 1.1 mm in the 31 rows that found it; dashboard top median 3.2 mm
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.005}
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.01}
-  # measured: front right on 4 of 4 models; driver side right in 27 of 27 rows
-  - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1.0}
-  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.9}
+  # The vehicle rectangle (the model)
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.011}  # 7.01 mm, 4 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.35}  # 0.13 deg, 4 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.014}  # 9.20 mm, 4 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.022}  # 14.38 mm, 4 rows
+  # Registration (views)
+  - {metric: registered, statistic: rate, sensor: views, min: 0.97}  # 1.000, 40 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.0055}  # 3.09 mm, 40 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.0155}  # 10.08 mm, 40 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.3}  # 0.08 deg, 40 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.4}  # 0.20 deg, 40 rows
+  # Floor: found where 30 % of it is visible, height, reach past the true floor
+  - {metric: floor_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.96}  # 1.000, 26 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.95 mm, 42 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.005}  # 2.75 mm, 42 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.007}  # 4.49 mm, 42 rows
+  # Steering wheel: found where half the rim is visible, none where none is; centre, diameter, tilt
+  - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.96}  # 1.000, 26 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 1 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.007}  # 4.48 mm, 30 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.015}  # 9.87 mm, 30 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.13 mm, 30 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.011}  # 7.07 mm, 30 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.45}  # 0.21 deg, 30 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.2}  # 0.80 deg, 30 rows
+  # Seat: found where front/back is resolved; front edge, height
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.93}  # 0.955, 44 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0255}  # 16.75 mm, 42 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.0855}  # 56.75 mm, 42 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.00 mm, 42 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0045}  # 2.11 mm, 42 rows
+  # Dashboard: found where front/back is resolved; face, top
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.93}  # 0.955, 44 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.032}  # 21.08 mm, 42 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.11}  # 73.20 mm, 42 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0045}  # 2.21 mm, 42 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.1405}  # 93.35 mm, 42 rows
+  # Pedals: the share of true pedals found (a centre within 5 cm), centre error
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 1}  # 1.000, 4 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.2}  # 0.225, 40 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0325}  # 21.48 mm, 18 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.116}  # 77.04 mm, 18 rows
+  # Front/back and driver side: resolved and correct
+  - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 40 rows
+  - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.97}  # 1.000, 40 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.96}  # 1.000, 26 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.96}  # 1.000, 30 rows

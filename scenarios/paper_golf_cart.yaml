@@ -57,12 +57,65 @@ perception: {}
 # Accuracy gates checked by `ingress gate DIR` on a batch of this scenario (scenarios/gates.h):
 # metric (a column of metrics.csv), statistic (median, p95, max, mean, rate), sensor (walkaround,
 # xtion, hokuyo, views, any), an optional condition `when: METRIC >= VALUE`, and max or min.
+# This scenario's own gates (the demo checks them; CTest's scenarios/paper_golf_cart_gates too).
+# Every part the harness grades has gates (issue 30): the vehicle rectangle, registration, floor,
+# steering wheel, seat, dashboard, pedals, front/back and driver side. Each is set at the value
+# this scenario gives now (in each comment: the measured value and the rows it is over) with a
+# stated margin, so that a change that makes any part worse fails:
+#   errors: 1.5 times the measured value, and at least 2 mm (0.2 deg) more, rounded up to 0.5 mm
+#           (0.05 deg); medians and, over 30 rows or more, the 95th percentile, else the maximum;
+#   rates and mean shares: one more miss than measured over 10 rows or more (rate - 1/rows,
+#           rounded down to 0.01), none over fewer; no wheel where no rim point was seen.
 gates:
-  - metric: registered
-    statistic: rate
-    sensor: views
-    min: 1.0
-  - metric: floor_height_error_m
-    statistic: max
-    sensor: any
-    max: 0.01
+  # The vehicle rectangle (the model)
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.016}  # 10.61 mm, 1 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.3}  # 0.06 deg, 1 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.004}  # 1.73 mm, 1 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.033}  # 21.86 mm, 1 rows
+  # Registration (views)
+  - {metric: registered, statistic: rate, sensor: views, min: 1}  # 1.000, 8 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.005}  # 2.69 mm, 8 rows
+  - {metric: reg_translation_error_m, statistic: max, sensor: views, max: 0.007}  # 4.64 mm, 8 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.25}  # 0.04 deg, 8 rows
+  - {metric: reg_yaw_error_deg, statistic: max, sensor: views, max: 0.35}  # 0.12 deg, 8 rows
+  # Floor: found where 30 % of it is visible, height, reach past the true floor
+  - {metric: floor_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 1}  # 1.000, 6 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.54 mm, 8 rows
+  - {metric: floor_height_error_m, statistic: max, sensor: any, max: 0.0035}  # 1.06 mm, 8 rows
+  - {metric: floor_beyond_m, statistic: max, sensor: any, max: 0.004}  # 1.57 mm, 8 rows
+  # Steering wheel: found where half the rim is visible, none where none is; centre, diameter, tilt
+  - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 1}  # 1.000, 6 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 1 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0045}  # 2.46 mm, 7 rows
+  - {metric: wheel_centre_error_m, statistic: max, sensor: any, max: 0.012}  # 7.89 mm, 7 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0025}  # 0.48 mm, 7 rows
+  - {metric: wheel_diameter_error_m, statistic: max, sensor: any, max: 0.005}  # 2.97 mm, 7 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.4}  # 0.16 deg, 7 rows
+  - {metric: wheel_tilt_error_deg, statistic: max, sensor: any, max: 0.45}  # 0.23 deg, 7 rows
+  # Seat: found where front/back is resolved; front edge, height
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.88}  # 0.889, 9 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0285}  # 18.75 mm, 8 rows
+  - {metric: seat_front_error_m, statistic: max, sensor: any, max: 0.0885}  # 58.75 mm, 8 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.88 mm, 8 rows
+  - {metric: seat_height_error_m, statistic: max, sensor: any, max: 0.0045}  # 2.33 mm, 8 rows
+  # Dashboard: found where front/back is resolved; face, top
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.88}  # 0.889, 9 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.017}  # 11.25 mm, 8 rows
+  - {metric: dash_rear_error_m, statistic: max, sensor: any, max: 0.047}  # 31.25 mm, 8 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.003}  # 0.96 mm, 8 rows
+  - {metric: dash_top_error_m, statistic: max, sensor: any, max: 0.0045}  # 2.37 mm, 8 rows
+  # Pedals: the share of true pedals found (a centre within 5 cm), centre error
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 1}  # 1.000, 1 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.43}  # 0.438, 8 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.039}  # 25.84 mm, 6 rows
+  - {metric: pedal_centre_error_m, statistic: max, sensor: any, max: 0.108}  # 71.98 mm, 6 rows
+  # Front/back and driver side: resolved and correct
+  - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 1}  # 1.000, 8 rows
+  - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 1}  # 1.000, 8 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 1}  # 1.000, 6 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 1}  # 1.000, 7 rows
