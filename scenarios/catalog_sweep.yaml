@@ -21,3 +21,67 @@ sensors: [xtion, hokuyo]
 views:
   presets: all
   random: 2
+
+# Every part the harness grades has gates (issue 30): the vehicle rectangle, registration, floor,
+# steering wheel, seat, dashboard, pedals, front/back and driver side. Each is set at the value
+# this scenario gives now (in each comment: the measured value and the rows it is over) with a
+# stated margin, so that a change that makes any part worse fails:
+#   errors: 1.5 times the measured value, and at least 2 mm (0.2 deg) more, rounded up to 0.5 mm
+#           (0.05 deg); medians and, over 30 rows or more, the 95th percentile, else the maximum;
+#   rates and mean shares: one more miss than measured over 10 rows or more (rate - 1/rows,
+#           rounded down to 0.01), none over fewer; no wheel where no rim point was seen.
+# Not run by CI (16 scenes, about 8 CPU-minutes): `ingress run scenarios/catalog_sweep.yaml --out
+# sweep` then `ingress gate sweep`.
+gates:
+  # The vehicle rectangle (the model)
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.026}  # 17.18 mm, 16 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.85}  # 0.55 deg, 16 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.0395}  # 26.21 mm, 16 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.038}  # 25.27 mm, 16 rows
+  # Registration (views)
+  - {metric: registered, statistic: rate, sensor: views, min: 0.96}  # 0.974, 192 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.007}  # 4.42 mm, 187 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.0315}  # 20.86 mm, 187 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.3}  # 0.07 deg, 187 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.75}  # 0.50 deg, 187 rows
+  # Floor: found where 30 % of it is visible, height, reach past the true floor
+  - {metric: floor_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.99}  # 1.000, 133 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.19 mm, 177 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.014}  # 9.04 mm, 177 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.031}  # 20.36 mm, 177 rows
+  # Steering wheel: found where half the rim is visible, none where none is; centre, diameter, tilt
+  - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.96}  # 0.971, 103 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 24 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.01}  # 6.47 mm, 122 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.038}  # 25.21 mm, 122 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.004}  # 1.96 mm, 122 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.023}  # 15.08 mm, 122 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.4}  # 0.16 deg, 122 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.85}  # 1.22 deg, 122 rows
+  # Seat: found where front/back is resolved; front edge, height
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.872, 203 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0275}  # 18.21 mm, 177 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.2185}  # 145.46 mm, 177 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.88 mm, 177 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.088}  # 58.63 mm, 177 rows
+  # Dashboard: found where front/back is resolved; face, top
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.867, 203 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.028}  # 18.52 mm, 176 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.088}  # 58.66 mm, 176 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.004}  # 1.54 mm, 176 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.6175}  # 411.47 mm, 176 rows
+  # Pedals: the share of true pedals found (a centre within 5 cm), centre error
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.62}  # 0.688, 16 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.22}  # 0.233, 187 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.057}  # 37.91 mm, 97 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.126}  # 83.83 mm, 97 rows
+  # Front/back and driver side: resolved and correct
+  - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 187 rows
+  - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 187 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.96}  # 0.971, 103 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 122 rows

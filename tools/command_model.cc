@@ -66,7 +66,7 @@ int WriteVehicleFiles(const models::VehicleModel& model, const models::VehicleTr
     }
   }
   if (figure) {
-    if (Status status = WriteVehicleFigure(model, (out / "figure.png").string(), 0.005, &truth);
+    if (Status status = WriteVehicleFigure(model, (out / "figure.png").string(), 0.0025, &truth);
         !status.ok()) {
       PrintError(status.error().Message());
       return kExitFailure;
