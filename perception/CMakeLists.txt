@@ -19,6 +19,7 @@ ingress_add_layer(perception
     part_visibility.cc
     pcd_header.cc
     pcl_console.cc
+    pipeline.cc
     planar_icp.cc
     scene_vehicle.cc
     steering_wheel.cc
@@ -52,6 +53,7 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/part_visibility.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcl_console.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.h
   ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h

@@ -18,9 +18,7 @@
 #include "models/urdf.h"
 #include "models/vehicle_geometry.h"
 #include "perception/cloud_io.h"
-#include "perception/scene_vehicle.h"
-#include "perception/vehicle_parts.h"
-#include "perception/view_registration.h"
+#include "perception/pipeline.h"
 #include "scenarios/catalog_config.h"
 #include "scenarios/labelled_cloud.h"
 #include "scenarios/results_file.h"
@@ -273,11 +271,11 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   MetricRow model_row;
   model_row.scene = plan.id, model_row.vehicle = capture.vehicle;
   model_row.source = "model", model_row.sensor = "walkaround";
-  auto found = perception::FindSceneVehicle(capture.model, config);
-  if (!found.ok()) {
+  auto perceived = perception::PerceiveModel(capture.model, config);
+  if (!perceived.ok()) {
     // Nothing else can be graded: every view registers to the model's vehicle.
     model_row.Set("vehicle_found", 0);
-    notes.notes.push_back({"model", "no vehicle: " + found.error().Message()});
+    notes.notes.push_back({"model", "no vehicle: " + perceived.error().Message()});
     outcome.rows.push_back(model_row);
     if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
         !s.ok()) {
@@ -285,31 +283,29 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
     }
     return outcome;
   }
-  const perception::SceneVehicle& vehicle = found.value();
-  const perception::VehicleRectangle& rectangle = vehicle.vehicle.rectangle;
-  const perception::VehicleExtent extent{rectangle.length, rectangle.width};
-  const pcl::PointCloud<pcl::PointXYZ> vehicle_points = perception::VehicleFramePoints(vehicle);
-  const perception::VehicleParts model_parts =
-      perception::FindVehicleParts(vehicle_points, extent, config);
+  const perception::ModelPerception& model = perceived.value();
+  const perception::SceneVehicle& vehicle = model.scene;
   // The rectangle's own frame (front unknown): where registration puts a view.
   const Eigen::Isometry3d truth_from_rectangle = TruthFromRectangle(truth_from_gravity, vehicle);
-  const Eigen::Isometry3d truth_from_model = TruthFromParts(truth_from_rectangle, model_parts);
+  const Eigen::Isometry3d truth_from_model = TruthFromParts(truth_from_rectangle, model.parts);
   GradeRectangle(truth_from_gravity, vehicle, truth, model_row);
   model_row.Set("floor_visible", 1), model_row.Set("rim_visible", 1);
-  GradeParts(model_parts, truth_from_model, truth, model_row);
+  GradeParts(model.parts, truth_from_model, truth, model_row);
   model_row.Set("time_ground_ms", vehicle.timing.ground_ms);
   model_row.Set("time_heightmap_ms", vehicle.timing.heightmap_ms);
   model_row.Set("time_vehicle_ms", vehicle.timing.vehicle_ms);
-  if (!model_parts.front_resolved()) notes.notes.push_back({"model", UnresolvedNote(model_parts)});
+  if (!model.parts.front_resolved()) notes.notes.push_back({"model", UnresolvedNote(model.parts)});
   outcome.rows.push_back(model_row);
 
   // The model's figure, and what every view's figure shares with it.
   SceneFigure model_figure;
   model_figure.title = plan.id + " " + capture.vehicle + ": the walkaround model";
-  model_figure.points = &vehicle_points, model_figure.truth_from_points = truth_from_rectangle;
-  model_figure.rectangle_length = rectangle.length, model_figure.rectangle_width = rectangle.width;
+  model_figure.points = &model.vehicle_points,
+  model_figure.truth_from_points = truth_from_rectangle;
+  model_figure.rectangle_length = model.extent.length;
+  model_figure.rectangle_width = model.extent.width;
   model_figure.truth_from_rectangle = truth_from_rectangle;
-  model_figure.parts = &model_parts, model_figure.truth_from_parts = truth_from_model;
+  model_figure.parts = &model.parts, model_figure.truth_from_parts = truth_from_model;
   model_figure.cell = kModelFigureCell;
   model_figure.max_height = config.heightmap.figure_max_height;
   if (options.figures) {
@@ -319,7 +315,6 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
     }
   }
 
-  auto target = perception::RegistrationTarget::FromScene(vehicle, config);
   for (const Capture::View& v : capture.views) {
     if (Stopped(options)) return SceneOutcome{{}, true};
     MetricRow row;
@@ -328,34 +323,24 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
     row.sensor = std::string(SensorName(v.sensor));
     GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_head, truth,
                     config.ground.view_max_range, row);
-    if (!target.ok()) {
+    auto view = perception::PerceiveView(v.cloud, v.report, model, config);
+    if (!view.ok()) {
       row.Set("registered", 0);
-      notes.notes.push_back({v.name, "no registration target: " + target.error().Message()});
+      notes.notes.push_back({v.name, view.error().Message()});
       outcome.rows.push_back(row);
       continue;
     }
-    auto rectified = perception::RectifyView(v.cloud, v.report, config.ground);
-    if (!rectified.ok()) {
-      row.Set("registered", 0);
-      notes.notes.push_back({v.name, rectified.error().Message()});
-      outcome.rows.push_back(row);
-      continue;
-    }
-    const perception::ViewRegistration registration =
-        perception::RegisterView(target.value(), rectified.value().above_ground, config);
+    const perception::ViewRegistration& registration = view.value().registration;
     const Eigen::Isometry3d sensor_estimate = truth_from_rectangle *
                                               registration.vehicle_from_rectified *
-                                              rectified.value().rectified_from_input;
+                                              view.value().rectified.rectified_from_input;
     GradeRegistration(registration, sensor_estimate, truth_from_world * v.world_from_head, row);
-    if (registration.status == perception::RegistrationStatus::kNotRegistered) {
+    if (!view.value().registered()) {
       notes.notes.push_back({v.name, "not registered: " + registration.reason});
       outcome.rows.push_back(row);
       continue;
     }
-    const perception::ViewSensor sensor =
-        perception::SensorOfView(rectified.value(), registration, config.ground);
-    const perception::VehicleParts parts =
-        perception::FindVehicleParts(registration.trimmed, extent, config, &model_parts, &sensor);
+    const perception::VehicleParts& parts = *view.value().parts;
     // In the view's own frame: where the model left front/back open, the view decides itself.
     const Eigen::Isometry3d truth_from_parts = TruthFromParts(truth_from_rectangle, parts);
     GradeParts(parts, truth_from_parts, truth, row);
@@ -365,7 +350,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
       figure.title = plan.id + " " + v.name + ": registered " +
                      Format("%.1f mm, %.2f deg", 1000 * row.Get("reg_translation_error_m"),
                             row.Get("reg_yaw_error_deg"));
-      figure.points = &rectified.value().above_ground;
+      figure.points = &view.value().rectified.above_ground;
       figure.truth_from_points = truth_from_rectangle * registration.vehicle_from_rectified;
       figure.parts = &parts, figure.truth_from_parts = truth_from_parts;
       figure.cell = kViewFigureCell;

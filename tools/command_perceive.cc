@@ -14,10 +14,8 @@
 #include "core/atomic_file.h"
 #include "perception/cloud_io.h"
 #include "perception/heightmap_png.h"
+#include "perception/pipeline.h"
 #include "perception/png_image.h"
-#include "perception/scene_vehicle.h"
-#include "perception/vehicle_parts.h"
-#include "perception/view_registration.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -135,23 +133,23 @@ int FirstFailure(const std::vector<Status>& writes) {
 int RunView(const PerceiveArgs& args, const perception::Config& config,
             const perception::HeadReport& head) {
   constexpr std::string_view kFormat = "ingress.perceive.view";
-  auto scene = FindVehicleInFile(args.model, config);
-  if (!scene.ok()) return Fail(kFormat, args.cloud, args.out, scene.error().Message());
-  auto target = perception::RegistrationTarget::FromScene(scene.value(), config);
-  if (!target.ok()) {
-    return Fail(kFormat, args.cloud, args.out, args.model + ": " + target.error().Message());
+  auto model = PerceiveModelFile(args.model, config);
+  if (!model.ok()) return Fail(kFormat, args.cloud, args.out, model.error().Message());
+  if (!model.value().target) {
+    return Fail(kFormat, args.cloud, args.out, args.model + ": " + model.value().target_error);
   }
   auto view_cloud = perception::ReadPcdXyz(args.cloud);
   if (!view_cloud.ok()) return Fail(kFormat, args.cloud, args.out, view_cloud.error().Message());
-  auto view = perception::RectifyView(view_cloud.value().cloud, head, config.ground);
+  auto view =
+      perception::PerceiveView(view_cloud.value().cloud, head, model.value(), config,
+                               args.paper_search ? perception::SearchMethod::kPaperExhaustive
+                                                 : perception::SearchMethod::kBranchAndBound);
   if (!view.ok()) {
     return Fail(kFormat, args.cloud, args.out, args.cloud + ": " + view.error().Message());
   }
-  const perception::ViewRegistration registration =
-      perception::RegisterView(target.value(), view.value().above_ground, config,
-                               args.paper_search ? perception::SearchMethod::kPaperExhaustive
-                                                 : perception::SearchMethod::kBranchAndBound);
-  const bool registered = registration.status != perception::RegistrationStatus::kNotRegistered;
+  const perception::RegistrationTarget& target = *model.value().target;
+  const perception::ViewRegistration& registration = view.value().registration;
+  const bool registered = view.value().registered();
   nlohmann::json result = {
       {"format", kFormat},
       {"version", 1},
@@ -162,21 +160,13 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
        {{"height", head.height},
         {"pitch_deg", head.pitch * kDegreesPerRadian},
         {"roll_deg", head.roll * kDegreesPerRadian}}},
-      {"vehicle", RectangleJson(scene.value().vehicle.rectangle, scene.value().vehicle.score)},
-      {"registration", RegistrationJson(view.value(), registration)}};
+      {"vehicle",
+       RectangleJson(model.value().scene.vehicle.rectangle, model.value().scene.vehicle.score)},
+      {"registration", RegistrationJson(view.value().rectified, registration)}};
   // The view's parts, in the model's vehicle frame, informed by the whole model's parts: its
   // front and back (a view seldom holds every cue), floor height and wheel position.
-  std::optional<perception::VehicleParts> parts;
-  if (registered) {
-    const perception::VehicleRectangle& r = scene.value().vehicle.rectangle;
-    const perception::VehicleParts model_parts = perception::FindVehicleParts(
-        perception::VehicleFramePoints(scene.value()), {r.length, r.width}, config);
-    const perception::ViewSensor sensor =
-        perception::SensorOfView(view.value(), registration, config.ground);
-    parts = perception::FindVehicleParts(registration.trimmed, {r.length, r.width}, config,
-                                         &model_parts, &sensor);
-    result["parts"] = PartsJson(*parts);
-  }
+  const std::optional<perception::VehicleParts>& parts = view.value().parts;
+  if (parts) result["parts"] = PartsJson(*parts);
   if (!registered) result["error"] = args.cloud + ": not registered: " + registration.reason;
   const std::string text = result.dump(2) + "\n";
   std::cout << text;
@@ -188,10 +178,9 @@ int RunView(const PerceiveArgs& args, const perception::Config& config,
     writes.push_back(CreateFolder(args.figures));
     const double max_height = config.heightmap.figure_max_height;
     writes.push_back(perception::WriteHeightmapFigure(
-        target.value().heightmap(), args.figures + "/vehicle_heightmap.png", max_height));
-    writes.push_back(WriteRegistrationFigures(target.value(), registration,
-                                              config.registration.height_tolerance, max_height,
-                                              args.figures));
+        target.heightmap(), args.figures + "/vehicle_heightmap.png", max_height));
+    writes.push_back(WriteRegistrationFigures(
+        target, registration, config.registration.height_tolerance, max_height, args.figures));
     if (parts) writes.push_back(WritePartsFigures(*parts, max_height, args.figures));
   }
   if (const int code = FirstFailure(writes); code != kExitOk) return code;
@@ -225,12 +214,10 @@ int Run(const PerceiveArgs& args, bool head_given) {
     return RunView(args, config, head);
   }
   constexpr std::string_view kFormat = "ingress.perceive";
-  auto found = FindVehicleInFile(args.cloud, config);
-  if (!found.ok()) return Fail(kFormat, args.cloud, args.out, found.error().Message());
-  const perception::SceneVehicle& scene = found.value();
-  const perception::VehicleRectangle& rectangle = scene.vehicle.rectangle;
-  const perception::VehicleParts parts = perception::FindVehicleParts(
-      perception::VehicleFramePoints(scene), {rectangle.length, rectangle.width}, config);
+  auto model = PerceiveModelFile(args.cloud, config);
+  if (!model.ok()) return Fail(kFormat, args.cloud, args.out, model.error().Message());
+  const perception::SceneVehicle& scene = model.value().scene;
+  const perception::VehicleParts& parts = model.value().parts;
   nlohmann::json result = ResultJson(args.cloud, scene);
   result["parts"] = PartsJson(parts);
   const std::string text = result.dump(2) + "\n";

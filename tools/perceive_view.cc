@@ -37,13 +37,13 @@ nlohmann::json MatrixJson(const Eigen::Isometry3d& pose) {
   return rows;
 }
 
-Result<perception::SceneVehicle> FindVehicleInFile(const std::string& path,
-                                                   const perception::Config& config) {
+Result<perception::ModelPerception> PerceiveModelFile(const std::string& path,
+                                                      const perception::Config& config) {
   auto cloud = perception::ReadPcdXyz(path);
   if (!cloud.ok()) return cloud.error();
-  auto found = perception::FindSceneVehicle(cloud.value().cloud, config);
-  if (!found.ok()) return Error{path, found.error().Message()};
-  return std::move(found).value();
+  auto model = perception::PerceiveModel(cloud.value().cloud, config);
+  if (!model.ok()) return Error{path, model.error().Message()};
+  return std::move(model).value();
 }
 
 nlohmann::json RegistrationJson(const perception::RectifiedCloud& view,

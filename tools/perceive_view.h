@@ -9,8 +9,7 @@
 
 #include "core/result.h"
 #include "perception/ground.h"
-#include "perception/scene_vehicle.h"
-#include "perception/view_registration.h"
+#include "perception/pipeline.h"
 
 namespace ingress::tools {
 
@@ -19,9 +18,10 @@ inline constexpr double kDegreesPerRadian = 180 / std::numbers::pi;
 // A pose as its 4 x 4 matrix, row by row.
 nlohmann::json MatrixJson(const Eigen::Isometry3d& pose);
 
-// The vehicle found in a scene PCD (ReadPcdXyz, then FindSceneVehicle); an error names the file.
-Result<perception::SceneVehicle> FindVehicleInFile(const std::string& path,
-                                                   const perception::Config& config);
+// The vehicle model perceived from a scene PCD (ReadPcdXyz, then perception::PerceiveModel); an
+// error names the file.
+Result<perception::ModelPerception> PerceiveModelFile(const std::string& path,
+                                                      const perception::Config& config);
 
 // The registration's JSON: status and reason, the final transform (vehicle frame from the
 // rectified view, and from the sensor), both peaks, ICP fit, search counts and timing.

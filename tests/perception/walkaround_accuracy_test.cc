@@ -24,7 +24,8 @@
 // the true floor, worst edge error; rim visible, found, diameter, centre and tilt errors, spokes
 // found and the worst one's angle error; seat height and front, dashboard rear and top errors, in
 // mm and deg; pedals found of the true ones and their mean centre error (mm). A view's wheel is
-// fitted from its sensor (FindVehicleParts with the view's sensor), as ingress perceive does.
+// fitted from its sensor (perception::PerceiveView, the library's own chain), as ingress perceive
+// does.
 //
 // CI runs seed 1. For the issues' tables run the program with more seeds:
 // INGRESS_ACCURACY_SEEDS=1,2,3 build/dev/tests/perception_walkaround_accuracy_test
@@ -232,15 +233,16 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
   testing::ExpectRectangleMatchesTheTruth(c, s);
   const Config& config = s.config;
   const models::VehicleTruth& truth = s.truth;
-  const VehicleRectangle& rectangle = s.found->vehicle.rectangle;
-  const VehicleExtent extent{rectangle.length, rectangle.width};
+  const ModelPerception& perceived = *s.perceived;
+  const VehicleRectangle& rectangle = perceived.scene.vehicle.rectangle;
 
   // The fused model: front and back, driver side, and the parts.
-  const VehicleParts model = FindVehicleParts(VehicleFramePoints(*s.found), extent, config);
+  const VehicleParts& model = perceived.parts;
   ASSERT_TRUE(model.front_resolved()) << model.front_evidence;
   const Eigen::Isometry3d truth_from_world = s.scene.placement.WorldFromVehicle().inverse();
-  const Eigen::Isometry3d truth_from_model =
-      scenarios::TruthFromModel(truth_from_world, *s.found, model);
+  const Eigen::Isometry3d truth_from_rectangle =
+      scenarios::TruthFromRectangle(truth_from_world, perceived.scene);
+  const Eigen::Isometry3d truth_from_model = scenarios::TruthFromParts(truth_from_rectangle, model);
   EXPECT_GT((truth_from_model.linear() * Eigen::Vector3d::UnitX()).x(), 0)
       << "front and back swapped: " << model.front_evidence;
   const DriverSide drive =
@@ -264,10 +266,9 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
   }
 
   // The views: the four presets (parts graded too), then two random placements looking at it.
-  auto target = RegistrationTarget::FromScene(*s.found, config);
-  ASSERT_TRUE(target.ok()) << target.error().Message();
+  ASSERT_TRUE(perceived.target) << perceived.target_error;
   const Eigen::Isometry3d vehicle_from_world =
-      RectifiedFromVehicle(rectangle).inverse() * s.found->ground.rectified_from_input;
+      RectifiedFromVehicle(rectangle).inverse() * perceived.scene.ground.rectified_from_input;
   struct Head {
     std::string name;
     Eigen::Isometry3d pose;
@@ -316,13 +317,13 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
       const double share = VehicleShare(cloud, labels, config.ground.view_max_range);
       const sensors_sim::HeadReport report =
           sensors_sim::ReportHead(head.pose, sensors_sim::HeadReportError{}, seed + 500);
-      auto view = RectifyView(cloud, {report.height, report.pitch, report.roll}, config.ground);
-      std::optional<ViewRegistration> registration;
+      auto view =
+          PerceiveView(cloud, {report.height, report.pitch, report.roll}, perceived, config);
       if (view.ok()) {
-        registration = RegisterView(target.value(), view.value().above_ground, config);
-        const RegistrationGrade g = GradeRegistration(
-            *registration, view.value().rectified_from_input, vehicle_from_world * head.pose);
-        PrintRegistrationRow(c, name, share, *registration, g);
+        const RegistrationGrade g = GradeRegistration(view.value().registration,
+                                                      view.value().rectified.rectified_from_input,
+                                                      vehicle_from_world * head.pose);
+        PrintRegistrationRow(c, name, share, view.value().registration, g);
         translation_errors.push_back(g.translation_error);
         silent_views += g.silent;
         if (share >= kEligibleVehicleShare) {
@@ -343,19 +344,14 @@ TEST_P(WalkaroundAccuracyTest, RectangleViewsAndPartsLandOnTheTruth) {
       scenarios::MetricRow visibility;
       scenarios::GradeVisibility(cloud, labels, truth_from_world * head.pose, truth,
                                  config.ground.view_max_range, visibility);
-      if (registration->status == RegistrationStatus::kNotRegistered) {
+      if (!view.value().registered()) {
         std::printf("| %-20s | %-9s | not registered: %s |\n", c.vehicle.c_str(), name.c_str(),
-                    registration->reason.c_str());
+                    view.value().registration.reason.c_str());
         continue;
       }
-      const ViewSensor sensor = SensorOfView(view.value(), *registration, config.ground);
-      const VehicleParts parts =
-          FindVehicleParts(registration->trimmed, extent, config, &model, &sensor);
+      const VehicleParts& parts = *view.value().parts;
       Grade graded =
-          GradeParts(parts,
-                     scenarios::TruthFromParts(
-                         scenarios::TruthFromRectangle(truth_from_world, *s.found), parts),
-                     truth);
+          GradeParts(parts, scenarios::TruthFromParts(truth_from_rectangle, parts), truth);
       graded.name = name;
       graded.floor_visible = visibility.Get("floor_visible");
       graded.rim_visible = visibility.Get("rim_visible");

@@ -13,6 +13,7 @@
 
 #include "perception/config.h"
 #include "perception/ground.h"
+#include "perception/pipeline.h"
 #include "perception/scene_vehicle.h"
 #include "perception/vehicle_parts.h"
 #include "perception/view_registration.h"
@@ -65,6 +66,8 @@ void ExpectFailsSaying(const PointCloud& cloud, const std::string& says) {
 
 // The rectangle found in `cloud` is the synthetic vehicle's, and the parts run on it.
 void ExpectFindsTheVehicle(const PointCloud& cloud, double length_tolerance = 0.05) {
+  // The scene stage and the parts (PerceiveModel's first three steps; its registration target
+  // on ten million points takes minutes: the ICP target's normals are not thinned).
   const auto found = perception::FindSceneVehicle(cloud, Config{});
   ASSERT_TRUE(found.ok()) << found.error().Message();
   const auto& r = found.value().vehicle.rectangle;
@@ -91,6 +94,8 @@ TEST(BadClouds, EmptyOnePointAndAllNanAreRefused) {
   ExpectFailsSaying(inf, "no finite points");
 }
 
+const perception::ModelPerception& Model();  // the synthetic scene's, perceived once (below)
+
 // The library says what is wrong through its results; PCL's own console stays silent (issue 30,
 // point 5: RANSAC on three points printed a thousand "[pcl::SampleConsensusModelPlane::
 // isSampleGood] Sample points too similar or collinear!" lines).
@@ -104,11 +109,8 @@ TEST(BadClouds, DegenerateCloudsLeaveStderrEmpty) {
   for (int i = 0; i < 200; ++i) identical.push_back(pcl::PointXYZ(1, 2, 0.5f));
   for (const PointCloud* cloud : {&three, &collinear, &identical}) {
     ::testing::internal::CaptureStderr();
-    const auto found = perception::FindSceneVehicle(*cloud, Config{});
-    const auto rectified = perception::RectifyView(*cloud, {1.3, 0.5, 0}, Config{}.ground);
-    if (rectified.ok()) {
-      (void)perception::FindVehicleParts(rectified.value().above_ground, {2.4, 1.2}, Config{});
-    }
+    const auto found = perception::PerceiveModel(*cloud, Config{});
+    (void)perception::PerceiveView(*cloud, {1.3, 0.5, 0}, Model(), Config{});
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_FALSE(found.ok()) << "a vehicle in " << cloud->size() << " degenerate points";
     EXPECT_EQ(err, "") << cloud->size() << " points";
@@ -163,19 +165,18 @@ TEST(BadClouds, AVehicleCutInHalfIsBoundedNotInvented) {
   // The view ends at the vehicle's middle: only its rear half is in the cloud.
   const PointCloud half =
       testing::SyntheticScene(Layout(), [](double x, double) { return x < 0.0; });
-  const auto found = perception::FindSceneVehicle(half, Config{});
+  const auto found = perception::PerceiveModel(half, Config{});
   if (!found.ok()) {
     EXPECT_TRUE(testing::ContainsIgnoringCase(found.error().Message(), "vehicle"))
         << found.error().Message();
     return;
   }
   const Config config;
-  const auto& r = found.value().vehicle.rectangle;
+  const auto& r = found.value().scene.vehicle.rectangle;
   EXPECT_GE(r.length, config.vehicle.length_min - 1e-9);
   EXPECT_LE(r.length, config.vehicle.length_max + 1e-9);
   EXPECT_GE(r.width, config.vehicle.width_min - 1e-9);
-  const perception::VehicleParts parts = perception::FindVehicleParts(
-      perception::VehicleFramePoints(found.value()), {r.length, r.width}, config);
+  const perception::VehicleParts& parts = found.value().parts;
   // The front half (floor, dashboard, wheel) is not in the cloud: no wheel may be made up.
   EXPECT_NE(parts.wheel.status, perception::PartStatus::kFound);
 }
@@ -211,30 +212,27 @@ PointCloud ViewOf(const PointCloud& world) {
   return Transformed(world, Eigen::Affine3d(WorldFromHead().inverse().matrix()));
 }
 
-const perception::RegistrationTarget& Target() {
-  static const perception::RegistrationTarget target = [] {
-    auto scene = perception::FindSceneVehicle(GoodScene(), Config{});
-    EXPECT_TRUE(scene.ok()) << scene.error().Message();
-    auto made = perception::RegistrationTarget::FromScene(scene.value(), Config{});
-    EXPECT_TRUE(made.ok()) << made.error().Message();
-    return made.value();
+const perception::ModelPerception& Model() {
+  static const perception::ModelPerception model = [] {
+    auto perceived = perception::PerceiveModel(GoodScene(), Config{});
+    EXPECT_TRUE(perceived.ok()) << perceived.error().Message();
+    EXPECT_TRUE(perceived.value().target) << perceived.value().target_error;
+    return perceived.value();
   }();
-  return target;
+  return model;
 }
 
 perception::RegistrationStatus RegisterStatus(const PointCloud& view, std::string& why) {
-  auto rectified = perception::RectifyView(view, kHead, Config{}.ground);
-  if (!rectified.ok()) {
-    why = rectified.error().Message();
+  auto perceived = perception::PerceiveView(view, kHead, Model(), Config{});
+  if (!perceived.ok()) {
+    why = perceived.error().Message();
     return perception::RegistrationStatus::kNotRegistered;
   }
-  const perception::ViewRegistration registration =
-      perception::RegisterView(Target(), rectified.value().above_ground, Config{});
+  const perception::ViewRegistration& registration = perceived.value().registration;
   why = registration.reason;
   if (registration.status == perception::RegistrationStatus::kRegistered) {
-    const perception::VehicleParts parts = perception::FindVehicleParts(
-        registration.trimmed, {Target().length(), Target().width()}, Config{});
-    EXPECT_NE(parts.floor.status, perception::PartStatus::kNotSearched);
+    EXPECT_TRUE(perceived.value().parts);
+    EXPECT_NE(perceived.value().parts->floor.status, perception::PartStatus::kNotSearched);
   }
   return registration.status;
 }

@@ -1,6 +1,8 @@
 // The program the linear-work test runs under callgrind: the synthetic scene made COPIES times
-// denser (each copy of a point within 2 mm of it), then the whole perception of a scene cloud
-// once, in PerceiveOnce, the only function whose instructions callgrind collects. Prints what it
+// denser (each copy of a point within 2 mm of it), then the perception of a scene cloud once, in
+// PerceiveOnce, the only function whose instructions callgrind collects: the scene stage and the
+// parts, PerceiveModel's first three steps (its fourth, the registration target, estimates ICP's
+// normals within 6 cm of every point, which grows with the square of the density). Prints what it
 // found, so that a run that finds nothing cannot pass for a cheap one.
 #include <cstdio>
 #include <cstdlib>

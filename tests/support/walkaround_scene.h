@@ -22,7 +22,7 @@
 
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
-#include "perception/scene_vehicle.h"
+#include "perception/pipeline.h"
 #include "scenarios/catalog_config.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
@@ -80,7 +80,7 @@ struct WalkaroundScene {
   RenderedScene rendered;
   sensors_sim::WalkaroundModel model;
   perception::Config config;  // the catalog's defaults, seeded with the case's seed
-  std::optional<perception::SceneVehicle> found;
+  std::optional<perception::ModelPerception> perceived;  // the model through the pipeline
 };
 
 // Builds `out` for the case: the placement draws from `rng` (callers keep drawing from it), six
@@ -109,9 +109,9 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
   ASSERT_TRUE(config.ok()) << config.error().Message();
   out.config = config.value();
   out.config.seed = c.seed;
-  auto found = perception::FindSceneVehicle(out.model.cloud, out.config);
-  ASSERT_TRUE(found.ok()) << found.error().Message();
-  out.found = std::move(found).value();
+  auto perceived = perception::PerceiveModel(out.model.cloud, out.config);
+  ASSERT_TRUE(perceived.ok()) << perceived.error().Message();
+  out.perceived = std::move(perceived).value();
 }
 
 // The first perception stage graded on the scene (issue 5): the rectangle found in the walkaround
@@ -124,10 +124,11 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
 // scenes, so the rectangle is graded on its walkarounds without rendering any of its own. Prints
 // one row of the table the issue asks for.
 inline void ExpectRectangleMatchesTheTruth(const CatalogCase& c, const WalkaroundScene& s) {
-  ASSERT_TRUE(s.found.has_value());
+  ASSERT_TRUE(s.perceived.has_value());
   constexpr double kDeg = std::numbers::pi / 180;
-  const perception::VehicleRectangle& r = s.found->vehicle.rectangle;
-  const Eigen::Isometry3d world_from_rectified = s.found->ground.rectified_from_input.inverse();
+  const perception::VehicleRectangle& r = s.perceived->scene.vehicle.rectangle;
+  const Eigen::Isometry3d world_from_rectified =
+      s.perceived->scene.ground.rectified_from_input.inverse();
   const Eigen::Vector3d centre = world_from_rectified * Eigen::Vector3d(r.x, r.y, 0);
   const Eigen::Vector3d axis =
       world_from_rectified.linear() * Eigen::Vector3d(std::cos(r.theta), std::sin(r.theta), 0);
@@ -144,7 +145,8 @@ inline void ExpectRectangleMatchesTheTruth(const CatalogCase& c, const Walkaroun
       "rectangle | %-26s | %2llu | centre %6.1f mm | heading %5.2f deg | length %+6.1f mm "
       "| width %+6.1f mm | %6.1f ms |\n",
       c.vehicle.c_str(), static_cast<unsigned long long>(c.seed), centre_error * 1000,
-      heading_error / kDeg, length_error * 1000, width_error * 1000, s.found->timing.vehicle_ms);
+      heading_error / kDeg, length_error * 1000, width_error * 1000,
+      s.perceived->scene.timing.vehicle_ms);
   EXPECT_LT(centre_error, 0.05);
   EXPECT_LT(heading_error, 1.5 * kDeg);
   EXPECT_LT(std::abs(length_error), 0.05);

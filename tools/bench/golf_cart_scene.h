@@ -12,8 +12,7 @@
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
 #include "perception/ground.h"
-#include "perception/scene_vehicle.h"
-#include "perception/view_registration.h"
+#include "perception/pipeline.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
@@ -43,31 +42,34 @@ inline GolfCartScene& SharedGolfCartScene() {
   return scene;
 }
 
-// The golf cart's 100-frame walkaround model, the vehicle found in it, and its four preset Xtion
-// views rectified from the true head pose; built once.
+// The golf cart's 100-frame walkaround model perceived (perception::PerceiveModel), and its four
+// preset Xtion views as captured (with the head report) and rectified from it; built once.
 struct GolfCartViews {
   GolfCartViews() {
     GolfCartScene& s = SharedGolfCartScene();
     const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
-    const auto model = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, s.truth,
-                                                      s.scene.placement, {}, 1);
-    found = perception::FindSceneVehicle(model.value().cloud, config).value();
-    target = std::make_unique<perception::RegistrationTarget>(
-        perception::RegistrationTarget::FromScene(*found, config).value());
+    const auto walkaround = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, s.truth,
+                                                           s.scene.placement, {}, 1);
+    model = perception::PerceiveModel(walkaround.value().cloud, config).value();
+    target = &*model->target;
     for (const sensors_sim::ViewPreset preset : sensors_sim::kAllViews) {
       const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, s.truth, s.scene.placement);
       const auto frame = xtion.Capture(*s.world, *s.renderer, head, 7);
       const sensors_sim::HeadReport report = sensors_sim::ReportHead(head, {0, 0}, 1);
-      views.push_back(perception::RectifyView(frame.value().cloud,
-                                              {report.height, report.pitch, report.roll},
-                                              config.ground)
-                          .value());
+      clouds.push_back(frame.value().cloud);
+      reports.push_back({report.height, report.pitch, report.roll});
+      views.push_back(
+          perception::RectifyView(clouds.back(), reports.back(), config.ground).value());
     }
   }
+  GolfCartViews(const GolfCartViews&) = delete;  // `target` points into `model`
+  GolfCartViews& operator=(const GolfCartViews&) = delete;
   perception::Config config;
-  std::optional<perception::SceneVehicle> found;
-  std::unique_ptr<perception::RegistrationTarget> target;
-  std::vector<perception::RectifiedCloud> views;
+  std::optional<perception::ModelPerception> model;
+  const perception::RegistrationTarget* target = nullptr;  // the model's
+  std::vector<pcl::PointCloud<pcl::PointXYZ>> clouds;      // each view as the sensor gave it
+  std::vector<perception::HeadReport> reports;
+  std::vector<perception::RectifiedCloud> views;  // rectified, for the stages timed alone
 };
 
 inline GolfCartViews& SharedGolfCartViews() {

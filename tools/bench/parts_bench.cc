@@ -1,12 +1,13 @@
 // The part detectors (paper IV) on the golf cart: each of its four preset Xtion views registered
 // to its 100-frame walkaround model and trimmed (once), then timed per view (the wheel's rim
-// fitted from the view's sensor, as FindVehicleParts does), and the whole model's parts:
-//   tools/run bench --benchmark_filter='Floor|SteeringWheel|VehicleParts'
+// fitted from the view's sensor, as FindVehicleParts does), the whole model's parts, and the whole
+// view pipeline on the same views (PerceiveView):
+//   tools/run bench --benchmark_filter='Floor|SteeringWheel|VehicleParts|PerceiveView'
 // Views: 0 PassengerMid, 1 PassengerRear, 2 DriverSteering, 3 PassengerSteering.
 #include <benchmark/benchmark.h>
 
 #include "perception/floor.h"
-#include "perception/part_visibility.h"
+#include "perception/pipeline.h"
 #include "perception/steering_wheel.h"
 #include "perception/vehicle_parts.h"
 #include "tools/bench/golf_cart_scene.h"
@@ -18,14 +19,13 @@ using namespace ingress;
 struct TrimmedViews {
   TrimmedViews() {
     bench::GolfCartViews& g = bench::SharedGolfCartViews();
-    const perception::VehicleRectangle& r = g.found->vehicle.rectangle;
-    extent = {r.length, r.width};
-    model = perception::VehicleFramePoints(*g.found);
-    for (const perception::RectifiedCloud& view : g.views) {
-      const perception::ViewRegistration registration =
-          perception::RegisterView(*g.target, view.above_ground, g.config);
-      views.push_back(registration.trimmed);
-      viewpoints.push_back(perception::SensorOfView(view, registration, g.config.ground).origin);
+    extent = g.model->extent;
+    model = g.model->vehicle_points;
+    for (std::size_t k = 0; k < g.clouds.size(); ++k) {
+      const perception::ViewPerception view =
+          perception::PerceiveView(g.clouds[k], g.reports[k], *g.model, g.config).value();
+      views.push_back(view.registration.trimmed);
+      viewpoints.push_back(view.sensor->origin);
     }
   }
   perception::VehicleExtent extent;
@@ -83,5 +83,20 @@ void BM_VehiclePartsOfTheModel(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(t.model.size());
 }
 BENCHMARK(BM_VehiclePartsOfTheModel)->Unit(benchmark::kMillisecond);
+
+// The whole view pipeline a robot runs per view (perception::PerceiveView): rectification,
+// registration with its tilt correction and trimming, and every part.
+void BM_PerceiveView(benchmark::State& state) {
+  bench::GolfCartViews& g = bench::SharedGolfCartViews();
+  const auto index = static_cast<std::size_t>(state.range(0));
+  std::optional<perception::ViewPerception> view;
+  for (auto _ : state) {
+    view = perception::PerceiveView(g.clouds[index], g.reports[index], *g.model, g.config).value();
+    benchmark::DoNotOptimize(&*view);
+  }
+  state.counters["registered"] = view->registered();
+  state.counters["points"] = static_cast<double>(g.clouds[index].size());
+}
+BENCHMARK(BM_PerceiveView)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,12 +1,12 @@
 // Fuzzes the perception pipeline on arbitrary clouds: the input's bytes are read as float
-// (x, y, z) triples, NaN and Inf included; the scene stage runs, and on what it finds the parts.
+// (x, y, z) triples, NaN and Inf included, through perception::PerceiveModel (the scene stage, the
+// parts on what it finds, the registration target).
 // The searches run with few particles, iterations and angle bins: the same code on every path,
 // less time per input (crashes, not accuracy, are sought here).
 #include <cstring>
 
 #include "perception/config.h"
-#include "perception/scene_vehicle.h"
-#include "perception/vehicle_parts.h"
+#include "perception/pipeline.h"
 #include "tests/robustness/fuzz/fuzz_target.h"
 
 INGRESS_FUZZ_TARGET(Perception) {
@@ -28,9 +28,5 @@ INGRESS_FUZZ_TARGET(Perception) {
     if (!perception::ValidateConfig(light).ok()) __builtin_trap();
     return light;
   }();
-  auto scene = perception::FindSceneVehicle(cloud, config);
-  if (!scene.ok()) return;
-  const auto& r = scene.value().vehicle.rectangle;
-  (void)perception::FindVehicleParts(perception::VehicleFramePoints(scene.value()),
-                                     {r.length, r.width}, config);
+  (void)perception::PerceiveModel(cloud, config);
 }
