@@ -10,6 +10,7 @@ ingress_add_layer(scenarios
     gates.cc
     gnuplot.cc
     grading.cc
+    metric.cc
     metrics_table.cc
     report.cc
     results_file.cc

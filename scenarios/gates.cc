@@ -15,11 +15,6 @@ namespace {
 
 const std::set<std::string> kSensors = {"walkaround", "xtion", "hokuyo", "views", "any"};
 
-bool KnownMetric(const std::string& name) {
-  const auto& names = MetricNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 std::string Trim(const std::string& s) {
   const auto begin = s.find_first_not_of(" \t");
   const auto end = s.find_last_not_of(" \t");
@@ -38,11 +33,13 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
     }
     if (!entry.second.IsScalar()) return Error{where, key + " must be a single value"};
   }
-  if (!node["metric"] || !KnownMetric(node["metric"].Scalar())) {
+  const std::optional<Metric> metric =
+      node["metric"] ? MetricByName(node["metric"].Scalar()) : std::nullopt;
+  if (!metric) {
     return Error{where, "metric: '" + (node["metric"] ? node["metric"].Scalar() : "") +
                             "' is not a metric (see the columns of metrics.csv)"};
   }
-  gate.metric = node["metric"].Scalar();
+  gate.metric = *metric;
   const std::string statistic = node["statistic"] ? node["statistic"].Scalar() : "";
   const auto parsed = ParseStatistic(statistic);
   if (!parsed)
@@ -62,10 +59,11 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
     const std::string metric = Trim(when.substr(0, op));
     const auto value =
         op == std::string::npos ? std::nullopt : ParseFiniteNumber(Trim(when.substr(op + 2)));
-    if (op == std::string::npos || !KnownMetric(metric) || !value) {
+    const std::optional<Metric> when_metric = MetricByName(metric);
+    if (op == std::string::npos || !when_metric || !value) {
       return Error{where, "when: '" + when + "' is not 'METRIC >= NUMBER' or 'METRIC <= NUMBER'"};
     }
-    gate.filter.when_metric = metric;
+    gate.filter.when_metric = when_metric;
     (at_least ? gate.filter.when_min : gate.filter.when_max) = *value;
   }
   for (auto [key, field] : {std::pair{"max", &gate.max}, std::pair{"min", &gate.min}}) {
@@ -82,9 +80,10 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
 }  // namespace
 
 std::string Gate::Describe() const {
-  std::string text = std::string(StatisticName(statistic)) + " " + metric + " (" + filter.sensor;
+  std::string text = std::string(StatisticName(statistic)) + " " + std::string(Info(metric).name) +
+                     " (" + filter.sensor;
   if (filter.when_metric) {
-    text += ", " + *filter.when_metric +
+    text += ", " + std::string(Info(*filter.when_metric).name) +
             (std::isfinite(filter.when_min) ? " >= " + FormatNumber(filter.when_min)
                                             : " <= " + FormatNumber(filter.when_max));
   }

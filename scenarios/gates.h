@@ -3,7 +3,7 @@
 // fails naming every gate that misses.
 //
 //   gates:
-//     - metric: floor_height_error_m   # any name of MetricNames() (grading.h)
+//     - metric: floor_height_error_m   # any metric's name (scenarios/metric.h)
 //       statistic: p95                 # median, p95, max, mean or rate
 //       sensor: views                  # walkaround (the model), xtion, hokuyo, views or any
 //       when: floor_visible >= 0.3     # optional: only rows where this holds (>= or <=)
@@ -22,7 +22,7 @@ namespace ingress::scenarios {
 
 struct Gate {
   std::string where;  // "gates.yaml:12", for messages
-  std::string metric;
+  Metric metric = Metric::kVehicleFound;
   Statistic statistic = Statistic::kMedian;
   RowFilter filter;
   std::optional<double> max, min;

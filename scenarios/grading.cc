@@ -54,7 +54,7 @@ void GradeFloor(const perception::FloorEstimate& floor,
                 const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
                 MetricRow& row) {
   const bool found = floor.status == perception::PartStatus::kFound;
-  row.Set("floor_found", Bool(found));
+  row.Set(Metric::kFloorFound, Bool(found));
   if (!found) return;
   const perception::PartRectangle& r = floor.rectangle;
   Box2 estimate;
@@ -69,35 +69,35 @@ void GradeFloor(const perception::FloorEstimate& floor,
   const Box2 true_floor{f.x_min, f.x_max, f.y_min, f.y_max};
   const double beyond = std::max({f.x_min - estimate.x_min, estimate.x_max - f.x_max,
                                   f.y_min - estimate.y_min, estimate.y_max - f.y_max, 0.0});
-  row.Set("floor_height_error_m", std::abs(centre.z() - f.height));
-  row.Set("floor_beyond_m", beyond);
-  row.Set("floor_edge_error_m",
+  row.Set(Metric::kFloorHeightError, std::abs(centre.z() - f.height));
+  row.Set(Metric::kFloorBeyond, beyond);
+  row.Set(Metric::kFloorEdgeError,
           std::max({std::abs(f.x_min - estimate.x_min), std::abs(estimate.x_max - f.x_max),
                     std::abs(f.y_min - estimate.y_min), std::abs(estimate.y_max - f.y_max)}));
-  row.Set("floor_iou", IntersectionOverUnion(estimate, true_floor));
-  row.Set("floor_conservative", Bool(beyond <= kConservativeTolerance));
-  row.Set("floor_complete", Bool(floor.complete));
+  row.Set(Metric::kFloorIou, IntersectionOverUnion(estimate, true_floor));
+  row.Set(Metric::kFloorConservative, Bool(beyond <= kConservativeTolerance));
+  row.Set(Metric::kFloorComplete, Bool(floor.complete));
 }
 
 void GradeWheel(const perception::SteeringWheelEstimate& wheel,
                 const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
                 MetricRow& row) {
   const bool found = wheel.status == perception::PartStatus::kFound;
-  row.Set("wheel_found", Bool(found));
+  row.Set(Metric::kWheelFound, Bool(found));
   if (!found) return;
   const auto& w = truth.steering_wheel;
-  row.Set("wheel_diameter_m", 2 * wheel.radius);
-  row.Set("wheel_diameter_error_m", std::abs(2 * (wheel.radius - w.radius)));
-  row.Set("wheel_centre_error_m", (truth_from_estimate * wheel.centre - w.centre).norm());
-  row.Set("wheel_tilt_error_deg", std::abs(wheel.tilt - w.tilt) * kDegreesPerRadian);
-  row.Set("wheel_tube_error_m", std::abs(wheel.tube_radius - w.tube_radius));
+  row.Set(Metric::kWheelDiameter, 2 * wheel.radius);
+  row.Set(Metric::kWheelDiameterError, std::abs(2 * (wheel.radius - w.radius)));
+  row.Set(Metric::kWheelCentreError, (truth_from_estimate * wheel.centre - w.centre).norm());
+  row.Set(Metric::kWheelTiltError, std::abs(wheel.tilt - w.tilt) * kDegreesPerRadian);
+  row.Set(Metric::kWheelTubeError, std::abs(wheel.tube_radius - w.tube_radius));
 }
 
 void GradePedals(const perception::PedalsEstimate& pedals,
                  const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
                  MetricRow& row) {
-  row.Set("pedals_true", static_cast<double>(truth.pedals.size()));
-  row.Set("pedals_found", static_cast<double>(pedals.pedals.size()));
+  row.Set(Metric::kPedalsTrue, static_cast<double>(truth.pedals.size()));
+  row.Set(Metric::kPedalsFound, static_cast<double>(pedals.pedals.size()));
   if (truth.pedals.empty()) return;
   // The share of the true pedals that a found pedal stands on.
   int matched = 0;
@@ -111,7 +111,7 @@ void GradePedals(const perception::PedalsEstimate& pedals,
       }
     }
   }
-  row.Set("pedals_found_share", matched / static_cast<double>(truth.pedals.size()));
+  row.Set(Metric::kPedalsFoundShare, matched / static_cast<double>(truth.pedals.size()));
   if (pedals.pedals.empty()) return;
   // Each pedal found against the nearest true pedal, on the ground plane.
   double sum = 0;
@@ -123,45 +123,14 @@ void GradePedals(const perception::PedalsEstimate& pedals,
     }
     sum += nearest;
   }
-  row.Set("pedal_centre_error_m", sum / static_cast<double>(pedals.pedals.size()));
+  row.Set(Metric::kPedalCentreError, sum / static_cast<double>(pedals.pedals.size()));
 }
 
 }  // namespace
 
-const std::vector<std::string>& MetricNames() {
-  static const std::vector<std::string> kNames = {
-      // The vehicle rectangle (model rows).
-      "vehicle_found", "rect_centre_error_m", "rect_heading_error_deg", "rect_length_error_m",
-      "rect_width_error_m",
-      // Registration (view rows).
-      "registered", "reg_translation_error_m", "reg_yaw_error_deg", "reg_peak_ratio",
-      // What the source holds of the floor and the rim (view rows; the model: 1).
-      "floor_visible", "rim_visible",
-      // The parts.
-      "floor_found", "floor_height_error_m", "floor_beyond_m", "floor_edge_error_m", "floor_iou",
-      "floor_conservative", "floor_complete", "wheel_found", "wheel_diameter_m",
-      "wheel_diameter_error_m", "wheel_centre_error_m", "wheel_tilt_error_deg",
-      "wheel_tube_error_m", "seat_found", "seat_height_error_m", "seat_front_error_m", "dash_found",
-      "dash_rear_error_m", "dash_top_error_m", "pedals_true", "pedals_found", "pedals_found_share",
-      "pedal_centre_error_m", "front_resolved", "front_votes", "front_margin", "front_correct",
-      "driver_side_resolved", "driver_side_correct",
-      // Time per stage, ms.
-      "time_ground_ms", "time_heightmap_ms", "time_vehicle_ms", "time_registration_ms",
-      "time_floor_ms", "time_wheel_ms", "time_parts_rest_ms"};
-  return kNames;
-}
-
-double MetricRow::Get(const std::string& metric) const {
-  const auto& names = MetricNames();
-  const auto found = std::find(names.begin(), names.end(), metric);
-  return found == names.end() ? NAN : values[static_cast<std::size_t>(found - names.begin())];
-}
-
-void MetricRow::Set(const std::string& metric, double value) {
-  const auto& names = MetricNames();
-  const auto found = std::find(names.begin(), names.end(), metric);
-  assert(found != names.end() && "every metric set is in MetricNames");
-  values[static_cast<std::size_t>(found - names.begin())] = value;
+double MetricRow::Get(std::string_view name) const {
+  const std::optional<Metric> metric = MetricByName(name);
+  return metric ? Get(*metric) : NAN;
 }
 
 Eigen::Isometry3d TruthFromRectangle(const Eigen::Isometry3d& truth_from_input,
@@ -188,13 +157,13 @@ void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
   const Eigen::Isometry3d truth_from_vehicle = TruthFromRectangle(truth_from_input, found);
   const auto& f = truth.footprint;
   const Eigen::Vector3d centre = truth_from_vehicle.translation();
-  row.Set("vehicle_found", 1);
-  row.Set("rect_centre_error_m", (centre.head<2>() - Eigen::Vector2d(f.x, f.y)).norm());
+  row.Set(Metric::kVehicleFound, 1);
+  row.Set(Metric::kRectCentreError, (centre.head<2>() - Eigen::Vector2d(f.x, f.y)).norm());
   // Modulo 180 deg: the rectangle has no front.
   const double heading = std::remainder(Yaw(truth_from_vehicle) - f.theta, std::numbers::pi);
-  row.Set("rect_heading_error_deg", std::abs(heading) * kDegreesPerRadian);
-  row.Set("rect_length_error_m", std::abs(found.vehicle.rectangle.length - f.length));
-  row.Set("rect_width_error_m", std::abs(found.vehicle.rectangle.width - f.width));
+  row.Set(Metric::kRectHeadingError, std::abs(heading) * kDegreesPerRadian);
+  row.Set(Metric::kRectLengthError, std::abs(found.vehicle.rectangle.length - f.length));
+  row.Set(Metric::kRectWidthError, std::abs(found.vehicle.rectangle.width - f.width));
 }
 
 void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& truth_from_estimate,
@@ -203,52 +172,52 @@ void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& 
   GradeWheel(parts.wheel, truth_from_estimate, truth, row);
   auto x_in_truth = [&](double x) { return (truth_from_estimate * Eigen::Vector3d(x, 0, 0)).x(); };
   const bool seat = parts.seat.status == perception::PartStatus::kFound;
-  row.Set("seat_found", Bool(seat));
+  row.Set(Metric::kSeatFound, Bool(seat));
   if (seat) {
-    row.Set("seat_height_error_m", std::abs(parts.seat.height - truth.seat.height));
-    row.Set("seat_front_error_m", std::abs(x_in_truth(parts.seat.front_x) - truth.seat.front_x));
+    row.Set(Metric::kSeatHeightError, std::abs(parts.seat.height - truth.seat.height));
+    row.Set(Metric::kSeatFrontError, std::abs(x_in_truth(parts.seat.front_x) - truth.seat.front_x));
   }
   const bool dash = parts.dashboard.status == perception::PartStatus::kFound;
-  row.Set("dash_found", Bool(dash));
+  row.Set(Metric::kDashFound, Bool(dash));
   if (dash) {
-    row.Set("dash_rear_error_m",
+    row.Set(Metric::kDashRearError,
             std::abs(x_in_truth(parts.dashboard.rear_x) - truth.dashboard.rear_x));
-    row.Set("dash_top_error_m", std::abs(parts.dashboard.top_z - truth.dashboard.top_z));
+    row.Set(Metric::kDashTopError, std::abs(parts.dashboard.top_z - truth.dashboard.top_z));
   }
   GradePedals(parts.pedals, truth_from_estimate, truth, row);
-  row.Set("front_resolved", Bool(parts.front_resolved()));
-  row.Set("front_votes", parts.front_votes_cast);
-  row.Set("front_margin", std::abs(parts.front_votes));
+  row.Set(Metric::kFrontResolved, Bool(parts.front_resolved()));
+  row.Set(Metric::kFrontVotes, parts.front_votes_cast);
+  row.Set(Metric::kFrontMargin, std::abs(parts.front_votes));
   if (parts.front_resolved()) {
-    row.Set("front_correct", Bool((truth_from_estimate.linear().col(0)).x() > 0));
+    row.Set(Metric::kFrontCorrect, Bool((truth_from_estimate.linear().col(0)).x() > 0));
   }
-  row.Set("driver_side_resolved", Bool(parts.driver_side != perception::DriverSide::kUnknown));
+  row.Set(Metric::kDriverSideResolved, Bool(parts.driver_side != perception::DriverSide::kUnknown));
   if (parts.driver_side != perception::DriverSide::kUnknown) {
     const bool left = parts.driver_side == perception::DriverSide::kLeft;
-    row.Set("driver_side_correct", Bool(left == (truth.drive == models::DriveSide::kLeft)));
+    row.Set(Metric::kDriverSideCorrect, Bool(left == (truth.drive == models::DriveSide::kLeft)));
   }
-  row.Set("time_floor_ms", parts.timing.floor_ms);
-  row.Set("time_wheel_ms", parts.timing.wheel_ms);
-  row.Set("time_parts_rest_ms", parts.timing.rest_ms);
+  row.Set(Metric::kTimeFloor, parts.timing.floor_ms);
+  row.Set(Metric::kTimeWheel, parts.timing.wheel_ms);
+  row.Set(Metric::kTimePartsRest, parts.timing.rest_ms);
 }
 
 void GradeRegistration(const perception::ViewRegistration& registration,
                        const Eigen::Isometry3d& truth_from_sensor_estimate,
                        const Eigen::Isometry3d& truth_from_sensor, MetricRow& row) {
   const bool registered = registration.status != perception::RegistrationStatus::kNotRegistered;
-  row.Set("registered", Bool(registered));
+  row.Set(Metric::kRegistered, Bool(registered));
   const auto& t = registration.timing;
-  row.Set("time_registration_ms",
+  row.Set(Metric::kTimeRegistration,
           t.heightmap_ms + t.search_ms + t.second_peak_ms + t.icp_ms + t.tilt_icp_ms + t.trim_ms);
   if (!registered) return;
-  row.Set("reg_translation_error_m",
+  row.Set(Metric::kRegTranslationError,
           (truth_from_sensor_estimate.translation() - truth_from_sensor.translation())
               .head<2>()
               .norm());
   row.Set(
-      "reg_yaw_error_deg",
+      Metric::kRegYawError,
       std::abs(Wrap(Yaw(truth_from_sensor_estimate) - Yaw(truth_from_sensor))) * kDegreesPerRadian);
-  row.Set("reg_peak_ratio", registration.peak_ratio);
+  row.Set(Metric::kRegPeakRatio, registration.peak_ratio);
 }
 
 void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
@@ -277,8 +246,8 @@ void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   }
   const double cells = std::max(1.0, std::round((f.x_max - f.x_min) / kFloorCell) *
                                          std::round((f.y_max - f.y_min) / kFloorCell));
-  row.Set("floor_visible", std::min(1.0, static_cast<double>(floor_cells.size()) / cells));
-  row.Set("rim_visible", static_cast<double>(sectors.size()) / kRimSectors);
+  row.Set(Metric::kFloorVisible, std::min(1.0, static_cast<double>(floor_cells.size()) / cells));
+  row.Set(Metric::kRimVisible, static_cast<double>(sectors.size()) / kRimSectors);
 }
 
 }  // namespace ingress::scenarios

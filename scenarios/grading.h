@@ -11,7 +11,10 @@
 #define INGRESS_SCENARIOS_GRADING_H_
 
 #include <Eigen/Geometry>
+#include <array>
+#include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/part_label.h"
@@ -19,21 +22,29 @@
 #include "perception/scene_vehicle.h"
 #include "perception/vehicle_parts.h"
 #include "perception/view_registration.h"
+#include "scenarios/metric.h"
 
 namespace ingress::scenarios {
 
-// Every metric a row can hold, in the order of metrics.csv's columns.
-const std::vector<std::string>& MetricNames();
-
+// One graded source: every metric of scenarios/metric.h, NaN where it does not apply.
 struct MetricRow {
   std::string scene;    // "scene_0003"
   std::string vehicle;  // catalog name
   std::string source;   // "model" or the view's name
   std::string sensor;   // "walkaround", "xtion" or "hokuyo"
-  std::vector<double> values = std::vector<double>(MetricNames().size(), NAN);
+  std::array<double, kMetricCount> values = NanValues();
 
-  double Get(const std::string& metric) const;  // NaN for an unknown name
-  void Set(const std::string& metric, double value);
+  double Get(Metric metric) const { return values[static_cast<std::size_t>(metric)]; }
+  void Set(Metric metric, double value) { values[static_cast<std::size_t>(metric)] = value; }
+  // By the name files use (metric.h's `name`); NaN for a name that is no metric.
+  double Get(std::string_view name) const;
+
+ private:
+  static std::array<double, kMetricCount> NanValues() {
+    std::array<double, kMetricCount> v;
+    v.fill(NAN);
+    return v;
+  }
 };
 
 // The vehicle rectangle's frame (front and back not yet told apart; where a view is registered)

@@ -63,7 +63,7 @@ Result<CollectedRows> CollectRows(const std::vector<std::string>& batch_folders)
 std::string MetricsCsv(const std::vector<MetricRow>& rows) {
   std::ostringstream out;
   out << "scene,vehicle,source,sensor";
-  for (const std::string& name : MetricNames()) out << ',' << name;
+  for (const MetricInfo& m : Metrics()) out << ',' << m.name;
   out << '\n';
   for (const MetricRow& row : rows) {
     out << row.scene << ',' << row.vehicle << ',' << row.source << ',' << row.sensor;
@@ -92,7 +92,7 @@ RowFilter SensorFilter(const std::string& sensor) {
   return filter;
 }
 
-std::vector<double> SelectValues(const std::vector<MetricRow>& rows, const std::string& metric,
+std::vector<double> SelectValues(const std::vector<MetricRow>& rows, Metric metric,
                                  const RowFilter& filter) {
   std::vector<double> values;
   for (const MetricRow& row : rows) {

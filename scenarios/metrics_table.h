@@ -26,8 +26,8 @@ struct CollectedRows {
 // is an error naming it.
 Result<CollectedRows> CollectRows(const std::vector<std::string>& batch_folders);
 
-// One line per row: scene, vehicle, source, sensor, then every metric of MetricNames() (empty
-// where it does not apply).
+// One line per row: scene, vehicle, source, sensor, then every metric of metric.h in its order
+// (empty where it does not apply).
 std::string MetricsCsv(const std::vector<MetricRow>& rows);
 
 // Which rows a statistic is over: a sensor ("walkaround" is the model's row; "views" every
@@ -36,7 +36,7 @@ std::string MetricsCsv(const std::vector<MetricRow>& rows);
 // `when_max` (false wheels where no rim point was seen).
 struct RowFilter {
   std::string sensor = "any";
-  std::optional<std::string> when_metric;
+  std::optional<Metric> when_metric;
   double when_min = -INFINITY;
   double when_max = INFINITY;
   bool Accepts(const MetricRow& row) const;
@@ -45,7 +45,7 @@ struct RowFilter {
 // The rows of one sensor, unconditionally.
 RowFilter SensorFilter(const std::string& sensor);
 
-std::vector<double> SelectValues(const std::vector<MetricRow>& rows, const std::string& metric,
+std::vector<double> SelectValues(const std::vector<MetricRow>& rows, Metric metric,
                                  const RowFilter& filter);
 
 enum class Statistic { kMedian, kP95, kMax, kMean, kRate };

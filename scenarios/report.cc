@@ -28,85 +28,25 @@ constexpr double kRimVisibleForDetection = 0.5;
 const char* const kSensors[] = {"walkaround", "xtion", "hokuyo"};
 const char* const kSensorTitles[] = {"model (walkaround)", "Xtion views", "Hokuyo views"};
 
-enum class Kind { kError, kRate, kCount };
-struct Line {
-  Line(std::string metric_name, std::string line_label, Kind line_kind,
-       std::optional<std::string> when = std::nullopt, double when_at_least = -INFINITY,
-       double when_at_most = INFINITY)
-      : metric(std::move(metric_name)),
-        label(std::move(line_label)),
-        kind(line_kind),
-        when_metric(std::move(when)),
-        when_min(when_at_least),
-        when_max(when_at_most) {}
-  std::string metric;
-  std::string label;
-  Kind kind;
-  std::optional<std::string> when_metric;
+// Lines of the accuracy tables beyond one per metric: a detection judged where the part could be
+// seen, or where front and back were resolved (the seat and the dashboard are not searched
+// otherwise). Each stands first in its metric's part.
+struct ConditionalLine {
+  Metric metric;
+  const char* label;
+  Metric when;
   double when_min, when_max;
 };
-struct Part {
-  std::string title;
-  std::vector<Line> lines;
+const ConditionalLine kConditional[] = {
+    {Metric::kFloorFound, "found (floor >= 30 % visible)", Metric::kFloorVisible,
+     kFloorVisibleForDetection, INFINITY},
+    {Metric::kWheelFound, "found (rim >= 50 % visible)", Metric::kRimVisible,
+     kRimVisibleForDetection, INFINITY},
+    {Metric::kWheelFound, "found where no rim is visible (false)", Metric::kRimVisible, -INFINITY,
+     0},
+    {Metric::kSeatFound, "found (front/back resolved)", Metric::kFrontResolved, 1, INFINITY},
+    {Metric::kDashFound, "found (front/back resolved)", Metric::kFrontResolved, 1, INFINITY},
 };
-
-const std::vector<Part>& Parts() {
-  static const std::vector<Part> kParts = {
-      {"Vehicle rectangle",
-       {{"vehicle_found", "found", Kind::kRate},
-        {"rect_centre_error_m", "centre error", Kind::kError},
-        {"rect_heading_error_deg", "heading error (mod 180)", Kind::kError},
-        {"rect_length_error_m", "length error", Kind::kError},
-        {"rect_width_error_m", "width error", Kind::kError}}},
-      {"Registration",
-       {{"registered", "registered", Kind::kRate},
-        {"reg_translation_error_m", "translation error", Kind::kError},
-        {"reg_yaw_error_deg", "yaw error", Kind::kError}}},
-      {"Floor",
-       {{"floor_found", "found (floor >= 30 % visible)", Kind::kRate, "floor_visible",
-         kFloorVisibleForDetection},
-        {"floor_found", "found (any)", Kind::kRate},
-        {"floor_height_error_m", "height error", Kind::kError},
-        {"floor_edge_error_m", "worst edge error", Kind::kError},
-        {"floor_beyond_m", "reach past the true floor", Kind::kError},
-        {"floor_iou", "intersection over union", Kind::kError},
-        {"floor_conservative", "conservative (within 2 cm of the floor)", Kind::kRate},
-        {"floor_complete", "complete (every edge on structure)", Kind::kRate}}},
-      {"Steering wheel",
-       {{"wheel_found", "found (rim >= 50 % visible)", Kind::kRate, "rim_visible",
-         kRimVisibleForDetection},
-        {"wheel_found", "found where no rim is visible (false)", Kind::kRate, "rim_visible",
-         -INFINITY, 0},
-        {"wheel_diameter_error_m", "diameter error", Kind::kError},
-        {"wheel_centre_error_m", "centre error", Kind::kError},
-        {"wheel_tilt_error_deg", "tilt error", Kind::kError},
-        {"wheel_tube_error_m", "tube radius error", Kind::kError}}},
-      {"Seat",
-       {{"seat_found", "found", Kind::kRate},
-        {"seat_found", "found (front/back resolved)", Kind::kRate, "front_resolved", 1},
-        {"seat_height_error_m", "cushion height error", Kind::kError},
-        {"seat_front_error_m", "front edge error", Kind::kError}}},
-      {"Dashboard",
-       {{"dash_found", "found", Kind::kRate},
-        {"dash_found", "found (front/back resolved)", Kind::kRate, "front_resolved", 1},
-        {"dash_rear_error_m", "rear face error", Kind::kError},
-        {"dash_top_error_m", "top error", Kind::kError}}},
-      {"Pedals",
-       {{"pedals_found", "pedals found (mean)", Kind::kCount},
-        {"pedals_true", "pedals in the truth (mean)", Kind::kCount},
-        {"pedals_found_share", "true pedals found (a found centre within 5 cm; mean share)",
-         Kind::kCount},
-        {"pedal_centre_error_m", "centre error", Kind::kError}}},
-      {"Front/back and driver side",
-       {{"front_resolved", "front/back resolved", Kind::kRate},
-        {"front_correct", "front correct (where resolved)", Kind::kRate},
-        {"front_votes", "votes cast (mean)", Kind::kCount},
-        {"front_margin", "vote margin (mean)", Kind::kCount},
-        {"driver_side_resolved", "driver side resolved", Kind::kRate},
-        {"driver_side_correct", "driver side correct (where resolved)", Kind::kRate}}},
-  };
-  return kParts;
-}
 
 std::string Fixed(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
@@ -115,13 +55,13 @@ std::string Fixed(double v, int decimals) {
   return text;
 }
 
-bool InMetres(const std::string& metric) { return metric.ends_with("_m"); }
+bool InMetres(Metric metric) { return Info(metric).unit == MetricUnit::kMetres; }
 
-// "median / p95 (n)" in mm or deg.
-std::string ErrorCell(const std::vector<double>& values, const std::string& metric) {
+// "median / p95 (n)" in mm, deg or as the ratio it is.
+std::string ErrorCell(const std::vector<double>& values, Metric metric) {
   if (values.empty()) return "-";
   const double scale = InMetres(metric) ? 1000 : 1;
-  const int decimals = metric == "floor_iou" ? 2 : 1;
+  const int decimals = Info(metric).unit == MetricUnit::kRatio ? 2 : 1;
   return Fixed(scale * Compute(Statistic::kMedian, values), decimals) + " / " +
          Fixed(scale * Compute(Statistic::kP95, values), decimals) + " (" +
          std::to_string(values.size()) + ")";
@@ -135,59 +75,79 @@ std::string RateCell(const std::vector<double>& values) {
          std::to_string(values.size()) + ")";
 }
 
-std::string Unit(const Line& line) {
-  if (line.kind != Kind::kError) return "";
-  if (line.metric == "floor_iou") return "";
-  return InMetres(line.metric) ? ", mm" : ", deg";
+std::string UnitSuffix(Metric metric) {
+  switch (Info(metric).unit) {
+    case MetricUnit::kMetres:
+      return ", mm";
+    case MetricUnit::kDegrees:
+      return ", deg";
+    default:
+      return "";
+  }
 }
 
+// One line of a part's table: the metric's statistic per sensor, by its unit (errors as median
+// and p95, 0/1 as a rate, shares and counts as a mean).
+std::string TableLine(const std::vector<MetricRow>& rows, Metric metric, std::string_view label,
+                      const RowFilter& condition) {
+  std::string line = "| " + std::string(label) + UnitSuffix(metric) + " |";
+  for (const char* sensor : kSensors) {
+    RowFilter filter = condition;
+    filter.sensor = sensor;
+    const std::vector<double> values = SelectValues(rows, metric, filter);
+    std::string cell;
+    switch (Info(metric).unit) {
+      case MetricUnit::kFlag:
+        cell = RateCell(values);
+        break;
+      case MetricUnit::kShare:
+      case MetricUnit::kCount:
+        cell = values.empty() ? "-" : Fixed(Compute(Statistic::kMean, values), 2);
+        break;
+      default:
+        cell = ErrorCell(values, metric);
+    }
+    line += " " + cell + " |";
+  }
+  return line + "\n";
+}
+
+// A table per part, in the order of the metric table, every metric but the stages' times.
 std::string AccuracyTables(const std::vector<MetricRow>& rows) {
   std::ostringstream out;
   out << "Errors are absolute: median / 95th percentile (rows), in mm or deg. Rates: share (hits/"
          "rows).\n\n";
-  for (const Part& part : Parts()) {
-    out << "### " << part.title << "\n\n| metric |";
-    for (const char* title : kSensorTitles) out << ' ' << title << " |";
-    out << "\n|---|---|---|---|\n";
-    for (const Line& line : part.lines) {
-      out << "| " << line.label << Unit(line) << " |";
-      for (const char* sensor : kSensors) {
-        RowFilter filter = SensorFilter(sensor);
-        filter.when_metric = line.when_metric;
-        filter.when_min = line.when_min, filter.when_max = line.when_max;
-        const std::vector<double> values = SelectValues(rows, line.metric, filter);
-        std::string cell;
-        if (line.kind == Kind::kError) {
-          cell = ErrorCell(values, line.metric);
-        } else if (line.kind == Kind::kRate) {
-          cell = RateCell(values);
-        } else {
-          cell = values.empty() ? "-" : Fixed(Compute(Statistic::kMean, values), 2);
-        }
-        out << ' ' << cell << " |";
+  std::string_view part;
+  for (const MetricInfo& m : Metrics()) {
+    if (m.unit == MetricUnit::kMilliseconds) continue;
+    if (m.part != part) {
+      if (!part.empty()) out << '\n';
+      part = m.part;
+      out << "### " << part << "\n\n| metric |";
+      for (const char* title : kSensorTitles) out << ' ' << title << " |";
+      out << "\n|---|---|---|---|\n";
+      for (const ConditionalLine& c : kConditional) {
+        if (Info(c.metric).part != part) continue;
+        RowFilter condition;
+        condition.when_metric = c.when;
+        condition.when_min = c.when_min, condition.when_max = c.when_max;
+        out << TableLine(rows, c.metric, c.label, condition);
       }
-      out << '\n';
     }
-    out << '\n';
+    out << TableLine(rows, m.id, m.label, RowFilter{});
   }
+  out << '\n';
   return out.str();
 }
 
 std::string TimingTable(const std::vector<MetricRow>& rows) {
-  static const std::pair<const char*, const char*> kStages[] = {
-      {"time_ground_ms", "ground and rectification (model)"},
-      {"time_heightmap_ms", "scene heightmap (model)"},
-      {"time_vehicle_ms", "vehicle rectangle (model)"},
-      {"time_registration_ms", "registration (views)"},
-      {"time_floor_ms", "floor"},
-      {"time_wheel_ms", "steering wheel"},
-      {"time_parts_rest_ms", "seat, dashboard, pedals, sides"}};
   std::ostringstream out;
   out << "| stage | median ms | p95 ms | rows |\n|---|---|---|---|\n";
-  for (const auto& [metric, label] : kStages) {
-    const std::vector<double> values = SelectValues(rows, metric, SensorFilter("any"));
+  for (const MetricInfo& m : Metrics()) {
+    if (m.unit != MetricUnit::kMilliseconds) continue;
+    const std::vector<double> values = SelectValues(rows, m.id, SensorFilter("any"));
     if (values.empty()) continue;
-    out << "| " << label << " | " << Fixed(Compute(Statistic::kMedian, values), 1) << " | "
+    out << "| " << m.label << " | " << Fixed(Compute(Statistic::kMedian, values), 1) << " | "
         << Fixed(Compute(Statistic::kP95, values), 1) << " | " << values.size() << " |\n";
   }
   return out.str();
@@ -204,9 +164,9 @@ std::string PaperComparison(const std::vector<MetricRow>& rows) {
   out << "## Beside the paper (golf cart rows only)\n\n"
       << "| | the paper | ours |\n|---|---|---|\n";
   const std::vector<double> diameters =
-      SelectValues(cart, "wheel_diameter_m", SensorFilter("views"));
+      SelectValues(cart, Metric::kWheelDiameter, SensorFilter("views"));
   const std::vector<double> model_diameters =
-      SelectValues(cart, "wheel_diameter_m", SensorFilter("walkaround"));
+      SelectValues(cart, Metric::kWheelDiameter, SensorFilter("walkaround"));
   std::string ours = "-";
   if (!diameters.empty()) {
     ours = Fixed(*std::min_element(diameters.begin(), diameters.end()), 3) + " to " +
@@ -217,13 +177,13 @@ std::string PaperComparison(const std::vector<MetricRow>& rows) {
   out << "| steering wheel diameter (truth " << Fixed(kPaperTrueWheelDiameter, 3)
       << " m in the paper; ours from the catalog's spec) | " << Fixed(kPaperWheelDiameterMin, 3)
       << " to " << Fixed(kPaperWheelDiameterMax, 3) << " m | " << ours << " |\n";
-  const std::vector<double> floors = SelectValues(cart, "floor_found", SensorFilter("views"));
+  const std::vector<double> floors = SelectValues(cart, Metric::kFloorFound, SensorFilter("views"));
   double found = 0;
   for (const double v : floors) found += v;
   out << "| floor found | " << kPaperFloorFound << " of " << kPaperFloorViews << " views | "
       << Fixed(found, 0) << " of " << floors.size() << " views |\n";
   const std::vector<double> times =
-      SelectValues(cart, "time_registration_ms", SensorFilter("views"));
+      SelectValues(cart, Metric::kTimeRegistration, SensorFilter("views"));
   if (!times.empty()) {
     out << "| registration time per view | about " << Fixed(kPaperRegistrationMs / 1000, 0)
         << " s | median " << Fixed(Compute(Statistic::kMedian, times), 0) << " ms, max "
@@ -234,15 +194,17 @@ std::string PaperComparison(const std::vector<MetricRow>& rows) {
 }
 
 struct Histogram {
-  std::string metric, title, file;
+  Metric metric;
+  std::string title, file;
 };
 const Histogram kHistograms[] = {
-    {"floor_height_error_m", "floor height error (mm)", "hist_floor_height.png"},
-    {"floor_edge_error_m", "floor worst edge error (mm)", "hist_floor_edge.png"},
-    {"wheel_diameter_error_m", "wheel diameter error (mm)", "hist_wheel_diameter.png"},
-    {"wheel_centre_error_m", "wheel centre error (mm)", "hist_wheel_centre.png"},
-    {"reg_translation_error_m", "registration translation error (mm)", "hist_reg_translation.png"},
-    {"reg_yaw_error_deg", "registration yaw error (deg)", "hist_reg_yaw.png"},
+    {Metric::kFloorHeightError, "floor height error (mm)", "hist_floor_height.png"},
+    {Metric::kFloorEdgeError, "floor worst edge error (mm)", "hist_floor_edge.png"},
+    {Metric::kWheelDiameterError, "wheel diameter error (mm)", "hist_wheel_diameter.png"},
+    {Metric::kWheelCentreError, "wheel centre error (mm)", "hist_wheel_centre.png"},
+    {Metric::kRegTranslationError, "registration translation error (mm)",
+     "hist_reg_translation.png"},
+    {Metric::kRegYawError, "registration yaw error (deg)", "hist_reg_yaw.png"},
 };
 
 // One histogram per metric, a coloured series per sensor.
@@ -276,18 +238,18 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
 }
 
 // The parts' errors whose worst row the summary names.
-const std::pair<const char*, const char*> kWorstOf[] = {
-    {"rect_centre_error_m", "vehicle rectangle centre"},
-    {"reg_translation_error_m", "registration translation"},
-    {"floor_height_error_m", "floor height"},
-    {"floor_beyond_m", "floor reach past the truth"},
-    {"wheel_centre_error_m", "steering wheel centre"},
-    {"wheel_diameter_error_m", "steering wheel diameter"},
-    {"seat_front_error_m", "seat front edge"},
-    {"seat_height_error_m", "seat height"},
-    {"dash_rear_error_m", "dashboard face"},
-    {"dash_top_error_m", "dashboard top"},
-    {"pedal_centre_error_m", "pedal centre"},
+const std::pair<Metric, const char*> kWorstOf[] = {
+    {Metric::kRectCentreError, "vehicle rectangle centre"},
+    {Metric::kRegTranslationError, "registration translation"},
+    {Metric::kFloorHeightError, "floor height"},
+    {Metric::kFloorBeyond, "floor reach past the truth"},
+    {Metric::kWheelCentreError, "steering wheel centre"},
+    {Metric::kWheelDiameterError, "steering wheel diameter"},
+    {Metric::kSeatFrontError, "seat front edge"},
+    {Metric::kSeatHeightError, "seat height"},
+    {Metric::kDashRearError, "dashboard face"},
+    {Metric::kDashTopError, "dashboard top"},
+    {Metric::kPedalCentreError, "pedal centre"},
 };
 constexpr std::size_t kMaxRowsListed = 8;
 
@@ -343,10 +305,9 @@ std::string Summary(const CollectedRows& collected, const ReportContext& context
   out << '\n';
   // Front and back: the rows that left them open, and the rows that got them wrong.
   for (const auto& [metric, value, what] :
-       {std::tuple{"front_resolved", 0.0,
-                   "front/back unresolved (seat, dashboard, pedals and "
-                   "driver side not searched)"},
-        std::tuple{"front_correct", 0.0, "front/back wrong"}}) {
+       {std::tuple{Metric::kFrontResolved, 0.0,
+                   "front/back unresolved (seat, dashboard, pedals and driver side not searched)"},
+        std::tuple{Metric::kFrontCorrect, 0.0, "front/back wrong"}}) {
     std::vector<const MetricRow*> listed;
     for (const MetricRow& row : collected.rows) {
       if (row.Get(metric) == value) listed.push_back(&row);

@@ -65,7 +65,7 @@ Status WriteSceneResults(const std::string& path, const ScenePlan& plan,
     nlohmann::json metrics = nlohmann::json::object();
     for (std::size_t i = 0; i < row.values.size(); ++i) {
       // JSON has no NaN: a metric that does not apply is left out.
-      if (std::isfinite(row.values[i])) metrics[MetricNames()[i]] = row.values[i];
+      if (std::isfinite(row.values[i])) metrics[std::string(Metrics()[i].name)] = row.values[i];
     }
     out_rows.push_back({{"scene", row.scene},
                         {"vehicle", row.vehicle},
@@ -115,14 +115,12 @@ Result<std::vector<MetricRow>> ReadSceneResults(const std::string& path) {
       return Error{path, where + ".metrics must be an object"};
     }
     for (const auto& [name, value] : r["metrics"].items()) {
-      const auto& names = MetricNames();
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        return Error{path, where + ".metrics: unknown metric '" + name + "'"};
-      }
+      const std::optional<Metric> metric = MetricByName(name);
+      if (!metric) return Error{path, where + ".metrics: unknown metric '" + name + "'"};
       if (!value.is_number() || !std::isfinite(value.get<double>())) {
         return Error{path, where + ".metrics." + name + " must be a finite number"};
       }
-      row.Set(name, value.get<double>());
+      row.Set(*metric, value.get<double>());
     }
     rows.push_back(std::move(row));
   }

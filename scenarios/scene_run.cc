@@ -274,7 +274,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   auto perceived = perception::PerceiveModel(capture.model, config);
   if (!perceived.ok()) {
     // Nothing else can be graded: every view registers to the model's vehicle.
-    model_row.Set("vehicle_found", 0);
+    model_row.Set(Metric::kVehicleFound, 0);
     notes.notes.push_back({"model", "no vehicle: " + perceived.error().Message()});
     outcome.rows.push_back(model_row);
     if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
@@ -289,11 +289,11 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   const Eigen::Isometry3d truth_from_rectangle = TruthFromRectangle(truth_from_gravity, vehicle);
   const Eigen::Isometry3d truth_from_model = TruthFromParts(truth_from_rectangle, model.parts);
   GradeRectangle(truth_from_gravity, vehicle, truth, model_row);
-  model_row.Set("floor_visible", 1), model_row.Set("rim_visible", 1);
+  model_row.Set(Metric::kFloorVisible, 1), model_row.Set(Metric::kRimVisible, 1);
   GradeParts(model.parts, truth_from_model, truth, model_row);
-  model_row.Set("time_ground_ms", vehicle.timing.ground_ms);
-  model_row.Set("time_heightmap_ms", vehicle.timing.heightmap_ms);
-  model_row.Set("time_vehicle_ms", vehicle.timing.vehicle_ms);
+  model_row.Set(Metric::kTimeGround, vehicle.timing.ground_ms);
+  model_row.Set(Metric::kTimeHeightmap, vehicle.timing.heightmap_ms);
+  model_row.Set(Metric::kTimeVehicle, vehicle.timing.vehicle_ms);
   if (!model.parts.front_resolved()) notes.notes.push_back({"model", UnresolvedNote(model.parts)});
   outcome.rows.push_back(model_row);
 
@@ -325,7 +325,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
                     config.ground.view_max_range, row);
     auto view = perception::PerceiveView(v.cloud, v.report, model, config);
     if (!view.ok()) {
-      row.Set("registered", 0);
+      row.Set(Metric::kRegistered, 0);
       notes.notes.push_back({v.name, view.error().Message()});
       outcome.rows.push_back(row);
       continue;
@@ -348,8 +348,8 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
     if (options.figures) {
       SceneFigure figure = model_figure;
       figure.title = plan.id + " " + v.name + ": registered " +
-                     Format("%.1f mm, %.2f deg", 1000 * row.Get("reg_translation_error_m"),
-                            row.Get("reg_yaw_error_deg"));
+                     Format("%.1f mm, %.2f deg", 1000 * row.Get(Metric::kRegTranslationError),
+                            row.Get(Metric::kRegYawError));
       figure.points = &view.value().rectified.above_ground;
       figure.truth_from_points = truth_from_rectangle * registration.vehicle_from_rectified;
       figure.parts = &parts, figure.truth_from_parts = truth_from_parts;

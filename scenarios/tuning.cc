@@ -42,20 +42,23 @@ std::string Cell(double v) {
 // A statistic over rows, for the summary columns: {column, metric, statistic, sensor, when}.
 struct SummaryColumn {
   const char* column;
-  const char* metric;
+  Metric metric;
   Statistic statistic;
   const char* sensor;
-  const char* when_metric;
+  std::optional<Metric> when_metric;
   double when_min;
 };
-constexpr SummaryColumn kSummary[] = {
-    {"registered_rate", "registered", Statistic::kRate, "views", nullptr, 0},
-    {"floor_found_rate", "floor_found", Statistic::kRate, "views", "floor_visible", 0.3},
-    {"floor_height_p95_m", "floor_height_error_m", Statistic::kP95, "any", nullptr, 0},
-    {"floor_edge_median_m", "floor_edge_error_m", Statistic::kMedian, "any", nullptr, 0},
-    {"wheel_found_rate", "wheel_found", Statistic::kRate, "views", "rim_visible", 0.5},
-    {"wheel_diameter_median_m", "wheel_diameter_error_m", Statistic::kMedian, "any", nullptr, 0},
-    {"wheel_centre_median_m", "wheel_centre_error_m", Statistic::kMedian, "any", nullptr, 0},
+const SummaryColumn kSummary[] = {
+    {"registered_rate", Metric::kRegistered, Statistic::kRate, "views", std::nullopt, 0},
+    {"floor_found_rate", Metric::kFloorFound, Statistic::kRate, "views", Metric::kFloorVisible,
+     0.3},
+    {"floor_height_p95_m", Metric::kFloorHeightError, Statistic::kP95, "any", std::nullopt, 0},
+    {"floor_edge_median_m", Metric::kFloorEdgeError, Statistic::kMedian, "any", std::nullopt, 0},
+    {"wheel_found_rate", Metric::kWheelFound, Statistic::kRate, "views", Metric::kRimVisible, 0.5},
+    {"wheel_diameter_median_m", Metric::kWheelDiameterError, Statistic::kMedian, "any",
+     std::nullopt, 0},
+    {"wheel_centre_median_m", Metric::kWheelCentreError, Statistic::kMedian, "any", std::nullopt,
+     0},
 };
 
 }  // namespace
@@ -118,8 +121,8 @@ std::vector<GridPoint> SweepGrid(const std::vector<Sweep>& sweeps) {
 }
 
 std::string Objective::Describe() const {
-  return std::string(StatisticName(statistic)) + " of " + metric + " (" + filter.sensor + ", " +
-         (maximize ? "higher" : "lower") + " is better)";
+  return std::string(StatisticName(statistic)) + " of " + std::string(Info(metric).name) + " (" +
+         filter.sensor + ", " + (maximize ? "higher" : "lower") + " is better)";
 }
 
 Result<Objective> ParseObjective(const std::string& text) {
@@ -127,19 +130,20 @@ Result<Objective> ParseObjective(const std::string& text) {
   if (parts.size() < 2 || parts.size() > 3) {
     return Error{"--objective", "'" + text + "' is not METRIC:STATISTIC[:SENSOR]"};
   }
-  const auto& names = MetricNames();
-  if (std::find(names.begin(), names.end(), parts[0]) == names.end()) {
-    return Error{"--objective", "'" + parts[0] + "' is not a metric (see metrics.csv)"};
-  }
+  const std::optional<Metric> metric = MetricByName(parts[0]);
+  if (!metric) return Error{"--objective", "'" + parts[0] + "' is not a metric (see metrics.csv)"};
   const auto statistic = ParseStatistic(parts[1]);
   if (!statistic) {
     return Error{"--objective", "'" + parts[1] + "' is not median, p95, max, mean or rate"};
   }
   Objective objective;
-  objective.metric = parts[0];
+  objective.metric = *metric;
   objective.statistic = *statistic;
   objective.filter = SensorFilter(parts.size() == 3 ? parts[2] : "any");
-  objective.maximize = *statistic == Statistic::kRate || parts[0] == "floor_iou";
+  // Rates and shares found are better higher, and so is the floor's overlap; errors lower.
+  const MetricUnit unit = Info(*metric).unit;
+  objective.maximize = *statistic == Statistic::kRate || unit == MetricUnit::kFlag ||
+                       unit == MetricUnit::kShare || *metric == Metric::kFloorIou;
   return objective;
 }
 
@@ -159,14 +163,14 @@ void SummarizeTuningPoint(const std::vector<MetricRow>& rows, const Objective& o
   point.summary.clear();
   for (const SummaryColumn& c : kSummary) {
     RowFilter filter = SensorFilter(c.sensor);
-    if (c.when_metric != nullptr) filter.when_metric = c.when_metric, filter.when_min = c.when_min;
+    filter.when_metric = c.when_metric, filter.when_min = c.when_min;
     point.summary.push_back(Compute(c.statistic, SelectValues(rows, c.metric, filter)));
   }
   std::vector<double> totals;
   for (const MetricRow& row : rows) {
     double total = 0;
     for (std::size_t i = 0; i < row.values.size(); ++i) {
-      if (MetricNames()[i].starts_with("time_") && std::isfinite(row.values[i])) {
+      if (Metrics()[i].unit == MetricUnit::kMilliseconds && std::isfinite(row.values[i])) {
         total += row.values[i];
       }
     }
@@ -242,7 +246,8 @@ Result<std::vector<std::string>> WriteTuningReport(const std::vector<Sweep>& swe
         << "set terminal pngcairo noenhanced size 900,550\nset title \""
         << Quoted(objective.Describe()) << " against " << sweeps[0].key << "\"\nset xlabel \""
         << Quoted(sweeps[0].key) << "\"\nset ylabel \""
-        << Quoted(objective.metric + " " + std::string(StatisticName(objective.statistic)))
+        << Quoted(std::string(Info(objective.metric).name) + " " +
+                  std::string(StatisticName(objective.statistic)))
         << "\"\nset y2label \"median ms per row\"\nset ytics nomirror\nset y2tics\n"
         << "set key bottom right box opaque\nset offsets graph 0.03, graph 0.03, graph 0.05, graph "
            "0.05\nset grid\nplot $accuracy using 1:2 with "

@@ -30,7 +30,7 @@ std::vector<GridPoint> SweepGrid(const std::vector<Sweep>& sweeps);
 
 // What "best" means: a statistic of a metric over some rows, maximized for rates, else minimized.
 struct Objective {
-  std::string metric = "floor_found";
+  Metric metric = Metric::kFloorFound;
   Statistic statistic = Statistic::kRate;
   RowFilter filter;
   bool maximize = true;

@@ -58,7 +58,7 @@ std::vector<MetricRow> Untimed(const std::vector<std::string>& folders) {
   std::vector<MetricRow> rows = collected.value().rows;
   for (MetricRow& row : rows) {
     for (std::size_t i = 0; i < row.values.size(); ++i) {
-      if (MetricNames()[i].starts_with("time_")) row.values[i] = NAN;
+      if (Metrics()[i].unit == MetricUnit::kMilliseconds) row.values[i] = NAN;
     }
   }
   return rows;
@@ -72,7 +72,7 @@ void ExpectSameRows(const std::vector<MetricRow>& a, const std::vector<MetricRow
     for (std::size_t i = 0; i < a[k].values.size(); ++i) {
       const double x = a[k].values[i], y = b[k].values[i];
       EXPECT_TRUE((std::isnan(x) && std::isnan(y)) || x == y)
-          << a[k].scene << " " << a[k].source << " " << MetricNames()[i] << ": " << x << " vs "
+          << a[k].scene << " " << a[k].source << " " << Metrics()[i].name << ": " << x << " vs "
           << y;
     }
   }

@@ -13,9 +13,9 @@ std::vector<MetricRow> Rows() {
   for (int k = 0; k < 5; ++k) {
     MetricRow row;
     row.scene = "scene_000" + std::to_string(k), row.sensor = k == 0 ? "walkaround" : "hokuyo";
-    row.Set("floor_height_error_m", errors[k]);
-    row.Set("rim_visible", k < 3 ? 1 : 0);
-    row.Set("wheel_found", k < 2 ? 1 : 0);
+    row.Set(Metric::kFloorHeightError, errors[k]);
+    row.Set(Metric::kRimVisible, k < 3 ? 1 : 0);
+    row.Set(Metric::kWheelFound, k < 2 ? 1 : 0);
     rows.push_back(row);
   }
   return rows;

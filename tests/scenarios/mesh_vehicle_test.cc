@@ -126,13 +126,14 @@ TEST(MeshVehicleTest, ImportedGolfCartScenesLikeTheParametricOne) {
   ASSERT_TRUE(rows_a.ok() && rows_b.ok());
   ASSERT_EQ(rows_a.value().rows.size(), rows_b.value().rows.size());
   const std::map<std::string, double> targets = {
-      {"rect_centre_error_m", 0.05},  {"rect_heading_error_deg", 1.5},
-      {"rect_length_error_m", 0.05},  {"rect_width_error_m", 0.05},
+      {"rect_centre_error_m", 0.05},     {"rect_heading_error_deg", 1.5},
+      {"rect_length_error_m", 0.05},     {"rect_width_error_m", 0.05},
       {"reg_translation_error_m", 0.02}, {"reg_yaw_error_deg", 0.5},
-      {"floor_height_error_m", 0.01}, {"wheel_diameter_error_m", 0.005},
-      {"wheel_centre_error_m", 0.02}, {"wheel_tilt_error_deg", 3},
+      {"floor_height_error_m", 0.01},    {"wheel_diameter_error_m", 0.005},
+      {"wheel_centre_error_m", 0.02},    {"wheel_tilt_error_deg", 3},
       {"seat_height_error_m", 0.01}};
-  const std::vector<std::string>& names = MetricNames();
+  std::vector<std::string> names;
+  for (const MetricInfo& m : Metrics()) names.emplace_back(m.name);
   int compared = 0, found_differently = 0;
   for (std::size_t r = 0; r < rows_a.value().rows.size(); ++r) {
     const MetricRow& ra = rows_a.value().rows[r];
@@ -153,8 +154,8 @@ TEST(MeshVehicleTest, ImportedGolfCartScenesLikeTheParametricOne) {
       // the parametric one misses it (a detector's weak view) there is nothing to hold the mesh
       // to (seen: the fused model's wheel diameter, 9.6 mm off parametric, 1.0 mm mesh).
       if (x >= target->second) continue;
-      EXPECT_LT(std::abs(x - y), target->second) << ra.source << " " << names[i] << ": " << x
-                                                  << " (parametric) vs " << y << " (mesh)";
+      EXPECT_LT(std::abs(x - y), target->second)
+          << ra.source << " " << names[i] << ": " << x << " (parametric) vs " << y << " (mesh)";
       ++compared;
     }
   }

@@ -54,28 +54,30 @@ MetricRow Row(const std::string& scene, const std::string& sensor, double floor_
   MetricRow row;
   row.scene = scene, row.vehicle = "golf_cart", row.sensor = sensor;
   row.source = sensor == "walkaround" ? "model" : "PassengerMid";
-  row.Set("floor_visible", floor_visible);
-  row.Set("floor_found", found);
+  row.Set(Metric::kFloorVisible, floor_visible);
+  row.Set(Metric::kFloorFound, found);
   return row;
 }
 
 TEST(MetricsTableTest, FiltersSelectBySensorAndCondition) {
   const std::vector<MetricRow> rows = {Row("s0", "walkaround", 1, 1), Row("s0", "xtion", 0.1, 0),
                                        Row("s0", "hokuyo", 0.5, 1), Row("s1", "xtion", 0.4, 0)};
-  EXPECT_EQ(SelectValues(rows, "floor_found", SensorFilter("any")).size(), 4u);
-  EXPECT_EQ(SelectValues(rows, "floor_found", SensorFilter("views")).size(), 3u);
-  EXPECT_EQ(SelectValues(rows, "floor_found", SensorFilter("xtion")), (std::vector<double>{0, 0}));
+  EXPECT_EQ(SelectValues(rows, Metric::kFloorFound, SensorFilter("any")).size(), 4u);
+  EXPECT_EQ(SelectValues(rows, Metric::kFloorFound, SensorFilter("views")).size(), 3u);
+  EXPECT_EQ(SelectValues(rows, Metric::kFloorFound, SensorFilter("xtion")),
+            (std::vector<double>{0, 0}));
   RowFilter visible = SensorFilter("views");
-  visible.when_metric = "floor_visible", visible.when_min = 0.3;
-  EXPECT_EQ(SelectValues(rows, "floor_found", visible), (std::vector<double>{1, 0}));
-  EXPECT_TRUE(SelectValues(rows, "no_such_metric", SensorFilter("any")).empty());
+  visible.when_metric = Metric::kFloorVisible, visible.when_min = 0.3;
+  EXPECT_EQ(SelectValues(rows, Metric::kFloorFound, visible), (std::vector<double>{1, 0}));
+  EXPECT_TRUE(SelectValues(rows, Metric::kWheelFound, SensorFilter("any")).empty());  // not set
+  EXPECT_FALSE(MetricByName("no_such_metric"));
+  EXPECT_EQ(MetricByName("floor_found"), Metric::kFloorFound);
 }
 
 TEST(MetricsTableTest, MetricsCsvHasEveryMetricAsAColumn) {
   const std::string csv = MetricsCsv({Row("s0", "xtion", 0.25, 1)});
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','),
-            static_cast<long>(MetricNames().size()) + 3);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), static_cast<long>(kMetricCount) + 3);
   EXPECT_NE(csv.find("s0,golf_cart,PassengerMid,xtion,"), std::string::npos);
   EXPECT_NE(csv.find(",0.25,"), std::string::npos);
 }

@@ -13,8 +13,8 @@ namespace {
 MetricRow Row(const std::string& source, double error) {
   MetricRow row;
   row.scene = "scene_0004", row.vehicle = "golf_cart", row.source = source, row.sensor = "xtion";
-  row.Set("registered", 1);
-  row.Set("floor_height_error_m", error);
+  row.Set(Metric::kRegistered, 1);
+  row.Set(Metric::kFloorHeightError, error);
   return row;
 }
 
@@ -33,7 +33,7 @@ TEST(ResultsFileTest, RowsRoundTripWithMetricsThatDoNotApplyLeftOut) {
     EXPECT_EQ(read.value()[k].source, rows[k].source);
     for (std::size_t i = 0; i < rows[k].values.size(); ++i) {
       const double a = rows[k].values[i], b = read.value()[k].values[i];
-      EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << MetricNames()[i];
+      EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << Metrics()[i].name;
     }
   }
   EXPECT_NE(testing::ReadFile(dir.File("results.json")).find("a note"), std::string::npos);

@@ -126,10 +126,10 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
   EXPECT_EQ(gate.exit_code, 0) << gate.out << gate.err;
   auto collected = scenarios::CollectRows({out});
   ASSERT_TRUE(collected.ok());
-  const double height =
-      scenarios::Compute(scenarios::Statistic::kMax,
-                         scenarios::SelectValues(collected.value().rows, "floor_height_error_m",
-                                                 scenarios::SensorFilter("any")));
+  const double height = scenarios::Compute(
+      scenarios::Statistic::kMax,
+      scenarios::SelectValues(collected.value().rows, scenarios::Metric::kFloorHeightError,
+                              scenarios::SensorFilter("any")));
   ASSERT_TRUE(std::isfinite(height));
   // Every digit the margin needs: std::to_string keeps six decimals, which rounds a floor error
   // of a few tenths of a millimetre by more than 0.01 % of it.
@@ -172,10 +172,10 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
     std::ofstream(file) << doc.dump(2);
   }
   ASSERT_GT(shifted, 0);
-  const double seat_front =
-      scenarios::Compute(scenarios::Statistic::kMedian,
-                         scenarios::SelectValues(collected.value().rows, "seat_front_error_m",
-                                                 scenarios::SensorFilter("any")));
+  const double seat_front = scenarios::Compute(
+      scenarios::Statistic::kMedian,
+      scenarios::SelectValues(collected.value().rows, scenarios::Metric::kSeatFrontError,
+                              scenarios::SensorFilter("any")));
   const std::string seat_gates = dir.Write(
       "seat.yaml", "gates:\n  - {metric: seat_front_error_m, statistic: median, max: " +
                        exact(seat_front * 1.5 + 0.01) + "}\n" +
