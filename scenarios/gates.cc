@@ -56,10 +56,10 @@ Result<Gate> ReadGate(const YAML::Node& node, const std::string& where) {
     const std::string when = node["when"].Scalar();
     const bool at_least = when.find(">=") != std::string::npos;
     const auto op = at_least ? when.find(">=") : when.find("<=");
-    const std::string metric = Trim(when.substr(0, op));
+    const std::string when_name = Trim(when.substr(0, op));
     const auto value =
         op == std::string::npos ? std::nullopt : ParseFiniteNumber(Trim(when.substr(op + 2)));
-    const std::optional<Metric> when_metric = MetricByName(metric);
+    const std::optional<Metric> when_metric = MetricByName(when_name);
     if (op == std::string::npos || !when_metric || !value) {
       return Error{where, "when: '" + when + "' is not 'METRIC >= NUMBER' or 'METRIC <= NUMBER'"};
     }
