@@ -1,7 +1,6 @@
 #include "scenarios/grading.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -145,12 +144,6 @@ Eigen::Isometry3d TruthFromParts(const Eigen::Isometry3d& truth_from_rectangle,
   return truth_from_rectangle * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
 }
 
-Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
-                                 const perception::SceneVehicle& found,
-                                 const perception::VehicleParts& model_parts) {
-  return TruthFromParts(TruthFromRectangle(truth_from_input, found), model_parts);
-}
-
 void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
                     const perception::SceneVehicle& found, const models::VehicleTruth& truth,
                     MetricRow& row) {
@@ -191,8 +184,9 @@ void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& 
   if (parts.front_resolved()) {
     row.Set(Metric::kFrontCorrect, Bool((truth_from_estimate.linear().col(0)).x() > 0));
   }
-  row.Set(Metric::kDriverSideResolved, Bool(parts.driver_side != perception::DriverSide::kUnknown));
-  if (parts.driver_side != perception::DriverSide::kUnknown) {
+  const bool side_known = parts.driver_side != perception::DriverSide::kUnknown;
+  row.Set(Metric::kDriverSideResolved, Bool(side_known));
+  if (side_known) {
     const bool left = parts.driver_side == perception::DriverSide::kLeft;
     row.Set(Metric::kDriverSideCorrect, Bool(left == (truth.drive == models::DriveSide::kLeft)));
   }

@@ -60,12 +60,6 @@ Eigen::Isometry3d TruthFromRectangle(const Eigen::Isometry3d& truth_from_input,
 Eigen::Isometry3d TruthFromParts(const Eigen::Isometry3d& truth_from_rectangle,
                                  const perception::VehicleParts& parts);
 
-// The model's frame (the resolved vehicle frame its parts are in) seen from the truth's vehicle
-// frame. `truth_from_input` is the truth frame from the frame the model cloud was given in.
-Eigen::Isometry3d TruthFromModel(const Eigen::Isometry3d& truth_from_input,
-                                 const perception::SceneVehicle& found,
-                                 const perception::VehicleParts& model_parts);
-
 // The vehicle rectangle against the footprint: centre, heading (modulo 180 deg: front and back
 // are the parts' business), length, width.
 void GradeRectangle(const Eigen::Isometry3d& truth_from_input,

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "scenarios/gnuplot.h"
+#include "scenarios/scene_figure.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -84,6 +85,12 @@ std::string UnitSuffix(Metric metric) {
     default:
       return "";
   }
+}
+
+// "Floor: height error, mm": a metric named by the table's part and label, with its unit.
+std::string MetricTitle(Metric metric) {
+  return std::string(Info(metric).part) + ": " + std::string(Info(metric).label) +
+         UnitSuffix(metric);
 }
 
 // One line of a part's table: the metric's statistic per sensor, by its unit (errors as median
@@ -195,16 +202,15 @@ std::string PaperComparison(const std::vector<MetricRow>& rows) {
 
 struct Histogram {
   Metric metric;
-  std::string title, file;
+  std::string file;
 };
 const Histogram kHistograms[] = {
-    {Metric::kFloorHeightError, "floor height error (mm)", "hist_floor_height.png"},
-    {Metric::kFloorEdgeError, "floor worst edge error (mm)", "hist_floor_edge.png"},
-    {Metric::kWheelDiameterError, "wheel diameter error (mm)", "hist_wheel_diameter.png"},
-    {Metric::kWheelCentreError, "wheel centre error (mm)", "hist_wheel_centre.png"},
-    {Metric::kRegTranslationError, "registration translation error (mm)",
-     "hist_reg_translation.png"},
-    {Metric::kRegYawError, "registration yaw error (deg)", "hist_reg_yaw.png"},
+    {Metric::kFloorHeightError, "hist_floor_height.png"},
+    {Metric::kFloorEdgeError, "hist_floor_edge.png"},
+    {Metric::kWheelDiameterError, "hist_wheel_diameter.png"},
+    {Metric::kWheelCentreError, "hist_wheel_centre.png"},
+    {Metric::kRegTranslationError, "hist_reg_translation.png"},
+    {Metric::kRegYawError, "hist_reg_yaw.png"},
 };
 
 // One histogram per metric, a coloured series per sensor.
@@ -224,7 +230,8 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
   if (series.empty()) return Error{path, "no values"};
   const double width = std::max(max_value, 1e-3) / 20;
   script << "set terminal pngcairo noenhanced size 800,500\n"
-         << "set title \"" << Quoted(h.title) << "\"\nset xlabel \"" << Quoted(h.title)
+         << "set title \"" << Quoted(MetricTitle(h.metric)) << "\"\nset xlabel \""
+         << Quoted(MetricTitle(h.metric))
          << "\"\nset ylabel \"rows\"\nset style fill transparent solid 0.5\n"
          << "set boxwidth " << width << " absolute\n"
          << "set xrange [0:*]\nset yrange [0:*]\nbin(x) = " << width << " * (floor(x / " << width
@@ -238,18 +245,11 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
 }
 
 // The parts' errors whose worst row the summary names.
-const std::pair<Metric, const char*> kWorstOf[] = {
-    {Metric::kRectCentreError, "vehicle rectangle centre"},
-    {Metric::kRegTranslationError, "registration translation"},
-    {Metric::kFloorHeightError, "floor height"},
-    {Metric::kFloorBeyond, "floor reach past the truth"},
-    {Metric::kWheelCentreError, "steering wheel centre"},
-    {Metric::kWheelDiameterError, "steering wheel diameter"},
-    {Metric::kSeatFrontError, "seat front edge"},
-    {Metric::kSeatHeightError, "seat height"},
-    {Metric::kDashRearError, "dashboard face"},
-    {Metric::kDashTopError, "dashboard top"},
-    {Metric::kPedalCentreError, "pedal centre"},
+constexpr Metric kWorstOf[] = {
+    Metric::kRectCentreError, Metric::kRegTranslationError, Metric::kFloorHeightError,
+    Metric::kFloorBeyond,     Metric::kWheelCentreError,    Metric::kWheelDiameterError,
+    Metric::kSeatFrontError,  Metric::kSeatHeightError,     Metric::kDashRearError,
+    Metric::kDashTopError,    Metric::kPedalCentreError,
 };
 constexpr std::size_t kMaxRowsListed = 8;
 
@@ -263,8 +263,7 @@ std::string RowLink(const MetricRow& row, const CollectedRows& collected,
   const fs::path scene = fs::relative(folder->second, report_folder, ec);
   if (ec) return text;
   text = "[" + text + "](" + scene.string() + ")";
-  const std::string figure =
-      row.sensor == "walkaround" ? "model.png" : row.source + "_" + row.sensor + ".png";
+  const std::string figure = SceneFigureFile(row.source, row.sensor);
   if (fs::exists(fs::path(folder->second) / "figures" / figure, ec)) {
     text += " ([figure](" + (scene / "figures" / figure).string() + "))";
   }
@@ -289,9 +288,9 @@ std::string Summary(const CollectedRows& collected, const ReportContext& context
       out << '\n';
     }
   }
-  out << "The worst row of each part (errors in mm, or deg):\n\n"
+  out << "The worst row of each part:\n\n"
       << "| part | worst | row |\n|---|---|---|\n";
-  for (const auto& [metric, label] : kWorstOf) {
+  for (const Metric metric : kWorstOf) {
     const MetricRow* worst = nullptr;
     for (const MetricRow& row : collected.rows) {
       const double v = row.Get(metric);
@@ -299,7 +298,7 @@ std::string Summary(const CollectedRows& collected, const ReportContext& context
     }
     if (!worst) continue;
     const double scale = InMetres(metric) ? 1000 : 1;
-    out << "| " << label << " | " << Fixed(scale * worst->Get(metric), 1) << " | "
+    out << "| " << MetricTitle(metric) << " | " << Fixed(scale * worst->Get(metric), 1) << " | "
         << RowLink(*worst, collected, context.report_folder) << " |\n";
   }
   out << '\n';
@@ -351,7 +350,7 @@ std::string ReportMarkdown(const CollectedRows& collected, const ReportContext& 
     bool first = true;
     for (const Histogram& h : kHistograms) {
       if (!fs::exists(fs::path(context.report_folder) / "figures" / h.file)) continue;
-      out << (first ? "" : ", ") << "[" << h.title << "](figures/" << h.file << ")";
+      out << (first ? "" : ", ") << "[" << MetricTitle(h.metric) << "](figures/" << h.file << ")";
       first = false;
     }
     out << ".\n\nEach scene's model heightmap, truth in blue and estimates in orange (each view's "

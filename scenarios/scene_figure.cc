@@ -25,11 +25,10 @@ class Polylines {
  public:
   void Add(std::vector<Eigen::Vector3d> line) { lines_.push_back(std::move(line)); }
 
-  void Box(const Eigen::Isometry3d& truth_from, double x0, double x1, double y0, double y1,
-           double z = 0) {
-    Add({truth_from * Eigen::Vector3d(x0, y0, z), truth_from * Eigen::Vector3d(x1, y0, z),
-         truth_from * Eigen::Vector3d(x1, y1, z), truth_from * Eigen::Vector3d(x0, y1, z),
-         truth_from * Eigen::Vector3d(x0, y0, z)});
+  void Box(const Eigen::Isometry3d& truth_from, double x0, double x1, double y0, double y1) {
+    Add({truth_from * Eigen::Vector3d(x0, y0, 0), truth_from * Eigen::Vector3d(x1, y0, 0),
+         truth_from * Eigen::Vector3d(x1, y1, 0), truth_from * Eigen::Vector3d(x0, y1, 0),
+         truth_from * Eigen::Vector3d(x0, y0, 0)});
   }
 
   // A circle in 3-D (truth frame), drawn as its footprint ellipse.
@@ -113,6 +112,10 @@ std::string HeightPair(const char* what, bool found, double estimate, double tru
 }
 
 }  // namespace
+
+std::string SceneFigureFile(const std::string& source, const std::string& sensor) {
+  return sensor == "walkaround" ? "model.png" : source + "_" + sensor + ".png";
+}
 
 Status WriteSceneFigure(const SceneFigure& f, const models::VehicleTruth& truth,
                         const std::string& path) {

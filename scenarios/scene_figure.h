@@ -39,6 +39,10 @@ struct SceneFigure {
   double max_height = 1.5;  // m, the colour bar's top
 };
 
+// The figure's file name in a scene's figures/ folder for a graded row's source and sensor:
+// "model.png" for the walkaround model, else "VIEW_SENSOR.png" ("PassengerMid_xtion.png").
+std::string SceneFigureFile(const std::string& source, const std::string& sensor);
+
 // Writes the figure to `path` (PNG, atomically).
 Status WriteSceneFigure(const SceneFigure& figure, const models::VehicleTruth& truth,
                         const std::string& path);

@@ -300,16 +300,19 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
   // The model's figure, and what every view's figure shares with it.
   SceneFigure model_figure;
   model_figure.title = plan.id + " " + capture.vehicle + ": the walkaround model";
-  model_figure.points = &model.vehicle_points,
+  model_figure.points = &model.vehicle_points;
   model_figure.truth_from_points = truth_from_rectangle;
   model_figure.rectangle_length = model.extent.length;
   model_figure.rectangle_width = model.extent.width;
   model_figure.truth_from_rectangle = truth_from_rectangle;
-  model_figure.parts = &model.parts, model_figure.truth_from_parts = truth_from_model;
+  model_figure.parts = &model.parts;
+  model_figure.truth_from_parts = truth_from_model;
   model_figure.cell = kModelFigureCell;
   model_figure.max_height = config.heightmap.figure_max_height;
   if (options.figures) {
-    if (Status s = WriteSceneFigure(model_figure, truth, (out / "figures" / "model.png").string());
+    if (Status s = WriteSceneFigure(
+            model_figure, truth,
+            (out / "figures" / SceneFigureFile(model_row.source, model_row.sensor)).string());
         !s.ok()) {
       return s.error();
     }
@@ -352,10 +355,11 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const Capture& capt
                             row.Get(Metric::kRegYawError));
       figure.points = &view.value().rectified.above_ground;
       figure.truth_from_points = truth_from_rectangle * registration.vehicle_from_rectified;
-      figure.parts = &parts, figure.truth_from_parts = truth_from_parts;
+      figure.parts = &parts;
+      figure.truth_from_parts = truth_from_parts;
       figure.cell = kViewFigureCell;
-      if (Status s =
-              WriteSceneFigure(figure, truth, (out / "figures" / (v.name + ".png")).string());
+      if (Status s = WriteSceneFigure(
+              figure, truth, (out / "figures" / SceneFigureFile(row.source, row.sensor)).string());
           !s.ok()) {
         return s.error();
       }

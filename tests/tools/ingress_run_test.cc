@@ -117,7 +117,7 @@ TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {
                          "DriverSteering_hokuyo.png"));
   const std::string report = testing::ReadFile(out + "/report.md");
   EXPECT_NE(report.find("## Summary\n\n**Gates: 1 of 1 passed.**"), std::string::npos) << report;
-  EXPECT_NE(report.find("| steering wheel centre |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| Steering wheel: centre error, mm |"), std::string::npos) << report;
   EXPECT_NE(testing::ReadFile(out + "/report.md").find("## Accuracy per part and sensor"),
             std::string::npos);
 

@@ -51,7 +51,6 @@ struct GolfCartViews {
     const auto walkaround = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, s.truth,
                                                            s.scene.placement, {}, 1);
     model = perception::PerceiveModel(walkaround.value().cloud, config).value();
-    target = &*model->target;
     for (const sensors_sim::ViewPreset preset : sensors_sim::kAllViews) {
       const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, s.truth, s.scene.placement);
       const auto frame = xtion.Capture(*s.world, *s.renderer, head, 7);
@@ -62,12 +61,10 @@ struct GolfCartViews {
           perception::RectifyView(clouds.back(), reports.back(), config.ground).value());
     }
   }
-  GolfCartViews(const GolfCartViews&) = delete;  // `target` points into `model`
-  GolfCartViews& operator=(const GolfCartViews&) = delete;
   perception::Config config;
   std::optional<perception::ModelPerception> model;
-  const perception::RegistrationTarget* target = nullptr;  // the model's
-  std::vector<pcl::PointCloud<pcl::PointXYZ>> clouds;      // each view as the sensor gave it
+  const perception::RegistrationTarget& target() const { return *model->target; }
+  std::vector<pcl::PointCloud<pcl::PointXYZ>> clouds;  // each view as the sensor gave it
   std::vector<perception::HeadReport> reports;
   std::vector<perception::RectifiedCloud> views;  // rectified, for the stages timed alone
 };

@@ -23,7 +23,7 @@ void BM_RegistrationFast(benchmark::State& state) {
   const auto& view = g.views[static_cast<std::size_t>(state.range(0))].above_ground;
   perception::ViewRegistration r;
   for (auto _ : state) {
-    r = perception::RegisterView(*g.target, view, g.config);
+    r = perception::RegisterView(g.target(), view, g.config);
     benchmark::DoNotOptimize(r.best.score);
   }
   state.SetLabel(std::string(sensors_sim::ViewName(sensors_sim::kAllViews[state.range(0)])));
@@ -50,7 +50,7 @@ void BM_RegistrationSearchTuning(benchmark::State& state) {
   double search_ms = 0, bounds = 0, leaves = 0, runs = 0;
   for (auto _ : state) {
     for (const auto& view : g.views) {
-      const auto r = perception::RegisterView(*g.target, view.above_ground, config);
+      const auto r = perception::RegisterView(g.target(), view.above_ground, config);
       search_ms += r.timing.search_ms + r.timing.second_peak_ms;
       bounds += static_cast<double>(r.search_stats.bounds);
       leaves += static_cast<double>(r.search_stats.leaves);
@@ -79,7 +79,7 @@ void BM_RegistrationPaperVsFast(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
   auto run = [&](const auto& view, perception::SearchMethod method, Totals& totals) {
     const Clock::time_point start = Clock::now();
-    const auto r = perception::RegisterView(*g.target, view.above_ground, g.config, method);
+    const auto r = perception::RegisterView(g.target(), view.above_ground, g.config, method);
     totals.Add(r, std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   };
   for (auto _ : state) {
