@@ -3,14 +3,20 @@
 // The library never throws for data that is merely bad (DESIGN.md, "The perception pipeline"): a
 // missing file, a malformed PCD or an out-of-range configuration value comes back as an Error the
 // caller can print or act on. Programming errors (asking a failed Result for its value) are
-// assertions.
+// contract checks that hold in release builds too (core/check.h).
+//
+// Passing a failure up unchanged is one line:
+//   INGRESS_RETURN_IF_ERROR(WriteFile(path, text));         // any Status or Result<T>
+//   INGRESS_ASSIGN_OR_RETURN(Cloud cloud, LoadCloud(path));  // declares `cloud` on success
+// A failure that needs context added (a file name, a key) is still written out by hand.
 #ifndef INGRESS_CORE_RESULT_H_
 #define INGRESS_CORE_RESULT_H_
 
-#include <cassert>
 #include <string>
 #include <utility>
 #include <variant>
+
+#include "core/check.h"
 
 namespace ingress {
 
@@ -34,19 +40,19 @@ class [[nodiscard]] Result {
   explicit operator bool() const { return ok(); }
 
   const T& value() const& {
-    assert(ok() && "value() of a failed Result");
+    INGRESS_CHECK(ok(), "value() of a failed Result");
     return std::get<T>(state_);
   }
   T& value() & {
-    assert(ok() && "value() of a failed Result");
+    INGRESS_CHECK(ok(), "value() of a failed Result");
     return std::get<T>(state_);
   }
   T&& value() && {
-    assert(ok() && "value() of a failed Result");
+    INGRESS_CHECK(ok(), "value() of a failed Result");
     return std::get<T>(std::move(state_));
   }
   const Error& error() const {
-    assert(!ok() && "error() of a successful Result");
+    INGRESS_CHECK(!ok(), "error() of a successful Result");
     return std::get<Error>(state_);
   }
 
@@ -60,5 +66,27 @@ using Status = Result<Done>;
 inline Status OkStatus() { return Done{}; }
 
 }  // namespace ingress
+
+#define INGRESS_RESULT_CONCAT_INNER(a, b) a##b
+#define INGRESS_RESULT_CONCAT(a, b) INGRESS_RESULT_CONCAT_INNER(a, b)
+
+// Returns the Error of `expression` (a Status or any Result<T>) from the enclosing function, whose
+// return type is a Status or a Result<U>.
+#define INGRESS_RETURN_IF_ERROR(expression)                             \
+  do {                                                                  \
+    if (auto&& ingress_result_ = (expression); !ingress_result_.ok()) { \
+      return ingress_result_.error();                                   \
+    }                                                                   \
+  } while (false)
+
+// Evaluates `expression` (a Result<T>); on failure returns its Error, on success moves the value
+// into `declaration` (e.g. `Cloud cloud` or `auto mesh`, or an existing variable's name).
+#define INGRESS_ASSIGN_OR_RETURN(declaration, expression)                                      \
+  INGRESS_ASSIGN_OR_RETURN_IMPL(INGRESS_RESULT_CONCAT(ingress_result_, __LINE__), declaration, \
+                                expression)
+#define INGRESS_ASSIGN_OR_RETURN_IMPL(result, declaration, expression) \
+  auto result = (expression);                                          \
+  if (!result.ok()) return result.error();                             \
+  declaration = std::move(result).value()
 
 #endif  // INGRESS_CORE_RESULT_H_

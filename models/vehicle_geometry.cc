@@ -1,10 +1,10 @@
 #include "models/vehicle_geometry.h"
 
-#include <cassert>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
+#include "core/check.h"
 #include "models/vehicle_layout.h"
 
 namespace ingress::models {
@@ -336,7 +336,7 @@ Status WriteMeshFiles(const VehicleModel& model, const std::string& directory) {
 }
 
 VehicleModel BuildVehicle(const VehicleSpec& spec) {
-  assert(CheckGeometry(spec).ok() && "BuildVehicle needs a spec that passes CheckGeometry");
+  INGRESS_CHECK(CheckGeometry(spec).ok(), "BuildVehicle needs a spec that passes CheckGeometry");
   return Builder(spec).Build();
 }
 

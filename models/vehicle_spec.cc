@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -11,6 +10,7 @@
 #include <sstream>
 #include <variant>
 
+#include "core/check.h"
 #include "models/vehicle_layout.h"
 
 namespace ingress::models {
@@ -213,14 +213,14 @@ std::vector<FigureInfo> ListFigures() {
 
 double FigureValue(const VehicleSpec& spec, const std::string& key) {
   const FigureField* field = FindFigure(key);
-  assert(field != nullptr && "unknown figure key");
+  INGRESS_CHECK(field != nullptr, "unknown figure key");
   if (auto* member = std::get_if<double VehicleSpec::*>(&field->member)) return spec.**member;
   return spec.*std::get<int VehicleSpec::*>(field->member);
 }
 
 void SetFigureValue(VehicleSpec& spec, const std::string& key, double value) {
   const FigureField* field = FindFigure(key);
-  assert(field != nullptr && "unknown figure key");
+  INGRESS_CHECK(field != nullptr, "unknown figure key");
   if (auto* member = std::get_if<double VehicleSpec::*>(&field->member)) {
     spec.** member = value;
   } else {

@@ -7,9 +7,11 @@ find_package(PNG REQUIRED)
 
 ingress_add_layer(perception
   SOURCES
+    cabin_profile.cc
     cloud_io.cc
     config.cc
     correlative_search.cc
+    dashboard.cc
     floor.cc
     ground.cc
     horizontal_plane.cc
@@ -18,10 +20,12 @@ ingress_add_layer(perception
     png_image.cc
     part_visibility.cc
     pcd_header.cc
+    pedals.cc
     pcl_console.cc
     pipeline.cc
     planar_icp.cc
     scene_vehicle.cc
+    seat.cc
     steering_wheel.cc
     summed_area_table.cc
     torus_fit.cc
@@ -43,6 +47,7 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/cloud_io.h
   ${CMAKE_CURRENT_SOURCE_DIR}/config.h
   ${CMAKE_CURRENT_SOURCE_DIR}/correlative_search.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.h
   ${CMAKE_CURRENT_SOURCE_DIR}/floor.h
   ${CMAKE_CURRENT_SOURCE_DIR}/ground.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
@@ -52,11 +57,13 @@ set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/part_status.h
   ${CMAKE_CURRENT_SOURCE_DIR}/part_visibility.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/pedals.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcl_console.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.h
   ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
   ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/seat.h
   ${CMAKE_CURRENT_SOURCE_DIR}/steering_wheel.h
   ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h
   ${CMAKE_CURRENT_SOURCE_DIR}/torus_fit.h

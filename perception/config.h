@@ -8,16 +8,19 @@
 //
 // The tree is read from YAML (one mapping per group), overridden by name (`floor.z_max=0.45`) and
 // written back as YAML that reads back to the same values. Every key has a valid range; a bad value
-// is an Error naming the key, the value and, for a file, the line.
+// is an Error naming the key, the value and, for a file, the line. Flags are true or false. The
+// keys are one table in config.cc, over these structs (core/settings_table.h).
 #ifndef INGRESS_PERCEPTION_CONFIG_H_
 #define INGRESS_PERCEPTION_CONFIG_H_
 
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/result.h"
+#include "core/settings_table.h"
 
 namespace ingress::perception {
 
@@ -67,7 +70,19 @@ struct VehicleConfig {
   // the walkaround model is voxelized at 0.025 m (paper II) and leaves most 0.01 m cells empty.
   double cell_size = 0.03;  // m
   int angle_bins = 180;     // rotated summed-area tables over [0, 180) deg: 1 deg each (ours)
-  int refine_rounds = 8;    // halvings of the local refinement's steps (ours)
+  // ours: the particle filter's diffusion at the first iteration (a quarter of the smallest
+  // vehicle's width, 5 deg, 0.1 m of length and width), shrinking linearly to final_diffusion of
+  // it by the last.
+  double diffusion_position = 0.25;                     // m
+  double diffusion_angle = 5 * std::numbers::pi / 180;  // rad (5 deg)
+  double diffusion_size = 0.1;                          // m
+  double final_diffusion = 0.05;
+  // ours: then a pattern search on the exact score from steps of refine_position_step cells and
+  // refine_angle_step, halved refine_rounds times, each round at most refine_max_passes passes.
+  int refine_rounds = 8;
+  double refine_position_step = 2;                    // cells
+  double refine_angle_step = std::numbers::pi / 180;  // rad (1 deg)
+  int refine_max_passes = 50;
   // ours: the refinement weighs free cells 1, not 0.5, so an edge settles where half the cells
   // hold data: the middle of a face blurred by noise or tracking, not its outer quarter.
   double refine_free_weight = 1.0;
@@ -132,6 +147,11 @@ struct RegistrationConfig {
   // view registered 214 mm off (a close-up of a side panel) 0.0026. It looks at the faces'
   // normals only: a view held by height steps alone (flat decks, no upright face) counts as loose.
   double min_translation_constraint = 0.007;
+  // Ours: the height offset needs this many cells where view and model agree (0.05 m^2 at 1 cm,
+  // well under min_matched_area), each with at least this many view points (for their spread to
+  // mean something).
+  int height_offset_min_cells = 500;
+  int height_offset_min_points = 5;
 };
 
 // Step 5: the floor (paper IV-A).
@@ -145,8 +165,13 @@ struct FloorConfig {
   // 43.0k against 35.8k within 2 cm), and the floor came out tilted 3-5 deg and narrow.
   double sample_max_tilt = 0.034906585039886591;  // rad (2 deg)
   int iterations = 10;                            // particle-filter iterations (paper IV-A)
-  // ours: the paper gives no particle count; 10 x 50 hypotheses over (x_floor, l_floor).
+  // ours: the paper gives no particle count; 10 x 50 hypotheses over (x_floor, l_floor), diffused
+  // by 0.1 m on the centre and the length at first, shrinking to final_diffusion of that by the
+  // last iteration; then each edge is moved to its best place, at most refine_max_passes times.
   int particles = 50;
+  double diffusion = 0.1;  // m
+  double final_diffusion = 0.1;
+  int refine_max_passes = 20;
   // ours: plane inliers within this of the RANSAC plane; the Xtion's depth noise at 2 m is about
   // 7 mm (../shared/specs/sensors.md), and the chassis under a floor's edge is 4 cm lower.
   double ransac_threshold = 0.02;  // m
@@ -195,10 +220,22 @@ struct WheelConfig {
   // so a steep face that leaves the slice does not look like a rim's edge; a roof higher up does
   // not hide the wheel.
   double above_band = 0.3;  // m
-  int particles =
-      40;            // ours: the paper gives no count; the prior is data-driven (steering_wheel.h)
-  int samples = 64;  // N, points on the ellipse (ours)
-  int ridge_test = 1;  // ours, 1 or 0: the rim must stand above both sides (steering_wheel.h)
+  // ours: the paper gives no particle count; the prior is data-driven (steering_wheel.h). The
+  // diffusion at the first iteration (5 cm, 1 cm of radius, 5 deg of tilt) shrinks to
+  // final_diffusion of it by the last.
+  int particles = 40;
+  double diffusion_position = 0.05;                      // m
+  double diffusion_radius = 0.01;                        // m
+  double diffusion_tilt = 5 * (std::numbers::pi / 180);  // rad (5 deg)
+  double final_diffusion = 0.1;
+  // ours: then a pattern search from steps of half a cell, refine_radius_step and
+  // refine_tilt_step, halved refine_rounds times, each round at most refine_max_passes passes.
+  double refine_radius_step = 0.005;                       // m
+  double refine_tilt_step = 2 * (std::numbers::pi / 180);  // rad (2 deg)
+  int refine_rounds = 5;
+  int refine_max_passes = 20;
+  int samples = 64;        // N, points on the ellipse (ours)
+  bool ridge_test = true;  // ours: the rim must stand above both sides (steering_wheel.h)
   // ours: the slice heightmap's cells, and how far outside the rim the outside sample sits
   // (a rim tube is about 3 cm thick).
   double cell_size = 0.02;        // m
@@ -211,6 +248,13 @@ struct WheelConfig {
   double tube_radius_max = 0.04;   // m
   double fit_outlier = 0.015;      // m
   int min_fit_points = 30;
+  // ... on an even subset of at most fit_max_points of them (as good for the fit, and bounded in
+  // time), and keeps the fitted rim only if its radius stays within fit_radius_slack of the
+  // footprint's radius range (as a share of that range plus the radius) and its tilt within
+  // fit_tilt_slack of the tilt bounds.
+  int fit_max_points = 800;
+  double fit_radius_slack = 0.2;
+  double fit_tilt_slack = 10 * (std::numbers::pi / 180);  // rad (10 deg)
   // ours: a fitted rim whose centre lies farther than this (horizontally) from the footprint's is
   // not kept; the footprint stands. Measured on the accuracy suite's seeds 1 to 3 (140 fits): the
   // right fits moved 35 mm at most, the one astray (deere_r_gator seed 2 PM Xtion, 42 % of the rim
@@ -220,9 +264,9 @@ struct WheelConfig {
   // (torus_fit.h) when fit_along_rays is 1, dropping the points farther along their ray than
   // fit_ray_outlier from where it enters (3 sigma of the Hokuyo's range noise, datasheet) or
   // whose ray passes farther than fit_outlier beside the tube.
-  int fit_along_rays = 1;
+  bool fit_along_rays = true;
   double fit_ray_outlier = 0.03;  // m
-  // ours (issue 7, 3(d)): spokes are the points within spoke_band of the fitted rim's plane,
+  // ours: spokes are the points within spoke_band of the fitted rim's plane,
   // from spoke_inner x the radius (clear of the hub: 4 cm on the catalog's wheels, 0.28 of the
   // smallest) to spoke_rim_clearance inside the tube. Their directions in the plane are binned
   // every spoke_bin; a run of three bins holding at least spoke_min_points, and spoke_min_share
@@ -246,7 +290,7 @@ struct WheelConfig {
   double spoke_max_offset = 0.02;  // m
 };
 
-// Beyond the paper (issue 7, 3): seat, dashboard, pedals, front and back, all ours.
+// Beyond the paper: seat, dashboard, pedals, front and back, all ours.
 struct PartsConfig {
   // The seat's cushion and the dashboard are measured in a band this deep beyond the floor's
   // rear and front edges; heights within seat_tolerance of the cushion's are the cushion, and
@@ -279,6 +323,11 @@ struct PartsConfig {
   // A wheel whose normal leans less than this from vertical does not say where the driver sits.
   double min_lean = 0.17453292519943295;  // rad (10 deg)
   double min_offset = 0.05;  // m; a wheel this close to the centreline gives no driver side
+  // The front/back vote's weights (vehicle_parts.h): the wheel's lean toward the driver counts
+  // twice, where the floor and the wheel lie along the vehicle once each.
+  int front_votes_wheel_lean = 2;
+  int front_votes_floor = 1;
+  int front_votes_wheel_position = 1;
   // The wheel's centre is searched within this of the floor's x range (the catalog's wheels sit
   // over their floors; a floor seen in part may end short of the wheel).
   double wheel_reach = 0.2;  // m
@@ -308,12 +357,13 @@ struct Config {
   std::uint64_t seed = 1;  // every random choice derives from this (DESIGN.md, Conventions)
 };
 
-// One key of the tree as the user sees it.
-struct ConfigKey {
-  std::string name;  // "group.field", e.g. "floor.z_max" or "wheel.tilt_min_deg"
-  std::string unit;  // "m", "deg", "count", "ratio", ...
-  std::string help;  // one line, with the paper section where the default comes from
-};
+// One key of the tree as the user sees it: "group.field" (e.g. "floor.z_max" or
+// "wheel.tilt_min_deg"), its unit, and one line of help with the default's source.
+using ConfigKey = SettingKey;
+
+// The table every function below reads (core/settings_table.h); for commands that route a
+// `--set` to the tree that has its key, and for tests.
+const SettingsTable<Config>& ConfigTable();
 
 // All keys in the order they are dumped.
 std::vector<ConfigKey> ListConfigKeys();

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <utility>
+
+#include "core/check.h"
 
 namespace ingress::perception {
 namespace {
@@ -76,7 +77,7 @@ std::vector<double> FullTurn(int count) {
 }
 
 Heightmap Downsample(const Heightmap& heightmap, int factor) {
-  assert(factor >= 1);
+  INGRESS_CHECK(factor >= 1, "a downsampling factor of at least 1");
   const int cols = (heightmap.cols() + factor - 1) / factor;
   const int rows = (heightmap.rows() + factor - 1) / factor;
   Heightmap out(heightmap.origin(), heightmap.resolution() * factor, cols, rows);
@@ -96,7 +97,8 @@ MatchModel::MatchModel(Heightmap heights, double height_tolerance, int levels)
     : heights_(std::move(heights)),
       tolerance_(height_tolerance),
       bin_width_(static_cast<float>(height_tolerance / 2)) {
-  assert(height_tolerance > 0 && levels >= 1);
+  INGRESS_CHECK(height_tolerance > 0 && levels >= 1,
+                "a positive height tolerance and at least one level");
   pooled_.resize(static_cast<std::size_t>(levels));
   Level& base = pooled_[0];
   base.cols = heights_.cols();
@@ -151,7 +153,8 @@ bool MatchModel::Matches(int col, int row, float h) const {
 CorrelativeMatcher::CorrelativeMatcher(const MatchModel& model, const std::vector<ViewCell>& view,
                                        SearchSpace space)
     : model_(model), space_(std::move(space)) {
-  assert(space_.windows.empty() || space_.windows.size() == space_.angles.size());
+  INGRESS_CHECK(space_.windows.empty() || space_.windows.size() == space_.angles.size(),
+                "one window per angle, or none");
   const Heightmap& grid = model_.heights();
   const double cells_per_metre = 1.0 / grid.resolution();
   heights_.reserve(view.size());
@@ -306,8 +309,9 @@ Candidate CorrelativeMatcher::Exhaustive(const std::optional<PeakExclusion>& exc
 Candidate CorrelativeMatcher::BranchAndBound(const BranchAndBoundOptions& options,
                                              const std::optional<PeakExclusion>& exclude,
                                              SearchStats* stats) const {
-  assert(options.top_level >= 0 && options.top_level < model_.levels());
-  assert(options.rotation_group >= 1);
+  INGRESS_CHECK(options.top_level >= 0 && options.top_level < model_.levels(),
+                "the search starts at one of the model's levels");
+  INGRESS_CHECK(options.rotation_group >= 1, "at least one rotation per group");
   SearchStats local;
   SearchStats& counts = stats ? *stats : local;
   const int rotations = static_cast<int>(space_.angles.size());

@@ -13,11 +13,6 @@
 namespace ingress::perception {
 namespace {
 
-// Particle-filter diffusion (ours): 0.1 m on the centre and the length at first, shrinking to a
-// tenth of that by the last iteration.
-constexpr double kDiffusion = 0.1, kFinalDiffusion = 0.1;
-constexpr int kMaxRefinePasses = 20;
-
 // Cell windows over the grid, counted in O(1) by summed-area tables.
 class FloorCells {
  public:
@@ -166,13 +161,14 @@ CellWindow ParticleFilterSearch(const FloorCells& cells, const Grid& grid,
   };
   auto score = [&](const State& s) { return cells.Objective(window(s), config.free_weight); };
   auto perturb = [&](State& s, double diffusion, std::mt19937_64& rng) {
-    std::normal_distribution<double> normal(0.0, kDiffusion * diffusion);
+    std::normal_distribution<double> normal(0.0, config.diffusion * diffusion);
     s.centre += normal(rng);
     s.length += normal(rng);
   };
   std::mt19937_64 rng(seed);
-  const auto result = RunParticleFilter<State>(config.particles, config.iterations, kFinalDiffusion,
-                                               rng, prior, allows, score, perturb);
+  const auto result =
+      RunParticleFilter<State>(config.particles, config.iterations, config.final_diffusion, rng,
+                               prior, allows, score, perturb);
   objective = result.score;
   evaluated = result.scores_evaluated;
   return window(result.best);
@@ -180,12 +176,12 @@ CellWindow ParticleFilterSearch(const FloorCells& cells, const Grid& grid,
 
 // Step 3, ours: each edge to its best position given the other three, until none moves.
 CellWindow RefineEdges(const FloorCells& cells, CellWindow w, const ColumnBounds& bounds,
-                       double free_weight, int& evaluated) {
+                       const FloorConfig& config, int& evaluated) {
   auto objective = [&](const CellWindow& c) {
     ++evaluated;
-    return cells.Objective(c, free_weight);
+    return cells.Objective(c, config.free_weight);
   };
-  for (int pass = 0; pass < kMaxRefinePasses; ++pass) {
+  for (int pass = 0; pass < config.refine_max_passes; ++pass) {
     const CellWindow before = w;
     double best = objective(w);
     auto try_edge = [&](int CellWindow::*edge, int from, int to) {
@@ -374,10 +370,9 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   // The paper's full width fails when only a strip of floor is seen (the particle filter then
   // settles on empty cells); the edges also start from the box around every floor cell, and the
   // better result stands.
-  CellWindow w = RefineEdges(cells, coarse, bounds, config.free_weight, out.scores_evaluated);
+  CellWindow w = RefineEdges(cells, coarse, bounds, config, out.scores_evaluated);
   if (const auto box = FloorCellBox(out.cells, grid, bounds)) {
-    const CellWindow other =
-        RefineEdges(cells, *box, bounds, config.free_weight, out.scores_evaluated);
+    const CellWindow other = RefineEdges(cells, *box, bounds, config, out.scores_evaluated);
     if (cells.Objective(other, config.free_weight) > cells.Objective(w, config.free_weight)) {
       w = other;
     }

@@ -117,7 +117,7 @@ struct FloorEstimate {
   std::vector<FloorCell> cells;  // row-major
 };
 
-// Optional limits from the other parts (issue 7, parts that inform each other): the floor's
+// Optional limits from the other parts (the parts inform each other): the floor's
 // x extent stays within [x_min, x_max] (e.g. behind the seat's front edge), and its plane is
 // sought among the slice's points within height_tolerance of `height` (e.g. the floor the whole
 // vehicle model has, for one of its views).

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "core/check.h"
+
 namespace ingress::perception {
 namespace {
 
@@ -27,7 +29,8 @@ Heightmap::Heightmap(Eigen::Vector2d origin, double resolution, int cols, int ro
       cols_(cols),
       rows_(rows),
       heights_(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), kNoData) {
-  assert(cols >= 0 && rows >= 0 && resolution > 0);
+  INGRESS_CHECK(cols >= 0 && rows >= 0 && resolution > 0,
+                "a heightmap's size is not negative and its resolution positive");
 }
 
 std::optional<CellIndex> Heightmap::CellAt(double x, double y) const {

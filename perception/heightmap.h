@@ -9,13 +9,13 @@
 #define INGRESS_PERCEPTION_HEIGHTMAP_H_
 
 #include <Eigen/Core>
-#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
 
+#include "core/check.h"
 #include "core/result.h"
 #include "perception/config.h"
 
@@ -78,7 +78,7 @@ class Heightmap {
  private:
   std::size_t Index(int col, int row) const {
     // Debug-only check: this sits in every detector's inner loop.
-    assert(Contains(col, row));
+    INGRESS_CHECK(Contains(col, row), "a cell inside the heightmap");
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) +
            static_cast<std::size_t>(col);
   }

@@ -9,11 +9,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <unordered_set>
 
+#include "core/check.h"
 #include "perception/pcl_console.h"
 
 namespace ingress::perception {
@@ -111,7 +111,8 @@ GroundPlane LeastSquaresPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
 
 GroundPlane PlaneWithTiltPrior(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                const std::vector<int>& indices, const TiltPrior& prior) {
-  assert(indices.size() >= 3 && prior.sigma > 0 && prior.noise_cell > 0);
+  INGRESS_CHECK(indices.size() >= 3 && prior.sigma > 0 && prior.noise_cell > 0,
+                "three points at least and a positive prior");
   const double n = static_cast<double>(indices.size());
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const int i : indices) mean += cloud[i].getVector3fMap().cast<double>();

@@ -1,4 +1,4 @@
-// Why a part is missing from a registered view (issue 7, 4): out of the view, or hidden behind
+// Why a part is missing from a registered view: out of the view, or hidden behind
 // something nearer. The parts detectors only see points; this looks along the sensor's rays.
 //
 // The view's points (vehicle frame) are binned by their direction from the sensor, keeping the

@@ -11,11 +11,12 @@
 #define INGRESS_PERCEPTION_PARTICLE_FILTER_H_
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
+
+#include "core/check.h"
 
 namespace ingress::perception {
 
@@ -33,7 +34,7 @@ template <typename State, typename Prior, typename Allows, typename Score, typen
 ParticleFilterResult<State> RunParticleFilter(int particles, int iterations, double final_diffusion,
                                               std::mt19937_64& rng, Prior prior, Allows allows,
                                               Score score, Perturb perturb) {
-  assert(particles > 0 && iterations > 0);
+  INGRESS_CHECK(particles > 0 && iterations > 0, "at least one particle and one iteration");
   ParticleFilterResult<State> result;
   const int n = particles;
   std::vector<State> current(n), next(n);

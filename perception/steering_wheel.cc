@@ -12,25 +12,13 @@
 #include "core/format.h"
 #include "core/stopwatch.h"
 #include "perception/particle_filter.h"
+#include "perception/pattern_search.h"
 #include "perception/torus_fit.h"
 
 namespace ingress::perception {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
-// Particle-filter diffusion at the first iteration (ours): 5 cm, 1 cm of radius, 5 deg of tilt,
-// shrinking to a tenth by the last.
-constexpr double kPositionSigma = 0.05, kRadiusSigma = 0.01, kTiltSigma = 5 * kDeg;
-constexpr double kFinalDiffusion = 0.1;
-// The pattern search's first steps (half a cell, 5 mm, 2 deg), halved each round.
-constexpr double kRefineRadius = 0.005, kRefineTilt = 2 * kDeg;
-constexpr int kRefineRounds = 5, kMaxPassesPerRound = 20;
-// A fitted rim is kept only if it stays this close to the footprint's bounds (and within
-// wheel.fit_max_shift of its centre).
-constexpr double kFitRadiusSlack = 0.2;      // share of the radius bounds
-constexpr double kFitTiltSlack = 10 * kDeg;  // beyond the tilt bounds
-constexpr std::size_t kMaxFitPoints = 800;
-constexpr double kMinSemiAxis = 1e-3;  // m
+constexpr double kMinSemiAxis = 1e-3;  // m: keeps an upright wheel's ellipse a curve
 // A slice cell with points only just above the slice: higher than any rim sample, so a pair with
 // it is neither for nor against the wheel.
 constexpr float kAboveSlice = std::numeric_limits<float>::infinity();
@@ -75,27 +63,17 @@ double EllipseDistance(const WheelHypothesis& h, double px, double py) {
 
 WheelHypothesis Refine(const WheelScorer& scorer, const SearchBox& box, WheelHypothesis best,
                        double& best_score, const WheelConfig& config, int& evaluated) {
-  double position = config.cell_size / 2, radius = kRefineRadius, tilt = kRefineTilt;
-  for (int round = 0; round < kRefineRounds; ++round) {
-    for (int pass = 0; pass < kMaxPassesPerRound; ++pass) {
-      bool improved = false;
-      for (int parameter = 0; parameter < 4; ++parameter) {
-        for (const double sign : {-1.0, 1.0}) {
-          WheelHypothesis c = best;
-          double* field[] = {&c.x, &c.y, &c.radius, &c.tilt};
-          const double step[] = {position, position, radius, tilt};
-          *field[parameter] += sign * step[parameter];
-          if (!box.Allows(c)) continue;
-          const double score = scorer.Score(c);
-          ++evaluated;
-          if (score > best_score) best = c, best_score = score, improved = true;
-        }
-      }
-      if (!improved) break;
-    }
-    position /= 2, radius /= 2, tilt /= 2;
-  }
-  return best;
+  auto move = [](WheelHypothesis& h, std::size_t parameter, double delta) {
+    double* field[] = {&h.x, &h.y, &h.radius, &h.tilt};
+    *field[parameter] += delta;
+  };
+  return PatternSearch(
+      best, best_score,
+      std::array{config.cell_size / 2, config.cell_size / 2, config.refine_radius_step,
+                 config.refine_tilt_step},
+      config.refine_rounds, config.refine_max_passes, move,
+      [&](const WheelHypothesis& h) { return box.Allows(h); },
+      [&](const WheelHypothesis& h) { return scorer.Score(h); }, evaluated);
 }
 
 // The 3-D rim from the slice's points near the footprint (ours, see the header).
@@ -129,7 +107,8 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
   // A dense view puts thousands of points on the rim; an even subset of them is as good for the
   // fit and bounds its time.
   std::vector<Eigen::Vector3d> subset;
-  const std::size_t stride = (band.size() + kMaxFitPoints - 1) / kMaxFitPoints;
+  const std::size_t max_points = static_cast<std::size_t>(config.fit_max_points);
+  const std::size_t stride = (band.size() + max_points - 1) / max_points;
   for (std::size_t i = 0; i < band.size(); i += stride) subset.push_back(band[i]);
   std::optional<TorusFit> best;
   double best_cost = 0;
@@ -162,7 +141,7 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
     }
     // One view's points: fitted once more from its sensor (torus_fit.h), from this fit; the
     // choices above take the distance's fits, which are the cheaper.
-    if (viewpoint && viewpoint->allFinite() && config.fit_along_rays == 1) {
+    if (viewpoint && viewpoint->allFinite() && config.fit_along_rays) {
       TorusFitOptions from_viewpoint = options;
       from_viewpoint.viewpoint = viewpoint;
       from_viewpoint.ray_outlier = config.fit_ray_outlier;
@@ -171,11 +150,11 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
   }
   const Torus& t = best->torus;
   const double tilt = std::acos(std::clamp(t.normal.z(), -1.0, 1.0));
-  const double radius_slack = kFitRadiusSlack * (box.radius.hi - box.radius.lo + h.radius);
+  const double radius_slack = config.fit_radius_slack * (box.radius.hi - box.radius.lo + h.radius);
   const bool plausible =
       best->points >= config.min_fit_points && t.tube_radius > 0 &&
       t.radius >= box.radius.lo - radius_slack && t.radius <= box.radius.hi + radius_slack &&
-      tilt >= box.tilt.lo - kFitTiltSlack && tilt <= box.tilt.hi + kFitTiltSlack &&
+      tilt >= box.tilt.lo - config.fit_tilt_slack && tilt <= box.tilt.hi + config.fit_tilt_slack &&
       (t.centre - out.centre).head<2>().norm() <= config.fit_max_shift;
   if (!plausible) return;
   out.fitted = true;
@@ -417,16 +396,17 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
   auto allows = [&](const WheelHypothesis& h) { return box.Allows(h); };
   const WheelScorer scorer(out.slice, config);
   auto score = [&](const WheelHypothesis& h) { return scorer.Score(h); };
-  auto perturb = [](WheelHypothesis& h, double diffusion, std::mt19937_64& rng) {
+  auto perturb = [&config](WheelHypothesis& h, double diffusion, std::mt19937_64& rng) {
     std::normal_distribution<double> normal(0.0, diffusion);
-    h.x += kPositionSigma * normal(rng);
-    h.y += kPositionSigma * normal(rng);
-    h.radius += kRadiusSigma * normal(rng);
-    h.tilt += kTiltSigma * normal(rng);
+    h.x += config.diffusion_position * normal(rng);
+    h.y += config.diffusion_position * normal(rng);
+    h.radius += config.diffusion_radius * normal(rng);
+    h.tilt += config.diffusion_tilt * normal(rng);
   };
   std::mt19937_64 rng(seed);
-  const auto search = RunParticleFilter<WheelHypothesis>(
-      config.particles, config.iterations, kFinalDiffusion, rng, prior, allows, score, perturb);
+  const auto search = RunParticleFilter<WheelHypothesis>(config.particles, config.iterations,
+                                                         config.final_diffusion, rng, prior, allows,
+                                                         score, perturb);
   out.scores_evaluated = search.scores_evaluated;
   out.score = search.score;
   out.footprint = Refine(scorer, box, search.best, out.score, config, out.scores_evaluated);

@@ -20,7 +20,7 @@
 // horizontal part points toward the driver (the rim's front edge is the higher one), which is what
 // tells front from back.
 //
-// Then (ours, issue 7 3(d)) the spokes, so a hand can grip between them: the slice's points in the
+// Then (ours) the spokes, so a hand can grip between them: the slice's points in the
 // fitted rim's plane between the hub and the tube, binned by their direction in the plane; each
 // well-filled bin that is the fullest within wheel.spoke_separation is a spoke, its angle the
 // principal axis of its points, which must lie as a rod to the hub (wheel.spoke_max_width and

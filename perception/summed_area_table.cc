@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/check.h"
+
 namespace ingress::perception {
 
 SummedAreaTable SummedAreaTable::OccupiedCells(const Heightmap& heightmap) {
@@ -10,7 +12,8 @@ SummedAreaTable SummedAreaTable::OccupiedCells(const Heightmap& heightmap) {
 
 SummedAreaTable SummedAreaTable::FromMask(int cols, int rows,
                                           const std::vector<std::uint8_t>& mask) {
-  assert(mask.size() == static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+  INGRESS_CHECK(mask.size() == static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows),
+                "one mask entry per cell");
   SummedAreaTable table(cols, rows);
   for (int row = 0; row < rows; ++row) {
     std::int32_t row_sum = 0;

@@ -2,9 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <unsupported/Eigen/LevenbergMarquardt>
+
+#include "core/check.h"
 
 namespace ingress::perception {
 namespace {
@@ -281,7 +282,8 @@ TorusFit FitInRounds(const std::vector<Eigen::Vector3d>& points, const Torus& in
 
 TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initial,
                   const TorusFitOptions& options) {
-  assert(options.min_tube_radius < options.max_tube_radius);
+  INGRESS_CHECK(options.min_tube_radius < options.max_tube_radius,
+                "the tube radius bounds are ordered");
   if (!options.viewpoint) return FitInRounds(points, initial, options);
   // The depth's basin is the narrower (a ray that enters the tube in one guess passes beside it in
   // another): the distance's fit first, then the depth's from there.
@@ -292,7 +294,7 @@ TorusFit FitTorus(const std::vector<Eigen::Vector3d>& points, const Torus& initi
 
 TorusFit RefineFromViewpoint(const std::vector<Eigen::Vector3d>& points, const TorusFit& nearest,
                              const TorusFitOptions& options) {
-  assert(options.viewpoint);
+  INGRESS_CHECK(options.viewpoint, "a fit along rays needs the viewpoint");
   TorusFit fit = FitInRounds(points, nearest.torus, options);
   // The depth's fit undoes where the range noise moved the first one; moved farther than the
   // noise's bound, it has strayed on a short arc (on the accuracy suite, 61 mm off with 44 % of

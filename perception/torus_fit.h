@@ -1,6 +1,6 @@
 // A least-squares torus through points on a steering wheel's rim: the rim's centreline circle
 // (centre, plane normal, radius) and the tube radius around it, so that the wheel's size is not
-// limited by the 1 cm heightmap and its grip thickness is known (issue 7, 2 and 3(d)).
+// limited by the 1 cm heightmap and its grip thickness is known.
 //
 // PCL's sample-consensus models stop at circles and cylinders; a circle fitted to the surface
 // points of a tube seen from one side is pulled toward the sensor by up to the tube radius. Hence

@@ -1,4 +1,4 @@
-// The whole-vehicle result (issue 7, 4): every functional part of a registered view or of the
+// The whole-vehicle result: every functional part of a registered view or of the
 // whole vehicle model, with its status and why it is missing, front and back told apart, and the
 // driver's side.
 //
@@ -30,39 +30,15 @@
 #include <vector>
 
 #include "perception/config.h"
+#include "perception/dashboard.h"
 #include "perception/floor.h"
 #include "perception/part_status.h"
 #include "perception/part_visibility.h"
+#include "perception/pedals.h"
+#include "perception/seat.h"
 #include "perception/steering_wheel.h"
 
 namespace ingress::perception {
-
-struct SeatEstimate {
-  PartStatus status = PartStatus::kNotSearched;
-  std::string reason;
-  double confidence = 0;  // in [0, 1] (part_status.h)
-  double front_x = 0;     // the cushion's front edge
-  double height = 0;      // the cushion's top
-  double depth = 0;       // front edge to the back rest (or as far as the cushion was seen)
-  bool back_found = false;
-  double back_x = 0;  // where the back rest starts
-};
-
-struct DashboardEstimate {
-  PartStatus status = PartStatus::kNotSearched;
-  std::string reason;
-  double confidence = 0;  // in [0, 1] (part_status.h)
-  double rear_x = 0;      // the face toward the driver: the floor's front limit
-  double top_z = 0;
-  double y_min = 0, y_max = 0;
-};
-
-struct PedalsEstimate {
-  PartStatus status = PartStatus::kNotSearched;
-  std::string reason;
-  double confidence = 0;        // in [0, 1] (part_status.h)
-  std::vector<PartBox> pedals;  // ordered by y
-};
 
 enum class DriverSide { kUnknown, kLeft, kRight };
 constexpr std::string_view DriverSideName(DriverSide side) {

@@ -1,6 +1,7 @@
 #include "perception/vehicle_rectangle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -8,6 +9,7 @@
 
 #include "core/parallel.h"
 #include "perception/particle_filter.h"
+#include "perception/pattern_search.h"
 
 namespace ingress::perception {
 namespace {
@@ -17,13 +19,6 @@ constexpr double kPi = std::numbers::pi;
 // Prior draws that fail the aspect bounds are redrawn up to this many times; the bounds were
 // checked to be satisfiable, so this only bounds the loop.
 constexpr int kMaxPriorDraws = 10'000;
-// Particle-filter diffusion at the first iteration, shrinking linearly to kFinalDiffusion of it
-// (ours: a quarter of the smallest vehicle's width, 5 deg, 0.1 m).
-constexpr double kPositionSigma = 0.25, kAngleSigma = 5 * kPi / 180, kSizeSigma = 0.1;
-constexpr double kFinalDiffusion = 0.05;
-// The refinement's first steps: two cells, 1 deg.
-constexpr double kRefineCells = 2, kRefineAngle = kPi / 180;
-constexpr int kMaxPassesPerRound = 50;
 
 double NormalizeAngle(double theta) {
   theta = std::fmod(theta, kPi);
@@ -232,15 +227,15 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto perturb = [&](VehicleRectangle& p, double diffusion, std::mt19937_64& g) {
-    p.x += kPositionSigma * diffusion * normal(g);
-    p.y += kPositionSigma * diffusion * normal(g);
-    p.theta = NormalizeAngle(p.theta + kAngleSigma * diffusion * normal(g));
-    p.length += kSizeSigma * diffusion * normal(g);
-    p.width += kSizeSigma * diffusion * normal(g);
+    p.x += config.diffusion_position * diffusion * normal(g);
+    p.y += config.diffusion_position * diffusion * normal(g);
+    p.theta = NormalizeAngle(p.theta + config.diffusion_angle * diffusion * normal(g));
+    p.length += config.diffusion_size * diffusion * normal(g);
+    p.width += config.diffusion_size * diffusion * normal(g);
   };
   // Paper III-A: out-of-bounds hypotheses are resampled from the prior.
   const auto filtered = RunParticleFilter<VehicleRectangle>(
-      config.particles, config.iterations, kFinalDiffusion, rng,
+      config.particles, config.iterations, config.final_diffusion, rng,
       [&](std::mt19937_64& g) { return prior.Draw(g); },
       [&](const VehicleRectangle& r) { return prior.Allows(r); },
       [&](const VehicleRectangle& r) { return scorer.Score(r); }, perturb);
@@ -252,41 +247,34 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
   // Local refinement: a pattern search on the exact score, halving its steps each round.
   VehicleRectangle best = search.particle_filter;
   double best_score = scorer.ExactScore(best, config.refine_free_weight);
-  double position_step = kRefineCells * scorer.cell_size(), angle_step = kRefineAngle;
-  double size_step = kRefineCells * scorer.cell_size();
-  for (int round = 0; round < config.refine_rounds; ++round) {
-    for (int pass = 0; pass < kMaxPassesPerRound; ++pass) {
-      bool improved = false;
-      for (int parameter = 0; parameter < 5; ++parameter) {
-        for (const double sign : {-1.0, 1.0}) {
-          VehicleRectangle candidate = best;
-          switch (parameter) {
-            case 0:
-              candidate.x += sign * position_step;
-              break;
-            case 1:
-              candidate.y += sign * position_step;
-              break;
-            case 2:
-              candidate.theta = NormalizeAngle(candidate.theta + sign * angle_step);
-              break;
-            case 3:
-              candidate.length += sign * size_step;
-              break;
-            case 4:
-              candidate.width += sign * size_step;
-              break;
-          }
-          if (!WithinBounds(candidate, config)) continue;
-          const double score = scorer.ExactScore(candidate, config.refine_free_weight);
-          ++search.scores_evaluated;
-          if (score > best_score) best = candidate, best_score = score, improved = true;
-        }
-      }
-      if (!improved) break;
+  const double position_step = config.refine_position_step * scorer.cell_size();
+  auto move = [](VehicleRectangle& r, std::size_t parameter, double delta) {
+    switch (parameter) {
+      case 0:
+        r.x += delta;
+        break;
+      case 1:
+        r.y += delta;
+        break;
+      case 2:
+        r.theta = NormalizeAngle(r.theta + delta);
+        break;
+      case 3:
+        r.length += delta;
+        break;
+      default:
+        r.width += delta;
+        break;
     }
-    position_step /= 2, angle_step /= 2, size_step /= 2;
-  }
+  };
+  best = PatternSearch(
+      best, best_score,
+      std::array{position_step, position_step, config.refine_angle_step, position_step,
+                 position_step},
+      config.refine_rounds, config.refine_max_passes, move,
+      [&](const VehicleRectangle& r) { return WithinBounds(r, config); },
+      [&](const VehicleRectangle& r) { return scorer.ExactScore(r, config.refine_free_weight); },
+      search.scores_evaluated);
   search.rectangle = best;
   search.score = scorer.ExactScore(best);  // reported with the paper's w
   return search;

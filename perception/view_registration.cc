@@ -18,13 +18,6 @@
 namespace ingress::perception {
 namespace {
 
-// The height correction needs this many cells where view and model agree (ours: 0.05 m^2 at
-// 1 cm, well under registration.min_matched_area).
-constexpr int kMinHeightCells = 500;
-// A cell's view points are compared with the model's height there when there are at least this
-// many (for their spread to mean something).
-constexpr std::ptrdiff_t kMinCellPoints = 5;
-
 using Clock = std::chrono::steady_clock;
 
 // The pyramid must hold the root blocks and, above them, the windows a rotation range widens them
@@ -220,7 +213,7 @@ Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& sce
 }
 
 double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>& view,
-                    double tolerance, double max_spread, int min_cells) {
+                    double tolerance, double max_spread, int min_cells, int min_cell_points) {
   // The view's points within tolerance of the model's height in their cell, grouped by cell
   // (a counting sort: the grid is small and the points many).
   const std::size_t cells =
@@ -249,7 +242,7 @@ double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>
   for (std::size_t c = 0; c < cells; ++c) {
     const auto first = heights.begin() + start[c], last = heights.begin() + start[c + 1];
     const auto n = last - first;
-    if (n < kMinCellPoints) continue;
+    if (n < min_cell_points) continue;
     auto at_share = [&](double share) {
       const auto k = first + static_cast<std::ptrdiff_t>(share * static_cast<double>(n - 1));
       std::nth_element(first, k, last);
@@ -402,7 +395,8 @@ ViewRegistration RegisterView(const RegistrationTarget& target,
   start = Clock::now();
   TrimToVehicle(target, view, out.vehicle_from_rectified, out.trimmed, out.trimmed_heightmap);
   out.height_offset = HeightOffset(target.heightmap(), out.trimmed, settings.height_tolerance,
-                                   settings.height_offset_spread, kMinHeightCells);
+                                   settings.height_offset_spread, settings.height_offset_min_cells,
+                                   settings.height_offset_min_points);
   if (out.height_offset != 0) {
     const float dz = static_cast<float>(out.height_offset);
     for (auto& p : out.trimmed) p.z += dz;

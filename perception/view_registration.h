@@ -154,13 +154,13 @@ void TrimToVehicle(const RegistrationTarget& target, const pcl::PointCloud<pcl::
 
 // The median over the model's cells of the model's height less the median height of the view's
 // points (in the model's frame) in the cell within `tolerance` of it, over the cells where those
-// points are level: at least 5, spread from the lowest tenth to the highest tenth by at most
-// `max_spread` (not a side face). 0 when fewer than `min_cells` such cells exist. A cell's height
-// is its highest point: the highest of a view's many noisy points in a cell stands above the
-// surface (on the accuracy suite's views by about 4 mm, which made every view's floor that much
-// low), while the fused model's point or two in a cell, nearly free of noise, do not.
+// points are level: at least `min_cell_points`, spread from the lowest tenth to the highest tenth
+// by at most `max_spread` (not a side face). 0 when fewer than `min_cells` such cells exist. A
+// cell's height is its highest point: the highest of a view's many noisy points in a cell stands
+// above the surface (on the accuracy suite's views by about 4 mm, which made every view's floor
+// that much low), while the fused model's point or two in a cell, nearly free of noise, do not.
 double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>& view,
-                    double tolerance, double max_spread, int min_cells);
+                    double tolerance, double max_spread, int min_cells, int min_cell_points);
 
 }  // namespace ingress::perception
 

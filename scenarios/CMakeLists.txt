@@ -15,6 +15,7 @@ ingress_add_layer(scenarios
     report.cc
     results_file.cc
     scenario.cc
+    scene_capture.cc
     scene_figure.cc
     scene_plan.cc
     scene_run.cc

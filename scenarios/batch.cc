@@ -19,15 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Result<std::vector<std::string>> CatalogNames(const std::string& directory) {
-  auto catalog = models::LoadCatalog(directory);
-  if (!catalog.ok()) return catalog.error();
-  std::vector<std::string> names;
-  for (const models::CatalogEntry& entry : catalog.value()) names.push_back(entry.spec.name);
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 std::string BatchJson(const Scenario& scenario, const BatchOptions& options) {
   const nlohmann::json doc = {{"format", "ingress.batch"},
                               {"version", 1},
@@ -57,7 +48,7 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
     return Error{"--shard", "shard " + std::to_string(options.shard + 1) + " of " +
                                 std::to_string(options.shards) + " does not exist"};
   }
-  auto names = CatalogNames(options.catalog_directory);
+  auto names = CatalogVehicleNames(options.catalog_directory);
   if (!names.ok()) return names.error();
   // A misspelt vehicle fails now, naming the scenario, not in every scene it would be drawn for.
   for (const std::string& vehicle : scenario.vehicles) {

@@ -1,5 +1,6 @@
 #include "scenarios/catalog_config.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "models/spec_jitter.h"
@@ -71,6 +72,15 @@ Result<perception::Config> CatalogDefaultConfig() {
   perception::Config config;
   ApplyCatalogBounds(models::ComputeBounds(catalog.value()), config);
   return config;
+}
+
+Result<std::vector<std::string>> CatalogVehicleNames(const std::string& directory) {
+  auto catalog = models::LoadCatalog(directory);
+  if (!catalog.ok()) return catalog.error();
+  std::vector<std::string> names;
+  for (const models::CatalogEntry& entry : catalog.value()) names.push_back(entry.spec.name);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 }  // namespace ingress::scenarios

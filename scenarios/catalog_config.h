@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/result.h"
 #include "models/catalog.h"
@@ -45,6 +46,9 @@ std::string LabelsFileFor(const std::string& model_path);
 
 // perception::Config{} with the bounds of the default catalog applied.
 Result<perception::Config> CatalogDefaultConfig();
+
+// The catalog's vehicle names in `directory`, sorted: what a scenario's "random" draws from.
+Result<std::vector<std::string>> CatalogVehicleNames(const std::string& directory);
 
 }  // namespace ingress::scenarios
 

@@ -22,7 +22,7 @@ views:
   presets: all
   random: 2
 
-# Every part the harness grades has gates (issue 30): the vehicle rectangle, registration, floor,
+# Every part the harness grades has gates: the vehicle rectangle, registration, floor,
 # steering wheel, seat, dashboard, pedals, front/back and driver side. Each is set at the value
 # this scenario gives now (in each comment: the measured value and the rows it is over) with a
 # stated margin, so that a change that makes any part worse fails:

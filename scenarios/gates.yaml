@@ -3,7 +3,7 @@
 # four views and one random head, both sensors; then `ingress gate` on the batch against the
 # gates below. The format's reference is scenarios/paper_golf_cart.yaml.
 #
-# Every part the harness grades has gates (issue 30): the vehicle rectangle, registration, floor,
+# Every part the harness grades has gates: the vehicle rectangle, registration, floor,
 # steering wheel, seat, dashboard, pedals, front/back and driver side. Each is set at the value
 # this scenario gives now (in each comment: the measured value and the rows it is over) with a
 # stated margin, so that a change that makes any part worse fails:

@@ -6,10 +6,10 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <cassert>
 #include <cstdint>
 #include <vector>
 
+#include "core/check.h"
 #include "models/part_label.h"
 
 namespace ingress::scenarios {
@@ -17,7 +17,7 @@ namespace ingress::scenarios {
 template <typename PointT>
 pcl::PointCloud<pcl::PointXYZL> LabelledCloud(const pcl::PointCloud<PointT>& cloud,
                                               const std::vector<models::PartLabel>& labels) {
-  assert(labels.size() == cloud.size() && "one label per point");
+  INGRESS_CHECK(labels.size() == cloud.size(), "one label per point");
   pcl::PointCloud<pcl::PointXYZL> out(cloud.width, cloud.height);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     out[i].getVector3fMap() = cloud[i].getVector3fMap();

@@ -54,11 +54,16 @@ head_error:
 # Perception configuration overrides, as `--set KEY=VALUE` takes them (`ingress config keys`).
 perception: {}
 
+# The simulated sensors' and the walkaround's settings, nested by group (`ingress config keys`
+# lists them, `ingress config dump --sensors` shows their defaults; `--set xtion.sunlight=true` on
+# the command line comes after these). E.g. {xtion: {sunlight: true}, hokuyo: {range_sigma: 0.02}}.
+simulation: {}
+
 # Accuracy gates checked by `ingress gate DIR` on a batch of this scenario (scenarios/gates.h):
 # metric (a column of metrics.csv), statistic (median, p95, max, mean, rate), sensor (walkaround,
 # xtion, hokuyo, views, any), an optional condition `when: METRIC >= VALUE`, and max or min.
 # This scenario's own gates (the demo checks them; CTest's scenarios/paper_golf_cart_gates too).
-# Every part the harness grades has gates (issue 30): the vehicle rectangle, registration, floor,
+# Every part the harness grades has gates: the vehicle rectangle, registration, floor,
 # steering wheel, seat, dashboard, pedals, front/back and driver side. Each is set at the value
 # this scenario gives now (in each comment: the measured value and the rows it is over) with a
 # stated margin, so that a change that makes any part worse fails:

@@ -45,7 +45,7 @@ nlohmann::json PlanJson(const ScenePlan& plan) {
             {"tilt_deg", plan.tilt * kDegreesPerRadian},
             {"tilt_direction_deg", plan.tilt_direction * kDegreesPerRadian}}},
           {"clutter", plan.clutter},
-          {"walkaround_frames", plan.walkaround_frames},
+          {"walkaround_frames", plan.simulation.walkaround.frames},
           {"sensors", sensors},
           {"views", views}};
 }

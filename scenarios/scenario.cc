@@ -14,6 +14,7 @@
 #include "models/spec_jitter.h"
 #include "scenarios/gates.h"
 #include "scenarios/number_text.h"
+#include "sensors_sim/simulation_settings.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -292,7 +293,7 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
   if (Status s = CheckMapping(
           root, "",
           {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground", "clutter",
-           "walkaround", "sensors", "views", "head_error", "perception", "gates"});
+           "walkaround", "sensors", "views", "head_error", "perception", "simulation", "gates"});
       !s.ok()) {
     return s.error();
   }
@@ -414,6 +415,45 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
         return At(entry.second, "perception." + entry.first.Scalar(), "must be a single value");
       }
       scenario.perception.emplace_back(entry.first.Scalar(), entry.second.Scalar());
+    }
+  }
+  if (const YAML::Node simulation = root["simulation"]) {
+    if (!simulation.IsMap()) {
+      return At(simulation, "simulation",
+                "must be a mapping of groups (xtion:, hokuyo:, walkaround:)");
+    }
+    // Flattened to dotted keys; each is checked against the table here, so that a bad one names
+    // this file and line rather than failing at the first scene.
+    const auto& table = sensors_sim::SimulationSettingsTable();
+    sensors_sim::SimulationSettings settings;
+    settings.walkaround.frames = scenario.walkaround_frames;
+    auto flatten = [&](auto& self, const YAML::Node& map, const std::string& prefix) -> Status {
+      for (const auto& entry : map) {
+        const std::string key = prefix + entry.first.Scalar();
+        if (entry.second.IsMap()) {
+          INGRESS_RETURN_IF_ERROR(self(self, entry.second, key + "."));
+          continue;
+        }
+        std::string value;
+        if (entry.second.IsSequence()) {
+          for (const auto& item : entry.second) {
+            value += (value.empty() ? "" : ",") + (item.IsScalar() ? item.Scalar() : "?");
+          }
+        } else if (entry.second.IsScalar()) {
+          value = entry.second.Scalar();
+        } else {
+          return At(entry.second, "simulation." + key, "must be a value or a list");
+        }
+        if (Status s = table.Apply(key + "=" + value, settings); !s.ok()) {
+          return At(entry.second, "simulation", s.error().what);
+        }
+        scenario.simulation.emplace_back(key, value);
+      }
+      return OkStatus();
+    };
+    INGRESS_RETURN_IF_ERROR(flatten(flatten, simulation, ""));
+    if (Status s = sensors_sim::ValidateSimulationSettings(settings); !s.ok()) {
+      return At(simulation, "simulation", s.error().Message());
     }
   }
   if (scenario.views.presets.empty() && scenario.views.random == 0) {

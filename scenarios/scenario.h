@@ -70,6 +70,10 @@ struct Scenario {
   sensors_sim::HeadReportError head_error;
   // Overrides of the perception configuration, in file order: {key, value} as `--set` takes them.
   std::vector<std::pair<std::string, std::string>> perception;
+  // Overrides of the simulated sensors and the walkaround (sensors_sim/simulation_settings.h), in
+  // file order: {key, value} as `--set` takes them ("xtion.sunlight", "true"). They come after
+  // walkaround_frames, which is walkaround.frames.
+  std::vector<std::pair<std::string, std::string>> simulation;
 };
 
 // Reads a scenario file. Unknown keys, wrong types and out-of-range values are errors naming the

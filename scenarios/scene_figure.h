@@ -1,4 +1,4 @@
-// A scene's figures (the paper's Figs. 8-11, issue 30 point 4): a source's vehicle points seen from
+// A scene's figures (the paper's Figs. 8-11): a source's vehicle points seen from
 // above as a heightmap in the truth's vehicle frame (+x front to the right, +y left up, metres on
 // both axes, a colour bar of the height in metres, a 0.5 m scale bar, cells without data left
 // white), with the truth drawn in blue and the source's estimates in orange over it: the vehicle

@@ -1,11 +1,12 @@
 #include "scenarios/scene_plan.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <random>
+
+#include "core/check.h"
 
 namespace ingress::scenarios {
 namespace {
@@ -34,7 +35,7 @@ std::string SceneId(int index) {
 
 ScenePlan PlanScene(const Scenario& scenario, int index,
                     const std::vector<std::string>& catalog_names) {
-  assert(index >= 0 && index < scenario.count);
+  INGRESS_CHECK(index >= 0 && index < scenario.count, "a scene index within the scenario's count");
   ScenePlan plan;
   plan.index = index;
   plan.id = SceneId(index);
@@ -70,7 +71,7 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
       std::min(scenario.clutter.max - scenario.clutter.min,
                static_cast<int>(clutter_draw * (scenario.clutter.max - scenario.clutter.min + 1)));
   plan.clutter_kinds = scenario.clutter.kinds;
-  plan.walkaround_frames = scenario.walkaround_frames;
+  plan.simulation = ScenarioSimulation(scenario);
   plan.sensors = scenario.sensors;
   plan.head_error = scenario.head_error;
   for (const sensors_sim::ViewPreset preset : scenario.views.presets) {
@@ -85,6 +86,17 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
     plan.views.push_back(view);
   }
   return plan;
+}
+
+sensors_sim::SimulationSettings ScenarioSimulation(const Scenario& scenario) {
+  sensors_sim::SimulationSettings settings;
+  settings.walkaround.frames = scenario.walkaround_frames;
+  for (const auto& [key, value] : scenario.simulation) {
+    const Status applied =
+        sensors_sim::SimulationSettingsTable().Apply(key + "=" + value, settings);
+    INGRESS_CHECK(applied.ok(), "the scenario's simulation overrides were checked when read");
+  }
+  return settings;
 }
 
 Eigen::Isometry3d RandomViewPose(const PlannedView& view, const models::VehicleTruth& truth,
@@ -114,7 +126,7 @@ std::uint64_t PerceptionSeed(const ScenePlan& plan) {
 }
 
 std::vector<int> ShardIndices(int count, int shard, int shards) {
-  assert(shards >= 1 && shard >= 0 && shard < shards);
+  INGRESS_CHECK(shards >= 1 && shard >= 0 && shard < shards, "shard K of N with 0 <= K < N");
   std::vector<int> indices;
   for (int i = shard; i < count; i += shards) indices.push_back(i);
   return indices;

@@ -15,6 +15,7 @@
 #include "models/vehicle_truth.h"
 #include "perception/config.h"
 #include "scenarios/scenario.h"
+#include "sensors_sim/simulation_settings.h"
 
 namespace ingress::scenarios {
 
@@ -32,11 +33,7 @@ struct PlannedView {
 
 struct ScenePlan {
   int index = 0;
-  std::string id;  // The world pose of a random view's head for the vehicle's truth and placement.
-  Eigen::Isometry3d RandomViewPose(const PlannedView& view, const models::VehicleTruth& truth,
-                                   const models::WorldPlacement& placement);
-
-  // "scene_0007": the scene's folder
+  std::string id;          // "scene_0007": the scene's folder
   std::uint64_t seed = 0;  // every draw of the scene's capture derives from it
   std::string vehicle;     // catalog name or vehicle file
   DriveChoice drive = DriveChoice::kCatalog;
@@ -49,7 +46,9 @@ struct ScenePlan {
   Scenario::Ground ground_spec;
   int clutter = 0;
   std::vector<sim::ClutterKind> clutter_kinds;
-  int walkaround_frames = 100;
+  // The simulated sensors and the walkaround: the defaults, then the scenario's walkaround_frames
+  // and simulation: overrides, then the command line's (validated when the scenario is read).
+  sensors_sim::SimulationSettings simulation;
   std::vector<SensorKind> sensors;
   std::vector<PlannedView> views;
   sensors_sim::HeadReportError head_error;
@@ -59,6 +58,10 @@ struct ScenePlan {
 // "random" draws from (the catalog's vehicle names, sorted).
 ScenePlan PlanScene(const Scenario& scenario, int index,
                     const std::vector<std::string>& catalog_names);
+
+// The simulated sensors' and the walkaround's settings of every scene of the scenario: the
+// defaults, then walkaround_frames, then its simulation overrides (checked when it was read).
+sensors_sim::SimulationSettings ScenarioSimulation(const Scenario& scenario);
 
 // The perception seed of the scene: its seed within the configuration's range, so that
 // `ingress perceive --set seed=N` on the scene's clouds reproduces what the runner found.

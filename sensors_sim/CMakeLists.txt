@@ -5,6 +5,7 @@ ingress_add_layer(sensors_sim
   SOURCES
     hokuyo.cc
     sensor_poses.cc
+    simulation_settings.cc
     tsdf_volume.cc
     pose_graph.cc
     walkaround.cc

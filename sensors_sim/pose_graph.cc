@@ -2,8 +2,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
+
+#include "core/check.h"
 
 namespace ingress::sensors_sim {
 namespace {
@@ -53,13 +54,14 @@ std::vector<Eigen::Isometry3d> OptimizePoseGraph(const std::vector<Eigen::Isomet
                                                  const std::vector<PoseGraphEdge>& edges,
                                                  const PoseGraphOptions& options) {
   const int n = static_cast<int>(start.size());
-  assert(options.anchor >= 0 && options.anchor < n);
+  INGRESS_CHECK(options.anchor >= 0 && options.anchor < n, "the anchor is one of the poses");
   std::vector<Eigen::Isometry3d> poses = start;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     Eigen::MatrixXd h = Eigen::MatrixXd::Zero(6 * n, 6 * n);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(6 * n);
     for (const PoseGraphEdge& edge : edges) {
-      assert(edge.from >= 0 && edge.from < n && edge.to >= 0 && edge.to < n);
+      INGRESS_CHECK(edge.from >= 0 && edge.from < n && edge.to >= 0 && edge.to < n,
+                    "an edge ties two of the poses");
       const Eigen::Isometry3d &from = poses[edge.from], &to = poses[edge.to];
       const Vector6d r = EdgeResidual(edge, from, to);
       const Matrix6d jf = NumericJacobian(

@@ -1,9 +1,10 @@
 #include "sensors_sim/sensor_poses.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <random>
+
+#include "core/check.h"
 
 namespace ingress::sensors_sim {
 
@@ -25,7 +26,7 @@ const ViewNames& NamesOf(ViewPreset view) {
   for (const ViewNames& names : kViewNames) {
     if (names.view == view) return names;
   }
-  assert(false && "every preset has names");
+  INGRESS_CHECK(false, "every preset has names");
   return kViewNames[0];
 }
 

@@ -25,7 +25,7 @@ std::string_view ViewShortName(ViewPreset view);             // "PM", ...
 std::optional<ViewPreset> ParseView(std::string_view name);  // either form
 
 struct HeadPlacement {
-  double height = 1.3;    // m; the Hubo's head (issue 4, paper Section II)
+  double height = 1.3;    // m; the Hubo's head (paper Section II)
   double standoff = 0.8;  // m between the vehicle's side and the head
 };
 

@@ -59,6 +59,8 @@ ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(pose_graph sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
+# The settings tree, and a scenario's simulation: section reaching the sensors.
+ingress_add_test(simulation_settings sensors_sim sim DEPENDS ingress::scenarios)
 
 foreach(stem gates grading metrics_table results_file scene_plan tuning)
   ingress_add_test(${stem} scenarios unit DEPENDS ingress::scenarios)
@@ -81,7 +83,7 @@ ingress_add_test(ingress_run tools sim DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_run_test ingress)
 
-# Robustness (issue 9): broken files for every reader, through the library and the command.
+# Robustness: broken files for every reader, through the library and the command.
 ingress_add_test(bad_files robustness unit DEPENDS ingress::scenarios ingress_cli
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(robustness_bad_files_test ingress)
@@ -120,8 +122,8 @@ if(INGRESS_BUILD_FUZZERS)
   endforeach()
 endif()
 
-# The accuracy gates of scenarios/gates.yaml (issue 8) and of the paper's scenario, the demo's
-# (issue 30: every built-in scenario CI can afford), each on a fresh batch.
+# The accuracy gates of scenarios/gates.yaml and of the paper's scenario, the demo's
+# (every built-in scenario CI can afford), each on a fresh batch.
 foreach(gated gates paper_golf_cart)
   set(test_name scenarios/gates_scenario)
   if(NOT gated STREQUAL "gates")

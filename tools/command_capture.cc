@@ -1,8 +1,13 @@
-// ingress capture: simulated sensor clouds of a vehicle into a scene folder (DESIGN.md, Files on
-// disk): truth.json, world.xml, vehicle.urdf, and per view clouds/VIEW_SENSOR.pcd with the ideal
-// cloud, per-point labels (PointXYZL) and the head pose the robot would report; with --walkaround
-// also the fused walkaround model clouds/walkaround.pcd (world frame) and its trajectory.
+// ingress capture: simulated sensor clouds of one scene into a scene folder (DESIGN.md, Files on
+// disk), through the same capture `ingress run` makes (scenarios/scene_capture.h): the vehicle and
+// options given here make a one-scene scenario, or --scenario FILE --scene K takes scene K of a
+// scenario file; either way the same scene and seed give byte-identical clouds from both
+// commands. Written: scene.json, truth.json, world.xml, vehicle.urdf, and per view
+// clouds/VIEW_SENSOR.pcd, its noise-free twin VIEW_SENSOR_ideal.pcd, per-point labels
+// (PointXYZL) and the head pose the robot would report; with --walkaround also the fused model
+// clouds/walkaround.pcd (gravity frame) and its trajectory clouds/walkaround.json.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -14,20 +19,16 @@
 #include "core/atomic_file.h"
 #include "models/catalog.h"
 #include "models/spec_jitter.h"
-#include "models/urdf.h"
-#include "models/vehicle_truth.h"
 #include "perception/cloud_io.h"
 #include "perception/heightmap.h"
 #include "perception/heightmap_png.h"
 #include "perception/png_image.h"
 #include "scenarios/catalog_config.h"
-#include "scenarios/labelled_cloud.h"
-#include "sensors_sim/hokuyo.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scene_capture.h"
+#include "scenarios/scene_plan.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/walkaround.h"
-#include "sensors_sim/xtion.h"
-#include "sim/clutter.h"
-#include "sim/depth_renderer.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
@@ -38,6 +39,8 @@ namespace {
 
 struct CaptureArgs {
   std::string vehicle;
+  std::string scenario;  // --scenario: take scene `scene` of this file instead
+  int scene = 0;
   std::string out;
   std::string catalog = models::DefaultCatalogDirectory();
   std::vector<std::string> views = {"all"};
@@ -49,6 +52,7 @@ struct CaptureArgs {
   bool figures = false;
   bool walkaround = false;
   int walkaround_frames = sensors_sim::WalkaroundConfig{}.frames;
+  ConfigOptions settings;  // --set, for the simulated sensors' keys
 };
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& pose) {
@@ -117,133 +121,123 @@ int Fail(const Error& error) {
   return kExitFailure;
 }
 
-int Run(const CaptureArgs& args) {
-  std::vector<sensors_sim::ViewPreset> views;
+// The one-scene scenario the command line describes: the vehicle at the origin on flat ground,
+// the given views and sensors, `count` 1.
+Result<scenarios::Scenario> ScenarioFromArgs(const CaptureArgs& args) {
+  scenarios::Scenario scenario;
+  scenario.source = "<command line>";
+  scenario.name = "capture";
+  scenario.seed = args.seed;
+  scenario.count = 1;
+  scenario.vehicles = {args.vehicle};
+  scenario.drive = args.right_hand_drive ? scenarios::DriveChoice::kRight
+                                         : scenarios::DriveChoice::kCatalog;
+  scenario.jitter = args.jitter;
+  scenario.clutter.min = scenario.clutter.max = args.clutter;
+  scenario.walkaround_frames = args.walkaround_frames;
+  scenario.views.presets.clear();
   for (const std::string& name : args.views) {
     if (name == "none") continue;
     if (name == "all") {
-      views.assign(std::begin(sensors_sim::kAllViews), std::end(sensors_sim::kAllViews));
+      scenario.views.presets.assign(std::begin(sensors_sim::kAllViews),
+                                    std::end(sensors_sim::kAllViews));
     } else if (auto view = sensors_sim::ParseView(name)) {
-      views.push_back(*view);
+      scenario.views.presets.push_back(*view);
     } else {
-      PrintError("--view: unknown view '" + name +
-                 "' (PassengerMid, PassengerRear, DriverSteering, PassengerSteering, all or none)");
-      return kExitUsage;
+      return Error{"--view", "unknown view '" + name +
+                                 "' (PassengerMid, PassengerRear, DriverSteering, "
+                                 "PassengerSteering, all or none)"};
     }
   }
-  auto jittered = scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive,
-                                                args.jitter, args.seed);
-  if (!jittered.ok()) return Fail(jittered.error());
+  scenario.sensors.clear();
+  if (args.sensors != "hokuyo") scenario.sensors.push_back(scenarios::SensorKind::kXtion);
+  if (args.sensors != "xtion") scenario.sensors.push_back(scenarios::SensorKind::kHokuyo);
+  return scenario;
+}
 
-  sim::SceneDescription scene;
-  scene.vehicle = models::BuildVehicle(jittered.value());
-  models::VehicleTruth truth = models::ComputeTruth(scene.vehicle.spec);
-  truth.world_x = scene.placement.x, truth.world_y = scene.placement.y;
-  truth.world_yaw = scene.placement.yaw;
-  auto clutter =
-      sim::PlaceClutter({.count = args.clutter}, truth, scene.placement, args.seed * 1000 + 999);
-  if (!clutter.ok()) return Fail(clutter.error());
-  scene.clutter = clutter.value();
+int Run(CaptureArgs args) {
+  scenarios::Scenario scenario;
+  if (!args.scenario.empty()) {
+    auto loaded = scenarios::LoadScenario(args.scenario);
+    if (!loaded.ok()) return Fail(loaded.error());
+    scenario = std::move(loaded).value();
+    if (args.scene < 0 || args.scene >= scenario.count) {
+      PrintError("--scene: " + std::to_string(args.scene) + " is not a scene of " +
+                 args.scenario + " (0 to " + std::to_string(scenario.count - 1) + ")");
+      return kExitUsage;
+    }
+  } else {
+    if (args.vehicle.empty()) {
+      PrintError("a vehicle (catalog name or .yaml file) or --scenario FILE is needed");
+      return kExitUsage;
+    }
+    auto made = ScenarioFromArgs(args);
+    if (!made.ok()) {
+      PrintError(made.error().Message());
+      return kExitUsage;
+    }
+    scenario = std::move(made).value();
+  }
+  int exit_code = kExitOk;
+  if (!TakeSimulationAssignments(args.settings, scenarios::ScenarioSimulation(scenario),
+                                 scenario.simulation, exit_code)) {
+    return exit_code;
+  }
+  if (!args.settings.assignments.empty()) {
+    PrintError("--set: " + args.settings.assignments.front() +
+               " is not a setting of the simulated sensors (ingress config keys lists them)");
+    return kExitUsage;
+  }
+  auto names = scenarios::CatalogVehicleNames(args.catalog);
+  if (!names.ok()) return Fail(names.error());
+  const scenarios::ScenePlan plan = scenarios::PlanScene(scenario, args.scene, names.value());
+
+  scenarios::CaptureOptions options;
+  options.catalog_directory = args.catalog;
+  options.walkaround = args.walkaround;
+  options.ideal_clouds = true;
+  std::unique_ptr<ProgressBar> bar;
+  if (args.walkaround) {
+    bar = std::make_unique<ProgressBar>("walkaround", "frames",
+                                        plan.simulation.walkaround.frames);
+    options.walkaround_progress = [&bar](int done, int) { bar->Update(done); };
+  }
+  auto captured = scenarios::CaptureScene(plan, args.out, options);
+  if (bar) bar->Finish();
+  if (!captured.ok()) return Fail(captured.error());
+  const scenarios::SceneCapture& capture = *captured.value();
 
   namespace fs = std::filesystem;
   const fs::path out(args.out);
   std::error_code ec;
-  fs::create_directories(out / "clouds", ec);
   if (args.figures) fs::create_directories(out / "figures", ec);
-  if (ec) return Fail({args.out, "cannot create the folder: " + ec.message()});
-  for (const Status& s :
-       {models::WriteTruthFile((out / "truth.json").string(), truth),
-        WriteTextFileAtomically((out / "world.xml").string(), sim::SceneToMjcf(scene)),
-        WriteTextFileAtomically((out / "vehicle.urdf").string(),
-                                models::VehicleToUrdf(scene.vehicle))}) {
-    if (!s.ok()) return Fail(s.error());
-  }
-
-  auto world = sim::SimWorld::Create(scene);
-  if (!world.ok()) return Fail(world.error());
-  const bool xtion = args.sensors != "hokuyo", hokuyo = args.sensors != "xtion";
-  std::unique_ptr<sim::OffscreenContext> context;
-  std::unique_ptr<sim::DepthRenderer> renderer;
-  if (xtion || args.walkaround) {
-    auto made = sim::OffscreenContext::Create(scene.camera_width, scene.camera_height);
-    if (!made.ok()) return Fail(made.error());
-    context = std::move(made).value();
-    auto made_renderer = sim::DepthRenderer::Create(*world.value(), *context);
-    if (!made_renderer.ok()) return Fail(made_renderer.error());
-    renderer = std::move(made_renderer).value();
-  }
-  std::uint64_t stream = 0;  // every random draw of the capture derives from --seed
-  for (sensors_sim::ViewPreset view : views) {
-    const std::string name(sensors_sim::ViewName(view));
-    const Eigen::Isometry3d head = sensors_sim::PresetPose(view, truth, scene.placement);
-    const sensors_sim::HeadReport report =
-        sensors_sim::ReportHead(head, sensors_sim::HeadReportError{}, args.seed * 1000 + stream++);
-    const nlohmann::json pose = {
-        {"view", name},
-        {"true_head_pose", PoseJson(head)},
-        {"reported_head",
-         {{"height", report.height}, {"pitch", report.pitch}, {"roll", report.roll}}}};
-    std::vector<Status> writes = {
-        WriteTextFileAtomically((out / "clouds" / (name + ".json")).string(), pose.dump(2) + "\n")};
-    if (xtion) {
-      const sensors_sim::XtionSimulator simulator{sensors_sim::XtionConfig{}};
-      auto frame = simulator.Capture(*world.value(), *renderer, head, args.seed * 1000 + stream++);
-      if (!frame.ok()) return Fail(frame.error());
-      const fs::path base = out / "clouds" / (name + "_xtion");
-      writes.push_back(perception::WritePcd(base.string() + ".pcd", frame.value().cloud));
-      writes.push_back(
-          perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
-      writes.push_back(perception::WritePcd(
-          base.string() + "_labels.pcd",
-          scenarios::LabelledCloud(frame.value().cloud, frame.value().labels)));
-      if (args.figures) {
-        writes.push_back(WriteDepthFigure(
-            frame.value().cloud, (out / "figures" / (name + "_xtion_depth.png")).string()));
-      }
-    }
-    if (hokuyo) {
-      const sensors_sim::HokuyoSimulator simulator{sensors_sim::HokuyoConfig{}};
-      const sensors_sim::HokuyoSweep sweep =
-          simulator.Sweep(*world.value(), head, args.seed * 1000 + stream++);
-      const fs::path base = out / "clouds" / (name + "_hokuyo");
-      writes.push_back(perception::WritePcd(base.string() + ".pcd", sweep.cloud));
-      writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", sweep.ideal_cloud));
-      writes.push_back(perception::WritePcd(base.string() + "_labels.pcd",
-                                            scenarios::LabelledCloud(sweep.cloud, sweep.labels)));
-      if (args.figures) {
-        writes.push_back(WriteTopViewFigure(
-            sweep.cloud, head, (out / "figures" / (name + "_hokuyo_sweep.png")).string()));
-      }
-    }
-    for (const Status& s : writes) {
-      if (!s.ok()) return Fail(s.error());
-    }
-    std::cout << "captured " << name << "\n";
-  }
-  if (args.walkaround) {
-    sensors_sim::WalkaroundConfig config;
-    config.frames = args.walkaround_frames;
-    ProgressBar bar("walkaround", "frames", config.frames);
-    auto model = sensors_sim::CaptureWalkaround(
-        *world.value(), *renderer, sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}}, truth,
-        scene.placement, config, args.seed * 1000 + stream++,
-        [&bar](int done, int) { bar.Update(done); });
-    bar.Finish();
-    if (!model.ok()) return Fail(model.error());
-    std::vector<Status> writes = {
-        perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), model.value().cloud),
-        WriteTextFileAtomically((out / "clouds" / "walkaround.json").string(),
-                                TrajectoryJson(model.value()).dump(2) + "\n")};
+  if (ec) return Fail({args.out, "cannot create the figures folder: " + ec.message()});
+  std::vector<Status> writes;
+  for (const scenarios::SceneCapture::View& view : capture.views) {
     if (args.figures) {
-      writes.push_back(WriteTopViewFigure(model.value().cloud, Eigen::Isometry3d::Identity(),
+      const std::string figure = (out / "figures" / view.name).string();
+      writes.push_back(view.sensor == scenarios::SensorKind::kXtion
+                           ? WriteDepthFigure(view.cloud, figure + "_depth.png")
+                           : WriteTopViewFigure(view.cloud, view.world_from_head,
+                                                figure + "_sweep.png"));
+    }
+    std::cout << "captured " << view.name << "\n";
+  }
+  if (capture.walkaround) {
+    sensors_sim::WalkaroundModel trajectory = *capture.walkaround;
+    trajectory.cloud = capture.model;
+    writes.push_back(WriteTextFileAtomically((out / "clouds" / "walkaround.json").string(),
+                                             TrajectoryJson(trajectory).dump(2) + "\n"));
+    if (args.figures) {
+      writes.push_back(WriteTopViewFigure(capture.model, Eigen::Isometry3d::Identity(),
                                           (out / "figures" / "walkaround_heightmap.png").string()));
     }
-    for (const Status& s : writes) {
-      if (!s.ok()) return Fail(s.error());
-    }
-    const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(model.value().frames);
-    std::cout << "captured walkaround: " << model.value().cloud.size() << " points, final drift "
+    const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(trajectory.frames);
+    std::cout << "captured walkaround: " << capture.model.size() << " points, final drift "
               << drift.tracked * 1000 << " mm (odometry " << drift.odometry * 1000 << " mm)\n";
+  }
+  for (const Status& s : writes) {
+    if (!s.ok()) return Fail(s.error());
   }
   return kExitOk;
 }
@@ -253,8 +247,16 @@ int Run(const CaptureArgs& args) {
 void AddCaptureCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CaptureArgs>();
   CLI::App* command = app.add_subcommand(
-      "capture", "simulate the Xtion and the tilting Hokuyo at the paper's views of a vehicle");
-  command->add_option("vehicle", args->vehicle, "catalog name or vehicle .yaml file")->required();
+      "capture",
+      "simulate the Xtion and the tilting Hokuyo at the paper's views of a vehicle (the same "
+      "capture as ingress run's)");
+  command->add_option("vehicle", args->vehicle, "catalog name or vehicle .yaml file");
+  command
+      ->add_option("--scenario", args->scenario,
+                   "capture a scene of this scenario file instead (its views, sensors, clutter)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--scene", args->scene, "which scene of --scenario (0-based)")
+      ->capture_default_str();
   command->add_option("--out", args->out, "scene folder (created if missing)")->required();
   command
       ->add_option("--view", args->views,
@@ -282,6 +284,18 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(2, 2000))
       ->capture_default_str();
   command->add_option("--catalog", args->catalog, "catalog folder")->capture_default_str();
+  command
+      ->add_option("--set", args->settings.assignments,
+                   "override one simulated sensor's or the walkaround's key, e.g. --set "
+                   "xtion.sunlight=true (repeatable; ingress config keys)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  // --scenario takes the scene from the file: the options that describe one would be ignored.
+  for (const char* option : {"vehicle", "--view", "--sensor", "--seed", "--jitter", "--clutter", "--frames"}) {
+    command->get_option(option)->excludes("--scenario");
+  }
+  command->get_option("--rhd")->excludes("--scenario");
   command->callback([args, &exit_code] { exit_code = Run(*args); });
 }
 

@@ -51,6 +51,15 @@ bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int
     config = loaded.value();
   }
   for (const std::string& assignment : options.assignments) {
+    const std::string key = assignment.substr(0, assignment.find('='));
+    if (!perception::ConfigTable().HasKey(key) &&
+        sensors_sim::SimulationSettingsTable().HasKey(key)) {
+      PrintError("--set: " + key +
+                 " is a setting of the simulated sensors; this command simulates nothing (it is "
+                 "for ingress run, tune and capture)");
+      exit_code = kExitUsage;
+      return false;
+    }
     if (Status status = perception::ApplyConfigAssignment(assignment, config); !status.ok()) {
       PrintError(status.error().Message());
       exit_code = kExitUsage;
@@ -63,6 +72,35 @@ bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int
     exit_code = kExitUsage;
     return false;
   }
+  return true;
+}
+
+bool TakeSimulationAssignments(ConfigOptions& options, const sensors_sim::SimulationSettings& base,
+                               std::vector<std::pair<std::string, std::string>>& simulation,
+                               int& exit_code) {
+  const auto& table = sensors_sim::SimulationSettingsTable();
+  sensors_sim::SimulationSettings settings = base;
+  std::vector<std::string> perception;
+  for (const std::string& assignment : options.assignments) {
+    const auto equals = assignment.find('=');
+    const std::string key = assignment.substr(0, equals);
+    if (!table.HasKey(key)) {
+      perception.push_back(assignment);
+      continue;
+    }
+    if (Status status = table.Apply(assignment, settings); !status.ok()) {
+      PrintError(status.error().Message());
+      exit_code = kExitUsage;
+      return false;
+    }
+    simulation.emplace_back(key, assignment.substr(equals + 1));
+  }
+  if (Status status = sensors_sim::ValidateSimulationSettings(settings); !status.ok()) {
+    PrintError("--set: " + status.error().Message());
+    exit_code = kExitUsage;
+    return false;
+  }
+  options.assignments = std::move(perception);
   return true;
 }
 

@@ -3,9 +3,11 @@
 #define INGRESS_TOOLS_CONFIG_OPTIONS_H_
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "perception/config.h"
+#include "sensors_sim/simulation_settings.h"
 
 namespace CLI {
 class App;
@@ -27,6 +29,14 @@ void AddConfigOptions(CLI::App& command, ConfigOptions& options);
 bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int& exit_code,
                    const std::vector<std::string>& base_assignments = {},
                    const std::string& base_source = "");
+
+// Moves the --set assignments of the simulated sensors' and the walkaround's keys (xtion.*,
+// hokuyo.*, walkaround.*) out of `options` into `simulation`, as {key, value}, each checked against
+// `base` with the scenario's overrides: on a bad one prints it and sets `exit_code` (2). Commands
+// that simulate call it before ResolveConfig; for the others such a key is an error there.
+bool TakeSimulationAssignments(ConfigOptions& options, const sensors_sim::SimulationSettings& base,
+                               std::vector<std::pair<std::string, std::string>>& simulation,
+                               int& exit_code);
 
 // Prints "ingress: error: MESSAGE" to stderr.
 void PrintError(const std::string& message);

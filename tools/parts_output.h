@@ -1,4 +1,4 @@
-// The parts half of `ingress perceive` (issue 7, 4): perception::VehicleParts as JSON, and the
+// The parts half of `ingress perceive`: perception::VehicleParts as JSON, and the
 // paper's Fig. 10 (floor cells: floor green, everything else red, no data white, the floor
 // rectangle blue) and Fig. 11 (the wheel-height slice in grey, no data red, the wheel's ellipse
 // and its rectangle blue) as PNG.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tests/support/settings_tree.h"
 #include "tests/support/temp_dir.h"
 
 namespace ingress::perception {
@@ -60,6 +61,43 @@ TEST(ConfigTest, DumpReadsBackToTheSameValues) {
   EXPECT_NEAR(parsed.value().wheel.tilt_min, 25 * kDegree, 1e-12);
   EXPECT_EQ(parsed.value().vehicle.particles, 321);
   EXPECT_EQ(parsed.value().seed, 987654321u);
+}
+
+// Every field of every group is reached by exactly one key: a field added without its row in the
+// table fails here, before anyone finds it cannot be set.
+TEST(ConfigTest, EveryFieldHasExactlyOneKey) {
+  using testing::KeysDirectlyUnder;
+  using testing::MemberCount;
+  const SettingsTableBase& table = ConfigTable();
+  EXPECT_EQ(MemberCount<GroundConfig>(), KeysDirectlyUnder(table, "ground."));
+  EXPECT_EQ(MemberCount<HeightmapConfig>(), KeysDirectlyUnder(table, "heightmap."));
+  EXPECT_EQ(MemberCount<VehicleConfig>(), KeysDirectlyUnder(table, "vehicle."));
+  EXPECT_EQ(MemberCount<RegistrationConfig>(), KeysDirectlyUnder(table, "registration."));
+  EXPECT_EQ(MemberCount<FloorConfig>(), KeysDirectlyUnder(table, "floor."));
+  EXPECT_EQ(MemberCount<WheelConfig>(), KeysDirectlyUnder(table, "wheel."));
+  EXPECT_EQ(MemberCount<PartsConfig>(), KeysDirectlyUnder(table, "parts."));
+  // Seven groups and the seed.
+  EXPECT_EQ(MemberCount<Config>(), 7 + KeysDirectlyUnder(table, ""));
+  std::string problem;
+  EXPECT_TRUE(ConfigTable().FieldsDistinct(&problem)) << problem;
+}
+
+TEST(ConfigTest, EveryKeyRoundTripsThroughSetDumpAndYaml) {
+  testing::ExpectEveryKeyRoundTrips(ConfigTable(), Config{});
+}
+
+TEST(ConfigTest, FlagsAreTrueOrFalse) {
+  Config config;
+  ASSERT_TRUE(ApplyConfigAssignment("wheel.ridge_test=false", config).ok());
+  EXPECT_FALSE(config.wheel.ridge_test);
+  EXPECT_NE(DumpConfigYaml(config).find("ridge_test: false  #"), std::string::npos);
+  // Configurations written when flags were 1 and 0 still read.
+  ASSERT_TRUE(ApplyConfigAssignment("wheel.ridge_test=1", config).ok());
+  EXPECT_TRUE(config.wheel.ridge_test);
+  const Status status = ApplyConfigAssignment("wheel.ridge_test=yes please", config);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().Message(),
+            "--set: wheel.ridge_test must be true or false, got 'yes please'");
 }
 
 TEST(ConfigTest, DumpNamesEveryKeyOnce) {

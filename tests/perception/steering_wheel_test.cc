@@ -199,7 +199,7 @@ TEST(SteeringWheelTest, ASteepFaceIsNotARimWithTheRidgeTest) {
       << w.footprint.radius << " tilt " << w.footprint.tilt / kDeg;
   // The paper's outside test alone takes the face for a wheel: the ridge test is what stops it.
   WheelConfig paper;
-  paper.ridge_test = 0;
+  paper.ridge_test = false;
   EXPECT_EQ(Find(cabin, cloud, paper).status, PartStatus::kFound);
 }
 

@@ -475,11 +475,11 @@ TEST(HeightOffsetTest, IsTheMedianOverTheCellsWhereTheViewIsLevel) {
   for (int row = 0; row < kCells; ++row) view.emplace_back(centre(5), centre(row), 0.9f);
   view.emplace_back(5.0f, 5.0f, 0.0f);
   const int deck_cells = kFaceFrom * kCells;
-  EXPECT_NEAR(HeightOffset(model, view, 0.1, 0.03, deck_cells), 0.03, 1e-5);
+  EXPECT_NEAR(HeightOffset(model, view, 0.1, 0.03, deck_cells, 5), 0.03, 1e-5);
   // Counting the face's cells (spread 8 cm), mostly face: the median is theirs, 5 cm.
-  EXPECT_NEAR(HeightOffset(model, view, 0.1, 0.2, deck_cells), 0.05, 1e-3);
+  EXPECT_NEAR(HeightOffset(model, view, 0.1, 0.2, deck_cells, 5), 0.05, 1e-3);
   // Too few level cells: no correction.
-  EXPECT_EQ(HeightOffset(model, view, 0.1, 0.03, deck_cells + 1), 0.0);
+  EXPECT_EQ(HeightOffset(model, view, 0.1, 0.03, deck_cells + 1, 5), 0.0);
 }
 
 }  // namespace

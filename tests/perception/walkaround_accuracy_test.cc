@@ -1,4 +1,4 @@
-// Perception on simulated scenes graded against their truth (issues 5, 6 and 7): every catalog
+// Perception on simulated scenes graded against their truth: every catalog
 // vehicle at a random pose with clutter and its 100-frame walkaround model, on which the rectangle
 // is graded (testing::ExpectRectangleMatchesTheTruth) and the parts are found (front and back
 // decided by the parts); then twelve views of it, the paper's four presets and two random
@@ -6,7 +6,7 @@
 // registered to the model; on the four presets the parts are found too (front and back as the
 // model has them). One walkaround serves all three stages: it is most of a scene's cost.
 //
-// Registration (issue 6): the estimate is where the registration puts the sensor in the model's
+// Registration: the estimate is where the registration puts the sensor in the model's
 // vehicle frame; the truth is the true head pose taken into that frame through the model's own
 // rectification and rectangle, so the grade is the registration's alone. The issue asks for
 // translation under 2 cm and yaw under 0.5 deg after ICP for 95 % of the views whose footprint is
@@ -16,7 +16,7 @@
 // says "registered" while more than 10 cm or 2 deg off (marked SILENT in its row; none on seeds 1
 // to 3).
 //
-// Parts (issue 7): taken into the truth's vehicle frame through the model's own rectification and
+// Parts: taken into the truth's vehicle frame through the model's own rectification and
 // rectangle, so rectangle and registration errors count. How much of a part a view holds comes
 // from the simulated labels (scenarios::GradeVisibility): the share of the true floor's 2 cm
 // cells with a floor point, and of the rim's 10 deg sectors with a rim point. Each model and
@@ -53,13 +53,13 @@ namespace ingress::perception {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-// Gates: the issue's targets where they are reached, else what is reached (issue 7's note), so
+// Gates: the targets where they are reached, else what is reached, so
 // that no change makes them worse.
-constexpr double kFloorHeightGate = 0.01;   // m (issue 7), models and views >= 30 % floor
-constexpr double kFloorVisibleShare = 0.3;  // (issue 7)
-// m (issue 7; reached on seeds 1 to 3: 4.0 mm)
+constexpr double kFloorHeightGate = 0.01;  // m, models and views >= 30 % floor
+constexpr double kFloorVisibleShare = 0.3;
+// m (reached on seeds 1 to 3: 4.0 mm)
 constexpr double kModelFloorBeyondGate = 0.03;
-constexpr double kViewFloorBeyondGate = 0.03;  // m (issue 7; reached on seeds 1 to 3: 16.4 mm)
+constexpr double kViewFloorBeyondGate = 0.03;  // m (reached on seeds 1 to 3: 16.4 mm)
 // m: every edge of a model's floor rectangle this close to the true floor's (the issue asks 5 cm
 // when the floor is fully visible; the walkaround sees the models' floors but for strips at the
 // seat front and under the dashboard; reached on seeds 1 to 3: at most 33 mm, median 17.6 mm).
@@ -67,18 +67,18 @@ constexpr double kModelFloorEdgeGate = 0.05;
 // m, each model (the issue asks 5 mm median; reached on seeds 1 to 3: median 4.3 mm, the rim
 // always small; worst 5.7 mm on kawasaki_mule_4000 seed 1)
 constexpr double kModelWheelDiameterGate = 0.008;
-// m, models and preset views with at least half the rim in view (issue 7; reached on seeds 1 to
+// m, models and preset views with at least half the rim in view (reached on seeds 1 to
 // 3: models median 6.9 mm, worst 10.2; views median 7.1 mm Xtion, 6.8 mm Hokuyo, worst 13.8)
 constexpr double kWheelCentreGate = 0.02;
-constexpr double kWheelTiltGate = 3 * kDeg;  // models and views (issue 7; views at most 0.7 deg)
-constexpr double kRimVisibleShare = 0.5;     // (issue 7)
+constexpr double kWheelTiltGate = 3 * kDeg;  // models and views (views at most 0.7 deg)
+constexpr double kRimVisibleShare = 0.5;
 // m, per scene, the upper median of its preset views' (the issue asks 5 mm over all, reached:
 // median 0.5 mm Xtion, 2.5 mm Hokuyo; per scene at most 8.0 mm, on deere_r_gator seed 1)
 constexpr double kViewDiameterMedianGate = 0.010;
 // deg: every spoke found from the driver's side (where the robot grips the wheel) lies this close
 // to a true one (measured on seeds 1 to 3: at most 5.9 deg; the issue sets no target).
 constexpr double kDriverSideSpokeGate = 10;
-// Registration (issue 6's targets, and the gates at what is reached).
+// Registration (the targets, and the gates at what is reached).
 constexpr double kTranslationTarget = 0.02;  // m
 constexpr double kYawTarget = 0.5 * kDeg;
 constexpr double kGrossTranslation = 0.10;  // m: a "registered" view this wrong is a lie
@@ -107,7 +107,7 @@ double VehicleShare(const pcl::PointCloud<pcl::PointXYZ>& cloud,
 struct RegistrationGrade {
   double translation_error = NAN, yaw_error = NAN;
   bool silent = false;    // says "registered" while grossly off
-  bool accurate = false;  // registered within issue 6's targets
+  bool accurate = false;  // registered within the registration targets
 };
 
 // `actual` is the true head pose in the model's vehicle frame.

@@ -1,4 +1,4 @@
-// Bad clouds for the perception library (issue 9, point 2): every stage given a cloud it cannot
+// Bad clouds for the perception library: every stage given a cloud it cannot
 // use returns a result that says what it could not find, and a cloud it can use, however odd
 // (far away, duplicated, ten million points, half a vehicle), gives the same answer as the plain
 // one. The oracle is the synthetic scene's known vehicle (tests/robustness/synthetic_scene.h).
@@ -96,8 +96,8 @@ TEST(BadClouds, EmptyOnePointAndAllNanAreRefused) {
 
 const perception::ModelPerception& Model();  // the synthetic scene's, perceived once (below)
 
-// The library says what is wrong through its results; PCL's own console stays silent (issue 30,
-// point 5: RANSAC on three points printed a thousand "[pcl::SampleConsensusModelPlane::
+// The library says what is wrong through its results; PCL's own console stays silent (once
+// RANSAC on three points printed a thousand "[pcl::SampleConsensusModelPlane::
 // isSampleGood] Sample points too similar or collinear!" lines).
 TEST(BadClouds, DegenerateCloudsLeaveStderrEmpty) {
   PointCloud three, collinear, identical;

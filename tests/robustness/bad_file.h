@@ -1,4 +1,4 @@
-// Broken copies of a good input file for the bad-input suite (issue 9): each case is the bytes of
+// Broken copies of a good input file for the bad-input suite: each case is the bytes of
 // one broken file and a fragment its error must contain, so a test can check that the reader
 // refuses it and says what is wrong, not only that it fails.
 #ifndef INGRESS_TESTS_ROBUSTNESS_BAD_FILE_H_

@@ -1,4 +1,4 @@
-// The bad-input suite (issue 9, point 1): for every file ingress reads, broken copies of a good
+// The bad-input suite: for every file ingress reads, broken copies of a good
 // one. Each must be refused by its reader with an error that names the file and says what is
 // wrong; where the ingress command reads the file, the command must exit 1 (the documented "bad
 // input file" code) with that message, without crashing or hanging. The sanitizer pass of
@@ -176,8 +176,7 @@ TEST(BadInputFiles, PcdCloudsWithoutFinitePointsAreExplainedByTheCommand) {
 
 // --- YAML: the perception configuration ---------------------------------------------------------
 
-// A cloud the reader takes but perception cannot use: one line on stderr, ours (issue 30, point 5:
-// PCL's RANSAC printed a thousand lines of its own before it).
+// A cloud the reader takes but perception cannot use: one line on stderr, ours.
 TEST(BadInputFiles, PerceiveOnThreePointsSaysOneLine) {
   TempDir dir;
   const std::string path =

@@ -1,11 +1,11 @@
-// The work of the whole scene perception grows at most linearly with the cloud (issue 9, point
-// 2): counted, not timed. The work probe (work_probe.cc) perceives the synthetic scene made 1, 3
-// and 9 times denser; callgrind counts the instructions executed inside PerceiveOnce, a count
-// that is the same on every run of the same binary whatever else the machine is doing. The
-// fixed costs (the rotated tables, the particle filters' iterations) are most of a small scene's
-// work, so the test compares what the points add: from 3 to 9 copies (6 more) against from 1 to
-// 3 (2 more) is 3 for linear work, a little more for n log n (sorting, k-d trees), and 9 for a
-// quadratic step (a radius search whose neighbours grow with the density, a pairwise loop).
+// The work of the whole scene perception grows at most linearly with the cloud: counted, not timed.
+// The work probe (work_probe.cc) perceives the synthetic scene made 1, 3 and 9 times denser;
+// callgrind counts the instructions executed inside PerceiveOnce, a count that is the same on every
+// run of the same binary whatever else the machine is doing. The fixed costs (the rotated tables,
+// the particle filters' iterations) are most of a small scene's work, so the test compares what the
+// points add: from 3 to 9 copies (6 more) against from 1 to 3 (2 more) is 3 for linear work, a
+// little more for n log n (sorting, k-d trees), and 9 for a quadratic step (a radius search whose
+// neighbours grow with the density, a pairwise loop).
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // A whole scene with a known vehicle, made without the simulator: the synthetic cabin's top
 // surfaces (tests/support/synthetic_cabin.h) standing on a ground grid, turned and moved to a
-// pose. The robustness tests break it in the ways issue 9 lists (cut, duplicated, scaled to
+// pose. The robustness tests break it in the ways a robot's data breaks (cut, duplicated, scaled to
 // millimetres, moved far away) and the work probe grows it.
 #ifndef INGRESS_TESTS_ROBUSTNESS_SYNTHETIC_SCENE_H_
 #define INGRESS_TESTS_ROBUSTNESS_SYNTHETIC_SCENE_H_

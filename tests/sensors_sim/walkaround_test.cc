@@ -83,7 +83,7 @@ TEST(WalkaroundTest, OdometryStartsExactAndDriftsWithTheBias) {
 }
 
 // The golf cart's walkaround fused with `config`: the surface lies on the vehicle's primitives
-// (issue 4: within 1.5 cm) and the ground, and the poses it was fused at end nearer the truth
+// (within 1.5 cm) and the ground, and the poses it was fused at end nearer the truth
 // than the odometry.
 void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
   const GolfCartScene cart = RenderGolfCart({0.4, -0.3, 0.5});

@@ -114,7 +114,7 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
   out.perceived = std::move(perceived).value();
 }
 
-// The first perception stage graded on the scene (issue 5): the rectangle found in the walkaround
+// The first perception stage graded on the scene: the rectangle found in the walkaround
 // model against the truth footprint, in the world frame, at the issue's targets: centre under
 // 5 cm, heading under 1.5 deg (modulo 180: front and back are resolved later), length and width
 // under 5 cm. Measured on seeds 1 to 3, all eight vehicles: length +15.8 to +34.2 mm, width +11.7

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -233,6 +234,64 @@ TEST(IngressRunTest, ATuningSweepMarksTheBestValue) {
   EXPECT_EQ(Ingress("tune " + scenario + " --out " + dir.File("t2") + " --sweep no.such_key=1,2")
                 .exit_code,
             2);
+}
+
+// The bytes of every file in `folder`/clouds, by name.
+std::map<std::string, std::string> Clouds(const fs::path& folder) {
+  std::map<std::string, std::string> clouds;
+  for (const auto& entry : fs::directory_iterator(folder / "clouds")) {
+    if (entry.path().extension() != ".pcd") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    clouds[entry.path().filename().string()] = bytes.str();
+  }
+  return clouds;
+}
+
+// `ingress capture` is the runner's capture alone: a scene of a scenario file, and the same scene
+// described on the command line, give the same bytes as `ingress run` wrote for it.
+TEST(IngressRunTest, CaptureAndRunGiveTheSameClouds) {
+  TempDir dir;
+  const std::string scenario = dir.Write("one.yaml", R"(name: one
+seed: 21
+count: 1
+vehicles: [golf_cart]
+walkaround: {frames: 12}
+sensors: [xtion, hokuyo]
+views: {presets: [DriverSteering]}
+)");
+  const CommandRun run = Ingress("run " + scenario + " --out " + dir.File("run") + " --workers 1");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const CommandRun from_file = Ingress("capture --scenario " + scenario + " --scene 0 --walkaround --out " +
+                                       dir.File("file"));
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  const CommandRun from_line =
+      Ingress("capture golf_cart --seed 21 --view DS --sensor both --walkaround --frames 12 --out " +
+              dir.File("line"));
+  ASSERT_EQ(from_line.exit_code, 0) << from_line.err;
+
+  const auto ran = Clouds(fs::path(dir.File("run")) / "scenes" / "scene_0000");
+  ASSERT_EQ(ran.size(), 5u);  // the walkaround, and each sensor's cloud and labels
+  for (const char* folder : {"file", "line"}) {
+    SCOPED_TRACE(folder);
+    const auto captured = Clouds(dir.File(folder));
+    // The capture also writes each view's noise-free cloud.
+    EXPECT_EQ(captured.size(), ran.size() + 2);
+    for (const auto& [name, bytes] : ran) {
+      ASSERT_EQ(captured.count(name), 1u) << name;
+      EXPECT_TRUE(captured.at(name) == bytes) << name << " differs";
+    }
+  }
+  // A simulation key on the command line reaches the sensors: in sunlight the Xtion sees nothing.
+  const CommandRun sunny = Ingress("capture golf_cart --seed 21 --view DS --sensor xtion --set "
+                                   "xtion.sunlight=true --out " + dir.File("sun"));
+  ASSERT_EQ(sunny.exit_code, 0) << sunny.err;
+  EXPECT_NE(Clouds(dir.File("sun")).at("DriverSteering_xtion.pcd"),
+            Clouds(dir.File("line")).at("DriverSteering_xtion.pcd"));
+  const CommandRun bad = Ingress("capture golf_cart --set floor.z_max=0.3 --out " + dir.File("x"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("not a setting of the simulated sensors"), std::string::npos) << bad.err;
 }
 
 TEST(IngressRunTest, BadScenariosAndOptionsAreRefused) {

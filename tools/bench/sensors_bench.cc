@@ -64,7 +64,7 @@ BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 // The walkaround model of the golf cart at the defaults (100 frames: render, Xtion noise, ICP
-// tracking, TSDF fusion, final extraction). Issue 4's target: under 30 s here.
+// tracking, TSDF fusion, final extraction). The target: under 30 s here.
 void BM_Walkaround100Frames(benchmark::State& state) {
   bench::GolfCartScene& s = bench::SharedGolfCartScene();
   const models::VehicleTruth& truth = s.truth;

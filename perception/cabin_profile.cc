@@ -1,0 +1,121 @@
+#include "perception/cabin_profile.h"
+
+#include <pcl/common/point_tests.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ingress::perception {
+
+// The per-cell highest point over the vehicle, for the seat and dashboard profiles.
+Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
+                  double cell) {
+  const int cols = std::max(1, static_cast<int>(std::ceil(vehicle.length / cell)));
+  const int rows = std::max(1, static_cast<int>(std::ceil(vehicle.width / cell)));
+  Heightmap map({-cols * cell / 2, -rows * cell / 2}, cell, cols, rows);
+  for (const auto& p : points) {
+    if (pcl::isFinite(p)) map.Insert(p.x, p.y, p.z);
+  }
+  return map;
+}
+
+// The upper median of `values` (reordered); nothing when there are none.
+std::optional<double> MedianOf(std::vector<float>& values) {
+  if (values.empty()) return std::nullopt;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// The median of the highest points over x in [x0, x1), y in [y0, y1]; nothing when no cell has
+// data.
+std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, double y0,
+                                   double y1) {
+  std::vector<float> heights;
+  ForEachCellIn(map, x0, x1, y0, y1, [&](int col, int row) {
+    if (map.has_data(col, row)) heights.push_back(map.at(col, row));
+  });
+  return MedianOf(heights);
+}
+
+// The median height of the points over x in [x0, x1), y in [y0, y1] that lie within `tolerance`
+// of `around`: a level surface's height, which the median of its cells' highest points is not.
+// The highest of a cell's many noisy points stands above the surface (on the accuracy suite's
+// Xtion views, by 5-6 mm at a cushion).
+std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points, double x0,
+                                    double x1, double y0, double y1, double around,
+                                    double tolerance) {
+  std::vector<float> heights;
+  for (const auto& p : points) {
+    if (p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1 && std::abs(p.z - around) <= tolerance) {
+      heights.push_back(p.z);
+    }
+  }
+  return MedianOf(heights);
+}
+
+// The median height of the points over x in [x0, x1), y in [y0, y1] in the top view's cells that
+// are level and high: at least parts.level_min_points points, their 10th to 90th percentile
+// within parts.level_spread, the lowest tenth at or above `floor_of_surface`. A horizontal
+// surface's height, which neither a face below its edge (every height in one cell) nor its cells'
+// highest points (lifted by the noise) give; nothing when no cell is level.
+std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                         const Heightmap& top, double x0, double x1, double y0,
+                                         double y1, double floor_of_surface,
+                                         const PartsConfig& config) {
+  std::vector<std::vector<float>> cells(top.cell_count());
+  for (const auto& p : points) {
+    if (!(p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1)) continue;
+    if (const auto cell = top.CellAt(p.x, p.y)) {
+      const std::size_t row = static_cast<std::size_t>(cell->row);
+      cells[row * static_cast<std::size_t>(top.cols()) + static_cast<std::size_t>(cell->col)]
+          .push_back(p.z);
+    }
+  }
+  std::vector<float> level;
+  for (std::vector<float>& z : cells) {
+    if (z.size() < static_cast<std::size_t>(config.level_min_points)) continue;
+    std::sort(z.begin(), z.end());
+    const float p10 = z[(z.size() - 1) / 10], p90 = z[(z.size() - 1) * 9 / 10];
+    if (p90 - p10 <= config.level_spread && p10 >= floor_of_surface) {
+      level.insert(level.end(), z.begin(), z.end());
+    }
+  }
+  return MedianOf(level);
+}
+
+// The first column of the top view, one cell wide across the floor's width, whose median top
+// rises parts.seat_tolerance above the floor and stays above it, or unseen, for parts.rise_depth
+// beyond (a wall and what it holds up, not a pedal on the floor), scanning from x_begin toward
+// x_end one cell at a time (across missing data: an edge bounded by a gap in the data still finds
+// the part beyond it): the column's boundary on the floor's side. `saw_data` says whether a column
+// past the floor's `edge` held data. Nothing when the profile stays level or holds no data.
+std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor, double x_begin,
+                                double x_end, double edge, const PartsConfig& config,
+                                bool& saw_data) {
+  const PartRectangle& r = floor.rectangle;
+  const double step = top.resolution();
+  const double direction = x_end > x_begin ? 1.0 : -1.0;
+  // The column from x one cell onward, in the scan's direction.
+  const auto column = [&](double x) {
+    const double far_side = x + direction * step;
+    return MedianHeight(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max);
+  };
+  const auto rises = [&](double h) { return h > floor.height + config.seat_tolerance; };
+  const int hold = static_cast<int>(std::lround(config.rise_depth / step));
+  saw_data = false;
+  for (double x = x_begin; (x_end - x) * direction > 0; x += direction * step) {
+    const auto h = column(x);
+    if (!h) continue;
+    saw_data = saw_data || (x - edge) * direction >= 0;
+    if (!rises(*h)) continue;
+    bool holds = true;
+    for (int k = 1; k <= hold && holds; ++k) {
+      const auto beyond = column(x + direction * k * step);
+      holds = !beyond || rises(*beyond);
+    }
+    if (holds) return x;
+  }
+  return std::nullopt;
+}
+
+}  // namespace ingress::perception

@@ -1,0 +1,34 @@
+// The simulated sensors' and the walkaround's settings as one tree beside the perception's: the
+// same YAML, `--set`, validation and dump (core/settings_table.h), so a scenario file or the
+// command line can switch the Xtion's sunlight on or raise the Hokuyo's noise.
+//
+// Keys: xtion.* (XtionConfig), hokuyo.* (HokuyoConfig), walkaround.* (WalkaroundConfig, with
+// walkaround.tsdf.* its TsdfConfig). Defaults and their sources are in those structs.
+#ifndef INGRESS_SENSORS_SIM_SIMULATION_SETTINGS_H_
+#define INGRESS_SENSORS_SIM_SIMULATION_SETTINGS_H_
+
+#include <string>
+#include <string_view>
+
+#include "core/result.h"
+#include "core/settings_table.h"
+#include "sensors_sim/hokuyo.h"
+#include "sensors_sim/walkaround.h"
+#include "sensors_sim/xtion.h"
+
+namespace ingress::sensors_sim {
+
+struct SimulationSettings {
+  XtionConfig xtion;
+  HokuyoConfig hokuyo;
+  WalkaroundConfig walkaround;
+};
+
+const SettingsTable<SimulationSettings>& SimulationSettingsTable();
+
+// The table's ranges and orderings, then the walkaround's own checks (ValidateWalkaroundConfig).
+Status ValidateSimulationSettings(const SimulationSettings& settings);
+
+}  // namespace ingress::sensors_sim
+
+#endif  // INGRESS_SENSORS_SIM_SIMULATION_SETTINGS_H_
