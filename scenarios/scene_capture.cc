@@ -191,7 +191,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
     }
     for (const SensorKind sensor : plan.sensors) {
       SceneCapture::View v{view.name + "_" + std::string(SensorName(sensor)), sensor, head,
-                      {report.height, report.pitch, report.roll},        {},     {}};
+                           {report.height, report.pitch, report.roll},        {},     {}};
       const fs::path base = out / "clouds" / v.name;
       std::vector<Status> writes;
       if (sensor == SensorKind::kXtion) {

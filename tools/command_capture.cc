@@ -130,8 +130,8 @@ Result<scenarios::Scenario> ScenarioFromArgs(const CaptureArgs& args) {
   scenario.seed = args.seed;
   scenario.count = 1;
   scenario.vehicles = {args.vehicle};
-  scenario.drive = args.right_hand_drive ? scenarios::DriveChoice::kRight
-                                         : scenarios::DriveChoice::kCatalog;
+  scenario.drive =
+      args.right_hand_drive ? scenarios::DriveChoice::kRight : scenarios::DriveChoice::kCatalog;
   scenario.jitter = args.jitter;
   scenario.clutter.min = scenario.clutter.max = args.clutter;
   scenario.walkaround_frames = args.walkaround_frames;
@@ -162,8 +162,8 @@ int Run(CaptureArgs args) {
     if (!loaded.ok()) return Fail(loaded.error());
     scenario = std::move(loaded).value();
     if (args.scene < 0 || args.scene >= scenario.count) {
-      PrintError("--scene: " + std::to_string(args.scene) + " is not a scene of " +
-                 args.scenario + " (0 to " + std::to_string(scenario.count - 1) + ")");
+      PrintError("--scene: " + std::to_string(args.scene) + " is not a scene of " + args.scenario +
+                 " (0 to " + std::to_string(scenario.count - 1) + ")");
       return kExitUsage;
     }
   } else {
@@ -198,8 +198,7 @@ int Run(CaptureArgs args) {
   options.ideal_clouds = true;
   std::unique_ptr<ProgressBar> bar;
   if (args.walkaround) {
-    bar = std::make_unique<ProgressBar>("walkaround", "frames",
-                                        plan.simulation.walkaround.frames);
+    bar = std::make_unique<ProgressBar>("walkaround", "frames", plan.simulation.walkaround.frames);
     options.walkaround_progress = [&bar](int done, int) { bar->Update(done); };
   }
   auto captured = scenarios::CaptureScene(plan, args.out, options);
@@ -216,10 +215,10 @@ int Run(CaptureArgs args) {
   for (const scenarios::SceneCapture::View& view : capture.views) {
     if (args.figures) {
       const std::string figure = (out / "figures" / view.name).string();
-      writes.push_back(view.sensor == scenarios::SensorKind::kXtion
-                           ? WriteDepthFigure(view.cloud, figure + "_depth.png")
-                           : WriteTopViewFigure(view.cloud, view.world_from_head,
-                                                figure + "_sweep.png"));
+      writes.push_back(
+          view.sensor == scenarios::SensorKind::kXtion
+              ? WriteDepthFigure(view.cloud, figure + "_depth.png")
+              : WriteTopViewFigure(view.cloud, view.world_from_head, figure + "_sweep.png"));
     }
     std::cout << "captured " << view.name << "\n";
   }
@@ -292,7 +291,8 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   // --scenario takes the scene from the file: the options that describe one would be ignored.
-  for (const char* option : {"vehicle", "--view", "--sensor", "--seed", "--jitter", "--clutter", "--frames"}) {
+  for (const char* option :
+       {"vehicle", "--view", "--sensor", "--seed", "--jitter", "--clutter", "--frames"}) {
     command->get_option(option)->excludes("--scenario");
   }
   command->get_option("--rhd")->excludes("--scenario");

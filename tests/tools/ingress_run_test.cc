@@ -263,12 +263,12 @@ views: {presets: [DriverSteering]}
 )");
   const CommandRun run = Ingress("run " + scenario + " --out " + dir.File("run") + " --workers 1");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const CommandRun from_file = Ingress("capture --scenario " + scenario + " --scene 0 --walkaround --out " +
-                                       dir.File("file"));
+  const CommandRun from_file = Ingress("capture --scenario " + scenario +
+                                       " --scene 0 --walkaround --out " + dir.File("file"));
   ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
-  const CommandRun from_line =
-      Ingress("capture golf_cart --seed 21 --view DS --sensor both --walkaround --frames 12 --out " +
-              dir.File("line"));
+  const CommandRun from_line = Ingress(
+      "capture golf_cart --seed 21 --view DS --sensor both --walkaround --frames 12 --out " +
+      dir.File("line"));
   ASSERT_EQ(from_line.exit_code, 0) << from_line.err;
 
   const auto ran = Clouds(fs::path(dir.File("run")) / "scenes" / "scene_0000");
@@ -284,8 +284,10 @@ views: {presets: [DriverSteering]}
     }
   }
   // A simulation key on the command line reaches the sensors: in sunlight the Xtion sees nothing.
-  const CommandRun sunny = Ingress("capture golf_cart --seed 21 --view DS --sensor xtion --set "
-                                   "xtion.sunlight=true --out " + dir.File("sun"));
+  const CommandRun sunny = Ingress(
+      "capture golf_cart --seed 21 --view DS --sensor xtion --set "
+      "xtion.sunlight=true --out " +
+      dir.File("sun"));
   ASSERT_EQ(sunny.exit_code, 0) << sunny.err;
   EXPECT_NE(Clouds(dir.File("sun")).at("DriverSteering_xtion.pcd"),
             Clouds(dir.File("line")).at("DriverSteering_xtion.pcd"));
