@@ -207,9 +207,9 @@ Status ReadBody(const tinyxml2::XMLElement& body, const Eigen::Isometry3d& world
        child = child->NextSiblingElement()) {
     const std::string tag = child->Name();
     if (tag == "geom") {
-      if (Status s = ReadGeom(*child, world_from_body, name, context, pieces); !s.ok()) return s;
+      INGRESS_RETURN_IF_ERROR(ReadGeom(*child, world_from_body, name, context, pieces));
     } else if (tag == "body") {
-      if (Status s = ReadBody(*child, world_from_body, context, pieces); !s.ok()) return s;
+      INGRESS_RETURN_IF_ERROR(ReadBody(*child, world_from_body, context, pieces));
     } else if (tag == "include" || tag == "frame" || tag == "replicate") {
       return Error{context.path + ":" + std::to_string(child->GetLineNum()),
                    "<" + tag + "> is not read by ingress's MJCF import"};
@@ -297,9 +297,7 @@ Result<std::vector<ModelPiece>> ReadMjcfPieces(const std::string& path) {
   const tinyxml2::XMLElement* world = root->FirstChildElement("worldbody");
   if (world == nullptr) return Error{path, "no <worldbody>"};
   std::vector<ModelPiece> pieces;
-  if (Status s = ReadBody(*world, Eigen::Isometry3d::Identity(), context, pieces); !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(ReadBody(*world, Eigen::Isometry3d::Identity(), context, pieces));
   return pieces;
 }
 

@@ -327,9 +327,7 @@ Status WriteMeshFiles(const VehicleModel& model, const std::string& directory) {
       }
       const std::string path =
           (std::filesystem::path(directory) / MeshFileName(part, static_cast<int>(i))).string();
-      if (Status written = WriteStlFile(path, *part.primitives[i].mesh); !written.ok()) {
-        return written;
-      }
+      INGRESS_RETURN_IF_ERROR(WriteStlFile(path, *part.primitives[i].mesh));
     }
   }
   return OkStatus();

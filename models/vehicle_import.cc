@@ -92,15 +92,12 @@ Result<ImportedVehicle> ImportVehicle(const std::string& model_path, const Vehic
       {t.steering_wheel.centre, "steering_wheel.centre"},
   };
   for (const auto& [point, field] : points) {
-    if (Status s = CheckInside(bounds, point, labels.source, field); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(CheckInside(bounds, point, labels.source, field));
   }
   for (std::size_t i = 0; i < t.pedals.size(); ++i) {
     for (const Eigen::Vector3d& corner : {t.pedals[i].min, t.pedals[i].max}) {
-      if (Status s =
-              CheckInside(bounds, corner, labels.source, "pedals[" + std::to_string(i) + "]");
-          !s.ok()) {
-        return s.error();
-      }
+      INGRESS_RETURN_IF_ERROR(
+          CheckInside(bounds, corner, labels.source, "pedals[" + std::to_string(i) + "]"));
     }
   }
 

@@ -268,9 +268,7 @@ Result<CatalogEntry> LoadVehicleFile(const std::string& path) {
         if (entry.provenance.count(figure_key) > 0) {
           return Error{At(path, figure.first), "figures." + figure_key + " appears twice"};
         }
-        if (Status status = ReadFigure(path, figure_key, figure.second, entry); !status.ok()) {
-          return status.error();
-        }
+        INGRESS_RETURN_IF_ERROR(ReadFigure(path, figure_key, figure.second, entry));
       }
     } else {
       return Error{At(path, item.first), "unknown key '" + key + "'"};

@@ -166,10 +166,7 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
   Result<json> parsed = ParseJson(text, source);
   if (!parsed.ok()) return parsed.error();
   const json& root = parsed.value();
-  if (Status s = CheckFormat(root, source, "ingress.truth", kFormatVersion, "truth file");
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(CheckFormat(root, source, "ingress.truth", kFormatVersion, "truth file"));
   Reader r(source);
   VehicleTruth t;
   const json& vehicle = r.At(root, "vehicle", "");

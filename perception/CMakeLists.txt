@@ -42,31 +42,27 @@ ingress_add_layer(perception
 # Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.
 set_source_files_properties(planar_icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 
-# The public headers, installed with the library.
+# The public headers, installed with the library: what a program that perceives includes. The
+# implementation's own headers are in internal/ and are not installed; no public header includes
+# one (the find_package consumer test builds against the installed tree alone).
 set_property(TARGET ingress_perception PROPERTY INGRESS_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/cloud_io.h
   ${CMAKE_CURRENT_SOURCE_DIR}/config.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/correlative_search.h
   ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.h
   ${CMAKE_CURRENT_SOURCE_DIR}/floor.h
   ${CMAKE_CURRENT_SOURCE_DIR}/ground.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/ground_plane.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/horizontal_plane.h
   ${CMAKE_CURRENT_SOURCE_DIR}/heightmap_png.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/particle_filter.h
   ${CMAKE_CURRENT_SOURCE_DIR}/part_status.h
   ${CMAKE_CURRENT_SOURCE_DIR}/part_visibility.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/pedals.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pcl_console.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/pedals.h
   ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/planar_icp.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/png_image.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/registration_types.h
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_vehicle.h
   ${CMAKE_CURRENT_SOURCE_DIR}/seat.h
   ${CMAKE_CURRENT_SOURCE_DIR}/steering_wheel.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/summed_area_table.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/torus_fit.h
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_rectangle.h
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_parts.h
   ${CMAKE_CURRENT_SOURCE_DIR}/view_registration.h)

@@ -1,4 +1,4 @@
-#include "perception/cabin_profile.h"
+#include "perception/internal/cabin_profile.h"
 
 #include <pcl/common/point_tests.h>
 

@@ -8,6 +8,7 @@
 #include <initializer_list>
 
 #include "core/atomic_file.h"
+#include "perception/internal/pcd_header.h"
 #include "perception/pcl_console.h"
 
 namespace ingress::perception {
@@ -42,11 +43,9 @@ Result<LoadedCloud<PointT>> ReadPcd(const std::string& path, const CloudReadOpti
                                     std::initializer_list<RequiredField> required_fields) {
   Result<PcdHeader> header = ReadPcdHeader(path);
   if (!header.ok()) return header.error();
-  if (Status fields = CheckFields(path, header.value(), required_fields); !fields.ok()) {
-    return fields.error();
-  }
+  INGRESS_RETURN_IF_ERROR(CheckFields(path, header.value(), required_fields));
   if (header.value().encoding == PcdEncoding::kAscii) {
-    if (Status body = CheckPcdAsciiBody(path, header.value()); !body.ok()) return body.error();
+    INGRESS_RETURN_IF_ERROR(CheckPcdAsciiBody(path, header.value()));
   }
   LoadedCloud<PointT> loaded;
   loaded.encoding = header.value().encoding;

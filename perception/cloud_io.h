@@ -14,9 +14,11 @@
 #include <string>
 
 #include "core/result.h"
-#include "perception/pcd_header.h"
 
 namespace ingress::perception {
+
+// How a PCD file stores its points.
+enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
 
 struct CloudReadOptions {
   // Drop points with a NaN or infinite coordinate. An organized cloud (an image of points) then

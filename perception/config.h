@@ -37,9 +37,8 @@ struct GroundConfig {
   double max_extent = 200;               // m; a wider cloud is not a vehicle scene in metres (ours)
   // ours: a view's ground plane weighs the head report's tilt as a prior of this standard
   // deviation (a MEMS IMU at rest: 0.5 deg, as sensors_sim::HeadReportError has it), and counts
-  // its points as one measurement per noise_cell square. The Xtion's preset views see ground only
-  // in a strip 3.3-3.9 m away; fitted alone it tipped the view by up to 3.2 deg (measured on the
-  // eight vehicles' views), with the prior at most 0.9 deg.
+  // its points as one measurement per noise_cell square: a view that sees ground only in a far
+  // strip tips without it (docs/measurements.md, ground.head_tilt_sigma).
   double head_tilt_sigma = 0.0087266462599716474;  // rad (0.5 deg)
   double noise_cell = 0.3;                         // m
 };
@@ -98,8 +97,7 @@ struct RegistrationConfig {
   double fine_angle_step = 0.0087266462599716474;   // rad (0.5 deg) (paper III-B)
   double fine_translation_range = 0.06;  // m; second search within +- this (ours: not in the paper)
   // The default search's branch and bound (ours): from blocks of 2^root_level cells,
-  // rotation_group rotations bounded together. 4 and 16 searched the golf cart's preset views in
-  // 11.7 ms each, 6 and 16 in 20.9 (BM_RegistrationSearchTuning).
+  // rotation_group rotations bounded together; the fastest pair on BM_RegistrationSearchTuning.
   int root_level = 4;
   int rotation_group = 16;
   // Deciding (ours): fewer matching cells than this area means too little vehicle in view; peaks
@@ -119,22 +117,18 @@ struct RegistrationConfig {
   double icp_voxel = 0.04;       // m; the view is thinned to this first (2 cm: 4x the time,
                                  // no better on the paper's views)
   double min_icp_fitness = 0.3;  // share of the view's points within icp_max_distance of the model
-  double icp_fitness_margin = 0.02;  // (ours: the right peak led by 0.033 to 0.57 on seed 1)
+  double icp_fitness_margin = 0.02;  // ours (docs/measurements.md)
   double model_margin = 0.15;        // m; ICP's model points reach this far beyond the rectangle
   // Ours: then a point-to-plane ICP in all six degrees of freedom from that result corrects the
   // view's rectification, which a view that sees a narrow strip of ground takes mostly from the
   // head report (tilt 0.5 deg, height 2 cm, 1 sigma): a tilt of 1 deg moves a sensor 1.3 m up by
   // 23 mm. Kept when it converges, moves the tilt and the height by at most these, and fits about
-  // as much of the view; 0 iterations: not run. Measured on the accuracy suite's seeds 1
-  // to 3 (288 views): 279 within 2 cm and 0.5 deg against 273, none lost; the median translation
-  // error 4.0 mm against 4.5.
+  // as much of the view; 0 iterations: not run (docs/measurements.md).
   int tilt_icp_iterations = 30;
   double max_tilt_correction = 0.034906585039886591;  // rad (2 deg: 4 sigma of the report's)
   double max_height_correction = 0.1;                 // m (5 sigma of the report's)
-  // ... and when it fits at least the planar ICP's share of the view less this: a view whose
-  // rigid fit held 0.1 % less (deere_r_gator seed 1 DS Hokuyo, 0.967 against 0.968) kept a
-  // 0.5 deg tilt, which put its floor 11 mm low. With it, seeds 1 to 3: 280 views of 288 within
-  // 2 cm and 0.5 deg (279 without), none silent.
+  // ... and when it fits at least the planar ICP's share of the view less this: a fit a hair
+  // worse than the planar one can still carry a wrong tilt (docs/measurements.md).
   double tilt_icp_fitness_slack = 0.005;
   // Ours: the trimmed view's remaining height error is measured on the cells where its points lie
   // level (HeightOffset): from the lowest tenth to the highest tenth within this, 2.5 standard
@@ -143,9 +137,8 @@ struct RegistrationConfig {
   double height_offset_spread = 0.03;  // m
   // Ours: a registered view whose matched surfaces fix its position this poorly in some horizontal
   // direction (TranslationConstraint::weakest, planar_icp.h) is ambiguous: it may have slid along
-  // it. Measured on the accuracy suite's seeds 1 and 2: registered views at least 0.0139, the one
-  // view registered 214 mm off (a close-up of a side panel) 0.0026. It looks at the faces'
-  // normals only: a view held by height steps alone (flat decks, no upright face) counts as loose.
+  // it (a close-up of a side panel; docs/measurements.md). It looks at the faces' normals only: a
+  // view held by height steps alone (flat decks, no upright face) counts as loose.
   double min_translation_constraint = 0.007;
   // Ours: the height offset needs this many cells where view and model agree (0.05 m^2 at 1 cm,
   // well under min_matched_area), each with at least this many view points (for their spread to
@@ -160,9 +153,8 @@ struct FloorConfig {
   double z_max = 0.40;                     // m (paper IV-A)
   double max_tilt = 0.087266462599716474;  // rad (5 deg); plane normal vs. vertical (paper IV-A)
   // ours: RANSAC's sampled planes tilt no more than this; the refit may tilt up to max_tilt. At
-  // 5 deg a plane tilted across the vehicle, through part of the floor and part of the sill 4 cm
-  // below it, holds more slice points than the level floor (golf cart PassengerMid Xtion view:
-  // 43.0k against 35.8k within 2 cm), and the floor came out tilted 3-5 deg and narrow.
+  // 5 deg a plane tilted across the vehicle, through part of the floor and part of the sill below
+  // it, can hold more slice points than the level floor (docs/measurements.md).
   double sample_max_tilt = 0.034906585039886591;  // rad (2 deg)
   int iterations = 10;                            // particle-filter iterations (paper IV-A)
   // ours: the paper gives no particle count; 10 x 50 hypotheses over (x_floor, l_floor), diffused
@@ -178,11 +170,10 @@ struct FloorConfig {
   int ransac_max_iterations = 500;
   // ours: RANSAC draws and scores its planes on an even subset of at most this many slice points
   // (the inliers are then every slice point near the plane); 0 uses them all. A registered Xtion
-  // view puts 77-98k points in the slice, and RANSAC on all of them took 7-9 ms.
+  // view puts about 10^5 points in the slice.
   int ransac_max_points = 5000;
   // ours: the plane is fitted again to the slice points within the RANSAC threshold of it, up to
-  // this many times, until they stay the same (horizontal_plane.h). Seeds 1-3 of the accuracy
-  // suite: the models' floors' worst edge 33 mm off at most, against 556 mm with no refit.
+  // this many times, until they stay the same (internal/horizontal_plane.h; docs/measurements.md).
   int refit_rounds = 3;
   // ours: the rectangle is scored on cells this size; each holds floor, something else, or nothing.
   double cell_size = 0.02;  // m
@@ -256,13 +247,11 @@ struct WheelConfig {
   double fit_radius_slack = 0.2;
   double fit_tilt_slack = 10 * (std::numbers::pi / 180);  // rad (10 deg)
   // ours: a fitted rim whose centre lies farther than this (horizontally) from the footprint's is
-  // not kept; the footprint stands. Measured on the accuracy suite's seeds 1 to 3 (140 fits): the
-  // right fits moved 35 mm at most, the one astray (deere_r_gator seed 2 PM Xtion, 42 % of the rim
-  // in view, 90 mm small) 63 mm.
+  // not kept; the footprint stands (a rim seen in part can be fitted astray; docs/measurements.md).
   double fit_max_shift = 0.05;  // m
   // ours: a view's rim is fitted by the depth of its points below the surface their rays enter
-  // (torus_fit.h) when fit_along_rays is 1, dropping the points farther along their ray than
-  // fit_ray_outlier from where it enters (3 sigma of the Hokuyo's range noise, datasheet) or
+  // (internal/torus_fit.h) when fit_along_rays is true, dropping the points farther along their ray
+  // than fit_ray_outlier from where it enters (3 sigma of the Hokuyo's range noise, datasheet) or
   // whose ray passes farther than fit_outlier beside the tube.
   bool fit_along_rays = true;
   double fit_ray_outlier = 0.03;  // m
@@ -274,10 +263,8 @@ struct WheelConfig {
   // cover spoke_min_length of the span is a spoke, if they lie as a rod to the hub: their spread
   // across their principal axis at most spoke_max_width of their spread along it (standard
   // deviations), and the axis within spoke_max_offset of the rim's centre (the rod's radius, 1 cm
-  // on the catalog's wheels, and the centre's error). On the accuracy suite's driver-side Hokuyo
-  // views (seeds 1 to 3), a few points near the rim where a spoke seen end-on meets it passed for
-  // it 13-19 deg off: 0.38-0.67 as wide as long, or with an axis 2.6-3.1 cm past the centre; the
-  // spokes were at most 0.28 as wide as long.
+  // on the catalog's wheels, and the centre's error): a few points where a spoke seen end-on meets
+  // the rim are not a spoke (docs/measurements.md).
   double spoke_band = 0.02;                // m
   double spoke_inner = 0.35;               // of the radius
   double spoke_rim_clearance = 0.01;       // m

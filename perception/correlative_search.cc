@@ -1,4 +1,4 @@
-#include "perception/correlative_search.h"
+#include "perception/internal/correlative_search.h"
 
 #include <algorithm>
 #include <bit>

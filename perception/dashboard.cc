@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "core/format.h"
-#include "perception/cabin_profile.h"
+#include "perception/internal/cabin_profile.h"
 
 namespace ingress::perception {
 DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,

@@ -7,8 +7,9 @@
 #include <random>
 
 #include "core/format.h"
-#include "perception/particle_filter.h"
-#include "perception/summed_area_table.h"
+#include "perception/internal/horizontal_plane.h"
+#include "perception/internal/particle_filter.h"
+#include "perception/internal/summed_area_table.h"
 
 namespace ingress::perception {
 namespace {

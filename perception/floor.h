@@ -43,7 +43,7 @@
 #include <vector>
 
 #include "perception/config.h"
-#include "perception/horizontal_plane.h"
+#include "perception/ground_plane.h"
 #include "perception/part_status.h"
 
 namespace ingress::perception {

@@ -8,6 +8,8 @@
 #include <optional>
 #include <sstream>
 
+#include "perception/internal/horizontal_plane.h"
+
 namespace ingress::perception {
 namespace {
 

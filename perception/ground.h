@@ -23,7 +23,7 @@
 
 #include "core/result.h"
 #include "perception/config.h"
-#include "perception/horizontal_plane.h"
+#include "perception/ground_plane.h"
 
 namespace ingress::perception {
 

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "perception/png_image.h"
+#include "perception/internal/png_image.h"
 
 namespace ingress::perception {
 namespace {

@@ -1,4 +1,4 @@
-#include "perception/horizontal_plane.h"
+#include "perception/internal/horizontal_plane.h"
 
 #include <pcl/common/centroid.h>
 #include <pcl/sample_consensus/method_types.h>

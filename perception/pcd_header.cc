@@ -1,4 +1,4 @@
-#include "perception/pcd_header.h"
+#include "perception/internal/pcd_header.h"
 
 #include <charconv>
 #include <cmath>

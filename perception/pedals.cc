@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "perception/cabin_profile.h"
+#include "perception/internal/cabin_profile.h"
 
 namespace ingress::perception {
 PedalsEstimate FindPedals(const Heightmap& top, const FloorEstimate& floor,

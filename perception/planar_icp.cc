@@ -1,4 +1,4 @@
-#include "perception/planar_icp.h"
+#include "perception/internal/planar_icp.h"
 
 #include <flann/algorithms/dist.h>
 #include <flann/algorithms/kdtree_single_index.h>

@@ -1,6 +1,6 @@
 // PNG encoding uses libpng directly (PCL's own dependency): PCL's pcl::io::saveShortPNGFile goes
 // through VTK and returns void, so a failed write could not be reported.
-#include "perception/png_image.h"
+#include "perception/internal/png_image.h"
 
 #include <png.h>
 

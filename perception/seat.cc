@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/format.h"
-#include "perception/cabin_profile.h"
+#include "perception/internal/cabin_profile.h"
 
 namespace ingress::perception {
 namespace {

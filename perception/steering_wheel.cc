@@ -11,9 +11,9 @@
 
 #include "core/format.h"
 #include "core/stopwatch.h"
-#include "perception/particle_filter.h"
-#include "perception/pattern_search.h"
-#include "perception/torus_fit.h"
+#include "perception/internal/particle_filter.h"
+#include "perception/internal/pattern_search.h"
+#include "perception/internal/torus_fit.h"
 
 namespace ingress::perception {
 namespace {

@@ -1,4 +1,4 @@
-#include "perception/torus_fit.h"
+#include "perception/internal/torus_fit.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

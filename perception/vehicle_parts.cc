@@ -9,7 +9,7 @@
 
 #include "core/format.h"
 #include "core/stopwatch.h"
-#include "perception/cabin_profile.h"
+#include "perception/internal/cabin_profile.h"
 
 namespace ingress::perception {
 namespace {

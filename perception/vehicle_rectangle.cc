@@ -8,8 +8,9 @@
 #include <sstream>
 
 #include "core/parallel.h"
-#include "perception/particle_filter.h"
-#include "perception/pattern_search.h"
+#include "perception/internal/particle_filter.h"
+#include "perception/internal/pattern_search.h"
+#include "perception/internal/rectangle_scorer.h"
 
 namespace ingress::perception {
 namespace {
@@ -219,7 +220,7 @@ double RectangleScorer::ExactScore(const VehicleRectangle& r, double free_weight
 
 Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const VehicleConfig& config,
                                            std::uint64_t seed) {
-  if (Status bounds = CheckBounds(config); !bounds.ok()) return bounds.error();
+  INGRESS_RETURN_IF_ERROR(CheckBounds(config));
   auto built = RectangleScorer::Build(scene, config);
   if (!built.ok()) return built.error();
   const RectangleScorer& scorer = built.value();
@@ -282,7 +283,7 @@ Result<VehicleSearch> FindVehicleRectangle(const Heightmap& scene, const Vehicle
 
 Result<VehicleSearch> ExhaustiveVehicleSearch(const Heightmap& scene, const VehicleConfig& config,
                                               const ExhaustiveSteps& steps) {
-  if (Status bounds = CheckBounds(config); !bounds.ok()) return bounds.error();
+  INGRESS_RETURN_IF_ERROR(CheckBounds(config));
   auto built = RectangleScorer::Build(scene, config);
   if (!built.ok()) return built.error();
   const RectangleScorer& scorer = built.value();

@@ -13,6 +13,8 @@
 
 #include "core/format.h"
 #include "core/stopwatch.h"
+#include "perception/internal/correlative_search.h"
+#include "perception/internal/planar_icp.h"
 #include "perception/vehicle_rectangle.h"
 
 namespace ingress::perception {

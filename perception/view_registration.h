@@ -35,12 +35,14 @@
 
 #include "core/result.h"
 #include "perception/config.h"
-#include "perception/correlative_search.h"
 #include "perception/heightmap.h"
-#include "perception/planar_icp.h"
+#include "perception/registration_types.h"
 #include "perception/scene_vehicle.h"
 
 namespace ingress::perception {
+
+class MatchModel;  // internal/correlative_search.h
+class PlanarIcp;   // internal/planar_icp.h
 
 // What a view is registered to, prepared once per vehicle model.
 class RegistrationTarget {

@@ -74,11 +74,8 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
     std::error_code ec;
     fs::create_directories(fs::path(folder) / "scenes", ec);
     if (ec) return Error{folder, "cannot create the batch folder: " + ec.message()};
-    if (Status s = WriteTextFileAtomically((fs::path(folder) / "batch.json").string(),
-                                           BatchJson(scenario, options));
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(WriteTextFileAtomically((fs::path(folder) / "batch.json").string(),
+                                                    BatchJson(scenario, options)));
   }
   auto finished = [&](const std::string& id, const BatchVariant& variant) {
     return ReadSceneResults(SceneFolder(variant.out, id) + "/results.json").ok();

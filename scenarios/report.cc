@@ -370,11 +370,8 @@ Result<std::vector<std::string>> WriteReport(const CollectedRows& collected,
   std::error_code ec;
   fs::create_directories(fs::path(folder) / "figures", ec);
   if (ec) return Error{folder, "cannot create the report folder: " + ec.message()};
-  if (Status s = WriteTextFileAtomically((fs::path(folder) / "metrics.csv").string(),
-                                         MetricsCsv(collected.rows));
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(WriteTextFileAtomically((fs::path(folder) / "metrics.csv").string(),
+                                                  MetricsCsv(collected.rows)));
   for (const Histogram& h : kHistograms) {
     const fs::path path = fs::path(folder) / "figures" / h.file;
     const fs::path temporary = path.string() + ".tmp.png";
@@ -391,10 +388,8 @@ Result<std::vector<std::string>> WriteReport(const CollectedRows& collected,
   ReportContext with_folder = context;
   with_folder.report_folder = folder;
   const std::string markdown = ReportMarkdown(collected, with_folder);
-  if (Status s = WriteTextFileAtomically((fs::path(folder) / "report.md").string(), markdown);
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(
+      WriteTextFileAtomically((fs::path(folder) / "report.md").string(), markdown));
   return warnings;
 }
 

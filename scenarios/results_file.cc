@@ -93,10 +93,8 @@ Result<std::vector<MetricRow>> ReadSceneResults(const std::string& path) {
   Result<nlohmann::json> parsed = models::ParseJson(text.str(), path);
   if (!parsed.ok()) return parsed.error();
   const nlohmann::json& doc = parsed.value();
-  if (Status s = models::CheckFormat(doc, path, "ingress.results", kFormatVersion, "results file");
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(
+      models::CheckFormat(doc, path, "ingress.results", kFormatVersion, "results file"));
   if (!doc.contains("rows") || !doc["rows"].is_array()) return Error{path, "no \"rows\" array"};
   std::vector<MetricRow> rows;
   for (std::size_t k = 0; k < doc["rows"].size(); ++k) {

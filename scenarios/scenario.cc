@@ -105,7 +105,7 @@ class Reader {
 
   Status Int(const YAML::Node& node, const std::string& key, int low, int high, int& out) const {
     long long value = 0;
-    if (Status s = Integer(node, key, low, high, value); !s.ok()) return s;
+    INGRESS_RETURN_IF_ERROR(Integer(node, key, low, high, value));
     out = static_cast<int>(value);
     return OkStatus();
   }
@@ -115,11 +115,11 @@ class Reader {
                double scale, Interval& out) const {
     Interval read;
     if (node.IsScalar()) {
-      if (Status s = Number(node, key, low, high, read.min); !s.ok()) return s;
+      INGRESS_RETURN_IF_ERROR(Number(node, key, low, high, read.min));
       read.max = read.min;
     } else if (node.IsSequence() && node.size() == 2) {
-      if (Status s = Number(node[0], key, low, high, read.min); !s.ok()) return s;
-      if (Status s = Number(node[1], key, low, high, read.max); !s.ok()) return s;
+      INGRESS_RETURN_IF_ERROR(Number(node[0], key, low, high, read.min));
+      INGRESS_RETURN_IF_ERROR(Number(node[1], key, low, high, read.max));
       if (read.min > read.max) return At(node, key, "min is above max");
     } else {
       return At(node, key, "must be a number or [min, max]");
@@ -166,11 +166,8 @@ class Reader {
 };
 
 Status Reader::ReadGround(const YAML::Node& node, Scenario::Ground& ground) const {
-  if (Status s = CheckMapping(
-          node, "ground", {"kind", "tilt_deg", "bumps", "bump_height", "bump_size", "bump_radius"});
-      !s.ok()) {
-    return s;
-  }
+  INGRESS_RETURN_IF_ERROR(CheckMapping(
+      node, "ground", {"kind", "tilt_deg", "bumps", "bump_height", "bump_size", "bump_radius"}));
   if (node["kind"]) {
     const std::string kind = node["kind"].IsScalar() ? node["kind"].Scalar() : "";
     if (kind == "flat") {
@@ -186,24 +183,17 @@ Status Reader::ReadGround(const YAML::Node& node, Scenario::Ground& ground) cons
   // A slope past 15 deg is not a parking spot: the vehicle would roll, and the perception's
   // rough rectification (the head's IMU against gravity) would be far off.
   if (node["tilt_deg"]) {
-    if (Status s =
-            Range(node["tilt_deg"], "ground.tilt_deg", 0, 15, kRadiansPerDegree, ground.tilt);
-        !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(
+        Range(node["tilt_deg"], "ground.tilt_deg", 0, 15, kRadiansPerDegree, ground.tilt));
   }
   if (node["bumps"]) {
-    if (Status s = Int(node["bumps"], "ground.bumps", 0, kMaxBumps, ground.bumps); !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(Int(node["bumps"], "ground.bumps", 0, kMaxBumps, ground.bumps));
   }
   for (auto [key, low, high, field] : {std::tuple{"bump_height", 0.001, 0.1, &ground.bump_height},
                                        std::tuple{"bump_size", 0.01, 1.0, &ground.bump_size},
                                        std::tuple{"bump_radius", 1.0, 20.0, &ground.bump_radius}}) {
     if (!node[key]) continue;
-    if (Status s = Number(node[key], std::string("ground.") + key, low, high, *field); !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(Number(node[key], std::string("ground.") + key, low, high, *field));
   }
   if (ground.kind == GroundKind::kTilted && !node["tilt_deg"]) {
     return At(node, "ground.tilt_deg", "a tilted ground needs its slope");
@@ -212,12 +202,10 @@ Status Reader::ReadGround(const YAML::Node& node, Scenario::Ground& ground) cons
 }
 
 Status Reader::ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) const {
-  if (Status s = CheckMapping(node, "clutter", {"count", "kinds"}); !s.ok()) return s;
+  INGRESS_RETURN_IF_ERROR(CheckMapping(node, "clutter", {"count", "kinds"}));
   if (node["count"]) {
     Interval count;
-    if (Status s = Range(node["count"], "clutter.count", 0, kMaxClutter, 1, count); !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(Range(node["count"], "clutter.count", 0, kMaxClutter, 1, count));
     if (count.min != std::floor(count.min) || count.max != std::floor(count.max)) {
       return At(node["count"], "clutter.count", "must be whole numbers");
     }
@@ -225,7 +213,7 @@ Status Reader::ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) c
   }
   if (node["kinds"]) {
     std::vector<std::string> names;
-    if (Status s = Strings(node["kinds"], "clutter.kinds", names); !s.ok()) return s;
+    INGRESS_RETURN_IF_ERROR(Strings(node["kinds"], "clutter.kinds", names));
     clutter.kinds.clear();
     for (const std::string& name : names) {
       const auto* found = std::find_if(std::begin(kClutterNames), std::end(kClutterNames),
@@ -241,15 +229,12 @@ Status Reader::ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) c
 }
 
 Status Reader::ReadViews(const YAML::Node& node, Scenario::Views& views) const {
-  if (Status s = CheckMapping(node, "views", {"presets", "random", "standoff", "height"});
-      !s.ok()) {
-    return s;
-  }
+  INGRESS_RETURN_IF_ERROR(CheckMapping(node, "views", {"presets", "random", "standoff", "height"}));
   if (node["presets"]) {
     views.presets.clear();
     if (!(node["presets"].IsSequence() && node["presets"].size() == 0)) {
       std::vector<std::string> names;
-      if (Status s = Strings(node["presets"], "views.presets", names); !s.ok()) return s;
+      INGRESS_RETURN_IF_ERROR(Strings(node["presets"], "views.presets", names));
       for (const std::string& name : names) {
         if (name == "all") {
           views.presets.assign(std::begin(sensors_sim::kAllViews),
@@ -266,22 +251,15 @@ Status Reader::ReadViews(const YAML::Node& node, Scenario::Views& views) const {
     }
   }
   if (node["random"]) {
-    if (Status s = Int(node["random"], "views.random", 0, kMaxRandomViews, views.random); !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(Int(node["random"], "views.random", 0, kMaxRandomViews, views.random));
   }
   // The Xtion sees nothing nearer than 0.75 m (specs/sensors.md); a head further than 3 m from
   // the vehicle sees it past the 2 m crop of the views (DESIGN.md, step 1).
   if (node["standoff"]) {
-    if (Status s = Range(node["standoff"], "views.standoff", 0.2, 3.0, 1, views.standoff);
-        !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(Range(node["standoff"], "views.standoff", 0.2, 3.0, 1, views.standoff));
   }
   if (node["height"]) {
-    if (Status s = Range(node["height"], "views.height", 0.5, 2.5, 1, views.height); !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(Range(node["height"], "views.height", 0.5, 2.5, 1, views.height));
   }
   return OkStatus();
 }
@@ -290,33 +268,26 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
   Scenario scenario;
   scenario.source = source_;
   if (!root || root.IsNull()) return Error{source_, "the scenario is empty"};
-  if (Status s = CheckMapping(
-          root, "",
-          {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground", "clutter",
-           "walkaround", "sensors", "views", "head_error", "perception", "simulation", "gates"});
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(CheckMapping(
+      root, "",
+      {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground", "clutter",
+       "walkaround", "sensors", "views", "head_error", "perception", "simulation", "gates"}));
   if (!root["name"] || !root["name"].IsScalar() || root["name"].Scalar().empty()) {
     return Error{Where(root), "name: every scenario needs a name"};
   }
   scenario.name = root["name"].Scalar();
   if (root["seed"]) {
     long long seed = 0;
-    if (Status s = Integer(root["seed"], "seed", 0, std::numeric_limits<long long>::max(), seed);
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(
+        Integer(root["seed"], "seed", 0, std::numeric_limits<long long>::max(), seed));
     scenario.seed = static_cast<std::uint64_t>(seed);
   }
   if (root["count"]) {
-    if (Status s = Int(root["count"], "count", 1, kMaxScenes, scenario.count); !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(Int(root["count"], "count", 1, kMaxScenes, scenario.count));
   }
   if (root["vehicles"]) {
     std::vector<std::string> names;
-    if (Status s = Strings(root["vehicles"], "vehicles", names); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(Strings(root["vehicles"], "vehicles", names));
     scenario.vehicles.clear();
     for (const std::string& name : names) scenario.vehicles.push_back(VehicleEntry(name));
   }
@@ -333,47 +304,39 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
     scenario.drive = found->second;
   }
   if (root["jitter"]) {
-    if (Status s = Number(root["jitter"], "jitter", 0, models::kMaxJitterFraction, scenario.jitter);
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(
+        Number(root["jitter"], "jitter", 0, models::kMaxJitterFraction, scenario.jitter));
   }
   if (const YAML::Node pose = root["pose"]) {
-    if (Status s = CheckMapping(pose, "pose", {"x", "y", "yaw_deg"}); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(CheckMapping(pose, "pose", {"x", "y", "yaw_deg"}));
     // Within 10 m of the origin: the ground plane spans +-30 m and the clutter ring reaches 8 m.
     if (pose["x"]) {
-      if (Status s = Range(pose["x"], "pose.x", -10, 10, 1, scenario.x); !s.ok()) return s.error();
+      INGRESS_RETURN_IF_ERROR(Range(pose["x"], "pose.x", -10, 10, 1, scenario.x));
     }
     if (pose["y"]) {
-      if (Status s = Range(pose["y"], "pose.y", -10, 10, 1, scenario.y); !s.ok()) return s.error();
+      INGRESS_RETURN_IF_ERROR(Range(pose["y"], "pose.y", -10, 10, 1, scenario.y));
     }
     if (pose["yaw_deg"]) {
-      if (Status s =
-              Range(pose["yaw_deg"], "pose.yaw_deg", -360, 360, kRadiansPerDegree, scenario.yaw);
-          !s.ok()) {
-        return s.error();
-      }
+      INGRESS_RETURN_IF_ERROR(
+          Range(pose["yaw_deg"], "pose.yaw_deg", -360, 360, kRadiansPerDegree, scenario.yaw));
     }
   }
   if (root["ground"]) {
-    if (Status s = ReadGround(root["ground"], scenario.ground); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(ReadGround(root["ground"], scenario.ground));
   }
   if (root["clutter"]) {
-    if (Status s = ReadClutter(root["clutter"], scenario.clutter); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(ReadClutter(root["clutter"], scenario.clutter));
   }
   if (const YAML::Node walkaround = root["walkaround"]) {
-    if (Status s = CheckMapping(walkaround, "walkaround", {"frames"}); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(CheckMapping(walkaround, "walkaround", {"frames"}));
     if (walkaround["frames"]) {
-      if (Status s = Int(walkaround["frames"], "walkaround.frames", kMinWalkaroundFrames,
-                         kMaxWalkaroundFrames, scenario.walkaround_frames);
-          !s.ok()) {
-        return s.error();
-      }
+      INGRESS_RETURN_IF_ERROR(Int(walkaround["frames"], "walkaround.frames", kMinWalkaroundFrames,
+                                  kMaxWalkaroundFrames, scenario.walkaround_frames));
     }
   }
   if (root["sensors"]) {
     std::vector<std::string> names;
-    if (Status s = Strings(root["sensors"], "sensors", names); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(Strings(root["sensors"], "sensors", names));
     scenario.sensors.clear();
     for (const std::string& name : names) {
       if (name == "xtion") {
@@ -386,25 +349,18 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
     }
   }
   if (root["views"]) {
-    if (Status s = ReadViews(root["views"], scenario.views); !s.ok()) return s.error();
+    INGRESS_RETURN_IF_ERROR(ReadViews(root["views"], scenario.views));
   }
   if (const YAML::Node head = root["head_error"]) {
-    if (Status s = CheckMapping(head, "head_error", {"height_sigma", "tilt_sigma_deg"}); !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(CheckMapping(head, "head_error", {"height_sigma", "tilt_sigma_deg"}));
     if (head["height_sigma"]) {
-      if (Status s = Number(head["height_sigma"], "head_error.height_sigma", 0, 0.5,
-                            scenario.head_error.height_sigma);
-          !s.ok()) {
-        return s.error();
-      }
+      INGRESS_RETURN_IF_ERROR(Number(head["height_sigma"], "head_error.height_sigma", 0, 0.5,
+                                     scenario.head_error.height_sigma));
     }
     if (head["tilt_sigma_deg"]) {
       double degrees = 0;
-      if (Status s = Number(head["tilt_sigma_deg"], "head_error.tilt_sigma_deg", 0, 10, degrees);
-          !s.ok()) {
-        return s.error();
-      }
+      INGRESS_RETURN_IF_ERROR(
+          Number(head["tilt_sigma_deg"], "head_error.tilt_sigma_deg", 0, 10, degrees));
       scenario.head_error.tilt_sigma = degrees * kRadiansPerDegree;
     }
   }
@@ -481,7 +437,7 @@ Result<Scenario> ParseScenarioYaml(std::string_view yaml, const std::string& sou
   // `ingress gate` reads the gates from this file after the batch; a broken gate is refused now,
   // before a batch runs for an hour only to fail at the end.
   if (scenario.ok() && root["gates"]) {
-    if (auto gates = ParseGatesYaml(std::string(yaml), source); !gates.ok()) return gates.error();
+    INGRESS_RETURN_IF_ERROR(ParseGatesYaml(std::string(yaml), source));
   }
   return scenario;
 }

@@ -132,16 +132,13 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   if (plan.ground == GroundKind::kRough) {
     for (const sim::ClutterObject& bump : Bumps(plan, truth)) scene.clutter.push_back(bump);
   }
-  if (Status s =
-          Check({WriteTextFileAtomically((out / "scene.json").string(), SceneJson(plan)),
-                 models::WriteTruthFile((out / "truth.json").string(), truth),
-                 WriteTextFileAtomically((out / "world.xml").string(), sim::SceneToMjcf(scene)),
-                 WriteTextFileAtomically((out / "vehicle.urdf").string(),
-                                         models::VehicleToUrdf(scene.vehicle)),
-                 models::WriteMeshFiles(scene.vehicle, out.string())});
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(
+      Check({WriteTextFileAtomically((out / "scene.json").string(), SceneJson(plan)),
+             models::WriteTruthFile((out / "truth.json").string(), truth),
+             WriteTextFileAtomically((out / "world.xml").string(), sim::SceneToMjcf(scene)),
+             WriteTextFileAtomically((out / "vehicle.urdf").string(),
+                                     models::VehicleToUrdf(scene.vehicle)),
+             models::WriteMeshFiles(scene.vehicle, out.string())}));
   if (Stopped(options)) return std::optional<SceneCapture>();
 
   // The captures.
@@ -167,11 +164,8 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
                              Eigen::Affine3f(gravity_from_world.cast<float>().matrix()));
     capture.walkaround = std::move(model).value();
     capture.walkaround->cloud.clear();  // kept once, in the gravity frame: capture.model
-    if (Status s =
-            perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), capture.model);
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(
+        perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), capture.model));
   }
   std::uint64_t stream = StreamSeed(plan, kViews);
   for (const PlannedView& view : plan.views) {
@@ -184,11 +178,8 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
     sensors_sim::HeadReport report =
         sensors_sim::ReportHead(gravity_from_world * head, plan.head_error, report_seed);
     report.height = sensors_sim::ReportHead(head, plan.head_error, report_seed).height;
-    if (Status s = WriteTextFileAtomically((out / "clouds" / (view.name + ".json")).string(),
-                                           HeadJson(view.name, head, report));
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(WriteTextFileAtomically(
+        (out / "clouds" / (view.name + ".json")).string(), HeadJson(view.name, head, report)));
     for (const SensorKind sensor : plan.sensors) {
       SceneCapture::View v{view.name + "_" + std::string(SensorName(sensor)), sensor, head,
                            {report.height, report.pitch, report.roll},        {},     {}};
@@ -217,7 +208,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
       }
       writes.push_back(
           perception::WritePcd(base.string() + "_labels.pcd", LabelledCloud(v.cloud, v.labels)));
-      if (Status s = Check(writes); !s.ok()) return s.error();
+      INGRESS_RETURN_IF_ERROR(Check(writes));
       capture.views.push_back(std::move(v));
     }
   }

@@ -80,10 +80,8 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     model_row.Set(Metric::kVehicleFound, 0);
     notes.notes.push_back({"model", "no vehicle: " + perceived.error().Message()});
     outcome.rows.push_back(model_row);
-    if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(
+        WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes));
     return outcome;
   }
   const perception::ModelPerception& model = perceived.value();
@@ -113,12 +111,9 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
   model_figure.cell = kModelFigureCell;
   model_figure.max_height = config.heightmap.figure_max_height;
   if (options.figures) {
-    if (Status s = WriteSceneFigure(
-            model_figure, truth,
-            (out / "figures" / SceneFigureFile(model_row.source, model_row.sensor)).string());
-        !s.ok()) {
-      return s.error();
-    }
+    INGRESS_RETURN_IF_ERROR(WriteSceneFigure(
+        model_figure, truth,
+        (out / "figures" / SceneFigureFile(model_row.source, model_row.sensor)).string()));
   }
 
   for (const SceneCapture::View& v : capture.views) {
@@ -161,18 +156,13 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
       figure.parts = &parts;
       figure.truth_from_parts = truth_from_parts;
       figure.cell = kViewFigureCell;
-      if (Status s = WriteSceneFigure(
-              figure, truth, (out / "figures" / SceneFigureFile(row.source, row.sensor)).string());
-          !s.ok()) {
-        return s.error();
-      }
+      INGRESS_RETURN_IF_ERROR(WriteSceneFigure(
+          figure, truth, (out / "figures" / SceneFigureFile(row.source, row.sensor)).string()));
     }
     outcome.rows.push_back(row);
   }
-  if (Status s = WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes);
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(
+      WriteSceneResults((out / "results.json").string(), plan, outcome.rows, notes));
   return outcome;
 }
 

@@ -264,14 +264,10 @@ Result<std::vector<std::string>> WriteTuningReport(const std::vector<Sweep>& swe
     md << "\n(A plot is drawn for a single sweep; this grid has " << sweeps.size()
        << " swept keys: see the table.)\n";
   }
-  if (Status s = WriteTextFileAtomically((fs::path(folder) / "tune.csv").string(), csv.str());
-      !s.ok()) {
-    return s.error();
-  }
-  if (Status s = WriteTextFileAtomically((fs::path(folder) / "tune.md").string(), md.str());
-      !s.ok()) {
-    return s.error();
-  }
+  INGRESS_RETURN_IF_ERROR(
+      WriteTextFileAtomically((fs::path(folder) / "tune.csv").string(), csv.str()));
+  INGRESS_RETURN_IF_ERROR(
+      WriteTextFileAtomically((fs::path(folder) / "tune.md").string(), md.str()));
   return warnings;
 }
 

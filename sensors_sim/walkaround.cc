@@ -492,7 +492,7 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
                                           const models::WorldPlacement& placement,
                                           const WalkaroundConfig& config, std::uint64_t seed,
                                           const std::function<void(int, int)>& progress) {
-  if (const Status valid = ValidateWalkaroundConfig(config); !valid.ok()) return valid.error();
+  INGRESS_RETURN_IF_ERROR(ValidateWalkaroundConfig(config));
   const VolumeBounds bounds = FusionBounds(world, truth, placement, config);
   auto volume = TsdfVolume::Create(bounds, config.tsdf);
   if (!volume.ok()) return volume.error();

@@ -60,17 +60,11 @@ struct WalkaroundConfig {
   // the loop closes) are aligned onto each other, both ways, by the same ICP and gate as the
   // tracking, on the points the other frame could have seen, onto the other frame thinned to
   // pose_graph_target_voxel; the poses that agree best with all those alignments are what the
-  // model is fused at. 0 fuses at the tracked poses, as KinFu does. Measured at 3 against 0, on
-  // the accuracy suite's seeds 1 to 3 (eight vehicles, 288 views; the output truncation then was
-  // 0.06 m): views registered within 2 cm and 0.5 deg 269 against 224 (a model fused at the true
-  // poses gives 271); the models' floors never past the true floor (18 mm), the views' at most 20
-  // mm (27 mm); but the models' steering wheels 14.3 mm off in the median (8.0 mm).
+  // model is fused at. 0 fuses at the tracked poses, as KinFu does (docs/measurements.md).
   int pose_graph_reach = 3;
   double pose_graph_target_voxel = 0.02;  // m; normals over 2.5 of these
   // A pair whose two ways put a point at icp_max_depth further apart than this is not used (ours:
-  // on seed 2's walkarounds the two ways' translations alone differ by 2.6 mm in the median, 5-6
-  // mm at the 90th percentile; the golf cart test's walkaround keeps 265 of its 300 pairs; a wrong
-  // reverse alignment on polaris_ranger_ev seed 2, 24-42 mm off the truth, differed by 24-41 mm).
+  // a wrong alignment disagrees with its reverse; docs/measurements.md).
   double pose_graph_max_disagreement = 0.01;  // m
   // A pair's point-to-plane residuals count as at least this noise (ours: so that a pair that
   // fits unusually well does not outweigh all the others).
@@ -83,12 +77,8 @@ struct WalkaroundConfig {
   // Fusion and output. `tsdf` is the volume the frames are tracked against; the output is fused
   // into a second volume like it but truncated at output_truncation. Behind what a frame sees,
   // the volume takes the frame's (negative) distance up to the truncation, so a part thinner than
-  // that and seen from both sides swells: at 0.06 m the steering wheel's 14 mm tube came out 17-36
-  // mm around its centreline. Measured at 0.03 against 0.06 m on the accuracy suite's seeds 1 to
-  // 3: the models' wheels 4.3 mm small in diameter in the median (10.8 mm) and their centres 6.9
-  // mm off (14.3 mm); views registered within 2 cm and 0.5 deg 273 of 288 (269). Tracking keeps
-  // the wider band (ours: at 0.03 m the golf cart's fused poses came out 7.2 mm off in the median,
-  // against 4.7).
+  // that and seen from both sides swells (the steering wheel's tube). Tracking keeps the wider
+  // band, which tracks better (docs/measurements.md).
   TsdfConfig tsdf;
   double output_truncation = 0.03;  // m; at least tsdf.voxel_size
   double volume_margin = 0.8;    // m of ground kept around the footprint (the paper's model has it)

@@ -38,7 +38,7 @@ Result<std::unique_ptr<DepthRenderer>> DepthRenderer::Create(const SimWorld& wor
   if (context.width() != scene.camera_width || context.height() != scene.camera_height) {
     return Error{"depth renderer", "the offscreen context is not the camera's size"};
   }
-  if (Status current = context.MakeCurrent(); !current.ok()) return current.error();
+  INGRESS_RETURN_IF_ERROR(context.MakeCurrent());
   auto state = std::make_unique<State>();
   // mjr_makeContext loads the GL function pointers into MuJoCo's globals: one thread at a time
   // (each thread then renders into its own context).
@@ -86,7 +86,7 @@ DepthRenderer::~DepthRenderer() {
 }
 
 Result<DepthImage> DepthRenderer::Render() {
-  if (Status current = context_.MakeCurrent(); !current.ok()) return current.error();
+  INGRESS_RETURN_IF_ERROR(context_.MakeCurrent());
   const mjModel* model = world_.model();
   mjv_updateScene(model, world_.data(), &state_->option, nullptr, &state_->camera, mjCAT_ALL,
                   &state_->scene);

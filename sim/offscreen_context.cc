@@ -20,7 +20,7 @@ Result<std::unique_ptr<OffscreenContext>> OffscreenContext::Create(int width, in
   OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, kDepthBits, 0, 0, nullptr);
   if (context == nullptr) return Error{"OSMesa", "cannot create an offscreen context"};
   std::unique_ptr<OffscreenContext> result(new OffscreenContext(context, width, height));
-  if (Status current = result->MakeCurrent(); !current.ok()) return current.error();
+  INGRESS_RETURN_IF_ERROR(result->MakeCurrent());
   return result;
 }
 

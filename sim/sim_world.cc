@@ -124,9 +124,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene
   }
   // mjVFS holds 2000 names of 1000 bytes: on the heap.
   const auto meshes = std::make_unique<MeshFiles>();
-  if (Status added = AddMeshFiles(scene.vehicle, meshes->vfs); !added.ok()) {
-    return added.error();
-  }
+  INGRESS_RETURN_IF_ERROR(AddMeshFiles(scene.vehicle, meshes->vfs));
   char error[1024] = "";
   // MuJoCo 2.2 documents no thread safety for its XML parser and compiler, and a batch builds
   // worlds on several threads: one at a time.

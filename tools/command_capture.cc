@@ -22,7 +22,7 @@
 #include "perception/cloud_io.h"
 #include "perception/heightmap.h"
 #include "perception/heightmap_png.h"
-#include "perception/png_image.h"
+#include "perception/internal/png_image.h"
 #include "scenarios/catalog_config.h"
 #include "scenarios/scenario.h"
 #include "scenarios/scene_capture.h"

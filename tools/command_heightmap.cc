@@ -7,7 +7,7 @@
 #include "perception/cloud_io.h"
 #include "perception/heightmap.h"
 #include "perception/heightmap_png.h"
-#include "perception/summed_area_table.h"
+#include "perception/internal/summed_area_table.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "perception/heightmap_png.h"
-#include "perception/png_image.h"
+#include "perception/internal/png_image.h"
 #include "tools/perceive_view.h"
 
 namespace ingress::tools {
@@ -224,12 +224,10 @@ nlohmann::json PartsJson(const perception::VehicleParts& p) {
 Status WritePartsFigures(const perception::VehicleParts& parts, double max_height,
                          const std::string& folder) {
   if (parts.floor.grid_cols > 0) {
-    if (Status s = FloorFigure(parts.floor, folder + "/floor.png"); !s.ok()) return s;
+    INGRESS_RETURN_IF_ERROR(FloorFigure(parts.floor, folder + "/floor.png"));
   }
   if (parts.wheel.slice.cols() > 0) {
-    if (Status s = WheelFigure(parts.wheel, max_height, folder + "/steering_wheel.png"); !s.ok()) {
-      return s;
-    }
+    INGRESS_RETURN_IF_ERROR(WheelFigure(parts.wheel, max_height, folder + "/steering_wheel.png"));
   }
   return OkStatus();
 }

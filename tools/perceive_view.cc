@@ -9,7 +9,7 @@
 #include "models/json_document.h"
 #include "perception/cloud_io.h"
 #include "perception/heightmap_png.h"
-#include "perception/png_image.h"
+#include "perception/internal/png_image.h"
 #include "scenarios/number_text.h"
 
 namespace ingress::tools {
@@ -140,11 +140,8 @@ Status WriteRegistrationFigures(const perception::RegistrationTarget& target,
                                 double height_tolerance, double max_height,
                                 const std::string& folder) {
   const perception::Heightmap& trimmed = registration.trimmed_heightmap;
-  if (Status s = perception::WriteHeightmapFigure(trimmed, folder + "/view_trimmed_heightmap.png",
-                                                  max_height);
-      !s.ok()) {
-    return s;
-  }
+  INGRESS_RETURN_IF_ERROR(perception::WriteHeightmapFigure(
+      trimmed, folder + "/view_trimmed_heightmap.png", max_height));
   const perception::Heightmap& model = target.heightmap();
   std::vector<std::uint8_t> pixels = perception::HeightmapFigurePixels(model, max_height);
   for (int row = 0; row < model.rows() && row < trimmed.rows(); ++row) {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "models/vehicle_views.h"
-#include "perception/png_image.h"
+#include "perception/internal/png_image.h"
 
 namespace ingress::tools {
 namespace {

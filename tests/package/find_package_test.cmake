@@ -12,6 +12,20 @@ endif()
 if(EXISTS ${prefix}/include/tools OR EXISTS ${prefix}/bin)
   message(FATAL_ERROR "the perception component installed more than perception")
 endif()
+# Only the public headers: the implementation's (perception/internal/) stay in the source tree,
+# so the consumer below builds against the public interface alone.
+if(EXISTS ${prefix}/include/perception/internal)
+  message(FATAL_ERROR "implementation headers (perception/internal/) were installed")
+endif()
+file(GLOB installed_perception_headers RELATIVE ${prefix}/include/perception
+     ${prefix}/include/perception/*.h)
+foreach(header pcd_header.h png_image.h summed_area_table.h particle_filter.h planar_icp.h
+               correlative_search.h horizontal_plane.h torus_fit.h)
+  list(FIND installed_perception_headers ${header} found)
+  if(NOT found EQUAL -1)
+    message(FATAL_ERROR "implementation header ${header} was installed")
+  endif()
+endforeach()
 
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer -G Ninja
                         -DCMAKE_PREFIX_PATH=${prefix}

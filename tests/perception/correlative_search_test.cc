@@ -1,7 +1,7 @@
 // The correlative search against its oracles: the branch and bound must return the exhaustive
 // search's optimum on seeded random heightmap pairs, and no bound may be below the exact score of
 // any candidate it covers (checked by brute force over random blocks).
-#include "perception/correlative_search.h"
+#include "perception/internal/correlative_search.h"
 
 #include <gtest/gtest.h>
 

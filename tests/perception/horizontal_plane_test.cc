@@ -3,7 +3,7 @@
 // and a brute-force minimisation of the stated posterior, the sum of squared height residuals
 // weighted per noise cell plus the prior's term, over a fine grid of slopes. The RANSAC search
 // (FitHorizontalPlane) against the plane of the whole cloud and a floor of known height.
-#include "perception/horizontal_plane.h"
+#include "perception/internal/horizontal_plane.h"
 
 #include <gtest/gtest.h>
 

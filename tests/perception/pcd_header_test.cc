@@ -1,6 +1,6 @@
 // Bad PCD files: each must give an Error naming the file and the problem, never a crash or a
 // giant allocation.
-#include "perception/pcd_header.h"
+#include "perception/internal/pcd_header.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "perception/summed_area_table.h"
+#include "perception/internal/summed_area_table.h"
 
 #include <gtest/gtest.h>
 

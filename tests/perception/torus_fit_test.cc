@@ -1,7 +1,7 @@
 // The torus fit against tori known in closed form: points on the upper half of a tube, with and
 // without noise and outliers, from a rough start; and along rays, the near side of a rim seen
 // from beside the vehicle with range noise along each ray.
-#include "perception/torus_fit.h"
+#include "perception/internal/torus_fit.h"
 
 #include <gtest/gtest.h>
 

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <random>
 
+#include "perception/internal/rectangle_scorer.h"
+
 namespace ingress::perception {
 namespace {
 

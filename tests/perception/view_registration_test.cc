@@ -11,7 +11,7 @@
 #include <numbers>
 #include <random>
 
-#include "perception/planar_icp.h"
+#include "perception/internal/planar_icp.h"
 
 namespace ingress::perception {
 namespace {

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "perception/heightmap.h"
-#include "perception/summed_area_table.h"
+#include "perception/internal/summed_area_table.h"
 
 namespace {
 

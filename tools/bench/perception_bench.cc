@@ -7,6 +7,7 @@
 
 #include "perception/ground.h"
 #include "perception/heightmap.h"
+#include "perception/internal/rectangle_scorer.h"
 #include "perception/scene_vehicle.h"
 #include "perception/vehicle_rectangle.h"
 #include "sensors_sim/walkaround.h"

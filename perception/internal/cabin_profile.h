@@ -1,7 +1,7 @@
 // The cabin's height profile in the vehicle rectangle's frame: the per-cell top view over the
 // vehicle and the medians the seat, the dashboard and the pedals are measured with.
-#ifndef INGRESS_PERCEPTION_CABIN_PROFILE_H_
-#define INGRESS_PERCEPTION_CABIN_PROFILE_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_CABIN_PROFILE_H_
+#define INGRESS_PERCEPTION_INTERNAL_CABIN_PROFILE_H_
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -80,4 +80,4 @@ double ShareOfCells(const Heightmap& map, double x0, double x1, double y0, doubl
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_CABIN_PROFILE_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_CABIN_PROFILE_H_

@@ -4,18 +4,17 @@
 // the file's size, so a 200-byte file that declares two billion points takes all the memory of the
 // machine (measured: killed at 24 GB). This scanner reads only the header text, checks it for
 // consistency and against the file's real size, and lets PCL parse the body only after that.
-#ifndef INGRESS_PERCEPTION_PCD_HEADER_H_
-#define INGRESS_PERCEPTION_PCD_HEADER_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_PCD_HEADER_H_
+#define INGRESS_PERCEPTION_INTERNAL_PCD_HEADER_H_
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/result.h"
+#include "perception/cloud_io.h"
 
 namespace ingress::perception {
-
-enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
 
 struct PcdField {
   std::string name;
@@ -50,4 +49,4 @@ Status CheckPcdAsciiBody(const std::string& path, const PcdHeader& header);
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_PCD_HEADER_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_PCD_HEADER_H_

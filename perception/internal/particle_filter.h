@@ -7,8 +7,8 @@
 // The weights are exp((P - P_best) / sigma(P)): the spread of the scores sets the temperature, so
 // the filter behaves the same whatever the score's unit. Resampling is systematic. Deterministic
 // for a given generator state.
-#ifndef INGRESS_PERCEPTION_PARTICLE_FILTER_H_
-#define INGRESS_PERCEPTION_PARTICLE_FILTER_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_PARTICLE_FILTER_H_
+#define INGRESS_PERCEPTION_INTERNAL_PARTICLE_FILTER_H_
 
 #include <algorithm>
 #include <cmath>
@@ -76,4 +76,4 @@ ParticleFilterResult<State> RunParticleFilter(int particles, int iterations, dou
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_PARTICLE_FILTER_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_PARTICLE_FILTER_H_

@@ -4,8 +4,8 @@
 // From `best`, each parameter in turn is moved one step down and one step up; every move that
 // stays allowed and raises the score is kept at once. Passes repeat until one improves nothing
 // (at most `max_passes`); then every step is halved, `rounds` times in all.
-#ifndef INGRESS_PERCEPTION_PATTERN_SEARCH_H_
-#define INGRESS_PERCEPTION_PATTERN_SEARCH_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_PATTERN_SEARCH_H_
+#define INGRESS_PERCEPTION_INTERNAL_PATTERN_SEARCH_H_
 
 #include <array>
 #include <cstddef>
@@ -40,4 +40,4 @@ State PatternSearch(State best, double& best_score, std::array<double, N> steps,
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_PATTERN_SEARCH_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_PATTERN_SEARCH_H_

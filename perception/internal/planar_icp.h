@@ -10,8 +10,8 @@
 // first, and they go to FLANN's index directly rather than through PCL's KD-tree wrapper (see
 // planar_icp.cc). AlignRigid is the same ICP free in all six degrees of freedom, for what the
 // rectification left: the view's tilt and height (view_registration.h).
-#ifndef INGRESS_PERCEPTION_PLANAR_ICP_H_
-#define INGRESS_PERCEPTION_PLANAR_ICP_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_PLANAR_ICP_H_
+#define INGRESS_PERCEPTION_INTERNAL_PLANAR_ICP_H_
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -19,7 +19,8 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "perception/correlative_search.h"
+#include "perception/internal/correlative_search.h"
+#include "perception/registration_types.h"
 
 namespace ingress::perception {
 
@@ -29,37 +30,6 @@ struct PlanarIcpSettings {
   double voxel = 0.02;         // m; the source is thinned to this before aligning (0: not thinned)
 };
 
-// How well a view's matched surfaces fix its horizontal position: the smaller eigenvalue of the
-// mean of n_xy n_xy^T over the source points with a target point within reach, n that target
-// point's normal, and its direction. A view that sees only surfaces facing one way (a side panel)
-// has ~0 and slides along `weakest_direction` (the degenerate direction of ICP's normal equations:
-// Zhang, Kaess and Singh 2016, "On degeneracy of optimization-based state estimation problems").
-struct TranslationConstraint {
-  double weakest = 0;                                            // in [0, 0.5]
-  Eigen::Vector2d weakest_direction = Eigen::Vector2d::UnitX();  // unit, target frame
-  int matched = 0;                                               // source points within reach
-};
-
-// How the (thinned) source lies on the target at the final transform, measured in one pass.
-struct FitQuality {
-  double fitness = 0;  // share of the (thinned) source points with a target point within reach
-  double rms = 0;      // m; point-to-point, over those points
-  TranslationConstraint constraint;
-};
-
-struct PlanarFit : FitQuality {
-  Transform2D target_from_source;
-  bool converged = false;
-  bool hit_iteration_limit = false;  // stopped by the iteration count, not by convergence
-};
-
-struct RigidFit : FitQuality {
-  Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();
-  bool converged = false;
-};
-
-// A source cloud as Align uses it: its finite points, voxel-thinned. A view aligned from several
-// starts is thinned once.
 struct PlanarIcpSource {
   pcl::PointCloud<pcl::PointNormal>::Ptr points;
 };
@@ -96,4 +66,4 @@ class PlanarIcp {
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_PLANAR_ICP_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_PLANAR_ICP_H_

@@ -21,8 +21,8 @@
 //    Whole ranges of rotations are bounded the same way first: over a range of rotations each cell
 //    stays within a known radius of where the middle rotation puts it, so widening its window by
 //    that radius bounds every rotation of the range at once.
-#ifndef INGRESS_PERCEPTION_CORRELATIVE_SEARCH_H_
-#define INGRESS_PERCEPTION_CORRELATIVE_SEARCH_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_CORRELATIVE_SEARCH_H_
+#define INGRESS_PERCEPTION_INTERNAL_CORRELATIVE_SEARCH_H_
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -31,22 +31,9 @@
 #include <vector>
 
 #include "perception/heightmap.h"
+#include "perception/registration_types.h"
 
 namespace ingress::perception {
-
-// A planar rigid transform p' = R(theta) p + t (DESIGN.md, Conventions: (dx, dy, dtheta)).
-struct Transform2D {
-  double x = 0, y = 0, theta = 0;
-  Eigen::Vector2d Apply(const Eigen::Vector2d& p) const;
-  Transform2D Inverse() const;
-  // The same transform in 3-D: rotation about z, no change in z.
-  Eigen::Isometry3d ToIsometry() const;
-  // The planar part of an isometry (its yaw and x, y); exact for rotations about z.
-  static Transform2D FromIsometry(const Eigen::Isometry3d& pose);
-};
-
-// The difference of two angles, wrapped to [-pi, pi].
-double AngleDifference(double a, double b);
 
 // A view cell with data: its centre in the view frame and its height.
 struct ViewCell {
@@ -131,11 +118,6 @@ struct PeakExclusion {
   double max_cells = 0;
 };
 
-struct SearchStats {
-  std::int64_t bounds = 0;  // blocks whose bound was computed (rotation ranges included)
-  std::int64_t leaves = 0;  // candidates scored exactly
-};
-
 // Where the branch and bound starts: blocks of 2^top_level x 2^top_level translations, each over
 // `rotation_group` consecutive rotations (1: every rotation on its own). Contract: top_level <
 // the model's levels; a rotation range whose widened windows need a level the model lacks is
@@ -204,4 +186,4 @@ Heightmap Downsample(const Heightmap& heightmap, int factor);
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_CORRELATIVE_SEARCH_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_CORRELATIVE_SEARCH_H_

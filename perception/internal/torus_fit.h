@@ -18,8 +18,8 @@
 // point that the noise pushed deep into the tube as one near its far side: fitted so, the rims of
 // the accuracy suite's passenger-side views slid 1-2 cm toward the sensor, with a tube 3-4 mm
 // thin. The depth below the near surface, where the ray enters the tube, does not.
-#ifndef INGRESS_PERCEPTION_TORUS_FIT_H_
-#define INGRESS_PERCEPTION_TORUS_FIT_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_TORUS_FIT_H_
+#define INGRESS_PERCEPTION_INTERNAL_TORUS_FIT_H_
 
 #include <Eigen/Core>
 #include <optional>
@@ -111,4 +111,4 @@ TorusFit RefineFromViewpoint(const std::vector<Eigen::Vector3d>& points, const T
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_TORUS_FIT_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_TORUS_FIT_H_

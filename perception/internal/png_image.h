@@ -1,7 +1,7 @@
 // Writing 8-bit RGB and 16-bit greyscale PNG images (libpng), atomically. The heightmap images and
 // the figures of the tools are made with these.
-#ifndef INGRESS_PERCEPTION_PNG_IMAGE_H_
-#define INGRESS_PERCEPTION_PNG_IMAGE_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_PNG_IMAGE_H_
+#define INGRESS_PERCEPTION_INTERNAL_PNG_IMAGE_H_
 
 #include <cstdint>
 #include <string>
@@ -23,4 +23,4 @@ Status WriteGray16Png(const std::string& path, int width, int height,
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_PNG_IMAGE_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_PNG_IMAGE_H_

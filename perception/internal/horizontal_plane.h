@@ -1,7 +1,7 @@
 // A horizontal plane in a cloud: PCL's RANSAC with an axis constraint, then a least-squares refit
 // on its inliers. The ground (paper III-A, III-B) and the floor (paper IV-A) are both found so.
-#ifndef INGRESS_PERCEPTION_HORIZONTAL_PLANE_H_
-#define INGRESS_PERCEPTION_HORIZONTAL_PLANE_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_HORIZONTAL_PLANE_H_
+#define INGRESS_PERCEPTION_INTERNAL_HORIZONTAL_PLANE_H_
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -11,18 +11,9 @@
 #include <optional>
 #include <vector>
 
-namespace ingress::perception {
+#include "perception/ground_plane.h"
 
-// The plane n . p + d = 0 with the unit normal n pointing up (away from the ground's underside).
-struct GroundPlane {
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  double offset = 0;
-  double Distance(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
-  // The plane's height above (x, y); the normal is near vertical wherever this is used.
-  double HeightAt(double x, double y) const {
-    return -(offset + normal.x() * x + normal.y() * y) / normal.z();
-  }
-};
+namespace ingress::perception {
 
 struct HorizontalPlaneSearch {
   double max_tilt = 0;  // rad, > 0: the normal within this of +z (0 would disable the test)
@@ -74,4 +65,4 @@ std::optional<HorizontalPlaneFit> FitHorizontalPlane(
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_HORIZONTAL_PLANE_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_HORIZONTAL_PLANE_H_

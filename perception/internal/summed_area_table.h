@@ -2,8 +2,8 @@
 // property in any axis-aligned window costs four lookups instead of one per cell. The vehicle
 // rectangle score (paper III-A: occupied and free cells inside a rectangle and in its frame) is
 // evaluated thousands of times per particle-filter run, which is what this is for.
-#ifndef INGRESS_PERCEPTION_SUMMED_AREA_TABLE_H_
-#define INGRESS_PERCEPTION_SUMMED_AREA_TABLE_H_
+#ifndef INGRESS_PERCEPTION_INTERNAL_SUMMED_AREA_TABLE_H_
+#define INGRESS_PERCEPTION_INTERNAL_SUMMED_AREA_TABLE_H_
 
 #include <cassert>
 #include <cstdint>
@@ -86,4 +86,4 @@ SummedAreaTable SummedAreaTable::Build(const Heightmap& heightmap, Predicate pre
 
 }  // namespace ingress::perception
 
-#endif  // INGRESS_PERCEPTION_SUMMED_AREA_TABLE_H_
+#endif  // INGRESS_PERCEPTION_INTERNAL_SUMMED_AREA_TABLE_H_
