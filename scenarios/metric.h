@@ -1,4 +1,4 @@
-// Every metric a graded row can hold, defined once its name (the
+// Every metric a graded row can hold, defined once: its name (the
 // column of metrics.csv, the key of results.json, the word a gate names), its unit, the part it
 // grades and the label the report prints. Grading sets rows by the enumerator, which the compiler
 // checks; files name metrics by `name`, looked up with MetricByName. Adding a metric is one row

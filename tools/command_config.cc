@@ -61,8 +61,11 @@ void AddConfigCommand(CLI::App& app, int& exit_code) {
          {static_cast<const SettingsTableBase*>(&perception::ConfigTable()),
           static_cast<const SettingsTableBase*>(&sensors_sim::SimulationSettingsTable())}) {
       for (const SettingKey& key : table->Keys()) {
-        std::cout << key.name << "\t" << key.unit << "\t[" << key.min << ", " << key.max << "]\t"
-                  << key.help << "\n";
+        std::cout << key.name << "\t" << key.unit << "\t";
+        if (key.unit != SettingUnitName(SettingUnit::kFlag)) {
+          std::cout << "[" << key.min << ", " << key.max << "]";
+        }
+        std::cout << "\t" << key.help << "\n";
       }
     }
     exit_code = kExitOk;
