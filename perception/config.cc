@@ -36,6 +36,10 @@ const std::array kSpecs = {
     SettingSpec{"ground.max_extent", SettingUnit::kMetres,
                 FieldAt<&Config::ground, &GroundConfig::max_extent>(), 1.0, kHuge,
                 "a cloud wider than this is rejected as not in metres (ours)"},
+    SettingSpec{"ground.max_point_range", SettingUnit::kMetres,
+                FieldAt<&Config::ground, &GroundConfig::max_point_range>(), 1.0, 1e6,
+                "points farther than this from the sensor (a view) or the cloud's median (a "
+                "scene) are dropped and counted (ours)"},
     SettingSpec{"ground.head_tilt_sigma_deg", SettingUnit::kDegrees,
                 FieldAt<&Config::ground, &GroundConfig::head_tilt_sigma>(), 0.01, 45.0,
                 "standard deviation of the head report's tilt, a view's prior (ours)"},

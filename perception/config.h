@@ -35,6 +35,12 @@ struct GroundConfig {
   int ransac_max_iterations = 1000;      // ours: PCL's SACSegmentation default
   double min_inlier_fraction = 0.05;     // ours: a ground plane holds at least this share of points
   double max_extent = 200;               // m; a wider cloud is not a vehicle scene in metres (ours)
+  // ours: points farther than this from the sensor (a view) or from the cloud's middle (a scene,
+  // its per-axis median) are dropped and counted before anything else: beyond every range the
+  // perception is for (the Hokuyo UTM-30LX reaches 30 m), a stray return, a corrupted point or a
+  // lidar's maximum-range reading would otherwise stretch every grid. A scene that loses most of
+  // its points so is refused as not in metres.
+  double max_point_range = 100;  // m
   // ours: a view's ground plane weighs the head report's tilt as a prior of this standard
   // deviation (a MEMS IMU at rest: 0.5 deg, as sensors_sim::HeadReportError has it), and counts
   // its points as one measurement per noise_cell square: a view that sees ground only in a far

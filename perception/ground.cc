@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "perception/internal/horizontal_plane.h"
 
@@ -29,6 +30,34 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr FinitePoints(const pcl::PointCloud<pcl::Poin
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
   }
   return finite;
+}
+
+// The points within `range` of `centre` (in doubles: a float's square overflows for a point near
+// FLT_MAX); how many were farther is returned in `dropped`.
+pcl::PointCloud<pcl::PointXYZ>::Ptr NearPoints(const pcl::PointCloud<pcl::PointXYZ>& finite,
+                                               const Eigen::Vector3d& centre, double range,
+                                               std::size_t& dropped) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr near(new pcl::PointCloud<pcl::PointXYZ>);
+  near->reserve(finite.size());
+  const double range_sq = range * range;
+  for (const auto& p : finite) {
+    if ((p.getVector3fMap().cast<double>() - centre).squaredNorm() <= range_sq) near->push_back(p);
+  }
+  dropped = finite.size() - near->size();
+  return near;
+}
+
+// The per-axis median of the points: the middle of a scene, which a few far points do not move.
+Eigen::Vector3d MedianPoint(const pcl::PointCloud<pcl::PointXYZ>& points) {
+  Eigen::Vector3d median;
+  std::vector<float> values(points.size());
+  for (int axis = 0; axis < 3; ++axis) {
+    for (std::size_t i = 0; i < points.size(); ++i) values[i] = points[i].data[axis];
+    auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    median[axis] = *middle;
+  }
+  return median;
 }
 
 void KeepAboveGround(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3d& t,
@@ -62,10 +91,20 @@ Eigen::Isometry3d RectifyingTransform(const GroundPlane& plane) {
 
 Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                     const GroundConfig& config) {
-  const auto finite = FinitePoints(cloud);
-  if (finite->empty()) {
+  const auto all_finite = FinitePoints(cloud);
+  if (all_finite->empty()) {
     return Error{kWhere, "the cloud has no finite points (" + std::to_string(cloud.size()) +
                              " points in all)"};
+  }
+  std::size_t far = 0;
+  const auto finite =
+      NearPoints(*all_finite, MedianPoint(*all_finite), config.max_point_range, far);
+  if (2 * far > all_finite->size()) {
+    std::ostringstream what;
+    what << far << " of " << all_finite->size()
+         << " points lie farther than ground.max_point_range = " << config.max_point_range
+         << " m from the cloud's middle; is it in millimetres? (convert it to metres)";
+    return Error{kWhere, what.str()};
   }
   Eigen::Vector4f min, max;
   pcl::getMinMax3D(*finite, min, max);
@@ -104,6 +143,7 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   out.plane = fit->plane;
   out.ground_inliers = fit->inliers.size();
   out.input_points = finite->size();
+  out.far_points_dropped = far;
   out.rectified_from_input = RectifyingTransform(fit->plane);
   KeepAboveGround(*finite, out.rectified_from_input, config, std::nullopt, out.above_ground);
   return out;
@@ -127,10 +167,15 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   if (!std::isfinite(head.height) || !std::isfinite(head.pitch) || !std::isfinite(head.roll)) {
     return Error{kWhere, "the head report is not finite"};
   }
-  const auto finite = FinitePoints(cloud);
+  const auto all_finite = FinitePoints(cloud);
+  std::size_t far = 0;
+  const auto finite = NearPoints(*all_finite, Eigen::Vector3d::Zero(), config.max_point_range, far);
   if (finite->empty()) {
-    return Error{kWhere, "the view has no finite points (" + std::to_string(cloud.size()) +
-                             " points in all)"};
+    std::ostringstream what;
+    what << "the view has no finite points within ground.max_point_range = "
+         << config.max_point_range << " m of the sensor (" << cloud.size() << " points in all, "
+         << far << " of them farther)";
+    return Error{kWhere, what.str()};
   }
   const Eigen::Isometry3d rough = RoughRectification(head);
   pcl::PointCloud<pcl::PointXYZ>::Ptr rough_ground(new pcl::PointCloud<pcl::PointXYZ>);
@@ -142,6 +187,7 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   }
   RectifiedCloud out;
   out.input_points = finite->size();
+  out.far_points_dropped = far;
   out.rectified_from_input = rough;
   out.ransac_used = false;
   if (const auto fit = FitHorizontalPlane(rough_ground, PlaneSearch(config))) {

@@ -33,14 +33,19 @@ struct RectifiedCloud {
   Eigen::Isometry3d rectified_from_input = Eigen::Isometry3d::Identity();
   GroundPlane plane;               // in the input frame
   std::size_t ground_inliers = 0;  // RANSAC inliers of the plane (0: the rough plane stood)
-  std::size_t input_points = 0;    // finite input points
+  std::size_t input_points = 0;    // finite input points within ground.max_point_range
+  // Finite points dropped for lying beyond ground.max_point_range of the sensor (a view) or of
+  // the cloud's per-axis median (a scene).
+  std::size_t far_points_dropped = 0;
   bool ransac_used = true;         // false when a view kept its rough rectification
   pcl::PointCloud<pcl::PointXYZ> above_ground;  // rectified points with z > removal_height
 };
 
-// The rectified scene. Fails when there are no finite points, the cloud is wider than
-// config.max_extent (metres expected), no plane within config.max_tilt of horizontal holds
-// config.min_inlier_fraction of the points, or most points lie under the plane (upside down).
+// The rectified scene. Points beyond config.max_point_range of the cloud's per-axis median are
+// dropped first (counted in far_points_dropped). Fails when there are no finite points, when
+// most of them are so far (metres expected), when the rest is wider than config.max_extent, no
+// plane within config.max_tilt of horizontal holds config.min_inlier_fraction of the points, or
+// most points lie under the plane (upside down).
 Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                     const GroundConfig& config);
 

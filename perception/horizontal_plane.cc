@@ -125,8 +125,14 @@ GroundPlane PlaneWithTiltPrior(const pcl::PointCloud<pcl::PointXYZ>& cloud,
     const Eigen::Vector3d d = cloud[i].getVector3fMap().cast<double>() - mean;
     spread += d.head<2>() * d.head<2>().transpose();
     moment += d.head<2>() * d.z();
-    const auto cx = static_cast<std::int32_t>(std::floor(cloud[i].x / prior.noise_cell));
-    const auto cy = static_cast<std::int32_t>(std::floor(cloud[i].y / prior.noise_cell));
+    // Clamped before the cast, which is undefined for a value an int32 cannot hold (a point far
+    // away); cells that far out share one key, which only undercounts a cloud no sensor makes.
+    constexpr double kLimit = 2147483647.0;
+    const auto cell_key = [&](float v) {
+      return static_cast<std::int32_t>(
+          std::clamp(std::floor(v / prior.noise_cell), -kLimit, kLimit));
+    };
+    const std::int32_t cx = cell_key(cloud[i].x), cy = cell_key(cloud[i].y);
     cells.insert(static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32 |
                  static_cast<std::uint32_t>(cy));
   }

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace ingress::perception {
 namespace {
@@ -184,6 +186,44 @@ TEST(GroundTest, ViewIsRoughlyRectifiedThenCorrectedAndCropped) {
 
   head.height = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(RectifyView(view, head, config).ok());
+}
+
+// A stray return, a corrupted point or a lidar's maximum-range reading is dropped and counted
+// before anything else: the rest of the cloud gives exactly what it gives alone.
+TEST(GroundTest, FarPointsAreDroppedAndCountedAndChangeNothing) {
+  const std::vector<pcl::PointXYZ> far = {
+      {1e10f, 0, 0}, {0, -1e30f, 1}, {FLT_MAX, FLT_MAX, FLT_MAX}, {-FLT_MAX, 0, -FLT_MAX}};
+  const Scene scene = TiltedScene(3 * kDeg, 0.1, 5000, 2000, 3);
+  pcl::PointCloud<pcl::PointXYZ> with_far = scene.cloud;
+  for (const auto& p : far) with_far.push_back(p);
+  const auto clean = RectifyScene(scene.cloud, GroundConfig{});
+  const auto dirty = RectifyScene(with_far, GroundConfig{});
+  ASSERT_TRUE(clean.ok() && dirty.ok()) << (dirty.ok() ? "" : dirty.error().Message());
+  EXPECT_EQ(dirty.value().far_points_dropped, far.size());
+  EXPECT_EQ(clean.value().far_points_dropped, 0u);
+  EXPECT_EQ(dirty.value().plane.normal, clean.value().plane.normal);
+  EXPECT_EQ(dirty.value().plane.offset, clean.value().plane.offset);
+  EXPECT_EQ(dirty.value().above_ground.size(), clean.value().above_ground.size());
+
+  const Eigen::Isometry3d world_from_sensor =
+      Eigen::Translation3d(0, 0, 1.3) * Eigen::AngleAxisd(35 * kDeg, Eigen::Vector3d::UnitY());
+  const pcl::PointCloud<pcl::PointXYZ> view = ViewCloud(world_from_sensor);
+  pcl::PointCloud<pcl::PointXYZ> view_with_far = view;
+  for (const auto& p : far) view_with_far.push_back(p);
+  const HeadReport head{1.3, 35 * kDeg, 0};
+  const auto clean_view = RectifyView(view, head, GroundConfig{});
+  const auto dirty_view = RectifyView(view_with_far, head, GroundConfig{});
+  ASSERT_TRUE(clean_view.ok() && dirty_view.ok());
+  EXPECT_EQ(dirty_view.value().far_points_dropped, far.size());
+  EXPECT_TRUE(dirty_view.value().rectified_from_input.matrix() ==
+              clean_view.value().rectified_from_input.matrix());
+  // Only far points: nothing to rectify, and the message says why.
+  pcl::PointCloud<pcl::PointXYZ> only_far;
+  for (const auto& p : far) only_far.push_back(p);
+  const auto refused = RectifyView(only_far, head, GroundConfig{});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().what.find("within ground.max_point_range = 100 m"), std::string::npos)
+      << refused.error().what;
 }
 
 }  // namespace
