@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "perception/config.h"
 #include "perception/ground.h"
@@ -271,6 +272,79 @@ TEST(BadClouds, BadViewsAreNotRegisteredAndSayWhy) {
                 Transformed(ViewOf(GoodScene()), Eigen::Affine3d(Eigen::Scaling(1000.0))), why),
             perception::RegistrationStatus::kNotRegistered);
   EXPECT_FALSE(why.empty());
+}
+
+// --- Coordinates: far, huge, tiny, all the same
+// ---------------------------------------------------
+
+// Points no sensor of this perception returns: far outliers up to the float's range.
+std::vector<pcl::PointXYZ> FarOutliers() {
+  constexpr float kMax = std::numeric_limits<float>::max();
+  return {{1e10f, 0, 0}, {0, 1e30f, 0}, {kMax, kMax, kMax}, {-kMax, 0, -kMax}, {3, -kMax, 1}};
+}
+
+PointCloud With(PointCloud cloud, const std::vector<pcl::PointXYZ>& extra) {
+  for (const auto& p : extra) cloud.push_back(p);
+  return cloud;
+}
+
+TEST(BadClouds, FarOutliersLeaveTheSceneAsItIs) {
+  const auto clean = perception::FindSceneVehicle(GoodScene(), Config{});
+  const auto dirty = perception::FindSceneVehicle(With(GoodScene(), FarOutliers()), Config{});
+  ASSERT_TRUE(clean.ok() && dirty.ok()) << (dirty.ok() ? "" : dirty.error().Message());
+  EXPECT_EQ(dirty.value().ground.far_points_dropped, FarOutliers().size());
+  const auto& a = clean.value().vehicle.rectangle;
+  const auto& b = dirty.value().vehicle.rectangle;
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.theta, b.theta);
+  EXPECT_EQ(a.length, b.length);
+  EXPECT_EQ(a.width, b.width);
+}
+
+TEST(BadClouds, DenormalCoordinatesAreOrdinaryPoints) {
+  constexpr float kTiny = std::numeric_limits<float>::denorm_min();
+  PointCloud tiny = GoodScene();
+  for (int i = 0; i < 100; ++i) {
+    const float k = static_cast<float>(i);
+    tiny.push_back(pcl::PointXYZ(kTiny * k, -kTiny * k, kTiny));
+  }
+  ExpectFindsTheVehicle(tiny);
+}
+
+TEST(BadClouds, EveryPointAtOneSpotIsRefused) {
+  PointCloud same;
+  for (int i = 0; i < 20'000; ++i) same.push_back(pcl::PointXYZ(1.5f, -2.0f, 0.25f));
+  const auto found = perception::FindSceneVehicle(same, Config{});
+  ASSERT_FALSE(found.ok());
+  EXPECT_FALSE(found.error().Message().empty());
+  std::string why;
+  EXPECT_EQ(RegisterStatus(same, why), perception::RegistrationStatus::kNotRegistered);
+  EXPECT_FALSE(why.empty());
+}
+
+TEST(BadClouds, AViewWithFarOutliersRegistersAsWithout) {
+  const auto clean = perception::PerceiveView(ViewOf(GoodScene()), kHead, Model(), Config{});
+  const auto dirty =
+      perception::PerceiveView(With(ViewOf(GoodScene()), FarOutliers()), kHead, Model(), Config{});
+  ASSERT_TRUE(clean.ok() && dirty.ok());
+  EXPECT_EQ(dirty.value().rectified.far_points_dropped, FarOutliers().size());
+  EXPECT_EQ(dirty.value().registration.status, clean.value().registration.status);
+  EXPECT_TRUE(dirty.value().registration.vehicle_from_rectified.matrix() ==
+              clean.value().registration.vehicle_from_rectified.matrix());
+}
+
+TEST(BadClouds, AViewWithAMillionPointsAtOneSpotStillRegisters) {
+  // A stuck pixel's worth of returns, repeated: a million points on one spot of the ground
+  // beside the vehicle, in the view's frame.
+  const PointCloud view = ViewOf(GoodScene());
+  PointCloud stuck = view;
+  const pcl::PointXYZ spot = view[view.size() / 2];
+  stuck.reserve(view.size() + 1'000'000);
+  for (int i = 0; i < 1'000'000; ++i) stuck.push_back(spot);
+  std::string why;
+  const auto clean = RegisterStatus(view, why);
+  EXPECT_EQ(RegisterStatus(stuck, why), clean) << why;
 }
 
 }  // namespace
