@@ -166,11 +166,6 @@ const SettingSpec* SettingsTableBase::Find(std::string_view key) const {
   return nullptr;
 }
 
-bool SettingsTableBase::HasGroup(std::string_view group) const {
-  return std::any_of(specs_.begin(), specs_.end(),
-                     [&](const SettingSpec& spec) { return FirstComponent(spec.key) == group; });
-}
-
 std::vector<SettingKey> SettingsTableBase::Keys() const {
   std::vector<SettingKey> keys;
   keys.reserve(specs_.size());

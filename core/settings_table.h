@@ -124,8 +124,6 @@ class SettingsTableBase {
                     const void* tree_tag, std::string_view header);
 
   bool HasKey(std::string_view key) const { return Find(key) != nullptr; }
-  // Whether `key`'s first component is a group or a key of this table ("floor", "seed").
-  bool HasGroup(std::string_view group) const;
   std::vector<SettingKey> Keys() const;
 
  protected:

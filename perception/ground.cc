@@ -23,36 +23,39 @@ HorizontalPlaneSearch PlaneSearch(const GroundConfig& config) {
           /*refit_rounds=*/0};
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr FinitePoints(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
-  finite->reserve(cloud.size());
-  for (const auto& p : cloud) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
-  }
-  return finite;
+bool IsFinite(const pcl::PointXYZ& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
-// The points within `range` of `centre` (in doubles: a float's square overflows for a point near
-// FLT_MAX); how many were farther is returned in `dropped`.
-pcl::PointCloud<pcl::PointXYZ>::Ptr NearPoints(const pcl::PointCloud<pcl::PointXYZ>& finite,
+// The finite points within `range` of `centre`, in one pass (the distance in doubles: a float's
+// square overflows for a point near FLT_MAX); `finite` counts every finite point, kept or not.
+pcl::PointCloud<pcl::PointXYZ>::Ptr FiniteNear(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                                const Eigen::Vector3d& centre, double range,
-                                               std::size_t& dropped) {
+                                               std::size_t& finite) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr near(new pcl::PointCloud<pcl::PointXYZ>);
-  near->reserve(finite.size());
+  near->reserve(cloud.size());
   const double range_sq = range * range;
-  for (const auto& p : finite) {
+  finite = 0;
+  for (const auto& p : cloud) {
+    if (!IsFinite(p)) continue;
+    ++finite;
     if ((p.getVector3fMap().cast<double>() - centre).squaredNorm() <= range_sq) near->push_back(p);
   }
-  dropped = finite.size() - near->size();
   return near;
 }
 
-// The per-axis median of the points: the middle of a scene, which a few far points do not move.
-Eigen::Vector3d MedianPoint(const pcl::PointCloud<pcl::PointXYZ>& points) {
+// The per-axis median of the finite points: the middle of a scene, which a few far points do not
+// move. Nothing when no point is finite.
+std::optional<Eigen::Vector3d> FiniteMedian(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  std::vector<float> values;
+  values.reserve(cloud.size());
   Eigen::Vector3d median;
-  std::vector<float> values(points.size());
   for (int axis = 0; axis < 3; ++axis) {
-    for (std::size_t i = 0; i < points.size(); ++i) values[i] = points[i].data[axis];
+    values.clear();
+    for (const auto& p : cloud) {
+      if (IsFinite(p)) values.push_back(p.data[axis]);
+    }
+    if (values.empty()) return std::nullopt;
     auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), middle, values.end());
     median[axis] = *middle;
@@ -91,17 +94,17 @@ Eigen::Isometry3d RectifyingTransform(const GroundPlane& plane) {
 
 Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                     const GroundConfig& config) {
-  const auto all_finite = FinitePoints(cloud);
-  if (all_finite->empty()) {
+  const std::optional<Eigen::Vector3d> middle = FiniteMedian(cloud);
+  if (!middle) {
     return Error{kWhere, "the cloud has no finite points (" + std::to_string(cloud.size()) +
                              " points in all)"};
   }
-  std::size_t far = 0;
-  const auto finite =
-      NearPoints(*all_finite, MedianPoint(*all_finite), config.max_point_range, far);
-  if (2 * far > all_finite->size()) {
+  std::size_t finite_points = 0;
+  const auto finite = FiniteNear(cloud, *middle, config.max_point_range, finite_points);
+  const std::size_t far = finite_points - finite->size();
+  if (2 * far > finite_points) {
     std::ostringstream what;
-    what << far << " of " << all_finite->size()
+    what << far << " of " << finite_points
          << " points lie farther than ground.max_point_range = " << config.max_point_range
          << " m from the cloud's middle; is it in millimetres? (convert it to metres)";
     return Error{kWhere, what.str()};
@@ -167,9 +170,10 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   if (!std::isfinite(head.height) || !std::isfinite(head.pitch) || !std::isfinite(head.roll)) {
     return Error{kWhere, "the head report is not finite"};
   }
-  const auto all_finite = FinitePoints(cloud);
-  std::size_t far = 0;
-  const auto finite = NearPoints(*all_finite, Eigen::Vector3d::Zero(), config.max_point_range, far);
+  std::size_t finite_points = 0;
+  const auto finite =
+      FiniteNear(cloud, Eigen::Vector3d::Zero(), config.max_point_range, finite_points);
+  const std::size_t far = finite_points - finite->size();
   if (finite->empty()) {
     std::ostringstream what;
     what << "the view has no finite points within ground.max_point_range = "

@@ -6,9 +6,7 @@ namespace ingress::perception {
 
 Result<ModelPerception> PerceiveModel(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                       const Config& config) {
-  auto scene = FindSceneVehicle(cloud, config);
-  if (!scene.ok()) return scene.error();
-  SceneVehicle found = std::move(scene).value();
+  INGRESS_ASSIGN_OR_RETURN(SceneVehicle found, FindSceneVehicle(cloud, config));
   const VehicleRectangle& rectangle = found.vehicle.rectangle;
   const VehicleExtent extent{rectangle.length, rectangle.width};
   pcl::PointCloud<pcl::PointXYZ> points = VehicleFramePoints(found);
@@ -27,10 +25,8 @@ Result<ViewPerception> PerceiveView(const pcl::PointCloud<pcl::PointXYZ>& view,
                                     const HeadReport& head, const ModelPerception& model,
                                     const Config& config, SearchMethod method) {
   if (!model.target) return Error{"", "no registration target: " + model.target_error};
-  auto rectified = RectifyView(view, head, config.ground);
-  if (!rectified.ok()) return rectified.error();
   ViewPerception out;
-  out.rectified = std::move(rectified).value();
+  INGRESS_ASSIGN_OR_RETURN(out.rectified, RectifyView(view, head, config.ground));
   out.registration = RegisterView(*model.target, out.rectified.above_ground, config, method);
   if (!out.registered()) return out;
   out.sensor = SensorOfView(out.rectified, out.registration, config.ground);

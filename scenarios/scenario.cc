@@ -331,7 +331,7 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
     INGRESS_RETURN_IF_ERROR(CheckMapping(walkaround, "walkaround", {"frames"}));
     if (walkaround["frames"]) {
       INGRESS_RETURN_IF_ERROR(Int(walkaround["frames"], "walkaround.frames", kMinWalkaroundFrames,
-                                  kMaxWalkaroundFrames, scenario.walkaround_frames));
+                                  kMaxWalkaroundFrames, scenario.simulation.walkaround.frames));
     }
   }
   if (root["sensors"]) {
@@ -378,12 +378,10 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
       return At(simulation, "simulation",
                 "must be a mapping of groups (xtion:, hokuyo:, walkaround:)");
     }
-    // Flattened to dotted keys; each is checked against the table here, so that a bad one names
-    // this file and line rather than failing at the first scene.
+    // Flattened to dotted keys and applied as read, so that a bad one names this file and line
+    // rather than failing at the first scene.
     const auto& table = sensors_sim::SimulationSettingsTable();
-    sensors_sim::SimulationSettings settings;
-    settings.walkaround.frames = scenario.walkaround_frames;
-    auto flatten = [&](auto& self, const YAML::Node& map, const std::string& prefix) -> Status {
+    auto apply = [&](auto& self, const YAML::Node& map, const std::string& prefix) -> Status {
       for (const auto& entry : map) {
         const std::string key = prefix + entry.first.Scalar();
         if (entry.second.IsMap()) {
@@ -393,22 +391,22 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
         std::string value;
         if (entry.second.IsSequence()) {
           for (const auto& item : entry.second) {
-            value += (value.empty() ? "" : ",") + (item.IsScalar() ? item.Scalar() : "?");
+            if (!item.IsScalar()) return At(item, "simulation." + key, "must be a list of values");
+            value += (value.empty() ? "" : ",") + item.Scalar();
           }
         } else if (entry.second.IsScalar()) {
           value = entry.second.Scalar();
         } else {
           return At(entry.second, "simulation." + key, "must be a value or a list");
         }
-        if (Status s = table.Apply(key + "=" + value, settings); !s.ok()) {
+        if (Status s = table.Apply(key + "=" + value, scenario.simulation); !s.ok()) {
           return At(entry.second, "simulation", s.error().what);
         }
-        scenario.simulation.emplace_back(key, value);
       }
       return OkStatus();
     };
-    INGRESS_RETURN_IF_ERROR(flatten(flatten, simulation, ""));
-    if (Status s = sensors_sim::ValidateSimulationSettings(settings); !s.ok()) {
+    INGRESS_RETURN_IF_ERROR(apply(apply, simulation, ""));
+    if (Status s = sensors_sim::ValidateSimulationSettings(scenario.simulation); !s.ok()) {
       return At(simulation, "simulation", s.error().Message());
     }
   }

@@ -14,6 +14,7 @@
 
 #include "core/result.h"
 #include "sensors_sim/sensor_poses.h"
+#include "sensors_sim/simulation_settings.h"
 #include "sim/clutter.h"
 
 namespace ingress::scenarios {
@@ -58,7 +59,6 @@ struct Scenario {
     std::vector<sim::ClutterKind> kinds = {std::begin(sim::kAllClutterKinds),
                                            std::end(sim::kAllClutterKinds)};
   } clutter;
-  int walkaround_frames = 100;  // the fused Xtion model each view registers to
   std::vector<SensorKind> sensors = {SensorKind::kXtion, SensorKind::kHokuyo};
   struct Views {
     std::vector<sensors_sim::ViewPreset> presets = {std::begin(sensors_sim::kAllViews),
@@ -70,10 +70,10 @@ struct Scenario {
   sensors_sim::HeadReportError head_error;
   // Overrides of the perception configuration, in file order: {key, value} as `--set` takes them.
   std::vector<std::pair<std::string, std::string>> perception;
-  // Overrides of the simulated sensors and the walkaround (sensors_sim/simulation_settings.h), in
-  // file order: {key, value} as `--set` takes them ("xtion.sunlight", "true"). They come after
-  // walkaround_frames, which is walkaround.frames.
-  std::vector<std::pair<std::string, std::string>> simulation;
+  // The simulated sensors and the walkaround (sensors_sim/simulation_settings.h): the defaults,
+  // then `walkaround: {frames: N}` (walkaround.frames, the fused Xtion model each view registers
+  // to), then the `simulation:` section in file order, then the command line's --set keys.
+  sensors_sim::SimulationSettings simulation;
 };
 
 // Reads a scenario file. Unknown keys, wrong types and out-of-range values are errors naming the

@@ -71,7 +71,7 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
       std::min(scenario.clutter.max - scenario.clutter.min,
                static_cast<int>(clutter_draw * (scenario.clutter.max - scenario.clutter.min + 1)));
   plan.clutter_kinds = scenario.clutter.kinds;
-  plan.simulation = ScenarioSimulation(scenario);
+  plan.simulation = scenario.simulation;
   plan.sensors = scenario.sensors;
   plan.head_error = scenario.head_error;
   for (const sensors_sim::ViewPreset preset : scenario.views.presets) {
@@ -86,17 +86,6 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
     plan.views.push_back(view);
   }
   return plan;
-}
-
-sensors_sim::SimulationSettings ScenarioSimulation(const Scenario& scenario) {
-  sensors_sim::SimulationSettings settings;
-  settings.walkaround.frames = scenario.walkaround_frames;
-  for (const auto& [key, value] : scenario.simulation) {
-    const Status applied =
-        sensors_sim::SimulationSettingsTable().Apply(key + "=" + value, settings);
-    INGRESS_CHECK(applied.ok(), "the scenario's simulation overrides were checked when read");
-  }
-  return settings;
 }
 
 Eigen::Isometry3d RandomViewPose(const PlannedView& view, const models::VehicleTruth& truth,

@@ -46,9 +46,7 @@ struct ScenePlan {
   Scenario::Ground ground_spec;
   int clutter = 0;
   std::vector<sim::ClutterKind> clutter_kinds;
-  // The simulated sensors and the walkaround: the defaults, then the scenario's walkaround_frames
-  // and simulation: overrides, then the command line's (validated when the scenario is read).
-  sensors_sim::SimulationSettings simulation;
+  sensors_sim::SimulationSettings simulation;  // the scenario's (Scenario::simulation)
   std::vector<SensorKind> sensors;
   std::vector<PlannedView> views;
   sensors_sim::HeadReportError head_error;
@@ -58,10 +56,6 @@ struct ScenePlan {
 // "random" draws from (the catalog's vehicle names, sorted).
 ScenePlan PlanScene(const Scenario& scenario, int index,
                     const std::vector<std::string>& catalog_names);
-
-// The simulated sensors' and the walkaround's settings of every scene of the scenario: the
-// defaults, then walkaround_frames, then its simulation overrides (checked when it was read).
-sensors_sim::SimulationSettings ScenarioSimulation(const Scenario& scenario);
 
 // The perception seed of the scene: its seed within the configuration's range, so that
 // `ingress perceive --set seed=N` on the scene's clouds reproduces what the runner found.

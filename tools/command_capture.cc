@@ -95,7 +95,9 @@ Status WriteTopViewFigure(const pcl::PointCloud<PointT>& cloud,
                                           defaults.heightmap.figure_max_height);
 }
 
-nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
+// The walkaround's frames and pose graph; `points` is the fused model's size (the capture keeps
+// the model's cloud apart from its frames).
+nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model, std::size_t points) {
   nlohmann::json frames = nlohmann::json::array();
   for (const sensors_sim::WalkaroundFrame& f : model.frames) {
     frames.push_back({{"true_pose", PoseJson(f.true_pose)},
@@ -109,7 +111,7 @@ nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model) {
   }
   const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(model.frames);
   return {{"frame", "world"},
-          {"points", model.cloud.size()},
+          {"points", points},
           {"pose_graph_pairs", model.pose_graph_pairs},
           {"final_drift_m",
            {{"odometry", drift.odometry}, {"tracked", drift.tracked}, {"fused", drift.fused}}},
@@ -134,7 +136,7 @@ Result<scenarios::Scenario> ScenarioFromArgs(const CaptureArgs& args) {
       args.right_hand_drive ? scenarios::DriveChoice::kRight : scenarios::DriveChoice::kCatalog;
   scenario.jitter = args.jitter;
   scenario.clutter.min = scenario.clutter.max = args.clutter;
-  scenario.walkaround_frames = args.walkaround_frames;
+  scenario.simulation.walkaround.frames = args.walkaround_frames;
   scenario.views.presets.clear();
   for (const std::string& name : args.views) {
     if (name == "none") continue;
@@ -179,10 +181,7 @@ int Run(CaptureArgs args) {
     scenario = std::move(made).value();
   }
   int exit_code = kExitOk;
-  if (!TakeSimulationAssignments(args.settings, scenarios::ScenarioSimulation(scenario),
-                                 scenario.simulation, exit_code)) {
-    return exit_code;
-  }
+  if (!TakeSimulationAssignments(args.settings, scenario.simulation, exit_code)) return exit_code;
   if (!args.settings.assignments.empty()) {
     PrintError("--set: " + args.settings.assignments.front() +
                " is not a setting of the simulated sensors (ingress config keys lists them)");
@@ -223,10 +222,10 @@ int Run(CaptureArgs args) {
     std::cout << "captured " << view.name << "\n";
   }
   if (capture.walkaround) {
-    sensors_sim::WalkaroundModel trajectory = *capture.walkaround;
-    trajectory.cloud = capture.model;
-    writes.push_back(WriteTextFileAtomically((out / "clouds" / "walkaround.json").string(),
-                                             TrajectoryJson(trajectory).dump(2) + "\n"));
+    const sensors_sim::WalkaroundModel& trajectory = *capture.walkaround;
+    writes.push_back(
+        WriteTextFileAtomically((out / "clouds" / "walkaround.json").string(),
+                                TrajectoryJson(trajectory, capture.model.size()).dump(2) + "\n"));
     if (args.figures) {
       writes.push_back(WriteTopViewFigure(capture.model, Eigen::Isometry3d::Identity(),
                                           (out / "figures" / "walkaround_heightmap.png").string()));

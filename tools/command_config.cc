@@ -3,7 +3,6 @@
 #include <iostream>
 #include <memory>
 
-#include "core/check.h"
 #include "perception/config.h"
 #include "sensors_sim/simulation_settings.h"
 #include "tools/commands.h"
@@ -28,19 +27,12 @@ void AddConfigCommand(CLI::App& app, int& exit_code) {
   dump->callback([options, sensors, &exit_code] {
     if (*sensors) {
       ConfigOptions rest = *options;
-      std::vector<std::pair<std::string, std::string>> assignments;
-      if (!TakeSimulationAssignments(rest, {}, assignments, exit_code)) return;
+      sensors_sim::SimulationSettings settings;
+      if (!TakeSimulationAssignments(rest, settings, exit_code)) return;
       if (!rest.assignments.empty()) {
         PrintError("--set: " + rest.assignments.front() + " is not a simulation key");
         exit_code = kExitUsage;
         return;
-      }
-      sensors_sim::SimulationSettings settings;
-      for (const auto& [key, value] : assignments) {
-        // Checked by TakeSimulationAssignments.
-        INGRESS_CHECK(
-            sensors_sim::SimulationSettingsTable().Apply(key + "=" + value, settings).ok(),
-            "a checked assignment applies");
       }
       std::cout << sensors_sim::SimulationSettingsTable().Dump(settings);
       exit_code = kExitOk;

@@ -178,10 +178,7 @@ bool LoadScenarioAndConfig(const std::string& path, const ConfigOptions& config_
   scenario = loaded.value();
   // The command line's simulation keys join the scenario's, after them.
   ConfigOptions options = config_options;
-  if (!TakeSimulationAssignments(options, scenarios::ScenarioSimulation(scenario),
-                                 scenario.simulation, exit_code)) {
-    return false;
-  }
+  if (!TakeSimulationAssignments(options, scenario.simulation, exit_code)) return false;
   std::vector<std::string> overrides;
   for (const auto& [key, value] : scenario.perception) overrides.push_back(key + "=" + value);
   return ResolveConfig(options, config, exit_code, overrides, path);

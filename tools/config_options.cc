@@ -75,31 +75,28 @@ bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int
   return true;
 }
 
-bool TakeSimulationAssignments(ConfigOptions& options, const sensors_sim::SimulationSettings& base,
-                               std::vector<std::pair<std::string, std::string>>& simulation,
+bool TakeSimulationAssignments(ConfigOptions& options, sensors_sim::SimulationSettings& settings,
                                int& exit_code) {
   const auto& table = sensors_sim::SimulationSettingsTable();
-  sensors_sim::SimulationSettings settings = base;
+  sensors_sim::SimulationSettings applied = settings;
   std::vector<std::string> perception;
   for (const std::string& assignment : options.assignments) {
-    const auto equals = assignment.find('=');
-    const std::string key = assignment.substr(0, equals);
-    if (!table.HasKey(key)) {
+    if (!table.HasKey(assignment.substr(0, assignment.find('=')))) {
       perception.push_back(assignment);
       continue;
     }
-    if (Status status = table.Apply(assignment, settings); !status.ok()) {
+    if (Status status = table.Apply(assignment, applied); !status.ok()) {
       PrintError(status.error().Message());
       exit_code = kExitUsage;
       return false;
     }
-    simulation.emplace_back(key, assignment.substr(equals + 1));
   }
-  if (Status status = sensors_sim::ValidateSimulationSettings(settings); !status.ok()) {
+  if (Status status = sensors_sim::ValidateSimulationSettings(applied); !status.ok()) {
     PrintError("--set: " + status.error().Message());
     exit_code = kExitUsage;
     return false;
   }
+  settings = std::move(applied);
   options.assignments = std::move(perception);
   return true;
 }

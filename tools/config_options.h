@@ -30,12 +30,11 @@ bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int
                    const std::vector<std::string>& base_assignments = {},
                    const std::string& base_source = "");
 
-// Moves the --set assignments of the simulated sensors' and the walkaround's keys (xtion.*,
-// hokuyo.*, walkaround.*) out of `options` into `simulation`, as {key, value}, each checked against
-// `base` with the scenario's overrides: on a bad one prints it and sets `exit_code` (2). Commands
-// that simulate call it before ResolveConfig; for the others such a key is an error there.
-bool TakeSimulationAssignments(ConfigOptions& options, const sensors_sim::SimulationSettings& base,
-                               std::vector<std::pair<std::string, std::string>>& simulation,
+// Applies the --set assignments of the simulated sensors' and the walkaround's keys (xtion.*,
+// hokuyo.*, walkaround.*) to `settings` and removes them from `options`; the result is validated.
+// On a bad one prints it and sets `exit_code` (2), leaving `settings` as it was. Commands that
+// simulate call it before ResolveConfig; for the others such a key is an error there.
+bool TakeSimulationAssignments(ConfigOptions& options, sensors_sim::SimulationSettings& settings,
                                int& exit_code);
 
 // Prints "ingress: error: MESSAGE" to stderr.

@@ -29,7 +29,7 @@ Scenario Tiny() {
   s.vehicles = {"golf_cart"};
   s.x = {-0.5, 0.5}, s.y = {-0.5, 0.5}, s.yaw = {0, 6.28};
   s.clutter.min = 0, s.clutter.max = 2;
-  s.walkaround_frames = 12;  // few: what is compared is the files, not the accuracy
+  s.simulation.walkaround.frames = 12;  // few: what is compared is the files, not the accuracy
   s.sensors = {SensorKind::kHokuyo};
   s.views.presets = {sensors_sim::ViewPreset::kDriverSteering};
   return s;

@@ -47,7 +47,7 @@ TEST(ScenarioTest, ThePaperScenarioIsThePaperExperiment) {
   EXPECT_EQ(s.count, 1);
   EXPECT_EQ(s.views.presets.size(), 4u);
   EXPECT_EQ(s.sensors.size(), 2u);
-  EXPECT_EQ(s.walkaround_frames, 100);
+  EXPECT_EQ(s.simulation.walkaround.frames, 100);
   EXPECT_EQ(s.ground.kind, GroundKind::kFlat);
 }
 
@@ -87,7 +87,7 @@ perception: {floor.z_max: 0.45, seed: 3}
   EXPECT_EQ(s.clutter.min, 1);
   EXPECT_EQ(s.clutter.max, 3);
   EXPECT_EQ(s.clutter.kinds, (std::vector{sim::ClutterKind::kBarrel, sim::ClutterKind::kPerson}));
-  EXPECT_EQ(s.walkaround_frames, 40);
+  EXPECT_EQ(s.simulation.walkaround.frames, 40);
   EXPECT_EQ(s.sensors, std::vector<SensorKind>{SensorKind::kHokuyo});
   EXPECT_EQ(s.views.presets, (std::vector{sensors_sim::ViewPreset::kDriverSteering,
                                           sensors_sim::ViewPreset::kPassengerMid}));

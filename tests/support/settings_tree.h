@@ -43,7 +43,7 @@ inline std::size_t KeysDirectlyUnder(const SettingsTableBase& table, const std::
   return n;
 }
 
-// The dump's lines, keyed by nothing: the test compares them line by line.
+// The lines of a dump, in order.
 inline std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
