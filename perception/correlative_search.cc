@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/check.h"
+#include "core/grid_cell.h"
 
 namespace ingress::perception {
 namespace {
@@ -175,8 +176,8 @@ CorrelativeMatcher::CorrelativeMatcher(const MatchModel& model, const std::vecto
       const Eigen::Vector2d p =
           (rotation * (view[i].centre - space_.pivot) + space_.pivot - grid.origin()) *
           cells_per_metre;
-      cols_[j][i] = static_cast<int>(std::floor(p.x()));
-      rows_[j][i] = static_cast<int>(std::floor(p.y()));
+      cols_[j][i] = FloorToCell(p.x());
+      rows_[j][i] = FloorToCell(p.y());
     }
     windows_[j] = OverlapWindow(cols_[j], rows_[j], grid.cols(), grid.rows());
     if (!space_.windows.empty()) windows_[j] = Intersect(windows_[j], space_.windows[j]);

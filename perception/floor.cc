@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/format.h"
+#include "core/grid_cell.h"
 #include "perception/internal/horizontal_plane.h"
 #include "perception/internal/particle_filter.h"
 #include "perception/internal/summed_area_table.h"
@@ -48,8 +49,8 @@ struct Grid {
   Eigen::Vector2d origin;
   double cell = 0;
   int cols = 0, rows = 0;
-  int Col(double x) const { return static_cast<int>(std::lround((x - origin.x()) / cell)); }
-  int Row(double y) const { return static_cast<int>(std::lround((y - origin.y()) / cell)); }
+  int Col(double x) const { return RoundToCell((x - origin.x()) / cell); }
+  int Row(double y) const { return RoundToCell((y - origin.y()) / cell); }
   double X(int col) const { return origin.x() + col * cell; }
   double Y(int row) const { return origin.y() + row * cell; }
 };

@@ -14,6 +14,7 @@
 #include <unordered_set>
 
 #include "core/check.h"
+#include "core/grid_cell.h"
 #include "perception/pcl_console.h"
 
 namespace ingress::perception {
@@ -125,14 +126,10 @@ GroundPlane PlaneWithTiltPrior(const pcl::PointCloud<pcl::PointXYZ>& cloud,
     const Eigen::Vector3d d = cloud[i].getVector3fMap().cast<double>() - mean;
     spread += d.head<2>() * d.head<2>().transpose();
     moment += d.head<2>() * d.z();
-    // Clamped before the cast, which is undefined for a value an int32 cannot hold (a point far
-    // away); cells that far out share one key, which only undercounts a cloud no sensor makes.
-    constexpr double kLimit = 2147483647.0;
-    const auto cell_key = [&](float v) {
-      return static_cast<std::int32_t>(
-          std::clamp(std::floor(v / prior.noise_cell), -kLimit, kLimit));
-    };
-    const std::int32_t cx = cell_key(cloud[i].x), cy = cell_key(cloud[i].y);
+    // Cells beyond the saturation limit (a point far away) share one key, which only undercounts
+    // a cloud no sensor makes.
+    const std::int32_t cx = FloorToCell(cloud[i].x / prior.noise_cell),
+                       cy = FloorToCell(cloud[i].y / prior.noise_cell);
     cells.insert(static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32 |
                  static_cast<std::uint32_t>(cy));
   }

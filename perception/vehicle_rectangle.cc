@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/grid_cell.h"
 #include "core/parallel.h"
 #include "perception/internal/particle_filter.h"
 #include "perception/internal/pattern_search.h"
@@ -146,8 +147,8 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
           const Eigen::Vector2d p = corner + i * du + j * dv;
-          const int c = static_cast<int>(std::floor(p.x()));
-          const int r = static_cast<int>(std::floor(p.y()));
+          const int c = FloorToCell(p.x());
+          const int r = FloorToCell(p.y());
           if (c >= 0 && r >= 0 && c < cols && r < rows &&
               counts[static_cast<std::size_t>(r) * cols + c] > 0) {
             rotated[static_cast<std::size_t>(j) * n + i] = 1;
@@ -185,10 +186,8 @@ double RectangleScorer::Score(const VehicleRectangle& r) const {
   const double hl = length / 2 / cell_, hw = width / 2 / cell_;
   const double frame = config_.frame_width / cell_;
   auto window = [&](double grow) {
-    return CellWindow{static_cast<int>(std::lround(cu - hl - grow)),
-                      static_cast<int>(std::lround(cv - hw - grow)),
-                      static_cast<int>(std::lround(cu + hl + grow)),
-                      static_cast<int>(std::lround(cv + hw + grow))};
+    return CellWindow{RoundToCell(cu - hl - grow), RoundToCell(cv - hw - grow),
+                      RoundToCell(cu + hl + grow), RoundToCell(cv + hw + grow)};
   };
   const CellWindow inner = window(0), outer = window(frame);
   const double area = static_cast<double>(inner.col_end - inner.col_begin) *

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/format.h"
+#include "core/grid_cell.h"
 #include "core/stopwatch.h"
 #include "perception/internal/correlative_search.h"
 #include "perception/internal/planar_icp.h"
@@ -83,8 +84,8 @@ RegistrationPeak FineSearch(const RegistrationTarget& target,
   }
   const Eigen::Vector2d moved = (start.Apply(fine_space.pivot) - fine_space.pivot) / fine_res;
   const int reach = static_cast<int>(std::ceil(config.fine_translation_range / fine_res));
-  const int u = static_cast<int>(std::lround(moved.x()));
-  const int v = static_cast<int>(std::lround(moved.y()));
+  const int u = RoundToCell(moved.x());
+  const int v = RoundToCell(moved.y());
   fine_space.windows.assign(fine_space.angles.size(),
                             TranslationWindow{u - reach, u + reach, v - reach, v + reach});
   const CorrelativeMatcher fine(fine_model, fine_cells, fine_space);

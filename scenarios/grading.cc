@@ -6,6 +6,7 @@
 #include <set>
 #include <utility>
 
+#include "core/grid_cell.h"
 #include "perception/vehicle_rectangle.h"
 
 namespace ingress::scenarios {
@@ -230,8 +231,8 @@ void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
     if (!std::isfinite(p.x) || p.getVector3fMap().norm() > range) continue;
     const Eigen::Vector3d q = truth_from_sensor * p.getVector3fMap().cast<double>();
     if (labels[i] == models::PartLabel::kFloor) {
-      floor_cells.insert({static_cast<int>(std::floor((q.x() - f.x_min) / kFloorCell)),
-                          static_cast<int>(std::floor((q.y() - f.y_min) / kFloorCell))});
+      floor_cells.insert({FloorToCell((q.x() - f.x_min) / kFloorCell),
+                          FloorToCell((q.y() - f.y_min) / kFloorCell)});
     } else if (labels[i] == models::PartLabel::kSteeringRim) {
       const Eigen::Vector3d d = q - w.centre;
       const double angle = std::atan2(d.dot(v), d.dot(u)) + std::numbers::pi;

@@ -30,7 +30,7 @@ function(ingress_add_test stem folder label)
   add_dependencies(ingress_${label}_tests ${target})
 endfunction()
 
-foreach(stem allocator atomic_file)
+foreach(stem allocator atomic_file grid_cell)
   ingress_add_test(${stem} core unit DEPENDS ingress::core)
 endforeach()
 
