@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "core/grid_cell.h"
 #include "core/parallel.h"
@@ -135,23 +136,47 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
     scorer.bin_directions_.push_back({std::cos(scorer.BinAngle(b)), std::sin(scorer.BinAngle(b))});
   }
   const int n = static_cast<int>(std::ceil(2 * scorer.half_extent_ / scorer.cell_));  // per side
+  // The occupied pooled cells, by grid position, for the rotated grids below.
+  std::vector<std::pair<int, int>> occupied_cells;
+  occupied_cells.reserve(scorer.occupied_.size());
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (counts[static_cast<std::size_t>(r) * cols + c] > 0) occupied_cells.emplace_back(c, r);
+    }
+  }
   ParallelForRanges(bins, [&](int begin, int end) {
     for (int b = begin; b < end; ++b) {
       const double angle = scorer.BinAngle(b);
       std::vector<std::uint8_t> rotated(static_cast<std::size_t>(n) * n, 0);
-      // Cell (i, j) of the rotated grid sits at corner + i du + j dv in pooled-cell units.
+      // Cell (i, j) of the rotated grid samples the pooled grid at corner + i du + j dv (pooled-
+      // cell units) and is set when the pooled cell there is occupied. Rather than sample all
+      // n^2 cells, each occupied pooled cell [c, c+1) x [r, r+1) visits the few (i, j) whose
+      // sample can fall in it (its square mapped back through the rotation) and keeps those whose
+      // sample, computed exactly as a full scan would, does: the same mask at a cost that follows
+      // the data, not the grid's extent.
       const Eigen::Vector2d du = Rotate(angle, {1, 0}), dv = Rotate(angle, {0, 1});
       const double first = -scorer.half_extent_ + scorer.cell_ / 2;
       const Eigen::Vector2d corner =
           (scorer.centre_ + Rotate(angle, {first, first}) - origin) / scorer.cell_;
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-          const Eigen::Vector2d p = corner + i * du + j * dv;
-          const int c = FloorToCell(p.x());
-          const int r = FloorToCell(p.y());
-          if (c >= 0 && r >= 0 && c < cols && r < rows &&
-              counts[static_cast<std::size_t>(r) * cols + c] > 0) {
-            rotated[static_cast<std::size_t>(j) * n + i] = 1;
+      // Over a unit square, the rotated coordinates (du and dv components) span |cos| + |sin|.
+      const double span_i = std::abs(du.x()) + std::abs(du.y());
+      const double span_j = std::abs(dv.x()) + std::abs(dv.y());
+      const double low_i = std::min(0.0, du.x()) + std::min(0.0, du.y());
+      const double low_j = std::min(0.0, dv.x()) + std::min(0.0, dv.y());
+      constexpr double kSlack = 1e-6;  // a candidate too many is harmless; one too few is not
+      for (const auto& [c, r] : occupied_cells) {
+        const Eigen::Vector2d from_corner = Eigen::Vector2d(c, r) - corner;
+        const double i0 = du.dot(from_corner) + low_i, j0 = dv.dot(from_corner) + low_j;
+        const int i_begin = std::max(0, FloorToCell(i0 - kSlack));
+        const int i_end = std::min(n - 1, FloorToCell(i0 + span_i + kSlack));
+        const int j_begin = std::max(0, FloorToCell(j0 - kSlack));
+        const int j_end = std::min(n - 1, FloorToCell(j0 + span_j + kSlack));
+        for (int j = j_begin; j <= j_end; ++j) {
+          for (int i = i_begin; i <= i_end; ++i) {
+            const Eigen::Vector2d p = corner + i * du + j * dv;
+            if (FloorToCell(p.x()) == c && FloorToCell(p.y()) == r) {
+              rotated[static_cast<std::size_t>(j) * n + i] = 1;
+            }
           }
         }
       }
