@@ -15,12 +15,18 @@ SummedAreaTable SummedAreaTable::FromMask(int cols, int rows,
   INGRESS_CHECK(mask.size() == static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows),
                 "one mask entry per cell");
   SummedAreaTable table(cols, rows);
+  const std::size_t stride = static_cast<std::size_t>(cols) + 1;
   for (int row = 0; row < rows; ++row) {
     std::int32_t row_sum = 0;
     const std::uint8_t* row_mask = mask.data() + static_cast<std::size_t>(row) * cols;
+    // Entry (c + 1, r + 1) = entry (c + 1, r) + the row's count up to c, over raw rows. A release
+    // build inlines Sum() to the same code; the sanitizer builds (fuzzing, the ASan test pass) do
+    // not, and this loop over every cell of every rotated grid was half their scene-stage time.
+    const std::int32_t* above = table.sums_.data() + static_cast<std::size_t>(row) * stride + 1;
+    std::int32_t* here = table.sums_.data() + (static_cast<std::size_t>(row) + 1) * stride + 1;
     for (int col = 0; col < cols; ++col) {
       row_sum += row_mask[col] != 0 ? 1 : 0;
-      table.Sum(col + 1, row + 1) = table.Sum(col + 1, row) + row_sum;
+      here[col] = above[col] + row_sum;
     }
   }
   return table;

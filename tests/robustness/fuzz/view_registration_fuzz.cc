@@ -1,21 +1,23 @@
 // Fuzzes the view path of the perception on arbitrary clouds: the input's first three floats are
 // the head report (height, pitch, roll), the rest (x, y, z) triples in the sensor frame, NaN and
 // Inf included. The view goes through perception::PerceiveView against the synthetic scene's
-// vehicle model (perceived once), as a robot's would.
+// vehicle model (perceived once), as a robot's would, with the fuzzing configuration
+// (fuzz_config.h).
 #include <cstring>
 #include <optional>
 
-#include "perception/config.h"
 #include "perception/pipeline.h"
+#include "tests/robustness/fuzz/fuzz_config.h"
 #include "tests/robustness/fuzz/fuzz_target.h"
 #include "tests/robustness/synthetic_scene.h"
 
 namespace {
 
-const ingress::perception::ModelPerception& TheModel(const ingress::perception::Config& config) {
-  static const ingress::perception::ModelPerception model = [&] {
+const ingress::perception::ModelPerception& TheModel() {
+  static const ingress::perception::ModelPerception model = [] {
     auto perceived = ingress::perception::PerceiveModel(
-        ingress::testing::SyntheticScene(ingress::testing::SceneLayout{}), config);
+        ingress::testing::SyntheticScene(ingress::testing::SceneLayout{}),
+        ingress::fuzz::FuzzConfig());
     if (!perceived.ok() || !perceived.value().target) __builtin_trap();
     return std::move(perceived).value();
   }();
@@ -35,6 +37,5 @@ INGRESS_FUZZ_TARGET(ViewRegistration) {
     std::memcpy(xyz, data + offset, kPointBytes);
     cloud.push_back(pcl::PointXYZ(xyz[0], xyz[1], xyz[2]));
   }
-  static const perception::Config config;
-  (void)perception::PerceiveView(cloud, {head[0], head[1], head[2]}, TheModel(config), config);
+  (void)perception::PerceiveView(cloud, {head[0], head[1], head[2]}, TheModel(), FuzzConfig());
 }
