@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 namespace ingress::perception {
 namespace {
 
+constexpr const char* kNotPcd = "not a PCD file (it does not start with a PCD header)";
 // A real header is a few hundred bytes; past this the file is not a PCD.
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 // A binary_compressed body starts with two 32-bit sizes (compressed, uncompressed).
@@ -24,6 +26,24 @@ std::vector<std::string> SplitWords(const std::string& line) {
   std::istringstream in(line);
   for (std::string word; in >> word;) words.push_back(word);
   return words;
+}
+
+// A header line PCL reads as we do: it starts with a word, and holds no control character other
+// than tabs between words.
+Status CheckHeaderLine(const std::string& line) {
+  if (line[0] == ' ' || line[0] == '\t') {
+    return Error{"", "a header line starts with white space (PCL would stop reading the header)"};
+  }
+  for (const char c : line) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", byte);
+      return Error{"", std::string("a header line holds the control character ") + code +
+                           " (PCL would stop reading the header)"};
+    }
+  }
+  return OkStatus();
 }
 
 bool ParseUnsigned(const std::string& text, std::uint64_t& out) {
@@ -70,13 +90,20 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
+    const std::string where = LineRef(path, line_number);
+    // PCL 1.13's header reader splits a line at spaces, tabs and carriage returns only, and at
+    // the first line that does not begin with a keyword (an indented or blank-looking line, a
+    // form feed) it stops without an error, having read no fields; its reader then indexes the
+    // empty field list and crashes (found by fuzzing). So such a line is refused here.
+    if (const Status layout = CheckHeaderLine(line); !layout.ok()) {
+      if (!seen_keyword) return Error{path, kNotPcd};
+      return Error{where, layout.error().what};
+    }
     const std::vector<std::string> words = SplitWords(line);
-    if (words.empty()) continue;
     const std::string& key = words[0];
     const std::vector<std::string> values(words.begin() + 1, words.end());
-    const std::string where = LineRef(path, line_number);
     if (!seen_keyword && key != "VERSION" && key != "FIELDS" && key != "COLUMNS") {
-      return Error{path, "not a PCD file (it does not start with a PCD header)"};
+      return Error{path, kNotPcd};
     }
     seen_keyword = true;
     if (key == "VERSION") {

@@ -75,6 +75,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"unknown_encoding", Header("1", "zip") + "x", "unknown DATA encoding 'zip'"},
         BadFile{"unknown_keyword", "VERSION 0.7\nFIELDS x y z\nCOLOR red\n",
                 "unknown header keyword 'COLOR'"},
+        // PCL stops reading a header at such lines and then crashes on the missing fields.
+        BadFile{"form_feed_line", "VERSION 0.7\n\f\n" + Header("4", "binary").substr(12),
+                "control character 0x0c"},
+        BadFile{"indented_line", "VERSION 0.7\n  FIELDS x y z\n", "starts with white space"},
+        BadFile{"blank_looking_line",
+                "VERSION 0.7\n \n" + Header("1", "ascii").substr(12) + "1 2 3\n",
+                "starts with white space"},
         BadFile{"compressed_truncated", Header("10", "binary_compressed") + "abc",
                 "no size prefix"},
         BadFile{"compressed_lies",
