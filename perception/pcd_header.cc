@@ -28,20 +28,46 @@ std::vector<std::string> SplitWords(const std::string& line) {
   return words;
 }
 
-// A header line PCL reads as we do: it starts with a word, and holds no control character other
-// than tabs between words.
+// A header line (not empty, not a comment) PCL reads as we do: it starts with a word, and holds no
+// control character but tabs between words and the carriage return of a CRLF file at its end.
 Status CheckHeaderLine(const std::string& line) {
-  if (line[0] == ' ' || line[0] == '\t') {
+  if (line[0] == ' ' || line[0] == '\t' || line[0] == '\r') {
     return Error{"", "a header line starts with white space (PCL would stop reading the header)"};
   }
-  for (const char c : line) {
-    const auto byte = static_cast<unsigned char>(c);
-    if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(line[i]);
+    const bool allowed = line[i] == '\t' || (line[i] == '\r' && i + 1 == line.size());
+    if ((byte < 0x20 && !allowed) || byte == 0x7f) {
       char code[8];
       std::snprintf(code, sizeof code, "0x%02x", byte);
       return Error{"", std::string("a header line holds the control character ") + code +
                            " (PCL would stop reading the header)"};
     }
+  }
+  return OkStatus();
+}
+
+// PCL's header reader does not stop at the DATA line: it reads on line by line, skips empty lines
+// and comments, and takes a line whose first word begins with a keyword as more header; the first
+// other line ends it (PCL 1.13, PCDReader::readHeader). A body whose first bytes read so (binary
+// data can) would give PCL another header than ours, and a FIELDS line without names crashes it,
+// so such a file is refused. `in` is just past the DATA line.
+Status CheckBodyStart(const std::string& path, std::istream& in) {
+  static constexpr const char* kKeywords[] = {"VERSION", "FIELDS", "COLUMNS",  "SIZE",
+                                              "TYPE",    "COUNT",  "WIDTH",    "HEIGHT",
+                                              "POINTS",  "DATA",   "VIEWPOINT"};
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string first = line.substr(0, line.find_first_of("\t\r "));
+    for (const char* keyword : kKeywords) {
+      if (first.rfind(keyword, 0) == 0) {
+        return Error{path, std::string("the data after the DATA line begins with what PCL reads "
+                                       "as one more header line (") +
+                               keyword + "): a corrupt body"};
+      }
+    }
+    break;
   }
   return OkStatus();
 }
@@ -88,7 +114,6 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
     if (consumed > kMaxHeaderBytes) {
       return Error{path, "no DATA line in the first 64 KiB: not a PCD file"};
     }
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const std::string where = LineRef(path, line_number);
     // PCL 1.13's header reader splits a line at spaces, tabs and carriage returns only, and at
@@ -99,6 +124,7 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
       if (!seen_keyword) return Error{path, kNotPcd};
       return Error{where, layout.error().what};
     }
+    if (line.back() == '\r') line.pop_back();  // a CRLF file
     const std::vector<std::string> words = SplitWords(line);
     const std::string& key = words[0];
     const std::vector<std::string> values(words.begin() + 1, words.end());
@@ -170,6 +196,7 @@ Result<PcdHeader> ReadPcdHeader(const std::string& path) {
   }
   if (!has_data) return Error{path, "the header ends without a DATA line: truncated or not a PCD"};
   header.data_offset = consumed;
+  INGRESS_RETURN_IF_ERROR(CheckBodyStart(path, in));
   header.body_first_line = line_number + 1;
 
   if (header.fields.empty()) return Error{path, "the header has no FIELDS"};

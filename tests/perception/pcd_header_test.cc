@@ -79,6 +79,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"form_feed_line", "VERSION 0.7\n\f\n" + Header("4", "binary").substr(12),
                 "control character 0x0c"},
         BadFile{"indented_line", "VERSION 0.7\n  FIELDS x y z\n", "starts with white space"},
+        BadFile{"body_read_as_header",
+                Header("1", "binary") + std::string("\n#x\nFIELDS\n", 11) + std::string(1, '\0'),
+                "one more header line (FIELDS)"},
+        BadFile{"carriage_return_line",
+                "VERSION 0.7\n\r\n" + Header("1", "ascii").substr(12) + "1 2 3\n",
+                "starts with white space"},
         BadFile{"blank_looking_line",
                 "VERSION 0.7\n \n" + Header("1", "ascii").substr(12) + "1 2 3\n",
                 "starts with white space"},
@@ -111,6 +117,37 @@ TEST(PcdHeaderTest, ReadsAGoodHeader) {
   EXPECT_EQ(header.value().encoding, PcdEncoding::kAscii);
   ASSERT_NE(header.value().Find("y"), nullptr);
   EXPECT_EQ(header.value().Find("intensity"), nullptr);
+}
+
+// Windows line ends are what PCL reads too: the header and the cloud come out as with LF.
+TEST(PcdHeaderTest, ACrlfFileIsRead) {
+  TempDir dir;
+  std::string text = Header("2", "ascii") + "1 2 3\n4 5 6\n";
+  for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 2)) {
+    text.insert(at, "\r");
+  }
+  const std::string path = dir.Write("crlf.pcd", text);
+  Result<PcdHeader> header = ReadPcdHeader(path);
+  ASSERT_TRUE(header.ok()) << header.error().Message();
+  EXPECT_EQ(header.value().points, 2u);
+  auto cloud = ReadPcdXyz(path);
+  ASSERT_TRUE(cloud.ok()) << cloud.error().Message();
+  ASSERT_EQ(cloud.value().cloud.size(), 2u);
+  EXPECT_EQ(cloud.value().cloud[1].z, 6.0f);
+}
+
+// Binary data that starts with a line feed or a '#' is ordinary data, as for PCL.
+TEST(PcdHeaderTest, ABinaryBodyStartingWithALineFeedIsData) {
+  TempDir dir;
+  const float xyz[3] = {0, 0, 0};
+  std::string body(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  body[0] = '\n';
+  body[1] = '#';
+  const std::string path = dir.Write("lf.pcd", Header("1", "binary") + body);
+  ASSERT_TRUE(ReadPcdHeader(path).ok()) << ReadPcdHeader(path).error().Message();
+  auto cloud = ReadPcdXyz(path);
+  ASSERT_TRUE(cloud.ok()) << cloud.error().Message();
+  EXPECT_EQ(cloud.value().cloud.size(), 1u);
 }
 
 TEST(PcdHeaderTest, AnEmptyCloudIsValid) {
