@@ -38,6 +38,19 @@ ingress_add_layer(perception
     pcl_features pcl_filters pcl_io pcl_kdtree pcl_registration pcl_sample_consensus pcl_search
     pcl_segmentation FLANN::FLANN yaml-cpp PNG::PNG)
 
+# In the fuzz preset libFuzzer traces every integer comparison (-fsanitize=fuzzer-no-link): that is
+# how it learns the values a reader checks for. In the geometry the comparisons are loop bounds and
+# grid checks, a third of a perception fuzz input's time with nothing to learn from, so those
+# sources keep their coverage counters but not the tracing; the readers keep both.
+if(INGRESS_BUILD_FUZZERS)
+  set_source_files_properties(
+      cabin_profile.cc correlative_search.cc dashboard.cc floor.cc ground.cc horizontal_plane.cc
+      heightmap.cc part_visibility.cc pedals.cc pipeline.cc planar_icp.cc scene_vehicle.cc seat.cc
+      steering_wheel.cc summed_area_table.cc torus_fit.cc vehicle_rectangle.cc vehicle_parts.cc
+      view_registration.cc
+    PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+endif()
+
 # GCC 12 at -O2 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a
 # Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.
 set_source_files_properties(planar_icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

@@ -2,7 +2,7 @@
 // as the defaults, at sizes that let the fuzzer try hundreds of inputs a second (crashes, hangs and
 // undefined behaviour are sought here, not accuracy). Coarser cells make every grid 16 times
 // smaller; fewer particles, iterations, angle bins and RANSAC rounds shorten the searches; the
-// 10 m range and the 250,000-cell bound keep a scattered input's grids small (a larger one is the
+// 5 m range and the 100,000-cell bound keep a scattered input's grids small (a larger one is the
 // same refusal a larger grid gives with the defaults). `tools/run fuzz` also bounds the inputs it
 // makes to 1,024 points (-max_len); the corpus test replays seeds and regressions whole.
 #ifndef INGRESS_TESTS_ROBUSTNESS_FUZZ_FUZZ_CONFIG_H_
@@ -16,14 +16,14 @@ inline const perception::Config& FuzzConfig() {
   static const perception::Config config = [] {
     perception::Config light;
     for (const char* assignment : {
-             "ground.max_point_range=10",
+             "ground.max_point_range=5",
              "ground.ransac_max_iterations=50",
              "heightmap.resolution=0.04",
-             "heightmap.max_cells=250000",
-             "vehicle.cell_size=0.08",
+             "heightmap.max_cells=100000",
+             "vehicle.cell_size=0.12",
              "vehicle.particles=20",
              "vehicle.iterations=5",
-             "vehicle.angle_bins=18",
+             "vehicle.angle_bins=12",
              "vehicle.refine_max_passes=4",
              "floor.cell_size=0.04",
              "floor.particles=10",
