@@ -3,6 +3,7 @@
 #include <flann/algorithms/dist.h>
 #include <flann/algorithms/kdtree_single_index.h>
 #include <flann/util/matrix.h>
+#include <flann/util/result_set.h>
 #include <pcl/common/io.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/filter.h>
@@ -40,22 +41,37 @@ class NearestTargetPoint {
     index_->buildIndex();
   }
 
-  // The index of the nearest target point to p and its squared distance; -1 when there is none
-  // (or p is not finite: FLANN then returns an index it never set).
-  std::pair<int, float> Nearest(const Eigen::Vector3f& p) const {
+  // The index of the nearest target point to p within `max_squared` (a squared distance) and
+  // its squared distance; -1 when there is none (or p is not finite). The bound prunes the tree
+  // from the start: an unbounded search from a point far from every target point visits most of
+  // the tree (a view placed metres off made ICP's queries linear in the target), and ICP rejects
+  // pairs beyond its distance anyway.
+  std::pair<int, float> Nearest(const Eigen::Vector3f& p, double max_squared) const {
     if (!index_ || !p.allFinite()) return {-1, 0.0f};
-    float query[3] = {p.x(), p.y(), p.z()};
-    int index = -1;
-    float squared = 0;
-    flann::Matrix<float> q(query, 1, 3);
-    flann::Matrix<int> indices(&index, 1, 1);
-    flann::Matrix<float> distances(&squared, 1, 1);
+    // The next float up, so that a point at exactly the bound is found, as the caller accepts it.
+    NearestWithin result(std::nextafter(static_cast<float>(max_squared), INFINITY));
+    const float query[3] = {p.x(), p.y(), p.z()};
     // Exact search (no check limit, eps 0), as PCL's KdTreeFLANN does by default.
-    index_->knnSearch(q, indices, distances, 1, flann::SearchParams(-1, 0.0f, false));
-    return {index, squared};
+    index_->findNeighbors(result, query, flann::SearchParams(-1, 0.0f, false));
+    return {result.index, result.squared};
   }
 
  private:
+  // FLANN's result set for the one nearest point closer than a bound: the bound is the pruning
+  // distance until a point is found, then that point's distance. Ties go to the first found,
+  // as in FLANN's own one-nearest search.
+  struct NearestWithin : flann::ResultSet<float> {
+    explicit NearestWithin(float bound) : squared(bound) {}
+    bool full() const override { return true; }  // worstDist() is a valid bound from the start
+    void addPoint(float dist, std::size_t i) override {
+      if (dist >= squared) return;
+      squared = dist;
+      index = static_cast<int>(i);
+    }
+    float worstDist() const override { return squared; }
+    float squared;
+    int index = -1;
+  };
   using Index = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
   std::vector<float> xyz_;
   std::unique_ptr<Index> index_;
@@ -80,7 +96,8 @@ class NearestPointCorrespondences
     const double max_squared = max_distance * max_distance;
     correspondences.reserve(indices_->size());
     for (const auto index : *indices_) {
-      const auto [match, squared] = nearest_->Nearest((*input_)[index].getVector3fMap());
+      const auto [match, squared] =
+          nearest_->Nearest((*input_)[index].getVector3fMap(), max_squared);
       if (match < 0 || squared > max_squared) continue;
       correspondences.emplace_back(index, match, squared);
     }
@@ -186,7 +203,8 @@ void PlanarIcp::Measure(const pcl::PointCloud<pcl::PointNormal>& source,
   double sum = 0;
   Eigen::Matrix2d normal_moment = Eigen::Matrix2d::Zero();
   for (const auto& p : source) {
-    const auto [match, squared] = nearest_->Nearest(pose_f * p.getVector3fMap());
+    const auto [match, squared] =
+        nearest_->Nearest(pose_f * p.getVector3fMap(), max_distance * max_distance);
     if (match < 0 || squared > max_distance * max_distance) continue;
     ++inliers;
     sum += squared;
