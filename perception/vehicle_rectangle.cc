@@ -152,8 +152,8 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
       // cell units) and is set when the pooled cell there is occupied. Rather than sample all
       // n^2 cells, each occupied pooled cell [c, c+1) x [r, r+1) visits the few (i, j) whose
       // sample can fall in it (its square mapped back through the rotation) and keeps those whose
-      // sample, computed exactly as a full scan would, does: the same mask at a cost that follows
-      // the data, not the grid's extent.
+      // sample, computed exactly as a full scan would, does: the same mask, sampled at a cost
+      // that follows the data (the summed-area table over it is still the grid's size).
       const Eigen::Vector2d du = Rotate(angle, {1, 0}), dv = Rotate(angle, {0, 1});
       const double first = -scorer.half_extent_ + scorer.cell_ / 2;
       const Eigen::Vector2d corner =
