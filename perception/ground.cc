@@ -1,6 +1,7 @@
 #include "perception/ground.h"
 
 #include <pcl/common/common.h>
+#include <pcl/common/point_tests.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,10 +24,6 @@ HorizontalPlaneSearch PlaneSearch(const GroundConfig& config) {
           /*refit_rounds=*/0};
 }
 
-bool IsFinite(const pcl::PointXYZ& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 // The finite points within `range` of `centre`, in one pass (the distance in doubles: a float's
 // square overflows for a point near FLT_MAX); `finite` counts every finite point, kept or not.
 pcl::PointCloud<pcl::PointXYZ>::Ptr FiniteNear(const pcl::PointCloud<pcl::PointXYZ>& cloud,
@@ -37,7 +34,7 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr FiniteNear(const pcl::PointCloud<pcl::PointX
   const double range_sq = range * range;
   finite = 0;
   for (const auto& p : cloud) {
-    if (!IsFinite(p)) continue;
+    if (!pcl::isFinite(p)) continue;
     ++finite;
     if ((p.getVector3fMap().cast<double>() - centre).squaredNorm() <= range_sq) near->push_back(p);
   }
@@ -53,7 +50,7 @@ std::optional<Eigen::Vector3d> FiniteMedian(const pcl::PointCloud<pcl::PointXYZ>
   for (int axis = 0; axis < 3; ++axis) {
     values.clear();
     for (const auto& p : cloud) {
-      if (IsFinite(p)) values.push_back(p.data[axis]);
+      if (pcl::isFinite(p)) values.push_back(p.data[axis]);
     }
     if (values.empty()) return std::nullopt;
     auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);

@@ -110,8 +110,12 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
   GroundBox extent{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                    -std::numeric_limits<double>::infinity(),
                    -std::numeric_limits<double>::infinity()};
+  // The occupied pooled cells' grid positions, for the rotated grids below.
+  std::vector<std::pair<int, int>> occupied_cells;
   for (std::size_t i = 0; i < counts.size(); ++i) {
     if (counts[i] == 0) continue;
+    occupied_cells.emplace_back(static_cast<int>(i % static_cast<std::size_t>(cols)),
+                                static_cast<int>(i / static_cast<std::size_t>(cols)));
     // The exact score places a pooled cell at the mean of its data, not at its centre: an edge
     // cell that data only grazes would otherwise move the edge out by up to half a cell.
     const Eigen::Vector2d centre = sums[i] / counts[i];
@@ -136,14 +140,6 @@ Result<RectangleScorer> RectangleScorer::Build(const Heightmap& scene,
     scorer.bin_directions_.push_back({std::cos(scorer.BinAngle(b)), std::sin(scorer.BinAngle(b))});
   }
   const int n = static_cast<int>(std::ceil(2 * scorer.half_extent_ / scorer.cell_));  // per side
-  // The occupied pooled cells, by grid position, for the rotated grids below.
-  std::vector<std::pair<int, int>> occupied_cells;
-  occupied_cells.reserve(scorer.occupied_.size());
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      if (counts[static_cast<std::size_t>(r) * cols + c] > 0) occupied_cells.emplace_back(c, r);
-    }
-  }
   ParallelForRanges(bins, [&](int begin, int end) {
     for (int b = begin; b < end; ++b) {
       const double angle = scorer.BinAngle(b);
