@@ -20,6 +20,11 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IngressTargets)
 
+if(INGRESS_BUILD_FUZZERS)
+  add_compile_options(
+    -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/robustness/fuzz/coverage_ignorelist.txt)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(perception)
 

@@ -27,6 +27,7 @@ ingress_add_layer(perception
     scene_vehicle.cc
     seat.cc
     steering_wheel.cc
+    stray_points.cc
     summed_area_table.cc
     torus_fit.cc
     vehicle_rectangle.cc
@@ -46,14 +47,15 @@ if(INGRESS_BUILD_FUZZERS)
   set_source_files_properties(
       cabin_profile.cc correlative_search.cc dashboard.cc floor.cc ground.cc horizontal_plane.cc
       heightmap.cc part_visibility.cc pedals.cc pipeline.cc planar_icp.cc scene_vehicle.cc seat.cc
-      steering_wheel.cc summed_area_table.cc torus_fit.cc vehicle_rectangle.cc vehicle_parts.cc
-      view_registration.cc
+      steering_wheel.cc stray_points.cc summed_area_table.cc torus_fit.cc vehicle_rectangle.cc
+      vehicle_parts.cc view_registration.cc
     PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
 endif()
 
 # GCC 12 at -O2 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a
-# Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.
-set_source_files_properties(planar_icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+# Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours. (Appended: setting the
+# property would drop the fuzz preset's options above.)
+set_property(SOURCE planar_icp.cc APPEND PROPERTY COMPILE_OPTIONS -Wno-array-bounds)
 
 # The public headers, installed with the library: what a program that perceives includes. The
 # implementation's own headers are in internal/ and are not installed; no public header includes

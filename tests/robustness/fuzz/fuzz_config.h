@@ -1,10 +1,10 @@
 // The perception configuration the perception fuzz targets run with: the same code on every path
 // as the defaults, at sizes that let the fuzzer try hundreds of inputs a second (crashes, hangs and
 // undefined behaviour are sought here, not accuracy). Coarser cells make every grid 16 times
-// smaller; fewer particles, iterations, angle bins and RANSAC rounds shorten the searches; the
-// 5 m range and the 100,000-cell bound keep a scattered input's grids small (a larger one is the
-// same refusal a larger grid gives with the defaults). `tools/run fuzz` also bounds the inputs it
-// makes to 1,024 points (-max_len); the corpus test replays seeds and regressions whole.
+// smaller; fewer particles, iterations, angle bins, angle steps and RANSAC rounds shorten the
+// searches; the 5 m range and the 100,000-cell bound keep a scattered input's grids small (a larger
+// one is the same refusal a larger grid gives with the defaults). `tools/run fuzz` also bounds the
+// inputs it makes to 1,024 points (-max_len); the corpus test replays seeds and regressions whole.
 #ifndef INGRESS_TESTS_ROBUSTNESS_FUZZ_FUZZ_CONFIG_H_
 #define INGRESS_TESTS_ROBUSTNESS_FUZZ_FUZZ_CONFIG_H_
 
@@ -35,6 +35,8 @@ inline const perception::Config& FuzzConfig() {
              "wheel.iterations=5",
              "wheel.refine_max_passes=4",
              "registration.coarse_downsample=8",
+             "registration.coarse_angle_step_deg=3",
+             "registration.fine_angle_step_deg=1.5",
              "registration.fine_downsample=4",
              "registration.icp_voxel=0.08",
              "registration.icp_iterations=5",
