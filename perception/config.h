@@ -47,6 +47,16 @@ struct GroundConfig {
   // strip tips without it (docs/measurements.md, ground.head_tilt_sigma).
   double head_tilt_sigma = 0.0087266462599716474;  // rad (0.5 deg)
   double noise_cell = 0.3;                         // m
+  // ours: a scene's above-ground points outside every dense cluster are stray and dropped (and
+  // counted) before the heightmap, so that scattered returns do not stretch it
+  // (perception/internal/stray_points.h). A cluster is a connected set of cluster_cell squares
+  // holding at least cluster_cell_min_points points each; it is kept when it holds at least
+  // min_cluster_share of the largest cluster's points. Half-metre squares: a vehicle's thinnest
+  // part seen from above (a roll-cage tube, a mirror) still shares a square with its body, while
+  // a fused scene has hundreds of points in every square of a surface.
+  double cluster_cell = 0.5;        // m
+  int cluster_cell_min_points = 3;  // count
+  double min_cluster_share = 0.01;  // ratio
 };
 
 // Step 2: the heightmap (paper III-A).

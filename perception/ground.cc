@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "perception/internal/horizontal_plane.h"
+#include "perception/internal/stray_points.h"
 
 namespace ingress::perception {
 namespace {
@@ -146,6 +147,7 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   out.far_points_dropped = far;
   out.rectified_from_input = RectifyingTransform(fit->plane);
   KeepAboveGround(*finite, out.rectified_from_input, config, std::nullopt, out.above_ground);
+  out.stray_points_dropped = DropStrayPoints(out.above_ground, config);
   return out;
 }
 

@@ -37,15 +37,19 @@ struct RectifiedCloud {
   // Finite points dropped for lying beyond ground.max_point_range of the sensor (a view) or of
   // the cloud's per-axis median (a scene).
   std::size_t far_points_dropped = 0;
+  // A scene's above-ground points dropped for belonging to no kept cluster (ground.cluster_cell,
+  // perception/internal/stray_points.h); 0 for a view.
+  std::size_t stray_points_dropped = 0;
   bool ransac_used = true;         // false when a view kept its rough rectification
   pcl::PointCloud<pcl::PointXYZ> above_ground;  // rectified points with z > removal_height
 };
 
 // The rectified scene. Points beyond config.max_point_range of the cloud's per-axis median are
-// dropped first (counted in far_points_dropped). Fails when there are no finite points, when
-// most of them are so far (metres expected), when the rest is wider than config.max_extent, no
-// plane within config.max_tilt of horizontal holds config.min_inlier_fraction of the points, or
-// most points lie under the plane (upside down).
+// dropped first (counted in far_points_dropped); of the points above the ground, those in no dense
+// cluster are dropped last (counted in stray_points_dropped). Fails when there are no finite
+// points, when most of them are so far (metres expected), when the rest is wider than
+// config.max_extent, no plane within config.max_tilt of horizontal holds config.min_inlier_fraction
+// of the points, or most points lie under the plane (upside down).
 Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                     const GroundConfig& config);
 

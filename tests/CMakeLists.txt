@@ -35,9 +35,8 @@ foreach(stem allocator atomic_file grid_cell)
 endforeach()
 
 foreach(stem cloud_io config correlative_search floor ground heightmap heightmap_png horizontal_plane
-             part_visibility
-             pcd_header steering_wheel summed_area_table torus_fit vehicle_parts vehicle_rectangle
-             view_registration)
+             part_visibility pcd_header steering_wheel stray_points summed_area_table torus_fit
+             vehicle_parts vehicle_rectangle view_registration)
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
 endforeach()
 

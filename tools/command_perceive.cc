@@ -57,6 +57,7 @@ nlohmann::json ResultJson(const std::string& input, const perception::SceneVehic
             {"inliers", s.ground.ground_inliers},
             {"input_points", s.ground.input_points},
             {"far_points_dropped", s.ground.far_points_dropped},
+            {"stray_points_dropped", s.ground.stray_points_dropped},
             {"points_above_ground", s.ground.above_ground.size()},
             {"rectified_from_input", MatrixJson(s.ground.rectified_from_input)}}},
           {"scene_heightmap",

@@ -302,6 +302,27 @@ TEST(BadClouds, FarOutliersLeaveTheSceneAsItIs) {
   EXPECT_EQ(a.width, b.width);
 }
 
+// Stray returns scattered over +-40 m around the vehicle, in the air: dropped as stray, so the
+// heightmap keeps the clean scene's size (within the few squares a stray shares with the scene)
+// and the vehicle is found as in the plain cloud.
+TEST(BadClouds, ScatteredStrayReturnsDoNotStretchTheScene) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> across(-40, 40), up(0.3f, 2.5f);
+  std::vector<pcl::PointXYZ> strays;
+  for (int i = 0; i < 2000; ++i) strays.push_back(pcl::PointXYZ(across(rng), across(rng), up(rng)));
+  const PointCloud dirty = With(GoodScene(), strays);
+  const auto clean = perception::FindSceneVehicle(GoodScene(), Config{});
+  const auto found = perception::FindSceneVehicle(dirty, Config{});
+  ASSERT_TRUE(clean.ok() && found.ok()) << (found.ok() ? "" : found.error().Message());
+  EXPECT_GE(found.value().ground.stray_points_dropped, 1990u);
+  EXPECT_EQ(clean.value().ground.stray_points_dropped, 0u);
+  const auto cells = [](const perception::SceneVehicle& s) {
+    return static_cast<double>(s.scene_heightmap.cols()) * s.scene_heightmap.rows();
+  };
+  EXPECT_LT(cells(found.value()), 1.5 * cells(clean.value()));
+  ExpectFindsTheVehicle(dirty);
+}
+
 TEST(BadClouds, DenormalCoordinatesAreOrdinaryPoints) {
   constexpr float kTiny = std::numeric_limits<float>::denorm_min();
   PointCloud tiny = GoodScene();
