@@ -39,8 +39,9 @@ inline const perception::Config& FuzzConfig() {
              "registration.fine_angle_step_deg=1.5",
              "registration.fine_downsample=4",
              "registration.icp_voxel=0.08",
-             "registration.icp_iterations=5",
-             "registration.tilt_icp_iterations=3",
+             "registration.icp_iterations=3",
+             "registration.tilt_icp_iterations=2",
+             "parts.visibility_bin_deg=2",
          }) {
       if (!perception::ApplyConfigAssignment(assignment, light).ok()) __builtin_trap();
     }
