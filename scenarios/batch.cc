@@ -82,19 +82,13 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
   };
 
   BatchSummary summary;
-  const std::vector<int> indices = ShardIndices(scenario.count, options.shard, options.shards);
-  summary.scenes = static_cast<int>(indices.size());
-  std::vector<int> todo;
-  for (const int index : indices) {
-    const bool done = std::all_of(variants.begin(), variants.end(), [&](const BatchVariant& v) {
-      return finished(SceneId(index), v);
-    });
-    if (done) {
-      ++summary.skipped;
-    } else {
-      todo.push_back(index);
-    }
-  }
+  summary.scenes =
+      static_cast<int>(ShardIndices(scenario.count, options.shard, options.shards).size());
+  std::vector<std::string> variant_folders;
+  for (const BatchVariant& variant : variants) variant_folders.push_back(variant.out);
+  const std::vector<int> todo =
+      UnfinishedScenes(scenario, variant_folders, options.shard, options.shards);
+  summary.skipped = summary.scenes - static_cast<int>(todo.size());
 
   std::mutex mutex;  // guards summary and progress
   std::atomic<std::size_t> next{0};
@@ -141,6 +135,18 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
   for (std::thread& t : pool) t.join();
   summary.interrupted = summary.skipped + summary.ran < summary.scenes;
   return summary;
+}
+
+std::vector<int> UnfinishedScenes(const Scenario& scenario, const std::vector<std::string>& folders,
+                                  int shard, int shards) {
+  std::vector<int> unfinished;
+  for (const int index : ShardIndices(scenario.count, shard, shards)) {
+    const bool done = std::all_of(folders.begin(), folders.end(), [&](const std::string& folder) {
+      return ReadSceneResults(SceneFolder(folder, SceneId(index)) + "/results.json").ok();
+    });
+    if (!done) unfinished.push_back(index);
+  }
+  return unfinished;
 }
 
 }  // namespace ingress::scenarios

@@ -57,6 +57,12 @@ struct BatchVariant {
 Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchVariant>& variants,
                               const BatchOptions& options);
 
+// The indices of the scenes of shard `shard` (0-based) of `shards` that are not finished in every
+// one of `folders` (a batch folder; or each value's folder of a tuning sweep): what a run of that
+// shard would do. A scene is finished when its results.json reads back.
+std::vector<int> UnfinishedScenes(const Scenario& scenario, const std::vector<std::string>& folders,
+                                  int shard, int shards);
+
 }  // namespace ingress::scenarios
 
 #endif  // INGRESS_SCENARIOS_BATCH_H_

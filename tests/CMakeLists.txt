@@ -81,6 +81,11 @@ ingress_add_test(progress_bar tools unit DEPENDS ingress_cli)
 ingress_add_test(ingress_run tools sim DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_run_test ingress)
+ingress_add_test(slurm_scripts tools unit DEPENDS ingress_cli)
+# A single-node Slurm on loopback (Debian's slurm-wlm and munge), started and stopped by the test.
+ingress_add_test(slurm_submit tools sim DEPENDS ingress::scenarios
+                 DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
+add_dependencies(tools_slurm_submit_test ingress)
 
 # Robustness: broken files for every reader, through the library and the command.
 ingress_add_test(bad_files robustness unit DEPENDS ingress::scenarios ingress_cli

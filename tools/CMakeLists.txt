@@ -9,11 +9,14 @@ add_library(ingress_cli STATIC
   command_model.cc
   command_perceive.cc
   command_run.cc
+  command_submit.cc
   parts_output.cc
   perceive_view.cc
   command_vehicles.cc
   config_options.cc
   progress_bar.cc
+  slurm_scripts.cc
+  submit_resources.cc
   vehicle_figure.cc)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models ingress::sensors_sim

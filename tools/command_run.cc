@@ -26,6 +26,7 @@
 #include "tools/config_options.h"
 #include "tools/exit_codes.h"
 #include "tools/progress_bar.h"
+#include "tools/submit.h"
 
 namespace ingress::tools {
 namespace {
@@ -256,8 +257,35 @@ struct TuneArgs {
   std::vector<std::string> sweeps;
   std::string objective = "floor_found:rate:views";
   int workers = 0;
+  std::string shard = "1/1";
+  SlurmOptions slurm;  // --tasks N: submitted to Slurm instead of run here
   ConfigOptions config;
 };
+
+// `ingress tune --tasks N`: task K runs shard K/N of the scenes with every value (each scene
+// captured once, into the shared OUT/captures); the merge job runs the unsharded tune, which
+// finds every scene finished and writes the reports.
+int SubmitTune(const TuneArgs& args, const scenarios::Scenario& scenario,
+               const std::vector<scenarios::TuningPoint>& points) {
+  const std::string scenario_path = fs::absolute(args.scenario).lexically_normal().string();
+  const std::string out = fs::absolute(args.out).lexically_normal().string();
+  std::vector<std::string> common = {"tune", scenario_path, "--out",
+                                     out,    "--objective", args.objective};
+  for (const std::string& sweep : args.sweeps) common.insert(common.end(), {"--sweep", sweep});
+  AppendConfigArguments(args.config, common);
+  ShardedJob job;
+  job.out = out;
+  job.task_arguments = common;
+  job.task_arguments.insert(job.task_arguments.end(),
+                            {"--shard", "{K}/" + std::to_string(args.slurm.tasks)});
+  std::vector<std::string> folders;
+  for (const scenarios::TuningPoint& point : points) folders.push_back(point.folder);
+  job.shard_folders = [folders](int) { return folders; };
+  std::vector<std::string> merge = common;
+  merge.insert(merge.end(), {"--workers", "1"});
+  job.merge_commands.push_back(merge);
+  return SubmitToSlurm(scenario, args.slurm, job);
+}
 
 int Tune(const TuneArgs& args) {
   scenarios::Scenario scenario;
@@ -303,7 +331,15 @@ int Tune(const TuneArgs& args) {
     }
     configs.push_back(config);
   }
-  InstallStopHandlers();
+  int shard = 1, shards = 1;
+  if (!ParseShard(args.shard, shard, shards)) {
+    PrintError("--shard: '" + args.shard + "' is not K/N with 1 <= K <= N");
+    return kExitUsage;
+  }
+  if (shards > 1 && args.slurm.tasks > 0) {
+    PrintError("--shard and --tasks: a submitted sweep chooses its own shards");
+    return kExitUsage;
+  }
   // Each scene is captured once (into OUT/captures) and perceived with every value.
   std::vector<scenarios::TuningPoint> points;
   std::vector<scenarios::BatchVariant> variants;
@@ -317,10 +353,22 @@ int Tune(const TuneArgs& args) {
     variants.push_back({configs[k], point.folder});
     points.push_back(point);
   }
+  if (args.slurm.tasks > 0) return SubmitTune(args, scenario, points);
+  InstallStopHandlers();
   bool ran = false;
-  const int code = RunScenario(scenario, variants, (fs::path(args.out) / "captures").string(), 0, 1,
-                               args.workers, /*figures=*/false, "tune " + scenario.name, ran);
+  const int code =
+      RunScenario(scenario, variants, (fs::path(args.out) / "captures").string(), shard - 1, shards,
+                  args.workers, /*figures=*/false, "tune " + scenario.name, ran);
   if (code == kExitInterrupted || !ran) return code;
+  if (shards > 1) {
+    // One shard of a sweep has only its own scenes: the report is the unsharded tune's, which
+    // reruns nothing that is finished.
+    if (code == kExitOk) {
+      std::cout << "tune shard " << shard << "/" << shards << ": finished; `ingress tune` without "
+                << "--shard on the same folder writes the report\n";
+    }
+    return code;
+  }
   for (scenarios::TuningPoint& point : points) {
     auto collected = scenarios::CollectRows({point.folder});
     if (!collected.ok()) {
@@ -410,6 +458,10 @@ void AddRunCommands(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     tune->add_option("--workers", args->workers, "scenes run at once (0: one per core)")
         ->check(CLI::Range(0, 64));
+    tune->add_option("--shard", args->shard,
+                     "run only slice K of N of the scenes, with every value (1-based)")
+        ->capture_default_str();
+    AddSlurmOptions(*tune, args->slurm, /*tasks_required=*/false);
     AddConfigOptions(*tune, args->config);
     tune->callback([args, &exit_code] { exit_code = Tune(*args); });
   }

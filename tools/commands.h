@@ -18,6 +18,7 @@ void AddModelCommand(CLI::App& app, int& exit_code);      // model NAME --out DI
 void AddCaptureCommand(CLI::App& app, int& exit_code);    // capture NAME --out DIR
 void AddPerceiveCommand(CLI::App& app, int& exit_code);   // perceive CLOUD [--out --figures]
 void AddRunCommands(CLI::App& app, int& exit_code);       // run | report | gate | tune
+void AddSubmitCommand(CLI::App& app, int& exit_code);     // submit SCENARIO --tasks N (Slurm)
 
 }  // namespace ingress::tools
 

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   AddCaptureCommand(app, exit_code);
   AddPerceiveCommand(app, exit_code);
   AddRunCommands(app, exit_code);
+  AddSubmitCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,108 @@
+// `ingress submit` on a real Slurm (tests/support/local_slurm.h: munged, slurmctld and slurmd
+// on loopback): a 4-scene scenario as 2 array tasks and a merge job whose merged metrics.csv is
+// the local unsharded run's (timings aside), and a resubmission after one shard's scene was
+// deleted that reruns that scene alone.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/ingress_command.h"
+#include "tests/support/local_slurm.h"
+#include "tests/support/temp_dir.h"
+
+namespace ingress {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Ingress;
+using testing::ReadFile;
+
+// Four golf-cart scenes with one Hokuyo view each, and a gate for the merge job to check (40
+// frames are too few for every walkaround: one of these four models is not found).
+constexpr char kScenario[] = R"(name: slurm
+seed: 12
+count: 4
+vehicles: [golf_cart]
+pose: {x: [-0.5, 0.5], y: [-0.5, 0.5], yaw_deg: [0, 360]}
+walkaround: {frames: 40}
+sensors: [hokuyo]
+views: {presets: [DriverSteering]}
+gates:
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.5}
+)";
+
+// metrics.csv without the timing columns, which no two runs share.
+std::string UntimedCsv(const std::string& path) {
+  std::istringstream lines(ReadFile(path));
+  std::vector<bool> timing;
+  std::string out;
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (timing.empty()) {
+      for (const std::string& name : cells) timing.push_back(name.starts_with("time_"));
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i >= timing.size() || !timing[i]) out += cells[i] + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// The merge job's id from `ingress submit`'s first line ("... merge job 7 after it").
+std::string MergeJob(const std::string& printed) {
+  std::smatch match;
+  return std::regex_search(printed, match, std::regex("merge job ([0-9]+)")) ? match[1].str() : "";
+}
+
+TEST(SlurmSubmit, ShardsOnSlurmMergeIntoTheLocalTableAndResubmitRunsOnlyWhatIsMissing) {
+  testing::TempDir dir;
+  const std::string scenario = dir.Write("slurm.yaml", kScenario);
+  const std::string local = dir.File("local"), cluster = dir.File("cluster");
+  const auto run = Ingress("run " + scenario + " --out " + local + " --workers 2", 900);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+
+  testing::LocalSlurm slurm;
+  const std::string started = slurm.Start(/*cpus=*/2, /*memory_mb=*/4000);
+  ASSERT_EQ(started, "");
+  const std::string submit = "submit " + scenario + " --out " + cluster +
+                             " --tasks 2 --cpus-per-task 1 --mem 1500 --time 30";
+  const auto first = Ingress(submit, 60);
+  ASSERT_EQ(first.exit_code, 0) << first.out << first.err;
+  EXPECT_NE(first.out.find("tasks 1-2 of 2"), std::string::npos) << first.out;
+  const std::string merge = MergeJob(first.out);
+  ASSERT_FALSE(merge.empty()) << first.out;
+  ASSERT_TRUE(slurm.WaitFor(merge, 900)) << slurm.Tail("slurmctld.log");
+  const std::string merge_log = cluster + "/slurm/logs/merge.log";
+  ASSERT_TRUE(fs::exists(cluster + "/metrics.csv"))
+      << ReadFile(merge_log) << ReadFile(cluster + "/slurm/logs/task-1.log");
+  EXPECT_EQ(UntimedCsv(cluster + "/metrics.csv"), UntimedCsv(local + "/metrics.csv"));
+  EXPECT_NE(ReadFile(merge_log).find("all 1 gates passed"), std::string::npos)
+      << ReadFile(merge_log);
+  EXPECT_FALSE(fs::exists(cluster + "/slurm/failed.txt"));
+
+  // Shard 2 holds scenes 1 and 3 (index mod 2 = 1). Without scene 1, only task 2 runs, and only
+  // scene 1 in it: the other scenes' results stay byte for byte.
+  const std::string kept = ReadFile(cluster + "/shards/2/scenes/scene_0003/results.json");
+  const std::string other = ReadFile(cluster + "/shards/1/scenes/scene_0000/results.json");
+  fs::remove_all(cluster + "/shards/2/scenes/scene_0001");
+  const auto again = Ingress(submit, 60);
+  ASSERT_EQ(again.exit_code, 0) << again.out << again.err;
+  EXPECT_NE(again.out.find("tasks 2 of 2"), std::string::npos) << again.out;
+  ASSERT_TRUE(slurm.WaitFor(MergeJob(again.out), 900));
+  EXPECT_NE(ReadFile(cluster + "/slurm/logs/task-2.log").find("1 finished before, 1 run now"),
+            std::string::npos)
+      << ReadFile(cluster + "/slurm/logs/task-2.log");
+  EXPECT_EQ(ReadFile(cluster + "/shards/2/scenes/scene_0003/results.json"), kept);
+  EXPECT_EQ(ReadFile(cluster + "/shards/1/scenes/scene_0000/results.json"), other);
+  EXPECT_EQ(UntimedCsv(cluster + "/metrics.csv"), UntimedCsv(local + "/metrics.csv"));
+}
+
+}  // namespace
+}  // namespace ingress

@@ -1,0 +1,280 @@
+// ingress submit: a scenario's batch as a Slurm array job (task K runs `ingress run --shard K/N`
+// into OUT/shards/K) and a merge job after it (`ingress report`, then `ingress gate` when the
+// scenario has gates) into OUT. Slurm schedules; this writes the two scripts
+// (tools/slurm_scripts.h), submits them with sbatch and says how to follow them. Resubmitting
+// runs only the shards that have unfinished scenes, and the runner redoes only those scenes.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "models/catalog.h"
+#include "scenarios/batch.h"
+#include "scenarios/gates.h"
+#include "tools/commands.h"
+#include "tools/config_options.h"
+#include "tools/exit_codes.h"
+#include "tools/slurm_scripts.h"
+#include "tools/submit.h"
+#include "tools/submit_resources.h"
+
+namespace ingress::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SubmitArgs {
+  std::string scenario;
+  std::string out;
+  bool no_figures = false;
+  SlurmOptions slurm;
+  ConfigOptions config;
+};
+
+// The path of the running binary, so that the jobs run the same ingress.
+std::string ThisBinary() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("ingress") : self.string();
+}
+
+// Runs `command` (through the shell) and returns what it printed; `ok` tells whether it exited
+// with 0.
+std::string Capture(const std::string& command, bool& ok) {
+  std::string output;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  ok = false;
+  if (pipe == nullptr) return "cannot start: " + command;
+  std::array<char, 512> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    output += buffer.data();
+  }
+  ok = pclose(pipe) == 0;
+  return output;
+}
+
+// sbatch --parsable prints "JOBID" or "JOBID;CLUSTER".
+std::string SubmitScript(const std::string& options, const std::string& script, bool& ok) {
+  std::string printed = Capture("sbatch --parsable " + options + ShellQuote(script), ok);
+  while (!printed.empty() && (printed.back() == '\n' || printed.back() == '\r')) printed.pop_back();
+  if (!ok) return printed;
+  const std::string id = printed.substr(0, printed.find(';'));
+  ok =
+      !id.empty() && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return ok ? id : printed;
+}
+
+bool Written(const std::string& path, const std::string& text) {
+  if (Status s = WriteTextFileAtomically(path, text); !s.ok()) {
+    PrintError(s.error().Message());
+    return false;
+  }
+  return true;
+}
+
+int Submit(const SubmitArgs& args) {
+  auto loaded = scenarios::LoadScenario(args.scenario);
+  if (!loaded.ok()) {
+    PrintError(loaded.error().Message());
+    return kExitFailure;
+  }
+  const scenarios::Scenario& scenario = loaded.value();
+  {
+    // The configuration is checked here, not in an hour on the cluster.
+    scenarios::Scenario copy = scenario;
+    ConfigOptions options = args.config;
+    int exit_code = kExitOk;
+    perception::Config config;
+    std::vector<std::string> overrides;
+    for (const auto& [key, value] : scenario.perception) overrides.push_back(key + "=" + value);
+    if (!TakeSimulationAssignments(options, copy.simulation, exit_code) ||
+        !ResolveConfig(options, config, exit_code, overrides, args.scenario)) {
+      return exit_code;
+    }
+  }
+  const int tasks = args.slurm.tasks;
+  ShardedJob job;
+  job.out = args.out;
+  const std::string scenario_path = fs::absolute(args.scenario).lexically_normal().string();
+  const std::string shards = (fs::absolute(args.out).lexically_normal() / "shards").string();
+  job.task_arguments = {"run",           scenario_path, "--out",
+                        shards + "/{K}", "--shard",     "{K}/" + std::to_string(tasks)};
+  if (args.no_figures) job.task_arguments.push_back("--no-figures");
+  AppendConfigArguments(args.config, job.task_arguments);
+  job.shard_folders = [shards](int k) {
+    return std::vector<std::string>{shards + "/" + std::to_string(k)};
+  };
+  std::vector<std::string> report = {"report"}, gate = {"gate"};
+  for (int k = 1; k <= tasks; ++k) {
+    report.push_back(shards + "/" + std::to_string(k));
+    gate.push_back(shards + "/" + std::to_string(k));
+  }
+  report.insert(report.end(), {"--out", fs::absolute(args.out).lexically_normal().string()});
+  job.merge_commands.push_back(report);
+  if (auto gates = scenarios::LoadGates(scenario_path); gates.ok() && !gates.value().empty()) {
+    job.merge_commands.push_back(gate);
+  }
+  return SubmitToSlurm(scenario, args.slurm, job);
+}
+
+}  // namespace
+
+void AppendConfigArguments(const ConfigOptions& config, std::vector<std::string>& arguments) {
+  if (!config.file.empty()) {
+    arguments.insert(arguments.end(), {"--config", fs::absolute(config.file).string()});
+  }
+  for (const std::string& assignment : config.assignments) {
+    arguments.insert(arguments.end(), {"--set", assignment});
+  }
+}
+
+void AddSlurmOptions(CLI::App& command, SlurmOptions& options, bool tasks_required) {
+  auto* tasks = command.add_option("--tasks", options.tasks,
+                                   "Slurm array tasks N: task K runs shard K/N (tools/submit.h)");
+  tasks->check(CLI::Range(1, 10000));
+  if (tasks_required) tasks->required();
+  command
+      .add_option("--cpus-per-task", options.cpus_per_task,
+                  "CPUs of each task, its scenes' workers (default: estimated)")
+      ->check(CLI::Range(1, 256));
+  command.add_option("--mem", options.memory_mb, "memory of each task, MB (default: estimated)")
+      ->check(CLI::Range(64, 4'000'000));
+  command
+      .add_option("--time", options.time_minutes,
+                  "time limit of each task, minutes (default: estimated)")
+      ->check(CLI::Range(1, 60 * 24 * 30));
+  command.add_option("--partition", options.partition, "Slurm partition (default: the cluster's)");
+  command.add_option("--account", options.account, "Slurm account (default: the user's)");
+  command
+      .add_option("--slurm-option", options.extra,
+                  "an sbatch option for both jobs, e.g. --slurm-option=--qos=short (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command.add_flag("--dry-run", options.dry_run, "print the Slurm scripts; submit nothing");
+}
+
+int SubmitToSlurm(const scenarios::Scenario& scenario, const SlurmOptions& options,
+                  const ShardedJob& sharded) {
+  const int tasks = options.tasks;
+  if (tasks > scenario.count) {
+    PrintError("--tasks " + std::to_string(tasks) + ": " + scenario.source + " has " +
+               std::to_string(scenario.count) + " scenes, and a task runs at least one (at most " +
+               std::to_string(scenario.count) + " tasks)");
+    return kExitUsage;
+  }
+  SlurmJob job;
+  job.name = scenario.name;
+  job.out = fs::absolute(sharded.out).lexically_normal().string();
+  job.ingress = ThisBinary();
+  job.catalog = fs::absolute(models::DefaultCatalogDirectory()).lexically_normal().string();
+  job.tasks = tasks;
+  const TaskResources estimate = EstimateTaskResources(scenario, tasks, options.cpus_per_task);
+  job.cpus_per_task = estimate.cpus_per_task;
+  job.memory_mb = options.memory_mb > 0 ? options.memory_mb : estimate.memory_mb;
+  job.time_minutes = options.time_minutes > 0 ? options.time_minutes : estimate.time_minutes;
+  job.partition = options.partition;
+  job.account = options.account;
+  job.extra_options = options.extra;
+  job.task_arguments = sharded.task_arguments;
+  job.task_arguments.insert(job.task_arguments.end(),
+                            {"--workers", std::to_string(job.cpus_per_task)});
+  job.merge_commands = sharded.merge_commands;
+  // Only the shards with unfinished scenes run (again).
+  for (int k = 1; k <= tasks; ++k) {
+    if (!scenarios::UnfinishedScenes(scenario, sharded.shard_folders(k), k - 1, tasks).empty()) {
+      job.pending.push_back(k);
+    }
+  }
+
+  const std::string array_script = (fs::path(SlurmFolder(job)) / "array.sh").string();
+  const std::string merge_script = (fs::path(SlurmFolder(job)) / "merge.sh").string();
+  if (options.dry_run) {
+    std::cout << "# " << estimate.reasoning << "\n";
+    if (!job.pending.empty()) {
+      std::cout << "# " << array_script << ": sbatch --parsable " << array_script << "\n"
+                << ArrayScript(job) << "\n";
+    }
+    std::cout << "# " << merge_script << ": sbatch --parsable "
+              << (job.pending.empty() ? "" : "--dependency=afterany:ARRAY_JOB_ID ") << merge_script
+              << "\n"
+              << MergeScript(job);
+    return kExitOk;
+  }
+
+  std::error_code ec;
+  for (const char* folder : {"logs", "status"}) {
+    fs::create_directories(fs::path(SlurmFolder(job)) / folder, ec);
+    if (ec) {
+      PrintError(SlurmFolder(job) + ": cannot create: " + ec.message());
+      return kExitFailure;
+    }
+  }
+  // A finished shard that does not run again counts as succeeded; one that runs gets a new
+  // status from its task.
+  for (int k = 1; k <= tasks; ++k) {
+    if (std::find(job.pending.begin(), job.pending.end(), k) != job.pending.end()) {
+      fs::remove(TaskStatusFile(job, k), ec);
+    } else if (!Written(TaskStatusFile(job, k), "0\n")) {
+      return kExitFailure;
+    }
+  }
+  if (!job.pending.empty() && !Written(array_script, ArrayScript(job))) return kExitFailure;
+  if (!Written(merge_script, MergeScript(job))) return kExitFailure;
+
+  bool ok = false;
+  std::string array_id;
+  if (!job.pending.empty()) {
+    array_id = SubmitScript("", array_script, ok);
+    if (!ok) {
+      PrintError("sbatch " + array_script + " failed: " + array_id);
+      return kExitFailure;
+    }
+  }
+  const std::string merge_id = SubmitScript(
+      array_id.empty() ? "" : "--dependency=afterany:" + array_id + " ", merge_script, ok);
+  if (!ok) {
+    PrintError("sbatch " + merge_script + " failed: " + merge_id +
+               (array_id.empty() ? "" : " (the array job " + array_id + " is submitted)"));
+    return kExitFailure;
+  }
+  const std::string ids = array_id.empty() ? merge_id : array_id + "," + merge_id;
+  if (array_id.empty()) {
+    std::cout << "submit " << scenario.name << ": every shard is finished; merge job " << merge_id
+              << "\n";
+  } else {
+    std::cout << "submit " << scenario.name << ": array job " << array_id << " (tasks "
+              << ArraySpec(job.pending) << " of " << tasks << "; " << job.cpus_per_task << " CPUs, "
+              << job.memory_mb << " MB, " << job.time_minutes << " min each), merge job "
+              << merge_id << " after it\n";
+  }
+  std::cout << "follow: squeue -j " << ids << "   (once they have left the queue: sacct -j " << ids
+            << ", where accounting is on)\n"
+            << "logs: " << SlurmFolder(job)
+            << "/logs/   failed tasks, if any: " << FailureRecord(job) << "\n"
+            << "result: " << job.out << " when job " << merge_id << " ends\n";
+  return kExitOk;
+}
+
+void AddSubmitCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SubmitArgs>();
+  CLI::App* submit = app.add_subcommand(
+      "submit", "run a scenario's batch on a Slurm cluster: an array job of shards, then a merge");
+  submit->add_option("scenario", args->scenario, "scenario file")->required();
+  submit
+      ->add_option("--out", args->out,
+                   "batch folder on a file system every node sees (shards in OUT/shards)")
+      ->required();
+  AddSlurmOptions(*submit, args->slurm, /*tasks_required=*/true);
+  submit->add_flag("--no-figures", args->no_figures, "skip the per-scene figures");
+  AddConfigOptions(*submit, args->config);
+  submit->callback([args, &exit_code] { exit_code = Submit(*args); });
+}
+
+}  // namespace ingress::tools

@@ -1,0 +1,56 @@
+// Batches on a Slurm cluster: the options every command that submits shares (`ingress submit`,
+// `ingress tune --tasks`), and the submission itself: an array job over a scenario's shards and
+// a merge job after it (tools/slurm_scripts.h).
+#ifndef INGRESS_TOOLS_SUBMIT_H_
+#define INGRESS_TOOLS_SUBMIT_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+#include "tools/config_options.h"
+
+namespace CLI {
+class App;
+}
+
+namespace ingress::tools {
+
+struct SlurmOptions {
+  int tasks = 0;          // N array tasks; 0: not submitted (tune runs locally)
+  int cpus_per_task = 0;  // 0: estimated (tools/submit_resources.h)
+  int memory_mb = 0;      // 0: estimated
+  int time_minutes = 0;   // 0: estimated
+  std::string partition, account;
+  std::vector<std::string> extra;  // --slurm-option, as written
+  bool dry_run = false;
+};
+
+// --tasks (required when `tasks_required`), --cpus-per-task, --mem, --time, --partition,
+// --account, --slurm-option, --dry-run.
+void AddSlurmOptions(CLI::App& command, SlurmOptions& options, bool tasks_required);
+
+struct ShardedJob {
+  std::string out;  // the batch or tuning folder
+  // What task K runs after the binary, "{K}" standing for K (see SlurmJob::task_arguments);
+  // "--workers C" is appended.
+  std::vector<std::string> task_arguments;
+  // The folders whose results.json say whether shard K (1-based) is finished.
+  std::function<std::vector<std::string>(int shard)> shard_folders;
+  // The merge job's ingress commands, after every task succeeded.
+  std::vector<std::vector<std::string>> merge_commands;
+};
+
+// The --config (made absolute) and --set options of `config`, as a task passes them on.
+void AppendConfigArguments(const ConfigOptions& config, std::vector<std::string>& arguments);
+
+// Writes OUT/slurm/array.sh and merge.sh, submits the array over the shards with unfinished
+// scenes and the merge after it (afterany), and prints the job ids, how to follow them and where
+// the logs go; with dry_run prints the scripts instead. Returns the exit code.
+int SubmitToSlurm(const scenarios::Scenario& scenario, const SlurmOptions& options,
+                  const ShardedJob& sharded);
+
+}  // namespace ingress::tools
+
+#endif  // INGRESS_TOOLS_SUBMIT_H_
