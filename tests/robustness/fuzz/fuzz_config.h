@@ -38,7 +38,7 @@ inline const perception::Config& FuzzConfig() {
              "registration.coarse_angle_step_deg=3",
              "registration.fine_angle_step_deg=1.5",
              "registration.fine_downsample=4",
-             "registration.icp_voxel=0.08",
+             "registration.icp_voxel=0.12",
              "registration.icp_iterations=3",
              "registration.tilt_icp_iterations=2",
              "parts.visibility_bin_deg=2",
