@@ -137,27 +137,35 @@ void AppendConfigArguments(const ConfigOptions& config, std::vector<std::string>
 }
 
 void AddSlurmOptions(CLI::App& command, SlurmOptions& options, bool tasks_required) {
-  auto* tasks = command.add_option("--tasks", options.tasks,
-                                   "Slurm array tasks N: task K runs shard K/N (tools/submit.h)");
+  CLI::Option* tasks = command.add_option(
+      "--tasks", options.tasks, "Slurm array tasks N: task K runs shard K/N (tools/submit.h)");
   tasks->check(CLI::Range(1, 10000));
   if (tasks_required) tasks->required();
+  // The others mean nothing without --tasks (tune would otherwise run here, ignoring them).
   command
       .add_option("--cpus-per-task", options.cpus_per_task,
                   "CPUs of each task, its scenes' workers (default: estimated)")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, 256))
+      ->needs(tasks);
   command.add_option("--mem", options.memory_mb, "memory of each task, MB (default: estimated)")
-      ->check(CLI::Range(64, 4'000'000));
+      ->check(CLI::Range(64, 4'000'000))
+      ->needs(tasks);
   command
       .add_option("--time", options.time_minutes,
                   "time limit of each task, minutes (default: estimated)")
-      ->check(CLI::Range(1, 60 * 24 * 30));
-  command.add_option("--partition", options.partition, "Slurm partition (default: the cluster's)");
-  command.add_option("--account", options.account, "Slurm account (default: the user's)");
+      ->check(CLI::Range(1, 60 * 24 * 30))
+      ->needs(tasks);
+  command.add_option("--partition", options.partition, "Slurm partition (default: the cluster's)")
+      ->needs(tasks);
+  command.add_option("--account", options.account, "Slurm account (default: the user's)")
+      ->needs(tasks);
   command
       .add_option("--slurm-option", options.extra,
                   "an sbatch option for both jobs, e.g. --slurm-option=--qos=short (repeatable)")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  command.add_flag("--dry-run", options.dry_run, "print the Slurm scripts; submit nothing");
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->needs(tasks);
+  command.add_flag("--dry-run", options.dry_run, "print the Slurm scripts; submit nothing")
+      ->needs(tasks);
 }
 
 int SubmitToSlurm(const scenarios::Scenario& scenario, const SlurmOptions& options,

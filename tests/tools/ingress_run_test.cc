@@ -297,7 +297,8 @@ views: {presets: [DriverSteering]}
 }
 
 TEST(IngressRunTest, BadScenariosAndOptionsAreRefused) {
-  for (const char* help : {"run --help", "report --help", "gate --help", "tune --help"}) {
+  for (const char* help :
+       {"run --help", "report --help", "gate --help", "tune --help", "submit --help"}) {
     const CommandRun run = Ingress(help);
     EXPECT_EQ(run.exit_code, 0) << help;
     EXPECT_NE(run.out.find("Usage:"), std::string::npos) << help;
@@ -323,6 +324,14 @@ TEST(IngressRunTest, BadScenariosAndOptionsAreRefused) {
   const std::string ok = dir.Write("ok.yaml", kScenario);
   EXPECT_EQ(Ingress("run " + ok + " --out " + dir.File("o") + " --shard 3/2").exit_code, 2);
   EXPECT_EQ(Ingress("run " + ok + " --out " + dir.File("o") + " --shard x").exit_code, 2);
+  // Slurm: more tasks than scenes, and Slurm options without --tasks (tune would run here).
+  const CommandRun too_many = Ingress("submit " + ok + " --out " + dir.File("o") + " --tasks 4");
+  EXPECT_EQ(too_many.exit_code, 2);
+  EXPECT_NE(too_many.err.find("has 3 scenes"), std::string::npos) << too_many.err;
+  EXPECT_EQ(Ingress("tune " + ok + " --out " + dir.File("o") + " --sweep floor.z_max=0.4 --dry-run")
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(dir.File("o")));
   EXPECT_EQ(Ingress("run " + dir.File("none.yaml") + " --out " + dir.File("o")).exit_code, 1);
   EXPECT_EQ(Ingress("gate " + dir.path().string()).exit_code, 2);    // no batch.json: --gates
   EXPECT_EQ(Ingress("report " + dir.path().string()).exit_code, 1);  // not a batch folder
