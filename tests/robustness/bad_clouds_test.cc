@@ -303,8 +303,9 @@ TEST(BadClouds, FarOutliersLeaveTheSceneAsItIs) {
 }
 
 // Stray returns scattered over +-40 m around the vehicle, in the air: dropped as stray, so the
-// heightmap keeps the clean scene's size (within the few squares a stray shares with the scene)
-// and the vehicle is found as in the plain cloud.
+// heightmap keeps the clean scene's extent, up to the fringe a kept stray can add (it lies in a
+// square next to a dense one: within two squares of the scene's points, on each side), and the
+// vehicle is found as in the plain cloud.
 TEST(BadClouds, ScatteredStrayReturnsDoNotStretchTheScene) {
   std::mt19937 rng(23);
   std::uniform_real_distribution<float> across(-40, 40), up(0.3f, 2.5f);
@@ -316,10 +317,11 @@ TEST(BadClouds, ScatteredStrayReturnsDoNotStretchTheScene) {
   ASSERT_TRUE(clean.ok() && found.ok()) << (found.ok() ? "" : found.error().Message());
   EXPECT_GE(found.value().ground.stray_points_dropped, 1990u);
   EXPECT_EQ(clean.value().ground.stray_points_dropped, 0u);
-  const auto cells = [](const perception::SceneVehicle& s) {
-    return static_cast<double>(s.scene_heightmap.cols()) * s.scene_heightmap.rows();
-  };
-  EXPECT_LT(cells(found.value()), 1.5 * cells(clean.value()));
+  const Config defaults;
+  const int fringe = static_cast<int>(
+      std::ceil(2 * 2 * defaults.ground.cluster_cell / defaults.heightmap.resolution));
+  EXPECT_LE(found.value().scene_heightmap.cols(), clean.value().scene_heightmap.cols() + fringe);
+  EXPECT_LE(found.value().scene_heightmap.rows(), clean.value().scene_heightmap.rows() + fringe);
   ExpectFindsTheVehicle(dirty);
 }
 

@@ -24,6 +24,7 @@
 #include "scenarios/metrics_table.h"
 #include "tests/support/ingress_command.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/untimed_csv.h"
 
 namespace ingress {
 namespace {
@@ -32,6 +33,7 @@ namespace fs = std::filesystem;
 using testing::CommandRun;
 using testing::Ingress;
 using testing::TempDir;
+using testing::UntimedCsv;
 
 // Three golf-cart scenes with one Hokuyo view each: small enough for a test, real all the way.
 constexpr char kScenario[] = R"(name: cli
@@ -59,27 +61,6 @@ pid_t StartRun(const std::string& scenario, const std::string& out, const std::s
     _exit(127);
   }
   return child;
-}
-
-// metrics.csv without the timing columns, which no two runs share.
-std::vector<std::vector<std::string>> UntimedCsv(const std::string& path) {
-  std::vector<std::vector<std::string>> table;
-  std::istringstream lines(testing::ReadFile(path));
-  std::vector<bool> timing;
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string> cells;
-    std::istringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    if (timing.empty()) {
-      for (const std::string& name : cells) timing.push_back(name.starts_with("time_"));
-    }
-    std::vector<std::string> kept;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (i >= timing.size() || !timing[i]) kept.push_back(cells[i]);
-    }
-    table.push_back(kept);
-  }
-  return table;
 }
 
 TEST(IngressRunTest, AStoppedRunResumesAndReportsAndGates) {

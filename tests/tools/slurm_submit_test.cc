@@ -6,13 +6,13 @@
 
 #include <filesystem>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tests/support/ingress_command.h"
 #include "tests/support/local_slurm.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/untimed_csv.h"
 
 namespace ingress {
 namespace {
@@ -20,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Ingress;
 using testing::ReadFile;
+using testing::UntimedCsv;
 
 // Four golf-cart scenes with one Hokuyo view each, and a gate for the merge job to check (40
 // frames are too few for every walkaround: one of these four models is not found).
@@ -34,26 +35,6 @@ views: {presets: [DriverSteering]}
 gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.5}
 )";
-
-// metrics.csv without the timing columns, which no two runs share.
-std::string UntimedCsv(const std::string& path) {
-  std::istringstream lines(ReadFile(path));
-  std::vector<bool> timing;
-  std::string out;
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string> cells;
-    std::istringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    if (timing.empty()) {
-      for (const std::string& name : cells) timing.push_back(name.starts_with("time_"));
-    }
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (i >= timing.size() || !timing[i]) out += cells[i] + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
 
 // The merge job's id from `ingress submit`'s first line ("... merge job 7 after it").
 std::string MergeJob(const std::string& printed) {
