@@ -167,24 +167,6 @@ int RunScenario(const scenarios::Scenario& scenario,
   return s.failed > 0 ? kExitFailure : kExitOk;
 }
 
-bool LoadScenarioAndConfig(const std::string& path, const ConfigOptions& config_options,
-                           scenarios::Scenario& scenario, perception::Config& config,
-                           int& exit_code) {
-  auto loaded = scenarios::LoadScenario(path);
-  if (!loaded.ok()) {
-    PrintError(loaded.error().Message());
-    exit_code = kExitFailure;
-    return false;
-  }
-  scenario = loaded.value();
-  // The command line's simulation keys join the scenario's, after them.
-  ConfigOptions options = config_options;
-  if (!TakeSimulationAssignments(options, scenario.simulation, exit_code)) return false;
-  std::vector<std::string> overrides;
-  for (const auto& [key, value] : scenario.perception) overrides.push_back(key + "=" + value);
-  return ResolveConfig(options, config, exit_code, overrides, path);
-}
-
 void InstallStopHandlers() {
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);

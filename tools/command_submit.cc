@@ -79,24 +79,12 @@ bool Written(const std::string& path, const std::string& text) {
 }
 
 int Submit(const SubmitArgs& args) {
-  auto loaded = scenarios::LoadScenario(args.scenario);
-  if (!loaded.ok()) {
-    PrintError(loaded.error().Message());
-    return kExitFailure;
-  }
-  const scenarios::Scenario& scenario = loaded.value();
-  {
-    // The configuration is checked here, not in an hour on the cluster.
-    scenarios::Scenario copy = scenario;
-    ConfigOptions options = args.config;
-    int exit_code = kExitOk;
-    perception::Config config;
-    std::vector<std::string> overrides;
-    for (const auto& [key, value] : scenario.perception) overrides.push_back(key + "=" + value);
-    if (!TakeSimulationAssignments(options, copy.simulation, exit_code) ||
-        !ResolveConfig(options, config, exit_code, overrides, args.scenario)) {
-      return exit_code;
-    }
+  // The configuration is checked here, not in an hour on the cluster.
+  scenarios::Scenario scenario;
+  perception::Config config;
+  int exit_code = kExitOk;
+  if (!LoadScenarioAndConfig(args.scenario, args.config, scenario, config, exit_code)) {
+    return exit_code;
   }
   const int tasks = args.slurm.tasks;
   ShardedJob job;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "scenarios/catalog_config.h"
+#include "scenarios/scenario.h"
 #include "tools/exit_codes.h"
 
 namespace ingress::tools {
@@ -102,5 +103,23 @@ bool TakeSimulationAssignments(ConfigOptions& options, sensors_sim::SimulationSe
 }
 
 void PrintError(const std::string& message) { std::cerr << "ingress: error: " << message << "\n"; }
+
+bool LoadScenarioAndConfig(const std::string& path, const ConfigOptions& config_options,
+                           scenarios::Scenario& scenario, perception::Config& config,
+                           int& exit_code) {
+  auto loaded = scenarios::LoadScenario(path);
+  if (!loaded.ok()) {
+    PrintError(loaded.error().Message());
+    exit_code = kExitFailure;
+    return false;
+  }
+  scenario = loaded.value();
+  // The command line's simulation keys join the scenario's, after them.
+  ConfigOptions options = config_options;
+  if (!TakeSimulationAssignments(options, scenario.simulation, exit_code)) return false;
+  std::vector<std::string> overrides;
+  for (const auto& [key, value] : scenario.perception) overrides.push_back(key + "=" + value);
+  return ResolveConfig(options, config, exit_code, overrides, path);
+}
 
 }  // namespace ingress::tools

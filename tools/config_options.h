@@ -13,6 +13,10 @@ namespace CLI {
 class App;
 }
 
+namespace ingress::scenarios {
+struct Scenario;
+}
+
 namespace ingress::tools {
 
 struct ConfigOptions {
@@ -36,6 +40,14 @@ bool ResolveConfig(const ConfigOptions& options, perception::Config& config, int
 // simulate call it before ResolveConfig; for the others such a key is an error there.
 bool TakeSimulationAssignments(ConfigOptions& options, sensors_sim::SimulationSettings& settings,
                                int& exit_code);
+
+// A scenario file and the configuration its scenes run with: the scenario's simulation section
+// and then the command line's simulation keys (TakeSimulationAssignments), the perception
+// defaults with the scenario's perception overrides, then the file and each --set
+// (ResolveConfig). On error prints it and sets `exit_code` (1 for a bad file, 2 for a bad --set).
+bool LoadScenarioAndConfig(const std::string& path, const ConfigOptions& config_options,
+                           scenarios::Scenario& scenario, perception::Config& config,
+                           int& exit_code);
 
 // Prints "ingress: error: MESSAGE" to stderr.
 void PrintError(const std::string& message);
