@@ -11,6 +11,7 @@
 #include "models/catalog.h"
 #include "scenarios/catalog_config.h"
 #include "scenarios/results_file.h"
+#include "scenarios/scene_capture.h"
 #include "scenarios/scene_plan.h"
 #include "scenarios/scene_run.h"
 
@@ -77,58 +78,105 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
     INGRESS_RETURN_IF_ERROR(WriteTextFileAtomically((fs::path(folder) / "batch.json").string(),
                                                     BatchJson(scenario, options)));
   }
-  auto finished = [&](const std::string& id, const BatchVariant& variant) {
-    return ReadSceneResults(SceneFolder(variant.out, id) + "/results.json").ok();
+  std::vector<std::string> variant_folders;
+  for (const BatchVariant& variant : variants) variant_folders.push_back(variant.out);
+  auto pending = PendingWork(scenario, variant_folders, options);
+  if (!pending.ok()) return pending.error();
+  const bool pairs = options.stage == BatchStage::kPerceive;
+  const int max_workers = options.workers > 0 ? options.workers : DefaultWorkerCount();
+  std::vector<SceneWork> todo = std::move(pending).value();
+  if (pairs && static_cast<int>(todo.size()) < max_workers) {
+    // Fewer scenes than workers (a task of a sweep's pairs holds a few scenes, each with many
+    // values): a pair each, each reading its capture, so that every worker has work.
+    std::vector<SceneWork> split;
+    for (const SceneWork& work : todo) {
+      for (const int v : work.variants) split.push_back({work.scene, {v}});
+    }
+    todo = std::move(split);
+  }
+  // What one piece of work counts: a scene, or in the perceive stage each of its pairs.
+  auto units = [&](const SceneWork& work) {
+    return pairs ? static_cast<int>(work.variants.size()) : 1;
   };
 
   BatchSummary summary;
   summary.scenes =
-      static_cast<int>(ShardIndices(scenario.count, options.shard, options.shards).size());
-  std::vector<std::string> variant_folders;
-  for (const BatchVariant& variant : variants) variant_folders.push_back(variant.out);
-  const std::vector<int> todo =
-      UnfinishedScenes(scenario, variant_folders, options.shard, options.shards);
-  summary.skipped = summary.scenes - static_cast<int>(todo.size());
+      pairs ? static_cast<int>(PairShard(scenario.count, static_cast<int>(variants.size()),
+                                         options.shard, options.shards)
+                                   .size())
+            : static_cast<int>(ShardIndices(scenario.count, options.shard, options.shards).size());
+  int to_run = 0;
+  for (const SceneWork& work : todo) to_run += units(work);
+  summary.skipped = summary.scenes - to_run;
 
   std::mutex mutex;  // guards summary and progress
   std::atomic<std::size_t> next{0};
   int done = 0;
-  const int to_run = static_cast<int>(todo.size());
   if (options.progress) options.progress(done, to_run);
+  const SceneRunOptions run{options.catalog_directory, options.figures, options.stop};
+  // One scene's work: its outcome, or its failure.
+  auto do_scene = [&](const ScenePlan& plan,
+                      const std::vector<SceneVariant>& scene_variants) -> Result<SceneOutcome> {
+    const std::string capture_folder = SceneFolder(options.out, plan.id);
+    switch (options.stage) {
+      case BatchStage::kAll:
+        return RunScene(plan, scene_variants, capture_folder, run);
+      case BatchStage::kCapture: {
+        CaptureOptions capture_options;
+        capture_options.catalog_directory = options.catalog_directory;
+        capture_options.stop = options.stop;
+        auto captured = CaptureScene(plan, capture_folder, capture_options);
+        if (!captured.ok()) return captured.error();
+        return SceneOutcome{{}, !captured.value().has_value()};
+      }
+      case BatchStage::kPerceive: {
+        auto loaded = LoadSceneCapture(plan, capture_folder, options.catalog_directory);
+        if (!loaded.ok()) return loaded.error();
+        if (!loaded.value()) {
+          return Error{capture_folder,
+                       "no whole capture: the capture stage has not finished this scene "
+                       "(ingress tune --stage capture)"};
+        }
+        auto outcome = PerceiveScene(plan, *loaded.value(), scene_variants, run);
+        if (outcome.ok()) outcome.value().capture_read = true;
+        return outcome;
+      }
+    }
+    return Error{plan.id, "unknown batch stage"};
+  };
   auto worker = [&] {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       if (options.stop != nullptr && options.stop->load()) return;
-      const ScenePlan plan = PlanScene(scenario, todo[k], names.value());
+      const ScenePlan plan = PlanScene(scenario, todo[k].scene, names.value());
       std::vector<SceneVariant> scene_variants;
-      for (const BatchVariant& variant : variants) {
-        if (!finished(plan.id, variant)) {
-          scene_variants.push_back({&variant.config, SceneFolder(variant.out, plan.id)});
-        }
+      for (const int v : todo[k].variants) {
+        scene_variants.push_back({&variants[v].config, SceneFolder(variants[v].out, plan.id)});
       }
-      SceneRunOptions run{options.catalog_directory, options.figures, options.stop};
-      Result<SceneOutcome> outcome =
-          RunScene(plan, scene_variants, SceneFolder(options.out, plan.id), run);
+      Result<SceneOutcome> outcome = do_scene(plan, scene_variants);
       std::lock_guard<std::mutex> lock(mutex);
       if (outcome.ok() && outcome.value().interrupted) return;
       if (!outcome.ok()) {
-        // The failure is the scene's result: a resumed batch does not retry what would fail the
-        // same way again, and the report counts it.
-        ++summary.failed;
+        summary.failed += units(todo[k]);
         summary.failures.push_back(plan.id + ": " + outcome.error().Message());
-        SceneNotes notes;
-        notes.notes.push_back({"scene", "failed: " + outcome.error().Message()});
-        for (const SceneVariant& variant : scene_variants) {
-          (void)WriteSceneResults(variant.folder + "/results.json", plan, {}, notes);
+        // The failure is the scene's result: a resumed batch does not retry what would fail the
+        // same way again, and the report counts it. Not in the perceive stage, where a missing
+        // or unreadable capture is the capture stage's to redo.
+        if (!pairs) {
+          SceneNotes notes;
+          notes.notes.push_back({"scene", "failed: " + outcome.error().Message()});
+          for (const SceneVariant& variant : scene_variants) {
+            (void)WriteSceneResults(variant.folder + "/results.json", plan, {}, notes);
+          }
         }
+      } else if (outcome.value().capture_read) {
+        ++summary.captures_read;
       }
-      ++summary.ran;
-      ++done;
+      summary.ran += units(todo[k]);
+      done += units(todo[k]);
       if (options.progress) options.progress(done, to_run);
     }
   };
-  const int workers =
-      std::max(1, std::min(options.workers > 0 ? options.workers : DefaultWorkerCount(),
-                           static_cast<int>(todo.size())));
+  const int workers = std::max(1, std::min(max_workers, static_cast<int>(todo.size())));
   std::vector<std::thread> pool;
   for (int t = 1; t < workers; ++t) pool.emplace_back(worker);
   worker();
@@ -137,16 +185,56 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
   return summary;
 }
 
-std::vector<int> UnfinishedScenes(const Scenario& scenario, const std::vector<std::string>& folders,
-                                  int shard, int shards) {
-  std::vector<int> unfinished;
-  for (const int index : ShardIndices(scenario.count, shard, shards)) {
-    const bool done = std::all_of(folders.begin(), folders.end(), [&](const std::string& folder) {
-      return ReadSceneResults(SceneFolder(folder, SceneId(index)) + "/results.json").ok();
-    });
-    if (!done) unfinished.push_back(index);
+std::vector<ScenePair> PairShard(int scenes, int variants, int shard, int shards) {
+  const long long total = static_cast<long long>(scenes) * variants;
+  const long long first = total * shard / shards, last = total * (shard + 1) / shards;
+  std::vector<ScenePair> pairs;
+  for (long long p = first; p < last; ++p) {
+    pairs.push_back({static_cast<int>(p / variants), static_cast<int>(p % variants)});
   }
-  return unfinished;
+  return pairs;
+}
+
+Result<std::vector<SceneWork>> PendingWork(const Scenario& scenario,
+                                           const std::vector<std::string>& variant_folders,
+                                           const BatchOptions& options) {
+  auto finished = [&](int scene, int variant) {
+    return ReadSceneResults(SceneFolder(variant_folders[variant], SceneId(scene)) + "/results.json")
+        .ok();
+  };
+  const int variants = static_cast<int>(variant_folders.size());
+  std::vector<SceneWork> todo;
+  if (options.stage == BatchStage::kPerceive) {
+    for (const ScenePair& pair :
+         PairShard(scenario.count, variants, options.shard, options.shards)) {
+      if (finished(pair.scene, pair.variant)) continue;
+      if (todo.empty() || todo.back().scene != pair.scene) todo.push_back({pair.scene, {}});
+      todo.back().variants.push_back(pair.variant);
+    }
+    return todo;
+  }
+  std::vector<std::string> names;
+  if (options.stage == BatchStage::kCapture) {
+    auto catalog = CatalogVehicleNames(options.catalog_directory);
+    if (!catalog.ok()) return catalog.error();
+    names = std::move(catalog).value();
+  }
+  for (const int scene : ShardIndices(scenario.count, options.shard, options.shards)) {
+    SceneWork work{scene, {}};
+    for (int v = 0; v < variants; ++v) {
+      if (!finished(scene, v)) work.variants.push_back(v);
+    }
+    if (work.variants.empty()) continue;
+    if (options.stage == BatchStage::kCapture) {
+      if (CaptureComplete(PlanScene(scenario, scene, names),
+                          SceneFolder(options.out, SceneId(scene)))) {
+        continue;
+      }
+      work.variants.clear();
+    }
+    todo.push_back(std::move(work));
+  }
+  return todo;
 }
 
 }  // namespace ingress::scenarios

@@ -17,9 +17,19 @@
 
 namespace ingress::scenarios {
 
+// What a run does. kAll: each scene captured (or its whole capture read back) and perceived with
+// every variant. A tuning sweep on a cluster splits that in two (`ingress tune --stage`):
+// kCapture takes each scene's capture once, into the batch folder, and perceives nothing;
+// kPerceive then perceives the (scene, variant) pairs of its shard from those captures. It never
+// captures, since two tasks would write one scene's capture at once: a pair whose scene has no
+// whole capture fails and writes nothing, so that a later run does it.
+enum class BatchStage { kAll, kCapture, kPerceive };
+
 struct BatchOptions {
-  std::string out;  // the batch folder
+  std::string out;  // the batch folder; the captures' with variants
   int workers = 0;  // <= 0: one per core (core/parallel.h's default)
+  BatchStage stage = BatchStage::kAll;
+  // Of the scenes; of the (scene, variant) pairs in the perceive stage (PairShard).
   int shard = 0, shards = 1;
   bool figures = true;
   std::string catalog_directory;
@@ -29,11 +39,13 @@ struct BatchOptions {
   std::function<void(int done, int total)> progress;
 };
 
+// Counts of scenes; of (scene, variant) pairs in the perceive stage.
 struct BatchSummary {
   int scenes = 0;   // in this shard
   int skipped = 0;  // finished by an earlier run
   int ran = 0;      // finished now
   int failed = 0;   // a scene whose generation failed (its results.json says why)
+  int captures_read = 0;  // scenes perceived from a whole capture read back, not taken again
   bool interrupted = false;
   std::vector<std::string> failures;  // one message per failed scene
 };
@@ -57,11 +69,27 @@ struct BatchVariant {
 Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchVariant>& variants,
                               const BatchOptions& options);
 
-// The indices of the scenes of shard `shard` (0-based) of `shards` that are not finished in every
-// one of `folders` (a batch folder; or each value's folder of a tuning sweep): what a run of that
-// shard would do. A scene is finished when its results.json reads back.
-std::vector<int> UnfinishedScenes(const Scenario& scenario, const std::vector<std::string>& folders,
-                                  int shard, int shards);
+// The pairs of shard `shard` (0-based) of `shards` of every (scene, variant) pair, in order scene
+// by scene (pair p is scene p / variants, variant p % variants): a contiguous block, so that a
+// task reads few captures, the blocks' sizes within one of each other.
+struct ScenePair {
+  int scene = 0, variant = 0;
+};
+std::vector<ScenePair> PairShard(int scenes, int variants, int shard, int shards);
+
+// A scene a run does, with the variants (indices into the run's) it perceives the scene with;
+// none in the capture stage.
+struct SceneWork {
+  int scene = 0;
+  std::vector<int> variants;
+};
+
+// What RunBatch(scenario, variants, options) would do: for its stage and shard, the scenes with
+// a variant whose results.json does not read back, with those variants (in the perceive stage
+// only the shard's pairs; in the capture stage only scenes without a whole capture).
+Result<std::vector<SceneWork>> PendingWork(const Scenario& scenario,
+                                           const std::vector<std::string>& variant_folders,
+                                           const BatchOptions& options);
 
 }  // namespace ingress::scenarios
 

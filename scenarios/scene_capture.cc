@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "models/catalog.h"
@@ -68,6 +70,47 @@ Result<SceneVehicle> PlanVehicle(const ScenePlan& plan, const std::string& catal
   return SceneVehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value())};
 }
 
+// The vehicle's truth where the plan places it.
+models::VehicleTruth PlacedTruth(models::VehicleTruth truth, const ScenePlan& plan) {
+  truth.world_x = plan.placement.x, truth.world_y = plan.placement.y;
+  truth.world_yaw = plan.placement.yaw;
+  return truth;
+}
+
+// A planned view's head: its true pose, what the robot reports of it, and the seed of each
+// sensor's capture (in plan.sensors' order). All of it follows from the plan, so a capture read
+// back (LoadSceneCapture) has the same heads as the one taken.
+struct PlannedHead {
+  Eigen::Isometry3d world_from_head;
+  sensors_sim::HeadReport report;
+  std::vector<std::uint64_t> sensor_seeds;
+};
+
+std::vector<PlannedHead> PlanHeads(const ScenePlan& plan, const models::VehicleTruth& truth,
+                                   const Eigen::Isometry3d& gravity_from_world) {
+  std::vector<PlannedHead> heads;
+  std::uint64_t stream = StreamSeed(plan, kViews);
+  for (const PlannedView& view : plan.views) {
+    PlannedHead h;
+    h.world_from_head = view.preset ? sensors_sim::PresetPose(*view.preset, truth, plan.placement)
+                                    : RandomViewPose(view, truth, plan.placement);
+    // Pitch and roll against gravity (the IMU), height above the ground (the legs' kinematics).
+    const std::uint64_t report_seed = stream++;
+    h.report = sensors_sim::ReportHead(gravity_from_world * h.world_from_head, plan.head_error,
+                                       report_seed);
+    h.report.height =
+        sensors_sim::ReportHead(h.world_from_head, plan.head_error, report_seed).height;
+    for (std::size_t s = 0; s < plan.sensors.size(); ++s) h.sensor_seeds.push_back(stream++);
+    heads.push_back(std::move(h));
+  }
+  return heads;
+}
+
+// The mark a whole capture ends with (CaptureScene writes it last).
+constexpr const char* kCaptureMark = "capture.json";
+constexpr const char* kCaptureFormat = "ingress.capture";
+constexpr int kCaptureVersion = 1;
+
 // Low boxes on the ground around the vehicle, kept off its footprint so its wheels stand on z = 0.
 std::vector<sim::ClutterObject> Bumps(const ScenePlan& plan, const models::VehicleTruth& truth) {
   std::vector<sim::ClutterObject> bumps;
@@ -115,6 +158,8 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   std::error_code ec;
   fs::create_directories(out / "clouds", ec);
   if (ec) return Error{folder, "cannot create the scene folder: " + ec.message()};
+  // A capture taken again is not whole until it ends.
+  fs::remove(out / kCaptureMark, ec);
 
   // The vehicle, the world and the truth.
   auto vehicle = PlanVehicle(plan, options.catalog_directory);
@@ -122,9 +167,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   sim::SceneDescription scene;
   scene.vehicle = std::move(vehicle.value().model);
   scene.placement = plan.placement;
-  models::VehicleTruth truth = std::move(vehicle.value().truth);
-  truth.world_x = plan.placement.x, truth.world_y = plan.placement.y;
-  truth.world_yaw = plan.placement.yaw;
+  models::VehicleTruth truth = PlacedTruth(std::move(vehicle.value().truth), plan);
   sim::ClutterRequest request{.count = plan.clutter, .kinds = plan.clutter_kinds};
   auto clutter = sim::PlaceClutter(request, truth, plan.placement, StreamSeed(plan, kClutter));
   if (!clutter.ok()) return Error{plan.id, clutter.error().Message()};
@@ -167,26 +210,23 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
     INGRESS_RETURN_IF_ERROR(
         perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), capture.model));
   }
-  std::uint64_t stream = StreamSeed(plan, kViews);
-  for (const PlannedView& view : plan.views) {
+  const std::vector<PlannedHead> heads = PlanHeads(plan, truth, gravity_from_world);
+  for (std::size_t k = 0; k < plan.views.size(); ++k) {
     if (Stopped(options)) return std::optional<SceneCapture>();
-    const Eigen::Isometry3d head =
-        view.preset ? sensors_sim::PresetPose(*view.preset, truth, plan.placement)
-                    : RandomViewPose(view, truth, plan.placement);
-    // Pitch and roll against gravity (the IMU), height above the ground (the legs' kinematics).
-    const std::uint64_t report_seed = stream++;
-    sensors_sim::HeadReport report =
-        sensors_sim::ReportHead(gravity_from_world * head, plan.head_error, report_seed);
-    report.height = sensors_sim::ReportHead(head, plan.head_error, report_seed).height;
+    const PlannedView& view = plan.views[k];
+    const Eigen::Isometry3d& head = heads[k].world_from_head;
+    const sensors_sim::HeadReport& report = heads[k].report;
     INGRESS_RETURN_IF_ERROR(WriteTextFileAtomically(
         (out / "clouds" / (view.name + ".json")).string(), HeadJson(view.name, head, report)));
-    for (const SensorKind sensor : plan.sensors) {
+    for (std::size_t s = 0; s < plan.sensors.size(); ++s) {
+      const SensorKind sensor = plan.sensors[s];
+      const std::uint64_t seed = heads[k].sensor_seeds[s];
       SceneCapture::View v{view.name + "_" + std::string(SensorName(sensor)), sensor, head,
                            {report.height, report.pitch, report.roll},        {},     {}};
       const fs::path base = out / "clouds" / v.name;
       std::vector<Status> writes;
       if (sensor == SensorKind::kXtion) {
-        auto frame = xtion.Capture(*world.value(), *renderer.value(), head, stream++);
+        auto frame = xtion.Capture(*world.value(), *renderer.value(), head, seed);
         if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
         v.cloud = std::move(frame.value().cloud);
         v.labels = std::move(frame.value().labels);
@@ -197,8 +237,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
         }
       } else {
         const sensors_sim::HokuyoSweep sweep =
-            sensors_sim::HokuyoSimulator{plan.simulation.hokuyo}.Sweep(*world.value(), head,
-                                                                       stream++);
+            sensors_sim::HokuyoSimulator{plan.simulation.hokuyo}.Sweep(*world.value(), head, seed);
         writes.push_back(perception::WritePcd(base.string() + ".pcd", sweep.cloud));
         if (options.ideal_clouds) {
           writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", sweep.ideal_cloud));
@@ -213,6 +252,78 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
     }
   }
   if (Stopped(options)) return std::optional<SceneCapture>();
+  // Last: the mark that the capture is whole and can be read back (LoadSceneCapture).
+  if (options.walkaround) {
+    nlohmann::json views = nlohmann::json::array();
+    for (const SceneCapture::View& v : capture.views) views.push_back(v.name);
+    const nlohmann::json mark = {
+        {"format", kCaptureFormat}, {"version", kCaptureVersion}, {"views", views}};
+    INGRESS_RETURN_IF_ERROR(
+        WriteTextFileAtomically((out / kCaptureMark).string(), mark.dump(2) + "\n"));
+  }
+  if (Stopped(options)) return std::optional<SceneCapture>();
+  return std::optional<SceneCapture>(std::move(capture));
+}
+
+bool CaptureComplete(const ScenePlan& plan, const std::string& folder) {
+  const fs::path in(folder);
+  std::ifstream mark_file(in / kCaptureMark, std::ios::binary), scene_file(in / "scene.json");
+  if (!mark_file || !scene_file) return false;
+  std::stringstream mark_text, scene_text;
+  mark_text << mark_file.rdbuf();
+  scene_text << scene_file.rdbuf();
+  const auto mark = nlohmann::json::parse(mark_text.str(), nullptr, /*allow_exceptions=*/false);
+  return mark.is_object() && mark.value("format", "") == kCaptureFormat &&
+         mark.value("version", 0) == kCaptureVersion && scene_text.str() == SceneJson(plan);
+}
+
+Result<std::optional<SceneCapture>> LoadSceneCapture(const ScenePlan& plan,
+                                                     const std::string& folder,
+                                                     const std::string& catalog_directory) {
+  if (!CaptureComplete(plan, folder)) return std::optional<SceneCapture>();
+  const fs::path clouds = fs::path(folder) / "clouds";
+  auto vehicle = PlanVehicle(plan, catalog_directory);
+  if (!vehicle.ok()) return Error{plan.id, vehicle.error().Message()};
+  SceneCapture capture;
+  capture.truth = PlacedTruth(std::move(vehicle.value().truth), plan);
+  capture.vehicle = vehicle.value().model.spec.name;
+  capture.gravity_from_world = GravityFromWorld(plan);
+  // Every point as it was written, NaNs and the Xtion's image layout included.
+  const perception::CloudReadOptions exact{.drop_non_finite = false};
+  auto model = perception::ReadPcdXyz((clouds / "walkaround.pcd").string(), exact);
+  if (!model.ok()) return model.error();
+  capture.model = std::move(model.value().cloud);
+  const std::vector<PlannedHead> heads = PlanHeads(plan, capture.truth, capture.gravity_from_world);
+  for (std::size_t k = 0; k < plan.views.size(); ++k) {
+    const sensors_sim::HeadReport& report = heads[k].report;
+    for (const SensorKind sensor : plan.sensors) {
+      SceneCapture::View v{plan.views[k].name + "_" + std::string(SensorName(sensor)),
+                           sensor,
+                           heads[k].world_from_head,
+                           {report.height, report.pitch, report.roll},
+                           {},
+                           {}};
+      const std::string base = (clouds / v.name).string();
+      auto cloud = perception::ReadPcdXyz(base + ".pcd", exact);
+      if (!cloud.ok()) return cloud.error();
+      auto labelled = perception::ReadPcdXyzl(base + "_labels.pcd", exact);
+      if (!labelled.ok()) return labelled.error();
+      v.cloud = std::move(cloud.value().cloud);
+      if (labelled.value().cloud.size() != v.cloud.size()) {
+        return Error{base + "_labels.pcd", "has " + std::to_string(labelled.value().cloud.size()) +
+                                               " points, its cloud " +
+                                               std::to_string(v.cloud.size())};
+      }
+      for (const pcl::PointXYZL& p : labelled.value().cloud) {
+        const auto label = static_cast<models::PartLabel>(p.label);
+        if (p.label > 255 || models::PartLabelName(label) == "unknown") {
+          return Error{base + "_labels.pcd", "label " + std::to_string(p.label) + " is no part"};
+        }
+        v.labels.push_back(label);
+      }
+      capture.views.push_back(std::move(v));
+    }
+  }
   return std::optional<SceneCapture>(std::move(capture));
 }
 

@@ -62,9 +62,24 @@ struct SceneCapture {
 //   scene.json, truth.json, world.xml, vehicle.urdf, meshes/
 //   clouds/walkaround.pcd (gravity frame), clouds/VIEW.json (true head pose and head report),
 //   clouds/VIEW_SENSOR.pcd (sensor body frame, VIEWPOINT set), VIEW_SENSOR_labels.pcd
+//   capture.json          last, when options.walkaround: the capture is whole
 // Nothing when stopped by options.stop.
 Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const std::string& folder,
                                                  const CaptureOptions& options);
+
+// Whether `folder` holds a whole capture of `plan`: its capture.json, and a scene.json that is
+// this plan's (a folder captured for another scenario, or by an older ingress, is not).
+bool CaptureComplete(const ScenePlan& plan, const std::string& folder);
+
+// The capture CaptureScene returned, read back from `folder` (without `walkaround`): the clouds
+// and labels from clouds/, bit for bit, and what follows from the plan (the truth, the head poses
+// and reports) derived from it again, which is cheap and exact. So perceiving the loaded capture
+// gives what perceiving the one taken gave: a tuning sweep perceives one capture in many tasks.
+// Nothing when the folder holds no whole capture of the plan; an error naming the file when a
+// whole capture cannot be read.
+Result<std::optional<SceneCapture>> LoadSceneCapture(const ScenePlan& plan,
+                                                     const std::string& folder,
+                                                     const std::string& catalog_directory);
 
 }  // namespace ingress::scenarios
 

@@ -168,23 +168,36 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
 
 }  // namespace
 
+Result<SceneOutcome> PerceiveScene(const ScenePlan& plan, const SceneCapture& capture,
+                                   const std::vector<SceneVariant>& variants,
+                                   const SceneRunOptions& options) {
+  SceneOutcome last;
+  for (const SceneVariant& variant : variants) {
+    if (Stopped(options)) return SceneOutcome{{}, true};
+    auto outcome = PerceiveAndGrade(plan, capture, *variant.config, variant.folder, options);
+    if (!outcome.ok() || outcome.value().interrupted) return outcome;
+    last = std::move(outcome).value();
+  }
+  return last;
+}
+
 Result<SceneOutcome> RunScene(const ScenePlan& plan, const std::vector<SceneVariant>& variants,
                               const std::string& capture_folder, const SceneRunOptions& options) {
+  // A whole capture is read back; one that cannot be is taken again (the same plan gives the
+  // same capture).
+  auto loaded = LoadSceneCapture(plan, capture_folder, options.catalog_directory);
+  if (loaded.ok() && loaded.value()) {
+    auto outcome = PerceiveScene(plan, *loaded.value(), variants, options);
+    if (outcome.ok()) outcome.value().capture_read = true;
+    return outcome;
+  }
   CaptureOptions capture_options;
   capture_options.catalog_directory = options.catalog_directory;
   capture_options.stop = options.stop;
   auto capture = CaptureScene(plan, capture_folder, capture_options);
   if (!capture.ok()) return capture.error();
   if (!capture.value()) return SceneOutcome{{}, true};
-  SceneOutcome last;
-  for (const SceneVariant& variant : variants) {
-    if (Stopped(options)) return SceneOutcome{{}, true};
-    auto outcome =
-        PerceiveAndGrade(plan, *capture.value(), *variant.config, variant.folder, options);
-    if (!outcome.ok() || outcome.value().interrupted) return outcome;
-    last = std::move(outcome).value();
-  }
-  return last;
+  return PerceiveScene(plan, *capture.value(), variants, options);
 }
 
 }  // namespace ingress::scenarios

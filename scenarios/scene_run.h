@@ -22,6 +22,8 @@
 
 namespace ingress::scenarios {
 
+struct SceneCapture;  // scenarios/scene_capture.h
+
 struct SceneRunOptions {
   std::string catalog_directory;  // where catalog names are looked up
   bool figures = true;            // figures/*.png in the scene folder
@@ -41,6 +43,7 @@ struct SceneRunOptions {
 struct SceneOutcome {
   std::vector<MetricRow> rows;  // the model's row, then one per view and sensor
   bool interrupted = false;     // stopped by options.stop; nothing graded
+  bool capture_read = false;    // the capture was read back (LoadSceneCapture), not taken
 };
 
 // One perception configuration and the scene folder its results.json goes to. Several variants
@@ -50,8 +53,14 @@ struct SceneVariant {
   std::string folder;
 };
 
-// Captures into `capture_folder`, then perceives and grades once per variant (the returned rows
-// are the last variant's).
+// Perceives and grades `capture` once per variant (the returned rows are the last variant's).
+Result<SceneOutcome> PerceiveScene(const ScenePlan& plan, const SceneCapture& capture,
+                                   const std::vector<SceneVariant>& variants,
+                                   const SceneRunOptions& options);
+
+// Reads the scene's capture back from `capture_folder` when it holds a whole one (a scene whose
+// results were deleted, a sweep perceiving scenes captured before), else captures into it; then
+// PerceiveScene.
 Result<SceneOutcome> RunScene(const ScenePlan& plan, const std::vector<SceneVariant>& variants,
                               const std::string& capture_folder, const SceneRunOptions& options);
 

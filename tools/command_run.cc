@@ -133,19 +133,21 @@ int Report(const std::vector<std::string>& batches, const std::string& out,
 // does not).
 int RunScenario(const scenarios::Scenario& scenario,
                 const std::vector<scenarios::BatchVariant>& variants, const std::string& out,
-                int shard, int shards, int workers, bool figures, const std::string& what,
-                bool& ran) {
+                scenarios::BatchStage stage, int shard, int shards, int workers, bool figures,
+                const std::string& what, bool& ran) {
+  const std::string unit = stage == scenarios::BatchStage::kPerceive ? "pairs" : "scenes";
   ran = false;
   std::unique_ptr<ProgressBar> bar;
   scenarios::BatchOptions options;
   options.out = out;
   options.workers = workers;
+  options.stage = stage;
   options.shard = shard, options.shards = shards;
   options.figures = figures;
   options.catalog_directory = models::DefaultCatalogDirectory();
   options.stop = &stop_requested;
   options.progress = [&](int done, int total) {
-    if (!bar) bar = std::make_unique<ProgressBar>(what, "scenes", total);
+    if (!bar) bar = std::make_unique<ProgressBar>(what, unit, total);
     bar->Update(done);
   };
   auto summary = scenarios::RunBatch(scenario, variants, options);
@@ -156,8 +158,12 @@ int RunScenario(const scenarios::Scenario& scenario,
   }
   ran = true;
   const scenarios::BatchSummary& s = summary.value();
-  std::cout << what << ": " << s.scenes << " scenes: " << s.skipped << " finished before, " << s.ran
-            << " run now, " << s.failed << " failed\n";
+  std::cout << what << ": " << s.scenes << " " << unit << ": " << s.skipped << " finished before, "
+            << s.ran << " run now, " << s.failed << " failed";
+  if (s.captures_read > 0) {
+    std::cout << " (captures read back, not taken again: " << s.captures_read << ")";
+  }
+  std::cout << "\n";
   for (const std::string& failure : s.failures) PrintError(failure);
   if (s.interrupted) {
     std::cerr << "ingress: stopped; the finished scenes are kept: run the same command again to "
@@ -186,8 +192,9 @@ int Run(const RunArgs& args) {
   }
   InstallStopHandlers();
   bool ran = false;
-  const int code = RunScenario(scenario, {{config, args.out}}, args.out, shard - 1, shards,
-                               args.workers, !args.no_figures, "run " + scenario.name, ran);
+  const int code =
+      RunScenario(scenario, {{config, args.out}}, args.out, scenarios::BatchStage::kAll, shard - 1,
+                  shards, args.workers, !args.no_figures, "run " + scenario.name, ran);
   if (code == kExitInterrupted || !ran) return code;
   const int report = Report({args.out}, args.out, scenario.name);
   return code != kExitOk ? code : report;
@@ -240,29 +247,69 @@ struct TuneArgs {
   std::string objective = "floor_found:rate:views";
   int workers = 0;
   std::string shard = "1/1";
-  SlurmOptions slurm;  // --tasks N: submitted to Slurm instead of run here
+  std::string stage = "all";  // all, capture, perceive (scenarios::BatchStage)
+  SlurmOptions slurm;         // --tasks N: submitted to Slurm instead of run here
   ConfigOptions config;
 };
 
-// `ingress tune --tasks N`: task K runs shard K/N of the scenes with every value (each scene
-// captured once, into the shared OUT/captures); the merge job runs the unsharded tune, which
-// finds every scene finished and writes the reports.
+// `ingress tune --tasks N` in two array jobs: the captures, each scene once, split by scene over
+// at most N tasks (`--stage capture`); then the (value, scene) pairs split over N tasks
+// (`--stage perceive`), each perceiving its pairs from the shared captures in OUT/captures. The
+// merge job runs the unsharded tune, which finds every pair finished and writes the reports.
 int SubmitTune(const TuneArgs& args, const scenarios::Scenario& scenario,
-               const std::vector<scenarios::TuningPoint>& points) {
+               const std::vector<scenarios::BatchVariant>& variants) {
+  const int pairs = scenario.count * static_cast<int>(variants.size());
+  const int tasks = args.slurm.tasks;
+  if (tasks > pairs) {
+    PrintError("--tasks " + std::to_string(tasks) + ": the sweep has " + std::to_string(pairs) +
+               " (value, scene) pairs, and a task perceives at least one (at most " +
+               std::to_string(pairs) + " tasks)");
+    return kExitUsage;
+  }
   const std::string scenario_path = fs::absolute(args.scenario).lexically_normal().string();
   const std::string out = fs::absolute(args.out).lexically_normal().string();
   std::vector<std::string> common = {"tune", scenario_path, "--out",
                                      out,    "--objective", args.objective};
   for (const std::string& sweep : args.sweeps) common.insert(common.end(), {"--sweep", sweep});
   AppendConfigArguments(args.config, common);
+  std::vector<std::string> folders;
+  for (const scenarios::BatchVariant& variant : variants) folders.push_back(variant.out);
+  const std::string captures = (fs::path(args.out) / "captures").string();
+  const std::string catalog = models::DefaultCatalogDirectory();
+  auto has_work = [&scenario, folders, captures, catalog](scenarios::BatchStage stage, int shards) {
+    return [&scenario, folders, captures, catalog, stage, shards](int k) {
+      scenarios::BatchOptions options;
+      options.out = captures;
+      options.stage = stage;
+      options.shard = k - 1, options.shards = shards;
+      options.catalog_directory = catalog;
+      auto pending = scenarios::PendingWork(scenario, folders, options);
+      return !pending.ok() || !pending.value().empty();
+    };
+  };
+  const int capture_tasks = std::min(tasks, scenario.count);
   ShardedJob job;
   job.out = out;
-  job.task_arguments = common;
-  job.task_arguments.insert(job.task_arguments.end(),
-                            {"--shard", "{K}/" + std::to_string(args.slurm.tasks)});
-  std::vector<std::string> folders;
-  for (const scenarios::TuningPoint& point : points) folders.push_back(point.folder);
-  job.shard_folders = [folders](int) { return folders; };
+  ShardedStage capture;
+  capture.stem = "capture";
+  capture.what = "the captures of shard K of the scenes";
+  capture.tasks = capture_tasks;
+  capture.task_arguments = common;
+  capture.task_arguments.insert(
+      capture.task_arguments.end(),
+      {"--stage", "capture", "--shard", "{K}/" + std::to_string(capture_tasks)});
+  capture.has_work = has_work(scenarios::BatchStage::kCapture, capture_tasks);
+  capture.resources = EstimateTaskResources(scenario, capture_tasks, args.slurm.cpus_per_task);
+  ShardedStage perceive;
+  perceive.stem = "perceive";
+  perceive.what = "shard K of the (value, scene) pairs, from the captures";
+  perceive.tasks = tasks;
+  perceive.task_arguments = common;
+  perceive.task_arguments.insert(perceive.task_arguments.end(), {"--stage", "perceive", "--shard",
+                                                                 "{K}/" + std::to_string(tasks)});
+  perceive.has_work = has_work(scenarios::BatchStage::kPerceive, tasks);
+  perceive.resources = EstimatePairTaskResources(scenario, pairs, tasks, args.slurm.cpus_per_task);
+  job.stages = {capture, perceive};
   std::vector<std::string> merge = common;
   merge.insert(merge.end(), {"--workers", "1"});
   job.merge_commands.push_back(merge);
@@ -318,10 +365,13 @@ int Tune(const TuneArgs& args) {
     PrintError("--shard: '" + args.shard + "' is not K/N with 1 <= K <= N");
     return kExitUsage;
   }
-  if (shards > 1 && args.slurm.tasks > 0) {
-    PrintError("--shard and --tasks: a submitted sweep chooses its own shards");
+  if ((shards > 1 || args.stage != "all") && args.slurm.tasks > 0) {
+    PrintError("--shard or --stage with --tasks: a submitted sweep chooses its own shards");
     return kExitUsage;
   }
+  const scenarios::BatchStage stage = args.stage == "capture"    ? scenarios::BatchStage::kCapture
+                                      : args.stage == "perceive" ? scenarios::BatchStage::kPerceive
+                                                                 : scenarios::BatchStage::kAll;
   // Each scene is captured once (into OUT/captures) and perceived with every value.
   std::vector<scenarios::TuningPoint> points;
   std::vector<scenarios::BatchVariant> variants;
@@ -335,19 +385,20 @@ int Tune(const TuneArgs& args) {
     variants.push_back({configs[k], point.folder});
     points.push_back(point);
   }
-  if (args.slurm.tasks > 0) return SubmitTune(args, scenario, points);
+  if (args.slurm.tasks > 0) return SubmitTune(args, scenario, variants);
   InstallStopHandlers();
   bool ran = false;
+  const std::string what = "tune " + scenario.name + (args.stage == "all" ? "" : " " + args.stage);
   const int code =
-      RunScenario(scenario, variants, (fs::path(args.out) / "captures").string(), shard - 1, shards,
-                  args.workers, /*figures=*/false, "tune " + scenario.name, ran);
+      RunScenario(scenario, variants, (fs::path(args.out) / "captures").string(), stage, shard - 1,
+                  shards, args.workers, /*figures=*/false, what, ran);
   if (code == kExitInterrupted || !ran) return code;
-  if (shards > 1) {
-    // One shard of a sweep has only its own scenes: the report is the unsharded tune's, which
+  if (shards > 1 || stage != scenarios::BatchStage::kAll) {
+    // A shard or a stage of a sweep has only part of it: the report is the whole tune's, which
     // reruns nothing that is finished.
     if (code == kExitOk) {
-      std::cout << "tune shard " << shard << "/" << shards << ": finished; `ingress tune` without "
-                << "--shard on the same folder writes the report\n";
+      std::cout << what << " shard " << shard << "/" << shards << ": finished; `ingress tune` "
+                << "without --shard and --stage on the same folder writes the report\n";
     }
     return code;
   }
@@ -441,7 +492,13 @@ void AddRunCommands(CLI::App& app, int& exit_code) {
     tune->add_option("--workers", args->workers, "scenes run at once (0: one per core)")
         ->check(CLI::Range(0, 64));
     tune->add_option("--shard", args->shard,
-                     "run only slice K of N of the scenes, with every value (1-based)")
+                     "run only slice K of N (1-based): of the scenes, with every value; of the "
+                     "(value, scene) pairs with --stage perceive")
+        ->capture_default_str();
+    tune->add_option("--stage", args->stage,
+                     "all; or capture (the scenes' captures alone), then perceive (pairs from "
+                     "those captures): a sweep split finer than by scene")
+        ->check(CLI::IsMember({"all", "capture", "perceive"}))
         ->capture_default_str();
     AddSlurmOptions(*tune, args->slurm, /*tasks_required=*/false);
     AddConfigOptions(*tune, args->config);

@@ -87,17 +87,35 @@ int Submit(const SubmitArgs& args) {
     return exit_code;
   }
   const int tasks = args.slurm.tasks;
+  if (tasks > scenario.count) {
+    PrintError("--tasks " + std::to_string(tasks) + ": " + scenario.source + " has " +
+               std::to_string(scenario.count) + " scenes, and a task runs at least one (at most " +
+               std::to_string(scenario.count) + " tasks)");
+    return kExitUsage;
+  }
   ShardedJob job;
   job.out = args.out;
   const std::string scenario_path = fs::absolute(args.scenario).lexically_normal().string();
   const std::string shards = (fs::absolute(args.out).lexically_normal() / "shards").string();
-  job.task_arguments = {"run",           scenario_path, "--out",
-                        shards + "/{K}", "--shard",     "{K}/" + std::to_string(tasks)};
-  if (args.no_figures) job.task_arguments.push_back("--no-figures");
-  AppendConfigArguments(args.config, job.task_arguments);
-  job.shard_folders = [shards](int k) {
-    return std::vector<std::string>{shards + "/" + std::to_string(k)};
+  ShardedStage stage;
+  stage.stem = "shard";
+  stage.what = "shard K of the scenes";
+  stage.tasks = tasks;
+  stage.task_arguments = {"run",           scenario_path, "--out",
+                          shards + "/{K}", "--shard",     "{K}/" + std::to_string(tasks)};
+  if (args.no_figures) stage.task_arguments.push_back("--no-figures");
+  AppendConfigArguments(args.config, stage.task_arguments);
+  const std::string catalog = models::DefaultCatalogDirectory();
+  stage.has_work = [&scenario, shards, tasks, catalog](int k) {
+    scenarios::BatchOptions options;
+    options.out = shards + "/" + std::to_string(k);
+    options.shard = k - 1, options.shards = tasks;
+    options.catalog_directory = catalog;
+    auto pending = scenarios::PendingWork(scenario, {options.out}, options);
+    return !pending.ok() || !pending.value().empty();
   };
+  stage.resources = EstimateTaskResources(scenario, tasks, args.slurm.cpus_per_task);
+  job.stages.push_back(stage);
   std::vector<std::string> report = {"report"}, gate = {"gate"};
   for (int k = 1; k <= tasks; ++k) {
     report.push_back(shards + "/" + std::to_string(k));
@@ -156,48 +174,47 @@ void AddSlurmOptions(CLI::App& command, SlurmOptions& options, bool tasks_requir
 
 int SubmitToSlurm(const scenarios::Scenario& scenario, const SlurmOptions& options,
                   const ShardedJob& sharded) {
-  const int tasks = options.tasks;
-  if (tasks > scenario.count) {
-    PrintError("--tasks " + std::to_string(tasks) + ": " + scenario.source + " has " +
-               std::to_string(scenario.count) + " scenes, and a task runs at least one (at most " +
-               std::to_string(scenario.count) + " tasks)");
-    return kExitUsage;
-  }
   SlurmJob job;
   job.name = scenario.name;
   job.out = fs::absolute(sharded.out).lexically_normal().string();
   job.ingress = ThisBinary();
   job.catalog = fs::absolute(models::DefaultCatalogDirectory()).lexically_normal().string();
-  job.tasks = tasks;
-  const TaskResources estimate = EstimateTaskResources(scenario, tasks, options.cpus_per_task);
-  job.cpus_per_task = estimate.cpus_per_task;
-  job.memory_mb = options.memory_mb > 0 ? options.memory_mb : estimate.memory_mb;
-  job.time_minutes = options.time_minutes > 0 ? options.time_minutes : estimate.time_minutes;
   job.partition = options.partition;
   job.account = options.account;
   job.extra_options = options.extra;
-  job.task_arguments = sharded.task_arguments;
-  job.task_arguments.insert(job.task_arguments.end(),
-                            {"--workers", std::to_string(job.cpus_per_task)});
   job.merge_commands = sharded.merge_commands;
-  // Only the shards with unfinished scenes run (again).
-  for (int k = 1; k <= tasks; ++k) {
-    if (!scenarios::UnfinishedScenes(scenario, sharded.shard_folders(k), k - 1, tasks).empty()) {
-      job.pending.push_back(k);
+  for (const ShardedStage& stage : sharded.stages) {
+    SlurmArray array;
+    array.stem = stage.stem;
+    array.what = stage.what;
+    array.tasks = stage.tasks;
+    array.cpus_per_task = stage.resources.cpus_per_task;
+    array.memory_mb = options.memory_mb > 0 ? options.memory_mb : stage.resources.memory_mb;
+    array.time_minutes =
+        options.time_minutes > 0 ? options.time_minutes : stage.resources.time_minutes;
+    array.task_arguments = stage.task_arguments;
+    array.task_arguments.insert(array.task_arguments.end(),
+                                {"--workers", std::to_string(array.cpus_per_task)});
+    // Only the tasks with work left run (again).
+    for (int k = 1; k <= stage.tasks; ++k) {
+      if (stage.has_work(k)) array.pending.push_back(k);
     }
+    job.arrays.push_back(array);
   }
 
-  const std::string array_script = (fs::path(SlurmFolder(job)) / "array.sh").string();
-  const std::string merge_script = (fs::path(SlurmFolder(job)) / "merge.sh").string();
   if (options.dry_run) {
-    std::cout << "# " << estimate.reasoning << "\n";
-    if (!job.pending.empty()) {
-      std::cout << "# " << array_script << ": sbatch --parsable " << array_script << "\n"
-                << ArrayScript(job) << "\n";
+    std::string after;  // the dependency on the array before
+    for (std::size_t i = 0; i < job.arrays.size(); ++i) {
+      const SlurmArray& array = job.arrays[i];
+      std::cout << "# " << array.stem << ": " << sharded.stages[i].resources.reasoning << "\n";
+      if (array.pending.empty()) continue;
+      std::cout << "# " << ArrayScriptFile(job, array) << ": sbatch --parsable " << after
+                << ArrayScriptFile(job, array) << "\n"
+                << ArrayScript(job, array) << "\n";
+      after = "--dependency=afterany:" + array.stem + "_JOB_ID ";
     }
-    std::cout << "# " << merge_script << ": sbatch --parsable "
-              << (job.pending.empty() ? "" : "--dependency=afterany:ARRAY_JOB_ID ") << merge_script
-              << "\n"
+    std::cout << "# " << MergeScriptFile(job) << ": sbatch --parsable " << after
+              << MergeScriptFile(job) << "\n"
               << MergeScript(job);
     return kExitOk;
   }
@@ -210,43 +227,56 @@ int SubmitToSlurm(const scenarios::Scenario& scenario, const SlurmOptions& optio
       return kExitFailure;
     }
   }
-  // A finished shard that does not run again counts as succeeded; one that runs gets a new
-  // status from its task.
-  for (int k = 1; k <= tasks; ++k) {
-    if (std::find(job.pending.begin(), job.pending.end(), k) != job.pending.end()) {
-      fs::remove(TaskStatusFile(job, k), ec);
-    } else if (!Written(TaskStatusFile(job, k), "0\n")) {
+  // A task with nothing left that does not run again counts as succeeded; one that runs gets a
+  // new status when it ends.
+  for (const SlurmArray& array : job.arrays) {
+    for (int k = 1; k <= array.tasks; ++k) {
+      if (std::find(array.pending.begin(), array.pending.end(), k) != array.pending.end()) {
+        fs::remove(TaskStatusFile(job, array, k), ec);
+      } else if (!Written(TaskStatusFile(job, array, k), "0\n")) {
+        return kExitFailure;
+      }
+    }
+    if (!array.pending.empty() && !Written(ArrayScriptFile(job, array), ArrayScript(job, array))) {
       return kExitFailure;
     }
   }
-  if (!job.pending.empty() && !Written(array_script, ArrayScript(job))) return kExitFailure;
-  if (!Written(merge_script, MergeScript(job))) return kExitFailure;
+  if (!Written(MergeScriptFile(job), MergeScript(job))) return kExitFailure;
 
   bool ok = false;
-  std::string array_id;
-  if (!job.pending.empty()) {
-    array_id = SubmitScript("", array_script, ok);
+  std::string last_id, ids, submitted;
+  for (const SlurmArray& array : job.arrays) {
+    if (array.pending.empty()) continue;
+    const std::string id =
+        SubmitScript(last_id.empty() ? "" : "--dependency=afterany:" + last_id + " ",
+                     ArrayScriptFile(job, array), ok);
     if (!ok) {
-      PrintError("sbatch " + array_script + " failed: " + array_id);
+      PrintError("sbatch " + ArrayScriptFile(job, array) + " failed: " + id +
+                 (ids.empty() ? "" : " (jobs " + ids + " are submitted)"));
       return kExitFailure;
     }
+    last_id = id;
+    ids += (ids.empty() ? "" : ",") + id;
+    submitted += std::string(submitted.empty() ? "" : ", then ") + array.stem + " array job " + id +
+                 " (tasks " + ArraySpec(array.pending) + " of " + std::to_string(array.tasks) +
+                 "; " + std::to_string(array.cpus_per_task) + " CPUs, " +
+                 std::to_string(array.memory_mb) + " MB, " + std::to_string(array.time_minutes) +
+                 " min each)";
   }
   const std::string merge_id = SubmitScript(
-      array_id.empty() ? "" : "--dependency=afterany:" + array_id + " ", merge_script, ok);
+      last_id.empty() ? "" : "--dependency=afterany:" + last_id + " ", MergeScriptFile(job), ok);
   if (!ok) {
-    PrintError("sbatch " + merge_script + " failed: " + merge_id +
-               (array_id.empty() ? "" : " (the array job " + array_id + " is submitted)"));
+    PrintError("sbatch " + MergeScriptFile(job) + " failed: " + merge_id +
+               (ids.empty() ? "" : " (jobs " + ids + " are submitted)"));
     return kExitFailure;
   }
-  const std::string ids = array_id.empty() ? merge_id : array_id + "," + merge_id;
-  if (array_id.empty()) {
-    std::cout << "submit " << scenario.name << ": every shard is finished; merge job " << merge_id
+  ids += (ids.empty() ? "" : ",") + merge_id;
+  if (submitted.empty()) {
+    std::cout << "submit " << scenario.name << ": every task is finished; merge job " << merge_id
               << "\n";
   } else {
-    std::cout << "submit " << scenario.name << ": array job " << array_id << " (tasks "
-              << ArraySpec(job.pending) << " of " << tasks << "; " << job.cpus_per_task << " CPUs, "
-              << job.memory_mb << " MB, " << job.time_minutes << " min each), merge job "
-              << merge_id << " after it\n";
+    std::cout << "submit " << scenario.name << ": " << submitted << ", merge job " << merge_id
+              << " after it\n";
   }
   std::cout << "follow: squeue -j " << ids << "   (once they have left the queue: sacct -j " << ids
             << ", where accounting is on)\n"

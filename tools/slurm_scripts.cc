@@ -56,12 +56,18 @@ void Environment(const SlurmJob& job, std::ostringstream& s) {
 }  // namespace
 
 std::string SlurmFolder(const SlurmJob& job) { return (fs::path(job.out) / "slurm").string(); }
-std::string TaskLogPattern(const SlurmJob& job) { return In(job, "logs/task-%a.log"); }
-std::string TaskLog(const SlurmJob& job, int task) {
-  return In(job, "logs/task-" + std::to_string(task) + ".log");
+std::string ArrayScriptFile(const SlurmJob& job, const SlurmArray& array) {
+  return In(job, array.stem + ".sh");
 }
-std::string TaskStatusFile(const SlurmJob& job, int task) {
-  return In(job, "status/task-" + std::to_string(task));
+std::string MergeScriptFile(const SlurmJob& job) { return In(job, "merge.sh"); }
+std::string TaskLogPattern(const SlurmJob& job, const SlurmArray& array) {
+  return In(job, "logs/" + array.stem + "-%a.log");
+}
+std::string TaskLog(const SlurmJob& job, const SlurmArray& array, int task) {
+  return In(job, "logs/" + array.stem + "-" + std::to_string(task) + ".log");
+}
+std::string TaskStatusFile(const SlurmJob& job, const SlurmArray& array, int task) {
+  return In(job, "status/" + array.stem + "-" + std::to_string(task));
 }
 std::string MergeLog(const SlurmJob& job) { return In(job, "logs/merge.log"); }
 std::string FailureRecord(const SlurmJob& job) { return In(job, "failed.txt"); }
@@ -91,25 +97,25 @@ std::string ArraySpec(const std::vector<int>& pending) {
   return spec.str();
 }
 
-std::string ArrayScript(const SlurmJob& job) {
-  assert(!job.pending.empty());
+std::string ArrayScript(const SlurmJob& job, const SlurmArray& array) {
+  assert(!array.pending.empty());
   std::ostringstream s;
   s << "#!/bin/bash\n"
-    << "# Written by `ingress submit`: array task K runs shard K of " << job.tasks << " of "
+    << "# Written by ingress: array task K of " << array.tasks << " runs " << array.what << " of "
     << job.name << ".\n"
-    << "#SBATCH --job-name=ingress-" << job.name << "\n"
-    << "#SBATCH --array=" << ArraySpec(job.pending) << "\n"
-    << "#SBATCH --cpus-per-task=" << job.cpus_per_task << "\n"
-    << "#SBATCH --mem=" << job.memory_mb << "M\n"
-    << "#SBATCH --time=" << TimeLimit(job.time_minutes) << "\n"
-    << "#SBATCH --output=" << TaskLogPattern(job) << "\n";
+    << "#SBATCH --job-name=ingress-" << job.name << "-" << array.stem << "\n"
+    << "#SBATCH --array=" << ArraySpec(array.pending) << "\n"
+    << "#SBATCH --cpus-per-task=" << array.cpus_per_task << "\n"
+    << "#SBATCH --mem=" << array.memory_mb << "M\n"
+    << "#SBATCH --time=" << TimeLimit(array.time_minutes) << "\n"
+    << "#SBATCH --output=" << TaskLogPattern(job, array) << "\n";
   Header(job, s);
   Environment(job, s);
-  const std::string status = ShellQuote(In(job, "status/task-")) + "\"$K\"";
+  const std::string status = ShellQuote(In(job, "status/" + array.stem + "-")) + "\"$K\"";
   s << "K=\"$SLURM_ARRAY_TASK_ID\"\n"
     << "rm -f " << status << "\n"
     << "\"$INGRESS\"";
-  for (const std::string& word : job.task_arguments) s << " " << TaskWord(word);
+  for (const std::string& word : array.task_arguments) s << " " << TaskWord(word);
   s << "\n"
     << "code=$?\n"
     << "# The exit status, for the merge job: a task Slurm killed (time, memory) leaves none.\n"
@@ -119,10 +125,16 @@ std::string ArrayScript(const SlurmJob& job) {
 }
 
 std::string MergeScript(const SlurmJob& job) {
+  int tasks = 0;
+  std::string arrays;
+  for (const SlurmArray& array : job.arrays) {
+    tasks += array.tasks;
+    arrays += (arrays.empty() ? "" : ", ") + array.stem + ": " + std::to_string(array.tasks);
+  }
   std::ostringstream s;
   s << "#!/bin/bash\n"
-    << "# Written by `ingress submit`: after the array job, checks that each of its " << job.tasks
-    << " tasks\n# succeeded, then merges the shards of " << job.name << ".\n"
+    << "# Written by ingress: after the array jobs, checks that each of their tasks (" << arrays
+    << ")\n# succeeded, then merges the shards of " << job.name << ".\n"
     << "#SBATCH --job-name=ingress-" << job.name << "-merge\n"
     << "#SBATCH --cpus-per-task=1\n"
     << "#SBATCH --mem=2048M\n"
@@ -131,20 +143,25 @@ std::string MergeScript(const SlurmJob& job) {
   Header(job, s);
   Environment(job, s);
   const std::string slurm = ShellQuote(SlurmFolder(job));
-  s << "failed=()\n"
-    << "for K in $(seq 1 " << job.tasks << "); do\n"
-    << "  status=" << slurm << "/status/task-$K log=" << slurm << "/logs/task-$K.log\n"
-    << "  if [ ! -f \"$status\" ]; then\n"
-    << "    failed+=(\"task $K: no exit status (killed by Slurm: time limit, memory, node failure "
-       "or scancel?); log $log\")\n"
-    << "  elif [ \"$(cat \"$status\")\" != 0 ]; then\n"
-    << "    failed+=(\"task $K: exit status $(cat \"$status\"); log $log\")\n"
-    << "  fi\n"
-    << "done\n"
-    << "if [ ${#failed[@]} -gt 0 ]; then\n"
+  s << "failed=()\n";
+  for (const SlurmArray& array : job.arrays) {
+    s << "for K in $(seq 1 " << array.tasks << "); do\n"
+      << "  status=" << slurm << "/status/" << array.stem << "-$K log=" << slurm << "/logs/"
+      << array.stem << "-$K.log\n"
+      << "  if [ ! -f \"$status\" ]; then\n"
+      << "    failed+=(\"" << array.stem
+      << " task $K: no exit status (killed by Slurm: time limit, memory, node failure or "
+         "scancel?); log $log\")\n"
+      << "  elif [ \"$(cat \"$status\")\" != 0 ]; then\n"
+      << "    failed+=(\"" << array.stem
+      << " task $K: exit status $(cat \"$status\"); log $log\")\n"
+      << "  fi\n"
+      << "done\n";
+  }
+  s << "if [ ${#failed[@]} -gt 0 ]; then\n"
     << "  printf '%s\\n' \"${failed[@]}\" > " << ShellQuote(FailureRecord(job)) << "\n"
-    << "  printf 'ingress submit: %s\\n' \"${failed[@]}\" >&2\n"
-    << "  echo \"ingress submit: ${#failed[@]} of " << job.tasks << " tasks failed (listed in "
+    << "  printf 'ingress: %s\\n' \"${failed[@]}\" >&2\n"
+    << "  echo \"ingress: ${#failed[@]} of " << tasks << " tasks failed (listed in "
     << FailureRecord(job) << "); submit the same command again to run only what is missing\" >&2\n"
     << "  exit 1\n"
     << "fi\n"

@@ -10,6 +10,7 @@
 
 #include "scenarios/scenario.h"
 #include "tools/config_options.h"
+#include "tools/submit_resources.h"
 
 namespace CLI {
 class App;
@@ -31,13 +32,22 @@ struct SlurmOptions {
 // --account, --slurm-option, --dry-run.
 void AddSlurmOptions(CLI::App& command, SlurmOptions& options, bool tasks_required);
 
-struct ShardedJob {
-  std::string out;  // the batch or tuning folder
-  // What task K runs after the binary, "{K}" standing for K (see SlurmJob::task_arguments);
+// One array job of a submission.
+struct ShardedStage {
+  std::string stem;  // SlurmArray::stem: "shard", "capture", "perceive"
+  std::string what;  // SlurmArray::what
+  int tasks = 1;
+  // What task K runs after the binary, "{K}" standing for K (see SlurmArray::task_arguments);
   // "--workers C" is appended.
   std::vector<std::string> task_arguments;
-  // The folders whose results.json say whether shard K (1-based) is finished.
-  std::function<std::vector<std::string>(int shard)> shard_folders;
+  // Whether task K (1-based) has work left (a scene or pair unfinished): only those run.
+  std::function<bool(int task)> has_work;
+  TaskResources resources;  // estimated; SlurmOptions' figures override them
+};
+
+struct ShardedJob {
+  std::string out;                   // the batch or tuning folder
+  std::vector<ShardedStage> stages;  // in order, each after the one before
   // The merge job's ingress commands, after every task succeeded.
   std::vector<std::vector<std::string>> merge_commands;
 };
@@ -45,9 +55,10 @@ struct ShardedJob {
 // The --config (made absolute) and --set options of `config`, as a task passes them on.
 void AppendConfigArguments(const ConfigOptions& config, std::vector<std::string>& arguments);
 
-// Writes OUT/slurm/array.sh and merge.sh, submits the array over the shards with unfinished
-// scenes and the merge after it (afterany), and prints the job ids, how to follow them and where
-// the logs go; with dry_run prints the scripts instead. Returns the exit code.
+// Writes OUT/slurm/STEM.sh for each stage and merge.sh, submits each stage's array over its tasks
+// with work left, each after the one before, and the merge after the last (afterany), and prints
+// the job ids, how to follow them and where the logs go; with dry_run prints the scripts instead.
+// Returns the exit code.
 int SubmitToSlurm(const scenarios::Scenario& scenario, const SlurmOptions& options,
                   const ShardedJob& sharded);
 

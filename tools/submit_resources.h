@@ -34,6 +34,12 @@ struct TaskResources {
 // run (at least 10 minutes).
 TaskResources EstimateTaskResources(const scenarios::Scenario& scenario, int tasks, int cpus);
 
+// For `tasks` tasks perceiving `pairs` (value, scene) pairs from captures read back (the perceive
+// stage of a sweep): the model's perception and each view's, per pair; memory for one capture
+// per worker.
+TaskResources EstimatePairTaskResources(const scenarios::Scenario& scenario, int pairs, int tasks,
+                                        int cpus);
+
 }  // namespace ingress::tools
 
 #endif  // INGRESS_TOOLS_SUBMIT_RESOURCES_H_

@@ -1,5 +1,5 @@
-// A metrics.csv without its timing columns (time_*), which no two runs share: what two runs of
-// the same scenes must agree on cell for cell.
+// A metrics.csv (or tune.csv) without its timing columns (time_*, *_time_ms), which no two runs
+// share: what two runs of the same scenes must agree on cell for cell.
 #ifndef INGRESS_TESTS_SUPPORT_UNTIMED_CSV_H_
 #define INGRESS_TESTS_SUPPORT_UNTIMED_CSV_H_
 
@@ -20,7 +20,8 @@ inline std::vector<std::vector<std::string>> UntimedCsv(const std::string& path)
     std::istringstream fields(line);
     for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
     if (timing.empty()) {
-      for (const std::string& name : cells) timing.push_back(name.starts_with("time_"));
+      for (const std::string& name : cells)
+        timing.push_back(name.starts_with("time_") || name.ends_with("_time_ms"));
     }
     std::vector<std::string> kept;
     for (std::size_t i = 0; i < cells.size(); ++i) {

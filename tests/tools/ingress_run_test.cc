@@ -197,8 +197,9 @@ TEST(IngressRunTest, ATuningSweepMarksTheBestValue) {
   const std::string scenario = dir.Write(
       "one.yaml",
       std::string(kScenario).replace(std::string(kScenario).find("count: 3"), 8, "count: 1"));
-  const CommandRun tune = Ingress("tune " + scenario + " --out " + dir.File("tune") +
-                                  " --sweep floor.z_max=0.20,0.40 --objective floor_found:rate");
+  const std::string command = "tune " + scenario + " --out " + dir.File("tune") +
+                              " --sweep floor.z_max=0.20,0.40 --objective floor_found:rate";
+  const CommandRun tune = Ingress(command);
   ASSERT_EQ(tune.exit_code, 0) << tune.err;
   const std::string csv = testing::ReadFile(dir.File("tune/tune.csv"));
   EXPECT_EQ(csv.rfind("floor.z_max,objective,", 0), 0u) << csv;
@@ -209,6 +210,50 @@ TEST(IngressRunTest, ATuningSweepMarksTheBestValue) {
   EXPECT_TRUE(fs::exists(dir.File("tune/floor.z_max=0.2/metrics.csv")));
   // One capture, perceived with both values.
   EXPECT_TRUE(fs::exists(dir.File("tune/captures/scenes/scene_0000/clouds/walkaround.pcd")));
+  // Its results deleted, a value is perceived again from the capture, not captured again.
+  const auto table = UntimedCsv(dir.File("tune/tune.csv"));
+  const auto value_table = UntimedCsv(dir.File("tune/floor.z_max=0.2/metrics.csv"));
+  const std::string capture = dir.File("tune/captures/scenes/scene_0000/clouds/walkaround.pcd");
+  const auto captured_at = fs::last_write_time(capture);
+  fs::remove(dir.File("tune/floor.z_max=0.2/scenes/scene_0000/results.json"));
+  const CommandRun again = Ingress(command);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("1 run now, 0 failed (captures read back, not taken again: 1)"),
+            std::string::npos)
+      << again.out;
+  EXPECT_EQ(fs::last_write_time(capture), captured_at);
+  EXPECT_EQ(UntimedCsv(dir.File("tune/tune.csv")), table);
+  EXPECT_EQ(UntimedCsv(dir.File("tune/floor.z_max=0.2/metrics.csv")), value_table);
+
+  // In stages, as a cluster runs it: the captures, then each (value, scene) pair from them, then
+  // the report: the same table. Perceiving before the captures fails and writes nothing.
+  const std::string staged = "tune " + scenario + " --out " + dir.File("staged") +
+                             " --sweep floor.z_max=0.20,0.40 --objective floor_found:rate";
+  const CommandRun early = Ingress(staged + " --stage perceive --shard 1/2");
+  EXPECT_EQ(early.exit_code, 1);
+  EXPECT_NE(early.err.find("no whole capture"), std::string::npos) << early.err;
+  EXPECT_FALSE(fs::exists(dir.File("staged/floor.z_max=0.2/scenes/scene_0000/results.json")));
+  const CommandRun captured = Ingress(staged + " --stage capture");
+  ASSERT_EQ(captured.exit_code, 0) << captured.err;
+  EXPECT_TRUE(fs::exists(dir.File("staged/captures/scenes/scene_0000/capture.json")));
+  EXPECT_FALSE(fs::exists(dir.File("staged/floor.z_max=0.2/scenes/scene_0000/results.json")));
+  for (const char* shard : {"1/2", "2/2"}) {
+    const CommandRun pair = Ingress(staged + " --stage perceive --shard " + shard);
+    ASSERT_EQ(pair.exit_code, 0) << pair.err;
+    EXPECT_NE(pair.out.find("1 pairs: 0 finished before, 1 run now"), std::string::npos)
+        << pair.out;
+  }
+  const CommandRun report = Ingress(staged);
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_NE(report.out.find("1 scenes: 1 finished before, 0 run now"), std::string::npos)
+      << report.out;
+  EXPECT_EQ(UntimedCsv(dir.File("staged/tune.csv")), UntimedCsv(dir.File("tune/tune.csv")));
+  for (const char* value : {"floor.z_max=0.2", "floor.z_max=0.4"}) {
+    EXPECT_EQ(UntimedCsv(dir.File("staged/") + value + "/metrics.csv"),
+              UntimedCsv(dir.File("tune/") + value + "/metrics.csv"))
+        << value;
+  }
+
   EXPECT_EQ(
       Ingress("tune " + scenario + " --out " + dir.File("t2") + " --sweep floor.z_max=x").exit_code,
       2);
