@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -11,10 +12,24 @@
 namespace ingress {
 namespace {
 
-// Unique per process and call, so two threads writing the same target do not share a temporary.
+// This machine's name, as a file name can hold it ("" when it has none).
+std::string HostName() {
+  std::array<char, 256> name{};
+  if (::gethostname(name.data(), name.size() - 1) != 0) return "";
+  std::string host(name.data());
+  for (char& c : host) {
+    if (c == '/') c = '_';
+  }
+  return host;
+}
+
+// Unique per machine, process and call, so two threads writing the same target do not share a
+// temporary, nor two cluster tasks on different nodes (equal pids) writing one file on a shared
+// file system (every task of a sweep writes its batch.json).
 std::string TemporaryPathFor(const std::string& path) {
   static std::atomic<unsigned> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  static const std::string host = HostName();
+  return path + ".tmp." + host + "." + std::to_string(::getpid()) + "." + std::to_string(counter++);
 }
 
 }  // namespace
