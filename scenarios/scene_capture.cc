@@ -187,7 +187,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   // The captures.
   auto world = sim::SimWorld::Create(scene);
   if (!world.ok()) return Error{plan.id, world.error().Message()};
-  auto context = sim::OffscreenContext::Create(scene.camera_width, scene.camera_height);
+  auto context = sim::OffscreenContext::Create(scene.cameras[0].width, scene.cameras[0].height);
   if (!context.ok()) return context.error();
   auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
   if (!renderer.ok()) return renderer.error();

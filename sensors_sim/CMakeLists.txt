@@ -4,6 +4,9 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common features filters kdtree registr
 ingress_add_layer(sensors_sim
   SOURCES
     hokuyo.cc
+    mid360.cc
+    offset_view.cc
+    realsense.cc
     sensor_poses.cc
     simulation_settings.cc
     tsdf_volume.cc

@@ -5,28 +5,10 @@
 #include <numbers>
 #include <random>
 
+#include "sensors_sim/reflectivity.h"
+
 namespace ingress::sensors_sim {
 namespace {
-
-// Diffuse reflectivity by part (heuristic: dark rubber, mid paint and vinyl, grey ground); the
-// UTM's intensity is unitless, so only the contrast between parts matters.
-double Reflectivity(models::PartLabel label) {
-  switch (label) {
-    case models::PartLabel::kWheel:
-      return 0.1;
-    case models::PartLabel::kGround:
-      return 0.3;
-    case models::PartLabel::kSeatCushion:
-    case models::PartLabel::kSeatBack:
-      return 0.35;
-    case models::PartLabel::kSteeringRim:
-    case models::PartLabel::kSteeringSpoke:
-    case models::PartLabel::kSteeringHub:
-      return 0.2;
-    default:
-      return 0.5;
-  }
-}
 
 struct Beam {
   double range = -1;  // -1: no return
@@ -130,7 +112,7 @@ HokuyoSweep HokuyoSimulator::Sweep(const sim::SimWorld& world,
           (world_from_head.rotation() * head_from_tilted[b].rotation() * direction);
       const double cos_incidence = std::abs(beam.normal.dot(ray_world));
       const float intensity =
-          static_cast<float>(c.intensity_scale * Reflectivity(beam.label) * cos_incidence);
+          static_cast<float>(c.intensity_scale * DiffuseReflectivity(beam.label) * cos_incidence);
       pcl::PointXYZI point;
       point.getVector3fMap() = in_head.cast<float>();
       point.intensity = intensity;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/parallel.h"
+#include "sensors_sim/offset_view.h"
 
 namespace ingress::sensors_sim {
 namespace {
@@ -106,31 +107,6 @@ void DropInconsistentWindows(const Image& im, const XtionConfig& config,
   }
 }
 
-// The projector shadow, exact for a projector offset along the image rows: a
-// point at column u and depth z appears in the projector at u_p = u - f b / z.
-// Sweeping each row from the right, a point whose u_p lies right of the
-// smallest u_p seen so far is hidden from the projector by a surface to its
-// right (which is nearer the projector) and gets no pattern.
-std::vector<bool> ProjectorShadow(const Image& im, const XtionConfig& config,
-                                  const std::vector<float>& ideal) {
-  std::vector<bool> shadow(ideal.size(), false);
-  const double fb = im.focal * config.baseline;
-  for (int r = 0; r < im.height; ++r) {
-    double smallest = std::numeric_limits<double>::infinity();
-    for (int c = im.width - 1; c >= 0; --c) {
-      const float z = ideal[im.Index(c, r)];
-      if (std::isnan(z)) continue;
-      const double up = c + 0.5 - fb / z;
-      if (up > smallest) {
-        shadow[im.Index(c, r)] = true;
-      } else {
-        smallest = up;
-      }
-    }
-  }
-  return shadow;
-}
-
 pcl::PointCloud<pcl::PointXYZ> ToCloud(const Image& im, const std::vector<float>& depth,
                                        const Eigen::Isometry3d& world_from_sensor) {
   pcl::PointCloud<pcl::PointXYZ> cloud(im.width, im.height, pcl::PointXYZ(kNaN, kNaN, kNaN));
@@ -226,7 +202,9 @@ XtionFrame XtionSimulator::Apply(const sim::DepthImage& ideal,
   });
   if (cfg.window_holes) DropInconsistentWindows(im, cfg, depth);
   if (cfg.projector_shadow) {
-    const std::vector<bool> shadow = ProjectorShadow(im, cfg, ideal.depth);
+    // The projector sits `baseline` to the camera's right.
+    const std::vector<bool> shadow =
+        HiddenFromOffsetView(im.width, im.height, im.focal, cfg.baseline, ideal.depth);
     for (std::size_t i = 0; i < depth.size(); ++i) {
       if (shadow[i]) depth[i] = kNaN;
     }

@@ -33,10 +33,16 @@ Eigen::Matrix3d BodyFromOptical() {
 }
 
 Result<std::unique_ptr<DepthRenderer>> DepthRenderer::Create(const SimWorld& world,
-                                                             OffscreenContext& context) {
-  const SceneDescription& scene = world.scene();
-  if (context.width() != scene.camera_width || context.height() != scene.camera_height) {
-    return Error{"depth renderer", "the offscreen context is not the camera's size"};
+                                                             OffscreenContext& context,
+                                                             std::size_t camera_index) {
+  if (camera_index >= world.scene().cameras.size()) {
+    return Error{"depth renderer", "the world has no camera " + std::to_string(camera_index)};
+  }
+  const CameraSpec& spec = world.scene().cameras[camera_index];
+  if (context.width() != spec.width || context.height() != spec.height) {
+    return Error{"depth renderer", "the offscreen context is not camera '" + spec.name +
+                                       "''s size (" + std::to_string(spec.width) + " x " +
+                                       std::to_string(spec.height) + ")"};
   }
   INGRESS_RETURN_IF_ERROR(context.MakeCurrent());
   auto state = std::make_unique<State>();
@@ -51,15 +57,14 @@ Result<std::unique_ptr<DepthRenderer>> DepthRenderer::Create(const SimWorld& wor
   constexpr int kMaxSceneGeoms = 20000;
   mjv_makeScene(world.model(), &state->scene, kMaxSceneGeoms);
   mjr_makeContext(world.model(), &state->context, mjFONTSCALE_100);
-  if (state->context.offWidth < scene.camera_width ||
-      state->context.offHeight < scene.camera_height) {
+  if (state->context.offWidth < spec.width || state->context.offHeight < spec.height) {
     mjr_freeContext(&state->context);
     mjv_freeScene(&state->scene);
     return Error{"MuJoCo", "the offscreen buffer is smaller than the camera"};
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &state->context);
   state->camera.type = mjCAMERA_FIXED;
-  state->camera.fixedcamid = world.camera_id();
+  state->camera.fixedcamid = world.camera_id(camera_index);
   // Sensing wants geometry only: no reflections (they would write mirrored depth), no shadows,
   // no skybox or fog.
   state->scene.flags[mjRND_REFLECTION] = 0;
@@ -68,16 +73,16 @@ Result<std::unique_ptr<DepthRenderer>> DepthRenderer::Create(const SimWorld& wor
   state->scene.flags[mjRND_FOG] = 0;
   state->scene.flags[mjRND_SEGMENT] = 1;
   state->scene.flags[mjRND_IDCOLOR] = 1;
-  const std::size_t pixels = static_cast<std::size_t>(scene.camera_width) * scene.camera_height;
+  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
   state->rgb.resize(pixels * 3);
   state->depth_buffer.resize(pixels);
-  return std::unique_ptr<DepthRenderer>(new DepthRenderer(world, context, std::move(state)));
+  return std::unique_ptr<DepthRenderer>(new DepthRenderer(world, context, std::move(state), spec));
 }
 
 DepthRenderer::DepthRenderer(const SimWorld& world, OffscreenContext& context,
-                             std::unique_ptr<State> state)
+                             std::unique_ptr<State> state, const CameraSpec& camera)
     : world_(world), context_(context), state_(std::move(state)) {
-  camera_ = {world.scene().camera_width, world.scene().camera_height, world.scene().camera_fovy};
+  camera_ = {camera.width, camera.height, camera.fovy};
 }
 
 DepthRenderer::~DepthRenderer() {

@@ -39,9 +39,11 @@ struct DepthImage {
 
 class DepthRenderer {
  public:
-  // The context must be the size of the world's camera and stay alive as long as the renderer.
+  // Renders the world's camera `camera` (an index into scene().cameras). The context must be
+  // that camera's size and stay alive as long as the renderer.
   static Result<std::unique_ptr<DepthRenderer>> Create(const SimWorld& world,
-                                                       OffscreenContext& context);
+                                                       OffscreenContext& context,
+                                                       std::size_t camera = 0);
   ~DepthRenderer();
   DepthRenderer(const DepthRenderer&) = delete;
   DepthRenderer& operator=(const DepthRenderer&) = delete;
@@ -53,7 +55,8 @@ class DepthRenderer {
 
  private:
   struct State;
-  DepthRenderer(const SimWorld& world, OffscreenContext& context, std::unique_ptr<State> state);
+  DepthRenderer(const SimWorld& world, OffscreenContext& context, std::unique_ptr<State> state,
+                const CameraSpec& camera);
 
   const SimWorld& world_;
   OffscreenContext& context_;

@@ -81,6 +81,18 @@ std::string CameraQuat() {
   return models::MjcfNumbers({q.w(), q.x(), q.y(), q.z()});
 }
 
+// The offscreen buffer holds the largest camera.
+int OffscreenWidth(const SceneDescription& scene) {
+  int width = 1;
+  for (const CameraSpec& camera : scene.cameras) width = std::max(width, camera.width);
+  return width;
+}
+int OffscreenHeight(const SceneDescription& scene) {
+  int height = 1;
+  for (const CameraSpec& camera : scene.cameras) height = std::max(height, camera.height);
+  return height;
+}
+
 }  // namespace
 
 std::string SceneToMjcf(const SceneDescription& scene) {
@@ -91,8 +103,8 @@ std::string SceneToMjcf(const SceneDescription& scene) {
       << "  <compiler angle=\"radian\"/>\n"
       << "  <size nuser_geom=\"1\"/>\n"
       << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
-      << "  <visual><global offwidth=\"" << scene.camera_width << "\" offheight=\""
-      << scene.camera_height << "\"/><map znear=\"" << kNearPlane << "\" zfar=\"" << kFarPlane
+      << "  <visual><global offwidth=\"" << OffscreenWidth(scene) << "\" offheight=\""
+      << OffscreenHeight(scene) << "\"/><map znear=\"" << kNearPlane << "\" zfar=\"" << kFarPlane
       << "\"/><quality shadowsize=\"0\" offsamples=\"0\"/></visual>\n"
       << models::VehicleMeshAssetsMjcf(scene.vehicle) << "  <worldbody>\n"
       << "    <light pos=\"0 0 8\" dir=\"0 0 -1\" directional=\"true\" castshadow=\"false\"/>\n"
@@ -101,11 +113,13 @@ std::string SceneToMjcf(const SceneDescription& scene) {
   for (std::size_t i = 0; i < scene.clutter.size(); ++i) {
     out << ClutterXml(scene.clutter[i], static_cast<int>(i));
   }
-  out << "    <body name=\"sensor\" mocap=\"true\" pos=\"0 0 1.3\">\n"
-      << "      <camera name=\"depth\" fovy=\""
-      << models::MjcfNumbers({scene.camera_fovy * 180.0 / M_PI}) << "\" quat=\"" << CameraQuat()
-      << "\"/>\n"
-      << "    </body>\n"
+  out << "    <body name=\"sensor\" mocap=\"true\" pos=\"0 0 1.3\">\n";
+  for (const CameraSpec& camera : scene.cameras) {
+    out << "      <camera name=\"" << camera.name << "\" fovy=\""
+        << models::MjcfNumbers({camera.fovy * 180.0 / M_PI}) << "\" quat=\"" << CameraQuat()
+        << "\"/>\n";
+  }
+  out << "    </body>\n"
       << "  </worldbody>\n"
       << "</mujoco>\n";
   return out.str();
@@ -151,7 +165,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SceneDescription& scene
 
 SimWorld::SimWorld(SceneDescription scene, mjModel_* model, mjData_* data)
     : scene_(std::move(scene)), model_(model), data_(data) {
-  camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "depth");
+  for (const CameraSpec& camera : scene_.cameras) {
+    camera_ids_.push_back(mj_name2id(model_, mjOBJ_CAMERA, camera.name.c_str()));
+  }
   sensor_body_ = mj_name2id(model_, mjOBJ_BODY, "sensor");
   sensor_mocap_ = model_->body_mocapid[sensor_body_];
   geom_labels_.resize(model_->ngeom, models::PartLabel::kNone);

@@ -30,13 +30,21 @@ struct ClutterObject {
   Eigen::Vector3d half_size = Eigen::Vector3d::Zero();  // as models::Primitive; stands on z = 0
 };
 
+// A depth camera on the sensor mount, at its origin and looking along its +x: the Xtion's first
+// ("depth"), then any other a scene needs (the RealSense's left imager). A capture moves the mount
+// to the camera's own pose before it renders.
+struct CameraSpec {
+  std::string name = "depth";
+  double fovy = 0.78539816339744828;  // rad (45 deg: the Xtion, specs/sensors.md)
+  int width = 640;
+  int height = 480;
+};
+
 struct SceneDescription {
   models::VehicleModel vehicle;
   models::WorldPlacement placement;
   std::vector<ClutterObject> clutter;
-  double camera_fovy = 0.78539816339744828;  // rad (45 deg: the Xtion, specs/sensors.md)
-  int camera_width = 640;
-  int camera_height = 480;
+  std::vector<CameraSpec> cameras = {CameraSpec{}};
 };
 
 // The world as MJCF text (what SimWorld compiles; also written as world.xml for users).
@@ -70,7 +78,8 @@ class SimWorld {
 
   const mjModel_* model() const { return model_; }
   mjData_* data() const { return data_; }
-  int camera_id() const { return camera_id_; }
+  // The MuJoCo id of scene().cameras[index].
+  int camera_id(std::size_t index = 0) const { return camera_ids_.at(index); }
   const SceneDescription& scene() const { return scene_; }
 
  private:
@@ -79,7 +88,7 @@ class SimWorld {
   SceneDescription scene_;
   mjModel_* model_;
   mjData_* data_;
-  int camera_id_ = -1;
+  std::vector<int> camera_ids_;
   int sensor_body_ = -1;
   int sensor_mocap_ = -1;
   std::vector<models::PartLabel> geom_labels_;

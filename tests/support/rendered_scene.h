@@ -27,7 +27,7 @@ inline RenderedScene MakeRenderedScene(const sim::SceneDescription& scene) {
   EXPECT_TRUE(world.ok()) << world.error().Message();
   if (!world.ok()) return out;
   out.world = std::move(world).value();
-  auto context = sim::OffscreenContext::Create(scene.camera_width, scene.camera_height);
+  auto context = sim::OffscreenContext::Create(scene.cameras[0].width, scene.cameras[0].height);
   EXPECT_TRUE(context.ok()) << context.error().Message();
   if (!context.ok()) return out;
   out.context = std::move(context).value();
