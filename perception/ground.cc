@@ -154,8 +154,9 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
 Eigen::Isometry3d RoughRectification(const HeadReport& head) {
   // Pitch about body y, then a roll about body x chosen so that body +y rises by sin(roll).
   const double cos_pitch = std::cos(head.pitch);
-  const double roll =
+  double roll =
       cos_pitch > 1e-9 ? std::asin(std::clamp(std::sin(head.roll) / cos_pitch, -1.0, 1.0)) : 0.0;
+  if (std::cos(head.roll) < 0) roll = std::numbers::pi - roll;  // upside down
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = (Eigen::AngleAxisd(head.pitch, Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))

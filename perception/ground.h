@@ -55,7 +55,8 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
 
 // What the robot reports about its head (kinematics and IMU), for the rough rectification: the
 // sensor body frame's height above the ground, its pitch (positive looking down: body +x has
-// world z = -sin(pitch)) and roll (body +y has world z = sin(roll)).
+// world z = -sin(pitch)) and roll (body +y has world z = sin(roll)); a sensor mounted upside
+// down (body +z pointing down, as the G1's lidar) has cos(roll) < 0, |roll| over 90 deg.
 struct HeadReport {
   double height = 0;
   double pitch = 0;

@@ -14,6 +14,7 @@
 #include "models/spec_jitter.h"
 #include "scenarios/gates.h"
 #include "scenarios/number_text.h"
+#include "sensors_sim/heads.h"
 #include "sensors_sim/simulation_settings.h"
 
 namespace ingress::scenarios {
@@ -268,10 +269,11 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
   Scenario scenario;
   scenario.source = source_;
   if (!root || root.IsNull()) return Error{source_, "the scenario is empty"};
-  INGRESS_RETURN_IF_ERROR(CheckMapping(
-      root, "",
-      {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground", "clutter",
-       "walkaround", "sensors", "views", "head_error", "perception", "simulation", "gates"}));
+  INGRESS_RETURN_IF_ERROR(
+      CheckMapping(root, "",
+                   {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground",
+                    "clutter", "walkaround", "head", "sensors", "views", "head_error", "perception",
+                    "simulation", "gates"}));
   if (!root["name"] || !root["name"].IsScalar() || root["name"].Scalar().empty()) {
     return Error{Where(root), "name: every scenario needs a name"};
   }
@@ -334,18 +336,44 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
                                   kMaxWalkaroundFrames, scenario.simulation.walkaround.frames));
     }
   }
+  std::string heads;  // for messages: "paper, g1, h1"
+  for (const sensors_sim::Head& h : sensors_sim::HeadPresets()) {
+    heads += (heads.empty() ? "" : ", ") + h.name;
+  }
+  if (const YAML::Node head = root["head"]) {
+    if (!head.IsScalar() || sensors_sim::FindHead(head.Scalar()) == nullptr) {
+      return At(head, "head",
+                "'" + (head.IsScalar() ? head.Scalar() : std::string("?")) + "' is not a head (" +
+                    heads + ")");
+    }
+    scenario.head = head.Scalar();
+    scenario.sensors.clear();  // the head's own unless `sensors:` says
+    for (const sensors_sim::SensorMount& mount : sensors_sim::FindHead(scenario.head)->mounts) {
+      // The D455 stands in for the D435i only when asked for.
+      if (mount.sensor != "d455") scenario.sensors.push_back(*SensorFromName(mount.sensor));
+    }
+  }
+  const sensors_sim::Head& carrier = *sensors_sim::FindHead(scenario.head);
   if (root["sensors"]) {
     std::vector<std::string> names;
     INGRESS_RETURN_IF_ERROR(Strings(root["sensors"], "sensors", names));
     scenario.sensors.clear();
     for (const std::string& name : names) {
-      if (name == "xtion") {
-        scenario.sensors.push_back(SensorKind::kXtion);
-      } else if (name == "hokuyo") {
-        scenario.sensors.push_back(SensorKind::kHokuyo);
-      } else {
-        return At(root["sensors"], "sensors", "'" + name + "' is not xtion or hokuyo");
+      const std::optional<SensorKind> sensor = SensorFromName(name);
+      if (!sensor) {
+        return At(root["sensors"], "sensors",
+                  "'" + name + "' is not xtion, hokuyo, d435i, d455 or mid360");
       }
+      if (carrier.Find(name) == nullptr) {
+        std::string carried;
+        for (const sensors_sim::SensorMount& m : carrier.mounts) {
+          carried += (carried.empty() ? "" : ", ") + m.sensor;
+        }
+        return At(root["sensors"], "sensors",
+                  "'" + name + "' is not on the " + carrier.name + " head (it carries " + carried +
+                      "; head: " + heads + ")");
+      }
+      scenario.sensors.push_back(*sensor);
     }
   }
   if (root["views"]) {
@@ -418,8 +446,27 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
 
 }  // namespace
 
+namespace {
+constexpr std::pair<SensorKind, std::string_view> kSensorNames[] = {
+    {SensorKind::kXtion, "xtion"},
+    {SensorKind::kHokuyo, "hokuyo"},
+    {SensorKind::kD435i, "d435i"},
+    {SensorKind::kD455, "d455"},
+    {SensorKind::kMid360, "mid360"}};
+}  // namespace
+
 std::string_view SensorName(SensorKind sensor) {
-  return sensor == SensorKind::kXtion ? "xtion" : "hokuyo";
+  for (const auto& [kind, name] : kSensorNames) {
+    if (kind == sensor) return name;
+  }
+  return "unknown";
+}
+
+std::optional<SensorKind> SensorFromName(std::string_view name) {
+  for (const auto& [kind, known] : kSensorNames) {
+    if (known == name) return kind;
+  }
+  return std::nullopt;
 }
 
 Result<Scenario> ParseScenarioYaml(std::string_view yaml, const std::string& source,

@@ -7,6 +7,7 @@
 #define INGRESS_SCENARIOS_SCENARIO_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -26,9 +27,10 @@ struct Interval {
 
 enum class DriveChoice { kCatalog, kLeft, kRight, kRandom };
 enum class GroundKind { kFlat, kTilted, kRough };
-enum class SensorKind { kXtion, kHokuyo };
+enum class SensorKind { kXtion, kHokuyo, kD435i, kD455, kMid360 };
 
-std::string_view SensorName(SensorKind sensor);  // "xtion", "hokuyo"
+std::string_view SensorName(SensorKind sensor);  // "xtion", "hokuyo", "d435i", "d455", "mid360"
+std::optional<SensorKind> SensorFromName(std::string_view name);
 
 struct Scenario {
   std::string source;  // the file it was read from (for errors and the report)
@@ -59,6 +61,10 @@ struct Scenario {
     std::vector<sim::ClutterKind> kinds = {std::begin(sim::kAllClutterKinds),
                                            std::end(sim::kAllClutterKinds)};
   } clutter;
+  // The head that carries the sensors (sensors_sim/heads.h): "paper", "g1" or "h1"; every sensor
+  // must be on it. Without a `sensors:` list, the head's own (the paper's Xtion and Hokuyo, the
+  // G1's and H1's D435i and Mid-360).
+  std::string head = "paper";
   std::vector<SensorKind> sensors = {SensorKind::kXtion, SensorKind::kHokuyo};
   struct Views {
     std::vector<sensors_sim::ViewPreset> presets = {std::begin(sensors_sim::kAllViews),

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/check.h"
 #include "models/catalog.h"
 #include "models/spec_jitter.h"
 #include "models/urdf.h"
@@ -20,7 +21,10 @@
 #include "scenarios/catalog_config.h"
 #include "scenarios/labelled_cloud.h"
 #include "scenarios/results_file.h"
+#include "sensors_sim/heads.h"
 #include "sensors_sim/hokuyo.h"
+#include "sensors_sim/mid360.h"
+#include "sensors_sim/realsense.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 #include "sim/clutter.h"
@@ -77,33 +81,78 @@ models::VehicleTruth PlacedTruth(models::VehicleTruth truth, const ScenePlan& pl
   return truth;
 }
 
-// A planned view's head: its true pose, what the robot reports of it, and the seed of each
-// sensor's capture (in plan.sensors' order). All of it follows from the plan, so a capture read
-// back (LoadSceneCapture) has the same heads as the one taken.
+// A planned view's head: its true pose, what the robot reports of it, and for each sensor (in
+// plan.sensors' order) its pose on the head's mount, its own report and the seed of its capture.
+// All of it follows from the plan, so a capture read back (LoadSceneCapture) has the same heads
+// as the one taken.
 struct PlannedHead {
   Eigen::Isometry3d world_from_head;
   sensors_sim::HeadReport report;
+  std::vector<Eigen::Isometry3d> world_from_sensor;
+  std::vector<sensors_sim::HeadReport> sensor_reports;
   std::vector<std::uint64_t> sensor_seeds;
 };
 
+// Height above the ground (the legs' kinematics), pitch and roll against gravity (the IMU).
+sensors_sim::HeadReport Report(const Eigen::Isometry3d& world_from_body,
+                               const Eigen::Isometry3d& gravity_from_world,
+                               const sensors_sim::HeadReportError& error, std::uint64_t seed) {
+  sensors_sim::HeadReport report =
+      sensors_sim::ReportHead(gravity_from_world * world_from_body, error, seed);
+  report.height = sensors_sim::ReportHead(world_from_body, error, seed).height;
+  return report;
+}
+
+// The same position facing the same way, upright and level.
+Eigen::Isometry3d Level(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d forward = pose.rotation().col(0);
+  Eigen::Isometry3d level(Eigen::Translation3d(pose.translation()));
+  level.rotate(Eigen::AngleAxisd(std::atan2(forward.y(), forward.x()), Eigen::Vector3d::UnitZ()));
+  return level;
+}
+
 std::vector<PlannedHead> PlanHeads(const ScenePlan& plan, const models::VehicleTruth& truth,
                                    const Eigen::Isometry3d& gravity_from_world) {
+  const sensors_sim::Head* head = sensors_sim::FindHead(plan.head);
+  INGRESS_CHECK(head != nullptr, "the scenario reader checked the head");
   std::vector<PlannedHead> heads;
   std::uint64_t stream = StreamSeed(plan, kViews);
   for (const PlannedView& view : plan.views) {
     PlannedHead h;
     h.world_from_head = view.preset ? sensors_sim::PresetPose(*view.preset, truth, plan.placement)
                                     : RandomViewPose(view, truth, plan.placement);
-    // Pitch and roll against gravity (the IMU), height above the ground (the legs' kinematics).
+    // The views aim the paper's head, its Xtion looking down at the cab; a humanoid's head is
+    // level and its sensors' mounts look down.
+    if (plan.head != "paper") h.world_from_head = Level(h.world_from_head);
+    // One IMU and one leg chain: every sensor's report draws the same errors.
     const std::uint64_t report_seed = stream++;
-    h.report = sensors_sim::ReportHead(gravity_from_world * h.world_from_head, plan.head_error,
-                                       report_seed);
-    h.report.height =
-        sensors_sim::ReportHead(h.world_from_head, plan.head_error, report_seed).height;
-    for (std::size_t s = 0; s < plan.sensors.size(); ++s) h.sensor_seeds.push_back(stream++);
+    h.report = Report(h.world_from_head, gravity_from_world, plan.head_error, report_seed);
+    for (const SensorKind sensor : plan.sensors) {
+      const sensors_sim::SensorMount* mount = head->Find(SensorName(sensor));
+      INGRESS_CHECK(mount != nullptr, "the scenario reader checked the sensors are on the head");
+      h.world_from_sensor.push_back(h.world_from_head * mount->head_from_sensor);
+      h.sensor_reports.push_back(
+          Report(h.world_from_sensor.back(), gravity_from_world, plan.head_error, report_seed));
+      h.sensor_seeds.push_back(stream++);
+    }
     heads.push_back(std::move(h));
   }
   return heads;
+}
+
+// The RealSense configuration of `sensor`, or nullptr when it is no RealSense.
+const sensors_sim::RealSenseConfig* RealSenseOf(const ScenePlan& plan, SensorKind sensor) {
+  if (sensor == SensorKind::kD435i) return &plan.simulation.d435i;
+  if (sensor == SensorKind::kD455) return &plan.simulation.d455;
+  return nullptr;
+}
+
+std::size_t CameraIndex(const sim::SceneDescription& scene, std::string_view name) {
+  for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+    if (scene.cameras[i].name == name) return i;
+  }
+  INGRESS_CHECK(false, "every RealSense of the plan has its camera");
+  return 0;
 }
 
 // The mark a whole capture ends with (CaptureScene writes it last).
@@ -185,6 +234,12 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   if (Stopped(options)) return std::optional<SceneCapture>();
 
   // The captures.
+  for (const SensorKind sensor : plan.sensors) {
+    if (const sensors_sim::RealSenseConfig* config = RealSenseOf(plan, sensor)) {
+      scene.cameras.push_back(
+          sensors_sim::RealSenseCamera(*config, std::string(SensorName(sensor)).c_str()));
+    }
+  }
   auto world = sim::SimWorld::Create(scene);
   if (!world.ok()) return Error{plan.id, world.error().Message()};
   auto context = sim::OffscreenContext::Create(scene.cameras[0].width, scene.cameras[0].height);
@@ -210,23 +265,45 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
     INGRESS_RETURN_IF_ERROR(
         perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), capture.model));
   }
+  // A renderer for each RealSense of the plan (the world's cameras after the Xtion's).
+  std::vector<std::unique_ptr<sim::OffscreenContext>> realsense_contexts;
+  std::vector<std::unique_ptr<sim::DepthRenderer>> realsense_renderers(plan.sensors.size());
+  for (std::size_t s = 0; s < plan.sensors.size(); ++s) {
+    const sensors_sim::RealSenseConfig* config = RealSenseOf(plan, plan.sensors[s]);
+    if (config == nullptr) continue;
+    const std::size_t camera = CameraIndex(scene, SensorName(plan.sensors[s]));
+    auto made = sim::OffscreenContext::Create(config->width, config->height);
+    if (!made.ok()) return made.error();
+    realsense_contexts.push_back(std::move(made).value());
+    auto made_renderer =
+        sim::DepthRenderer::Create(*world.value(), *realsense_contexts.back(), camera);
+    if (!made_renderer.ok()) return made_renderer.error();
+    realsense_renderers[s] = std::move(made_renderer).value();
+  }
   const std::vector<PlannedHead> heads = PlanHeads(plan, truth, gravity_from_world);
   for (std::size_t k = 0; k < plan.views.size(); ++k) {
     if (Stopped(options)) return std::optional<SceneCapture>();
     const PlannedView& view = plan.views[k];
-    const Eigen::Isometry3d& head = heads[k].world_from_head;
-    const sensors_sim::HeadReport& report = heads[k].report;
-    INGRESS_RETURN_IF_ERROR(WriteTextFileAtomically(
-        (out / "clouds" / (view.name + ".json")).string(), HeadJson(view.name, head, report)));
+    INGRESS_RETURN_IF_ERROR(
+        WriteTextFileAtomically((out / "clouds" / (view.name + ".json")).string(),
+                                HeadJson(view.name, heads[k].world_from_head, heads[k].report)));
     for (std::size_t s = 0; s < plan.sensors.size(); ++s) {
       const SensorKind sensor = plan.sensors[s];
       const std::uint64_t seed = heads[k].sensor_seeds[s];
-      SceneCapture::View v{view.name + "_" + std::string(SensorName(sensor)), sensor, head,
+      const Eigen::Isometry3d& pose = heads[k].world_from_sensor[s];
+      const sensors_sim::HeadReport& report = heads[k].sensor_reports[s];
+      SceneCapture::View v{view.name + "_" + std::string(SensorName(sensor)), sensor, pose,
                            {report.height, report.pitch, report.roll},        {},     {}};
       const fs::path base = out / "clouds" / v.name;
       std::vector<Status> writes;
+      // A sensor off the head's origin has its own pose and report, as `ingress perceive
+      // --head-report` reads them.
+      if (!pose.isApprox(heads[k].world_from_head, 0)) {
+        writes.push_back(
+            WriteTextFileAtomically(base.string() + ".json", HeadJson(v.name, pose, report)));
+      }
       if (sensor == SensorKind::kXtion) {
-        auto frame = xtion.Capture(*world.value(), *renderer.value(), head, seed);
+        auto frame = xtion.Capture(*world.value(), *renderer.value(), pose, seed);
         if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
         v.cloud = std::move(frame.value().cloud);
         v.labels = std::move(frame.value().labels);
@@ -235,15 +312,45 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
           writes.push_back(
               perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
         }
-      } else {
+      } else if (sensor == SensorKind::kHokuyo) {
         const sensors_sim::HokuyoSweep sweep =
-            sensors_sim::HokuyoSimulator{plan.simulation.hokuyo}.Sweep(*world.value(), head, seed);
+            sensors_sim::HokuyoSimulator{plan.simulation.hokuyo}.Sweep(*world.value(), pose, seed);
         writes.push_back(perception::WritePcd(base.string() + ".pcd", sweep.cloud));
         if (options.ideal_clouds) {
           writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", sweep.ideal_cloud));
         }
         pcl::copyPointCloud(sweep.cloud, v.cloud);
         v.labels = sweep.labels;
+      } else if (sensor == SensorKind::kMid360) {
+        const sensors_sim::MovingPose motion{
+            pose, Eigen::Vector3d(plan.simulation.mid360.walk_speed, 0, 0),
+            Eigen::Vector3d(0, 0, plan.simulation.mid360.turn_rate)};
+        // The motion is the head's (forward and yaw in the head frame), seen from the lidar.
+        sensors_sim::MovingPose lidar = motion;
+        const Eigen::Matrix3d sensor_from_head =
+            (heads[k].world_from_head.rotation().transpose() * pose.rotation()).transpose();
+        lidar.linear = sensor_from_head * motion.linear;
+        lidar.angular = sensor_from_head * motion.angular;
+        const sensors_sim::Mid360Scan scan =
+            sensors_sim::Mid360Simulator{plan.simulation.mid360}.Scan(*world.value(), lidar, seed);
+        writes.push_back(sensors_sim::WriteLivoxPcd(base.string() + ".pcd", scan.cloud));
+        if (options.ideal_clouds) {
+          writes.push_back(
+              sensors_sim::WriteLivoxPcd(base.string() + "_ideal.pcd", scan.ideal_cloud));
+        }
+        pcl::copyPointCloud(scan.cloud, v.cloud);
+        v.labels = scan.labels;
+      } else {
+        const sensors_sim::RealSenseSimulator camera{*RealSenseOf(plan, sensor)};
+        auto frame = camera.Capture(*world.value(), *realsense_renderers[s], pose, seed);
+        if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
+        v.cloud = std::move(frame.value().cloud);
+        v.labels = std::move(frame.value().labels);
+        writes.push_back(perception::WritePcd(base.string() + ".pcd", v.cloud));
+        if (options.ideal_clouds) {
+          writes.push_back(
+              perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
+        }
       }
       writes.push_back(
           perception::WritePcd(base.string() + "_labels.pcd", LabelledCloud(v.cloud, v.labels)));
@@ -295,11 +402,12 @@ Result<std::optional<SceneCapture>> LoadSceneCapture(const ScenePlan& plan,
   capture.model = std::move(model.value().cloud);
   const std::vector<PlannedHead> heads = PlanHeads(plan, capture.truth, capture.gravity_from_world);
   for (std::size_t k = 0; k < plan.views.size(); ++k) {
-    const sensors_sim::HeadReport& report = heads[k].report;
-    for (const SensorKind sensor : plan.sensors) {
+    for (std::size_t s = 0; s < plan.sensors.size(); ++s) {
+      const SensorKind sensor = plan.sensors[s];
+      const sensors_sim::HeadReport& report = heads[k].sensor_reports[s];
       SceneCapture::View v{plan.views[k].name + "_" + std::string(SensorName(sensor)),
                            sensor,
-                           heads[k].world_from_head,
+                           heads[k].world_from_sensor[s],
                            {report.height, report.pitch, report.roll},
                            {},
                            {}};

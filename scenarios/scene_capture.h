@@ -47,8 +47,8 @@ struct SceneCapture {
   struct View {
     std::string name;  // "PassengerMid_xtion"
     SensorKind sensor;
-    Eigen::Isometry3d world_from_head;
-    perception::HeadReport report;
+    Eigen::Isometry3d world_from_sensor;   // the head's pose with the sensor's mount
+    perception::HeadReport report;         // the sensor's own (sensors_sim/heads.h)
     pcl::PointCloud<pcl::PointXYZ> cloud;  // the sensor's body frame; the Xtion's organized
     std::vector<models::PartLabel> labels;
   };

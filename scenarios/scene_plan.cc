@@ -72,6 +72,7 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
                static_cast<int>(clutter_draw * (scenario.clutter.max - scenario.clutter.min + 1)));
   plan.clutter_kinds = scenario.clutter.kinds;
   plan.simulation = scenario.simulation;
+  plan.head = scenario.head;
   plan.sensors = scenario.sensors;
   plan.head_error = scenario.head_error;
   for (const sensors_sim::ViewPreset preset : scenario.views.presets) {

@@ -47,6 +47,7 @@ struct ScenePlan {
   int clutter = 0;
   std::vector<sim::ClutterKind> clutter_kinds;
   sensors_sim::SimulationSettings simulation;  // the scenario's (Scenario::simulation)
+  std::string head;  // sensors_sim::FindHead's name; every sensor is on it
   std::vector<SensorKind> sensors;
   std::vector<PlannedView> views;
   sensors_sim::HeadReportError head_error;

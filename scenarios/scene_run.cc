@@ -122,7 +122,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     row.scene = plan.id, row.vehicle = capture.vehicle;
     row.source = v.name.substr(0, v.name.rfind('_'));
     row.sensor = std::string(SensorName(v.sensor));
-    GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_head, truth,
+    GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_sensor, truth,
                     config.ground.view_max_range, row);
     auto view = perception::PerceiveView(v.cloud, v.report, model, config);
     if (!view.ok()) {
@@ -135,7 +135,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     const Eigen::Isometry3d sensor_estimate = truth_from_rectangle *
                                               registration.vehicle_from_rectified *
                                               view.value().rectified.rectified_from_input;
-    GradeRegistration(registration, sensor_estimate, truth_from_world * v.world_from_head, row);
+    GradeRegistration(registration, sensor_estimate, truth_from_world * v.world_from_sensor, row);
     if (!view.value().registered()) {
       notes.notes.push_back({v.name, "not registered: " + registration.reason});
       outcome.rows.push_back(row);

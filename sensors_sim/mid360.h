@@ -71,6 +71,10 @@ struct Mid360Config {
   double angular_sigma = 0.0026179938779914941;  // rad (0.15 deg)
   // Reflectivity 0-150 for diffuse surfaces: 150 x reflectivity x |cos incidence| (ours).
   double reflectivity_scale = 150;
+  // The head's motion during a scan in a runner's scene (the simulator itself takes a
+  // MovingPose): forward along the head's +x, and yaw. Standing still by default.
+  double walk_speed = 0;  // m/s
+  double turn_rate = 0;   // rad/s
 };
 
 // The pattern: the time, laser, azimuth (rad, about +z from +x) and elevation (rad) of point k.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "core/check.h"
@@ -97,7 +98,12 @@ HeadReport ReportHead(const Eigen::Isometry3d& world_from_head, const HeadReport
   HeadReport report;
   report.height = world_from_head.translation().z() + error.height_sigma * unit(rng);
   report.pitch = std::asin(std::clamp(-forward.z(), -1.0, 1.0)) + error.tilt_sigma * unit(rng);
-  report.roll = std::asin(std::clamp(left.z(), -1.0, 1.0)) + error.tilt_sigma * unit(rng);
+  report.roll = std::asin(std::clamp(left.z(), -1.0, 1.0));
+  // Upside down (body +z pointing down): the roll past 90 deg with the same sine.
+  if (world_from_head.rotation().col(2).z() < 0) {
+    report.roll = (report.roll >= 0 ? std::numbers::pi : -std::numbers::pi) - report.roll;
+  }
+  report.roll += error.tilt_sigma * unit(rng);
   return report;
 }
 

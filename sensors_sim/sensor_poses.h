@@ -50,7 +50,7 @@ struct HeadReportError {
 struct HeadReport {
   double height = 0;
   double pitch = 0;  // rad, positive looking down
-  double roll = 0;   // rad
+  double roll = 0;   // rad; past +-90 deg for a sensor upside down (perception/ground.h)
 };
 HeadReport ReportHead(const Eigen::Isometry3d& world_from_head, const HeadReportError& error,
                       std::uint64_t seed);

@@ -8,6 +8,124 @@ namespace {
 using S = SimulationSettings;
 using U = SettingUnit;
 
+// The keys of one RealSense (`member` of the tree, `prefix` its keys' group).
+#define INGRESS_REALSENSE_SPECS(member, prefix)                                                   \
+  SettingSpec{prefix ".width",                                                                    \
+              U::kCount,                                                                          \
+              FieldAt<&S::member, &RealSenseConfig::width>(),                                     \
+              16,                                                                                 \
+              4096,                                                                               \
+              "depth columns (848 x 480 is Intel's best mode; 1280 x 720 the largest)"},          \
+      SettingSpec{                                                                                \
+          prefix ".height", U::kCount, FieldAt<&S::member, &RealSenseConfig::height>(), 16, 4096, \
+          "depth rows"},                                                                          \
+      SettingSpec{prefix ".focal",                                                                \
+                  U::kCount,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::focal>(),                                 \
+                  10,                                                                             \
+                  10000,                                                                          \
+                  "focal length, px at this width (427 at 848; 640 at 1280)"},                    \
+      SettingSpec{prefix ".baseline",                                                             \
+                  U::kMetres,                                                                     \
+                  FieldAt<&S::member, &RealSenseConfig::baseline>(),                              \
+                  0.001,                                                                          \
+                  1.0,                                                                            \
+                  "left to right imager (D435i 0.050 m, D455 0.095 m)"},                          \
+      SettingSpec{prefix ".disparity_noise",                                                      \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::disparity_noise>(),                       \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "Gaussian disparity noise: depth RMS Z^2 s / (f B)"},                           \
+      SettingSpec{prefix ".subpixel_rms",                                                         \
+                  U::kRatio,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::subpixel_rms>(),                          \
+                  0.0,                                                                            \
+                  5.0,                                                                            \
+                  "disparity noise s, px RMS (Intel: about 0.08)"},                               \
+      SettingSpec{prefix ".quantization",                                                         \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::quantization>(),                          \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "disparity in 1/subpixel_steps px"},                                            \
+      SettingSpec{prefix ".subpixel_steps",                                                       \
+                  U::kCount,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::subpixel_steps>(),                        \
+                  1,                                                                              \
+                  1024,                                                                           \
+                  "disparity steps per px (Intel: 32)"},                                          \
+      SettingSpec{prefix ".range_limits",                                                         \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::range_limits>(),                          \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "no depth nearer than f B / disparity_search or past max_range"},               \
+      SettingSpec{prefix ".disparity_search",                                                     \
+                  U::kCount,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::disparity_search>(),                      \
+                  1,                                                                              \
+                  1024,                                                                           \
+                  "disparity search range, px (126: min-Z 170 mm on the D435i)"},                 \
+      SettingSpec{prefix ".max_range",                                                            \
+                  U::kMetres,                                                                     \
+                  FieldAt<&S::member, &RealSenseConfig::max_range>(),                             \
+                  0.0,                                                                            \
+                  100.0,                                                                          \
+                  "farthest depth returned (Intel's Gazebo model: 10 m)"},                        \
+      SettingSpec{prefix ".invalid_band",                                                         \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::invalid_band>(),                          \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "no depth left of f B / Z px (the right imager does not see it)"},              \
+      SettingSpec{prefix ".stereo_occlusion",                                                     \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::stereo_occlusion>(),                      \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "no depth where the right imager's view is blocked"},                           \
+      SettingSpec{prefix ".projector_shadow",                                                     \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::projector_shadow>(),                      \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "no depth in the projector's shadow (a scene without texture)"},                \
+      SettingSpec{prefix ".projector_offset",                                                     \
+                  U::kMetres,                                                                     \
+                  FieldAt<&S::member, &RealSenseConfig::projector_offset>(),                      \
+                  0.0,                                                                            \
+                  1.0,                                                                            \
+                  "projector along the baseline from the left imager (ours: 0.025 m)"},           \
+      SettingSpec{prefix ".edge_artifacts",                                                       \
+                  U::kFlag,                                                                       \
+                  FieldAt<&S::member, &RealSenseConfig::edge_artifacts>(),                        \
+                  0,                                                                              \
+                  1,                                                                              \
+                  "edge fattening and flying pixels beside depth jumps"},                         \
+      SettingSpec{prefix ".edge_width",                                                           \
+                  U::kCount,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::edge_width>(),                            \
+                  1,                                                                              \
+                  20,                                                                             \
+                  "far-side pixels a jump reaches (the sheet's guess: 2)"},                       \
+      SettingSpec{prefix ".edge_jump",                                                            \
+                  U::kRatio,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::edge_jump>(),                             \
+                  0.001,                                                                          \
+                  1.0,                                                                            \
+                  "relative depth step that is an edge (ours: 0.05)"},                            \
+      SettingSpec{prefix ".flying_share",                                                         \
+                  U::kRatio,                                                                      \
+                  FieldAt<&S::member, &RealSenseConfig::flying_share>(),                          \
+                  0.0,                                                                            \
+                  1.0,                                                                            \
+                  "share of edge pixels floating between the surfaces (ours: 0.5)"},              \
+      SettingSpec {                                                                               \
+    prefix ".bias_scale", U::kRatio, FieldAt<&S::member, &RealSenseConfig::bias_scale>(), -0.5,   \
+        0.5, "per-unit depth scale error (the spec: within 0.02)"                                 \
+  }
+
 const std::array kSpecs = {
     // The Xtion (xtion.h, ../shared/specs/sensors.md).
     SettingSpec{"xtion.range_limits", U::kFlag, FieldAt<&S::xtion, &XtionConfig::range_limits>(), 0,
@@ -94,6 +212,70 @@ const std::array kSpecs = {
     SettingSpec{"hokuyo.intensity_scale", U::kRatio,
                 FieldAt<&S::hokuyo, &HokuyoConfig::intensity_scale>(), 0.0, 1e6,
                 "reflectivity x |cos incidence| scaled to the UTM's counts"},
+    // The RealSense D435i and D455 (realsense.h, specs/modern_sensors.md section 1).
+    INGRESS_REALSENSE_SPECS(d435i, "d435i"),
+    INGRESS_REALSENSE_SPECS(d455, "d455"),
+    // The Livox Mid-360 (mid360.h, specs/modern_sensors.md section 2).
+    SettingSpec{"mid360.point_rate", U::kCount, FieldAt<&S::mid360, &Mid360Config::point_rate>(), 1,
+                2e7, "points a second (sheet: 200,000)"},
+    SettingSpec{"mid360.integration_time", U::kSeconds,
+                FieldAt<&S::mid360, &Mid360Config::integration_time>(), 0.001, 10.0,
+                "time one scan accumulates (a 10 Hz frame: 0.1 s; up to 1 s)"},
+    SettingSpec{"mid360.start_time", U::kSeconds, FieldAt<&S::mid360, &Mid360Config::start_time>(),
+                0.0, 3600.0, "where in the pattern the scan begins"},
+    SettingSpec{"mid360.blind_zone", U::kMetres, FieldAt<&S::mid360, &Mid360Config::blind_zone>(),
+                0.0, 10.0, "nearest range returned (sheet: 0.1 m)"},
+    SettingSpec{"mid360.max_range_dark", U::kMetres,
+                FieldAt<&S::mid360, &Mid360Config::max_range_dark>(), 0.0, 1000.0,
+                "farthest range at 10 % reflectivity (sheet: 40 m)"},
+    SettingSpec{"mid360.max_range_bright", U::kMetres,
+                FieldAt<&S::mid360, &Mid360Config::max_range_bright>(), 0.0, 1000.0,
+                "farthest range at 80 % reflectivity (sheet: 70 m)"},
+    SettingSpec{"mid360.range_noise", U::kFlag, FieldAt<&S::mid360, &Mid360Config::range_noise>(),
+                0, 1, "Gaussian range noise"},
+    SettingSpec{"mid360.near_sigma", U::kMetres, FieldAt<&S::mid360, &Mid360Config::near_sigma>(),
+                0.0, 1.0, "range sigma at near_range (sheet: 3 cm at 0.2 m)"},
+    SettingSpec{"mid360.far_sigma", U::kMetres, FieldAt<&S::mid360, &Mid360Config::far_sigma>(),
+                0.0, 1.0,
+                "range sigma at far_range, growing with range beyond (sheet: 2 cm at 10 m)"},
+    SettingSpec{"mid360.angular_noise", U::kFlag,
+                FieldAt<&S::mid360, &Mid360Config::angular_noise>(), 0, 1,
+                "Gaussian noise on each direction's two angles"},
+    SettingSpec{"mid360.angular_sigma_deg", U::kDegrees,
+                FieldAt<&S::mid360, &Mid360Config::angular_sigma>(), 0.0, 10.0,
+                "angular sigma (sheet: < 0.15 deg)"},
+    SettingSpec{"mid360.lasers", U::kCount, FieldAt<&S::mid360, &Mid360Config::lasers>(), 1, 64,
+                "lasers in the fan (sheet: 4)"},
+    SettingSpec{"mid360.min_elevation_deg", U::kDegrees,
+                FieldAt<&S::mid360, &Mid360Config::min_elevation>(), -90.0, 90.0,
+                "lowest elevation of the field (sheet: -7 deg)"},
+    SettingSpec{"mid360.max_elevation_deg", U::kDegrees,
+                FieldAt<&S::mid360, &Mid360Config::max_elevation>(), -90.0, 90.0,
+                "highest elevation of the field (sheet: +52 deg)"},
+    SettingSpec{"mid360.laser_spacing_deg", U::kDegrees,
+                FieldAt<&S::mid360, &Mid360Config::laser_spacing>(), 0.0, 30.0,
+                "elevation between neighbouring lasers (the table: 2.8 deg)"},
+    SettingSpec{"mid360.turn_period", U::kSeconds,
+                FieldAt<&S::mid360, &Mid360Config::turn_period>(), 1e-5, 10.0,
+                "time of one turn of the fan (the table: about 5.5 ms)"},
+    SettingSpec{"mid360.drift_period_a", U::kSeconds,
+                FieldAt<&S::mid360, &Mid360Config::drift_period_a>(), 1e-4, 100.0,
+                "the fan's slow elevation drift (ours: 0.37 s)"},
+    SettingSpec{"mid360.drift_period_b", U::kSeconds,
+                FieldAt<&S::mid360, &Mid360Config::drift_period_b>(), 1e-4, 100.0,
+                "the fan's faster drift (ours: 0.113 s)"},
+    SettingSpec{"mid360.near_range", U::kMetres, FieldAt<&S::mid360, &Mid360Config::near_range>(),
+                0.0, 100.0, "range of near_sigma (sheet: 0.2 m)"},
+    SettingSpec{"mid360.far_range", U::kMetres, FieldAt<&S::mid360, &Mid360Config::far_range>(),
+                0.01, 1000.0, "range of far_sigma (sheet: 10 m)"},
+    SettingSpec{"mid360.reflectivity_scale", U::kCount,
+                FieldAt<&S::mid360, &Mid360Config::reflectivity_scale>(), 0, 255,
+                "reflectivity of a white diffuse surface (Livox: 150)"},
+    SettingSpec{"mid360.walk_speed", U::kMetres, FieldAt<&S::mid360, &Mid360Config::walk_speed>(),
+                -5.0, 5.0, "the head's forward speed during a scan, m/s (motion distortion)"},
+    SettingSpec{"mid360.turn_rate_deg", U::kDegreesPerSecond,
+                FieldAt<&S::mid360, &Mid360Config::turn_rate>(), -360.0, 360.0,
+                "the head's yaw rate during a scan"},
     // The walkaround that builds the vehicle model (walkaround.h).
     SettingSpec{"walkaround.frames", U::kCount,
                 FieldAt<&S::walkaround, &WalkaroundConfig::frames>(), 2, 100000,
@@ -192,6 +374,9 @@ constexpr std::array kOrderings = {
     SettingOrdering{"hokuyo.min_range", "hokuyo.max_range", true},
     SettingOrdering{"hokuyo.tilt_min_deg", "hokuyo.tilt_max_deg", true},
     SettingOrdering{"hokuyo.scan_active_time", "hokuyo.scan_period", false},
+    SettingOrdering{"mid360.min_elevation_deg", "mid360.max_elevation_deg", true},
+    SettingOrdering{"mid360.blind_zone", "mid360.max_range_dark", true},
+    SettingOrdering{"mid360.near_range", "mid360.far_range", true},
     SettingOrdering{"walkaround.tsdf.voxel_size", "walkaround.tsdf.truncation", false},
     SettingOrdering{"walkaround.tsdf.voxel_size", "walkaround.output_truncation", false},
 };
@@ -200,6 +385,8 @@ constexpr std::string_view kHeader =
     "# ingress simulated sensors and walkaround. Units: metres, seconds, degrees for keys ending "
     "in _deg.\n"
     "# Defaults: the datasheets and papers cited in sensors_sim/; 'ours' where they give none.\n";
+
+#undef INGRESS_REALSENSE_SPECS
 
 }  // namespace
 
@@ -210,6 +397,13 @@ const SettingsTable<SimulationSettings>& SimulationSettingsTable() {
 
 Status ValidateSimulationSettings(const SimulationSettings& settings) {
   INGRESS_RETURN_IF_ERROR(SimulationSettingsTable().Validate(settings));
+  // The fan must fit the field it drifts in (mid360.h).
+  const Mid360Config& m = settings.mid360;
+  if ((m.lasers - 1) * m.laser_spacing > m.max_elevation - m.min_elevation) {
+    return Error{"mid360.laser_spacing_deg",
+                 "the fan of " + std::to_string(m.lasers) + " lasers is wider than the field " +
+                     "from mid360.min_elevation_deg to mid360.max_elevation_deg"};
+  }
   return ValidateWalkaroundConfig(settings.walkaround);
 }
 

@@ -2,8 +2,11 @@
 // same YAML, `--set`, validation and dump (core/settings_table.h), so a scenario file or the
 // command line can switch the Xtion's sunlight on or raise the Hokuyo's noise.
 //
-// Keys: xtion.* (XtionConfig), hokuyo.* (HokuyoConfig), walkaround.* (WalkaroundConfig, with
-// walkaround.tsdf.* its TsdfConfig). Defaults and their sources are in those structs.
+// Keys: xtion.* (XtionConfig), hokuyo.* (HokuyoConfig), d435i.* and d455.* (RealSenseConfig),
+// mid360.* (Mid360Config, with mid360.walk_speed and mid360.turn_rate_deg the head's motion in a
+// scene),
+// walkaround.* (WalkaroundConfig, with walkaround.tsdf.* its TsdfConfig). Defaults and their
+// sources are in those structs.
 #ifndef INGRESS_SENSORS_SIM_SIMULATION_SETTINGS_H_
 #define INGRESS_SENSORS_SIM_SIMULATION_SETTINGS_H_
 
@@ -13,6 +16,8 @@
 #include "core/result.h"
 #include "core/settings_table.h"
 #include "sensors_sim/hokuyo.h"
+#include "sensors_sim/mid360.h"
+#include "sensors_sim/realsense.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 
@@ -21,6 +26,9 @@ namespace ingress::sensors_sim {
 struct SimulationSettings {
   XtionConfig xtion;
   HokuyoConfig hokuyo;
+  RealSenseConfig d435i;
+  RealSenseConfig d455 = D455Config();
+  Mid360Config mid360;
   WalkaroundConfig walkaround;
 };
 

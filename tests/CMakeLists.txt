@@ -58,6 +58,7 @@ ingress_add_test(realsense sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(mid360 sensors_sim sim DEPENDS ingress::sensors_sim ingress::perception)
 ingress_add_test(sensor_poses sensors_sim sim DEPENDS ingress::sensors_sim)
 ingress_add_test(pose_graph sensors_sim unit DEPENDS ingress::sensors_sim)
+ingress_add_test(heads sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
 # The settings tree, and a scenario's simulation: section reaching the sensors.
@@ -69,6 +70,7 @@ endforeach()
 ingress_add_test(scenario scenarios unit DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
+ingress_add_test(modern_sensors scenarios sim DEPENDS ingress::scenarios)
 # An imported mesh vehicle through a whole scene beside the parametric one.
 ingress_add_test(mesh_vehicle scenarios accuracy DEPENDS ingress::scenarios)
 

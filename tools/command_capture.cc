@@ -217,7 +217,7 @@ int Run(CaptureArgs args) {
       writes.push_back(
           view.sensor == scenarios::SensorKind::kXtion
               ? WriteDepthFigure(view.cloud, figure + "_depth.png")
-              : WriteTopViewFigure(view.cloud, view.world_from_head, figure + "_sweep.png"));
+              : WriteTopViewFigure(view.cloud, view.world_from_sensor, figure + "_sweep.png"));
     }
     std::cout << "captured " << view.name << "\n";
   }

@@ -110,8 +110,9 @@ Result<perception::HeadReport> ReadHeadReport(const std::string& path) {
   if (!doc.is_object() || !doc.contains("reported_head") || !doc["reported_head"].is_object()) {
     return Error{path, "no \"reported_head\" object (height, pitch, roll)"};
   }
-  // What a head can report: a height in metres above the ground, angles in radians within a
-  // quarter turn. A report in millimetres or degrees is refused, not used.
+  // What a head can report: a height in metres above the ground, a pitch in radians within a
+  // quarter turn and a roll within a half (past a quarter for a sensor mounted upside down). A
+  // report in millimetres or degrees is refused, not used.
   constexpr double kMinHeadHeight = 0.1, kMaxHeadHeight = 5;  // m
   constexpr double kMaxAngle = std::numbers::pi / 2;
   const nlohmann::json& head = doc["reported_head"];
@@ -119,7 +120,7 @@ Result<perception::HeadReport> ReadHeadReport(const std::string& path) {
   for (auto [key, field, low, high, unit] :
        {std::tuple{"height", &report.height, kMinHeadHeight, kMaxHeadHeight, "m"},
         std::tuple{"pitch", &report.pitch, -kMaxAngle, kMaxAngle, "rad"},
-        std::tuple{"roll", &report.roll, -kMaxAngle, kMaxAngle, "rad"}}) {
+        std::tuple{"roll", &report.roll, -2 * kMaxAngle, 2 * kMaxAngle, "rad"}}) {
     const std::string name = std::string("reported_head.") + key;
     if (!head.contains(key) || !head[key].is_number() || !std::isfinite(head[key].get<double>())) {
       return Error{path, name + " must be a finite number"};

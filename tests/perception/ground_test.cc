@@ -190,6 +190,33 @@ TEST(GroundTest, ViewIsRoughlyRectifiedThenCorrectedAndCropped) {
 
 // A stray return, a corrupted point or a lidar's maximum-range reading is dropped and counted
 // before anything else: the rest of the cloud gives exactly what it gives alone.
+TEST(GroundTest, AnUpsideDownSensorsReportRectifiesItAndItsViewToo) {
+  // The G1's lidar hangs upside down: body +z points down, the roll is past 90 deg. Its report
+  // (pitch from body +x, roll with the sine of body +y's rise and the sign of body +z's)
+  // reproduces its tilt exactly, and its view rectifies as an upright one does.
+  for (const double roll : {180.0, 170.0, -165.0}) {
+    SCOPED_TRACE(roll);
+    const Eigen::Isometry3d world_from_sensor =
+        Eigen::Translation3d(0, 0, 1.2) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(20 * kDeg, Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(roll * kDeg, Eigen::Vector3d::UnitX());
+    HeadReport head;
+    head.height = 1.2;
+    head.pitch = std::asin(-world_from_sensor.linear().col(0).z());
+    const double rise = std::asin(world_from_sensor.linear().col(1).z());
+    head.roll = (rise >= 0 ? M_PI : -M_PI) - rise;
+    ASSERT_LT(std::cos(head.roll), 0);
+    const Eigen::Isometry3d rough = RoughRectification(head);
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(rough.linear().col(axis).z(), world_from_sensor.linear().col(axis).z(), 1e-12)
+          << axis;
+    }
+    auto result = RectifyView(ViewCloud(world_from_sensor), head, GroundConfig{});
+    ASSERT_TRUE(result.ok()) << result.error().Message();
+    EXPECT_NEAR(result.value().rectified_from_input.translation().z(), 1.2, 0.005);
+  }
+}
+
 TEST(GroundTest, FarPointsAreDroppedAndCountedAndChangeNothing) {
   const std::vector<pcl::PointXYZ> far = {
       {1e10f, 0, 0}, {0, -1e30f, 1}, {FLT_MAX, FLT_MAX, FLT_MAX}, {-FLT_MAX, 0, -FLT_MAX}};

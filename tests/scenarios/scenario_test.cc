@@ -99,6 +99,30 @@ perception: {floor.z_max: 0.45, seed: 3}
   EXPECT_EQ(s.perception[0], (std::pair<std::string, std::string>{"floor.z_max", "0.45"}));
 }
 
+TEST(ScenarioTest, AHeadBringsItsSensorsUnlessTheScenarioNamesThem) {
+  auto g1 = ParseScenarioYaml("name: x\nhead: g1\n", "s.yaml", ".");
+  ASSERT_TRUE(g1.ok()) << g1.error().Message();
+  EXPECT_EQ(g1.value().head, "g1");
+  EXPECT_EQ(g1.value().sensors, (std::vector<SensorKind>{SensorKind::kD435i, SensorKind::kMid360}));
+  auto d455 = ParseScenarioYaml("name: x\nhead: h1\nsensors: [d455]\n", "s.yaml", ".");
+  ASSERT_TRUE(d455.ok()) << d455.error().Message();
+  EXPECT_EQ(d455.value().sensors, std::vector<SensorKind>{SensorKind::kD455});
+  auto paper = ParseScenarioYaml("name: x\n", "s.yaml", ".");
+  ASSERT_TRUE(paper.ok());
+  EXPECT_EQ(paper.value().head, "paper");
+  for (const SensorKind sensor : {SensorKind::kXtion, SensorKind::kHokuyo, SensorKind::kD435i,
+                                  SensorKind::kD455, SensorKind::kMid360}) {
+    EXPECT_EQ(SensorFromName(SensorName(sensor)), sensor);
+  }
+  // Their settings are in the tree beside the Xtion's.
+  auto tuned = ParseScenarioYaml(
+      "name: x\nhead: g1\nsimulation: {d435i.subpixel_rms: 0.2, mid360.integration_time: 0.5}\n",
+      "s.yaml", ".");
+  ASSERT_TRUE(tuned.ok()) << tuned.error().Message();
+  EXPECT_DOUBLE_EQ(tuned.value().simulation.d435i.subpixel_rms, 0.2);
+  EXPECT_DOUBLE_EQ(tuned.value().simulation.mid360.integration_time, 0.5);
+}
+
 TEST(ScenarioTest, UnknownKeysNameTheLineAndTheKey) {
   Error e = ParseError("name: x\ncount: 2\nvehicle: [golf_cart]\n");
   EXPECT_EQ(e.where, "s.yaml:3");
@@ -121,7 +145,12 @@ TEST(ScenarioTest, BadValuesNameTheLineTheKeyAndTheValue) {
       {"name: x\npose:\n  yaw_deg: north\n", "s.yaml:3", "pose.yaw_deg: 'north' is not a number"},
       {"name: x\npose:\n  x: [2, 1]\n", "s.yaml:3", "pose.x: min is above max"},
       {"name: x\npose:\n  x: .nan\n", "s.yaml:3", "pose.x: '.nan' is not a number"},
-      {"name: x\nsensors: [lidar]\n", "s.yaml:2", "sensors: 'lidar' is not xtion or hokuyo"},
+      {"name: x\nsensors: [lidar]\n", "s.yaml:2",
+       "sensors: 'lidar' is not xtion, hokuyo, d435i, d455 or mid360"},
+      {"name: x\nsensors: [d435i]\n", "s.yaml:2",
+       "sensors: 'd435i' is not on the paper head (it carries xtion, hokuyo; head: paper, g1, h1)"},
+      {"name: x\nhead: g1\nsensors: [xtion]\n", "s.yaml:3", "'xtion' is not on the g1 head"},
+      {"name: x\nhead: nao\n", "s.yaml:2", "head: 'nao' is not a head (paper, g1, h1)"},
       {"name: x\ndrive: both\n", "s.yaml:2", "drive: 'both' is not catalog"},
       {"name: x\nground: {kind: tilted}\n", "s.yaml:2", "ground.tilt_deg: a tilted ground"},
       {"name: x\nground: {kind: icy}\n", "s.yaml:2", "ground.kind: 'icy'"},

@@ -29,7 +29,10 @@ TEST(SimulationSettingsTest, EveryFieldHasExactlyOneKey) {
   // The walkaround's own keys and its tsdf group.
   EXPECT_EQ(MemberCount<WalkaroundConfig>(), KeysDirectlyUnder(table, "walkaround.") + 1);
   EXPECT_EQ(MemberCount<TsdfConfig>(), KeysDirectlyUnder(table, "walkaround.tsdf."));
-  EXPECT_EQ(MemberCount<SimulationSettings>(), 3u);
+  EXPECT_EQ(MemberCount<RealSenseConfig>(), KeysDirectlyUnder(table, "d435i."));
+  EXPECT_EQ(MemberCount<RealSenseConfig>(), KeysDirectlyUnder(table, "d455."));
+  EXPECT_EQ(MemberCount<Mid360Config>(), KeysDirectlyUnder(table, "mid360."));
+  EXPECT_EQ(MemberCount<SimulationSettings>(), 6u);
   EXPECT_EQ(KeysDirectlyUnder(table, ""), 0u);
   std::string problem;
   EXPECT_TRUE(SimulationSettingsTable().FieldsDistinct(&problem)) << problem;

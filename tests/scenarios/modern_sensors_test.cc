@@ -1,0 +1,99 @@
+// The G1's head in a real scene: its D435i and Mid-360 captured from the mounts, written as PCD
+// files that PCL and `ingress perceive` read (the Mid-360's with its per-point fields), each with
+// its own head report, perceived as a robot would and graded; and the capture read back gives the
+// same grades.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "models/catalog.h"
+#include "perception/cloud_io.h"
+#include "scenarios/batch.h"
+#include "scenarios/catalog_config.h"
+#include "scenarios/metrics_table.h"
+#include "tests/support/temp_dir.h"
+
+namespace ingress::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ModernSensorsTest, TheG1HeadsSensorsAreCapturedPerceivedAndGraded) {
+  auto parsed = ParseScenarioYaml(R"(name: g1
+seed: 4
+count: 1
+vehicles: [golf_cart]
+head: g1
+walkaround: {frames: 40}
+views: {presets: [DriverSteering, PassengerMid]}
+)",
+                                  "g1.yaml", ".");
+  ASSERT_TRUE(parsed.ok()) << parsed.error().Message();
+  const Scenario& scenario = parsed.value();
+  auto config = CatalogDefaultConfig();
+  ASSERT_TRUE(config.ok());
+  testing::TempDir dir;
+  BatchOptions options;
+  options.out = dir.File("batch");
+  options.workers = 1;
+  options.figures = false;
+  options.catalog_directory = models::DefaultCatalogDirectory();
+  auto summary = RunBatch(scenario, config.value(), options);
+  ASSERT_TRUE(summary.ok()) << summary.error().Message();
+  ASSERT_EQ(summary.value().failed, 0) << summary.value().failures.front();
+
+  const fs::path clouds = fs::path(options.out) / "scenes" / "scene_0000" / "clouds";
+  auto camera = perception::ReadPcdXyz((clouds / "DriverSteering_d435i.pcd").string(),
+                                       {.drop_non_finite = false});
+  ASSERT_TRUE(camera.ok()) << camera.error().Message();
+  EXPECT_EQ(camera.value().cloud.width, 848u);
+  EXPECT_EQ(camera.value().cloud.height, 480u);
+  const std::string lidar = testing::ReadFile((clouds / "DriverSteering_mid360.pcd").string());
+  EXPECT_NE(lidar.find("FIELDS x y z intensity tag line timestamp"), std::string::npos);
+  EXPECT_GT(
+      perception::ReadPcdXyz((clouds / "DriverSteering_mid360.pcd").string()).value().cloud.size(),
+      5000u);
+  // Each mounted sensor's own report: the camera looks 47.6 deg further down than the head.
+  const auto head =
+      nlohmann::json::parse(testing::ReadFile((clouds / "DriverSteering.json").string()));
+  const auto d435i =
+      nlohmann::json::parse(testing::ReadFile((clouds / "DriverSteering_d435i.json").string()));
+  EXPECT_NEAR(
+      d435i["reported_head"]["pitch"].get<double>() - head["reported_head"]["pitch"].get<double>(),
+      47.6 * std::numbers::pi / 180, 0.03);
+
+  auto rows = CollectRows({options.out});
+  ASSERT_TRUE(rows.ok()) << rows.error().Message();
+  int graded = 0;
+  for (const MetricRow& row : rows.value().rows) {
+    if (row.source == "model") continue;
+    EXPECT_TRUE(row.sensor == "d435i" || row.sensor == "mid360") << row.sensor;
+    // Every view is graded: what it saw, and whether and how well it registered.
+    EXPECT_TRUE(std::isfinite(row.Get(Metric::kRegistered))) << row.source << " " << row.sensor;
+    EXPECT_TRUE(std::isfinite(row.Get(Metric::kFloorVisible))) << row.source << " " << row.sensor;
+    ++graded;
+  }
+  EXPECT_EQ(graded, 4);
+
+  // Perceived again from the capture read back: the same grades.
+  fs::remove(fs::path(options.out) / "scenes" / "scene_0000" / "results.json");
+  const std::vector<MetricRow> first = rows.value().rows;
+  auto again = RunBatch(scenario, config.value(), options);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again.value().captures_read, 1);
+  auto reread = CollectRows({options.out});
+  ASSERT_TRUE(reread.ok());
+  ASSERT_EQ(reread.value().rows.size(), first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    for (const Metric metric : {Metric::kRegistered, Metric::kRegTranslationError,
+                                Metric::kFloorHeightError, Metric::kFloorVisible}) {
+      const double a = first[i].Get(metric), b = reread.value().rows[i].Get(metric);
+      EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ingress::scenarios
