@@ -122,6 +122,7 @@ Result<BatchSummary> RunBatch(const Scenario& scenario, const std::vector<BatchV
       case BatchStage::kAll:
         return RunScene(plan, scene_variants, capture_folder, run);
       case BatchStage::kCapture: {
+        // Perceives nothing: scene_variants only record a failed capture (below).
         CaptureOptions capture_options;
         capture_options.catalog_directory = options.catalog_directory;
         capture_options.stop = options.stop;
@@ -230,7 +231,6 @@ Result<std::vector<SceneWork>> PendingWork(const Scenario& scenario,
                           SceneFolder(options.out, SceneId(scene)))) {
         continue;
       }
-      work.variants.clear();
     }
     todo.push_back(std::move(work));
   }

@@ -77,8 +77,8 @@ struct ScenePair {
 };
 std::vector<ScenePair> PairShard(int scenes, int variants, int shard, int shards);
 
-// A scene a run does, with the variants (indices into the run's) it perceives the scene with;
-// none in the capture stage.
+// A scene a run does, with the variants (indices into the run's) it perceives the scene with (in
+// the capture stage, those a capture that fails is recorded in, as a whole run would).
 struct SceneWork {
   int scene = 0;
   std::vector<int> variants;

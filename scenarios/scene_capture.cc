@@ -224,6 +224,13 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   if (plan.ground == GroundKind::kRough) {
     for (const sim::ClutterObject& bump : Bumps(plan, truth)) scene.clutter.push_back(bump);
   }
+  // Each RealSense of the plan is a camera of the world beside the Xtion's (world.xml has them).
+  for (const SensorKind sensor : plan.sensors) {
+    if (const sensors_sim::RealSenseConfig* config = RealSenseOf(plan, sensor)) {
+      scene.cameras.push_back(
+          sensors_sim::RealSenseCamera(*config, std::string(SensorName(sensor)).c_str()));
+    }
+  }
   INGRESS_RETURN_IF_ERROR(
       Check({WriteTextFileAtomically((out / "scene.json").string(), SceneJson(plan)),
              models::WriteTruthFile((out / "truth.json").string(), truth),
@@ -234,12 +241,6 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   if (Stopped(options)) return std::optional<SceneCapture>();
 
   // The captures.
-  for (const SensorKind sensor : plan.sensors) {
-    if (const sensors_sim::RealSenseConfig* config = RealSenseOf(plan, sensor)) {
-      scene.cameras.push_back(
-          sensors_sim::RealSenseCamera(*config, std::string(SensorName(sensor)).c_str()));
-    }
-  }
   auto world = sim::SimWorld::Create(scene);
   if (!world.ok()) return Error{plan.id, world.error().Message()};
   auto context = sim::OffscreenContext::Create(scene.cameras[0].width, scene.cameras[0].height);

@@ -88,14 +88,14 @@ Mid360Scan Mid360Simulator::Scan(const sim::SimWorld& world, const MovingPose& w
       elevation += c.angular_sigma * unit_normal(rng);
     }
     LivoxPoint point;
-    point.getVector3fMap() = (std::max(0.0, range) * Direction(azimuth, elevation)).cast<float>();
+    point.set_position((std::max(0.0, range) * Direction(azimuth, elevation)).cast<float>());
     point.intensity = static_cast<float>(std::min(
         255.0, c.reflectivity_scale * reflectivity * std::abs(hit.normal.dot(world_direction))));
     point.tag = 0;
     point.line = static_cast<std::uint8_t>(ray.laser);
     point.timestamp = t;
     scan.cloud.push_back(point);
-    point.getVector3fMap() = (hit.distance * direction).cast<float>();
+    point.set_position((hit.distance * direction).cast<float>());
     scan.ideal_cloud.push_back(point);
     scan.labels.push_back(hit.label);
   }

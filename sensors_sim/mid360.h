@@ -37,13 +37,16 @@ namespace ingress::sensors_sim {
 // One return as the Livox ROS driver's PointXYZRTLT holds it (DRV2): position (m, sensor frame),
 // reflectivity 0-255 (0-150 diffuse 0-100 %), tag (0: high confidence), laser line, and its time
 // in seconds from the start of the capture (the driver's is absolute; ours is the frame's).
-struct EIGEN_ALIGN16 LivoxPoint {
-  PCL_ADD_POINT4D;
-  float intensity;
-  std::uint8_t tag;
-  std::uint8_t line;
-  double timestamp;
-  PCL_MAKE_ALIGNED_OPERATOR_NEW
+// Plain fields, not PCL_ADD_POINT4D's anonymous union (a GNU extension the pedantic build refuses);
+// PCL reads and writes it by the registered fields below.
+struct LivoxPoint {
+  float x = 0, y = 0, z = 0;
+  float intensity = 0;
+  std::uint8_t tag = 0;
+  std::uint8_t line = 0;
+  double timestamp = 0;
+  Eigen::Vector3f position() const { return {x, y, z}; }
+  void set_position(const Eigen::Vector3f& p) { x = p.x(), y = p.y(), z = p.z(); }
 };
 
 struct Mid360Config {

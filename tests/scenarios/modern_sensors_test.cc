@@ -45,6 +45,10 @@ views: {presets: [DriverSteering, PassengerMid]}
   ASSERT_EQ(summary.value().failed, 0) << summary.value().failures.front();
 
   const fs::path clouds = fs::path(options.out) / "scenes" / "scene_0000" / "clouds";
+  // The world a user opens in MuJoCo has the D435i's camera beside the Xtion's.
+  EXPECT_NE(testing::ReadFile((clouds.parent_path() / "world.xml").string())
+                .find("<camera name=\"d435i\""),
+            std::string::npos);
   auto camera = perception::ReadPcdXyz((clouds / "DriverSteering_d435i.pcd").string(),
                                        {.drop_non_finite = false});
   ASSERT_TRUE(camera.ok()) << camera.error().Message();

@@ -108,7 +108,7 @@ TEST(Mid360Test, PointRateAndBlindZoneAndRangeLimits) {
     EXPECT_GT(static_cast<double>(scan.cloud.size()), 0.3 * static_cast<double>(scan.rays_cast));
     EXPECT_EQ(scan.labels.size(), scan.cloud.size());
     for (const LivoxPoint& p : scan.ideal_cloud) {
-      ASSERT_GE(p.getVector3fMap().norm(), 0.1f - 1e-6f);
+      ASSERT_GE(p.position().norm(), 0.1f - 1e-6f);
       ASSERT_LE(p.timestamp, seconds);
     }
   }
@@ -129,9 +129,9 @@ TEST(Mid360Test, RangeNoiseFollowsTheSheet) {
   const Mid360Scan scan = Mid360Simulator(config).Scan(*scene.world, {scene.lidar, {}, {}}, 3);
   double sum = 0, sum_sq = 0;
   for (std::size_t i = 0; i < scan.cloud.size(); ++i) {
-    const double truth = scan.ideal_cloud[i].getVector3fMap().cast<double>().norm();
-    const double e = (scan.cloud[i].getVector3fMap().cast<double>().norm() - truth) /
-                     Mid360RangeSigma(config, truth);
+    const double truth = scan.ideal_cloud[i].position().cast<double>().norm();
+    const double e =
+        (scan.cloud[i].position().cast<double>().norm() - truth) / Mid360RangeSigma(config, truth);
     sum += e, sum_sq += e * e;
   }
   const double n = static_cast<double>(scan.cloud.size());
@@ -143,8 +143,8 @@ TEST(Mid360Test, RangeNoiseFollowsTheSheet) {
   const Mid360Scan turned = Mid360Simulator(config).Scan(*scene.world, {scene.lidar, {}, {}}, 3);
   double angle_sq = 0;
   for (std::size_t i = 0; i < turned.cloud.size(); ++i) {
-    const Eigen::Vector3d a = turned.cloud[i].getVector3fMap().cast<double>().normalized();
-    const Eigen::Vector3d b = turned.ideal_cloud[i].getVector3fMap().cast<double>().normalized();
+    const Eigen::Vector3d a = turned.cloud[i].position().cast<double>().normalized();
+    const Eigen::Vector3d b = turned.ideal_cloud[i].position().cast<double>().normalized();
     angle_sq += std::pow(std::acos(std::min(1.0, a.dot(b))), 2);
   }
   // Two axes of sigma each: the angle's RMS is sqrt(2) sigma.
@@ -168,7 +168,7 @@ TEST(Mid360Test, AMovingHeadDistortsTheScanAndTheTimesUndoIt) {
     last = p.timestamp;
     if (scan.labels[i] != PartLabel::kGround) continue;
     ++ground;
-    const Eigen::Vector3d local = p.getVector3fMap().cast<double>();
+    const Eigen::Vector3d local = p.position().cast<double>();
     EXPECT_NEAR((motion.At(p.timestamp) * local).z(), 0, 2e-3);
     off_from_start += std::abs((motion.start * local).z()) > 0.01;
   }
