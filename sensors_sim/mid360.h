@@ -93,7 +93,8 @@ double Mid360RangeSigma(const Mid360Config& config, double r);
 double Mid360MaxRange(const Mid360Config& config, double reflectivity);
 
 // The head's pose at time t of a capture: constant linear and angular velocity (m/s, rad/s, in
-// the sensor frame at t = 0) from `start`.
+// the sensor frame at t = 0) from `start`. Write MovingPose{start} to stand still: an Eigen
+// vector initialized with {} holds garbage, not zeros.
 struct MovingPose {
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   Eigen::Vector3d linear = Eigen::Vector3d::Zero();

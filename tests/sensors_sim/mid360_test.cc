@@ -103,7 +103,7 @@ TEST(Mid360Test, PointRateAndBlindZoneAndRangeLimits) {
   for (const double seconds : {0.1, 0.5}) {
     Mid360Config config;
     config.integration_time = seconds;
-    const Mid360Scan scan = Mid360Simulator(config).Scan(*scene.world, {scene.lidar, {}, {}}, 7);
+    const Mid360Scan scan = Mid360Simulator(config).Scan(*scene.world, MovingPose{scene.lidar}, 7);
     EXPECT_EQ(scan.rays_cast, static_cast<std::size_t>(std::lround(200000 * seconds)));
     EXPECT_GT(static_cast<double>(scan.cloud.size()), 0.3 * static_cast<double>(scan.rays_cast));
     EXPECT_EQ(scan.labels.size(), scan.cloud.size());
@@ -126,7 +126,7 @@ TEST(Mid360Test, RangeNoiseFollowsTheSheet) {
   config.angular_noise = false;
   config.integration_time = 0.5;
   Scene scene = GolfCart();
-  const Mid360Scan scan = Mid360Simulator(config).Scan(*scene.world, {scene.lidar, {}, {}}, 3);
+  const Mid360Scan scan = Mid360Simulator(config).Scan(*scene.world, MovingPose{scene.lidar}, 3);
   double sum = 0, sum_sq = 0;
   for (std::size_t i = 0; i < scan.cloud.size(); ++i) {
     const double truth = scan.ideal_cloud[i].position().cast<double>().norm();
@@ -140,7 +140,7 @@ TEST(Mid360Test, RangeNoiseFollowsTheSheet) {
   EXPECT_NEAR(std::sqrt(sum_sq / n), 1, 0.05);
   // The angular noise: directions off by 0.15 deg on each axis.
   config.angular_noise = true, config.range_noise = false;
-  const Mid360Scan turned = Mid360Simulator(config).Scan(*scene.world, {scene.lidar, {}, {}}, 3);
+  const Mid360Scan turned = Mid360Simulator(config).Scan(*scene.world, MovingPose{scene.lidar}, 3);
   double angle_sq = 0;
   for (std::size_t i = 0; i < turned.cloud.size(); ++i) {
     const Eigen::Vector3d a = turned.cloud[i].position().cast<double>().normalized();
