@@ -303,16 +303,19 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
         writes.push_back(
             WriteTextFileAtomically(base.string() + ".json", HeadJson(v.name, pose, report)));
       }
+      // A depth camera's frame (the Xtion's, a RealSense's): its cloud and labels kept and written.
+      auto keep_frame = [&](auto& frame) {
+        v.cloud = std::move(frame.cloud);
+        v.labels = std::move(frame.labels);
+        writes.push_back(perception::WritePcd(base.string() + ".pcd", v.cloud));
+        if (options.ideal_clouds) {
+          writes.push_back(perception::WritePcd(base.string() + "_ideal.pcd", frame.ideal_cloud));
+        }
+      };
       if (sensor == SensorKind::kXtion) {
         auto frame = xtion.Capture(*world.value(), *renderer.value(), pose, seed);
         if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
-        v.cloud = std::move(frame.value().cloud);
-        v.labels = std::move(frame.value().labels);
-        writes.push_back(perception::WritePcd(base.string() + ".pcd", v.cloud));
-        if (options.ideal_clouds) {
-          writes.push_back(
-              perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
-        }
+        keep_frame(frame.value());
       } else if (sensor == SensorKind::kHokuyo) {
         const sensors_sim::HokuyoSweep sweep =
             sensors_sim::HokuyoSimulator{plan.simulation.hokuyo}.Sweep(*world.value(), pose, seed);
@@ -323,15 +326,12 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
         pcl::copyPointCloud(sweep.cloud, v.cloud);
         v.labels = sweep.labels;
       } else if (sensor == SensorKind::kMid360) {
-        const sensors_sim::MovingPose motion{
-            pose, Eigen::Vector3d(plan.simulation.mid360.walk_speed, 0, 0),
-            Eigen::Vector3d(0, 0, plan.simulation.mid360.turn_rate)};
-        // The motion is the head's (forward and yaw in the head frame), seen from the lidar.
-        sensors_sim::MovingPose lidar = motion;
+        // The head walks forward and turns about its own z; the lidar sees that in its frame.
         const Eigen::Matrix3d sensor_from_head =
-            (heads[k].world_from_head.rotation().transpose() * pose.rotation()).transpose();
-        lidar.linear = sensor_from_head * motion.linear;
-        lidar.angular = sensor_from_head * motion.angular;
+            pose.rotation().transpose() * heads[k].world_from_head.rotation();
+        const sensors_sim::MovingPose lidar{
+            pose, sensor_from_head * Eigen::Vector3d(plan.simulation.mid360.walk_speed, 0, 0),
+            sensor_from_head * Eigen::Vector3d(0, 0, plan.simulation.mid360.turn_rate)};
         const sensors_sim::Mid360Scan scan =
             sensors_sim::Mid360Simulator{plan.simulation.mid360}.Scan(*world.value(), lidar, seed);
         writes.push_back(sensors_sim::WriteLivoxPcd(base.string() + ".pcd", scan.cloud));
@@ -345,13 +345,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
         const sensors_sim::RealSenseSimulator camera{*RealSenseOf(plan, sensor)};
         auto frame = camera.Capture(*world.value(), *realsense_renderers[s], pose, seed);
         if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
-        v.cloud = std::move(frame.value().cloud);
-        v.labels = std::move(frame.value().labels);
-        writes.push_back(perception::WritePcd(base.string() + ".pcd", v.cloud));
-        if (options.ideal_clouds) {
-          writes.push_back(
-              perception::WritePcd(base.string() + "_ideal.pcd", frame.value().ideal_cloud));
-        }
+        keep_frame(frame.value());
       }
       writes.push_back(
           perception::WritePcd(base.string() + "_labels.pcd", LabelledCloud(v.cloud, v.labels)));

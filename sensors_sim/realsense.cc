@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/parallel.h"
+#include "sensors_sim/depth_cloud.h"
 #include "sensors_sim/offset_view.h"
 
 namespace ingress::sensors_sim {
@@ -18,34 +19,6 @@ constexpr std::uint64_t kEdgeStream = 0x5bd1e995ULL;  // the edges' draws, apart
 
 std::size_t Index(const sim::PinholeCamera& camera, int column, int row) {
   return static_cast<std::size_t>(row) * camera.width + column;
-}
-
-pcl::PointCloud<pcl::PointXYZ> ToCloud(const sim::PinholeCamera& camera,
-                                       const std::vector<float>& depth,
-                                       const Eigen::Isometry3d& world_from_sensor) {
-  pcl::PointCloud<pcl::PointXYZ> cloud(camera.width, camera.height);
-  cloud.is_dense = false;
-  // sim::BackProject's pinhole with the focal length computed once (it costs a tangent), in the
-  // body frame: x = z, y = -x_optical, z = -y_optical (sim::BodyFromOptical).
-  const double focal = camera.focal(), cx = camera.cx(), cy = camera.cy();
-  for (int r = 0; r < camera.height; ++r) {
-    const double v = (r + 0.5 - cy) / focal;
-    for (int c = 0; c < camera.width; ++c) {
-      const float z = depth[Index(camera, c, r)];
-      pcl::PointXYZ& p = cloud.at(c, r);
-      if (std::isnan(z)) {
-        p.x = p.y = p.z = kNaN;
-        continue;
-      }
-      const double u = (c + 0.5 - cx) / focal;
-      p.x = z;
-      p.y = static_cast<float>(-u * z);
-      p.z = static_cast<float>(-v * z);
-    }
-  }
-  cloud.sensor_origin_ << world_from_sensor.translation().cast<float>(), 0.0f;
-  cloud.sensor_orientation_ = Eigen::Quaternionf(world_from_sensor.rotation().cast<float>());
-  return cloud;
 }
 
 // The pixels within `reach` along their row or column of an adjacent pair whose depths differ by
@@ -215,8 +188,8 @@ RealSenseFrame RealSenseSimulator::Apply(const sim::DepthImage& ideal,
       frame.depth_mm[i] = static_cast<std::uint16_t>(std::lround(depth[i] * 1000));
     }
   }
-  frame.cloud = ToCloud(camera, depth, world_from_sensor);
-  frame.ideal_cloud = ToCloud(camera, ideal.depth, world_from_sensor);
+  frame.cloud = DepthCloud(camera, depth, world_from_sensor);
+  frame.ideal_cloud = DepthCloud(camera, ideal.depth, world_from_sensor);
   frame.labels = std::move(labels);
   return frame;
 }

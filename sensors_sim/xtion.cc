@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/parallel.h"
+#include "sensors_sim/depth_cloud.h"
 #include "sensors_sim/offset_view.h"
 
 namespace ingress::sensors_sim {
@@ -107,26 +108,6 @@ void DropInconsistentWindows(const Image& im, const XtionConfig& config,
   }
 }
 
-pcl::PointCloud<pcl::PointXYZ> ToCloud(const Image& im, const std::vector<float>& depth,
-                                       const Eigen::Isometry3d& world_from_sensor) {
-  pcl::PointCloud<pcl::PointXYZ> cloud(im.width, im.height, pcl::PointXYZ(kNaN, kNaN, kNaN));
-  const Eigen::Matrix3d body_from_optical = sim::BodyFromOptical();
-  ParallelForRanges(im.height, [&](int row_begin, int row_end) {
-    for (int r = row_begin; r < row_end; ++r) {
-      for (int c = 0; c < im.width; ++c) {
-        const float z = depth[im.Index(c, r)];
-        if (std::isnan(z)) continue;
-        const Eigen::Vector3f p = (body_from_optical * OpticalPoint(im, c, r, z)).cast<float>();
-        cloud.at(c, r) = pcl::PointXYZ(p.x(), p.y(), p.z());
-      }
-    }
-  });
-  cloud.is_dense = std::none_of(depth.begin(), depth.end(), [](float z) { return std::isnan(z); });
-  cloud.sensor_origin_ << world_from_sensor.translation().cast<float>(), 0.0f;
-  cloud.sensor_orientation_ = Eigen::Quaternionf(world_from_sensor.rotation().cast<float>());
-  return cloud;
-}
-
 }  // namespace
 
 double AxialNoiseSigma(double z, double theta) {
@@ -219,8 +200,8 @@ XtionFrame XtionSimulator::Apply(const sim::DepthImage& ideal,
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (std::isnan(depth[i])) labels[i] = models::PartLabel::kNone;
   }
-  return {ToCloud(im, depth, world_from_sensor), ToCloud(im, ideal.depth, world_from_sensor),
-          std::move(labels)};
+  return {DepthCloud(camera, depth, world_from_sensor),
+          DepthCloud(camera, ideal.depth, world_from_sensor), std::move(labels)};
 }
 
 Result<XtionFrame> XtionSimulator::Capture(sim::SimWorld& world, sim::DepthRenderer& renderer,

@@ -275,16 +275,9 @@ int SubmitTune(const TuneArgs& args, const scenarios::Scenario& scenario,
   std::vector<std::string> folders;
   for (const scenarios::BatchVariant& variant : variants) folders.push_back(variant.out);
   const std::string captures = (fs::path(args.out) / "captures").string();
-  const std::string catalog = models::DefaultCatalogDirectory();
-  auto has_work = [&scenario, folders, captures, catalog](scenarios::BatchStage stage, int shards) {
-    return [&scenario, folders, captures, catalog, stage, shards](int k) {
-      scenarios::BatchOptions options;
-      options.out = captures;
-      options.stage = stage;
-      options.shard = k - 1, options.shards = shards;
-      options.catalog_directory = catalog;
-      auto pending = scenarios::PendingWork(scenario, folders, options);
-      return !pending.ok() || !pending.value().empty();
+  auto has_work = [&scenario, folders, captures](scenarios::BatchStage stage, int shards) {
+    return [&scenario, folders, captures, stage, shards](int k) {
+      return TaskHasWork(scenario, captures, folders, stage, k, shards);
     };
   };
   const int capture_tasks = std::min(tasks, scenario.count);

@@ -105,14 +105,9 @@ int Submit(const SubmitArgs& args) {
                           shards + "/{K}", "--shard",     "{K}/" + std::to_string(tasks)};
   if (args.no_figures) stage.task_arguments.push_back("--no-figures");
   AppendConfigArguments(args.config, stage.task_arguments);
-  const std::string catalog = models::DefaultCatalogDirectory();
-  stage.has_work = [&scenario, shards, tasks, catalog](int k) {
-    scenarios::BatchOptions options;
-    options.out = shards + "/" + std::to_string(k);
-    options.shard = k - 1, options.shards = tasks;
-    options.catalog_directory = catalog;
-    auto pending = scenarios::PendingWork(scenario, {options.out}, options);
-    return !pending.ok() || !pending.value().empty();
+  stage.has_work = [&scenario, shards, tasks](int k) {
+    const std::string folder = shards + "/" + std::to_string(k);
+    return TaskHasWork(scenario, folder, {folder}, scenarios::BatchStage::kAll, k, tasks);
   };
   stage.resources = EstimateTaskResources(scenario, tasks, args.slurm.cpus_per_task);
   job.stages.push_back(stage);
@@ -130,6 +125,18 @@ int Submit(const SubmitArgs& args) {
 }
 
 }  // namespace
+
+bool TaskHasWork(const scenarios::Scenario& scenario, const std::string& out,
+                 const std::vector<std::string>& variant_folders, scenarios::BatchStage stage,
+                 int task, int tasks) {
+  scenarios::BatchOptions options;
+  options.out = out;
+  options.stage = stage;
+  options.shard = task - 1, options.shards = tasks;
+  options.catalog_directory = models::DefaultCatalogDirectory();
+  auto pending = scenarios::PendingWork(scenario, variant_folders, options);
+  return !pending.ok() || !pending.value().empty();
+}
 
 void AppendConfigArguments(const ConfigOptions& config, std::vector<std::string>& arguments) {
   if (!config.file.empty()) {

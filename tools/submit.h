@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/batch.h"
 #include "scenarios/scenario.h"
 #include "tools/config_options.h"
 #include "tools/submit_resources.h"
@@ -51,6 +52,13 @@ struct ShardedJob {
   // The merge job's ingress commands, after every task succeeded.
   std::vector<std::vector<std::string>> merge_commands;
 };
+
+// Whether task `task` (1-based) of `tasks` of a stage has work left: scenarios::PendingWork for
+// its shard, with its captures in `out` and its results in `variant_folders`. A folder that
+// cannot be read counts as work left (the task will say what is wrong).
+bool TaskHasWork(const scenarios::Scenario& scenario, const std::string& out,
+                 const std::vector<std::string>& variant_folders, scenarios::BatchStage stage,
+                 int task, int tasks);
 
 // The --config (made absolute) and --set options of `config`, as a task passes them on.
 void AppendConfigArguments(const ConfigOptions& config, std::vector<std::string>& arguments);
