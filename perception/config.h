@@ -203,6 +203,12 @@ struct FloorConfig {
   // ours: the score is N_in - N_out - free_weight x F_in (cells) over A_max, see floor.h.
   double free_weight = 0.1;
   double min_area = 0.02;   // m^2; less floor than this is no floor (ours)
+  // ours: where the floor's points spread wider than ransac_threshold (a sparse lidar: the
+  // Mid-360's range noise is 2-3 cm), the cells are classified in a band of this many of their
+  // robust sigmas about the plane, widened at most noise_band_rounds times (floor.cc, FloorBand).
+  // 2.5 sigma holds 99 % of a normal's points.
+  double noise_band_sigmas = 2.5;
+  int noise_band_rounds = 4;
   double edge_band = 0.06;  // m; what lies this far beyond an edge says what bounds it (ours)
   // ours: outlier points inside the rectangle cluster at this distance into impingements.
   double impingement_cluster = 0.03;  // m

@@ -71,8 +71,36 @@ struct ImpingingPoints {
 
 // Step 2: classify every cell of the vehicle rectangle against the plane; `impinging` receives
 // each cell's impinging points, for step 5, from the same pass over the points.
+// The band about the plane that holds the floor's points: the RANSAC threshold, or, where the
+// floor's own points spread wider (a sparse lidar's 2-3 cm range noise), noise_band_sigmas of
+// their spread (a robust sigma, 1.4826 times the median absolute residual of the points in the
+// band), widened until it holds (at most noise_band_rounds times). A band holding a truncated
+// normal's centre underestimates its sigma; each round widens it, and it settles near
+// noise_band_sigmas sigma. It never narrows, so a sensor whose floor lies within the threshold
+// (the Xtion, a view's RealSense) is classified exactly as before.
+double FloorBand(const pcl::PointCloud<pcl::PointXYZ>& slice, const GroundPlane& plane,
+                 const FloorConfig& config) {
+  double band = config.ransac_threshold;
+  std::vector<double> residuals;
+  for (int round = 0; round < config.noise_band_rounds; ++round) {
+    residuals.clear();
+    for (const auto& p : slice) {
+      const double d = std::abs(p.z - plane.HeightAt(p.x, p.y));
+      if (d <= band) residuals.push_back(d);
+    }
+    if (residuals.size() < 3) break;
+    const auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+    std::nth_element(residuals.begin(), middle, residuals.end());
+    constexpr double kMadToSigma = 1.4826;  // a normal's sigma over its median absolute deviation
+    const double wider = config.noise_band_sigmas * kMadToSigma * *middle;
+    if (wider <= band) break;
+    band = wider;
+  }
+  return band;
+}
+
 std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                     const GroundPlane& plane, const Grid& grid,
+                                     const GroundPlane& plane, const Grid& grid, double band,
                                      const FloorConfig& config,
                                      std::vector<ImpingingPoints>& impinging) {
   // Per cell: the points near the plane (within twice the threshold) and their mean offset, and
@@ -80,7 +108,7 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
   // floor by the mean, not by any one point, so that sensor noise does not make the chassis 4 cm
   // below the floor's edge into floor, nor a floor point 2.5 cm high into an obstacle.
   const std::size_t n = static_cast<std::size_t>(grid.cols) * grid.rows;
-  const double near = 2 * config.ransac_threshold;
+  const double near = 2 * band;
   std::vector<double> sum(n, 0);
   std::vector<int> count(n, 0);
   std::vector<std::uint8_t> above(n, 0), high(n, 0), below(n, 0);
@@ -92,7 +120,7 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
   const float z0 = static_cast<float>(-plane.offset / plane.normal.z());
   const float x0 = static_cast<float>(grid.origin.x()), y0 = static_cast<float>(grid.origin.y());
   const float per_cell = static_cast<float>(1 / grid.cell);
-  const float threshold = static_cast<float>(config.ransac_threshold);
+  const float threshold = static_cast<float>(band);
   const float clearance = static_cast<float>(config.clearance);
   for (const auto& p : points) {
     if (!pcl::isFinite(p)) continue;
@@ -116,7 +144,7 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
   }
   std::vector<FloorCell> cells(n, FloorCell::kEmpty);
   for (std::size_t i = 0; i < n; ++i) {
-    const bool on = count[i] > 0 && std::abs(sum[i] / count[i]) <= config.ransac_threshold / 2;
+    const bool on = count[i] > 0 && std::abs(sum[i] / count[i]) <= band / 2;
     // Something high over a cell is an obstacle only if no floor is seen under it: the dashboard
     // or the seat, not the steering wheel overhead.
     if (above[i] || (high[i] && !on)) {
@@ -352,7 +380,8 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   out.grid_cols = grid.cols;
   out.grid_rows = grid.rows;
   std::vector<ImpingingPoints> impinging;
-  out.cells = ClassifyCells(points, out.plane, grid, config, impinging);
+  out.band = FloorBand(*slice, out.plane, config);
+  out.cells = ClassifyCells(points, out.plane, grid, out.band, config, impinging);
   const FloorCells cells(grid.cols, grid.rows, out.cells);
   const ColumnBounds bounds = Bounds(grid, config, limits);
   if (bounds.hi - bounds.lo < bounds.min_length) {

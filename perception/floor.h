@@ -98,6 +98,9 @@ struct FloorEstimate {
   double height = 0;   // the plane's height at the rectangle's centre, m
   GroundPlane plane;
   int plane_inliers = 0;
+  // m; the band about the plane whose points are floor: floor.ransac_threshold, or wider where
+  // the floor's points spread wider (step 2).
+  double band = 0;
   PartRectangle rectangle;
   double score = 0;            // the paper's (N_in - N_out) / A, in [-1, 1]
   double inlier_fraction = 0;  // floor cells / cells in the rectangle

@@ -26,8 +26,28 @@ constexpr double kPaperRegistrationMs = 60'000;  // "about one minute" per view
 constexpr double kFloorVisibleForDetection = 0.3;
 constexpr double kRimVisibleForDetection = 0.5;
 
-const char* const kSensors[] = {"walkaround", "xtion", "hokuyo"};
-const char* const kSensorTitles[] = {"model (walkaround)", "Xtion views", "Hokuyo views"};
+// The tables' and histograms' columns: the model, then each sensor the rows have, in this order.
+struct SensorColumn {
+  const char* sensor;  // MetricRow::sensor
+  const char* title;
+};
+constexpr SensorColumn kSensorColumns[] = {{"walkaround", "model (walkaround)"},
+                                           {"xtion", "Xtion views"},
+                                           {"hokuyo", "Hokuyo views"},
+                                           {"d435i", "D435i views"},
+                                           {"d455", "D455 views"},
+                                           {"mid360", "Mid-360 views"}};
+
+std::vector<SensorColumn> SensorColumns(const std::vector<MetricRow>& rows) {
+  std::vector<SensorColumn> columns;
+  for (const SensorColumn& column : kSensorColumns) {
+    const bool present = std::any_of(rows.begin(), rows.end(), [&](const MetricRow& row) {
+      return row.sensor == column.sensor;
+    });
+    if (present || columns.empty()) columns.push_back(column);
+  }
+  return columns;
+}
 
 // Lines of the accuracy tables beyond one per metric: a detection judged where the part could be
 // seen, or where front and back were resolved (the seat and the dashboard are not searched
@@ -95,12 +115,12 @@ std::string MetricTitle(Metric metric) {
 
 // One line of a part's table: the metric's statistic per sensor, by its unit (errors as median
 // and p95, 0/1 as a rate, shares and counts as a mean).
-std::string TableLine(const std::vector<MetricRow>& rows, Metric metric, std::string_view label,
-                      const RowFilter& condition) {
+std::string TableLine(const std::vector<MetricRow>& rows, const std::vector<SensorColumn>& columns,
+                      Metric metric, std::string_view label, const RowFilter& condition) {
   std::string line = "| " + std::string(label) + UnitSuffix(metric) + " |";
-  for (const char* sensor : kSensors) {
+  for (const SensorColumn& column : columns) {
     RowFilter filter = condition;
-    filter.sensor = sensor;
+    filter.sensor = column.sensor;
     const std::vector<double> values = SelectValues(rows, metric, filter);
     std::string cell;
     switch (Info(metric).unit) {
@@ -124,6 +144,7 @@ std::string AccuracyTables(const std::vector<MetricRow>& rows) {
   std::ostringstream out;
   out << "Errors are absolute: median / 95th percentile (rows), in mm or deg. Rates: share (hits/"
          "rows).\n\n";
+  const std::vector<SensorColumn> columns = SensorColumns(rows);
   std::string_view part;
   for (const MetricInfo& m : Metrics()) {
     if (m.unit == MetricUnit::kMilliseconds) continue;
@@ -131,17 +152,19 @@ std::string AccuracyTables(const std::vector<MetricRow>& rows) {
       if (!part.empty()) out << '\n';
       part = m.part;
       out << "### " << part << "\n\n| metric |";
-      for (const char* title : kSensorTitles) out << ' ' << title << " |";
-      out << "\n|---|---|---|---|\n";
+      for (const SensorColumn& column : columns) out << ' ' << column.title << " |";
+      out << "\n|---|";
+      for (std::size_t c = 0; c < columns.size(); ++c) out << "---|";
+      out << '\n';
       for (const ConditionalLine& c : kConditional) {
         if (Info(c.metric).part != part) continue;
         RowFilter condition;
         condition.when_metric = c.when;
         condition.when_min = c.when_min, condition.when_max = c.when_max;
-        out << TableLine(rows, c.metric, c.label, condition);
+        out << TableLine(rows, columns, c.metric, c.label, condition);
       }
     }
-    out << TableLine(rows, m.id, m.label, RowFilter{});
+    out << TableLine(rows, columns, m.id, m.label, RowFilter{});
   }
   out << '\n';
   return out.str();
@@ -220,12 +243,12 @@ Status DrawHistogram(const std::vector<MetricRow>& rows, const Histogram& h,
   std::ostringstream script;
   double max_value = 0;
   std::vector<std::string> series;
-  for (int s = 0; s < 3; ++s) {
-    std::vector<double> values = SelectValues(rows, h.metric, SensorFilter(kSensors[s]));
+  for (const SensorColumn& column : SensorColumns(rows)) {
+    std::vector<double> values = SelectValues(rows, h.metric, SensorFilter(column.sensor));
     if (values.empty()) continue;
     for (double& v : values) v *= scale, max_value = std::max(max_value, v);
-    script << DataBlock(kSensors[s], values);
-    series.push_back(kSensors[s]);
+    script << DataBlock(column.sensor, values);
+    series.push_back(column.sensor);
   }
   if (series.empty()) return Error{path, "no values"};
   const double width = std::max(max_value, 1e-3) / 20;

@@ -46,6 +46,7 @@ nlohmann::json PlanJson(const ScenePlan& plan) {
             {"tilt_direction_deg", plan.tilt_direction * kDegreesPerRadian}}},
           {"clutter", plan.clutter},
           {"walkaround_frames", plan.simulation.walkaround.frames},
+          {"walkaround_camera", SensorName(plan.walkaround_camera)},
           {"head", plan.head},
           {"sensors", sensors},
           {"views", views}};

@@ -330,10 +330,20 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
     INGRESS_RETURN_IF_ERROR(ReadClutter(root["clutter"], scenario.clutter));
   }
   if (const YAML::Node walkaround = root["walkaround"]) {
-    INGRESS_RETURN_IF_ERROR(CheckMapping(walkaround, "walkaround", {"frames"}));
+    INGRESS_RETURN_IF_ERROR(CheckMapping(walkaround, "walkaround", {"frames", "camera"}));
     if (walkaround["frames"]) {
       INGRESS_RETURN_IF_ERROR(Int(walkaround["frames"], "walkaround.frames", kMinWalkaroundFrames,
                                   kMaxWalkaroundFrames, scenario.simulation.walkaround.frames));
+    }
+    if (const YAML::Node camera = walkaround["camera"]) {
+      const std::optional<SensorKind> kind =
+          camera.IsScalar() ? SensorFromName(camera.Scalar()) : std::nullopt;
+      if (!kind || !IsDepthCamera(*kind)) {
+        return At(camera, "walkaround.camera",
+                  "'" + (camera.IsScalar() ? camera.Scalar() : std::string("?")) +
+                      "' is not a depth camera (xtion, d435i, d455)");
+      }
+      scenario.walkaround_camera = *kind;
     }
   }
   std::string heads;  // for messages: "paper, g1, h1"
@@ -375,6 +385,9 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
       }
       scenario.sensors.push_back(*sensor);
     }
+  }
+  if (!(root["walkaround"] && root["walkaround"]["camera"])) {
+    scenario.walkaround_camera = DefaultWalkaroundCamera(carrier, scenario.sensors);
   }
   if (root["views"]) {
     INGRESS_RETURN_IF_ERROR(ReadViews(root["views"], scenario.views));
@@ -454,6 +467,23 @@ constexpr std::pair<SensorKind, std::string_view> kSensorNames[] = {
     {SensorKind::kD455, "d455"},
     {SensorKind::kMid360, "mid360"}};
 }  // namespace
+
+bool IsDepthCamera(SensorKind sensor) {
+  return sensor == SensorKind::kXtion || sensor == SensorKind::kD435i ||
+         sensor == SensorKind::kD455;
+}
+
+SensorKind DefaultWalkaroundCamera(const sensors_sim::Head& head,
+                                   const std::vector<SensorKind>& sensors) {
+  for (const SensorKind sensor : sensors) {
+    if (IsDepthCamera(sensor)) return sensor;
+  }
+  for (const sensors_sim::SensorMount& mount : head.mounts) {
+    const std::optional<SensorKind> sensor = SensorFromName(mount.sensor);
+    if (sensor && IsDepthCamera(*sensor)) return *sensor;
+  }
+  return SensorKind::kXtion;
+}
 
 std::string_view SensorName(SensorKind sensor) {
   for (const auto& [kind, name] : kSensorNames) {

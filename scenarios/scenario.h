@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "sensors_sim/heads.h"
 #include "sensors_sim/sensor_poses.h"
 #include "sensors_sim/simulation_settings.h"
 #include "sim/clutter.h"
@@ -31,6 +32,12 @@ enum class SensorKind { kXtion, kHokuyo, kD435i, kD455, kMid360 };
 
 std::string_view SensorName(SensorKind sensor);  // "xtion", "hokuyo", "d435i", "d455", "mid360"
 std::optional<SensorKind> SensorFromName(std::string_view name);
+bool IsDepthCamera(SensorKind sensor);  // the Xtion and the RealSenses
+// The camera a scenario's walkaround uses unless it names one: the first depth camera of the
+// scene's sensors, else the head's first (a robot builds its model with the camera it carries;
+// the paper's head: the Xtion).
+SensorKind DefaultWalkaroundCamera(const sensors_sim::Head& head,
+                                   const std::vector<SensorKind>& sensors);
 
 struct Scenario {
   std::string source;  // the file it was read from (for errors and the report)
@@ -76,9 +83,12 @@ struct Scenario {
   sensors_sim::HeadReportError head_error;
   // Overrides of the perception configuration, in file order: {key, value} as `--set` takes them.
   std::vector<std::pair<std::string, std::string>> perception;
+  // The depth camera whose frames the walkaround fuses into the model each view registers to
+  // (`walkaround: {camera: d435i}`); DefaultWalkaroundCamera unless the file names one.
+  SensorKind walkaround_camera = SensorKind::kXtion;
   // The simulated sensors and the walkaround (sensors_sim/simulation_settings.h): the defaults,
-  // then `walkaround: {frames: N}` (walkaround.frames, the fused Xtion model each view registers
-  // to), then the `simulation:` section in file order, then the command line's --set keys.
+  // then `walkaround: {frames: N}` (walkaround.frames), then the `simulation:` section in file
+  // order, then the command line's --set keys.
   sensors_sim::SimulationSettings simulation;
 };
 

@@ -3,6 +3,7 @@
 #include <pcl/common/io.h>
 #include <pcl/common/transforms.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include "scenarios/catalog_config.h"
 #include "scenarios/labelled_cloud.h"
 #include "scenarios/results_file.h"
+#include "sensors_sim/depth_camera.h"
 #include "sensors_sim/heads.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/mid360.h"
@@ -147,6 +149,21 @@ const sensors_sim::RealSenseConfig* RealSenseOf(const ScenePlan& plan, SensorKin
   return nullptr;
 }
 
+// The RealSenses of the plan in the order the world has their cameras: the views' sensors, then
+// the walkaround's camera when it is a RealSense no view uses.
+std::vector<SensorKind> RealSensesOf(const ScenePlan& plan) {
+  std::vector<SensorKind> realsenses;
+  std::vector<SensorKind> used = plan.sensors;
+  used.push_back(plan.walkaround_camera);
+  for (const SensorKind sensor : used) {
+    if (RealSenseOf(plan, sensor) != nullptr &&
+        std::find(realsenses.begin(), realsenses.end(), sensor) == realsenses.end()) {
+      realsenses.push_back(sensor);
+    }
+  }
+  return realsenses;
+}
+
 std::size_t CameraIndex(const sim::SceneDescription& scene, std::string_view name) {
   for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
     if (scene.cameras[i].name == name) return i;
@@ -224,12 +241,12 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   if (plan.ground == GroundKind::kRough) {
     for (const sim::ClutterObject& bump : Bumps(plan, truth)) scene.clutter.push_back(bump);
   }
-  // Each RealSense of the plan is a camera of the world beside the Xtion's (world.xml has them).
-  for (const SensorKind sensor : plan.sensors) {
-    if (const sensors_sim::RealSenseConfig* config = RealSenseOf(plan, sensor)) {
-      scene.cameras.push_back(
-          sensors_sim::RealSenseCamera(*config, std::string(SensorName(sensor)).c_str()));
-    }
+  // Each RealSense of the plan (its views' and the walkaround's) is a camera of the world beside
+  // the Xtion's (world.xml has them).
+  const std::vector<SensorKind> realsenses = RealSensesOf(plan);
+  for (const SensorKind sensor : realsenses) {
+    scene.cameras.push_back(sensors_sim::RealSenseCamera(*RealSenseOf(plan, sensor),
+                                                         std::string(SensorName(sensor)).c_str()));
   }
   INGRESS_RETURN_IF_ERROR(
       Check({WriteTextFileAtomically((out / "scene.json").string(), SceneJson(plan)),
@@ -248,14 +265,40 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   auto renderer = sim::DepthRenderer::Create(*world.value(), *context.value());
   if (!renderer.ok()) return renderer.error();
   const sensors_sim::XtionSimulator xtion{plan.simulation.xtion};
+  // A renderer for each RealSense (the world's cameras after the Xtion's), in `realsenses`' order.
+  std::vector<std::unique_ptr<sim::OffscreenContext>> realsense_contexts;
+  std::vector<std::unique_ptr<sim::DepthRenderer>> realsense_renderers;
+  std::vector<sensors_sim::RealSenseSimulator> realsense_simulators;
+  for (const SensorKind sensor : realsenses) {
+    const sensors_sim::RealSenseConfig& config = *RealSenseOf(plan, sensor);
+    auto made = sim::OffscreenContext::Create(config.width, config.height);
+    if (!made.ok()) return made.error();
+    realsense_contexts.push_back(std::move(made).value());
+    auto made_renderer = sim::DepthRenderer::Create(*world.value(), *realsense_contexts.back(),
+                                                    CameraIndex(scene, SensorName(sensor)));
+    if (!made_renderer.ok()) return made_renderer.error();
+    realsense_renderers.push_back(std::move(made_renderer).value());
+    realsense_simulators.emplace_back(config);
+  }
+  auto realsense_index = [&](SensorKind sensor) {
+    return static_cast<std::size_t>(std::find(realsenses.begin(), realsenses.end(), sensor) -
+                                    realsenses.begin());
+  };
   const Eigen::Isometry3d gravity_from_world = GravityFromWorld(plan);
   SceneCapture capture;
   capture.truth = truth;
   capture.vehicle = scene.vehicle.spec.name;
   capture.gravity_from_world = gravity_from_world;
   if (options.walkaround) {
+    const SensorKind walker = plan.walkaround_camera;
+    const sensors_sim::DepthCamera camera =
+        walker == SensorKind::kXtion
+            ? sensors_sim::XtionDepthCamera(xtion, *world.value(), *renderer.value())
+            : sensors_sim::RealSenseDepthCamera(realsense_simulators[realsense_index(walker)],
+                                                *world.value(),
+                                                *realsense_renderers[realsense_index(walker)]);
     auto model = sensors_sim::CaptureWalkaround(
-        *world.value(), *renderer.value(), xtion, truth, plan.placement, plan.simulation.walkaround,
+        *world.value(), camera, truth, plan.placement, plan.simulation.walkaround,
         StreamSeed(plan, kWalkaround),
         options.walkaround_progress ? options.walkaround_progress : [](int, int) {});
     if (!model.ok()) return Error{plan.id, "walkaround: " + model.error().Message()};
@@ -265,21 +308,6 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
     capture.walkaround->cloud.clear();  // kept once, in the gravity frame: capture.model
     INGRESS_RETURN_IF_ERROR(
         perception::WritePcd((out / "clouds" / "walkaround.pcd").string(), capture.model));
-  }
-  // A renderer for each RealSense of the plan (the world's cameras after the Xtion's).
-  std::vector<std::unique_ptr<sim::OffscreenContext>> realsense_contexts;
-  std::vector<std::unique_ptr<sim::DepthRenderer>> realsense_renderers(plan.sensors.size());
-  for (std::size_t s = 0; s < plan.sensors.size(); ++s) {
-    const sensors_sim::RealSenseConfig* config = RealSenseOf(plan, plan.sensors[s]);
-    if (config == nullptr) continue;
-    const std::size_t camera = CameraIndex(scene, SensorName(plan.sensors[s]));
-    auto made = sim::OffscreenContext::Create(config->width, config->height);
-    if (!made.ok()) return made.error();
-    realsense_contexts.push_back(std::move(made).value());
-    auto made_renderer =
-        sim::DepthRenderer::Create(*world.value(), *realsense_contexts.back(), camera);
-    if (!made_renderer.ok()) return made_renderer.error();
-    realsense_renderers[s] = std::move(made_renderer).value();
   }
   const std::vector<PlannedHead> heads = PlanHeads(plan, truth, gravity_from_world);
   for (std::size_t k = 0; k < plan.views.size(); ++k) {
@@ -342,8 +370,9 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
         pcl::copyPointCloud(scan.cloud, v.cloud);
         v.labels = scan.labels;
       } else {
-        const sensors_sim::RealSenseSimulator camera{*RealSenseOf(plan, sensor)};
-        auto frame = camera.Capture(*world.value(), *realsense_renderers[s], pose, seed);
+        const std::size_t r = realsense_index(sensor);
+        auto frame =
+            realsense_simulators[r].Capture(*world.value(), *realsense_renderers[r], pose, seed);
         if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
         keep_frame(frame.value());
       }

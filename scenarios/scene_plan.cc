@@ -74,6 +74,7 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
   plan.simulation = scenario.simulation;
   plan.head = scenario.head;
   plan.sensors = scenario.sensors;
+  plan.walkaround_camera = scenario.walkaround_camera;
   plan.head_error = scenario.head_error;
   for (const sensors_sim::ViewPreset preset : scenario.views.presets) {
     plan.views.push_back({std::string(sensors_sim::ViewName(preset)), preset});

@@ -49,6 +49,7 @@ struct ScenePlan {
   sensors_sim::SimulationSettings simulation;  // the scenario's (Scenario::simulation)
   std::string head;  // sensors_sim::FindHead's name; every sensor is on it
   std::vector<SensorKind> sensors;
+  SensorKind walkaround_camera = SensorKind::kXtion;  // Scenario::walkaround_camera
   std::vector<PlannedView> views;
   sensors_sim::HeadReportError head_error;
 };

@@ -3,6 +3,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common features filters kdtree registr
 
 ingress_add_layer(sensors_sim
   SOURCES
+    depth_camera.cc
     depth_cloud.cc
     heads.cc
     hokuyo.cc

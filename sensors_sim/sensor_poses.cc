@@ -103,7 +103,8 @@ HeadReport ReportHead(const Eigen::Isometry3d& world_from_head, const HeadReport
   if (world_from_head.rotation().col(2).z() < 0) {
     report.roll = (report.roll >= 0 ? std::numbers::pi : -std::numbers::pi) - report.roll;
   }
-  report.roll += error.tilt_sigma * unit(rng);
+  // Kept in [-pi, pi] as the perception reads it: an upside-down roll near pi plus noise wraps.
+  report.roll = std::remainder(report.roll + error.tilt_sigma * unit(rng), 2 * std::numbers::pi);
   return report;
 }
 

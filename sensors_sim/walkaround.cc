@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -21,7 +22,7 @@
 namespace ingress::sensors_sim {
 namespace {
 
-// Seeds of the frames' Xtion noise: the walkaround's seed times a stride larger than any frame
+// Seeds of the frames' noise: the walkaround's seed times a stride larger than any frame
 // count, plus the frame.
 constexpr std::uint64_t kFrameSeedStride = 1'000'003;
 
@@ -486,13 +487,19 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
   return OkStatus();
 }
 
-Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
-                                          const XtionSimulator& xtion,
+Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const DepthCamera& camera,
                                           const models::VehicleTruth& truth,
                                           const models::WorldPlacement& placement,
-                                          const WalkaroundConfig& config, std::uint64_t seed,
+                                          const WalkaroundConfig& walkaround, std::uint64_t seed,
                                           const std::function<void(int, int)>& progress) {
-  INGRESS_RETURN_IF_ERROR(ValidateWalkaroundConfig(config));
+  INGRESS_RETURN_IF_ERROR(ValidateWalkaroundConfig(walkaround));
+  WalkaroundConfig config = walkaround;
+  if (camera.stereo) {  // a stereo camera's frames are used as its own settings say
+    config.icp_max_depth = walkaround.stereo.icp_max_depth;
+    config.fusion_max_depth = walkaround.stereo.fusion_max_depth;
+    config.edge_erosion = walkaround.stereo.edge_erosion;
+    config.edge_erosion_jump = walkaround.stereo.edge_erosion_jump;
+  }
   const VolumeBounds bounds = FusionBounds(world, truth, placement, config);
   auto volume = TsdfVolume::Create(bounds, config.tsdf);
   if (!volume.ok()) return volume.error();
@@ -507,10 +514,12 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
   const bool pose_graph = config.pose_graph_reach > 0;
   std::vector<KeptFrame> kept;
   for (int k = 0; k < config.frames; ++k) {
-    auto frame = xtion.Capture(world, renderer, path[k], seed * kFrameSeedStride + k);
+    auto frame = camera.frame(path[k], seed * kFrameSeedStride + k);
     if (!frame.ok()) return frame.error();
+    DropUnreliablePixels(frame.value(), config.fusion_max_depth, config.edge_erosion,
+                         config.edge_erosion_jump);
     const pcl::PointCloud<pcl::PointNormal>::Ptr source =
-        ThinnedFrame(frame.value().cloud, config.icp_max_depth, config.icp_source_voxel);
+        ThinnedFrame(frame.value(), config.icp_max_depth, config.icp_source_voxel);
     WalkaroundFrame record;
     record.true_pose = path[k];
     record.odometry_pose = odometry[k];
@@ -530,16 +539,16 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
       record.inlier_fraction = outcome.inlier_fraction;
       record.rms_error = outcome.rms_error;
     }
-    std::vector<float> depth = DepthFromOrganizedCloud(frame.value().cloud);
-    volume.value().Integrate(depth, renderer.camera(), record.tracked_pose);
+    std::vector<float> depth = DepthFromOrganizedCloud(frame.value());
+    volume.value().Integrate(depth, camera.pinhole, record.tracked_pose);
     record.fused_pose = record.tracked_pose;
     if (pose_graph) {
-      kept.push_back(KeptFrame{source,
-                               NearPointsThinned(frame.value().cloud, config.icp_max_depth,
-                                                 config.pose_graph_target_voxel),
-                               nullptr, nullptr, std::move(depth)});
+      kept.push_back(KeptFrame{
+          source,
+          NearPointsThinned(frame.value(), config.icp_max_depth, config.pose_graph_target_voxel),
+          nullptr, nullptr, std::move(depth)});
     } else {
-      output.value().Integrate(depth, renderer.camera(), record.tracked_pose);
+      output.value().Integrate(depth, camera.pinhole, record.tracked_pose);
     }
     model.frames.push_back(record);
     if (progress) progress(k + 1, config.frames);
@@ -547,10 +556,10 @@ Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRender
   if (pose_graph) {
     BuildSurfaces(kept, config.pose_graph_target_voxel);
     const std::vector<Eigen::Isometry3d> poses =
-        PoseGraphPoses(kept, model.frames, renderer.camera(), config, model.pose_graph_pairs);
+        PoseGraphPoses(kept, model.frames, camera.pinhole, config, model.pose_graph_pairs);
     for (int k = 0; k < config.frames; ++k) {
       model.frames[k].fused_pose = poses[k];
-      output.value().Integrate(kept[k].depth, renderer.camera(), poses[k]);
+      output.value().Integrate(kept[k].depth, camera.pinhole, poses[k]);
     }
   }
   model.cloud = VoxelizedSurface(output.value(), config.output_min_weight, config.output_voxel);

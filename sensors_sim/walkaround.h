@@ -1,9 +1,10 @@
 // The walkaround model: the paper's KinFu scan (Section II, Fig. 3), a minute-long handheld Xtion
 // sweep around the vehicle fused into one cloud. Here: a loop around the vehicle at eye height,
-// Xtion frames along it, odometry with drift as each frame's first guess, frame-to-model ICP
-// tracking against the surface fused so far, TSDF fusion at the tracked pose; then (ours) a pose
-// graph over pairs of neighbouring frames that closes the loop, the frames fused again at its
-// poses; and the final surface voxelized at 0.025 m (paper, Section II).
+// depth frames along it (the Xtion's, as the paper's, or a RealSense's), odometry with drift as
+// each frame's first guess, frame-to-model ICP tracking against the surface fused so far, TSDF
+// fusion at the tracked pose; then (ours) a pose graph over pairs of neighbouring frames that
+// closes the loop, the frames fused again at its poses; and the final surface voxelized at 0.025 m
+// (paper, Section II).
 #ifndef INGRESS_SENSORS_SIM_WALKAROUND_H_
 #define INGRESS_SENSORS_SIM_WALKAROUND_H_
 
@@ -18,9 +19,8 @@
 #include "core/result.h"
 #include "models/mjcf.h"
 #include "models/vehicle_truth.h"
+#include "sensors_sim/depth_camera.h"
 #include "sensors_sim/tsdf_volume.h"
-#include "sensors_sim/xtion.h"
-#include "sim/depth_renderer.h"
 #include "sim/sim_world.h"
 
 namespace ingress::sensors_sim {
@@ -40,6 +40,26 @@ struct WalkaroundConfig {
   double odometry_scale_bias = 0.03;        // ours: a few per cent, typical of leg odometry
   double odometry_translation_sigma = 0.1;  // fraction of the step's length
   double odometry_rotation_sigma = 0.005;   // rad per step, on each axis
+  // What of each frame is used at all: depths past fusion_max_depth are dropped (0 keeps every
+  // depth), and so are pixels within edge_erosion pixels of a depth jump of more than
+  // edge_erosion_jump of the nearer depth (0 keeps every pixel). The Xtion's frames are used
+  // whole, as the paper's KinFu did.
+  double fusion_max_depth = 0;      // m
+  int edge_erosion = 0;             // pixels
+  double edge_erosion_jump = 0.05;  // relative depth step
+  // A stereo camera's frames (DepthCamera::stereo, the RealSenses) are used otherwise (ours,
+  // measured on two G1 golf cart and Gator walkarounds, docs/measurements.md): their noise grows
+  // as Z^2 s / (f B) (the D435i's 2.3 cm at 2.5 m, over twice the Xtion's), so depths past
+  // 2.5 m are not fused (fused, they biased the floor by 4-6 mm); their edges are fattened and
+  // float between the surfaces (Intel's "edge fattening"), so two pixels around each jump are
+  // dropped (kept, they moved the wheel 1.5-2 cm); and with both, tracking to 3 m holds best
+  // (at 2 m it drifted 2-4 cm).
+  struct FrameUse {
+    double icp_max_depth = 3.0;     // m
+    double fusion_max_depth = 2.5;  // m
+    int edge_erosion = 2;           // pixels
+    double edge_erosion_jump = 0.05;
+  } stereo;
   // Frame-to-model ICP, point to plane (Newcombe et al. 2011, Section 3.5; here PCL's).
   // The frame is cut at icp_max_depth and thinned to one point per icp_source_voxel. The cut is
   // what keeps tracking accurate: axial noise grows with the square of range (Nguyen et al.
@@ -130,12 +150,11 @@ WalkaroundDrift FinalDrift(const std::vector<WalkaroundFrame>& frames);
 // graph's voxel, noise floor or priors that are not positive.
 Status ValidateWalkaroundConfig(const WalkaroundConfig& config);
 
-// Captures the walkaround in `world` and fuses it (a configuration ValidateWalkaroundConfig
-// refuses is refused first). The fused volume spans the footprint plus the margin and the
-// vehicle's height plus the headroom (from the world's vehicle). `progress`, when given, is called
-// after each frame with (frames done, frames in all).
-Result<WalkaroundModel> CaptureWalkaround(sim::SimWorld& world, sim::DepthRenderer& renderer,
-                                          const XtionSimulator& xtion,
+// Captures the walkaround in `world` with `camera` and fuses it (a configuration
+// ValidateWalkaroundConfig refuses is refused first). The fused volume spans the footprint plus the
+// margin and the vehicle's height plus the headroom (from the world's vehicle). `progress`, when
+// given, is called after each frame with (frames done, frames in all).
+Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const DepthCamera& camera,
                                           const models::VehicleTruth& truth,
                                           const models::WorldPlacement& placement,
                                           const WalkaroundConfig& config, std::uint64_t seed,

@@ -129,6 +129,36 @@ TEST(FloorTest, ParticleFilterReachesTheExhaustiveOptimum) {
   }
 }
 
+TEST(FloorTest, ASparseNoisyFloorIsClassifiedInItsOwnBand) {
+  // A sparse lidar's floor (the Mid-360's 0.1 s frame): a point every 3 cm, heights spread by
+  // 2 cm. Within the 2 cm RANSAC threshold most cells' means miss the floor; in the band of its
+  // own spread they hold it.
+  const SyntheticCabin cabin;
+  pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin, nullptr, 0.03);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  for (auto& p : cloud) p.z += noise(rng);
+  const FloorEstimate f = Find(cabin, cloud);
+  ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
+  EXPECT_NEAR(f.height, cabin.floor_height, 0.005);
+  EXPECT_GT(f.band, 2.0 * 0.02);  // about 2.5 of its sigmas
+  EXPECT_LT(f.band, 3.0 * 0.02);
+  EXPECT_NEAR(f.rectangle.x_min, cabin.floor_x_min, 0.06);
+  EXPECT_NEAR(f.rectangle.x_max, cabin.floor_x_max, 0.06);
+  EXPECT_GT(f.rectangle.Width(), 2 * cabin.floor_half_width - 0.12);
+  // Never widened: the same cloud gives a floor a fraction of the size, or none.
+  FloorConfig fixed;
+  fixed.noise_band_rounds = 0;
+  const FloorEstimate narrow = FindFloor(cloud, {cabin.length, cabin.width}, fixed, 1);
+  EXPECT_DOUBLE_EQ(narrow.band, fixed.ransac_threshold);
+  if (narrow.status == PartStatus::kFound) {
+    EXPECT_LT(narrow.rectangle.Length() * narrow.rectangle.Width(),
+              0.5 * f.rectangle.Length() * f.rectangle.Width());
+  }
+  // A floor within the threshold keeps the threshold.
+  EXPECT_DOUBLE_EQ(Find(cabin, CabinCloud(cabin)).band, FloorConfig{}.ransac_threshold);
+}
+
 TEST(FloorTest, SameSeedSameResult) {
   const SyntheticCabin cabin;
   const auto cloud = CabinCloud(cabin);

@@ -1,4 +1,5 @@
-// The G1's head in a real scene: its D435i and Mid-360 captured from the mounts, written as PCD
+// The G1's head in a real scene: the walkaround model fused from D435i frames, its D435i and
+// Mid-360 captured from the mounts, written as PCD
 // files that PCL and `ingress perceive` read (the Mid-360's with its per-point fields), each with
 // its own head report, perceived as a robot would and graded; and the capture read back gives the
 // same grades.
@@ -13,6 +14,7 @@
 #include "scenarios/batch.h"
 #include "scenarios/catalog_config.h"
 #include "scenarios/metrics_table.h"
+#include "scenarios/report.h"
 #include "tests/support/temp_dir.h"
 
 namespace ingress::scenarios {
@@ -68,11 +70,19 @@ views: {presets: [DriverSteering, PassengerMid]}
       d435i["reported_head"]["pitch"].get<double>() - head["reported_head"]["pitch"].get<double>(),
       47.6 * std::numbers::pi / 180, 0.03);
 
+  // The model was fused from the D435i's frames, and holds the vehicle and its floor.
+  const auto plan =
+      nlohmann::json::parse(testing::ReadFile((clouds.parent_path() / "scene.json").string()));
+  EXPECT_EQ(plan["scene"]["walkaround_camera"], "d435i");
   auto rows = CollectRows({options.out});
   ASSERT_TRUE(rows.ok()) << rows.error().Message();
   int graded = 0;
   for (const MetricRow& row : rows.value().rows) {
-    if (row.source == "model") continue;
+    if (row.source == "model") {
+      EXPECT_EQ(row.Get(Metric::kVehicleFound), 1);
+      EXPECT_LT(row.Get(Metric::kFloorHeightError), 0.01);
+      continue;
+    }
     EXPECT_TRUE(row.sensor == "d435i" || row.sensor == "mid360") << row.sensor;
     // Every view is graded: what it saw, and whether and how well it registered.
     EXPECT_TRUE(std::isfinite(row.Get(Metric::kRegistered))) << row.source << " " << row.sensor;
@@ -80,6 +90,13 @@ views: {presets: [DriverSteering, PassengerMid]}
     ++graded;
   }
   EXPECT_EQ(graded, 4);
+  // The report has a column per sensor the rows have.
+  const std::string report = ReportMarkdown(rows.value(), ReportContext{.title = "g1"});
+  EXPECT_NE(
+      report.find("| metric | model (walkaround) | D435i views | Mid-360 views |\n|---|---|---|"
+                  "---|\n"),
+      std::string::npos)
+      << report;
 
   // Perceived again from the capture read back: the same grades.
   fs::remove(fs::path(options.out) / "scenes" / "scene_0000" / "results.json");

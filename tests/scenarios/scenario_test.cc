@@ -114,6 +114,16 @@ TEST(ScenarioTest, AHeadBringsItsSensorsUnlessTheScenarioNamesThem) {
                                   SensorKind::kD455, SensorKind::kMid360}) {
     EXPECT_EQ(SensorFromName(SensorName(sensor)), sensor);
   }
+  // The walkaround fuses the frames of the camera the robot carries, unless the file names one.
+  EXPECT_EQ(g1.value().walkaround_camera, SensorKind::kD435i);
+  EXPECT_EQ(d455.value().walkaround_camera, SensorKind::kD455);
+  EXPECT_EQ(paper.value().walkaround_camera, SensorKind::kXtion);
+  auto lidar_only = ParseScenarioYaml("name: x\nhead: g1\nsensors: [mid360]\n", "s.yaml", ".");
+  ASSERT_TRUE(lidar_only.ok());
+  EXPECT_EQ(lidar_only.value().walkaround_camera, SensorKind::kD435i);
+  auto named = ParseScenarioYaml("name: x\nhead: g1\nwalkaround: {camera: xtion}\n", "s.yaml", ".");
+  ASSERT_TRUE(named.ok()) << named.error().Message();
+  EXPECT_EQ(named.value().walkaround_camera, SensorKind::kXtion);
   // Their settings are in the tree beside the Xtion's.
   auto tuned = ParseScenarioYaml(
       "name: x\nhead: g1\nsimulation: {d435i.subpixel_rms: 0.2, mid360.integration_time: 0.5}\n",
@@ -160,6 +170,8 @@ TEST(ScenarioTest, BadValuesNameTheLineTheKeyAndTheValue) {
       {"name: x\nviews: {presets: [Front]}\n", "s.yaml:2", "views.presets: 'Front'"},
       {"name: x\nviews: {presets: []}\n", "s.yaml:1", "nothing to capture"},
       {"name: x\nwalkaround: {frames: 3}\n", "s.yaml:2", "walkaround.frames: 3 is not in [10"},
+      {"name: x\nwalkaround: {camera: mid360}\n", "s.yaml:2",
+       "walkaround.camera: 'mid360' is not a depth camera (xtion, d435i, d455)"},
       {"name: x\nhead_error: {tilt_sigma_deg: -1}\n", "s.yaml:2", "head_error.tilt_sigma_deg"},
       {"name: x\nperception: [floor.z_max]\n", "s.yaml:2", "perception: must be a mapping"},
       {"count: 2\n", "s.yaml:1", "name: every scenario needs a name"},

@@ -35,6 +35,23 @@ TEST(SensorPosesTest, HeadReportWithoutErrorIsExact) {
   EXPECT_EQ(ReportHead(pose, HeadReportError{}, 1).height, noisy.height) << "seeded";
 }
 
+TEST(SensorPosesTest, AnUpsideDownHeadsNoisyRollStaysWithinHalfATurn) {
+  // Rolled exactly half a turn: the IMU's error pushes the roll past +-pi half the time, and the
+  // report wraps it (the perception and `ingress perceive --head-report` take [-pi, pi]).
+  const Eigen::Isometry3d pose = Eigen::Translation3d(0, 0, 1.2) *
+                                 Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
+  int past_pi = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const HeadReport report = ReportHead(pose, HeadReportError{}, seed);
+    EXPECT_LE(std::abs(report.roll), std::numbers::pi) << seed;
+    // Within a few sigma of the true half turn, on whichever side it wrapped to.
+    EXPECT_LT(std::numbers::pi - std::abs(report.roll), 5 * HeadReportError{}.tilt_sigma) << seed;
+    if (report.roll < 0) ++past_pi;
+  }
+  EXPECT_GT(past_pi, 0);
+  EXPECT_LT(past_pi, 40);
+}
+
 TEST(SensorPosesTest, NamesRoundTrip) {
   for (ViewPreset view : kAllViews) {
     EXPECT_EQ(ParseView(ViewName(view)), view);

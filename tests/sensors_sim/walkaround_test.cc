@@ -92,8 +92,9 @@ void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
   const testing::RenderedScene& rendered = cart.rendered;
 
   const XtionSimulator xtion{XtionConfig{}};
-  auto model = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, cart.truth,
-                                 scene.placement, config, 3);
+  auto model = CaptureWalkaround(*rendered.world,
+                                 XtionDepthCamera(xtion, *rendered.world, *rendered.renderer),
+                                 cart.truth, scene.placement, config, 3);
   ASSERT_TRUE(model.ok()) << model.error().Message();
   ASSERT_EQ(model.value().frames.size(), static_cast<std::size_t>(config.frames));
 
@@ -178,10 +179,12 @@ TEST(WalkaroundTest, ASparseWalkaroundIsPulledInByTheWiderGates) {
   config.pose_graph_reach = 0;  // what is tested is the tracking
   WalkaroundConfig tight_only = config;
   tight_only.icp_fallback_correspondences.clear();
-  auto both = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
-                                config, 1);
-  auto tight = CaptureWalkaround(*rendered.world, *rendered.renderer, xtion, truth, scene.placement,
-                                 tight_only, 1);
+  auto both = CaptureWalkaround(*rendered.world,
+                                XtionDepthCamera(xtion, *rendered.world, *rendered.renderer), truth,
+                                scene.placement, config, 1);
+  auto tight = CaptureWalkaround(*rendered.world,
+                                 XtionDepthCamera(xtion, *rendered.world, *rendered.renderer),
+                                 truth, scene.placement, tight_only, 1);
   ASSERT_TRUE(both.ok()) << both.error().Message();
   ASSERT_TRUE(tight.ok()) << tight.error().Message();
 
@@ -248,9 +251,10 @@ TEST(WalkaroundTest, GatesThatDoNotAscendAreRefusedByName) {
   ASSERT_TRUE(cart.rendered.ok());
   config = WalkaroundConfig{};
   config.icp_fallback_correspondences = {0.1, 0.05};
-  auto model =
-      CaptureWalkaround(*cart.rendered.world, *cart.rendered.renderer,
-                        XtionSimulator{XtionConfig{}}, cart.truth, cart.scene.placement, config, 1);
+  const XtionSimulator xtion{XtionConfig{}};
+  auto model = CaptureWalkaround(
+      *cart.rendered.world, XtionDepthCamera(xtion, *cart.rendered.world, *cart.rendered.renderer),
+      cart.truth, cart.scene.placement, config, 1);
   ASSERT_FALSE(model.ok());
   EXPECT_EQ(model.error().where, "walkaround.icp_fallback_correspondences");
 }

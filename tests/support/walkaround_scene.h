@@ -99,10 +99,11 @@ inline void MakeWalkaroundScene(const CatalogCase& c, std::mt19937_64& rng, Walk
   ASSERT_TRUE(out.rendered.ok());
   sensors_sim::WalkaroundConfig walk;
   walk.frames = frames;
-  auto model =
-      sensors_sim::CaptureWalkaround(*out.rendered.world, *out.rendered.renderer,
-                                     sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
-                                     out.truth, out.scene.placement, walk, c.seed);
+  const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+  auto model = sensors_sim::CaptureWalkaround(
+      *out.rendered.world,
+      sensors_sim::XtionDepthCamera(xtion, *out.rendered.world, *out.rendered.renderer), out.truth,
+      out.scene.placement, walk, c.seed);
   ASSERT_TRUE(model.ok()) << model.error().Message();
   out.model = std::move(model).value();
   auto config = scenarios::CatalogDefaultConfig();

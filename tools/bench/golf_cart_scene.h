@@ -48,8 +48,9 @@ struct GolfCartViews {
   GolfCartViews() {
     GolfCartScene& s = SharedGolfCartScene();
     const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
-    const auto walkaround = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, s.truth,
-                                                           s.scene.placement, {}, 1);
+    const auto walkaround = sensors_sim::CaptureWalkaround(
+        *s.world, sensors_sim::XtionDepthCamera(xtion, *s.world, *s.renderer), s.truth,
+        s.scene.placement, {}, 1);
     model = perception::PerceiveModel(walkaround.value().cloud, config).value();
     for (const sensors_sim::ViewPreset preset : sensors_sim::kAllViews) {
       const Eigen::Isometry3d head = sensors_sim::PresetPose(preset, s.truth, s.scene.placement);

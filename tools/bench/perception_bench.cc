@@ -51,9 +51,10 @@ struct GolfCartModel {
     bench::GolfCartScene& s = bench::SharedGolfCartScene();
     sensors_sim::WalkaroundConfig walk;
     walk.frames = 40;
-    cloud = sensors_sim::CaptureWalkaround(*s.world, *s.renderer,
-                                           sensors_sim::XtionSimulator{sensors_sim::XtionConfig{}},
-                                           s.truth, s.scene.placement, walk, 1)
+    const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+    cloud = sensors_sim::CaptureWalkaround(
+                *s.world, sensors_sim::XtionDepthCamera(xtion, *s.world, *s.renderer), s.truth,
+                s.scene.placement, walk, 1)
                 .value()
                 .cloud;
     auto ground = perception::RectifyScene(cloud, config.ground);

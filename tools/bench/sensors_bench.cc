@@ -73,8 +73,9 @@ void BM_Walkaround100Frames(benchmark::State& state) {
   std::uint64_t seed = 0;
   double drift = 0;
   for (auto _ : state) {
-    auto model = sensors_sim::CaptureWalkaround(*s.world, *s.renderer, xtion, truth,
-                                                s.scene.placement, config, seed++);
+    auto model = sensors_sim::CaptureWalkaround(
+        *s.world, sensors_sim::XtionDepthCamera(xtion, *s.world, *s.renderer), truth,
+        s.scene.placement, config, seed++);
     drift = sensors_sim::FinalDrift(model.value().frames).tracked;
     benchmark::DoNotOptimize(model.value().cloud.points.data());
   }
