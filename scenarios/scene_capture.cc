@@ -19,8 +19,10 @@
 #include "models/urdf.h"
 #include "models/vehicle_geometry.h"
 #include "perception/cloud_io.h"
+#include "perception/internal/png_image.h"
 #include "scenarios/catalog_config.h"
 #include "scenarios/labelled_cloud.h"
+#include "scenarios/number_text.h"
 #include "scenarios/results_file.h"
 #include "sensors_sim/depth_camera.h"
 #include "sensors_sim/heads.h"
@@ -374,6 +376,16 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
         auto frame =
             realsense_simulators[r].Capture(*world.value(), *realsense_renderers[r], pose, seed);
         if (!frame.ok()) return Error{plan.id + " " + v.name, frame.error().Message()};
+        // librealsense's z16 image beside the cloud, as a robot's driver records it.
+        const sensors_sim::RealSenseConfig& config = realsense_simulators[r].config();
+        writes.push_back(perception::WriteGray16Png(
+            base.string() + "_depth.png", config.width, config.height, frame.value().depth_mm,
+            {{"ingress.format", "z16"},
+             {"ingress.depth_unit_m", "0.001"},
+             {"ingress.no_data", "0"},
+             {"ingress.sensor", std::string(SensorName(sensor))},
+             {"ingress.focal_px", FormatNumber(config.focal)},
+             {"ingress.frame", "optical (x right, y down, z forward), left imager"}}));
         keep_frame(frame.value());
       }
       writes.push_back(

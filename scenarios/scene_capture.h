@@ -61,7 +61,8 @@ struct SceneCapture {
 // Builds, simulates and captures the plan into `folder`:
 //   scene.json, truth.json, world.xml, vehicle.urdf, meshes/
 //   clouds/walkaround.pcd (gravity frame), clouds/VIEW.json (true head pose and head report),
-//   clouds/VIEW_SENSOR.pcd (sensor body frame, VIEWPOINT set), VIEW_SENSOR_labels.pcd
+//   clouds/VIEW_SENSOR.pcd (sensor body frame, VIEWPOINT set), VIEW_SENSOR_labels.pcd,
+//   and for a RealSense VIEW_SENSOR_depth.png (its z16 image: 16-bit grey, mm, 0 no data)
 //   capture.json          last, when options.walkaround: the capture is whole
 // Nothing when stopped by options.stop.
 Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const std::string& folder,

@@ -56,6 +56,22 @@ views: {presets: [DriverSteering, PassengerMid]}
   ASSERT_TRUE(camera.ok()) << camera.error().Message();
   EXPECT_EQ(camera.value().cloud.width, 848u);
   EXPECT_EQ(camera.value().cloud.height, 480u);
+  // Its z16 image beside it: a 16-bit greyscale PNG of the frame's size (the IHDR chunk: width,
+  // height, bit depth 16, colour type 0) with its units in a tEXt chunk.
+  const std::string png = testing::ReadFile((clouds / "DriverSteering_d435i_depth.png").string());
+  ASSERT_GT(png.size(), 26u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(png[at + i]);
+    return v;
+  };
+  EXPECT_EQ(be32(16), 848u);
+  EXPECT_EQ(be32(20), 480u);
+  EXPECT_EQ(png[24], 16);
+  EXPECT_EQ(png[25], 0);
+  EXPECT_NE(png.find("ingress.depth_unit_m"), std::string::npos);
   const std::string lidar = testing::ReadFile((clouds / "DriverSteering_mid360.pcd").string());
   EXPECT_NE(lidar.find("FIELDS x y z intensity tag line timestamp"), std::string::npos);
   EXPECT_GT(
