@@ -77,16 +77,23 @@ Status WriteDepthFigure(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::
                                  static_cast<int>(cloud.height), rgb);
 }
 
+// A lidar's figure shows what lies within this of the sensor, seen from above (the vehicle and
+// its surroundings; a Mid-360's 360 deg to 40 m would make the vehicle a speck).
+constexpr double kLidarFigureRadius = 3;  // m
+
 // A cloud seen from above: the paper's heightmap figure (Fig. 4) of its points in the world frame
-// with the ground (z <= 0.05 m) removed.
+// with the ground (z <= 0.05 m) removed, those within `radius` of the cloud's origin (0: all).
 template <typename PointT>
 Status WriteTopViewFigure(const pcl::PointCloud<PointT>& cloud,
-                          const Eigen::Isometry3d& world_from_cloud, const std::string& path) {
+                          const Eigen::Isometry3d& world_from_cloud, const std::string& path,
+                          double radius = 0) {
   const perception::Config defaults;
   const auto removal = static_cast<float>(defaults.ground.removal_height);
+  const Eigen::Vector2f origin = world_from_cloud.translation().head<2>().cast<float>();
   pcl::PointCloud<pcl::PointXYZ> world;
   for (const auto& p : cloud) {
     const Eigen::Vector3f w = (world_from_cloud.cast<float>() * p.getVector3fMap());
+    if (radius > 0 && (w.head<2>() - origin).norm() > radius) continue;
     if (w.z() > removal) world.push_back({w.x(), w.y(), w.z()});
   }
   auto built = perception::BuildHeightmap(world, defaults.heightmap);
@@ -214,10 +221,10 @@ int Run(CaptureArgs args) {
   for (const scenarios::SceneCapture::View& view : capture.views) {
     if (args.figures) {
       const std::string figure = (out / "figures" / view.name).string();
-      writes.push_back(
-          view.sensor == scenarios::SensorKind::kXtion
-              ? WriteDepthFigure(view.cloud, figure + "_depth.png")
-              : WriteTopViewFigure(view.cloud, view.world_from_sensor, figure + "_sweep.png"));
+      writes.push_back(scenarios::IsDepthCamera(view.sensor)
+                           ? WriteDepthFigure(view.cloud, figure + "_depth.png")
+                           : WriteTopViewFigure(view.cloud, view.world_from_sensor,
+                                                figure + "_sweep.png", kLidarFigureRadius));
     }
     std::cout << "captured " << view.name << "\n";
   }
@@ -246,8 +253,8 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CaptureArgs>();
   CLI::App* command = app.add_subcommand(
       "capture",
-      "simulate the Xtion and the tilting Hokuyo at the paper's views of a vehicle (the same "
-      "capture as ingress run's)");
+      "simulate the Xtion and the tilting Hokuyo at the paper's views of a vehicle, or a "
+      "scenario's head and sensors (the same capture as ingress run's)");
   command->add_option("vehicle", args->vehicle, "catalog name or vehicle .yaml file");
   command
       ->add_option("--scenario", args->scenario,
@@ -274,10 +281,13 @@ void AddCaptureCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   command->add_flag("--rhd", args->right_hand_drive, "right-hand drive");
-  command->add_flag("--figures", args->figures,
-                    "also write figures/VIEW_xtion_depth.png and VIEW_hokuyo_sweep.png");
+  command->add_flag(
+      "--figures", args->figures,
+      "also write figures/VIEW_SENSOR_depth.png for a depth camera (the Xtion, a RealSense) and "
+      "VIEW_SENSOR_sweep.png, 3 m around it from above, for a lidar (the Hokuyo, the Mid-360)");
   command->add_flag("--walkaround", args->walkaround,
-                    "also fuse a walkaround of Xtion frames into clouds/walkaround.pcd");
+                    "also fuse a walkaround into clouds/walkaround.pcd (the Xtion's frames; with "
+                    "--scenario, its walkaround camera's)");
   command->add_option("--frames", args->walkaround_frames, "frames of the walkaround")
       ->check(CLI::Range(2, 2000))
       ->capture_default_str();

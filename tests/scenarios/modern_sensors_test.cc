@@ -107,7 +107,9 @@ views: {presets: [DriverSteering, PassengerMid]}
   }
   EXPECT_EQ(graded, 4);
   // The report has a column per sensor the rows have.
-  const std::string report = ReportMarkdown(rows.value(), ReportContext{.title = "g1"});
+  ReportContext context;
+  context.title = "g1";
+  const std::string report = ReportMarkdown(rows.value(), context);
   EXPECT_NE(
       report.find("| metric | model (walkaround) | D435i views | Mid-360 views |\n|---|---|---|"
                   "---|\n"),

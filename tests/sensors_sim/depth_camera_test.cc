@@ -16,7 +16,8 @@ namespace {
 
 pcl::PointCloud<pcl::PointXYZ> Frame(int w, int h, const std::vector<float>& depth) {
   pcl::PointCloud<pcl::PointXYZ> frame(w, h);
-  for (int i = 0; i < w * h; ++i) frame[i] = pcl::PointXYZ(depth[i], 0.01f * i, 0);
+  for (int i = 0; i < w * h; ++i)
+    frame[i] = pcl::PointXYZ(depth[i], 0.01f * static_cast<float>(i), 0);
   return frame;
 }
 
