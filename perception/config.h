@@ -204,11 +204,13 @@ struct FloorConfig {
   double free_weight = 0.1;
   double min_area = 0.02;   // m^2; less floor than this is no floor (ours)
   // ours: where the floor's points spread wider than ransac_threshold (a sparse lidar: the
-  // Mid-360's range noise is 2-3 cm), the cells are classified in a band of this many of their
+  // Mid-360's range noise is 2-3 cm), the cells may be classified in a band of this many of their
   // robust sigmas about the plane, widened at most noise_band_rounds times (floor.cc, FloorBand).
-  // 2.5 sigma holds 99 % of a normal's points.
+  // 2.5 sigma holds 99 % of a normal's points. Off by default (0 rounds): on the Hokuyo's views
+  // (1 cm range noise) it let the floor reach 16 mm past its edge, against 4.5 mm without
+  // (scenarios/gates.yaml); scenarios/catalog_sweep_g1.yaml turns it on for the Mid-360 (4).
   double noise_band_sigmas = 2.5;
-  int noise_band_rounds = 4;
+  int noise_band_rounds = 0;
   double edge_band = 0.06;  // m; what lies this far beyond an edge says what bounds it (ours)
   // ours: outlier points inside the rectangle cluster at this distance into impingements.
   double impingement_cluster = 0.03;  // m

@@ -1,7 +1,7 @@
 # The catalog sweep (catalog_sweep.yaml: every catalog vehicle twice, random poses, clutter, either
 # drive side, the paper's four views and two random heads) seen by a Unitree G1's head: its
 # RealSense D435i and its upside-down Livox Mid-360 (sensors_sim/heads.h), the walkaround model
-# fused from D435i frames. The Mid-360 integrates one 10 Hz frame (0.1 s); `--set
+# fused from D435i frames, the floor classified in the band of its own noise (perception: below). The Mid-360 integrates one 10 Hz frame (0.1 s); `--set
 # mid360.integration_time=0.5` (or 1) integrates longer. Not run by CI (16 scenes):
 # `ingress run scenarios/catalog_sweep_g1.yaml --out sweep_g1`, then `ingress report sweep_g1`.
 name: catalog_sweep_g1
@@ -23,3 +23,6 @@ walkaround:
 views:
   presets: all
   random: 2
+# The Mid-360's floor spreads 2-3 cm: its cells are classified in its own noise band.
+perception:
+  floor.noise_band_rounds: 4

@@ -138,7 +138,9 @@ TEST(FloorTest, ASparseNoisyFloorIsClassifiedInItsOwnBand) {
   std::mt19937 rng(3);
   std::normal_distribution<float> noise(0.0f, 0.02f);
   for (auto& p : cloud) p.z += noise(rng);
-  const FloorEstimate f = Find(cabin, cloud);
+  FloorConfig widening;
+  widening.noise_band_rounds = 4;
+  const FloorEstimate f = FindFloor(cloud, {cabin.length, cabin.width}, widening, 1);
   ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
   EXPECT_NEAR(f.height, cabin.floor_height, 0.005);
   EXPECT_GT(f.band, 2.0 * 0.02);  // about 2.5 of its sigmas
@@ -146,17 +148,16 @@ TEST(FloorTest, ASparseNoisyFloorIsClassifiedInItsOwnBand) {
   EXPECT_NEAR(f.rectangle.x_min, cabin.floor_x_min, 0.06);
   EXPECT_NEAR(f.rectangle.x_max, cabin.floor_x_max, 0.06);
   EXPECT_GT(f.rectangle.Width(), 2 * cabin.floor_half_width - 0.12);
-  // Never widened: the same cloud gives a floor a fraction of the size, or none.
-  FloorConfig fixed;
-  fixed.noise_band_rounds = 0;
-  const FloorEstimate narrow = FindFloor(cloud, {cabin.length, cabin.width}, fixed, 1);
-  EXPECT_DOUBLE_EQ(narrow.band, fixed.ransac_threshold);
+  // Never widened (the default): the same cloud gives a floor a fraction of the size, or none.
+  const FloorEstimate narrow = Find(cabin, cloud);
+  EXPECT_DOUBLE_EQ(narrow.band, FloorConfig{}.ransac_threshold);
   if (narrow.status == PartStatus::kFound) {
     EXPECT_LT(narrow.rectangle.Length() * narrow.rectangle.Width(),
               0.5 * f.rectangle.Length() * f.rectangle.Width());
   }
-  // A floor within the threshold keeps the threshold.
-  EXPECT_DOUBLE_EQ(Find(cabin, CabinCloud(cabin)).band, FloorConfig{}.ransac_threshold);
+  // A floor within the threshold keeps the threshold, widening or not.
+  EXPECT_DOUBLE_EQ(FindFloor(CabinCloud(cabin), {cabin.length, cabin.width}, widening, 1).band,
+                   FloorConfig{}.ransac_threshold);
 }
 
 TEST(FloorTest, SameSeedSameResult) {

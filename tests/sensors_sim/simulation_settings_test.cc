@@ -26,9 +26,11 @@ TEST(SimulationSettingsTest, EveryFieldHasExactlyOneKey) {
   const SettingsTableBase& table = SimulationSettingsTable();
   EXPECT_EQ(MemberCount<XtionConfig>(), KeysDirectlyUnder(table, "xtion."));
   EXPECT_EQ(MemberCount<HokuyoConfig>(), KeysDirectlyUnder(table, "hokuyo."));
-  // The walkaround's own keys and its tsdf group.
-  EXPECT_EQ(MemberCount<WalkaroundConfig>(), KeysDirectlyUnder(table, "walkaround.") + 1);
+  // The walkaround's own keys, its tsdf group and its stereo group.
+  EXPECT_EQ(MemberCount<WalkaroundConfig>(), KeysDirectlyUnder(table, "walkaround.") + 2);
   EXPECT_EQ(MemberCount<TsdfConfig>(), KeysDirectlyUnder(table, "walkaround.tsdf."));
+  EXPECT_EQ(MemberCount<WalkaroundConfig::FrameUse>(),
+            KeysDirectlyUnder(table, "walkaround.stereo."));
   EXPECT_EQ(MemberCount<RealSenseConfig>(), KeysDirectlyUnder(table, "d435i."));
   EXPECT_EQ(MemberCount<RealSenseConfig>(), KeysDirectlyUnder(table, "d455."));
   EXPECT_EQ(MemberCount<Mid360Config>(), KeysDirectlyUnder(table, "mid360."));
