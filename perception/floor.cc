@@ -69,15 +69,14 @@ struct ImpingingPoints {
   void Add(const Eigen::Vector3f& p) { Merge({1, p, p}); }
 };
 
-// Step 2: classify every cell of the vehicle rectangle against the plane; `impinging` receives
-// each cell's impinging points, for step 5, from the same pass over the points.
 // The band about the plane that holds the floor's points: the RANSAC threshold, or, where the
 // floor's own points spread wider (a sparse lidar's 2-3 cm range noise), noise_band_sigmas of
 // their spread (a robust sigma, 1.4826 times the median absolute residual of the points in the
 // band), widened until it holds (at most noise_band_rounds times). A band holding a truncated
 // normal's centre underestimates its sigma; each round widens it, and it settles near
 // noise_band_sigmas sigma. It never narrows, so a sensor whose floor lies within the threshold
-// (the Xtion, a view's RealSense) is classified exactly as before.
+// (the Xtion, a view's RealSense) is classified exactly as with none; 0 rounds (the default)
+// keeps the threshold.
 double FloorBand(const pcl::PointCloud<pcl::PointXYZ>& slice, const GroundPlane& plane,
                  const FloorConfig& config) {
   double band = config.ransac_threshold;
@@ -99,11 +98,14 @@ double FloorBand(const pcl::PointCloud<pcl::PointXYZ>& slice, const GroundPlane&
   return band;
 }
 
+// Step 2: classify every cell of the vehicle rectangle against the plane, within `band` of it
+// (FloorBand); `impinging` receives each cell's impinging points, for step 5, from the same pass
+// over the points.
 std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& points,
                                      const GroundPlane& plane, const Grid& grid, double band,
                                      const FloorConfig& config,
                                      std::vector<ImpingingPoints>& impinging) {
-  // Per cell: the points near the plane (within twice the threshold) and their mean offset, and
+  // Per cell: the points near the plane (within twice the band) and their mean offset, and
   // whether any point is clearly above it (up to the clearance, or higher) or below it. A cell is
   // floor by the mean, not by any one point, so that sensor noise does not make the chassis 4 cm
   // below the floor's edge into floor, nor a floor point 2.5 cm high into an obstacle.
