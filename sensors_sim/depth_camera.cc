@@ -31,6 +31,7 @@ DepthCamera CameraOf(const Simulator& simulator, sim::SimWorld& world, sim::Dept
 // Written here: a mask over an organized depth image, which no library call does in this form.
 void DropUnreliablePixels(pcl::PointCloud<pcl::PointXYZ>& frame, double max_depth, int erosion,
                           double jump_share) {
+  if (max_depth <= 0 && erosion <= 0) return;  // the Xtion's frames: nothing to drop
   const float kNaN = std::numeric_limits<float>::quiet_NaN();
   const int w = static_cast<int>(frame.width), h = static_cast<int>(frame.height);
   std::vector<char> drop(frame.size(), 0);
