@@ -5,6 +5,7 @@ ingress_add_layer(sensors_sim
   SOURCES
     depth_camera.cc
     depth_cloud.cc
+    frame_alignment.cc
     heads.cc
     hokuyo.cc
     mid360.cc
@@ -21,4 +22,4 @@ ingress_add_layer(sensors_sim
 
 # GCC 12 at -O2 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a
 # Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.
-set_source_files_properties(walkaround.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+set_source_files_properties(frame_alignment.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

@@ -1,10 +1,6 @@
 #include "sensors_sim/walkaround.h"
 
-#include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/registration/icp.h>
-#include <pcl/registration/transformation_estimation_point_to_plane_lls.h>
-#include <pcl/search/kdtree.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +11,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "sensors_sim/frame_alignment.h"
 #include "sensors_sim/pose_graph.h"
 #include "sensors_sim/sensor_poses.h"
 
@@ -47,122 +44,14 @@ VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth
   return bounds;
 }
 
-// The frame's finite points up to `max_depth`, thinned to one per voxel (empty when none is left).
-pcl::PointCloud<pcl::PointXYZ>::Ptr NearPointsThinned(const pcl::PointCloud<pcl::PointXYZ>& frame,
-                                                      double max_depth, double voxel) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : frame) {
-    if (std::isfinite(p.x) && p.x <= max_depth) finite->push_back(p);
-  }
-  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(new pcl::PointCloud<pcl::PointXYZ>);
-  if (finite->empty()) return thinned;
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud(finite);
-  grid.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
-  grid.filter(*thinned);
-  return thinned;
-}
-
-// The frame's points up to `max_depth`, thinned to one per voxel: ICP's source.
-pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::PointXYZ>& frame,
-                                                    double max_depth, double voxel) {
-  const pcl::PointCloud<pcl::PointXYZ>::Ptr thinned = NearPointsThinned(frame, max_depth, voxel);
-  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  out->reserve(thinned->size());
-  for (const auto& p : *thinned) {
-    pcl::PointNormal q;
-    q.getVector3fMap() = p.getVector3fMap();
-    q.getNormalVector3fMap() = Eigen::Vector3f::Zero();  // point-to-plane uses the target's
-    q.curvature = 0;
-    out->push_back(q);
-  }
-  return out;
-}
-
-struct IcpOutcome {
-  explicit IcpOutcome(const Eigen::Isometry3d& start) : pose(start) {}  // untracked, at start
-  Eigen::Isometry3d pose;
-  bool tracked = false;
-  bool widened = false;
-  double inlier_fraction = 0;
-  double rms_error = 0;
-  // (source index, target index) of the source points whose nearest target point lies within
-  // the gate at the final pose.
-  std::vector<std::pair<int, int>> inliers;
-};
-
-using SurfaceTree = pcl::search::KdTree<pcl::PointNormal>;
-
-// One run of PCL's point-to-plane ICP of the thinned frame (sensor body frame) onto the fused
-// surface (world frame, its k-d tree built once per frame), from `start`, pairing points up to
-// `gate` apart. Inliers: frame points whose nearest surface point lies within the gate.
-IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
-                     const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
-                     const SurfaceTree::Ptr& tree, const Eigen::Isometry3d& start, double gate,
-                     const WalkaroundConfig& config) {
-  IcpOutcome outcome{start};
-  pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
-  icp.setTransformationEstimation(
-      pcl::make_shared<pcl::registration::TransformationEstimationPointToPlaneLLS<
-          pcl::PointNormal, pcl::PointNormal>>());
-  icp.setInputSource(source);
-  icp.setInputTarget(target);
-  icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
-  icp.setMaxCorrespondenceDistance(gate);
-  icp.setMaximumIterations(config.icp_max_iterations);
-  icp.setTransformationEpsilon(config.icp_transformation_epsilon);
-  pcl::PointCloud<pcl::PointNormal> aligned;
-  icp.align(aligned, start.matrix().cast<float>());
-  if (!icp.hasConverged()) return outcome;
-
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
-  double sum = 0;
-  for (std::size_t k = 0; k < aligned.size(); ++k) {
-    if (tree->nearestKSearch(aligned[k], 1, index, squared) == 1 && squared[0] <= gate * gate) {
-      outcome.inliers.emplace_back(static_cast<int>(k), index[0]);
-      sum += squared[0];
-    }
-  }
-  const auto inliers = static_cast<double>(outcome.inliers.size());
-  outcome.inlier_fraction = inliers / static_cast<double>(aligned.size());
-  outcome.rms_error = inliers > 0 ? std::sqrt(sum / inliers) : 0;
-  if (outcome.inlier_fraction >= config.icp_min_inlier_fraction) {
-    outcome.pose = Eigen::Isometry3d(icp.getFinalTransformation().cast<double>());
-    outcome.tracked = true;
-  }
-  return outcome;
-}
-
-// Aligns the thinned frame to the fused surface, starting from the odometry's `guess`. The tight
-// gate first: wide pairs pull a frame that faces a flat end sideways, off a right start (measured
-// on the golf cart and the Kawasaki with exact odometry: 2-3 cm at 5 cm pairs, under 1.5 cm at
-// 2.5-3 cm). A frame the tight gate loses (its guess too far off, as in a sparse walkaround) is
-// tried at each wider gate in turn until one holds it, then settled gate by gate back down to the
-// tight one; it keeps the pose of the finest gate that held it.
+// A frame tracked onto the fused surface (AlignWithFallback, the surface's k-d tree built here).
 IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                       const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
                       const Eigen::Isometry3d& guess, const WalkaroundConfig& config) {
   if (source->empty() || target->size() < 3) return IcpOutcome{guess};
   const SurfaceTree::Ptr tree(new SurfaceTree);
   tree->setInputCloud(target);
-  std::vector<double> gates{config.icp_max_correspondence};
-  gates.insert(gates.end(), config.icp_fallback_correspondences.begin(),
-               config.icp_fallback_correspondences.end());
-  const IcpOutcome first = AlignOnce(source, target, tree, guess, gates[0], config);
-  if (first.tracked) return first;
-  for (std::size_t wide = 1; wide < gates.size(); ++wide) {
-    IcpOutcome held = AlignOnce(source, target, tree, guess, gates[wide], config);
-    if (!held.tracked) continue;
-    for (std::size_t finer = wide; finer-- > 0;) {
-      const IcpOutcome settled = AlignOnce(source, target, tree, held.pose, gates[finer], config);
-      if (!settled.tracked) break;
-      held = settled;
-    }
-    held.widened = true;
-    return held;
-  }
-  return first;
+  return AlignWithFallback(source, target, tree, guess, config);
 }
 
 pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float min_weight,
@@ -179,127 +68,6 @@ pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float 
   out.sensor_origin_.setZero();
   out.sensor_orientation_.setIdentity();
   return out;
-}
-
-// The thinned points of a frame (NearPointsThinned at `voxel`) with their normals, over 2.5
-// voxels: what another frame is aligned to in a pose-graph pair.
-pcl::PointCloud<pcl::PointNormal>::Ptr SurfaceWithNormals(
-    const pcl::PointCloud<pcl::PointXYZ>::Ptr& thinned, double voxel) {
-  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  if (thinned->empty()) return out;
-  pcl::PointCloud<pcl::Normal> normals;
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-  estimation.setInputCloud(thinned);
-  estimation.setRadiusSearch(2.5 * voxel);
-  estimation.compute(normals);
-  out->reserve(thinned->size());
-  for (std::size_t i = 0; i < thinned->size(); ++i) {
-    if (!std::isfinite(normals[i].normal_x)) continue;  // too isolated for a plane
-    pcl::PointNormal q;
-    q.getVector3fMap() = (*thinned)[i].getVector3fMap();
-    q.getNormalVector3fMap() = normals[i].getNormalVector3fMap();
-    q.curvature = normals[i].curvature;
-    out->push_back(q);
-  }
-  return out;
-}
-
-// A frame's clouds kept for the pose graph, and its depth image: what it saw, and what is fused
-// again.
-struct KeptFrame {
-  pcl::PointCloud<pcl::PointNormal>::Ptr source;   // ThinnedFrame
-  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned;     // NearPointsThinned at the pose graph's voxel
-  pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // SurfaceWithNormals of it, and its k-d tree
-  SurfaceTree::Ptr tree;
-  std::vector<float> depth;
-};
-
-// The kept frames' surfaces and k-d trees, over the cores (each frame's are its own).
-void BuildSurfaces(std::vector<KeptFrame>& kept, double voxel) {
-  ParallelForRanges(static_cast<int>(kept.size()), [&](int begin, int end) {
-    for (int k = begin; k < end; ++k) {
-      kept[k].surface = SurfaceWithNormals(kept[k].thinned, voxel);
-      kept[k].thinned.reset();
-      kept[k].tree.reset(new SurfaceTree);
-      if (!kept[k].surface->empty()) kept[k].tree->setInputCloud(kept[k].surface);
-    }
-  });
-}
-
-// The points of `to`'s thinned frame that `from` could have seen, `to` placed at `guess` in
-// `from`'s body frame: inside `from`'s image and nearer than its depth cut, by the gate's width at
-// least, and not hidden behind what `from` saw there (nor where it saw nothing). The others have
-// no counterpart in `from`, yet the nearest of `from`'s points to them are the ones at the edge of
-// its view, on the side the camera moved away from: a pair aligned on every point comes out
-// short (measured on the golf cart walkaround against the true poses: 1.5 mm short per 0.15 m
-// step, 1 %; with this cut 0.0 to 0.6 mm over one to three steps). Found by projection, as in
-// KinectFusion's projective data association (Newcombe et al. 2011, Section 3.5), since `from`'s
-// depth image is at hand.
-pcl::PointCloud<pcl::PointNormal>::Ptr SeenFrom(const KeptFrame& from, const KeptFrame& to,
-                                                const Eigen::Isometry3d& guess,
-                                                const sim::PinholeCamera& camera,
-                                                const WalkaroundConfig& config) {
-  const double gate = config.icp_max_correspondence, focal = camera.focal();
-  const Eigen::Isometry3d optical_from_to =
-      Eigen::Isometry3d(sim::BodyFromOptical().transpose()) * guess;
-  pcl::PointCloud<pcl::PointNormal>::Ptr seen(new pcl::PointCloud<pcl::PointNormal>);
-  for (const auto& p : *to.source) {
-    const Eigen::Vector3d q = optical_from_to * p.getVector3fMap().cast<double>();
-    if (!(q.z() > 0 && q.z() <= config.icp_max_depth - gate)) continue;
-    const double margin = focal * gate / q.z();  // pixels
-    const double u = focal * q.x() / q.z() + camera.cx(), v = focal * q.y() / q.z() + camera.cy();
-    if (!(u >= margin && u < camera.width - margin && v >= margin && v < camera.height - margin)) {
-      continue;
-    }
-    const float depth =
-        from.depth[static_cast<std::size_t>(v) * camera.width + static_cast<std::size_t>(u)];
-    if (std::isfinite(depth) && depth >= q.z() - gate) seen->push_back(p);
-  }
-  return seen;
-}
-
-// Frame `to` aligned to frame `from` from the tracked poses' relative pose, at the tight gate, on
-// the points of `to` that `from` could have seen; the edge's information is the point-to-plane
-// fit's J^T J over the pairs within the gate, over their residuals' variance (at least the noise
-// floor's). False when the alignment does not hold.
-bool MeasurePair(const KeptFrame& from, const KeptFrame& to, const Eigen::Isometry3d& guess,
-                 const sim::PinholeCamera& camera, const WalkaroundConfig& config,
-                 PoseGraphEdge& edge) {
-  if (from.surface->size() < 3) return false;
-  const pcl::PointCloud<pcl::PointNormal>::Ptr source = SeenFrom(from, to, guess, camera, config);
-  if (source->empty()) return false;
-  const double gate = config.icp_max_correspondence;
-  const IcpOutcome aligned = AlignOnce(source, from.surface, from.tree, guess, gate, config);
-  if (!aligned.tracked) return false;
-  const Eigen::Isometry3f pose = aligned.pose.cast<float>();
-  Matrix6d normal_matrix = Matrix6d::Zero();
-  double squared_sum = 0;
-  for (const auto& [source_index, target_index] : aligned.inliers) {
-    const Eigen::Vector3f p = (*source)[source_index].getVector3fMap();
-    const auto& q = (*from.surface)[target_index];
-    const Eigen::Vector3d n = q.getNormalVector3fMap().cast<double>();
-    // The residual n . (pose exp(step) p - q): its gradient in to's frame is (m, p x m), m the
-    // normal taken into to's frame.
-    const Eigen::Vector3d m = aligned.pose.linear().transpose() * n;
-    Vector6d gradient;
-    gradient << m, p.cast<double>().cross(m);
-    normal_matrix += gradient * gradient.transpose();
-    const double r = n.dot((pose * p - q.getVector3fMap()).cast<double>());
-    squared_sum += r * r;
-  }
-  const std::size_t pairs = aligned.inliers.size();
-  if (pairs == 0) return false;
-  const double floor = config.pose_graph_noise_floor;
-  const double variance = std::max(squared_sum / static_cast<double>(pairs), floor * floor);
-  edge.measured = aligned.pose;
-  edge.information = normal_matrix / variance;
-  return true;
-}
-
-// How far apart the two ways of a pair put a point at `depth` in front of the camera, at most:
-// `loop` is one way composed with the other (the identity when they agree).
-double Disagreement(const Eigen::Isometry3d& loop, double depth) {
-  return loop.translation().norm() + Eigen::AngleAxisd(loop.linear()).angle() * depth;
 }
 
 // The pose graph over the kept frames (walkaround.h, pose_graph_reach): the frames' fused poses.
@@ -326,14 +94,12 @@ std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept
         const int j = (i + d) % n;
         // A short loop would meet a pair twice, once each way round.
         if (2 * d > n || (2 * d == n && j < i)) continue;
-        PoseGraphEdge forth, back;
-        forth.from = back.to = i;
-        forth.to = back.from = j;
         const Eigen::Isometry3d guess = tracked[i].inverse() * tracked[j];
-        if (MeasurePair(kept[i], kept[j], guess, camera, config, forth) &&
-            MeasurePair(kept[j], kept[i], guess.inverse(), camera, config, back) &&
-            Disagreement(forth.measured * back.measured, config.icp_max_depth) <=
-                config.pose_graph_max_disagreement) {
+        const auto both = MeasureBothWays(kept[i], kept[j], guess, camera, config);
+        if (both) {
+          auto [forth, back] = *both;
+          forth.from = back.to = i;
+          forth.to = back.from = j;
           from_frame[i].push_back(forth);
           from_frame[i].push_back(back);
         }
@@ -464,6 +230,7 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
       {"walkaround.pose_graph_target_voxel", config.pose_graph_target_voxel},
       {"walkaround.pose_graph_noise_floor", config.pose_graph_noise_floor},
       {"walkaround.pose_graph_max_disagreement", config.pose_graph_max_disagreement},
+      {"walkaround.stereo.pose_graph_max_disagreement", config.stereo.pose_graph_max_disagreement},
       {"walkaround.pose_graph_prior_translation", config.pose_graph_prior_translation},
       {"walkaround.pose_graph_prior_rotation", config.pose_graph_prior_rotation}};
   for (const auto& [key, value] : positive) {
@@ -498,6 +265,7 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
     config.fusion_max_depth = walkaround.stereo.fusion_max_depth;
     config.edge_erosion = walkaround.stereo.edge_erosion;
     config.edge_erosion_jump = walkaround.stereo.edge_erosion_jump;
+    config.pose_graph_max_disagreement = walkaround.stereo.pose_graph_max_disagreement;
   }
   const VolumeBounds bounds = FusionBounds(world, truth, placement, config);
   auto volume = TsdfVolume::Create(bounds, config.tsdf);

@@ -62,6 +62,7 @@ ingress_add_test(heads sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(depth_camera sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
+ingress_add_test(frame_alignment sensors_sim sim DEPENDS ingress::sensors_sim)
 # The settings tree, and a scenario's simulation: section reaching the sensors.
 ingress_add_test(simulation_settings sensors_sim sim DEPENDS ingress::scenarios)
 
