@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/stopwatch.h"
 #include "sensors_sim/frame_alignment.h"
 #include "sensors_sim/pose_graph.h"
 #include "sensors_sim/sensor_poses.h"
@@ -280,9 +281,13 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
   WalkaroundModel model;
   const bool pose_graph = config.pose_graph_reach > 0;
   std::vector<KeptFrame> kept;
+  WalkaroundTiming& timing = model.timing;
   for (int k = 0; k < config.frames; ++k) {
+    Clock::time_point start = Clock::now();
     auto frame = camera.frame(path[k], seed * kFrameSeedStride + k);
     if (!frame.ok()) return frame.error();
+    timing.frames_ms += MillisecondsSince(start);
+    start = Clock::now();
     DropUnreliablePixels(frame.value(), config.fusion_max_depth, config.edge_erosion,
                          config.edge_erosion_jump);
     const pcl::PointCloud<pcl::PointNormal>::Ptr source =
@@ -299,6 +304,8 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
           model.frames.back().tracked_pose * (odometry[k - 1].inverse() * odometry[k]);
       const pcl::PointCloud<pcl::PointNormal>::Ptr surface(
           new pcl::PointCloud<pcl::PointNormal>(volume.value().ExtractSurface(1)));
+      timing.surface_ms += MillisecondsSince(start);
+      start = Clock::now();
       const IcpOutcome outcome = TrackFrame(source, surface, guess, config);
       record.tracked_pose = outcome.pose;
       record.tracked = outcome.tracked;
@@ -306,6 +313,8 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
       record.inlier_fraction = outcome.inlier_fraction;
       record.rms_error = outcome.rms_error;
     }
+    timing.tracking_ms += MillisecondsSince(start);
+    start = Clock::now();
     std::vector<float> depth = DepthFromOrganizedCloud(frame.value());
     volume.value().Integrate(depth, camera.pinhole, record.tracked_pose);
     record.fused_pose = record.tracked_pose;
@@ -317,19 +326,26 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
     } else {
       output.value().Integrate(depth, camera.pinhole, record.tracked_pose);
     }
+    timing.fusion_ms += MillisecondsSince(start);
     model.frames.push_back(record);
     if (progress) progress(k + 1, config.frames);
   }
   if (pose_graph) {
+    Clock::time_point start = Clock::now();
     BuildSurfaces(kept, config.pose_graph_target_voxel);
     const std::vector<Eigen::Isometry3d> poses =
         PoseGraphPoses(kept, model.frames, camera.pinhole, config, model.pose_graph_pairs);
+    timing.pose_graph_ms = MillisecondsSince(start);
+    start = Clock::now();
     for (int k = 0; k < config.frames; ++k) {
       model.frames[k].fused_pose = poses[k];
       output.value().Integrate(kept[k].depth, camera.pinhole, poses[k]);
     }
+    timing.fusion_ms += MillisecondsSince(start);
   }
+  const Clock::time_point start = Clock::now();
   model.cloud = VoxelizedSurface(output.value(), config.output_min_weight, config.output_voxel);
+  timing.output_ms = MillisecondsSince(start);
   return model;
 }
 

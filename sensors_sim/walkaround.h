@@ -122,11 +122,26 @@ struct WalkaroundFrame {
   double rms_error = 0;        // m, over those inliers
 };
 
+// Where a walkaround's time went, in wall-clock milliseconds over all its frames (reported,
+// never asserted): the camera's frames (render and sensor model), the fused surface extracted
+// for each frame to track against, the tracking (the frame cut and thinned, and ICP), fusion
+// into the two volumes (both passes), the pose graph (the frames' surfaces, every pair's
+// alignments and the solve) and the output surface voxelized.
+struct WalkaroundTiming {
+  double frames_ms = 0;
+  double surface_ms = 0;
+  double tracking_ms = 0;
+  double fusion_ms = 0;
+  double pose_graph_ms = 0;
+  double output_ms = 0;
+};
+
 struct WalkaroundModel {
   pcl::PointCloud<pcl::PointXYZ> cloud;  // world frame, voxelized at output_voxel
   std::vector<WalkaroundFrame> frames;
   int pose_graph_pairs = 0;  // alignments that held and tied two poses (each pair is aligned
                              // both ways)
+  WalkaroundTiming timing;
 };
 
 // The true path: `config.frames` poses around the vehicle at equal steps, counter-clockwise seen

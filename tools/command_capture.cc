@@ -117,9 +117,17 @@ nlohmann::json TrajectoryJson(const sensors_sim::WalkaroundModel& model, std::si
                       {"rms_error", f.rms_error}});
   }
   const sensors_sim::WalkaroundDrift drift = sensors_sim::FinalDrift(model.frames);
+  const sensors_sim::WalkaroundTiming& t = model.timing;
   return {{"frame", "world"},
           {"points", points},
           {"pose_graph_pairs", model.pose_graph_pairs},
+          {"time_ms",
+           {{"frames", t.frames_ms},
+            {"surface", t.surface_ms},
+            {"tracking", t.tracking_ms},
+            {"fusion", t.fusion_ms},
+            {"pose_graph", t.pose_graph_ms},
+            {"output", t.output_ms}}},
           {"final_drift_m",
            {{"odometry", drift.odometry}, {"tracked", drift.tracked}, {"fused", drift.fused}}},
           {"frames", frames}};

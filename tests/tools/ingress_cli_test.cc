@@ -291,6 +291,12 @@ TEST(IngressCliTest, CaptureWalkaroundWritesTheFusedModelAndTrajectory) {
   const int pairs = trajectory["pose_graph_pairs"].get<int>();
   EXPECT_GT(pairs, 0);
   EXPECT_LE(pairs, 30);
+  // Where the time went, by stage: every stage ran, the frames' rendering took some.
+  for (const char* stage : {"frames", "surface", "tracking", "fusion", "pose_graph", "output"}) {
+    ASSERT_TRUE(trajectory["time_ms"].contains(stage)) << stage;
+    EXPECT_GE(trajectory["time_ms"][stage].get<double>(), 0) << stage;
+  }
+  EXPECT_GT(trajectory["time_ms"]["frames"].get<double>(), 0);
 }
 
 // A simulated view registered to a simulated walkaround model from the command line, with the
