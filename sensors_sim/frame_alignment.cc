@@ -115,7 +115,8 @@ struct PairFit {
   double inlier_fraction = 0;  // of the points aligned, within the gate at the end
 };
 
-// Frame `to` aligned to frame `from` from `guess` (AlignWithFallback), on the points of `to` that
+// Frame `to` aligned to frame `from` from `guess` (AlignWithFallback when pose_graph_pull_in, else
+// at the tight gate alone), on the points of `to` that
 // `from` could have seen; the edge's information is the point-to-plane fit's J^T J over the pairs
 // within the gate, over their residuals' variance (at least the noise floor's). Nothing when the
 // alignment does not hold.
@@ -125,7 +126,10 @@ std::optional<PairFit> MeasurePair(const KeptFrame& from, const KeptFrame& to,
   if (from.surface->size() < 3) return std::nullopt;
   const pcl::PointCloud<pcl::PointNormal>::Ptr source = SeenFrom(from, to, guess, camera, config);
   if (source->empty()) return std::nullopt;
-  const IcpOutcome aligned = AlignWithFallback(source, from.surface, from.tree, guess, config);
+  const IcpOutcome aligned = config.pose_graph_pull_in
+                                 ? AlignWithFallback(source, from.surface, from.tree, guess, config)
+                                 : AlignOnce(source, from.surface, from.tree, guess,
+                                             config.icp_max_correspondence, config);
   if (!aligned.tracked) return std::nullopt;
   const Eigen::Isometry3f pose = aligned.pose.cast<float>();
   Matrix6d normal_matrix = Matrix6d::Zero();
@@ -238,6 +242,7 @@ std::optional<std::pair<PoseGraphEdge, PoseGraphEdge>> MeasureBothWays(
                config.pose_graph_max_disagreement;
   };
   if (!agree()) {
+    if (!config.pose_graph_pull_in) return std::nullopt;
     const bool redo_back = !back || (forth && forth->inlier_fraction >= back->inlier_fraction);
     std::optional<PairFit>& redone = redo_back ? back : forth;
     const double fitted = redone ? redone->inlier_fraction : 0;

@@ -72,12 +72,13 @@ void BuildSurfaces(std::vector<KeptFrame>& kept, double voxel);
 // Frames i and j (BuildSurfaces done) aligned each onto the other from `guess`, j's pose in i's
 // body frame, each on the points of it that the other could have seen: the two edges (j in i's
 // frame, i in j's; their from/to left to the caller) when both hold and agree within
-// pose_graph_max_disagreement. Where the tracking slipped between the two frames, one way can hold
-// where the guess put it (a frame 7 cm off along the surfaces still keeps enough points within the
-// tight gate) while the other pulls in right (seen on a G1 golf cart walkaround, D435i frames: one
-// way 70 mm off the truth, the other 5 mm): so when the two disagree, or one does not hold, the way
-// that fits worse is aligned again from where the other puts it, and the pair is kept if they
-// then agree and it fits no worse than before.
+// pose_graph_max_disagreement. With pose_graph_pull_in (else each way is aligned at the tight gate
+// alone and the pair is kept only if they agree at once): where the tracking slipped between the
+// two frames, one way can hold where the guess put it (a frame 7 cm off along the surfaces still
+// keeps enough points within the tight gate) while the other pulls in right (seen on a G1 golf cart
+// walkaround, D435i frames: one way 70 mm off the truth, the other 5 mm): so when the two disagree,
+// or one does not hold, the way that fits worse is aligned again from where the other puts it, and
+// the pair is kept if they then agree and it fits no worse than before.
 std::optional<std::pair<PoseGraphEdge, PoseGraphEdge>> MeasureBothWays(
     const KeptFrame& i, const KeptFrame& j, const Eigen::Isometry3d& guess,
     const sim::PinholeCamera& camera, const WalkaroundConfig& config);

@@ -267,6 +267,7 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
     config.edge_erosion = walkaround.stereo.edge_erosion;
     config.edge_erosion_jump = walkaround.stereo.edge_erosion_jump;
     config.pose_graph_max_disagreement = walkaround.stereo.pose_graph_max_disagreement;
+    config.pose_graph_pull_in = walkaround.stereo.pose_graph_pull_in;
   }
   const VolumeBounds bounds = FusionBounds(world, truth, placement, config);
   auto volume = TsdfVolume::Create(bounds, config.tsdf);

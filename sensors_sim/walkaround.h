@@ -53,7 +53,9 @@ struct WalkaroundConfig {
   // 2.5 m are not fused (fused, they biased the floor by 4-6 mm); their edges are fattened and
   // float between the surfaces (Intel's "edge fattening"), so two pixels around each jump are
   // dropped (kept, they moved the wheel 1.5-2 cm); and with both, tracking to 3 m holds best
-  // (at 2 m it drifted 2-4 cm). A pose-graph pair's two ways may disagree by 3 cm rather than
+  // (at 2 m it drifted 2-4 cm). Their pose-graph pairs are pulled in (pose_graph_pull_in: a D435i's
+  // tracking slips 5-7 cm between two frames, and the pairs across the slip left the loop open
+  // there). A pose-graph pair's two ways may disagree by 3 cm rather than
   // the Xtion's 1 cm, each about the camera's depth RMS at the tracking cut (the D435i's 34 mm at
   // 3 m; the Xtion's 10 mm at 2.5 m): at 1 cm half of a D435i walkaround's pairs were refused,
   // the loop's own among them, and a model came out 7-8 cm off where it closed (issue 33's note).
@@ -63,6 +65,7 @@ struct WalkaroundConfig {
     int edge_erosion = 2;           // pixels
     double edge_erosion_jump = 0.05;
     double pose_graph_max_disagreement = 0.03;  // m
+    bool pose_graph_pull_in = true;
   } stereo;
   // Frame-to-model ICP, point to plane (Newcombe et al. 2011, Section 3.5; here PCL's).
   // The frame is cut at icp_max_depth and thinned to one point per icp_source_voxel. The cut is
@@ -90,6 +93,15 @@ struct WalkaroundConfig {
   // A pair whose two ways put a point at icp_max_depth further apart than this is not used (ours:
   // a wrong alignment disagrees with its reverse; docs/measurements.md).
   double pose_graph_max_disagreement = 0.01;  // m
+  // Whether a pair is pulled in as tracking pulls in a lost frame: each way aligned with the
+  // widening gates, and when the two ways disagree the one that fits worse aligned again from
+  // where the other puts it (frame_alignment.h, MeasureBothWays). Off, a pair is aligned at the
+  // tight gate alone from the tracked poses and kept only if its two ways agree at once. Off for
+  // the Xtion's frames: on the paper's head it brought 94-98 % of the catalog sweep's views
+  // within 2 cm and 0.5 deg (91 % off), but two of the eight walkaround accuracy scenes then
+  // registered a random view 0.24 and 3 m off unflagged and gates.yaml's wheels came out off
+  // (p95 centre 70 mm); on for a stereo camera's (below). docs/measurements.md.
+  bool pose_graph_pull_in = false;
   // A pair's point-to-plane residuals count as at least this noise (ours: so that a pair that
   // fits unusually well does not outweigh all the others).
   double pose_graph_noise_floor = 0.003;  // m

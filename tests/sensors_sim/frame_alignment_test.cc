@@ -1,6 +1,7 @@
 // Two neighbouring Xtion frames of the golf cart's walkaround aligned each onto the other, against
-// the true relative pose of the path they were taken on: from the truth, and from a guess that
-// slipped along the vehicle's side as the tracking does, the pair comes back to the truth; from a
+// the true relative pose of the path they were taken on: from the truth the pair stays on it;
+// pulled in (pose_graph_pull_in) from a guess that slipped along the vehicle's side as the
+// tracking does, it comes back to the truth; not pulled in, it is refused or on the truth; from a
 // guess far off, no wrong pair is kept.
 #include "sensors_sim/frame_alignment.h"
 
@@ -106,8 +107,9 @@ TEST_F(FrameAlignmentTest, FromTheTruthBothWaysStayOnItAndAgree) {
 
 // The tracking slips along the surfaces it sees (issue 33: 5-7 cm between two D435i frames): the
 // pair is measured from the slipped guess and must come back to the truth, not keep the slip.
-TEST_F(FrameAlignmentTest, FromAGuessThatSlippedAlongTheSideThePairComesBackToTheTruth) {
-  const WalkaroundConfig config;
+TEST_F(FrameAlignmentTest, PulledInFromAGuessThatSlippedAlongTheSideThePairComesBackToTheTruth) {
+  WalkaroundConfig config;
+  config.pose_graph_pull_in = true;
   const FramePair pair = TakePair(kFirstFrame, config);
   ASSERT_EQ(pair.kept.size(), 2u);
   // Slips along the path (the first frame's body y, sideways to what it looks at), both ways.
@@ -124,10 +126,30 @@ TEST_F(FrameAlignmentTest, FromAGuessThatSlippedAlongTheSideThePairComesBackToTh
   }
 }
 
+// Not pulled in (the Xtion's default), a pair from a slipped guess is kept only if its two ways
+// agree at once: then it is on the truth too.
+TEST_F(FrameAlignmentTest, NotPulledInAPairFromASlippedGuessIsRefusedOrOnTheTruth) {
+  const WalkaroundConfig config;
+  ASSERT_FALSE(config.pose_graph_pull_in);
+  const FramePair pair = TakePair(kFirstFrame, config);
+  ASSERT_EQ(pair.kept.size(), 2u);
+  int kept = 0;
+  for (const double slip : {-0.07, -0.05, 0.05, 0.07}) {
+    const Eigen::Isometry3d guess = Eigen::Translation3d(0, slip, 0) * pair.truth;
+    const auto both = MeasureBothWays(pair.kept[0], pair.kept[1], guess, pair.pinhole, config);
+    if (!both) continue;
+    ++kept;
+    EXPECT_LT(ErrorAt(both->first.measured, pair.truth, config.icp_max_depth), kAgreed);
+    EXPECT_LT(ErrorAt(both->second.measured.inverse(), pair.truth, config.icp_max_depth), kAgreed);
+  }
+  std::cout << "not pulled in: " << kept << " of 4 slipped pairs kept\n";
+}
+
 // A guess far off (half a metre and 20 deg): whatever the alignments find, a pair that is kept
 // agrees with the truth; none that keeps the error.
-TEST_F(FrameAlignmentTest, FromAGuessFarOffNoWrongPairIsKept) {
-  const WalkaroundConfig config;
+TEST_F(FrameAlignmentTest, PulledInFromAGuessFarOffNoWrongPairIsKept) {
+  WalkaroundConfig config;
+  config.pose_graph_pull_in = true;
   const FramePair pair = TakePair(kFirstFrame, config);
   ASSERT_EQ(pair.kept.size(), 2u);
   const Eigen::Isometry3d guess =

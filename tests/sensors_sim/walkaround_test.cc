@@ -142,7 +142,7 @@ void ExpectFusedGolfCartOnItsGeometry(const WalkaroundConfig& config) {
     }
   } else {
     // Neighbouring frames overlap: most pairs' alignments hold both ways and agree (measured:
-    // 274 of 300 pairs), and the loop they close brings the poses nearer the truth than the
+    // 265 of 300 pairs), and the loop they close brings the poses nearer the truth than the
     // tracking alone.
     EXPECT_GE(model.value().pose_graph_pairs, 2 * config.frames * config.pose_graph_reach * 8 / 10);
     EXPECT_LT(Median(fused_error), Median(tracked_error));
