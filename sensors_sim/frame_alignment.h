@@ -60,8 +60,8 @@ IcpOutcome AlignWithFallback(const pcl::PointCloud<pcl::PointNormal>::Ptr& sourc
 struct KeptFrame {
   pcl::PointCloud<pcl::PointNormal>::Ptr source;   // ThinnedFrame
   pcl::PointCloud<pcl::PointXYZ>::Ptr thinned;     // NearPointsThinned at the pose graph's voxel
-  pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // SurfaceWithNormals of it, and its k-d tree
-  SurfaceTree::Ptr tree;
+  pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // those with normals (BuildSurfaces), and
+  SurfaceTree::Ptr tree;                           // their k-d tree
   std::vector<float> depth;
 };
 

@@ -53,12 +53,12 @@ struct WalkaroundConfig {
   // 2.5 m are not fused (fused, they biased the floor by 4-6 mm); their edges are fattened and
   // float between the surfaces (Intel's "edge fattening"), so two pixels around each jump are
   // dropped (kept, they moved the wheel 1.5-2 cm); and with both, tracking to 3 m holds best
-  // (at 2 m it drifted 2-4 cm). Their pose-graph pairs are pulled in (pose_graph_pull_in: a D435i's
-  // tracking slips 5-7 cm between two frames, and the pairs across the slip left the loop open
-  // there). A pose-graph pair's two ways may disagree by 3 cm rather than
-  // the Xtion's 1 cm, each about the camera's depth RMS at the tracking cut (the D435i's 34 mm at
-  // 3 m; the Xtion's 10 mm at 2.5 m): at 1 cm half of a D435i walkaround's pairs were refused,
-  // the loop's own among them, and a model came out 7-8 cm off where it closed (issue 33's note).
+  // (at 2 m it drifted 2-4 cm). Their pose-graph pairs are pulled in (pose_graph_pull_in: a
+  // D435i's tracking slips 5-7 cm between two frames, and the pairs across the slip left the loop
+  // open there). A pair's two ways may disagree by 3 cm rather than the Xtion's 1 cm, each about
+  // the camera's depth RMS at the tracking cut (the D435i's 34 mm at 3 m; the Xtion's 10 mm at
+  // 2.5 m): at 1 cm half of a D435i walkaround's pairs were refused, the loop's own among them,
+  // and a model came out 7-8 cm off where it closed (docs/measurements.md).
   struct FrameUse {
     double icp_max_depth = 3.0;     // m
     double fusion_max_depth = 2.5;  // m
