@@ -293,6 +293,8 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
                          config.edge_erosion_jump);
     const pcl::PointCloud<pcl::PointNormal>::Ptr source =
         ThinnedFrame(frame.value(), config.icp_max_depth, config.icp_source_voxel);
+    timing.tracking_ms += MillisecondsSince(start);  // the frame cut and thinned
+    start = Clock::now();
     WalkaroundFrame record;
     record.true_pose = path[k];
     record.odometry_pose = odometry[k];
