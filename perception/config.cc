@@ -367,9 +367,10 @@ const std::array kSpecs = {
     SettingSpec{"wheel.contrast_offset", SettingUnit::kMetres,
                 FieldAt<&Config::wheel, &WheelConfig::contrast_offset>(), 1e-3, 0.5,
                 "distance of each outside sample beyond the rim (ours)"},
-    SettingSpec{"wheel.fit_band", SettingUnit::kMetres,
-                FieldAt<&Config::wheel, &WheelConfig::fit_band>(), 1e-3, 0.5,
-                "the rim fit uses slice points this close to the ellipse (ours)"},
+    SettingSpec{
+        "wheel.fit_band", SettingUnit::kMetres, FieldAt<&Config::wheel, &WheelConfig::fit_band>(),
+        1e-3, 0.5,
+        "the rim fit uses slice points this close to its start on the rim's evidence (ours)"},
     SettingSpec{"wheel.tube_radius", SettingUnit::kMetres,
                 FieldAt<&Config::wheel, &WheelConfig::tube_radius>(), 1e-3, 0.2,
                 "starting rim tube radius of the fit (ours)"},

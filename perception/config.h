@@ -255,8 +255,9 @@ struct WheelConfig {
   // (a rim tube is about 3 cm thick).
   double cell_size = 0.02;        // m
   double contrast_offset = 0.05;  // m
-  // ours: the 3-D rim fit uses the slice's points within this of the ellipse, a torus of this
-  // starting tube radius, and drops points farther than fit_outlier from the torus.
+  // ours: the 3-D rim fit starts a torus of this tube radius on the rim's evidence, uses the
+  // slice's points within fit_band of that start, and drops points farther than fit_outlier from
+  // the torus.
   double fit_band = 0.05;          // m
   double tube_radius = 0.015;      // m
   double tube_radius_min = 0.005;  // m; the fit keeps the tube radius within these

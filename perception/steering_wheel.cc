@@ -51,16 +51,6 @@ double SemiAxisX(const WheelHypothesis& h) {
   return std::max(h.radius * std::cos(h.tilt), kMinSemiAxis);
 }
 
-// The distance of (px, py) from the footprint ellipse, to first order (Sampson).
-double EllipseDistance(const WheelHypothesis& h, double px, double py) {
-  const double a = SemiAxisX(h), b = h.radius;
-  const double dx = px - h.x, dy = py - h.y;
-  const double f = dx * dx / (a * a) + dy * dy / (b * b) - 1;
-  const double gx = dx / (a * a), gy = dy / (b * b);
-  const double g = 2 * std::sqrt(gx * gx + gy * gy);
-  return g > 0 ? std::abs(f) / g : b;
-}
-
 WheelHypothesis Refine(const WheelScorer& scorer, const SearchBox& box, WheelHypothesis best,
                        double& best_score, const WheelConfig& config, int& evaluated) {
   auto move = [](WheelHypothesis& h, std::size_t parameter, double delta) {
@@ -76,30 +66,75 @@ WheelHypothesis Refine(const WheelScorer& scorer, const SearchBox& box, WheelHyp
       [&](const WheelHypothesis& h) { return scorer.Score(h); }, evaluated);
 }
 
+// Where the rim starts from, leaning toward `side` (+1: its normal toward +x): the footprint's
+// circle at the height that best explains the rim's evidence (the ellipse's samples that voted
+// for the wheel, at the slice's height there: each cell's highest point, the top of the tube,
+// a tube radius above its centreline), and how far the evidence lies from that height (median
+// absolute deviation). Medians: a sample or two on a spoke or the hub does not move it.
+struct RimStart {
+  Torus torus;
+  double deviation = 0;  // m
+};
+RimStart StartFromEvidence(const WheelHypothesis& h, const std::vector<Eigen::Vector3d>& evidence,
+                           double side, double tube_radius) {
+  // A circle tilted by phi toward `side` drops by tan(phi) per metre along x that way.
+  const double slope = -side * std::tan(h.tilt);
+  std::vector<double> level;
+  for (const Eigen::Vector3d& p : evidence) level.push_back(p.z() - slope * (p.x() - h.x));
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  RimStart start;
+  const double top = median(level);
+  std::vector<double> deviation;
+  for (const double z : level) deviation.push_back(std::abs(z - top));
+  start.deviation = median(deviation);
+  start.torus.centre = {h.x, h.y, top - tube_radius};
+  start.torus.normal = {side * std::sin(h.tilt), 0, std::cos(h.tilt)};
+  start.torus.radius = h.radius;
+  start.torus.tube_radius = tube_radius;
+  return start;
+}
+
 // The 3-D rim from the slice's points near the footprint (ours, see the header).
-void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
-            const WheelConfig& config, const std::optional<Eigen::Vector3d>& viewpoint,
-            SteeringWheelEstimate& out) {
+void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const WheelScorer& scorer,
+            const SearchBox& box, const WheelConfig& config,
+            const std::optional<Eigen::Vector3d>& viewpoint, SteeringWheelEstimate& out) {
   const WheelHypothesis& h = out.footprint;
-  std::vector<Eigen::Vector3d> band;
-  for (const auto& p : slice) {
-    if (EllipseDistance(h, p.x, p.y) <= config.fit_band) band.emplace_back(p.x, p.y, p.z);
+  // The footprint cannot tell a wheel leaning toward +x from one leaning toward -x: both are
+  // started from the rim's evidence (issue 31: started from the median height of every point near
+  // the ellipse, a real UTV's rim fell 15-17 cm onto the dashboard's lip and the column's shroud
+  // under it, and leaned the wrong way), and the one the evidence fits better stands until fitted.
+  const std::vector<Eigen::Vector3d> evidence = scorer.RimEvidence(h);
+  std::vector<RimStart> starts;
+  for (const double side : {1.0, -1.0}) {
+    starts.push_back(StartFromEvidence(h, evidence, side, config.tube_radius));
   }
-  std::vector<double> heights;
-  for (const Eigen::Vector3d& p : band) heights.push_back(p.z());
-  double median = (config.z_min + config.z_max) / 2;
-  if (!heights.empty()) {
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    median = heights[heights.size() / 2];
-  }
-  out.centre = {h.x, h.y, median};
+  const RimStart likelier = starts[0].deviation <= starts[1].deviation ? starts[0] : starts[1];
+  out.centre = likelier.torus.centre;
   out.radius = h.radius;
   out.tilt = h.tilt;
-  out.normal = {std::sin(h.tilt), 0, std::cos(h.tilt)};  // the azimuth is unknown without a fit
+  out.normal = likelier.torus.normal;
+  // The points within fit_band of either start: the rim's, not what lies under or beside it.
+  std::vector<Eigen::Vector3d> band;
+  for (const auto& p : slice) {
+    const Eigen::Vector3d q(p.x, p.y, p.z);
+    if (std::abs(starts[0].torus.Distance(q)) <= config.fit_band ||
+        std::abs(starts[1].torus.Distance(q)) <= config.fit_band) {
+      band.push_back(q);
+    }
+  }
   if (static_cast<int>(band.size()) < config.min_fit_points) return;
 
-  // The footprint cannot tell a wheel leaning toward +x from one leaning toward -x: fit both and
-  // keep the one that explains more of the band (truncated squares).
+  // Each lean is also started as thin as the tube may be: seen from one side, the tube's
+  // thickness trades against the radius and the fit has a minimum where the tube swells (measured
+  // on an imported golf cart's view: from the configured tube alone, 3.3 cm thick and the radius
+  // 1.5 cm short). Every start fitted; kept, the one that explains more of the band (truncated
+  // squares).
+  for (const double side : {1.0, -1.0}) {
+    starts.push_back(StartFromEvidence(h, evidence, side, config.tube_radius_min));
+  }
   TorusFitOptions options;
   options.outlier_distance = config.fit_outlier;
   options.min_tube_radius = config.tube_radius_min;
@@ -112,13 +147,8 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const SearchBox& box,
   for (std::size_t i = 0; i < band.size(); i += stride) subset.push_back(band[i]);
   std::optional<TorusFit> best;
   double best_cost = 0;
-  for (const double side : {1.0, -1.0}) {
-    Torus initial;
-    initial.centre = out.centre;
-    initial.normal = {side * std::sin(h.tilt), 0, std::cos(h.tilt)};
-    initial.radius = h.radius;
-    initial.tube_radius = config.tube_radius;
-    const TorusFit fit = FitTorus(subset, initial, options);
+  for (const RimStart& start : starts) {
+    const TorusFit fit = FitTorus(subset, start.torus, options);
     const double cost = TruncatedCost(subset, fit.torus, options);
     if (!best || cost < best_cost) best = fit, best_cost = cost;
   }
@@ -273,42 +303,55 @@ inline float WheelScorer::HeightAt(double x, double y) const {
   return slice_.at(static_cast<int>(col), static_cast<int>(row));
 }
 
-double WheelScorer::Score(const WheelHypothesis& h) const {
-  const double a = SemiAxisX(h), b = h.radius, inverse_a = 1 / a, inverse_b = 1 / b;
-  const double offset = config_.contrast_offset;
+// The ellipse's sample in direction d: +1 for the wheel, -1 against it, 0 neither; `rim` is set
+// to the slice's height there.
+inline int WheelScorer::Vote(const WheelHypothesis& h, const Ellipse& e, const Eigen::Vector2d& d,
+                             float& rim) const {
+  const double ex = h.x + e.a * d.x(), ey = h.y + e.b * d.y();
+  rim = HeightAt(ex, ey);
+  if (!Heightmap::HasData(rim) || rim == kAboveSlice) return 0;
+  // The ellipse's outward normal at the sample.
+  // (std::sqrt: std::hypot's guard against overflow costs more than the rest of the sample.)
+  const double nx = d.x() * e.inverse_a, ny = d.y() * e.inverse_b;
+  const double scale = config_.contrast_offset / std::sqrt(nx * nx + ny * ny);
   const float contrast = static_cast<float>(config_.height_contrast);
-  int for_wheel = 0, against = 0;
-  for (const Eigen::Vector2d& d : directions_) {
-    const double ex = h.x + a * d.x(), ey = h.y + b * d.y();
-    const float rim = HeightAt(ex, ey);
-    if (!Heightmap::HasData(rim) || rim == kAboveSlice) continue;
-    // The ellipse's outward normal at the sample.
-    // (std::sqrt: std::hypot's guard against overflow costs more than the rest of the sample.)
-    const double nx = d.x() * inverse_a, ny = d.y() * inverse_b;
-    const double scale = offset / std::sqrt(nx * nx + ny * ny);
-    const float outside = HeightAt(ex + nx * scale, ey + ny * scale);
-    const bool outside_lower = !Heightmap::HasData(outside) || rim - outside >= contrast;
-    if (config_.ridge_test) {
-      // Ours: the rim must also stand above the point as far inside it, which a steep face (a
-      // seat back, a windscreen) does not: one of its two sides is uphill. A sample whose inside
-      // is as high as the rim but whose outside is lower (a spoke, or a plateau's edge) is
-      // neither for nor against; as in the paper, only a level outside counts against.
-      const float inside = HeightAt(ex - nx * scale, ey - ny * scale);
-      const bool inside_lower = !Heightmap::HasData(inside) || rim - inside >= contrast;
-      if (outside_lower && inside_lower) {
-        ++for_wheel;
-      } else if (std::abs(rim - outside) < contrast) {
-        ++against;
-      }
-      continue;
-    }
-    if (outside_lower) {
-      ++for_wheel;
-    } else if (std::abs(rim - outside) < contrast) {
-      ++against;
-    }
+  const float outside = HeightAt(ex + nx * scale, ey + ny * scale);
+  const bool outside_lower = !Heightmap::HasData(outside) || rim - outside >= contrast;
+  if (config_.ridge_test) {
+    // Ours: the rim must also stand above the point as far inside it, which a steep face (a
+    // seat back, a windscreen) does not: one of its two sides is uphill. A sample whose inside
+    // is as high as the rim but whose outside is lower (a spoke, or a plateau's edge) is
+    // neither for nor against; as in the paper, only a level outside counts against.
+    const float inside = HeightAt(ex - nx * scale, ey - ny * scale);
+    const bool inside_lower = !Heightmap::HasData(inside) || rim - inside >= contrast;
+    if (outside_lower && inside_lower) return 1;
+    return std::abs(rim - outside) < contrast ? -1 : 0;
   }
-  return static_cast<double>(for_wheel - against) / static_cast<double>(directions_.size());
+  if (outside_lower) return 1;
+  return std::abs(rim - outside) < contrast ? -1 : 0;
+}
+
+WheelScorer::Ellipse WheelScorer::EllipseOf(const WheelHypothesis& h) {
+  const double a = SemiAxisX(h), b = h.radius;
+  return {a, b, 1 / a, 1 / b};
+}
+
+double WheelScorer::Score(const WheelHypothesis& h) const {
+  const Ellipse e = EllipseOf(h);
+  int votes = 0;
+  float rim = 0;
+  for (const Eigen::Vector2d& d : directions_) votes += Vote(h, e, d, rim);
+  return static_cast<double>(votes) / static_cast<double>(directions_.size());
+}
+
+std::vector<Eigen::Vector3d> WheelScorer::RimEvidence(const WheelHypothesis& h) const {
+  const Ellipse e = EllipseOf(h);
+  std::vector<Eigen::Vector3d> evidence;
+  float rim = 0;
+  for (const Eigen::Vector2d& d : directions_) {
+    if (Vote(h, e, d, rim) > 0) evidence.emplace_back(h.x + e.a * d.x(), h.y + e.b * d.y(), rim);
+  }
+  return evidence;
 }
 
 SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -420,7 +463,7 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
     return out;
   }
   start = Clock::now();
-  FitRim(slice, box, config, viewpoint, out);
+  FitRim(slice, scorer, box, config, viewpoint, out);
   if (out.fitted) out.spoke_angles = FindSpokes(slice, out, config);
   out.timing.fit_ms = MillisecondsSince(start);
   out.status = PartStatus::kFound;

@@ -13,12 +13,13 @@
 // particle filter (200 iterations) finds the best hypothesis; a pattern search polishes it; P below
 // min_score is no wheel.
 //
-// Then (ours) the rim in 3-D: the slice's points near the ellipse are fitted with a torus
-// (torus_fit.h), which gives the centre, the plane's normal, the radius and the tube radius off
-// the grid; for one view's points, by their depth below the surface their rays from the sensor
-// enter, not by their distance to the nearest surface. The normal is reported pointing up; its
-// horizontal part points toward the driver (the rim's front edge is the higher one), which is what
-// tells front from back.
+// Then (ours) the rim in 3-D: a torus (torus_fit.h) started on the rim's evidence (the samples
+// that voted for the wheel, at their cells' heights, leaning the way they say) is fitted to the
+// slice's points near that start, which gives the centre, the plane's normal, the radius and the
+// tube radius off the grid; for one view's points, by their depth below the surface their rays from
+// the sensor enter, not by their distance to the nearest surface. The normal is reported pointing
+// up; its horizontal part points toward the driver (the rim's front edge is the higher one), which
+// is what tells front from back.
 //
 // Then (ours) the spokes, so a hand can grip between them: the slice's points in the
 // fitted rim's plane between the hub and the tube, binned by their direction in the plane; each
@@ -56,7 +57,8 @@ struct SteeringWheelEstimate {
   WheelHypothesis footprint;  // the search's best
   double score = 0;           // its P
   double confidence = 0;      // in [0, 1] (part_status.h)
-  // The 3-D rim (when fitted; else from the footprint, at the rim points' median height).
+  // The 3-D rim (when fitted; else the footprint's circle at the height and lean its rim's
+  // evidence gives).
   bool fitted = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing up
@@ -103,8 +105,16 @@ class WheelScorer {
  public:
   WheelScorer(const Heightmap& slice, const WheelConfig& config);
   double Score(const WheelHypothesis& h) const;
+  // The ellipse's samples that vote for the wheel, as (x, y, the slice's height there): the rim's
+  // evidence, each the highest point of its cell.
+  std::vector<Eigen::Vector3d> RimEvidence(const WheelHypothesis& h) const;
 
  private:
+  struct Ellipse {
+    double a, b, inverse_a, inverse_b;  // semi-axes along x and y
+  };
+  static Ellipse EllipseOf(const WheelHypothesis& h);
+  int Vote(const WheelHypothesis& h, const Ellipse& e, const Eigen::Vector2d& d, float& rim) const;
   float HeightAt(double x, double y) const;
   const Heightmap& slice_;
   const WheelConfig& config_;

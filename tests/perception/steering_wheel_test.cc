@@ -141,6 +141,23 @@ TEST(SteeringWheelTest, FindsARightHandWheel) {
   EXPECT_LT(w.centre.y(), 0);
 }
 
+// Issue 31: on a real UTV's fused model the rim's 3-D fit started from the median height of the
+// slice's points near the footprint ellipse, most of them a dashboard's lip and the column's
+// shroud under the rim, and came out 15-17 cm low, leaning the wrong way. Here a lip 12 cm under
+// the rim's lowest point spans the wheel, a shroud rises under the hub, and the rim is sampled
+// sparsely (as a walkaround sees a 3 cm tube): the fit starts from the rim's own evidence.
+TEST(SteeringWheelTest, ALipAndAColumnShroudUnderTheRimDoNotPullItDown) {
+  SyntheticCabin cabin;
+  const double lowest = cabin.wheel_centre.z() - cabin.wheel_radius * std::sin(cabin.wheel_tilt);
+  cabin.slabs_beneath = {
+      {-0.05, cabin.floor_x_max, 0.0, 0.5, lowest - 0.12},   // the lip over the footwell
+      {0.12, cabin.floor_x_max, 0.19, 0.31, lowest - 0.04},  // the column's shroud
+  };
+  const auto cloud = CabinCloud(cabin, nullptr, 0.01, 0.12);
+  const SteeringWheelEstimate w = Find(cabin, cloud);
+  ExpectWheel(cabin, w);
+}
+
 TEST(SteeringWheelTest, NoWheelIsNoEvidence) {
   SyntheticCabin cabin;
   cabin.has_wheel = false;

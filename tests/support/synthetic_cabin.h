@@ -39,6 +39,17 @@ struct SyntheticCabin {
   // rod of 0.6 tube radii from the hub (4 cm) to the tube.
   std::vector<double> spoke_angles = {std::numbers::pi / 2, std::numbers::pi,
                                       3 * std::numbers::pi / 2};
+  // Level surfaces under others (a dashboard's lip over the footwell, a steering column's shroud
+  // under the rim): sampled beside the top surfaces, as a model fused from around the vehicle
+  // sees them from the side.
+  struct Slab {
+    double x_min, x_max, y_min, y_max, height;  // height above the ground
+  };
+  std::vector<Slab> slabs_beneath;
+  // Upright posts (a roll cage's A-pillars beside the dashboard, a canopy's posts): a column of
+  // points every grid step up to `height` over each grid point of the footprint, as a model fused
+  // from around the vehicle sees their sides.
+  std::vector<Slab> posts;
   // The top surface at (x, y); nothing outside the vehicle.
   std::optional<double> TopAt(double x, double y) const {
     if (std::abs(x) > length / 2 || std::abs(y) > width / 2) return std::nullopt;
@@ -73,6 +84,17 @@ inline pcl::PointCloud<pcl::PointXYZ> CabinCloud(
     for (double y = -c.width / 2 + step / 2; y < c.width / 2; y += step) {
       if (keep && !keep(x, y)) continue;
       if (const auto z = c.TopAt(x, y)) cloud.push_back(Point(x, y, *z));
+      for (const SyntheticCabin::Slab& post : c.posts) {
+        if (!(x >= post.x_min && x <= post.x_max && y >= post.y_min && y <= post.y_max)) continue;
+        for (double z = c.TopAt(x, y).value_or(0) + step; z <= post.height; z += step) {
+          cloud.push_back(Point(x, y, z));
+        }
+      }
+      for (const SyntheticCabin::Slab& slab : c.slabs_beneath) {
+        if (x >= slab.x_min && x <= slab.x_max && y >= slab.y_min && y <= slab.y_max) {
+          cloud.push_back(Point(x, y, slab.height));
+        }
+      }
     }
   }
   if (c.has_wheel) {

@@ -92,7 +92,7 @@ wheel:
   ridge_test: 1  # count; 1: the rim must stand above both its sides; 0: the paper's outside test only (ours)
   cell_size: 0.02  # m; cells of the wheel-height slice heightmap (ours)
   contrast_offset: 0.05  # m; distance of each outside sample beyond the rim (ours)
-  fit_band: 0.05  # m; the rim fit uses slice points this close to the ellipse (ours)
+  fit_band: 0.05  # m; the rim fit uses slice points this close to its start on the rim's evidence (ours)
   tube_radius: 0.015  # m; starting rim tube radius of the fit (ours)
   tube_radius_min: 0.005  # m; smallest rim tube radius the fit may reach (ours)
   tube_radius_max: 0.04  # m; largest rim tube radius the fit may reach (ours)
