@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ingress::perception {
 
@@ -53,15 +54,13 @@ std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points
   return MedianOf(heights);
 }
 
-// The median height of the points over x in [x0, x1), y in [y0, y1] in the top view's cells that
-// are level and high: at least parts.level_min_points points, their 10th to 90th percentile
-// within parts.level_spread, the lowest tenth at or above `floor_of_surface`. A horizontal
-// surface's height, which neither a face below its edge (every height in one cell) nor its cells'
-// highest points (lifted by the noise) give; nothing when no cell is level.
-std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                         const Heightmap& top, double x0, double x1, double y0,
-                                         double y1, double floor_of_surface,
-                                         const PartsConfig& config) {
+namespace {
+
+// The heights of the points over x in [x0, x1), y in [y0, y1], by the top view's cell (row-major),
+// each cell's sorted.
+std::vector<std::vector<float>> PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                                   const Heightmap& top, double x0, double x1,
+                                                   double y0, double y1) {
   std::vector<std::vector<float>> cells(top.cell_count());
   for (const auto& p : points) {
     if (!(p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1)) continue;
@@ -71,16 +70,48 @@ std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& p
           .push_back(p.z);
     }
   }
+  for (std::vector<float>& z : cells) std::sort(z.begin(), z.end());
+  return cells;
+}
+
+// The 10th and 90th percentiles of a cell's sorted heights.
+std::pair<float, float> Deciles(const std::vector<float>& z) {
+  return {z[(z.size() - 1) / 10], z[(z.size() - 1) * 9 / 10]};
+}
+
+}  // namespace
+
+// The median height of the points over x in [x0, x1), y in [y0, y1] in the top view's cells that
+// are level and high: at least parts.level_min_points points, their 10th to 90th percentile
+// within parts.level_spread, the lowest tenth at or above `floor_of_surface`. A horizontal
+// surface's height, which neither a face below its edge (every height in one cell) nor its cells'
+// highest points (lifted by the noise) give; nothing when no cell is level.
+std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                         const Heightmap& top, double x0, double x1, double y0,
+                                         double y1, double floor_of_surface,
+                                         const PartsConfig& config) {
   std::vector<float> level;
-  for (std::vector<float>& z : cells) {
+  for (const std::vector<float>& z : PointHeightsByCell(points, top, x0, x1, y0, y1)) {
     if (z.size() < static_cast<std::size_t>(config.level_min_points)) continue;
-    std::sort(z.begin(), z.end());
-    const float p10 = z[(z.size() - 1) / 10], p90 = z[(z.size() - 1) * 9 / 10];
+    const auto [p10, p90] = Deciles(z);
     if (p90 - p10 <= config.level_spread && p10 >= floor_of_surface) {
       level.insert(level.end(), z.begin(), z.end());
     }
   }
   return MedianOf(level);
+}
+
+std::vector<float> CellSpreads(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
+                               double x0, double x1, double y0, double y1,
+                               const PartsConfig& config) {
+  const std::vector<std::vector<float>> cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
+  std::vector<float> spreads(cells.size(), std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (cells[k].size() < static_cast<std::size_t>(config.level_min_points)) continue;
+    const auto [p10, p90] = Deciles(cells[k]);
+    spreads[k] = p90 - p10;
+  }
+  return spreads;
 }
 
 // The first column of the top view, one cell wide across the floor's width, whose median top

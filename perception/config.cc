@@ -478,6 +478,14 @@ const std::array kSpecs = {
     SettingSpec{"parts.level_min_points", SettingUnit::kCount,
                 FieldAt<&Config::parts, &PartsConfig::level_min_points>(), 1, 1e6,
                 "a cell is level only with at least this many points (ours)"},
+    SettingSpec{"parts.post_max_width", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::post_max_width>(), 0.0, 5.0,
+                "upright cells alone at the dashboard band's top, across at most this, are posts "
+                "standing above it (ours)"},
+    SettingSpec{"parts.post_min_height", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::post_min_height>(), 0.0, 5.0,
+                "a cell at the dashboard band's top whose points reach this far up is upright "
+                "(ours)"},
     SettingSpec{"parts.seat_gap", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::seat_gap>(), 0.0, 2.0,
                 "the seat's front is sought this far behind the floor's rear edge (ours)"},

@@ -319,6 +319,12 @@ struct PartsConfig {
   double top_quantile = 0.9;
   double level_spread = 0.03;  // m
   int level_min_points = 5;
+  // ... a top level of upright cells alone (dashboard.cc: their points over post_min_height apart),
+  // across at most post_max_width of the vehicle, is posts and pillars standing above the dashboard
+  // (a roll cage's A-pillars are 4-8 cm tubes, one each side; a D435i's noise at 3 m spreads a
+  // surface's points over 9 cm, 2.6 sigma of 34 mm; ours).
+  double post_max_width = 0.3;    // m
+  double post_min_height = 0.15;  // m
   double back_rise = 0.1;       // m
   double seat_depth_max = 0.8;  // m; the cushion profile is followed at most this far back
   // Pedals are the floor's impingements within pedal_zone of its front edge and no higher than

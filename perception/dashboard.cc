@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <set>
+#include <vector>
 
 #include "core/format.h"
 #include "perception/internal/cabin_profile.h"
@@ -30,11 +32,21 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
   }
   const double front = *rear + config.band;
   const auto raised = [&](float h) { return h > floor.height + config.seat_tolerance; };
-  std::vector<float> heights;
+  struct Cell {
+    float height;
+    int row;
+    bool upright;  // its points reach over parts.post_min_height up: a post, a pillar, a face
+  };
+  const std::vector<float> spreads =
+      CellSpreads(points, top, *rear, front, r.y_min, r.y_max, config);
+  std::vector<Cell> cells;
   ForEachCellIn(top, *rear, front, r.y_min, r.y_max, [&](int col, int row) {
-    if (top.has_data(col, row) && raised(top.at(col, row))) heights.push_back(top.at(col, row));
+    if (top.has_data(col, row) && raised(top.at(col, row))) {
+      const float spread = spreads[static_cast<std::size_t>(row) * top.cols() + col];
+      cells.push_back({top.at(col, row), row, spread > config.post_min_height});
+    }
   });
-  if (heights.empty()) {  // a band narrower than a cell misses the rise's own column
+  if (cells.empty()) {  // a band narrower than a cell misses the rise's own column
     out.status = PartStatus::kNoEvidence;
     out.reason = Format(
         "no cell within parts.band = %.2f m in front of the rise stands above the "
@@ -43,12 +55,54 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
     return out;
   }
   // The top is the band's highest level: the raised cells near their parts.top_quantile, not the
-  // lower ones (a tyre in its wheel well beside the dashboard, a face whose top is hidden).
-  const auto upper =
-      heights.begin() +
-      static_cast<std::ptrdiff_t>(config.top_quantile * static_cast<double>(heights.size() - 1));
-  std::nth_element(heights.begin(), upper, heights.end());
-  const double top_floor = *upper - config.seat_tolerance;
+  // lower ones (a tyre in its wheel well beside the dashboard, a face whose top is hidden). A top
+  // level of upright cells alone (their points over parts.post_min_height apart), across at most
+  // parts.post_max_width of the vehicle, beside surfaces below it across more than that and rising
+  // parts.post_min_height above their level, is posts standing above the dashboard (a roll cage's
+  // A-pillars, a canopy's posts; issue 31: a real UTV's dashboard top came out 24 cm high on its
+  // pillars): set aside for the level below.
+  const auto level = [&](const std::vector<Cell>& of) {
+    std::vector<float> heights;
+    for (const Cell& c : of) heights.push_back(c.height);
+    const auto upper =
+        heights.begin() +
+        static_cast<std::ptrdiff_t>(config.top_quantile * static_cast<double>(heights.size() - 1));
+    std::nth_element(heights.begin(), upper, heights.end());
+    return static_cast<double>(*upper);
+  };
+  const auto across = [&](const std::set<int>& rows) {
+    return static_cast<double>(rows.size()) * top.resolution();
+  };
+  double upper = level(cells), top_floor = 0;
+  for (;;) {
+    top_floor = upper - config.seat_tolerance;
+    std::vector<Cell> below;
+    std::set<int> top_rows,
+        surface_rows;  // the rows of the top level's cells; of the surfaces below
+    bool posts = true;
+    for (const Cell& c : cells) {
+      if (c.height >= top_floor) {
+        posts = posts && c.upright;
+        top_rows.insert(c.row);
+      } else {
+        below.push_back(c);
+        if (!c.upright) surface_rows.insert(c.row);
+      }
+    }
+    // Posts stand beside a surface wider than they are (a view that sees a strip of the dashboard
+    // alone sees its face's top as narrow as a post) and well above it (a D435i's flying pixels
+    // at the face's edge reach 7-15 cm above the top, on the G1 catalog sweep).
+    if (!posts || across(top_rows) > config.post_max_width ||
+        across(surface_rows) <= config.post_max_width) {
+      break;
+    }
+    const double under = level(below);
+    if (upper - under < config.post_min_height) break;
+    cells = std::move(below);
+    upper = under;
+  }
+  std::vector<float> heights;
+  for (const Cell& c : cells) heights.push_back(c.height);
   std::vector<float> top_cells;
   for (const float h : heights) {
     if (h >= top_floor) top_cells.push_back(h);

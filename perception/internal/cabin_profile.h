@@ -46,6 +46,12 @@ std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& p
                                          double y1, double floor_of_surface,
                                          const PartsConfig& config);
 
+// How far up each cell of the top view (row-major) over x in [x0, x1), y in [y0, y1] reaches: its
+// points' 10th to 90th percentile apart; NaN with fewer than parts.level_min_points points.
+std::vector<float> CellSpreads(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
+                               double x0, double x1, double y0, double y1,
+                               const PartsConfig& config);
+
 // The first column of the top view, one cell wide across the floor's width, whose median top
 // rises parts.seat_tolerance above the floor and stays above it, or unseen, for parts.rise_depth
 // beyond (a wall and what it holds up, not a pedal on the floor), scanning from x_begin toward

@@ -189,6 +189,22 @@ TEST(VehiclePartsTest, TheDashboardsTopIsItsHighestLevel) {
   EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 1e-6);
 }
 
+// Issue 31: on a real UTV the dashboard's top came out 24 cm high, the roll cage's A-pillars
+// rising beside it to 1.39 m. Here two posts a quarter of the band's cells wide stand on the
+// dashboard's sides: its top is its level surface, not theirs.
+TEST(VehiclePartsTest, TheDashboardsTopIgnoresThePillarsBesideIt) {
+  SyntheticCabin cabin;
+  for (const double side : {1.0, -1.0}) {
+    const double inner = side * 0.38, outer = side * cabin.floor_half_width;
+    cabin.posts.push_back({cabin.floor_x_max, cabin.floor_x_max + 0.14, std::min(inner, outer),
+                           std::max(inner, outer), 1.39});
+  }
+  const VehicleParts p = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+}
+
 TEST(VehiclePartsTest, TheCushionAndTheDashboardAreMeasuredByTheirPointsNotTheirCellsHighest) {
   // A dense cloud (25 points in each 2 cm cell) with 3 mm of noise in height, as an Xtion's at
   // 1.5 m: each cell's highest point stands about 6 mm above the surface.

@@ -123,6 +123,8 @@ parts:
   top_quantile: 0.9  # ratio; the dashboard's top is near this quantile of the raised cells in front of its face (ours)
   level_spread: 0.03  # m; a cell is level when its points' 10th to 90th percentile lie this close (ours)
   level_min_points: 5  # count; a cell is level only with at least this many points (ours)
+  post_max_width: 0.3  # m; upright cells alone at the dashboard band's top, across at most this, are posts standing above it (ours)
+  post_min_height: 0.15  # m; a cell at the dashboard band's top whose points reach this far up is upright (ours)
   seat_gap: 0.3  # m; the seat's front is sought this far behind the floor's rear edge (ours)
   dashboard_gap: 0.3  # m; the dashboard's rear face is sought this far in front of the floor's front edge (ours)
   min_lean_deg: 10  # deg; a wheel leaning less than this gives no front or back (ours)
