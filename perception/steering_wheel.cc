@@ -107,14 +107,19 @@ void FitRim(const pcl::PointCloud<pcl::PointXYZ>& slice, const WheelScorer& scor
   // the ellipse, a real UTV's rim fell 15-17 cm onto the dashboard's lip and the column's shroud
   // under it, and leaned the wrong way), and the one the evidence fits better stands until fitted.
   const std::vector<Eigen::Vector3d> evidence = scorer.RimEvidence(h);
+  out.radius = h.radius;
+  out.tilt = h.tilt;
+  if (evidence.empty()) {  // wheel.min_score at 0 or below admits a footprint nothing voted for
+    out.centre = {h.x, h.y, (config.z_min + config.z_max) / 2};
+    out.normal = {std::sin(h.tilt), 0, std::cos(h.tilt)};
+    return;
+  }
   std::vector<RimStart> starts;
   for (const double side : {1.0, -1.0}) {
     starts.push_back(StartFromEvidence(h, evidence, side, config.tube_radius));
   }
   const RimStart likelier = starts[0].deviation <= starts[1].deviation ? starts[0] : starts[1];
   out.centre = likelier.torus.centre;
-  out.radius = h.radius;
-  out.tilt = h.tilt;
   out.normal = likelier.torus.normal;
   // The points within fit_band of either start: the rim's, not what lies under or beside it.
   std::vector<Eigen::Vector3d> band;

@@ -166,6 +166,26 @@ TEST(SteeringWheelTest, NoWheelIsNoEvidence) {
   EXPECT_LT(w.score, 0.5);
 }
 
+// A footprint no sample voted for (wheel.min_score at its lowest admits one) is reported as it
+// is, at the slice's middle height, without a rim fit: on a level plate at wheel height every
+// sample is against the wheel or neither.
+TEST(SteeringWheelTest, AFootprintWithoutRimEvidenceIsNotFitted) {
+  const SyntheticCabin cabin;
+  pcl::PointCloud<pcl::PointXYZ> plate;
+  for (double x = -cabin.length / 2 + 0.005; x < cabin.length / 2; x += 0.01) {
+    for (double y = -cabin.width / 2 + 0.005; y < cabin.width / 2; y += 0.01) {
+      plate.push_back(testing::Point(x, y, 1.0));
+    }
+  }
+  WheelConfig config;
+  config.min_score = -1;
+  const SteeringWheelEstimate w = Find(cabin, plate, config);
+  ASSERT_EQ(w.status, PartStatus::kFound) << w.reason;
+  EXPECT_LE(w.score, 0);
+  EXPECT_FALSE(w.fitted);
+  EXPECT_DOUBLE_EQ(w.centre.z(), (config.z_min + config.z_max) / 2);
+}
+
 TEST(SteeringWheelTest, LessThanHalfARimIsNoEvidence) {
   const SyntheticCabin cabin;
   // Only the left third of the rim is in view.
