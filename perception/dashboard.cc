@@ -77,8 +77,8 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
   for (;;) {
     top_floor = upper - config.seat_tolerance;
     std::vector<Cell> below;
-    std::set<int> top_rows,
-        surface_rows;  // the rows of the top level's cells; of the surfaces below
+    // The rows of the top level's cells, and of the surfaces below it.
+    std::set<int> top_rows, surface_rows;
     bool posts = true;
     for (const Cell& c : cells) {
       if (c.height >= top_floor) {
@@ -101,11 +101,9 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
     cells = std::move(below);
     upper = under;
   }
-  std::vector<float> heights;
-  for (const Cell& c : cells) heights.push_back(c.height);
   std::vector<float> top_cells;
-  for (const float h : heights) {
-    if (h >= top_floor) top_cells.push_back(h);
+  for (const Cell& c : cells) {
+    if (c.height >= top_floor) top_cells.push_back(c.height);
   }
   const double cells_top = *MedianOf(top_cells);
   // The floor ends where the dashboard begins.

@@ -83,10 +83,11 @@ inline pcl::PointCloud<pcl::PointXYZ> CabinCloud(
   for (double x = -c.length / 2 + step / 2; x < c.length / 2; x += step) {
     for (double y = -c.width / 2 + step / 2; y < c.width / 2; y += step) {
       if (keep && !keep(x, y)) continue;
-      if (const auto z = c.TopAt(x, y)) cloud.push_back(Point(x, y, *z));
+      const std::optional<double> top = c.TopAt(x, y);
+      if (top) cloud.push_back(Point(x, y, *top));
       for (const SyntheticCabin::Slab& post : c.posts) {
         if (!(x >= post.x_min && x <= post.x_max && y >= post.y_min && y <= post.y_max)) continue;
-        for (double z = c.TopAt(x, y).value_or(0) + step; z <= post.height; z += step) {
+        for (double z = top.value_or(0) + step; z <= post.height; z += step) {
           cloud.push_back(Point(x, y, z));
         }
       }
