@@ -26,6 +26,7 @@ if(INGRESS_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(spatial)
 add_subdirectory(perception)
 
 if(INGRESS_BUILD_HARNESS)

@@ -10,7 +10,8 @@ foreach(layer core perception)
   get_property(headers TARGET ingress_${layer} PROPERTY INGRESS_HEADERS)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${layer} COMPONENT perception)
 endforeach()
-install(TARGETS ingress_core ingress_perception EXPORT ingressPerceptionTargets
+# spatial/ is the implementation's (no public header includes it): its library, not its headers.
+install(TARGETS ingress_core ingress_spatial ingress_perception EXPORT ingressPerceptionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT perception
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT perception)
 install(EXPORT ingressPerceptionTargets NAMESPACE ingress:: FILE ingressPerceptionTargets.cmake

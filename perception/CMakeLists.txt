@@ -1,5 +1,5 @@
 # The perception library: Eigen, PCL (and FLANN, which PCL is built on) and yaml-cpp only (DESIGN.md,
-# Layers), plus core/ (standard library only). libpng comes with PCL.
+# Layers), plus core/ (standard library only) and spatial/ (PCL and FLANN). libpng comes with PCL.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.10 REQUIRED COMPONENTS common features filters io kdtree registration sample_consensus search segmentation)
 find_package(yaml-cpp REQUIRED)
@@ -36,8 +36,8 @@ ingress_add_layer(perception
   DEPENDS
     ingress::core Eigen3::Eigen pcl_common
   PRIVATE_DEPENDS
-    pcl_features pcl_filters pcl_io pcl_kdtree pcl_registration pcl_sample_consensus pcl_search
-    pcl_segmentation FLANN::FLANN yaml-cpp PNG::PNG)
+    ingress::spatial pcl_features pcl_filters pcl_io pcl_kdtree pcl_registration pcl_sample_consensus pcl_search
+    pcl_segmentation yaml-cpp PNG::PNG)
 
 # In the fuzz preset libFuzzer traces every integer comparison (-fsanitize=fuzzer-no-link): that is
 # how it learns the values a reader checks for. In the geometry the comparisons are loop bounds and

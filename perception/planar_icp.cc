@@ -1,14 +1,9 @@
 #include "perception/internal/planar_icp.h"
 
-#include <flann/algorithms/dist.h>
-#include <flann/algorithms/kdtree_single_index.h>
-#include <flann/util/matrix.h>
-#include <flann/util/result_set.h>
 #include <pcl/common/io.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/filter.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/registration/correspondence_estimation.h>
 #include <pcl/registration/default_convergence_criteria.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane.h>
@@ -22,96 +17,13 @@
 #include <vector>
 
 #include "perception/pcl_console.h"
+#include "spatial/indexed_search.h"
+#include "spatial/nearest_point_correspondences.h"
+#include "spatial/point_index.h"
 
 namespace ingress::perception {
 
-// The target's nearest point to a query, from FLANN's single KD-tree index queried directly.
-// Written here because PCL's KdTreeFLANN wraps every query in vectors and an index map: on 15,000
-// points (the golf cart's model has 15,208) a nearest-neighbour query took 1.9 us through it and
-// 0.7 us through the same FLANN index (a scratch benchmark here, 100,000 queries), and those
-// queries are nearly all of ICP's time.
-class NearestTargetPoint {
- public:
-  explicit NearestTargetPoint(const pcl::PointCloud<pcl::PointNormal>& target) {
-    xyz_.reserve(3 * target.size());
-    for (const auto& p : target) xyz_.insert(xyz_.end(), {p.x, p.y, p.z});
-    if (target.empty()) return;
-    const flann::Matrix<float> points(xyz_.data(), target.size(), 3);
-    index_ = std::make_unique<Index>(points, flann::KDTreeSingleIndexParams());
-    index_->buildIndex();
-  }
-
-  // The index of the nearest target point to p within `max_squared` (a squared distance) and
-  // its squared distance; -1 when there is none (or p is not finite). The bound prunes the tree
-  // from the start: an unbounded search from a point far from every target point visits most of
-  // the tree (a view placed metres off made ICP's queries linear in the target), and ICP rejects
-  // pairs beyond its distance anyway.
-  std::pair<int, float> Nearest(const Eigen::Vector3f& p, double max_squared) const {
-    if (!index_ || !p.allFinite()) return {-1, 0.0f};
-    // The next float up, so that a point at exactly the bound is found, as the caller accepts it.
-    NearestWithin result(std::nextafter(static_cast<float>(max_squared), INFINITY));
-    const float query[3] = {p.x(), p.y(), p.z()};
-    // Exact search (no check limit, eps 0), as PCL's KdTreeFLANN does by default.
-    index_->findNeighbors(result, query, flann::SearchParams(-1, 0.0f, false));
-    return {result.index, result.squared};
-  }
-
- private:
-  // FLANN's result set for the one nearest point closer than a bound: the bound is the pruning
-  // distance until a point is found, then that point's distance. Ties go to the first found,
-  // as in FLANN's own one-nearest search.
-  struct NearestWithin : flann::ResultSet<float> {
-    explicit NearestWithin(float bound) : squared(bound) {}
-    bool full() const override { return true; }  // worstDist() is a valid bound from the start
-    void addPoint(float dist, std::size_t i) override {
-      if (dist >= squared) return;
-      squared = dist;
-      index = static_cast<int>(i);
-    }
-    float worstDist() const override { return squared; }
-    float squared;
-    int index = -1;
-  };
-  using Index = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
-  std::vector<float> xyz_;
-  std::unique_ptr<Index> index_;
-};
-
 namespace {
-
-// PCL's correspondence estimation with its queries sent to NearestTargetPoint; the rest of PCL's
-// ICP (the estimate, the convergence criteria) is unchanged.
-class NearestPointCorrespondences
-    : public pcl::registration::CorrespondenceEstimation<pcl::PointNormal, pcl::PointNormal> {
- public:
-  explicit NearestPointCorrespondences(std::shared_ptr<const NearestTargetPoint> nearest)
-      : nearest_(std::move(nearest)) {
-    corr_name_ = "NearestPointCorrespondences";
-  }
-
-  void determineCorrespondences(pcl::Correspondences& correspondences,
-                                double max_distance) override {
-    correspondences.clear();
-    if (!initCompute()) return;
-    const double max_squared = max_distance * max_distance;
-    correspondences.reserve(indices_->size());
-    for (const auto index : *indices_) {
-      const auto [match, squared] =
-          nearest_->Nearest((*input_)[index].getVector3fMap(), max_squared);
-      if (match < 0 || squared > max_squared) continue;
-      correspondences.emplace_back(index, match, squared);
-    }
-    deinitCompute();
-  }
-
-  pcl::registration::CorrespondenceEstimationBase<pcl::PointNormal, pcl::PointNormal>::Ptr clone()
-      const override {
-    return pcl::make_shared<NearestPointCorrespondences>(*this);
-  }
-
- private:
-  std::shared_ptr<const NearestTargetPoint> nearest_;
-};
 
 pcl::PointCloud<pcl::PointNormal>::Ptr FiniteThinned(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                                      double voxel) {
@@ -144,6 +56,7 @@ pcl::PointCloud<pcl::PointNormal>::Ptr WithNormals(const pcl::PointCloud<pcl::Po
   if (finite->empty()) return out;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+  estimation.setSearchMethod(pcl::make_shared<spatial::IndexedSearch<pcl::PointXYZ>>());
   estimation.setInputCloud(finite);
   estimation.setRadiusSearch(normal_radius);
   estimation.compute(normals);
@@ -164,12 +77,12 @@ using Icp = pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal>;
 // PCL's ICP on `source` with the correspondences from `nearest` and the settings' limits.
 void ConfigureIcp(Icp& icp, const Icp::TransformationEstimationPtr& estimation,
                   const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
-                  const std::shared_ptr<const NearestTargetPoint>& nearest,
+                  const std::shared_ptr<const spatial::PointIndex>& nearest,
                   const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                   const PlanarIcpSettings& settings) {
   QuietPclConsole();  // pcl_console.h
   icp.setTransformationEstimation(estimation);
-  icp.setCorrespondenceEstimation(pcl::make_shared<NearestPointCorrespondences>(nearest));
+  icp.setCorrespondenceEstimation(pcl::make_shared<spatial::NearestPointCorrespondences>(nearest));
   // The correspondences come from `nearest`; an empty tree PCL is told never to build keeps its
   // ICP from indexing the target a second time on every call.
   icp.setSearchMethodTarget(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>(),
@@ -185,7 +98,7 @@ void ConfigureIcp(Icp& icp, const Icp::TransformationEstimationPtr& estimation,
 
 PlanarIcp::PlanarIcp(const pcl::PointCloud<pcl::PointXYZ>& target, double normal_radius)
     : target_(WithNormals(target, normal_radius)),
-      nearest_(std::make_shared<const NearestTargetPoint>(*target_)) {}
+      nearest_(std::make_shared<const spatial::PointIndex>(*target_)) {}
 
 PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double voxel) {
   return {FiniteThinned(source, voxel)};

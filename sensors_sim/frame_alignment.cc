@@ -4,30 +4,37 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_point_to_plane_lls.h>
+#include <pcl/search/kdtree.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/parallel.h"
+#include "spatial/indexed_search.h"
+#include "spatial/nearest_point_correspondences.h"
 
 namespace ingress::sensors_sim {
 namespace {
 
 // One run of PCL's point-to-plane ICP of the thinned frame (sensor body frame) onto the surface
-// (with its k-d tree), from `start`, pairing points up to `gate` apart. Inliers: frame points
+// (with its index), from `start`, pairing points up to `gate` apart. Inliers: frame points
 // whose nearest surface point lies within the gate.
 IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                      const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
-                     const SurfaceTree::Ptr& tree, const Eigen::Isometry3d& start, double gate,
+                     const SurfaceIndex& index, const Eigen::Isometry3d& start, double gate,
                      const WalkaroundConfig& config) {
   IcpOutcome outcome{start};
   pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> icp;
   icp.setTransformationEstimation(
       pcl::make_shared<pcl::registration::TransformationEstimationPointToPlaneLLS<
           pcl::PointNormal, pcl::PointNormal>>());
+  icp.setCorrespondenceEstimation(pcl::make_shared<spatial::NearestPointCorrespondences>(index));
   icp.setInputSource(source);
   icp.setInputTarget(target);
-  icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
+  // The correspondences come from `index`; an empty search PCL is told never to build keeps its
+  // ICP from indexing the target again.
+  icp.setSearchMethodTarget(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>(),
+                            /*force_no_recompute=*/true);
   icp.setMaxCorrespondenceDistance(gate);
   icp.setMaximumIterations(config.icp_max_iterations);
   icp.setTransformationEpsilon(config.icp_transformation_epsilon);
@@ -35,13 +42,12 @@ IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
   icp.align(aligned, start.matrix().cast<float>());
   if (!icp.hasConverged()) return outcome;
 
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
   double sum = 0;
   for (std::size_t k = 0; k < aligned.size(); ++k) {
-    if (tree->nearestKSearch(aligned[k], 1, index, squared) == 1 && squared[0] <= gate * gate) {
-      outcome.inliers.emplace_back(static_cast<int>(k), index[0]);
-      sum += squared[0];
+    const auto [match, squared] = index->Nearest(aligned[k].getVector3fMap(), gate * gate);
+    if (match >= 0 && squared <= gate * gate) {
+      outcome.inliers.emplace_back(static_cast<int>(k), match);
+      sum += squared;
     }
   }
   const auto inliers = static_cast<double>(outcome.inliers.size());
@@ -62,6 +68,7 @@ pcl::PointCloud<pcl::PointNormal>::Ptr SurfaceWithNormals(
   if (thinned->empty()) return out;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+  estimation.setSearchMethod(pcl::make_shared<spatial::IndexedSearch<pcl::PointXYZ>>());
   estimation.setInputCloud(thinned);
   estimation.setRadiusSearch(2.5 * voxel);
   estimation.compute(normals);
@@ -126,10 +133,10 @@ std::optional<PairFit> MeasurePair(const KeptFrame& from, const KeptFrame& to,
   if (from.surface->size() < 3) return std::nullopt;
   const pcl::PointCloud<pcl::PointNormal>::Ptr source = SeenFrom(from, to, guess, camera, config);
   if (source->empty()) return std::nullopt;
-  const IcpOutcome aligned = config.pose_graph_pull_in
-                                 ? AlignWithFallback(source, from.surface, from.tree, guess, config)
-                                 : AlignOnce(source, from.surface, from.tree, guess,
-                                             config.icp_max_correspondence, config);
+  const IcpOutcome aligned =
+      config.pose_graph_pull_in ? AlignWithFallback(source, from.surface, from.index, guess, config)
+                                : AlignOnce(source, from.surface, from.index, guess,
+                                            config.icp_max_correspondence, config);
   if (!aligned.tracked) return std::nullopt;
   const Eigen::Isometry3f pose = aligned.pose.cast<float>();
   Matrix6d normal_matrix = Matrix6d::Zero();
@@ -198,18 +205,18 @@ pcl::PointCloud<pcl::PointNormal>::Ptr ThinnedFrame(const pcl::PointCloud<pcl::P
 
 IcpOutcome AlignWithFallback(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                              const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
-                             const SurfaceTree::Ptr& tree, const Eigen::Isometry3d& guess,
+                             const SurfaceIndex& index, const Eigen::Isometry3d& guess,
                              const WalkaroundConfig& config) {
   std::vector<double> gates{config.icp_max_correspondence};
   gates.insert(gates.end(), config.icp_fallback_correspondences.begin(),
                config.icp_fallback_correspondences.end());
-  const IcpOutcome first = AlignOnce(source, target, tree, guess, gates[0], config);
+  const IcpOutcome first = AlignOnce(source, target, index, guess, gates[0], config);
   if (first.tracked) return first;
   for (std::size_t wide = 1; wide < gates.size(); ++wide) {
-    IcpOutcome held = AlignOnce(source, target, tree, guess, gates[wide], config);
+    IcpOutcome held = AlignOnce(source, target, index, guess, gates[wide], config);
     if (!held.tracked) continue;
     for (std::size_t finer = wide; finer-- > 0;) {
-      const IcpOutcome settled = AlignOnce(source, target, tree, held.pose, gates[finer], config);
+      const IcpOutcome settled = AlignOnce(source, target, index, held.pose, gates[finer], config);
       if (!settled.tracked) break;
       held = settled;
     }
@@ -224,8 +231,7 @@ void BuildSurfaces(std::vector<KeptFrame>& kept, double voxel) {
     for (int k = begin; k < end; ++k) {
       kept[k].surface = SurfaceWithNormals(kept[k].thinned, voxel);
       kept[k].thinned.reset();
-      kept[k].tree.reset(new SurfaceTree);
-      if (!kept[k].surface->empty()) kept[k].tree->setInputCloud(kept[k].surface);
+      kept[k].index = std::make_shared<const spatial::PointIndex>(*kept[k].surface);
     }
   });
 }

@@ -6,9 +6,9 @@
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -16,6 +16,7 @@
 #include "sensors_sim/pose_graph.h"
 #include "sensors_sim/walkaround.h"
 #include "sim/depth_renderer.h"
+#include "spatial/point_index.h"
 
 namespace ingress::sensors_sim {
 
@@ -39,10 +40,11 @@ struct IcpOutcome {
   std::vector<std::pair<int, int>> inliers;
 };
 
-using SurfaceTree = pcl::search::KdTree<pcl::PointNormal>;
+// A surface's nearest-point index (spatial/point_index.h).
+using SurfaceIndex = std::shared_ptr<const spatial::PointIndex>;
 
 // Aligns a thinned frame (sensor body frame) to a surface with normals (the fused one, or another
-// frame's) from `guess`, with the surface's k-d tree: PCL's point-to-plane ICP. The tight gate
+// frame's) from `guess`, with the surface's index: PCL's point-to-plane ICP. The tight gate
 // (icp_max_correspondence) first: wide pairs pull a frame that faces a flat end sideways, off a
 // right start (measured on the golf cart and the Kawasaki with exact odometry: 2-3 cm at 5 cm
 // pairs, under 1.5 cm at 2.5-3 cm). A frame the tight gate loses (fewer than
@@ -52,7 +54,7 @@ using SurfaceTree = pcl::search::KdTree<pcl::PointNormal>;
 // points whose nearest surface point lies within that gate.
 IcpOutcome AlignWithFallback(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                              const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
-                             const SurfaceTree::Ptr& tree, const Eigen::Isometry3d& guess,
+                             const SurfaceIndex& index, const Eigen::Isometry3d& guess,
                              const WalkaroundConfig& config);
 
 // A frame's clouds kept for the pose graph, and its depth image: what it saw, and what is fused
@@ -61,11 +63,11 @@ struct KeptFrame {
   pcl::PointCloud<pcl::PointNormal>::Ptr source;   // ThinnedFrame
   pcl::PointCloud<pcl::PointXYZ>::Ptr thinned;     // NearPointsThinned at the pose graph's voxel
   pcl::PointCloud<pcl::PointNormal>::Ptr surface;  // those with normals (BuildSurfaces), and
-  SurfaceTree::Ptr tree;                           // their k-d tree
+  SurfaceIndex index;                              // their nearest-point index
   std::vector<float> depth;
 };
 
-// The kept frames' surfaces (their `thinned` points with normals over 2.5 voxels) and k-d trees,
+// The kept frames' surfaces (their `thinned` points with normals over 2.5 voxels) and indices,
 // over the cores (each frame's are its own); `thinned` is released.
 void BuildSurfaces(std::vector<KeptFrame>& kept, double voxel);
 

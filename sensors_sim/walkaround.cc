@@ -45,14 +45,13 @@ VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth
   return bounds;
 }
 
-// A frame tracked onto the fused surface (AlignWithFallback, the surface's k-d tree built here).
+// A frame tracked onto the fused surface (AlignWithFallback, the surface's index built here).
 IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                       const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
                       const Eigen::Isometry3d& guess, const WalkaroundConfig& config) {
   if (source->empty() || target->size() < 3) return IcpOutcome{guess};
-  const SurfaceTree::Ptr tree(new SurfaceTree);
-  tree->setInputCloud(target);
-  return AlignWithFallback(source, target, tree, guess, config);
+  return AlignWithFallback(source, target, std::make_shared<const spatial::PointIndex>(*target),
+                           guess, config);
 }
 
 pcl::PointCloud<pcl::PointXYZ> VoxelizedSurface(const TsdfVolume& volume, float min_weight,
@@ -81,7 +80,7 @@ std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept
   for (const WalkaroundFrame& f : frames) tracked.push_back(f.tracked_pose);
   const int reach = std::min(config.pose_graph_reach, n - 1);
   // Each frame's pairs to the frames after it, measured over the cores (the frames' clouds and
-  // trees are only read) and gathered in frame order, so the result does not depend on the number
+  // indices are only read) and gathered in frame order, so the result does not depend on the number
   // of threads. Each pair is measured both ways, each frame aligned onto the other: with the
   // Xtion's noise an alignment places the aligned frame a little inward and upward of the other,
   // whichever it is, so one way round the loop closes small and the two ways cancel (measured on

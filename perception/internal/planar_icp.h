@@ -21,6 +21,7 @@
 
 #include "perception/internal/correlative_search.h"
 #include "perception/registration_types.h"
+#include "spatial/point_index.h"
 
 namespace ingress::perception {
 
@@ -34,8 +35,6 @@ struct PlanarIcpSource {
   pcl::PointCloud<pcl::PointNormal>::Ptr points;
 };
 PlanarIcpSource ThinForIcp(const pcl::PointCloud<pcl::PointXYZ>& source, double voxel);
-
-class NearestTargetPoint;  // planar_icp.cc
 
 class PlanarIcp {
  public:
@@ -61,7 +60,7 @@ class PlanarIcp {
                double max_distance, FitQuality& quality) const;
 
   pcl::PointCloud<pcl::PointNormal>::Ptr target_;
-  std::shared_ptr<const NearestTargetPoint> nearest_;
+  std::shared_ptr<const spatial::PointIndex> nearest_;
 };
 
 }  // namespace ingress::perception

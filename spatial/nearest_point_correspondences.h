@@ -1,0 +1,35 @@
+// PCL's correspondence estimation for ICP with its queries sent to a PointIndex (point_index.h):
+// each source point paired with its nearest target point within the maximum distance, as PCL's
+// own CorrespondenceEstimation pairs them. Given to pcl::IterativeClosestPoint with
+// setCorrespondenceEstimation; the rest of PCL's ICP (the estimate, the convergence criteria) is
+// unchanged. The index must be of the ICP's target cloud.
+#ifndef INGRESS_SPATIAL_NEAREST_POINT_CORRESPONDENCES_H_
+#define INGRESS_SPATIAL_NEAREST_POINT_CORRESPONDENCES_H_
+
+#include <pcl/point_types.h>
+#include <pcl/registration/correspondence_estimation.h>
+
+#include <memory>
+
+#include "spatial/point_index.h"
+
+namespace ingress::spatial {
+
+class NearestPointCorrespondences
+    : public pcl::registration::CorrespondenceEstimation<pcl::PointNormal, pcl::PointNormal> {
+ public:
+  explicit NearestPointCorrespondences(std::shared_ptr<const PointIndex> target_index);
+
+  void determineCorrespondences(pcl::Correspondences& correspondences,
+                                double max_distance) override;
+
+  pcl::registration::CorrespondenceEstimationBase<pcl::PointNormal, pcl::PointNormal>::Ptr clone()
+      const override;
+
+ private:
+  std::shared_ptr<const PointIndex> target_index_;
+};
+
+}  // namespace ingress::spatial
+
+#endif  // INGRESS_SPATIAL_NEAREST_POINT_CORRESPONDENCES_H_
