@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "core/stopwatch.h"
+
 namespace ingress::perception {
 
 Result<ModelPerception> PerceiveModel(const pcl::PointCloud<pcl::PointXYZ>& cloud,
@@ -26,7 +28,9 @@ Result<ViewPerception> PerceiveView(const pcl::PointCloud<pcl::PointXYZ>& view,
                                     const Config& config, SearchMethod method) {
   if (!model.target) return Error{"", "no registration target: " + model.target_error};
   ViewPerception out;
+  const Clock::time_point start = Clock::now();
   INGRESS_ASSIGN_OR_RETURN(out.rectified, RectifyView(view, head, config.ground));
+  out.timing.rectify_ms = MillisecondsSince(start);
   out.registration = RegisterView(*model.target, out.rectified.above_ground, config, method);
   if (!out.registered()) return out;
   out.sensor = SensorOfView(out.rectified, out.registration, config.ground);

@@ -68,6 +68,10 @@ struct ViewPerception {
   // Only where the view registered (registered or ambiguous):
   std::optional<ViewSensor> sensor;   // the sensor in the rectangle's frame
   std::optional<VehicleParts> parts;  // the view's parts, in its own resolved frame
+  // The rectification's wall time (registration's and the parts' are in their own results).
+  struct Timing {
+    double rectify_ms = 0;
+  } timing;
   bool registered() const { return registration.status != RegistrationStatus::kNotRegistered; }
 };
 

@@ -204,6 +204,12 @@ void GradeRegistration(const perception::ViewRegistration& registration,
   const auto& t = registration.timing;
   row.Set(Metric::kTimeRegistration,
           t.heightmap_ms + t.search_ms + t.second_peak_ms + t.icp_ms + t.tilt_icp_ms + t.trim_ms);
+  row.Set(Metric::kTimeRegSearch, t.heightmap_ms + t.search_ms);
+  // The second peak and the tilt correction where they ran (a view without either has no row).
+  if (t.second_peak_ms > 0) row.Set(Metric::kTimeRegSecondPeak, t.second_peak_ms);
+  row.Set(Metric::kTimeRegIcp, t.icp_ms);
+  if (t.tilt_icp_ms > 0) row.Set(Metric::kTimeRegTilt, t.tilt_icp_ms);
+  row.Set(Metric::kTimeRegTrim, t.trim_ms);
   if (!registered) return;
   row.Set(Metric::kRegTranslationError,
           (truth_from_sensor_estimate.translation() - truth_from_sensor.translation())

@@ -58,10 +58,17 @@ enum class Metric {
   kTimeGround,
   kTimeHeightmap,
   kTimeVehicle,
+  kTimeRectify,
   kTimeRegistration,
+  kTimeRegSearch,
+  kTimeRegSecondPeak,
+  kTimeRegIcp,
+  kTimeRegTilt,
+  kTimeRegTrim,
   kTimeFloor,
   kTimeWheel,
   kTimePartsRest,
+  kTimeView,
 };
 
 enum class MetricUnit {
@@ -82,7 +89,7 @@ struct MetricInfo {
   std::string_view label;  // the report's line: "height error"
 };
 
-inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(Metric::kTimePartsRest) + 1;
+inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(Metric::kTimeView) + 1;
 
 // The table, in Metric's order (a static_assert in metric.cc checks that each row sits at its
 // enumerator).

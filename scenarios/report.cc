@@ -172,13 +172,14 @@ std::string AccuracyTables(const std::vector<MetricRow>& rows) {
 
 std::string TimingTable(const std::vector<MetricRow>& rows) {
   std::ostringstream out;
-  out << "| stage | median ms | p95 ms | rows |\n|---|---|---|---|\n";
+  out << "| stage | median ms | p95 ms | max ms | rows |\n|---|---|---|---|---|\n";
   for (const MetricInfo& m : Metrics()) {
     if (m.unit != MetricUnit::kMilliseconds) continue;
     const std::vector<double> values = SelectValues(rows, m.id, SensorFilter("any"));
     if (values.empty()) continue;
     out << "| " << m.label << " | " << Fixed(Compute(Statistic::kMedian, values), 1) << " | "
-        << Fixed(Compute(Statistic::kP95, values), 1) << " | " << values.size() << " |\n";
+        << Fixed(Compute(Statistic::kP95, values), 1) << " | "
+        << Fixed(Compute(Statistic::kMax, values), 1) << " | " << values.size() << " |\n";
   }
   return out.str();
 }

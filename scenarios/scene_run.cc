@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/format.h"
+#include "core/stopwatch.h"
 #include "models/catalog.h"
 #include "models/spec_jitter.h"
 #include "models/urdf.h"
@@ -124,7 +125,9 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     row.sensor = std::string(SensorName(v.sensor));
     GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_sensor, truth,
                     config.ground.view_max_range, row);
+    const Clock::time_point view_start = Clock::now();
     auto view = perception::PerceiveView(v.cloud, v.report, model, config);
+    row.Set(Metric::kTimeView, MillisecondsSince(view_start));
     if (!view.ok()) {
       row.Set(Metric::kRegistered, 0);
       notes.notes.push_back({v.name, view.error().Message()});
@@ -135,6 +138,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     const Eigen::Isometry3d sensor_estimate = truth_from_rectangle *
                                               registration.vehicle_from_rectified *
                                               view.value().rectified.rectified_from_input;
+    row.Set(Metric::kTimeRectify, view.value().timing.rectify_ms);
     GradeRegistration(registration, sensor_estimate, truth_from_world * v.world_from_sensor, row);
     if (!view.value().registered()) {
       notes.notes.push_back({v.name, "not registered: " + registration.reason});

@@ -213,6 +213,18 @@ TEST(GradingTest, RegistrationErrorIsTheGroundPlaneOffset) {
   EXPECT_NEAR(row.Get("reg_translation_error_m"), moved.head<2>().norm(), 1e-12);
   EXPECT_NEAR(row.Get("reg_yaw_error_deg"), 1.5, 1e-9);
   EXPECT_EQ(row.Get("time_registration_ms"), 5);
+  // Its parts: the search with the view's heightmap; the second peak and the tilt correction,
+  // which did not run, have no value.
+  EXPECT_EQ(row.Get("time_reg_search_ms"), 2);
+  EXPECT_EQ(row.Get("time_reg_icp_ms"), 3);
+  EXPECT_TRUE(std::isnan(row.Get("time_reg_second_peak_ms")));
+  EXPECT_TRUE(std::isnan(row.Get("time_reg_tilt_ms")));
+  registration.timing.heightmap_ms = 0.5, registration.timing.tilt_icp_ms = 1.5;
+  MetricRow tilted;
+  GradeRegistration(registration, estimate, truth_from_sensor, tilted);
+  EXPECT_EQ(tilted.Get("time_reg_search_ms"), 2.5);
+  EXPECT_EQ(tilted.Get("time_reg_tilt_ms"), 1.5);
+  EXPECT_EQ(tilted.Get("time_registration_ms"), 7);
   registration.status = perception::RegistrationStatus::kNotRegistered;
   MetricRow failed;
   GradeRegistration(registration, estimate, truth_from_sensor, failed);

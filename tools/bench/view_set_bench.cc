@@ -1,0 +1,172 @@
+// The whole view pipeline (perception::PerceiveView) over a fixed set of views drawn as the runs
+// draw them: the first eight scenes of scenarios/catalog_sweep.yaml (each catalog vehicle once, at
+// a random pose among clutter, either drive side, its spec jittered), each with its walkaround
+// model, the paper's four views and two random heads, both sensors: 96 views. The four preset
+// views of the golf cart alone are BM_PerceiveView (parts_bench.cc).
+//
+// Each stage is one benchmark, timed by the stage's own clock (the stage times of results.json and
+// report.md, so the two compare directly), its counters the distribution over the views.
+// The scenes are captured once into INGRESS_BENCH_VIEW_SET (the build tree's bench_view_set/) and
+// read back after (a few minutes the first time); the models are perceived at start-up.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/check.h"
+#include "core/stopwatch.h"
+#include "models/catalog.h"
+#include "perception/pipeline.h"
+#include "scenarios/catalog_config.h"
+#include "scenarios/metrics_table.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scene_capture.h"
+#include "scenarios/scene_plan.h"
+
+namespace {
+
+using namespace ingress;
+
+constexpr int kScenes = 8;
+constexpr int kViewsPerScene = 12;  // 4 presets and 2 random heads, Xtion and Hokuyo
+
+struct View {
+  std::string name;  // "scene_0003 Random1_hokuyo"
+  const perception::ModelPerception* model;
+  perception::Config config;  // the scene's (its perception seed)
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  perception::HeadReport report;
+};
+
+struct ViewSet {
+  std::vector<std::unique_ptr<perception::ModelPerception>> models;
+  std::vector<View> views;
+};
+
+ViewSet BuildViewSet() {
+  const std::string catalog = models::DefaultCatalogDirectory();
+  auto scenario = scenarios::LoadScenario(INGRESS_SOURCE_DIR "/scenarios/catalog_sweep.yaml");
+  INGRESS_CHECK(scenario.ok(), "scenarios/catalog_sweep.yaml loads");
+  auto names = scenarios::CatalogVehicleNames(catalog);
+  INGRESS_CHECK(names.ok(), "the catalog lists its vehicles");
+  auto base = scenarios::CatalogDefaultConfig();
+  INGRESS_CHECK(base.ok(), "the catalog's default configuration");
+  ViewSet set;
+  for (int index = 0; index < kScenes; ++index) {
+    const scenarios::ScenePlan plan = scenarios::PlanScene(scenario.value(), index, names.value());
+    const std::string folder = std::string(INGRESS_BENCH_VIEW_SET) + "/" + plan.id;
+    auto loaded = scenarios::LoadSceneCapture(plan, folder, catalog);
+    INGRESS_CHECK(loaded.ok(), "a cached capture of the view set reads back");
+    if (!loaded.value()) {
+      std::fprintf(stderr, "view set: capturing %s into %s\n", plan.id.c_str(), folder.c_str());
+      scenarios::CaptureOptions options;
+      options.catalog_directory = catalog;
+      auto captured = scenarios::CaptureScene(plan, folder, options);
+      INGRESS_CHECK(captured.ok() && captured.value(), "the view set's scene captures");
+      loaded = std::move(captured);
+    }
+    const scenarios::SceneCapture& capture = *loaded.value();
+    perception::Config config = base.value();
+    config.seed = scenarios::PerceptionSeed(plan);
+    auto model = perception::PerceiveModel(capture.model, config);
+    INGRESS_CHECK(model.ok(), "the view set's models are perceived");
+    set.models.push_back(std::make_unique<perception::ModelPerception>(std::move(model).value()));
+    INGRESS_CHECK(capture.views.size() == kViewsPerScene, "12 views a scene");
+    for (const scenarios::SceneCapture::View& v : capture.views) {
+      set.views.push_back(
+          {plan.id + " " + v.name, set.models.back().get(), config, v.cloud, v.report});
+    }
+  }
+  return set;
+}
+
+const ViewSet& SharedViewSet() {
+  static const ViewSet set = BuildViewSet();
+  return set;
+}
+
+// The stages, as the runner's metrics name them (scenarios/metric.cc), over the views each runs
+// on, as the runner's rows hold them: the second peak and the tilt correction where they ran, the
+// parts where the view registered; the rest on every view that rectified, and the whole view on
+// every view.
+struct Stage {
+  const char* name;
+  // The stage's time on the view (null where PerceiveView failed), or a negative number where
+  // the stage has no row.
+  double (*of)(const perception::ViewPerception* view, double whole_ms);
+};
+double Registration(const perception::ViewPerception& v) {
+  const auto& t = v.registration.timing;
+  return t.heightmap_ms + t.search_ms + t.second_peak_ms + t.icp_ms + t.tilt_icp_ms + t.trim_ms;
+}
+const std::array<Stage, 11> kStages = {{
+    {"rectify",
+     [](const perception::ViewPerception* v, double) { return v ? v->timing.rectify_ms : -1; }},
+    {"registration",
+     [](const perception::ViewPerception* v, double) { return v ? Registration(*v) : -1; }},
+    {"reg_search",
+     [](const perception::ViewPerception* v, double) {
+       return v ? v->registration.timing.heightmap_ms + v->registration.timing.search_ms : -1;
+     }},
+    {"reg_second_peak",
+     [](const perception::ViewPerception* v, double) {
+       return v && v->registration.timing.second_peak_ms > 0 ? v->registration.timing.second_peak_ms
+                                                             : -1;
+     }},
+    {"reg_icp", [](const perception::ViewPerception* v,
+                   double) { return v ? v->registration.timing.icp_ms : -1; }},
+    {"reg_tilt",
+     [](const perception::ViewPerception* v, double) {
+       return v && v->registration.timing.tilt_icp_ms > 0 ? v->registration.timing.tilt_icp_ms : -1;
+     }},
+    {"reg_trim", [](const perception::ViewPerception* v,
+                    double) { return v ? v->registration.timing.trim_ms : -1; }},
+    {"floor", [](const perception::ViewPerception* v,
+                 double) { return v && v->parts ? v->parts->timing.floor_ms : -1; }},
+    {"wheel", [](const perception::ViewPerception* v,
+                 double) { return v && v->parts ? v->parts->timing.wheel_ms : -1; }},
+    {"parts_rest", [](const perception::ViewPerception* v,
+                      double) { return v && v->parts ? v->parts->timing.rest_ms : -1; }},
+    {"view", [](const perception::ViewPerception*, double whole_ms) { return whole_ms; }},
+}};
+
+// One pass over the 96 views per iteration; the stage's time over the pass is the benchmark's
+// time, and its distribution over the views its counters (ms; the report's median and p95):
+//   tools/run bench --benchmark_filter=ViewSet --benchmark_counters_tabular=true
+void BM_ViewSet(benchmark::State& state) {
+  const ViewSet& set = SharedViewSet();
+  const Stage& stage = kStages[static_cast<std::size_t>(state.range(0))];
+  std::vector<double> times;
+  for (auto _ : state) {
+    times.clear();
+    double total_ms = 0;
+    for (const View& view : set.views) {
+      const Clock::time_point start = Clock::now();
+      const auto perceived =
+          perception::PerceiveView(view.cloud, view.report, *view.model, view.config);
+      const double whole_ms = MillisecondsSince(start);
+      const double ms = stage.of(perceived.ok() ? &perceived.value() : nullptr, whole_ms);
+      if (ms < 0) continue;
+      times.push_back(ms);
+      total_ms += ms;
+    }
+    state.SetIterationTime(total_ms / 1000);
+  }
+  using scenarios::Statistic;
+  state.counters["median_ms"] = scenarios::Compute(Statistic::kMedian, times);
+  state.counters["p95_ms"] = scenarios::Compute(Statistic::kP95, times);
+  state.counters["max_ms"] = scenarios::Compute(Statistic::kMax, times);
+  state.counters["views"] = static_cast<double>(times.size());
+  state.SetLabel(stage.name);
+}
+BENCHMARK(BM_ViewSet)
+    ->DenseRange(0, static_cast<int>(kStages.size()) - 1)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
