@@ -307,19 +307,17 @@ Candidate CorrelativeMatcher::Exhaustive(const std::optional<PeakExclusion>& exc
   return best;
 }
 
-Candidate CorrelativeMatcher::BranchAndBound(const BranchAndBoundOptions& options,
-                                             const std::optional<PeakExclusion>& exclude,
-                                             SearchStats* stats) const {
-  INGRESS_CHECK(options.top_level >= 0 && options.top_level < model_.levels(),
+SearchRoots CorrelativeMatcher::Roots(int top_level, int rotation_group, SearchStats* stats) const {
+  INGRESS_CHECK(top_level >= 0 && top_level < model_.levels(),
                 "the search starts at one of the model's levels");
-  INGRESS_CHECK(options.rotation_group >= 1, "at least one rotation per group");
-  SearchStats local;
-  SearchStats& counts = stats ? *stats : local;
+  INGRESS_CHECK(rotation_group >= 1, "at least one rotation per group");
+  SearchRoots roots;
+  roots.top_level = top_level;
+  roots.rotation_group = rotation_group;
   const int rotations = static_cast<int>(space_.angles.size());
-  const int size = 1 << options.top_level;
-  std::vector<Node> roots;
-  for (int first = 0; first < rotations; first += options.rotation_group) {
-    const int last = std::min(first + options.rotation_group, rotations) - 1;
+  const int size = 1 << top_level;
+  for (int first = 0; first < rotations; first += rotation_group) {
+    const int last = std::min(first + rotation_group, rotations) - 1;
     TranslationWindow cover{std::numeric_limits<int>::max(), std::numeric_limits<int>::min(),
                             std::numeric_limits<int>::max(), std::numeric_limits<int>::min()};
     for (int j = first; j <= last; ++j) {
@@ -330,18 +328,39 @@ Candidate CorrelativeMatcher::BranchAndBound(const BranchAndBoundOptions& option
     if (cover.empty()) continue;
     for (int v = cover.v_min; v <= cover.v_max; v += size) {
       for (int u = cover.u_min; u <= cover.u_max; u += size) {
-        Node node{first, last, u, v, options.top_level, 0};
-        if (!NodeInWindows(node) || (exclude && NodeExcluded(*exclude, node))) continue;
+        Node node{first, last, u, v, top_level, 0};
+        if (!NodeInWindows(node)) continue;
         node.bound = NodeBound(node);
-        ++counts.bounds;
-        roots.push_back(node);
+        if (stats) ++stats->bounds;
+        roots.nodes.push_back(node);
       }
     }
+  }
+  return roots;
+}
+
+Candidate CorrelativeMatcher::BranchAndBound(const BranchAndBoundOptions& options,
+                                             const std::optional<PeakExclusion>& exclude,
+                                             SearchStats* stats, const SearchRoots* roots) const {
+  SearchStats local;
+  SearchStats& counts = stats ? *stats : local;
+  SearchRoots made;
+  if (roots == nullptr) {
+    made = Roots(options.top_level, options.rotation_group, &counts);
+    roots = &made;
+  }
+  INGRESS_CHECK(
+      roots->top_level == options.top_level && roots->rotation_group == options.rotation_group,
+      "the roots are of this search's top level and rotation group");
+  std::vector<Node> nodes;
+  nodes.reserve(roots->nodes.size());
+  for (const Node& node : roots->nodes) {
+    if (!exclude || !NodeExcluded(*exclude, node)) nodes.push_back(node);
   }
   // Starting from min_score, every block that cannot beat it is pruned at once.
   Candidate best;
   best.score = options.min_score;
-  Descend(roots, exclude, best, counts);
+  Descend(nodes, exclude, best, counts);
   if (best.rotation < 0) best.score = 0;
   return best;
 }

@@ -58,10 +58,10 @@ struct SearchOutcome {
 
 Candidate Solve(const CorrelativeMatcher& matcher, SearchMethod method,
                 const RegistrationConfig& config, const std::optional<PeakExclusion>& exclude,
-                SearchStats& stats, int min_score = 0) {
+                SearchStats& stats, int min_score = 0, const SearchRoots* roots = nullptr) {
   if (method != SearchMethod::kBranchAndBound) return matcher.Exhaustive(exclude, min_score);
   return matcher.BranchAndBound({config.root_level, config.rotation_group, min_score}, exclude,
-                                &stats);
+                                &stats, roots);
 }
 
 // Stage 2 near a stage-1 peak: rotations within fine_angle_range of its angle, translations within
@@ -120,7 +120,12 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
   coarse_space.angles = FullTurn(static_cast<int>(std::ceil(2 * M_PI / coarse_step - 1e-9)));
   out.rotations = static_cast<int>(coarse_space.angles.size());
   const CorrelativeMatcher coarse(coarse_model, coarse_cells, coarse_space);
-  const Candidate first = Solve(coarse, method, config, std::nullopt, out.stats);
+  // The whole turn's root blocks, bounded once for the best peak and the second.
+  SearchRoots roots;
+  if (method == SearchMethod::kBranchAndBound) {
+    roots = coarse.Roots(config.root_level, config.rotation_group, &out.stats);
+  }
+  const Candidate first = Solve(coarse, method, config, std::nullopt, out.stats, 0, &roots);
   if (first.rotation < 0) return out;
   const Transform2D first_transform = coarse.TransformOf(first);
   out.coarse = {first_transform, first.score, coarse_res};
@@ -133,7 +138,7 @@ SearchOutcome Search(const RegistrationTarget& target, const Heightmap& view,
     // keeps candidates above min_score): the branch and bound prunes the rest at once. A floor
     // of 0.9 cut this search 3-5 fold on the golf cart's preset views.
     const int floor = static_cast<int>(std::ceil(config.second_peak_floor * first.score)) - 1;
-    const Candidate second = Solve(coarse, method, config, exclusion, out.stats, floor);
+    const Candidate second = Solve(coarse, method, config, exclusion, out.stats, floor, &roots);
     out.second = {coarse.TransformOf(second), second.score, coarse_res};
     out.second_peak_ms = MillisecondsSince(start);
   }

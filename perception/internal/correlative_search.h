@@ -128,6 +128,21 @@ struct BranchAndBoundOptions {
   int min_score = 0;  // only candidates scoring above this are looked for
 };
 
+class CorrelativeMatcher;
+
+// The blocks a branch and bound starts from, with their bounds (CorrelativeMatcher::Roots): every
+// search of one matcher with the same top level and rotation group starts from the same ones, so
+// a second search (the second peak's) takes them from the first rather than bounding them again.
+class SearchRoots {
+ private:
+  friend class CorrelativeMatcher;
+  struct Node {
+    int first, last, u, v, level, bound;
+  };
+  int top_level = -1, rotation_group = 0;
+  std::vector<Node> nodes;  // in the order the search makes them
+};
+
 class CorrelativeMatcher {
  public:
   // Contract: every window (if given) belongs to an angle. The matcher keeps references to
@@ -153,16 +168,19 @@ class CorrelativeMatcher {
   // exclusion covers; none (rotation -1, score 0) when no candidate scores above min_score.
   Candidate Exhaustive(const std::optional<PeakExclusion>& exclude = std::nullopt,
                        int min_score = 0) const;
-  // A candidate of the same score as Exhaustive's (ties may differ).
+  // A candidate of the same score as Exhaustive's (ties may differ). From `roots` when given
+  // (Roots with the options' top level and rotation group; contract), which gives the same
+  // candidate as without them, without bounding the roots again.
   Candidate BranchAndBound(const BranchAndBoundOptions& options,
                            const std::optional<PeakExclusion>& exclude = std::nullopt,
-                           SearchStats* stats = nullptr) const;
+                           SearchStats* stats = nullptr, const SearchRoots* roots = nullptr) const;
+  // Every root block of a search from top_level with rotation_group rotations together that meets
+  // the windows, bounded (counted in stats).
+  SearchRoots Roots(int top_level, int rotation_group, SearchStats* stats = nullptr) const;
 
  private:
   // Rotations [first, last] and the translations [u, u + 2^level) x [v, v + 2^level) at each.
-  struct Node {
-    int first, last, u, v, level, bound;
-  };
+  using Node = SearchRoots::Node;
   bool Excluded(const PeakExclusion& e, int rotation, int u, int v) const;
   bool NodeExcluded(const PeakExclusion& e, const Node& node) const;
   bool NodeInWindows(const Node& node) const;

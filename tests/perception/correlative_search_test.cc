@@ -231,6 +231,34 @@ TEST(CorrelativeMatcher, BranchAndBoundHonoursAnExclusionLikeTheExhaustiveSearch
   }
 }
 
+// The second peak's search starts from the first search's roots: the same candidates as a search
+// that bounds its roots itself, with no root bounded twice.
+TEST(CorrelativeMatcher, SharedRootsGiveTheSameCandidatesWithoutBoundingTheRootsAgain) {
+  int seconds = 0;
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const Instance instance = RandomInstance(seed + 900);
+    const MatchModel model(instance.model_heights, kTolerance, 6);
+    const CorrelativeMatcher matcher(model, instance.view,
+                                     {Centroid(instance.view), FullTurn(36), {}});
+    SearchStats root_stats;
+    const SearchRoots roots = matcher.Roots(3, 4, &root_stats);
+    ASSERT_GT(root_stats.bounds, 0);
+    SearchStats alone, shared;
+    const Candidate best = matcher.BranchAndBound({3, 4}, std::nullopt, &alone);
+    ASSERT_EQ(matcher.BranchAndBound({3, 4}, std::nullopt, &shared, &roots), best);
+    EXPECT_EQ(shared.bounds, alone.bounds - root_stats.bounds);
+    EXPECT_EQ(shared.leaves, alone.leaves);
+    const PeakExclusion exclusion{matcher.space().angles[best.rotation], best.u, best.v, 0.35, 6};
+    for (const int floor : {0, (best.score * 9) / 10}) {
+      const Candidate second = matcher.BranchAndBound({3, 4, floor}, exclusion);
+      ASSERT_EQ(matcher.BranchAndBound({3, 4, floor}, exclusion, nullptr, &roots), second)
+          << "seed " << seed << " floor " << floor;
+      seconds += second.rotation >= 0;
+    }
+  }
+  EXPECT_GE(seconds, 60);  // every floor-0 search found one
+}
+
 TEST(CorrelativeMatcher, AFloorFindsTheSameOptimumWhenItIsAboveTheFloorAndNoneBelow) {
   int above = 0, below = 0;
   for (std::uint32_t seed = 1; seed <= 60; ++seed) {
