@@ -6,6 +6,7 @@ project(ingress VERSION 0.1.0 LANGUAGES C CXX)
 # perception configures with -DINGRESS_BUILD_HARNESS=OFF and needs Eigen, PCL and yaml-cpp alone.
 option(INGRESS_BUILD_HARNESS "Build the harness layers, the ingress command and the tests" ON)
 option(INGRESS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(INGRESS_UNITY_BUILD "Compile each library's sources in batches (the ci and asan presets)" OFF)
 set(INGRESS_SANITIZERS "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(INGRESS_BUILD_FUZZERS "Build the libFuzzer programs (clang; the fuzz preset)" OFF)
 

@@ -13,6 +13,17 @@ function(ingress_set_compile_options target)
   endif()
 endfunction()
 
+# Unity builds (INGRESS_UNITY_BUILD: the ci and asan presets, which build from a clean tree every
+# time): a library's sources compiled in batches of up to 8, each batch parsing the PCL, Eigen and
+# MuJoCo headers and instantiating their templates once rather than once a file; the libraries
+# compiled in about half the CPU time (a fresh ci build of scenarios/, sensors_sim/ and sim/: 199
+# -> 94 CPU-s). A source with its own compile options stays alone (CMake's rule). The dev preset
+# compiles file by file, so a file that leans on another's includes or names still fails there.
+function(ingress_set_unity_build target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${INGRESS_UNITY_BUILD}
+                                             UNITY_BUILD_BATCH_SIZE 8)
+endfunction()
+
 # ingress_add_layer(NAME SOURCES ... DEPENDS ... PRIVATE_DEPENDS ...): the library of one top-level
 # folder of DESIGN.md, exported as ingress::NAME. DEPENDS are the libraries its headers expose.
 # Includes are written from the repository root.
@@ -27,4 +38,5 @@ function(ingress_add_layer name)
   target_link_libraries(ingress_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
   target_compile_features(ingress_${name} PUBLIC cxx_std_20)
   ingress_set_compile_options(ingress_${name})
+  ingress_set_unity_build(ingress_${name})
 endfunction()

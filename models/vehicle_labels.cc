@@ -11,13 +11,13 @@
 namespace ingress::models {
 namespace {
 
-constexpr double kMaxSize = 20;  // m: the truth file's limit; a file in millimetres is refused
+constexpr double kMaxLabelSize = 20;  // m: the truth file's limit; a file in millimetres is refused
 constexpr double kRadPerDeg = std::numbers::pi / 180;
 
 // Reads fields by path ("steering_wheel.radius"), keeping the first problem.
-class Reader {
+class LabelsReader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  explicit LabelsReader(std::string source) : source_(std::move(source)) {}
 
   bool failed() const { return !first_.empty(); }
   Error error() const { return {source_, first_}; }
@@ -49,7 +49,7 @@ class Reader {
   }
   double Size(const YAML::Node& node, const std::string& path) {
     const double value = Number(node, path);
-    if (!failed() && node && (value <= 0 || value > kMaxSize)) {
+    if (!failed() && node && (value <= 0 || value > kMaxLabelSize)) {
       Fail(path, "must be a size in (0, 20] m, not " + Text(node) +
                      " (is the file in millimetres? sizes are in metres)");
     }
@@ -57,7 +57,7 @@ class Reader {
   }
   double Coordinate(const YAML::Node& node, const std::string& path) {
     const double value = Number(node, path);
-    if (!failed() && node && std::abs(value) > kMaxSize) {
+    if (!failed() && node && std::abs(value) > kMaxLabelSize) {
       Fail(path, "must be within 20 m of the model's origin, not " + Text(node) +
                      " (coordinates are in metres)");
     }
@@ -129,7 +129,7 @@ Result<VehicleLabels> LoadLabelsFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     return Error{path, std::string("not YAML: ") + e.what()};
   }
-  Reader r(path);
+  LabelsReader r(path);
   VehicleLabels labels;
   labels.source = path;
   r.OnlyKeys(root,

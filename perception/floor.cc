@@ -59,7 +59,7 @@ struct Grid {
 // up to the clearance.
 struct ImpingingPoints {
   int count = 0;
-  Eigen::Vector3f min, max;  // set once count > 0
+  Eigen::Vector3f min = Eigen::Vector3f::Zero(), max = Eigen::Vector3f::Zero();  // once count > 0
   void Merge(const ImpingingPoints& other) {
     if (other.count == 0) return;
     min = count == 0 ? other.min : min.cwiseMin(other.min);

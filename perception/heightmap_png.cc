@@ -25,10 +25,10 @@ constexpr const char* kResolutionKey = "ingress.resolution_m";
 // A PNG this large is not a heightmap of ours; refuse it rather than allocate for it.
 constexpr std::uint64_t kMaxPixels = 2'000'000'000;
 
-struct FileCloser {
+struct InputFileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
 };
-using File = std::unique_ptr<std::FILE, FileCloser>;
+using InputFile = std::unique_ptr<std::FILE, InputFileCloser>;
 
 std::string ExactText(double value) {
   char buffer[40];
@@ -122,7 +122,7 @@ Status WriteHeightmapPng16(const Heightmap& heightmap, const std::string& path) 
 }
 
 Result<Heightmap> ReadHeightmapPng16(const std::string& path) {
-  File file(std::fopen(path.c_str(), "rb"));
+  InputFile file(std::fopen(path.c_str(), "rb"));
   if (!file) return Error{path, "cannot open the file"};
   Gray16 image;
   DecodeGray16(file.get(), image);

@@ -1,5 +1,5 @@
 # The simulated sensors (DESIGN.md, Layers: sim, models). Their clouds are PCL point clouds.
-find_package(PCL 1.10 REQUIRED COMPONENTS common features filters registration search)
+find_package(PCL 1.10 REQUIRED COMPONENTS common features filters io registration search)
 
 ingress_add_layer(sensors_sim
   SOURCES
@@ -18,7 +18,7 @@ ingress_add_layer(sensors_sim
     walkaround.cc
     xtion.cc
   DEPENDS
-    ingress::sim ingress::spatial pcl_common pcl_features pcl_filters pcl_registration pcl_search)
+    ingress::sim ingress::spatial pcl_common pcl_features pcl_filters pcl_io pcl_registration pcl_search)
 
 # GCC 12 at -O2 reports a false -Warray-bounds inside Eigen's Umeyama (an SSE load of a
 # Vector3f), which PCL's ICP instantiates; the code is Eigen's, not ours.

@@ -23,6 +23,7 @@ target_link_libraries(ingress_cli PUBLIC ingress::perception ingress::models ing
                                          ingress::scenarios
                                          CLI11::CLI11 nlohmann_json::nlohmann_json)
 ingress_set_compile_options(ingress_cli)
+ingress_set_unity_build(ingress_cli)
 
 add_executable(ingress ingress_main.cc)
 target_link_libraries(ingress PRIVATE ingress_cli)

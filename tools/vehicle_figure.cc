@@ -36,7 +36,7 @@ constexpr models::Rgb kLabelColour = {0, 235, 235};  // cyan: no part label has 
 constexpr int kLabelLineWidth = 2;                   // pixels
 
 // Draws a line between two points of the view's plane (metres) on the figure.
-struct Canvas {
+struct LabelCanvas {
   const models::LabelImage& view;
   int top, width;
   std::vector<std::uint8_t>& rgb;
@@ -65,7 +65,7 @@ struct Canvas {
 
 // The labelled parts: `vertical` is the view's up axis (1 = y for the top view, 2 = z for the
 // side view).
-void DrawTruth(const models::VehicleTruth& t, const Canvas& canvas, int vertical) {
+void DrawTruth(const models::VehicleTruth& t, const LabelCanvas& canvas, int vertical) {
   auto box = [&](const models::AxisBox& b) {
     canvas.Rectangle(b.min.x(), b.min[vertical], b.max.x(), b.max[vertical]);
   };
@@ -112,8 +112,8 @@ Status WriteVehicleFigure(const models::VehicleModel& model, const std::string& 
     pixel[0] = pixel[1] = pixel[2] = 90;
   }
   if (truth != nullptr) {
-    DrawTruth(*truth, Canvas{top, 0, width, rgb}, 1);
-    DrawTruth(*truth, Canvas{side, top.height + kGap, width, rgb}, 2);
+    DrawTruth(*truth, LabelCanvas{top, 0, width, rgb}, 1);
+    DrawTruth(*truth, LabelCanvas{side, top.height + kGap, width, rgb}, 2);
   }
   return perception::WriteRgbPng(path, width, height, rgb);
 }
