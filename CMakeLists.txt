@@ -21,6 +21,15 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IngressTargets)
 
+# Programs are linked with gold (binutils', beside the default ld) where the compiler takes it: the
+# default ld took 35.6 s to link tests/tools_slurm_submit_test here, gold 0.7 s, and the test
+# programs' links were 101 of a fresh ci build's 514 CPU-s (130 of the asan build's 807).
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=gold INGRESS_LINKER_GOLD)
+if(INGRESS_LINKER_GOLD)
+  add_link_options(-fuse-ld=gold)
+endif()
+
 if(INGRESS_BUILD_FUZZERS)
   add_compile_options(
     -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/robustness/fuzz/coverage_ignorelist.txt)
