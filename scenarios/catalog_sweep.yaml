@@ -1,7 +1,7 @@
 # Every catalog vehicle (the paper's seven utility vehicles and its golf cart), twice each, at a
 # random pose in a parking lot with clutter, its spec jittered by up to 5 %, either drive side, a
 # walkaround model, the paper's four views and two random heads around it, both sensors. The
-# format's reference is scenarios/paper_golf_cart.yaml. About 30 s a scene on one core here.
+# format's reference is scenarios/paper_golf_cart.yaml. About 20 CPU-s a scene here.
 name: catalog_sweep
 seed: 11
 count: 16
@@ -30,7 +30,7 @@ views:
 #           (0.05 deg); medians and, over 30 rows or more, the 95th percentile, else the maximum;
 #   rates and mean shares: one more miss than measured over 10 rows or more (rate - 1/rows,
 #           rounded down to 0.01), none over fewer; no wheel where no rim point was seen.
-# Not run by CI (16 scenes, about 8 CPU-minutes): `ingress run scenarios/catalog_sweep.yaml --out
+# Not run by CI (16 scenes, about 6 CPU-minutes): `ingress run scenarios/catalog_sweep.yaml --out
 # sweep` then `ingress gate sweep`.
 gates:
   # The vehicle rectangle (the model)
