@@ -36,8 +36,8 @@ ingress_add_layer(perception
   DEPENDS
     ingress::core Eigen3::Eigen pcl_common
   PRIVATE_DEPENDS
-    ingress::spatial pcl_features pcl_filters pcl_io pcl_kdtree pcl_registration pcl_sample_consensus pcl_search
-    pcl_segmentation yaml-cpp PNG::PNG)
+    ingress::spatial pcl_features pcl_filters pcl_io pcl_kdtree pcl_registration
+    pcl_sample_consensus pcl_search pcl_segmentation yaml-cpp PNG::PNG)
 
 # In the fuzz preset libFuzzer traces every integer comparison (-fsanitize=fuzzer-no-link): that is
 # how it learns the values a reader checks for. In the geometry the comparisons are loop bounds and
