@@ -21,13 +21,20 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IngressTargets)
 
-# Programs are linked with gold (binutils', beside the default ld) where the compiler takes it: the
-# default ld took 35.6 s to link tests/tools_slurm_submit_test here, gold 0.7 s, and the test
-# programs' links were 101 of a fresh ci build's 514 CPU-s (130 of the asan build's 807).
+# Programs are linked with LLVM's lld (tools/deps/debian-packages.txt), else binutils' gold, where
+# the compiler takes it: GNU ld took 35.6 s to link tests/tools_slurm_submit_test here, gold 0.7 s
+# and lld 0.4 s, and the test programs' links were 101 of a fresh ci build's 514 CPU-s (130 of the
+# asan build's 807). gold warns on every ASan program (it cannot export the runtime's local
+# symbols); lld does not.
 include(CheckLinkerFlag)
-check_linker_flag(CXX -fuse-ld=gold INGRESS_LINKER_GOLD)
-if(INGRESS_LINKER_GOLD)
-  add_link_options(-fuse-ld=gold)
+check_linker_flag(CXX -fuse-ld=lld INGRESS_LINKER_LLD)
+if(INGRESS_LINKER_LLD)
+  add_link_options(-fuse-ld=lld)
+else()
+  check_linker_flag(CXX -fuse-ld=gold INGRESS_LINKER_GOLD)
+  if(INGRESS_LINKER_GOLD)
+    add_link_options(-fuse-ld=gold)
+  endif()
 endif()
 
 if(INGRESS_BUILD_FUZZERS)
