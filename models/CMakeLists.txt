@@ -10,12 +10,15 @@ find_package(tinyxml2 REQUIRED)  # MJCF models of imported vehicles
 ingress_add_layer(models
   SOURCES
     catalog.cc
+    feature_parts.cc
     mesh_export.cc
     mjcf.cc
     model_pieces.cc
+    primitive_shapes.cc
     spec_jitter.cc
     triangle_mesh.cc
     urdf.cc
+    vehicle_features.cc
     vehicle_geometry.cc
     vehicle_layout.cc
     vehicle_spec.cc

@@ -1,10 +1,14 @@
 #include "models/vehicle_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
 #include "core/check.h"
+#include "models/feature_parts.h"
+#include "models/feature_sizes.h"
+#include "models/primitive_shapes.h"
 #include "models/vehicle_layout.h"
 
 namespace ingress::models {
@@ -19,8 +23,8 @@ constexpr double kBodyInset = 0;        // the body reaches the published width:
 // The hood sits on the body between its sides; a hood as wide as the body would share its side
 // faces, and a shared face has no single part label for the renderer or the laser.
 constexpr double kHoodInset = 0.01;
+constexpr double kMinShell = 0.05;  // the curved hood's shell, at the least
 constexpr double kSeatBackThickness = 0.08;
-constexpr double kPedalThickness = 0.03;
 constexpr double kBedPanelThickness = 0.02;
 constexpr double kHubRadius = 0.04;
 constexpr double kHubHalfLength = 0.03;
@@ -37,25 +41,6 @@ double RimCornerRadius(double radius) {
   const double a = std::numbers::pi / kRimSegments;
   const double c = std::cos(a), s = std::sin(a);
   return radius / ((1 + c * c / s * std::asinh(std::tan(a))) / 2);
-}
-
-Primitive Box(const AlignedBox3d& box) {
-  Primitive p;
-  p.shape = Shape::kBox;
-  p.pose = Eigen::Translation3d(box.center()) * Eigen::Isometry3d::Identity();
-  p.half_size = box.sizes() / 2;
-  return p;
-}
-
-// A capsule or cylinder along the segment a -> b.
-Primitive Along(Shape shape, const Vector3d& a, const Vector3d& b, double radius) {
-  Primitive p;
-  p.shape = shape;
-  const Vector3d axis = b - a;
-  p.pose = Eigen::Translation3d((a + b) / 2) *
-           Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis.normalized());
-  p.half_size = {radius, radius, axis.norm() / 2};
-  return p;
 }
 
 // Box minus box: the pieces of `box` outside `hole`, cut along x, then y, then z.
@@ -99,20 +84,15 @@ class Builder {
   VehicleModel Build() {
     AddWheels();
     AddBody();
-    AddBoxPart(PartLabel::kFloor, "floor",
-               Span(l_.seat_front_x, l_.dashboard_rear_x, s_.floor_width,
-                    s_.floor_height - l_.floor_thickness, s_.floor_height));
+    AddFloor();
     AddSeat();
-    AddBoxPart(PartLabel::kDashboard, "dashboard",
-               Span(l_.dashboard_rear_x, l_.dashboard_front_x, s_.floor_width,
-                    s_.floor_height - l_.floor_thickness, s_.dashboard_height));
-    AddBoxPart(PartLabel::kHood, "hood",
-               Span(l_.dashboard_front_x, l_.front_x, s_.width - 2 * (kBodyInset + kHoodInset),
-                    s_.ground_clearance, s_.hood_height));
+    AddDashboard();
+    AddHood();
     AddSteering();
     AddPedals();
     AddCargoBed();
     if (s_.roll_bar) AddRollBar();
+    AddFeatureParts(s_, l_, parts_);
     return {s_, std::move(parts_)};
   }
 
@@ -137,7 +117,7 @@ class Builder {
       }
       pieces = std::move(next);
     }
-    for (const AlignedBox3d& piece : pieces) part.primitives.push_back(Box(piece));
+    for (const AlignedBox3d& piece : pieces) part.primitives.push_back(BoxShape(piece));
   }
 
   void AddBoxPart(PartLabel label, std::string name, const AlignedBox3d& box) {
@@ -153,7 +133,7 @@ class Builder {
       const Vector3d half(0, s_.tyre_width / 2, 0);
       Part& wheel = NewPart(PartLabel::kWheel, names[i++]);
       wheel.primitives.push_back(
-          Along(Shape::kCylinder, centre - half, centre + half, s_.tyre_diameter / 2));
+          RodShape(Shape::kCylinder, centre - half, centre + half, s_.tyre_diameter / 2));
     }
   }
 
@@ -175,10 +155,42 @@ class Builder {
     }
   }
 
+  // The floor panel from the seat front to the dashboard, on into the footwell under the
+  // dashboard's lip; sloped by features.floor_slope about its centre.
+  void AddFloor() {
+    const double x0 = l_.seat_front_x, x1 = l_.floor_front_x;
+    if (s_.features.floor_slope == 0) {
+      AddBoxPart(
+          PartLabel::kFloor, "floor",
+          Span(x0, x1, s_.floor_width, s_.floor_height - l_.floor_thickness, s_.floor_height));
+      return;
+    }
+    NewPart(PartLabel::kFloor, "floor")
+        .primitives.push_back(SlopedPanel(x0, x1, 0, s_.floor_width,
+                                          l_.FloorTop(s_.floor_height, (x0 + x1) / 2),
+                                          l_.floor_thickness, l_.floor_rise));
+  }
+
+  // One cushion (a bench) or several side by side with gaps; each rises toward its front edge by
+  // features.cushion_rise about its middle (the truth's height).
   void AddSeat() {
-    AddBoxPart(PartLabel::kSeatCushion, "seat_cushion",
-               Span(l_.seat_rear_x, l_.seat_front_x, s_.seat_width,
-                    s_.seat_height - l_.cushion_thickness, s_.seat_height));
+    const VehicleFeatures& f = s_.features;
+    const int count = std::max(1, static_cast<int>(f.seat_cushions));
+    const double gap = count > 1 ? f.seat_gap : 0;
+    const double width = (s_.seat_width - (count - 1) * gap) / count;
+    Part& cushion = NewPart(PartLabel::kSeatCushion, "seat_cushion");
+    for (int i = 0; i < count; ++i) {
+      const double y = -s_.seat_width / 2 + width / 2 + i * (width + gap);
+      if (f.cushion_rise == 0) {
+        AddBoxAvoidingWheels(cushion, Span(l_.seat_rear_x, l_.seat_front_x, width,
+                                           s_.seat_height - l_.cushion_thickness, s_.seat_height)
+                                          .translate(Vector3d(0, y, 0)));
+      } else {
+        cushion.primitives.push_back(SlopedPanel(l_.seat_rear_x, l_.seat_front_x, y, width,
+                                                 s_.seat_height, l_.cushion_thickness,
+                                                 f.cushion_rise / s_.seat_depth));
+      }
+    }
     // The back rises from the cushion's rear edge, leaning back by seat_back_angle.
     Part& back = NewPart(PartLabel::kSeatBack, "seat_back");
     Primitive p;
@@ -189,6 +201,47 @@ class Builder {
              Eigen::Translation3d(-kSeatBackThickness / 2, 0, height / 2);
     p.half_size = {kSeatBackThickness / 2, s_.seat_width / 2, height / 2};
     back.primitives.push_back(p);
+  }
+
+  // The dashboard from the floor to its top; with a lip, the part under the lip stands back by
+  // features.lip_depth (the footwell) and the lip keeps the face the truth gives.
+  void AddDashboard() {
+    const double lip = s_.features.lip_depth;
+    const double bottom = s_.floor_height - l_.floor_thickness;
+    if (lip == 0) {
+      AddBoxPart(PartLabel::kDashboard, "dashboard",
+                 Span(l_.dashboard_rear_x, l_.dashboard_front_x, s_.floor_width, bottom,
+                      s_.dashboard_height));
+      return;
+    }
+    Part& dashboard = NewPart(PartLabel::kDashboard, "dashboard");
+    const double lip_bottom = s_.dashboard_height - kLipThickness;
+    AddBoxAvoidingWheels(dashboard, Span(l_.dashboard_rear_x + lip, l_.dashboard_front_x,
+                                         s_.floor_width, bottom, lip_bottom));
+    AddBoxAvoidingWheels(dashboard, Span(l_.dashboard_rear_x, l_.dashboard_front_x, s_.floor_width,
+                                         lip_bottom, s_.dashboard_height));
+  }
+
+  // The hood from the dashboard to the front bumper; a curved hood is a smooth shell (a mesh) over
+  // the part of the box that clears the road wheels.
+  void AddHood() {
+    const double width = s_.width - 2 * (kBodyInset + kHoodInset);
+    if (s_.features.curved_hood == 0) {
+      AddBoxPart(
+          PartLabel::kHood, "hood",
+          Span(l_.dashboard_front_x, l_.front_x, width, s_.ground_clearance, s_.hood_height));
+      return;
+    }
+    const double split = std::clamp(s_.tyre_diameter + kWheelWellGap,
+                                    s_.ground_clearance + kMinShell, s_.hood_height - kMinShell);
+    Part& hood = NewPart(PartLabel::kHood, "hood");
+    AddBoxAvoidingWheels(hood,
+                         Span(l_.dashboard_front_x, l_.front_x, width, s_.ground_clearance, split));
+    Primitive shell;
+    shell.shape = Shape::kMesh;
+    shell.mesh = std::make_shared<const TriangleMesh>(
+        CurvedHoodMesh(l_.dashboard_front_x, l_.front_x, width, split, s_.hood_height));
+    hood.primitives.push_back(shell);
   }
 
   void AddSteering() {
@@ -203,12 +256,12 @@ class Builder {
     const Vector3d down = -n;
     const double reach = (l_.dashboard_rear_x + s_.dashboard_depth / 2 - c.x()) / down.x();
     Part& column = NewPart(PartLabel::kSteeringColumn, "steering_column");
-    column.primitives.push_back(Along(Shape::kCapsule, c + down * kHubHalfLength, c + down * reach,
-                                      s_.steering_column_radius));
+    column.primitives.push_back(RodShape(Shape::kCapsule, c + down * kHubHalfLength,
+                                         c + down * reach, s_.steering_column_radius));
 
     Part& hub = NewPart(PartLabel::kSteeringHub, "steering_hub");
     hub.primitives.push_back(
-        Along(Shape::kCylinder, c - n * kHubHalfLength, c + n * kHubHalfLength, kHubRadius));
+        RodShape(Shape::kCylinder, c - n * kHubHalfLength, c + n * kHubHalfLength, kHubRadius));
 
     const double corner = RimCornerRadius(r);
     auto on_rim = [&](double angle) {
@@ -218,34 +271,39 @@ class Builder {
     for (int i = 0; i < kRimSegments; ++i) {
       const double a0 = 2 * std::numbers::pi * i / kRimSegments;
       const double a1 = 2 * std::numbers::pi * (i + 1) / kRimSegments;
-      rim.primitives.push_back(Along(Shape::kCapsule, on_rim(a0), on_rim(a1), tube));
+      rim.primitives.push_back(RodShape(Shape::kCapsule, on_rim(a0), on_rim(a1), tube));
     }
 
     Part& spokes = NewPart(PartLabel::kSteeringSpoke, "steering_spokes");
     for (double angle : SpokeAngles(s_.steering_spokes)) {
       const Vector3d direction = std::cos(angle) * u + std::sin(angle) * v;
-      spokes.primitives.push_back(Along(Shape::kCapsule, c + direction * kHubRadius,
-                                        c + direction * (r - tube), tube * 0.6));
+      spokes.primitives.push_back(RodShape(Shape::kCapsule, c + direction * kHubRadius,
+                                           c + direction * (r - tube), tube * 0.6));
     }
   }
 
+  // The pads stand on the floor (or hang on arms just above it) in front of the driver, moved
+  // forward into the footwell and across by the features.
   void AddPedals() {
-    const double x = l_.dashboard_rear_x - s_.pedal_setback;
+    const VehicleFeatures& f = s_.features;
+    const double x = l_.dashboard_rear_x - s_.pedal_setback + f.pedal_forward;
+    const double floor = l_.FloorTop(s_.floor_height, x);
+    const double bottom = f.pedal_arms > 0 ? floor + s_.pedal_height / 3 : floor;
     for (int i = 0; i < s_.pedal_count; ++i) {
       const double offset = (i - (s_.pedal_count - 1) / 2.0) * s_.pedal_spacing;
-      const double y = l_.driver_y_sign * s_.steering_wheel_offset + offset;
-      AddBoxPart(
-          PartLabel::kPedal, "pedal_" + std::to_string(i + 1),
-          AlignedBox3d(Vector3d(x - kPedalThickness / 2, y - s_.pedal_width / 2, s_.floor_height),
-                       Vector3d(x + kPedalThickness / 2, y + s_.pedal_width / 2,
-                                s_.floor_height + s_.pedal_height)));
+      const double y = l_.driver_y_sign * (s_.steering_wheel_offset - f.pedal_lateral) + offset;
+      AddBoxPart(PartLabel::kPedal, "pedal_" + std::to_string(i + 1),
+                 AlignedBox3d(Vector3d(x - kPedalThickness / 2, y - s_.pedal_width / 2, bottom),
+                              Vector3d(x + kPedalThickness / 2, y + s_.pedal_width / 2,
+                                       floor + s_.pedal_height)));
     }
   }
 
   void AddCargoBed() {
     if (s_.bed_length <= 0) return;
     Part& bed = NewPart(PartLabel::kCargoBed, "cargo_bed");
-    const double x0 = l_.rear_x, x1 = l_.bed_front_x, w = s_.bed_width / 2;
+    const double x0 = l_.rear_x, x1 = l_.bed_front_x;
+    const double w = s_.bed_width / 2 + s_.features.bed_overhang;
     const double z0 = s_.bed_height - kBedPanelThickness, z1 = s_.bed_height;
     const double top = s_.bed_height + s_.bed_wall_height, t = kBedPanelThickness;
     AddBoxAvoidingWheels(bed, AlignedBox3d(Vector3d(x0, -w, z0), Vector3d(x1, w, z1)));
@@ -264,9 +322,10 @@ class Builder {
     const double y = s_.seat_width / 2;
     const double top = s_.roll_bar_height - kRollBarRadius;
     const double foot = s_.floor_height;
-    bar.primitives.push_back(Along(Shape::kCapsule, {x, y, foot}, {x, y, top}, kRollBarRadius));
-    bar.primitives.push_back(Along(Shape::kCapsule, {x, -y, foot}, {x, -y, top}, kRollBarRadius));
-    bar.primitives.push_back(Along(Shape::kCapsule, {x, -y, top}, {x, y, top}, kRollBarRadius));
+    bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y, foot}, {x, y, top}, kRollBarRadius));
+    bar.primitives.push_back(
+        RodShape(Shape::kCapsule, {x, -y, foot}, {x, -y, top}, kRollBarRadius));
+    bar.primitives.push_back(RodShape(Shape::kCapsule, {x, -y, top}, {x, y, top}, kRollBarRadius));
   }
 
   const VehicleSpec& s_;

@@ -40,6 +40,9 @@ VehicleLayout ComputeLayout(const VehicleSpec& spec) {
   layout.wheel_max_x = layout.wheel_centre.x() + r * std::cos(phi) + tube;
   layout.wheel_min_z = layout.wheel_centre.z() - r * std::sin(phi) - tube;
   layout.wheel_max_z = layout.wheel_centre.z() + r * std::sin(phi) + tube;
+  layout.floor_centre_x = (layout.seat_front_x + layout.dashboard_rear_x) / 2;
+  layout.floor_rise = -std::tan(spec.features.floor_slope);  // a positive slope rises to the rear
+  layout.floor_front_x = layout.dashboard_rear_x + spec.features.lip_depth;
   return layout;
 }
 

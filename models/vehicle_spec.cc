@@ -376,7 +376,7 @@ Status CheckGeometry(const VehicleSpec& s) {
   if (s.roll_bar && s.roll_bar_height <= seat_back_top) {
     return Fail("roll_bar_height", "the roll bar is not above the seat back");
   }
-  return OkStatus();
+  return CheckFeatures(s);
 }
 
 }  // namespace ingress::models

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "models/vehicle_features.h"
 
 namespace ingress::models {
 
@@ -71,6 +72,8 @@ struct VehicleSpec {
   double bed_wall_height = 0;
   // Roll bar, when roll_bar is true.
   double roll_bar_height = 0;  // top above the ground
+  // What real vehicles add to the template (all off in the catalog; a scenario draws them).
+  VehicleFeatures features;
 };
 
 // Where one figure came from: a published source, or an estimate and what it was based on.
@@ -101,8 +104,8 @@ Result<CatalogEntry> LoadVehicleFile(const std::string& path);
 
 // Checks that the spec describes a vehicle that can exist: parts fit inside the footprint and
 // above the ground, in the right order (wheelbase shorter than the vehicle, seat above the floor,
-// steering wheel behind the dashboard and clear of floor and seat, ...). The Error's `where` is
-// the field at fault.
+// steering wheel behind the dashboard and clear of floor and seat, ...), and its features fit it
+// (CheckFeatures). The Error's `where` is the field at fault.
 Status CheckGeometry(const VehicleSpec& spec);
 
 // Each figure's numeric value, by key (angles in radians), for code that treats figures alike

@@ -1,5 +1,6 @@
 #include "models/vehicle_truth.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -85,11 +86,18 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
   VehicleTruth t;
   t.vehicle = s.name;
   t.drive = s.drive;
-  t.footprint = {0, 0, 0, s.length, s.width};
-  t.floor = {s.floor_height, l.seat_front_x, l.dashboard_rear_x, -s.floor_width / 2,
-             s.floor_width / 2};
-  t.seat.cushion = {{l.seat_rear_x, -s.seat_width / 2, s.seat_height - l.cushion_thickness},
-                    {l.seat_front_x, s.seat_width / 2, s.seat_height}};
+  const VehicleFeatures& f = s.features;
+  t.features = f;
+  // A bed wider than the body widens the footprint.
+  t.footprint = {
+      0, 0, 0, s.length,
+      f.bed_overhang > 0 ? std::max(s.width, s.bed_width + 2 * f.bed_overhang) : s.width};
+  t.floor = {s.floor_height,     l.seat_front_x,    l.dashboard_rear_x,
+             -s.floor_width / 2, s.floor_width / 2, f.floor_slope};
+  // A cushion rising to its front edge spans half its rise above and below its middle's height.
+  t.seat.cushion = {
+      {l.seat_rear_x, -s.seat_width / 2, s.seat_height - f.cushion_rise / 2 - l.cushion_thickness},
+      {l.seat_front_x, s.seat_width / 2, s.seat_height + f.cushion_rise / 2}};
   t.seat.front_x = l.seat_front_x;
   t.seat.height = s.seat_height;
   t.seat.depth = s.seat_depth;
@@ -101,7 +109,7 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
                       s.steering_wheel_tilt,
                       s.steering_wheel_tube_radius,
                       SpokeAngles(s.steering_spokes)};
-  // The same placement as the builder's pedals (models/vehicle_geometry.cc).
+  // The pads where the builder put them (models/vehicle_geometry.cc).
   const VehicleModel model = BuildVehicle(s);
   for (const Part& part : model.parts) {
     if (part.label != PartLabel::kPedal) continue;
@@ -116,6 +124,12 @@ std::string TruthToJson(const VehicleTruth& t) {
   for (double angle : t.steering_wheel.spoke_angles) spokes.push_back(angle);
   json pedals = json::array();
   for (const AxisBox& pedal : t.pedals) pedals.push_back(Box(pedal));
+  json features = json::object();
+  for (const FeatureOption& option : FeatureOptions()) {
+    if (const double value = FeatureValue(t.features, option.key); value != 0) {
+      features[option.key] = value;
+    }
+  }
   const json root = {
       {"format", "ingress.truth"},
       {"version", kFormatVersion},
@@ -136,7 +150,9 @@ std::string TruthToJson(const VehicleTruth& t) {
         {"x_min", t.floor.x_min},
         {"x_max", t.floor.x_max},
         {"y_min", t.floor.y_min},
-        {"y_max", t.floor.y_max}}},
+        {"y_max", t.floor.y_max},
+        {"slope", t.floor.slope},
+        {"slope_deg", t.floor.slope * kDegPerRad}}},
       {"seat",
        {{"cushion", Box(t.seat.cushion)},
         {"front_x", t.seat.front_x},
@@ -158,6 +174,7 @@ std::string TruthToJson(const VehicleTruth& t) {
         {"tube_radius", t.steering_wheel.tube_radius},
         {"spoke_angles", spokes}}},
       {"pedals", pedals},
+      {"features", features},
   };
   return root.dump(2) + "\n";
 }
@@ -195,6 +212,10 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
              r.Number(r.At(floor, "x_max", "floor"), "floor.x_max"),
              r.Number(r.At(floor, "y_min", "floor"), "floor.y_min"),
              r.Number(r.At(floor, "y_max", "floor"), "floor.y_max")};
+  // Files from before issue 31 have no slope and no features: a flat floor and the template.
+  if (floor.is_object() && floor.contains("slope")) {
+    t.floor.slope = r.Number(floor["slope"], "floor.slope");
+  }
   const json& seat = r.At(root, "seat", "");
   t.seat.cushion = r.BoxAt(r.At(seat, "cushion", "seat"), "seat.cushion");
   t.seat.front_x = r.Number(r.At(seat, "front_x", "seat"), "seat.front_x");
@@ -232,6 +253,18 @@ Result<VehicleTruth> TruthFromJson(const std::string& text, const std::string& s
     }
   } else {
     r.Fail("pedals", "an array");
+  }
+  if (root.contains("features")) {
+    const json& features = root["features"];
+    if (!features.is_object()) r.Fail("features", "an object");
+    for (auto item = features.begin(); features.is_object() && item != features.end(); ++item) {
+      const std::string path = "features." + item.key();
+      if (FindFeatureOption(item.key()) == nullptr) {
+        r.Fail(path, "a known feature (models/vehicle_features.h)");
+        break;
+      }
+      SetFeatureValue(t.features, item.key(), r.Number(item.value(), path));
+    }
   }
   if (r.failed()) return r.error();
   return t;

@@ -32,13 +32,14 @@ struct VehicleTruth {
 
   GroundRectangle footprint;  // in the vehicle frame: centred, theta 0
   struct Floor {
-    double height = 0;
+    double height = 0;  // of its top at its centre (a sloped floor's height varies along x)
     double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // between seat front and dashboard
+    double slope = 0;  // rad, rising toward the rear (features.floor_slope)
   } floor;
   struct Seat {
     AxisBox cushion;
     double front_x = 0;
-    double height = 0;  // top of the cushion
+    double height = 0;  // top of the cushion, at its middle front to back when it slopes
     double depth = 0;
     double back_angle = 0;  // rad from vertical
   } seat;
@@ -55,7 +56,10 @@ struct VehicleTruth {
     double tube_radius = 0;
     std::vector<double> spoke_angles;  // rad in the wheel plane, see SpokeAngles
   } steering_wheel;
-  std::vector<AxisBox> pedals;
+  std::vector<AxisBox> pedals;  // the pads
+  // What the vehicle has beyond the template (models/vehicle_features.h); written as the options
+  // that are on, and all off in a file without them.
+  VehicleFeatures features;
 };
 
 VehicleTruth ComputeTruth(const VehicleSpec& spec);

@@ -20,6 +20,7 @@ ingress_add_layer(scenarios
     scene_plan.cc
     scene_run.cc
     tuning.cc
+    vehicle_draw.cc
   DEPENDS
     ingress::perception ingress::models ingress::sim ingress::sensors_sim
   PRIVATE_DEPENDS

@@ -29,27 +29,38 @@ nlohmann::json PlanJson(const ScenePlan& plan) {
   nlohmann::json sensors = nlohmann::json::array();
   for (const SensorKind s : plan.sensors) sensors.push_back(SensorName(s));
   static constexpr const char* kGround[] = {"flat", "tilted", "rough"};
-  return {{"index", plan.index},
-          {"id", plan.id},
-          {"seed", plan.seed},
-          {"perception_seed", PerceptionSeed(plan)},
-          {"vehicle", plan.vehicle},
-          {"right_hand_drive", plan.right_hand_drive},
-          {"jitter", plan.jitter},
-          {"placement",
-           {{"x_m", plan.placement.x},
-            {"y_m", plan.placement.y},
-            {"yaw_deg", plan.placement.yaw * kDegreesPerRadian}}},
-          {"ground",
-           {{"kind", kGround[static_cast<int>(plan.ground)]},
-            {"tilt_deg", plan.tilt * kDegreesPerRadian},
-            {"tilt_direction_deg", plan.tilt_direction * kDegreesPerRadian}}},
-          {"clutter", plan.clutter},
-          {"walkaround_frames", plan.simulation.walkaround.frames},
-          {"walkaround_camera", SensorName(plan.walkaround_camera)},
-          {"head", plan.head},
-          {"sensors", sensors},
-          {"views", views}};
+  nlohmann::json scene = {{"index", plan.index},
+                          {"id", plan.id},
+                          {"seed", plan.seed},
+                          {"perception_seed", PerceptionSeed(plan)},
+                          {"vehicle", plan.vehicle},
+                          {"right_hand_drive", plan.right_hand_drive},
+                          {"jitter", plan.jitter},
+                          {"placement",
+                           {{"x_m", plan.placement.x},
+                            {"y_m", plan.placement.y},
+                            {"yaw_deg", plan.placement.yaw * kDegreesPerRadian}}},
+                          {"ground",
+                           {{"kind", kGround[static_cast<int>(plan.ground)]},
+                            {"tilt_deg", plan.tilt * kDegreesPerRadian},
+                            {"tilt_direction_deg", plan.tilt_direction * kDegreesPerRadian}}},
+                          {"clutter", plan.clutter},
+                          {"walkaround_frames", plan.simulation.walkaround.frames},
+                          {"walkaround_camera", SensorName(plan.walkaround_camera)},
+                          {"head", plan.head},
+                          {"sensors", sensors},
+                          {"views", views}};
+  // Only where the scenario draws them, so that scenes of scenarios without them read as before.
+  auto draws = [](const std::vector<ValueDraw>& list) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const ValueDraw& d : list) {
+      out[d.key] = {{"p", d.probability}, {"range", {d.range.min, d.range.max}}};
+    }
+    return out;
+  };
+  if (!plan.figures.empty()) scene["figures"] = draws(plan.figures);
+  if (!plan.features.empty()) scene["features"] = draws(plan.features);
+  return scene;
 }
 
 }  // namespace

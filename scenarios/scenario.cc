@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include <sstream>
 
 #include "models/spec_jitter.h"
+#include "models/vehicle_features.h"
+#include "models/vehicle_spec.h"
 #include "scenarios/gates.h"
 #include "scenarios/number_text.h"
 #include "sensors_sim/heads.h"
@@ -161,6 +164,8 @@ class Reader {
   Status ReadGround(const YAML::Node& node, Scenario::Ground& ground) const;
   Status ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) const;
   Status ReadViews(const YAML::Node& node, Scenario::Views& views) const;
+  Status ReadFigures(const YAML::Node& node, std::vector<ValueDraw>& draws) const;
+  Status ReadFeatures(const YAML::Node& node, std::vector<ValueDraw>& draws) const;
 
   std::string source_;
   std::string folder_;
@@ -229,6 +234,74 @@ Status Reader::ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) c
   return OkStatus();
 }
 
+// figures: {KEY: [min, max], ...}: a catalog figure drawn anew per scene; an angle's key ends in
+// _deg and its range is in degrees.
+Status Reader::ReadFigures(const YAML::Node& node, std::vector<ValueDraw>& draws) const {
+  if (!node.IsMap()) return At(node, "figures", "must be a mapping of FIGURE: [min, max]");
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    const std::string key = Join("figures", name);
+    const bool degrees = name.ends_with("_deg");
+    const std::string figure = degrees ? name.substr(0, name.size() - 4) : name;
+    const auto figures = models::ListFigures();
+    const auto found = std::find_if(figures.begin(), figures.end(),
+                                    [&](const models::FigureInfo& f) { return f.key == figure; });
+    if (found == figures.end() || degrees != (found->kind == "angle")) {
+      return Error{Where(entry.first),
+                   "unknown key '" + key +
+                       "' (a catalog figure, models/vehicle_spec.cc; an angle's ends in _deg)"};
+    }
+    const double scale = degrees ? kRadiansPerDegree : 1;
+    ValueDraw draw{figure, 1, {}, found->kind == "count"};
+    INGRESS_RETURN_IF_ERROR(
+        Range(entry.second, key, found->min / scale, found->max / scale, scale, draw.range));
+    draws.push_back(draw);
+  }
+  return OkStatus();
+}
+
+// features: {KEY: ...}: a flag's probability (KEY: 0.5); a value's range (KEY: [min, max] or a
+// single value), drawn every scene; or either with its probability (KEY: {p: 0.5, range: [...]}).
+// An angle's key ends in _deg and its range is in degrees.
+Status Reader::ReadFeatures(const YAML::Node& node, std::vector<ValueDraw>& draws) const {
+  if (!node.IsMap()) return At(node, "features", "must be a mapping of FEATURE: draw");
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    const std::string key = Join("features", name);
+    const bool degrees = name.ends_with("_deg");
+    const std::string option_key = degrees ? name.substr(0, name.size() - 4) : name;
+    const models::FeatureOption* option = models::FindFeatureOption(option_key);
+    if (option == nullptr || degrees != (option->kind == "angle")) {
+      std::string known;
+      for (const models::FeatureOption& o : models::FeatureOptions()) {
+        known += (known.empty() ? "" : ", ") + o.key + (o.kind == "angle" ? "_deg" : "");
+      }
+      return Error{Where(entry.first), "unknown key '" + key + "' (known: " + known + ")"};
+    }
+    const bool flag = option->kind == "flag";
+    const double scale = degrees ? kRadiansPerDegree : 1;
+    ValueDraw draw{option_key, 1, {1, 1}, flag || option->kind == "count"};
+    YAML::Node value = entry.second;
+    if (value.IsMap()) {
+      INGRESS_RETURN_IF_ERROR(CheckMapping(
+          value, key, flag ? std::set<std::string>{"p"} : std::set<std::string>{"p", "range"}));
+      if (value["p"]) {
+        INGRESS_RETURN_IF_ERROR(Number(value["p"], key + ".p", 0, 1, draw.probability));
+      }
+      if (!flag && !value["range"]) return At(value, key, "needs its range");
+      value = value["range"];
+    } else if (flag) {
+      INGRESS_RETURN_IF_ERROR(Number(value, key, 0, 1, draw.probability));
+    }
+    if (!flag) {
+      INGRESS_RETURN_IF_ERROR(
+          Range(value, key, option->min / scale, option->max / scale, scale, draw.range));
+    }
+    draws.push_back(draw);
+  }
+  return OkStatus();
+}
+
 Status Reader::ReadViews(const YAML::Node& node, Scenario::Views& views) const {
   INGRESS_RETURN_IF_ERROR(CheckMapping(node, "views", {"presets", "random", "standoff", "height"}));
   if (node["presets"]) {
@@ -271,9 +344,9 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
   if (!root || root.IsNull()) return Error{source_, "the scenario is empty"};
   INGRESS_RETURN_IF_ERROR(
       CheckMapping(root, "",
-                   {"name", "seed", "count", "vehicles", "drive", "jitter", "pose", "ground",
-                    "clutter", "walkaround", "head", "sensors", "views", "head_error", "perception",
-                    "simulation", "gates"}));
+                   {"name", "seed", "count", "vehicles", "drive", "jitter", "figures", "features",
+                    "pose", "ground", "clutter", "walkaround", "head", "sensors", "views",
+                    "head_error", "perception", "simulation", "gates"}));
   if (!root["name"] || !root["name"].IsScalar() || root["name"].Scalar().empty()) {
     return Error{Where(root), "name: every scenario needs a name"};
   }
@@ -308,6 +381,12 @@ Result<Scenario> Reader::Read(const YAML::Node& root) const {
   if (root["jitter"]) {
     INGRESS_RETURN_IF_ERROR(
         Number(root["jitter"], "jitter", 0, models::kMaxJitterFraction, scenario.jitter));
+  }
+  if (root["figures"]) {
+    INGRESS_RETURN_IF_ERROR(ReadFigures(root["figures"], scenario.figures));
+  }
+  if (root["features"]) {
+    INGRESS_RETURN_IF_ERROR(ReadFeatures(root["features"], scenario.features));
   }
   if (const YAML::Node pose = root["pose"]) {
     INGRESS_RETURN_IF_ERROR(CheckMapping(pose, "pose", {"x", "y", "yaw_deg"}));

@@ -27,6 +27,15 @@ struct Interval {
 };
 
 enum class DriveChoice { kCatalog, kLeft, kRight, kRandom };
+
+// One value of a vehicle drawn per scene: a catalog figure (`figures:`, models::ListFigures) or a
+// real-vehicle feature (`features:`, models::FeatureOptions).
+struct ValueDraw {
+  std::string key;         // "floor_height", "lip_depth"
+  double probability = 1;  // on with this probability, else 0 (features only)
+  Interval range;          // SI units; a flag's is [1, 1]
+  bool whole = false;      // counts and flags: a whole number in the range
+};
 enum class GroundKind { kFlat, kTilted, kRough };
 enum class SensorKind { kXtion, kHokuyo, kD435i, kD455, kMid360 };
 
@@ -51,6 +60,10 @@ struct Scenario {
   std::vector<std::string> vehicles = {"golf_cart"};
   DriveChoice drive = DriveChoice::kCatalog;
   double jitter = 0;  // fraction, models::JitterSpec
+  // After the jitter, per scene: figures drawn anew in their ranges, then the features drawn
+  // (scenarios/vehicle_draw.h). Not for imported models, which are used as they are.
+  std::vector<ValueDraw> figures;
+  std::vector<ValueDraw> features;
 
   // The vehicle frame in the world.
   Interval x, y;  // m

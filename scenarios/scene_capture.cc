@@ -24,6 +24,7 @@
 #include "scenarios/labelled_cloud.h"
 #include "scenarios/number_text.h"
 #include "scenarios/results_file.h"
+#include "scenarios/vehicle_draw.h"
 #include "sensors_sim/depth_camera.h"
 #include "sensors_sim/heads.h"
 #include "sensors_sim/hokuyo.h"
@@ -41,7 +42,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Seeds of the scene's draws, one stream each, all from the scene's seed.
-enum Stream : std::uint64_t { kJitter = 1, kClutter, kBumps, kWalkaround, kViews };
+enum Stream : std::uint64_t { kJitter = 1, kClutter, kBumps, kWalkaround, kViews, kVehicleDraw };
 
 std::uint64_t StreamSeed(const ScenePlan& plan, std::uint64_t stream) {
   return plan.seed ^ (stream * 0x9e3779b97f4a7c15ULL);
@@ -65,17 +66,6 @@ std::string HeadJson(const std::string& view, const Eigen::Isometry3d& head,
       {"reported_head",
        {{"height", report.height}, {"pitch", report.pitch}, {"roll", report.roll}}}};
   return doc.dump(2) + "\n";
-}
-
-Result<SceneVehicle> PlanVehicle(const ScenePlan& plan, const std::string& catalog) {
-  if (IsModelFile(plan.vehicle)) {
-    return ResolveSceneVehicle(plan.vehicle, catalog, false, 0, 0);  // used as it is
-  }
-  auto spec = ResolveVehicleSpec(plan.vehicle, catalog, plan.right_hand_drive, plan.jitter,
-                                 StreamSeed(plan, kJitter));
-  if (!spec.ok()) return spec.error();
-  if (plan.drive == DriveChoice::kLeft) spec.value().drive = models::DriveSide::kLeft;
-  return SceneVehicle{models::BuildVehicle(spec.value()), models::ComputeTruth(spec.value())};
 }
 
 // The vehicle's truth where the plan places it.
@@ -220,6 +210,20 @@ Status Check(const std::vector<Status>& writes) {
 
 }  // namespace
 
+Result<SceneVehicle> PlannedVehicle(const ScenePlan& plan, const std::string& catalog) {
+  if (IsModelFile(plan.vehicle)) {
+    return ResolveSceneVehicle(plan.vehicle, catalog, false, 0, 0);  // used as it is
+  }
+  auto spec = ResolveVehicleSpec(plan.vehicle, catalog, plan.right_hand_drive, plan.jitter,
+                                 StreamSeed(plan, kJitter));
+  if (!spec.ok()) return spec.error();
+  if (plan.drive == DriveChoice::kLeft) spec.value().drive = models::DriveSide::kLeft;
+  auto drawn =
+      DrawVehicle(spec.value(), plan.figures, plan.features, StreamSeed(plan, kVehicleDraw));
+  if (!drawn.ok()) return Error{plan.id, drawn.error().Message()};
+  return SceneVehicle{models::BuildVehicle(drawn.value()), models::ComputeTruth(drawn.value())};
+}
+
 Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const std::string& folder,
                                                  const CaptureOptions& options) {
   const fs::path out(folder);
@@ -230,7 +234,7 @@ Result<std::optional<SceneCapture>> CaptureScene(const ScenePlan& plan, const st
   fs::remove(out / kCaptureMark, ec);
 
   // The vehicle, the world and the truth.
-  auto vehicle = PlanVehicle(plan, options.catalog_directory);
+  auto vehicle = PlannedVehicle(plan, options.catalog_directory);
   if (!vehicle.ok()) return Error{plan.id, vehicle.error().Message()};
   sim::SceneDescription scene;
   scene.vehicle = std::move(vehicle.value().model);
@@ -425,7 +429,7 @@ Result<std::optional<SceneCapture>> LoadSceneCapture(const ScenePlan& plan,
                                                      const std::string& catalog_directory) {
   if (!CaptureComplete(plan, folder)) return std::optional<SceneCapture>();
   const fs::path clouds = fs::path(folder) / "clouds";
-  auto vehicle = PlanVehicle(plan, catalog_directory);
+  auto vehicle = PlannedVehicle(plan, catalog_directory);
   if (!vehicle.ok()) return Error{plan.id, vehicle.error().Message()};
   SceneCapture capture;
   capture.truth = PlacedTruth(std::move(vehicle.value().truth), plan);

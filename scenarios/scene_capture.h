@@ -23,6 +23,7 @@
 #include "models/part_label.h"
 #include "models/vehicle_truth.h"
 #include "perception/ground.h"
+#include "scenarios/catalog_config.h"
 #include "scenarios/scene_plan.h"
 #include "sensors_sim/walkaround.h"
 
@@ -57,6 +58,10 @@ struct SceneCapture {
   std::optional<sensors_sim::WalkaroundModel> walkaround;
   std::vector<View> views;
 };
+
+// The plan's vehicle and its truth as the capture builds it: the catalog vehicle jittered, its
+// figures and features drawn (scenarios/vehicle_draw.h), or the model file imported.
+Result<SceneVehicle> PlannedVehicle(const ScenePlan& plan, const std::string& catalog_directory);
 
 // Builds, simulates and captures the plan into `folder`:
 //   scene.json, truth.json, world.xml, vehicle.urdf, meshes/

@@ -57,6 +57,8 @@ ScenePlan PlanScene(const Scenario& scenario, int index,
   plan.right_hand_drive = scenario.drive == DriveChoice::kRight ||
                           (scenario.drive == DriveChoice::kRandom && drive_draw < 0.5);
   plan.jitter = scenario.jitter;
+  plan.figures = scenario.figures;
+  plan.features = scenario.features;
   plan.placement.x = Draw(scenario.x, rng);
   plan.placement.y = Draw(scenario.y, rng);
   plan.placement.yaw = Draw(scenario.yaw, rng);

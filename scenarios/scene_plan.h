@@ -39,6 +39,7 @@ struct ScenePlan {
   DriveChoice drive = DriveChoice::kCatalog;
   bool right_hand_drive = false;  // resolved for kLeft / kRight / kRandom
   double jitter = 0;
+  std::vector<ValueDraw> figures, features;  // the scenario's (Scenario::figures, features)
   models::WorldPlacement placement;
   // The ground's slope: the world is tilted by this rotation against gravity (see scene_run.h).
   double tilt = 0, tilt_direction = 0;  // rad

@@ -43,7 +43,8 @@ foreach(stem cloud_io config correlative_search floor ground heightmap heightmap
 endforeach()
 
 find_package(mujoco 2.2 REQUIRED)
-foreach(stem spec_jitter triangle_mesh urdf vehicle_geometry vehicle_import vehicle_labels
+foreach(stem spec_jitter triangle_mesh urdf vehicle_features vehicle_geometry vehicle_import
+             vehicle_labels
              vehicle_spec vehicle_truth vehicle_views)
   ingress_add_test(${stem} models unit DEPENDS ingress::models)
 endforeach()
@@ -71,8 +72,10 @@ ingress_add_test(simulation_settings sensors_sim sim DEPENDS ingress::scenarios)
 foreach(stem gates grading metrics_table results_file scene_plan tuning)
   ingress_add_test(${stem} scenarios unit DEPENDS ingress::scenarios)
 endforeach()
-ingress_add_test(scenario scenarios unit DEPENDS ingress::scenarios
-                 DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(stem scenario vehicle_draw)
+  ingress_add_test(${stem} scenarios unit DEPENDS ingress::scenarios
+                   DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
 ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
 ingress_add_test(modern_sensors scenarios sim DEPENDS ingress::scenarios)
 # An imported mesh vehicle through a whole scene beside the parametric one.

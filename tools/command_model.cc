@@ -18,6 +18,9 @@
 #include "models/vehicle_labels.h"
 #include "models/vehicle_truth.h"
 #include "scenarios/catalog_config.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scene_capture.h"
+#include "scenarios/scene_plan.h"
 #include "sim/sim_world.h"
 #include "tools/commands.h"
 #include "tools/config_options.h"
@@ -36,6 +39,8 @@ struct ModelArgs {
   bool right_hand_drive = false;
   bool figure = false;
   bool as_mesh = false;
+  std::string scenario;  // with `scene`: the vehicle that scene of the scenario builds
+  int scene = 0;
 };
 
 struct ImportArgs {
@@ -75,14 +80,40 @@ int WriteVehicleFiles(const models::VehicleModel& model, const models::VehicleTr
   return kExitOk;
 }
 
+// The vehicle scene `args.scene` of `args.scenario` builds: its jitter, figures and features.
+Result<models::VehicleModel> ScenarioVehicle(const ModelArgs& args) {
+  auto scenario = scenarios::LoadScenario(args.scenario);
+  if (!scenario.ok()) return scenario.error();
+  if (args.scene < 0 || args.scene >= scenario.value().count) {
+    return Error{"--scene", std::to_string(args.scene) + " is not a scene of " + args.scenario +
+                                " (0 to " + std::to_string(scenario.value().count - 1) + ")"};
+  }
+  auto names = scenarios::CatalogVehicleNames(args.catalog);
+  if (!names.ok()) return names.error();
+  const scenarios::ScenePlan plan =
+      scenarios::PlanScene(scenario.value(), args.scene, names.value());
+  auto vehicle = scenarios::PlannedVehicle(plan, args.catalog);
+  if (!vehicle.ok()) return vehicle.error();
+  return std::move(vehicle).value().model;
+}
+
 int Run(const ModelArgs& args) {
-  auto jittered = scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive,
-                                                args.jitter, args.seed);
-  if (!jittered.ok()) {
-    PrintError(jittered.error().Message());
+  if (args.scenario.empty() == args.vehicle.empty()) {
+    PrintError("name a vehicle (catalog name or .yaml file) or --scenario FILE --scene N");
+    return kExitUsage;
+  }
+  Result<models::VehicleModel> built = [&]() -> Result<models::VehicleModel> {
+    if (!args.scenario.empty()) return ScenarioVehicle(args);
+    auto jittered = scenarios::ResolveVehicleSpec(args.vehicle, args.catalog, args.right_hand_drive,
+                                                  args.jitter, args.seed);
+    if (!jittered.ok()) return jittered.error();
+    return models::BuildVehicle(jittered.value());
+  }();
+  if (!built.ok()) {
+    PrintError(built.error().Message());
     return kExitFailure;
   }
-  models::VehicleModel model = models::BuildVehicle(jittered.value());
+  models::VehicleModel model = std::move(built).value();
   if (args.as_mesh) model = models::TriangulatedVehicle(model);
   const models::VehicleTruth truth = models::ComputeTruth(model.spec);
   if (const int code = WriteVehicleFiles(model, truth, args.out, args.figure); code != kExitOk) {
@@ -168,6 +199,11 @@ void AddModelCommand(CLI::App& app, int& exit_code) {
                     "write the vehicle as triangle meshes (meshes/*.stl) with labels.yaml: a "
                     "mesh vehicle `ingress model import` reads");
   command->add_option("--catalog", args->catalog, "catalog folder")->capture_default_str();
+  command->add_option("--scenario", args->scenario,
+                      "build the vehicle a scene of this scenario builds (with --scene): its "
+                      "jitter, drawn figures and features");
+  command->add_option("--scene", args->scene, "the scene's index (with --scenario)")
+      ->capture_default_str();
 
   auto import_args = std::make_shared<ImportArgs>();
   CLI::App* import_command = command->add_subcommand(
@@ -183,8 +219,10 @@ void AddModelCommand(CLI::App& app, int& exit_code) {
 
   command->callback([args, import_command, &exit_code] {
     if (import_command->parsed()) return;  // `ingress model import ...` ran its own callback
-    if (args->vehicle.empty() || args->out.empty()) {
-      PrintError("model: needs a vehicle and --out (or `ingress model import`; see --help)");
+    if ((args->vehicle.empty() && args->scenario.empty()) || args->out.empty()) {
+      PrintError(
+          "model: needs a vehicle (or --scenario FILE --scene N) and --out (or `ingress model "
+          "import`; see --help)");
       exit_code = kExitUsage;
       return;
     }

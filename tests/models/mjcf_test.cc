@@ -131,5 +131,48 @@ TEST(MjcfTest, PlacementMovesTheVehicle) {
   EXPECT_EQ(hit.label, Label(PartLabel::kFloor)) << hit.geom;
 }
 
+// A vehicle with every real-vehicle feature on (the jacket aside) compiles in MuJoCo, curved hood
+// (a mesh) included; rays straight down meet the sloped floor at the truth's height plus its slope,
+// the rising cushion at its middle's height, and the hood's shell; the roof covers them from above.
+TEST(MjcfTest, EveryFeatureCompilesAndTheSlopesMeetTheTruth) {
+  VehicleSpec spec = testing::CatalogSpec("deere_gator_hpx");
+  VehicleFeatures& f = spec.features;
+  f.cage = 1, f.cage_height = 2.0, f.roof = 1, f.grab_bar = 1, f.lip_depth = 0.1;
+  f.column_shroud = 1, f.hump_radius = 0.15, f.gauges = 2, f.console = 1;
+  f.floor_slope = 0.08, f.seat_cushions = 2, f.seat_gap = 0.1, f.cushion_rise = 0.04;
+  f.headrests = 1, f.pedal_forward = 0.08, f.pedal_arms = 1, f.curved_hood = 1;
+  f.bed_overhang = 0.04, f.bag_on_seat = 1, f.bottle = 1;  // no jacket: the rays need the floor
+  const Status check = CheckGeometry(spec);
+  ASSERT_TRUE(check.ok()) << check.error().Message();
+  const VehicleModel model = BuildVehicle(spec);
+  const VehicleTruth truth = ComputeTruth(spec);
+  MujocoWorld world(VehicleWorldToMjcf(model), [&](const std::string& folder) {
+    EXPECT_TRUE(WriteMeshFiles(model, folder).ok());
+  });
+  ASSERT_TRUE(world.ok()) << world.error();
+  const Eigen::Vector3d down(0, 0, -1);
+  constexpr double kUnderRoof = 1.5;  // rays start under the roof, over the cab
+  // On the passenger's side of the console (left-hand drive).
+  const double centre = (truth.floor.x_min + truth.floor.x_max) / 2;
+  for (double t : {0.15, 0.5, 0.85}) {
+    const double x = truth.floor.x_min + t * (truth.floor.x_max - truth.floor.x_min);
+    const auto hit = world.Ray({x, -0.6 * truth.floor.y_max, kUnderRoof}, down);
+    EXPECT_EQ(hit.label, Label(PartLabel::kFloor)) << t << ": " << hit.geom;
+    EXPECT_NEAR(kUnderRoof - hit.distance,
+                truth.floor.height - std::tan(f.floor_slope) * (x - centre), 1e-6)
+        << t;
+  }
+  const double seat_middle = truth.seat.front_x - truth.seat.depth / 2;
+  const auto cushion = world.Ray({seat_middle, 0.6 * truth.seat.cushion.max.y(), kUnderRoof}, down);
+  EXPECT_EQ(cushion.label, Label(PartLabel::kSeatCushion)) << cushion.geom;
+  EXPECT_NEAR(kUnderRoof - cushion.distance, truth.seat.height, 1e-6);
+  const auto roof = world.Ray({truth.floor.x_min, 0, 3.0}, down);
+  EXPECT_EQ(roof.label, Label(PartLabel::kRollBar)) << roof.geom;
+  const auto hood = world.Ray({spec.length / 2 - 0.05, 0, kUnderRoof}, down);
+  EXPECT_EQ(hood.label, Label(PartLabel::kHood)) << hood.geom;
+  EXPECT_LT(kUnderRoof - hood.distance, spec.hood_height - 0.01)
+      << "the shell falls off to the front";
+}
+
 }  // namespace
 }  // namespace ingress::models

@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 
 #include "tests/support/temp_dir.h"
@@ -14,10 +15,13 @@ namespace ingress::testing {
 
 class MujocoWorld {
  public:
-  // Compiles `mjcf`; on failure ok() is false and error() says why.
-  explicit MujocoWorld(const std::string& mjcf) {
+  // Compiles `mjcf`; on failure ok() is false and error() says why. `write_beside(folder)` may
+  // write the files the MJCF names (meshes) into its folder first.
+  explicit MujocoWorld(const std::string& mjcf,
+                       const std::function<void(const std::string&)>& write_beside = {}) {
     TempDir dir;
     const std::string path = dir.Write("world.xml", mjcf);
+    if (write_beside) write_beside(dir.path().string());
     char error[1000] = "";
     model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
     error_ = error;

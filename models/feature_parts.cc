@@ -1,0 +1,255 @@
+#include "models/feature_parts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "models/feature_sizes.h"
+#include "models/primitive_shapes.h"
+
+namespace ingress::models {
+namespace {
+
+using Eigen::AlignedBox3d;
+using Eigen::Vector3d;
+
+constexpr double kSeatBackThickness = 0.08;  // as models/vehicle_geometry.cc builds the back
+constexpr double kPillarLean = 0.25;         // A-pillars lean back a quarter of their rise
+constexpr double kHumpTilt = 30 * std::numbers::pi / 180;  // facing the driver, from vertical
+constexpr double kGaugeSpacing = 0.11;
+constexpr double kBottleRadius = 0.035, kBottleHeight = 0.22;
+constexpr double kJacketYaw = 20 * std::numbers::pi / 180;
+
+Part& NewPart(std::vector<Part>& parts, PartLabel label, std::string name) {
+  parts.push_back({label, std::move(name), {}});
+  return parts.back();
+}
+
+void AddCage(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const VehicleFeatures& f = s.features;
+  const double top = f.cage_height - kPillarRadius;
+  // The pillars stand at the sides, beside the dashboard and the seat rather than on them.
+  const double y =
+      std::max(s.floor_width / 2 + kPillarRadius, (s.floor_width / 2 + s.width / 2) / 2);
+  // The A-pillars stand on the cowl (where the dashboard meets the hood), clear of the wheels.
+  const double a_foot_x = l.dashboard_rear_x + s.dashboard_depth / 2;
+  const double a_foot_z = std::min(s.hood_height, s.dashboard_height);
+  const double a_top_x = a_foot_x - kPillarLean * (top - a_foot_z);
+  // Behind the seat back's top edge.
+  const double back_top = s.seat_back_height + l.cushion_thickness;
+  const double b_x = std::max(l.rear_x + kPillarRadius, l.seat_rear_x - kSeatBackThickness -
+                                                            back_top * std::sin(s.seat_back_angle) -
+                                                            2 * kPillarRadius);
+  Part& cage = NewPart(parts, PartLabel::kRollBar, "cage");
+  for (double side : {1.0, -1.0}) {
+    const Vector3d a_foot(a_foot_x, side * y, a_foot_z), a_top(a_top_x, side * y, top);
+    const Vector3d b_foot(b_x, side * y, s.floor_height), b_top(b_x, side * y, top);
+    cage.primitives.push_back(RodShape(Shape::kCapsule, a_foot, a_top, kPillarRadius));
+    cage.primitives.push_back(RodShape(Shape::kCapsule, b_foot, b_top, kPillarRadius));
+    cage.primitives.push_back(RodShape(Shape::kCapsule, a_top, b_top, kPillarRadius));
+  }
+  cage.primitives.push_back(
+      RodShape(Shape::kCapsule, {a_top_x, -y, top}, {a_top_x, y, top}, kPillarRadius));
+  cage.primitives.push_back(
+      RodShape(Shape::kCapsule, {b_x, -y, top}, {b_x, y, top}, kPillarRadius));
+  if (f.roof > 0) {
+    const double half = y + kPillarRadius + kRoofOverhang / 2;
+    cage.primitives.push_back(
+        BoxShape({Vector3d(b_x - kRoofOverhang, -half, f.cage_height),
+                  Vector3d(a_top_x + kRoofOverhang, half, f.cage_height + kRoofThickness)}));
+  }
+}
+
+// A U-shaped bar on the dashboard's top, in front of the passenger.
+void AddGrabBar(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const double y = -l.driver_y_sign * s.steering_wheel_offset;
+  const double x = l.dashboard_rear_x + 2 * kPillarRadius;
+  const double z0 = s.dashboard_height, z1 = s.dashboard_height + 0.12;
+  const double half = 0.15;
+  Part& bar = NewPart(parts, PartLabel::kRollBar, "grab_bar");
+  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y - half, z0}, {x, y - half, z1}, 0.015));
+  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y + half, z0}, {x, y + half, z1}, 0.015));
+  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y - half, z1}, {x, y + half, z1}, 0.015));
+}
+
+// A cover round the column where it enters the dashboard (its face or its top).
+void AddShroud(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const Vector3d down = -l.wheel_normal;  // from the wheel into the dashboard: +x, -z
+  double enter = (l.dashboard_rear_x - l.wheel_centre.x()) / down.x();
+  if (down.z() < 0) enter = std::max(enter, (l.wheel_centre.z() - s.dashboard_height) / -down.z());
+  const Vector3d a = l.wheel_centre + down * std::max(enter - kShroudLength, 0.1);
+  const Vector3d b = l.wheel_centre + down * (enter + kShroudRadius);
+  NewPart(parts, PartLabel::kSteeringColumn, "column_shroud")
+      .primitives.push_back(RodShape(Shape::kCapsule, a, b, kShroudRadius));
+}
+
+// A round hump on the dashboard's top at the centre line, its disc facing the driver.
+void AddHump(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const double r = s.features.hump_radius;
+  const Vector3d axis(-std::sin(kHumpTilt), 0, std::cos(kHumpTilt));
+  const Vector3d centre(l.dashboard_rear_x + r * std::cos(kHumpTilt), 0, s.dashboard_height);
+  NewPart(parts, PartLabel::kDashboard, "instrument_hump")
+      .primitives.push_back(RodShape(Shape::kCylinder, centre - axis * kHumpHalfHeight,
+                                     centre + axis * kHumpHalfHeight, r));
+}
+
+// Round dials on the face behind the wheel, below the top (on the lip when there is one).
+void AddGauges(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const int count = static_cast<int>(s.features.gauges);
+  Part& gauges = NewPart(parts, PartLabel::kDashboard, "gauges");
+  const double z = s.dashboard_height - kLipThickness / 2;
+  for (int i = 0; i < count; ++i) {
+    const double y = l.wheel_centre.y() + (i - (count - 1) / 2.0) * kGaugeSpacing;
+    gauges.primitives.push_back(RodShape(Shape::kCylinder, {l.dashboard_rear_x + 0.01, y, z},
+                                         {l.dashboard_rear_x - kGaugeDepth, y, z}, kGaugeRadius));
+  }
+}
+
+void AddConsole(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const double x0 = l.seat_front_x + 0.05, x1 = l.dashboard_rear_x;
+  const double base = std::min(l.FloorTop(s.floor_height, x0), l.FloorTop(s.floor_height, x1));
+  const double top =
+      std::max(l.FloorTop(s.floor_height, x0), l.FloorTop(s.floor_height, x1)) + kConsoleHeight;
+  NewPart(parts, PartLabel::kBody, "console")
+      .primitives.push_back(BoxShape({Vector3d(x0, -kConsoleWidth / 2, base - l.floor_thickness),
+                                      Vector3d(x1, kConsoleWidth / 2, top)}));
+}
+
+// A headrest on the seat back's top over each cushion, leaning with the back.
+void AddHeadrests(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const int count = std::max(1, static_cast<int>(s.features.seat_cushions));
+  const double gap = count > 1 ? s.features.seat_gap : 0;
+  const double width = (s.seat_width - (count - 1) * gap) / count;
+  const double back_top = s.seat_back_height + l.cushion_thickness;
+  Part& rests = NewPart(parts, PartLabel::kSeatBack, "headrests");
+  for (int i = 0; i < count; ++i) {
+    Primitive p;
+    p.shape = Shape::kBox;
+    p.pose = Eigen::Translation3d(l.seat_rear_x, 0, s.seat_height - l.cushion_thickness) *
+             Eigen::AngleAxisd(-s.seat_back_angle, Vector3d::UnitY()) *
+             Eigen::Translation3d(-kSeatBackThickness / 2,
+                                  -s.seat_width / 2 + width / 2 + i * (width + gap),
+                                  back_top + kHeadrestHeight / 2);
+    p.half_size = {kHeadrestDepth / 2, kHeadrestWidth / 2, kHeadrestHeight / 2};
+    rests.primitives.push_back(p);
+  }
+}
+
+// Each pad's arm, from its top up and forward to the lip's underside (or into the face).
+void AddPedalArms(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  std::vector<AlignedBox3d> pads;
+  for (const Part& part : parts) {
+    if (part.label == PartLabel::kPedal) pads.push_back(BoundingBox(part));
+  }
+  const double lip = s.features.lip_depth;
+  const double top = lip > 0 ? s.dashboard_height - kLipThickness : s.dashboard_height - 0.05;
+  const double end_x = lip > 0 ? l.dashboard_rear_x + lip / 2 : l.dashboard_rear_x + 0.02;
+  Part& arms = NewPart(parts, PartLabel::kBody, "pedal_arms");
+  for (const AlignedBox3d& pad : pads) {
+    const Vector3d from(pad.center().x(), pad.center().y(), pad.max().z());
+    arms.primitives.push_back(
+        RodShape(Shape::kCapsule, from, {std::max(end_x, from.x()), from.y(), top}, kArmRadius));
+  }
+}
+
+void AddCabClutter(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const VehicleFeatures& f = s.features;
+  const double passenger_y = -l.driver_y_sign * s.steering_wheel_offset;
+  if (f.bag_on_seat > 0) {
+    const double x = l.seat_front_x - s.seat_depth / 2;
+    NewPart(parts, PartLabel::kClutter, "bag_on_seat")
+        .primitives.push_back(
+            BoxShape({Vector3d(x - 0.12, passenger_y - 0.17, s.seat_height),
+                      Vector3d(x + 0.12, passenger_y + 0.17, s.seat_height + 0.2)}));
+  }
+  if (f.bottle > 0) {
+    const double x = l.dashboard_rear_x - kBottleRadius - 0.01;
+    const double z = s.dashboard_height - kLipThickness - kBottleHeight / 2;
+    Part& bottle = NewPart(parts, PartLabel::kClutter, "bottle");
+    bottle.primitives.push_back(RodShape(Shape::kCylinder, {x, passenger_y, z - kBottleHeight / 2},
+                                         {x, passenger_y, z + kBottleHeight / 2}, kBottleRadius));
+    bottle.primitives.push_back(
+        BoxShape({Vector3d(x - kBottleRadius - 0.01, passenger_y - kBottleRadius - 0.01, z - 0.06),
+                  Vector3d(l.dashboard_rear_x, passenger_y + kBottleRadius + 0.01, z - 0.03)}));
+  }
+  if (f.jacket > 0) {
+    const double x = l.floor_centre_x;
+    const double z = l.FloorTop(s.floor_height, x);
+    Part& jacket = NewPart(parts, PartLabel::kClutter, "jacket");
+    Primitive body;
+    body.shape = Shape::kBox;
+    body.pose = Eigen::Translation3d(x, passenger_y, z + 0.025) *
+                Eigen::AngleAxisd(kJacketYaw, Vector3d::UnitZ()) * Eigen::Isometry3d::Identity();
+    body.half_size = {0.18, 0.14, 0.025};
+    jacket.primitives.push_back(body);
+    jacket.primitives.push_back(RodShape(Shape::kCapsule, {x - 0.1, passenger_y + 0.12, z + 0.035},
+                                         {x + 0.22, passenger_y + 0.2, z + 0.035}, 0.035));
+  }
+}
+
+}  // namespace
+
+void AddFeatureParts(const VehicleSpec& spec, const VehicleLayout& layout,
+                     std::vector<Part>& parts) {
+  const VehicleFeatures& f = spec.features;
+  if (f.cage > 0) AddCage(spec, layout, parts);
+  if (f.grab_bar > 0) AddGrabBar(spec, layout, parts);
+  if (f.column_shroud > 0) AddShroud(spec, layout, parts);
+  if (f.hump_radius > 0) AddHump(spec, layout, parts);
+  if (f.gauges > 0) AddGauges(spec, layout, parts);
+  if (f.console > 0) AddConsole(spec, layout, parts);
+  if (f.headrests > 0) AddHeadrests(spec, layout, parts);
+  if (f.pedal_arms > 0) AddPedalArms(spec, layout, parts);
+  AddCabClutter(spec, layout, parts);
+}
+
+TriangleMesh CurvedHoodMesh(double x0, double x1, double width, double z0, double z1) {
+  // A height field over a (kAlong + 1) x (kAcross + 1) grid: the top falls by kFrontDrop of the
+  // shell's height toward the front (cubically, from level at the dashboard) and by kSideDrop
+  // toward the sides (quartically, a crown).
+  constexpr int kAlong = 24, kAcross = 16;
+  constexpr double kFrontDrop = 0.5, kSideDrop = 0.25;
+  const double h = z1 - z0;
+  auto top = [&](int i, int j) {
+    const double u = static_cast<double>(i) / kAlong;  // 0 at the dashboard
+    const double v = 2.0 * j / kAcross - 1;            // -1 .. 1 across
+    return z1 - h * (kFrontDrop * u * u * u + kSideDrop * v * v * v * v);
+  };
+  TriangleMesh mesh;
+  auto index = [](int i, int j, int layer) {
+    return static_cast<std::uint32_t>(layer * (kAlong + 1) * (kAcross + 1) + i * (kAcross + 1) + j);
+  };
+  for (int layer = 0; layer < 2; ++layer) {
+    for (int i = 0; i <= kAlong; ++i) {
+      for (int j = 0; j <= kAcross; ++j) {
+        const double x = x0 + (x1 - x0) * i / kAlong;
+        const double y = -width / 2 + width * j / kAcross;
+        mesh.vertices.emplace_back(x, y, layer == 0 ? top(i, j) : z0);
+      }
+    }
+  }
+  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    mesh.triangles.push_back({a, b, c});  // a b c d counter-clockwise from outside
+    mesh.triangles.push_back({a, c, d});
+  };
+  for (int i = 0; i < kAlong; ++i) {
+    for (int j = 0; j < kAcross; ++j) {
+      quad(index(i, j, 0), index(i + 1, j, 0), index(i + 1, j + 1, 0), index(i, j + 1, 0));
+      quad(index(i, j, 1), index(i, j + 1, 1), index(i + 1, j + 1, 1), index(i + 1, j, 1));
+    }
+  }
+  for (int i = 0; i < kAlong; ++i) {  // the sides at y = -w/2 (j = 0) and +w/2
+    quad(index(i, 0, 1), index(i + 1, 0, 1), index(i + 1, 0, 0), index(i, 0, 0));
+    quad(index(i, kAcross, 0), index(i + 1, kAcross, 0), index(i + 1, kAcross, 1),
+         index(i, kAcross, 1));
+  }
+  for (int j = 0; j < kAcross; ++j) {  // the back at x0 (i = 0) and the front at x1
+    quad(index(0, j, 0), index(0, j + 1, 0), index(0, j + 1, 1), index(0, j, 1));
+    quad(index(kAlong, j, 1), index(kAlong, j + 1, 1), index(kAlong, j + 1, 0),
+         index(kAlong, j, 0));
+  }
+  return mesh;
+}
+
+}  // namespace ingress::models
