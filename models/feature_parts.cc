@@ -140,7 +140,9 @@ void AddHeadrests(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part
 void AddPedalArms(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
   std::vector<AlignedBox3d> pads;
   for (const Part& part : parts) {
-    if (part.label == PartLabel::kPedal) pads.push_back(BoundingBox(part));
+    if (part.label == PartLabel::kPedal && !part.primitives.empty()) {
+      pads.push_back(BoundingBox(part));
+    }
   }
   const double lip = s.features.lip_depth;
   const double top = lip > 0 ? s.dashboard_height - kLipThickness : s.dashboard_height - 0.05;

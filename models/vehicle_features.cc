@@ -167,6 +167,17 @@ Status CheckFeatures(const VehicleSpec& s) {
     return Fail("pedal_lateral", "the pedals (" + Cm(f.pedal_lateral) +
                                      " toward the centre) do not fit on the floor");
   }
+  // No pad's centre in a front wheel's well, where the builder cuts the body (and a pad) away: a
+  // drawn pedal count or a move can put the outer pad there. A corner cut off is what some
+  // catalog vehicles have (the Ranger EV's brake).
+  const double pad_x = l.dashboard_rear_x - s.pedal_setback + f.pedal_forward;
+  const double well_back = s.wheelbase / 2 - s.tyre_diameter / 2 - kWheelWellGap;
+  const double well_inner = s.track / 2 - s.tyre_width / 2 - kWheelWellGap;
+  const double outer_pad = std::abs(centre) + (s.pedal_count - 1) * s.pedal_spacing / 2;
+  if (pad_x > well_back && outer_pad > well_inner) {
+    return Fail(f.pedal_forward != 0 ? "pedal_forward" : "pedal_lateral",
+                "the pedals reach into the front wheel's well");
+  }
   if (f.console > 0 && std::abs(centre) - half_group < kConsoleWidth / 2) {
     return Fail("console", "the console stands where the pedals are");
   }

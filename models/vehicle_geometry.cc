@@ -18,7 +18,6 @@ using Eigen::AlignedBox3d;
 using Eigen::Vector3d;
 
 // Sizes of parts no spec sheet gives; they only need to look and scan like the real thing.
-constexpr double kWheelWellGap = 0.03;  // between a tyre and the body around it
 constexpr double kBodyInset = 0;        // the body reaches the published width: the truth footprint
 // The hood sits on the body between its sides; a hood as wide as the body would share its side
 // faces, and a shared face has no single part label for the renderer or the laser.
