@@ -8,14 +8,37 @@
 
 namespace ingress::perception {
 
-// The per-cell highest point over the vehicle, for the seat and dashboard profiles.
+// The per-cell highest point over the vehicle under the cab's roof, for the seat and dashboard
+// profiles: each cell's heights are climbed from the lowest, and a gap of parts.ceiling_gap up to
+// a point over parts.ceiling_min_height ends the climb (issue 31: a golf cart's canopy or a UTV's
+// roof over the seat was taken for a cushion 1.2 m high from the laser's views).
 Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
-                  double cell) {
+                  double cell, const PartsConfig& config) {
   const int cols = std::max(1, static_cast<int>(std::ceil(vehicle.length / cell)));
   const int rows = std::max(1, static_cast<int>(std::ceil(vehicle.width / cell)));
   Heightmap map({-cols * cell / 2, -rows * cell / 2}, cell, cols, rows);
+  std::vector<std::pair<std::size_t, float>> in_cells;  // (row-major cell, height)
+  in_cells.reserve(points.size());
   for (const auto& p : points) {
-    if (pcl::isFinite(p)) map.Insert(p.x, p.y, p.z);
+    if (!pcl::isFinite(p)) continue;
+    if (const auto c = map.CellAt(p.x, p.y)) {
+      in_cells.emplace_back(static_cast<std::size_t>(c->row) * cols + c->col, p.z);
+    }
+  }
+  std::sort(in_cells.begin(), in_cells.end());
+  for (std::size_t i = 0; i < in_cells.size();) {
+    const std::size_t index = in_cells[i].first;
+    float top = in_cells[i].second;
+    std::size_t j = i + 1;
+    for (; j < in_cells.size() && in_cells[j].first == index; ++j) {
+      const float z = in_cells[j].second;
+      if (z - top > config.ceiling_gap && z > config.ceiling_min_height) break;
+      top = z;
+    }
+    for (; j < in_cells.size() && in_cells[j].first == index; ++j) {
+    }
+    map.at(static_cast<int>(index % cols), static_cast<int>(index / cols)) = top;
+    i = j;
   }
   return map;
 }

@@ -447,6 +447,13 @@ const std::array kSpecs = {
     SettingSpec{"parts.seat_tolerance", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::seat_tolerance>(), 1e-3, 0.5,
                 "heights this close to the cushion's are the cushion (ours)"},
+    SettingSpec{"parts.ceiling_gap", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::ceiling_gap>(), 0.05, 3.0,
+                "a gap this tall under points over parts.ceiling_min_height is a roof over the "
+                "cab (ours)"},
+    SettingSpec{"parts.ceiling_min_height", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::ceiling_min_height>(), 0.5, 5.0,
+                "a roof over the cab stands above this (ours)"},
     SettingSpec{"parts.back_rise", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::back_rise>(), 1e-3, 1.0,
                 "the back rest starts where the seat profile rises this much (ours)"},

@@ -325,6 +325,12 @@ struct PartsConfig {
   // surface's points over 9 cm, 2.6 sigma of 34 mm; ours).
   double post_max_width = 0.3;    // m
   double post_min_height = 0.15;  // m
+  // A roof over the cab: a cell's points above a gap of ceiling_gap whose upper side is over
+  // ceiling_min_height are left out of the seat's and the dashboard's top view (cabin_profile.cc).
+  // Every catalog wheel's and dashboard's top is under 1.35 m; roofs and canopies stand 1.7 to
+  // 2.1 m up (specs/; issue 31). Ours.
+  double ceiling_gap = 0.3;          // m
+  double ceiling_min_height = 1.45;  // m
   double back_rise = 0.1;       // m
   double seat_depth_max = 0.8;  // m; the cushion profile is followed at most this far back
   // Pedals are the floor's impingements within pedal_zone of its front edge and no higher than

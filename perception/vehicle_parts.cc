@@ -221,7 +221,7 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     frame = &resolved;
   }
   if (out.front_resolved()) {
-    const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size);
+    const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size, config.parts);
     out.seat = FindSeat(*frame, top, out.floor, -vehicle.length / 2, config.parts);
     out.dashboard = FindDashboard(*frame, top, out.floor, config.parts);
     out.pedals = FindPedals(top, out.floor, PedalsWheelY(out, model, model_sign), config.parts);

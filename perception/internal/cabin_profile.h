@@ -16,9 +16,10 @@
 
 namespace ingress::perception {
 
-// The per-cell highest point over the vehicle, for the seat and dashboard profiles.
+// The per-cell highest point over the vehicle under the cab's roof (parts.ceiling_gap,
+// ceiling_min_height), for the seat and dashboard profiles.
 Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
-                  double cell);
+                  double cell, const PartsConfig& config);
 
 // The upper median of `values` (reordered); nothing when there are none.
 std::optional<double> MedianOf(std::vector<float>& values);

@@ -205,6 +205,27 @@ TEST(VehiclePartsTest, TheDashboardsTopIgnoresThePillarsBesideIt) {
   EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
 }
 
+// A roof over the whole cab at 1.9 m, seen from below as well as the cab under it (a golf cart's
+// canopy, a UTV's roof): the seat and the dashboard are the cab's, not the roof's; a top view
+// without the ceiling (parts.ceiling_min_height above the roof) takes the roof for them.
+TEST(VehiclePartsTest, TheSeatAndTheDashboardAreTheCabsUnderARoof) {
+  SyntheticCabin cabin;
+  cabin.slabs_beneath.push_back(
+      {cabin.back_x - 0.1, cabin.dash_x_max, -cabin.width / 2, cabin.width / 2, 1.9});
+  const pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin);
+  const VehicleParts p = Find(cabin, cloud);
+  ExpectCabin(cabin, p);
+  Config no_ceiling;
+  no_ceiling.parts.ceiling_min_height = 2.5;
+  const VehicleParts roofed =
+      FindVehicleParts(cloud, {cabin.length, cabin.width}, no_ceiling, nullptr);
+  EXPECT_FALSE(roofed.seat.status == PartStatus::kFound &&
+               std::abs(roofed.seat.height - cabin.seat_height) < 0.01 &&
+               roofed.dashboard.status == PartStatus::kFound &&
+               std::abs(roofed.dashboard.top_z - cabin.dash_height) < 0.01)
+      << "the control: without the ceiling the roof hides the cab";
+}
+
 TEST(VehiclePartsTest, TheCushionAndTheDashboardAreMeasuredByTheirPointsNotTheirCellsHighest) {
   // A dense cloud (25 points in each 2 cm cell) with 3 mm of noise in height, as an Xtion's at
   // 1.5 m: each cell's highest point stands about 6 mm above the surface.
