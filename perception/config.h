@@ -325,6 +325,13 @@ struct PartsConfig {
   // surface's points over 9 cm, 2.6 sigma of 34 mm; ours).
   double post_max_width = 0.3;    // m
   double post_min_height = 0.15;  // m
+  // ... and a top level no deeper than rail_max_depth along x in any of its rows and no wider than
+  // rail_max_width, over a wider surface of more cells rail_min_height below it, is a rail (a grab
+  // bar, a windscreen frame's foot) standing over the dashboard: set aside too (tubes are 25-50 mm,
+  // and a tube between cells touches three 2 cm cells; ours).
+  double rail_max_depth = 0.07;   // m
+  double rail_max_width = 0.5;    // m (grab bars are 0.3-0.4 m)
+  double rail_min_height = 0.06;  // m
   // A roof over the cab: a cell's points above a gap of ceiling_gap whose upper side is over
   // ceiling_min_height are left out of the seat's and the dashboard's top view (cabin_profile.cc).
   // Every catalog wheel's and dashboard's top is under 1.35 m; roofs and canopies stand 1.7 to

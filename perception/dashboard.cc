@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -34,7 +35,7 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
   const auto raised = [&](float h) { return h > floor.height + config.seat_tolerance; };
   struct Cell {
     float height;
-    int row;
+    int row, col;
     bool upright;  // its points reach over parts.post_min_height up: a post, a pillar, a face
   };
   const std::vector<float> spreads =
@@ -43,7 +44,7 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
   ForEachCellIn(top, *rear, front, r.y_min, r.y_max, [&](int col, int row) {
     if (top.has_data(col, row) && raised(top.at(col, row))) {
       const float spread = spreads[static_cast<std::size_t>(row) * top.cols() + col];
-      cells.push_back({top.at(col, row), row, spread > config.post_min_height});
+      cells.push_back({top.at(col, row), row, col, spread > config.post_min_height});
     }
   });
   if (cells.empty()) {  // a band narrower than a cell misses the rise's own column
@@ -73,6 +74,22 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
   const auto across = [&](const std::set<int>& rows) {
     return static_cast<double>(rows.size()) * top.resolution();
   };
+  // The deepest run along x, in cells, of each row's cells in `of`.
+  const auto depths = [](const std::vector<Cell>& of) {
+    std::map<int, std::set<int>> cols;
+    for (const Cell& c : of) cols[c.row].insert(c.col);
+    std::map<int, int> deepest;
+    for (const auto& [row, in_row] : cols) {
+      int run = 0, best = 0, last = -2;
+      for (const int col : in_row) {
+        run = col == last + 1 ? run + 1 : 1;
+        best = std::max(best, run);
+        last = col;
+      }
+      deepest[row] = best;
+    }
+    return deepest;
+  };
   double upper = level(cells), top_floor = 0;
   for (;;) {
     top_floor = upper - config.seat_tolerance;
@@ -92,12 +109,39 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
     // Posts stand beside a surface wider than they are (a view that sees a strip of the dashboard
     // alone sees its face's top as narrow as a post) and well above it (a D435i's flying pixels
     // at the face's edge reach 7-15 cm above the top, on the G1 catalog sweep).
-    if (!posts || across(top_rows) > config.post_max_width ||
-        across(surface_rows) <= config.post_max_width) {
-      break;
+    const bool post_like = posts && across(top_rows) <= config.post_max_width &&
+                           across(surface_rows) > config.post_max_width;
+    // A rail (a grab bar's, a windscreen frame's) is a top level no deeper along x than
+    // parts.rail_max_depth in any row, across from twice that to parts.rail_max_width, with a
+    // surface of more cells parts.rail_min_height below it that reaches on beyond it (issue 31: a
+    // grab bar lifted a UTV's dashboard top 13 cm). The top itself seen as a strip from behind has
+    // nothing of the dashboard beyond it, and a face below it.
+    std::vector<Cell> top_level;
+    int surface_cells = 0;
+    std::map<int, int> top_end, surface_end;  // per row, the farthest column toward the front
+    for (const Cell& c : cells) {
+      if (c.height >= top_floor) {
+        top_level.push_back(c);
+        top_end[c.row] = std::max(top_end.count(c.row) ? top_end[c.row] : c.col, c.col);
+      } else if (!c.upright) {
+        ++surface_cells;
+        surface_end[c.row] = std::max(surface_end.count(c.row) ? surface_end[c.row] : c.col, c.col);
+      }
     }
+    bool rail_like = surface_cells > static_cast<int>(top_level.size()) &&
+                     across(top_rows) >= 2 * config.rail_max_depth &&
+                     across(top_rows) <= config.rail_max_width;
+    const int rail_cells = static_cast<int>(config.rail_max_depth / top.resolution());
+    bool surface_beyond = false;
+    for (const auto& [row, depth] : depths(top_level)) {
+      rail_like = rail_like && depth <= rail_cells;
+      const auto beyond = surface_end.find(row);
+      surface_beyond |= beyond != surface_end.end() && beyond->second > top_end[row];
+    }
+    rail_like = rail_like && surface_beyond;
+    if (!post_like && !rail_like) break;
     const double under = level(below);
-    if (upper - under < config.post_min_height) break;
+    if (upper - under < (post_like ? config.post_min_height : config.rail_min_height)) break;
     cells = std::move(below);
     upper = under;
   }

@@ -226,6 +226,25 @@ TEST(VehiclePartsTest, TheSeatAndTheDashboardAreTheCabsUnderARoof) {
       << "the control: without the ceiling the roof hides the cab";
 }
 
+// A grab bar over the dashboard in front of the passenger: a 3 cm rail 12 cm over the top, 0.3 m
+// across, on two posts; the top is the dashboard's, not the rail's.
+TEST(VehiclePartsTest, TheDashboardsTopIgnoresAGrabBarOverIt) {
+  SyntheticCabin cabin;
+  const double x0 = cabin.floor_x_max + 0.035, x1 = x0 + 0.03, rail = cabin.dash_height + 0.12;
+  cabin.slabs_beneath.push_back({x0, x1, -0.45, -0.15, rail});
+  for (const double y : {-0.45, -0.15}) cabin.posts.push_back({x0, x1, y - 0.015, y + 0.015, rail});
+  const pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin);
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  Config no_rails;  // the control: a rail no deeper than 1 mm is none
+  no_rails.parts.rail_max_depth = 0.001;
+  const VehicleParts railed = FindVehicleParts(cloud, {cabin.length, cabin.width}, no_rails);
+  ASSERT_EQ(railed.dashboard.status, PartStatus::kFound) << railed.dashboard.reason;
+  EXPECT_GT(railed.dashboard.top_z, cabin.dash_height + 0.1);
+}
+
 TEST(VehiclePartsTest, TheCushionAndTheDashboardAreMeasuredByTheirPointsNotTheirCellsHighest) {
   // A dense cloud (25 points in each 2 cm cell) with 3 mm of noise in height, as an Xtion's at
   // 1.5 m: each cell's highest point stands about 6 mm above the surface.
