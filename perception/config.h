@@ -166,7 +166,9 @@ struct RegistrationConfig {
 // Step 5: the floor (paper IV-A).
 struct FloorConfig {
   double z_min = 0.15;                     // m; floor-height slice (paper IV-A)
-  double z_max = 0.40;                     // m (paper IV-A)
+  // The paper's 0.40 m missed the class's higher floors: real UTVs' reach 0.45 m, and a floor
+  // sloping 5 deg rises 3 cm more at its rear (issue 31, realistic_sweep.yaml). Ours.
+  double z_max = 0.50;                     // m (paper IV-A: 0.40)
   double max_tilt = 0.087266462599716474;  // rad (5 deg); plane normal vs. vertical (paper IV-A)
   // ours: RANSAC's sampled planes tilt no more than this; the refit may tilt up to max_tilt. At
   // 5 deg a plane tilted across the vehicle, through part of the floor and part of the sill below

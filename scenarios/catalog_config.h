@@ -17,7 +17,7 @@
 namespace ingress::scenarios {
 
 // Sets the vehicle rectangle bounds (length, width, length/width) and the steering-wheel radius
-// bounds from `bounds`. The floor-height slice keeps the paper's [0.15, 0.40] m, which contains
+// bounds from `bounds`. The floor-height slice keeps its defaults ([0.15, 0.50] m), which contain
 // every catalog floor (tested), because most catalog floor heights are estimates.
 void ApplyCatalogBounds(const models::DimensionBounds& bounds, perception::Config& config);
 

@@ -16,6 +16,14 @@ count: 1         # scenes
 vehicles: [golf_cart]
 drive: catalog   # catalog (as the spec says), left, right or random (per scene)
 jitter: 0.0      # each spec dimension scaled by a factor in [1 - jitter, 1 + jitter], <= 0.2
+# After the jitter, per scene: catalog figures drawn anew, FIGURE: [min, max] (an angle's key
+# ends in _deg), and what real vehicles have beyond the template (models/vehicle_features.h lists
+# every option and its range): a flag's probability (roof: 0.5), a value's range (lip_depth:
+# [0.04, 0.15]), or either with its probability (hump_radius: {p: 0.3, range: [0.12, 0.22]}).
+# Options whose parent is off are dropped (no roof without the cage); a draw that makes no valid
+# vehicle is drawn again. scenarios/realistic_sweep.yaml draws them all. None by default:
+# figures: {floor_height: [0.25, 0.45], steering_wheel_tilt_deg: [20, 60]}
+# features: {cage: 0.7, cage_height: [1.75, 2.05], roof: 0.6, lip_depth: {p: 0.7, range: [0.04, 0.15]}}
 
 # Where the vehicle frame stands in the world: a number, or [min, max] drawn per scene.
 pose:

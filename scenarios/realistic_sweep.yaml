@@ -57,3 +57,56 @@ sensors: [xtion, hokuyo]
 views:
   presets: all
   random: 2
+
+# Gates on every part, set by catalog_sweep.yaml's rule (errors 1.5 times the measured value and
+# at least 2 mm / 0.2 deg more; rates one more miss over 10 rows or more) at what seed 31's 16
+# scenes give now (issue 31; the measured value and its rows in each comment). They hold what is
+# reached, not the issue's targets: the floor's reach under a dashboard lip (10 cm at the 95th
+# percentile), the dashboard's face in views with a footwell, the pedals and the seat's front in
+# views are short of them (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes):
+# `ingress run scenarios/realistic_sweep.yaml --out real` then `ingress gate real`.
+gates:
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.0225}  # 13.63 mm, 16 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.55}  # 0.21 deg, 16 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.046}  # 29.18 mm, 16 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.023}  # 13.90 mm, 16 rows
+  - {metric: registered, statistic: rate, sensor: views, min: 0.94}  # 0.953, 192 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.007}  # 3.09 mm, 183 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.0195}  # 11.48 mm, 183 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.3}  # 0.06 deg, 183 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.6}  # 0.24 deg, 183 rows
+  - {metric: floor_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 0.993, 140 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.52 mm, 176 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.009}  # 4.60 mm, 176 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.159}  # 104.41 mm, 176 rows
+  - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.954, 108 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 18 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0085}  # 4.16 mm, 122 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.021}  # 12.49 mm, 122 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.64 mm, 122 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0145}  # 8.26 mm, 122 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.5}  # 0.19 deg, 122 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.45}  # 0.81 deg, 122 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.87}  # 0.884, 199 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.027}  # 16.54 mm, 176 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.161}  # 105.67 mm, 176 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.02}  # 11.88 mm, 176 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.046}  # 29.05 mm, 176 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.869, 199 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.039}  # 24.65 mm, 173 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.197}  # 129.92 mm, 173 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.01 mm, 173 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.5295}  # 351.59 mm, 173 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.75}  # 0.812, 16 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.26}  # 0.269, 183 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.04}  # 25.23 mm, 86 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2855}  # 188.98 mm, 86 rows
+  - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 183 rows
+  - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 183 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.954, 108 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 122 rows

@@ -31,7 +31,7 @@ TEST(ConfigTest, DefaultsAreThePapersValues) {
   EXPECT_NEAR(config.registration.fine_angle_range, 5 * kDegree, 1e-15);
   EXPECT_NEAR(config.registration.fine_angle_step, 0.5 * kDegree, 1e-15);
   EXPECT_DOUBLE_EQ(config.floor.z_min, 0.15);
-  EXPECT_DOUBLE_EQ(config.floor.z_max, 0.40);
+  EXPECT_DOUBLE_EQ(config.floor.z_max, 0.50);  // ours: the paper's 0.40 misses real floors
   EXPECT_NEAR(config.floor.max_tilt, 5 * kDegree, 1e-15);
   EXPECT_EQ(config.floor.iterations, 10);
   EXPECT_NEAR(config.wheel.tilt_min, 20 * kDegree, 1e-15);
@@ -178,9 +178,9 @@ TEST(ConfigTest, TopLevelMustBeAMapping) {
 }
 
 TEST(ConfigTest, RelationsBetweenKeysAreChecked) {
-  Result<Config> parsed = ParseConfigYaml("floor:\n  z_min: 0.5\n", "my.yaml");
+  Result<Config> parsed = ParseConfigYaml("floor:\n  z_min: 0.6\n", "my.yaml");
   ASSERT_FALSE(parsed.ok());
-  EXPECT_NE(parsed.error().what.find("floor.z_min = 0.5 must be below floor.z_max = 0.4"),
+  EXPECT_NE(parsed.error().what.find("floor.z_min = 0.6 must be below floor.z_max = 0.5"),
             std::string::npos)
       << parsed.error().what;
 }
@@ -206,7 +206,7 @@ TEST(ConfigTest, BadAssignmentsNameTheKey) {
   EXPECT_NE(status.error().what.find("expected group.field=value"), std::string::npos);
   status = ApplyConfigAssignment("vehicle.particles=12abc", config);
   ASSERT_FALSE(status.ok());
-  EXPECT_DOUBLE_EQ(config.floor.z_max, 0.40) << "a failed assignment must change nothing";
+  EXPECT_DOUBLE_EQ(config.floor.z_max, 0.50) << "a failed assignment must change nothing";
 }
 
 TEST(ConfigTest, ValidateCatchesBadValuesSetInCode) {

@@ -27,12 +27,13 @@ Error ParseError(const std::string& yaml) {
 }
 
 TEST(ScenarioTest, BuiltInScenariosLoadWithTheirGates) {
-  for (const char* name : {"paper_golf_cart.yaml", "catalog_sweep.yaml", "gates.yaml"}) {
+  for (const char* name :
+       {"paper_golf_cart.yaml", "catalog_sweep.yaml", "realistic_sweep.yaml", "gates.yaml"}) {
     auto scenario = LoadScenario(BuiltIn(name));
     ASSERT_TRUE(scenario.ok()) << scenario.error().Message();
     EXPECT_FALSE(scenario.value().name.empty());
   }
-  for (const char* name : {"paper_golf_cart.yaml", "gates.yaml"}) {
+  for (const char* name : {"paper_golf_cart.yaml", "gates.yaml", "realistic_sweep.yaml"}) {
     auto gates = LoadGates(BuiltIn(name));
     ASSERT_TRUE(gates.ok()) << gates.error().Message();
     EXPECT_GE(gates.value().size(), 2u);

@@ -52,7 +52,7 @@ TEST(IngressCliTest, ConfigDumpPrintsYamlThatReadsBack) {
   const CommandRun run = Ingress("config dump");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("floor:\n"), std::string::npos);
-  EXPECT_NE(run.out.find("  z_max: 0.4  #"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  z_max: 0.5  #"), std::string::npos) << run.out;
   TempDir dir;
   const std::string file = dir.Write("dumped.yaml", run.out);
   const CommandRun again = Ingress("config dump --config " + file);
