@@ -14,7 +14,6 @@ namespace {
 using Eigen::AlignedBox3d;
 using Eigen::Vector3d;
 
-constexpr double kSeatBackThickness = 0.08;  // as models/vehicle_geometry.cc builds the back
 constexpr double kPillarLean = 0.25;         // A-pillars lean back a quarter of their rise
 constexpr double kHumpTilt = 30 * std::numbers::pi / 180;  // facing the driver, from vertical
 constexpr double kGaugeSpacing = 0.11;

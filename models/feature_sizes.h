@@ -6,6 +6,7 @@
 namespace ingress::models {
 
 inline constexpr double kPedalThickness = 0.03;
+inline constexpr double kSeatBackThickness = 0.08;
 inline constexpr double kWheelWellGap = 0.03;  // between a road wheel and the body around it
 inline constexpr double kCageClearance = 0.1;   // rails over the seat back and the wheel
 inline constexpr double kPillarRadius = 0.025;  // cage tubes, 50 mm across

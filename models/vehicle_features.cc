@@ -13,7 +13,7 @@
 namespace ingress::models {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
 struct OptionField {
   FeatureOption option;
@@ -40,7 +40,8 @@ const std::vector<OptionField>& Fields() {
       {{"gauges", "count", 0, 3, "round gauges on the dashboard's face behind the wheel"},
        &VehicleFeatures::gauges},
       {{"console", "flag", 0, 1, "a centre console on the floor"}, &VehicleFeatures::console},
-      {{"floor_slope", "angle", -6 * kDeg, 6 * kDeg, "the floor rising toward the rear (> 0)"},
+      {{"floor_slope", "angle", -6 * kRadiansPerDegree, 6 * kRadiansPerDegree,
+        "the floor rising toward the rear (> 0)"},
        &VehicleFeatures::floor_slope},
       {{"seat_cushions", "count", 0, 3, "1 a bench, 2 buckets, 3 cushions"},
        &VehicleFeatures::seat_cushions},
@@ -75,14 +76,16 @@ const OptionField* FindField(const std::string& key) {
   return nullptr;
 }
 
-std::string Cm(double metres) {
+std::string Centimetres(double metres) {
   std::ostringstream out;
   out.precision(3);
   out << metres * 100 << " cm";
   return out.str();
 }
 
-Error Fail(const std::string& key, const std::string& what) { return {"features." + key, what}; }
+Error FeatureError(const std::string& key, const std::string& what) {
+  return {"features." + key, what};
+}
 
 }  // namespace
 
@@ -129,10 +132,10 @@ Status CheckFeatures(const VehicleSpec& s) {
     if (!std::isfinite(value) || (value != 0 && (value < o.min || value > o.max))) {
       std::ostringstream what;
       what << value << " is outside [" << o.min << ", " << o.max << "] (0 is off)";
-      return Fail(o.key, what.str());
+      return FeatureError(o.key, what.str());
     }
     if ((o.kind == "flag" || o.kind == "count") && value != std::round(value)) {
-      return Fail(o.key, "must be a whole number");
+      return FeatureError(o.key, "must be a whole number");
     }
   }
   const VehicleLayout l = ComputeLayout(s);
@@ -140,32 +143,34 @@ Status CheckFeatures(const VehicleSpec& s) {
   if (f.cage > 0) {
     const double needed = std::max(seat_back_top, l.wheel_max_z) + kCageClearance;
     if (f.cage_height < needed) {
-      return Fail("cage_height", "the cage's rails (" + Cm(f.cage_height) +
-                                     ") must clear the seat back and the wheel by " +
-                                     Cm(kCageClearance) + " (" + Cm(needed) + ")");
+      return FeatureError("cage_height", "the cage's rails (" + Centimetres(f.cage_height) +
+                                             ") must clear the seat back and the wheel by " +
+                                             Centimetres(kCageClearance) + " (" +
+                                             Centimetres(needed) + ")");
     }
   } else if (f.roof > 0) {
-    return Fail("roof", "a roof needs the cage to stand on");
+    return FeatureError("roof", "a roof needs the cage to stand on");
   }
   if (f.pedal_forward > 0 &&
       l.dashboard_rear_x - s.pedal_setback + f.pedal_forward + kPedalThickness / 2 >
           l.dashboard_rear_x + f.lip_depth) {
-    return Fail("pedal_forward", "the pads (" + Cm(f.pedal_forward) +
-                                     " forward) reach into the dashboard: the footwell is " +
-                                     Cm(f.lip_depth) + " deep and the pads " + Cm(s.pedal_setback) +
-                                     " behind its face");
+    return FeatureError("pedal_forward",
+                        "the pads (" + Centimetres(f.pedal_forward) +
+                            " forward) reach into the dashboard: the footwell is " +
+                            Centimetres(f.lip_depth) + " deep and the pads " +
+                            Centimetres(s.pedal_setback) + " behind its face");
   }
   if (f.lip_depth > 0 &&
       s.dashboard_height - kLipThickness < s.floor_height + s.pedal_height + kLipClearance) {
-    return Fail("lip_depth", "the dashboard (" + Cm(s.dashboard_height) +
-                                 ") is too low for a lip over the pedals");
+    return FeatureError("lip_depth", "the dashboard (" + Centimetres(s.dashboard_height) +
+                                         ") is too low for a lip over the pedals");
   }
   // The pedals' group across, after pedal_lateral, stays on the floor and clear of a console.
   const double centre = s.steering_wheel_offset - f.pedal_lateral;  // toward the driver's side
   const double half_group = (s.pedal_count - 1) * s.pedal_spacing / 2 + s.pedal_width / 2;
   if (std::abs(centre) + half_group > s.floor_width / 2) {
-    return Fail("pedal_lateral", "the pedals (" + Cm(f.pedal_lateral) +
-                                     " toward the centre) do not fit on the floor");
+    return FeatureError("pedal_lateral", "the pedals (" + Centimetres(f.pedal_lateral) +
+                                             " toward the centre) do not fit on the floor");
   }
   // No pad's centre in a front wheel's well, where the builder cuts the body (and a pad) away: a
   // drawn pedal count or a move can put the outer pad there. A corner cut off is what some
@@ -175,33 +180,33 @@ Status CheckFeatures(const VehicleSpec& s) {
   const double well_inner = s.track / 2 - s.tyre_width / 2 - kWheelWellGap;
   const double outer_pad = std::abs(centre) + (s.pedal_count - 1) * s.pedal_spacing / 2;
   if (pad_x > well_back && outer_pad > well_inner) {
-    return Fail(f.pedal_forward != 0 ? "pedal_forward" : "pedal_lateral",
-                "the pedals reach into the front wheel's well");
+    return FeatureError(f.pedal_forward != 0 ? "pedal_forward" : "pedal_lateral",
+                        "the pedals reach into the front wheel's well");
   }
   if (f.console > 0 && std::abs(centre) - half_group < kConsoleWidth / 2) {
-    return Fail("console", "the console stands where the pedals are");
+    return FeatureError("console", "the console stands where the pedals are");
   }
   if (f.seat_cushions >= 2) {
     const double cushion = (s.seat_width - (f.seat_cushions - 1) * f.seat_gap) / f.seat_cushions;
     if (cushion < kMinCushionWidth) {
-      return Fail("seat_gap",
-                  "the cushions would be " + Cm(cushion) + " wide, under " + Cm(kMinCushionWidth));
+      return FeatureError("seat_gap", "the cushions would be " + Centimetres(cushion) +
+                                          " wide, under " + Centimetres(kMinCushionWidth));
     }
   }
   if (f.cushion_rise >= l.cushion_thickness) {
-    return Fail("cushion_rise", "the rise must be less than the cushion's thickness");
+    return FeatureError("cushion_rise", "the rise must be less than the cushion's thickness");
   }
   if (2 * f.hump_radius > s.dashboard_depth + s.hood_length) {
-    return Fail("hump_radius", "the hump is deeper than the dashboard and hood");
+    return FeatureError("hump_radius", "the hump is deeper than the dashboard and hood");
   }
   if (f.bed_overhang > 0 && s.bed_length <= 0) {
-    return Fail("bed_overhang", "the vehicle has no cargo bed");
+    return FeatureError("bed_overhang", "the vehicle has no cargo bed");
   }
   if (f.floor_slope != 0 &&
       s.floor_height - std::abs(std::tan(f.floor_slope)) * (s.floor_length / 2 + f.lip_depth) -
               l.floor_thickness <=
           s.ground_clearance) {
-    return Fail("floor_slope", "the sloped floor's low end goes through the chassis");
+    return FeatureError("floor_slope", "the sloped floor's low end goes through the chassis");
   }
   return OkStatus();
 }

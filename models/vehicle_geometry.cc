@@ -23,7 +23,6 @@ constexpr double kBodyInset = 0;        // the body reaches the published width:
 // faces, and a shared face has no single part label for the renderer or the laser.
 constexpr double kHoodInset = 0.01;
 constexpr double kMinShell = 0.05;  // the curved hood's shell, at the least
-constexpr double kSeatBackThickness = 0.08;
 constexpr double kBedPanelThickness = 0.02;
 constexpr double kHubRadius = 0.04;
 constexpr double kHubHalfLength = 0.03;
