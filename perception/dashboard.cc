@@ -119,13 +119,17 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
     std::vector<Cell> top_level;
     int surface_cells = 0;
     std::map<int, int> top_end, surface_end;  // per row, the farthest column toward the front
+    const auto extend = [](std::map<int, int>& end, const Cell& c) {
+      const auto [at, inserted] = end.emplace(c.row, c.col);
+      if (!inserted) at->second = std::max(at->second, c.col);
+    };
     for (const Cell& c : cells) {
       if (c.height >= top_floor) {
         top_level.push_back(c);
-        top_end[c.row] = std::max(top_end.count(c.row) ? top_end[c.row] : c.col, c.col);
+        extend(top_end, c);
       } else if (!c.upright) {
         ++surface_cells;
-        surface_end[c.row] = std::max(surface_end.count(c.row) ? surface_end[c.row] : c.col, c.col);
+        extend(surface_end, c);
       }
     }
     bool rail_like = surface_cells > static_cast<int>(top_level.size()) &&
