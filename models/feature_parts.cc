@@ -17,7 +17,17 @@ using Eigen::Vector3d;
 constexpr double kPillarLean = 0.25;         // A-pillars lean back a quarter of their rise
 constexpr double kHumpTilt = 30 * std::numbers::pi / 180;  // facing the driver, from vertical
 constexpr double kGaugeSpacing = 0.11;
+constexpr double kGrabBarRise = 0.12, kGrabBarHalfWidth = 0.15, kGrabBarRadius = 0.015;
+constexpr double kShroudMinReach = 0.1;   // the shroud starts at least this far from the hub
+constexpr double kConsoleSetback = 0.05;  // its rear end in front of the seat's front edge
+constexpr double kArmDrop = 0.05;         // a lipless dashboard's arms end this far under its top
+constexpr double kArmIntoFace = 0.02;     // ... and this far into its face
+constexpr double kFaceClearance = 0.01;   // between the face and what stands in front of it
+constexpr double kBagHalfDepth = 0.12, kBagHalfWidth = 0.17, kBagHeight = 0.2;
 constexpr double kBottleRadius = 0.035, kBottleHeight = 0.22;
+constexpr double kHolderBelow = 0.06, kHolderThickness = 0.03;  // the bottle's holder under it
+constexpr double kJacketHalfX = 0.18, kJacketHalfY = 0.14, kJacketHalfZ = 0.025;
+constexpr double kSleeveRadius = 0.035;
 constexpr double kJacketYaw = 20 * std::numbers::pi / 180;
 
 Part& NewPart(std::vector<Part>& parts, PartLabel label, std::string name) {
@@ -64,12 +74,12 @@ void AddCage(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& pa
 void AddGrabBar(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
   const double y = -l.driver_y_sign * s.steering_wheel_offset;
   const double x = l.dashboard_rear_x + 2 * kPillarRadius;
-  const double z0 = s.dashboard_height, z1 = s.dashboard_height + 0.12;
-  const double half = 0.15;
+  const double z0 = s.dashboard_height, z1 = s.dashboard_height + kGrabBarRise;
+  const double half = kGrabBarHalfWidth, r = kGrabBarRadius;
   Part& bar = NewPart(parts, PartLabel::kRollBar, "grab_bar");
-  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y - half, z0}, {x, y - half, z1}, 0.015));
-  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y + half, z0}, {x, y + half, z1}, 0.015));
-  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y - half, z1}, {x, y + half, z1}, 0.015));
+  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y - half, z0}, {x, y - half, z1}, r));
+  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y + half, z0}, {x, y + half, z1}, r));
+  bar.primitives.push_back(RodShape(Shape::kCapsule, {x, y - half, z1}, {x, y + half, z1}, r));
 }
 
 // A cover round the column where it enters the dashboard (its face or its top).
@@ -77,7 +87,7 @@ void AddShroud(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& 
   const Vector3d down = -l.wheel_normal;  // from the wheel into the dashboard: +x, -z
   double enter = (l.dashboard_rear_x - l.wheel_centre.x()) / down.x();
   if (down.z() < 0) enter = std::max(enter, (l.wheel_centre.z() - s.dashboard_height) / -down.z());
-  const Vector3d a = l.wheel_centre + down * std::max(enter - kShroudLength, 0.1);
+  const Vector3d a = l.wheel_centre + down * std::max(enter - kShroudLength, kShroudMinReach);
   const Vector3d b = l.wheel_centre + down * (enter + kShroudRadius);
   NewPart(parts, PartLabel::kSteeringColumn, "column_shroud")
       .primitives.push_back(RodShape(Shape::kCapsule, a, b, kShroudRadius));
@@ -100,13 +110,14 @@ void AddGauges(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& 
   const double z = s.dashboard_height - kLipThickness / 2;
   for (int i = 0; i < count; ++i) {
     const double y = l.wheel_centre.y() + (i - (count - 1) / 2.0) * kGaugeSpacing;
-    gauges.primitives.push_back(RodShape(Shape::kCylinder, {l.dashboard_rear_x + 0.01, y, z},
+    gauges.primitives.push_back(RodShape(Shape::kCylinder,
+                                         {l.dashboard_rear_x + kFaceClearance, y, z},
                                          {l.dashboard_rear_x - kGaugeDepth, y, z}, kGaugeRadius));
   }
 }
 
 void AddConsole(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
-  const double x0 = l.seat_front_x + 0.05, x1 = l.dashboard_rear_x;
+  const double x0 = l.seat_front_x + kConsoleSetback, x1 = l.dashboard_rear_x;
   const double base = std::min(l.FloorTop(s.floor_height, x0), l.FloorTop(s.floor_height, x1));
   const double top =
       std::max(l.FloorTop(s.floor_height, x0), l.FloorTop(s.floor_height, x1)) + kConsoleHeight;
@@ -144,8 +155,8 @@ void AddPedalArms(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part
     }
   }
   const double lip = s.features.lip_depth;
-  const double top = lip > 0 ? s.dashboard_height - kLipThickness : s.dashboard_height - 0.05;
-  const double end_x = lip > 0 ? l.dashboard_rear_x + lip / 2 : l.dashboard_rear_x + 0.02;
+  const double top = s.dashboard_height - (lip > 0 ? kLipThickness : kArmDrop);
+  const double end_x = l.dashboard_rear_x + (lip > 0 ? lip / 2 : kArmIntoFace);
   Part& arms = NewPart(parts, PartLabel::kBody, "pedal_arms");
   for (const AlignedBox3d& pad : pads) {
     const Vector3d from(pad.center().x(), pad.center().y(), pad.max().z());
@@ -161,18 +172,21 @@ void AddCabClutter(const VehicleSpec& s, const VehicleLayout& l, std::vector<Par
     const double x = l.seat_front_x - s.seat_depth / 2;
     NewPart(parts, PartLabel::kClutter, "bag_on_seat")
         .primitives.push_back(
-            BoxShape({Vector3d(x - 0.12, passenger_y - 0.17, s.seat_height),
-                      Vector3d(x + 0.12, passenger_y + 0.17, s.seat_height + 0.2)}));
+            BoxShape({Vector3d(x - kBagHalfDepth, passenger_y - kBagHalfWidth, s.seat_height),
+                      Vector3d(x + kBagHalfDepth, passenger_y + kBagHalfWidth,
+                               s.seat_height + kBagHeight)}));
   }
   if (f.bottle > 0) {
-    const double x = l.dashboard_rear_x - kBottleRadius - 0.01;
+    const double x = l.dashboard_rear_x - kBottleRadius - kFaceClearance;
     const double z = s.dashboard_height - kLipThickness - kBottleHeight / 2;
     Part& bottle = NewPart(parts, PartLabel::kClutter, "bottle");
     bottle.primitives.push_back(RodShape(Shape::kCylinder, {x, passenger_y, z - kBottleHeight / 2},
                                          {x, passenger_y, z + kBottleHeight / 2}, kBottleRadius));
     bottle.primitives.push_back(
-        BoxShape({Vector3d(x - kBottleRadius - 0.01, passenger_y - kBottleRadius - 0.01, z - 0.06),
-                  Vector3d(l.dashboard_rear_x, passenger_y + kBottleRadius + 0.01, z - 0.03)}));
+        BoxShape({Vector3d(x - kBottleRadius - kFaceClearance,
+                           passenger_y - kBottleRadius - kFaceClearance, z - kHolderBelow),
+                  Vector3d(l.dashboard_rear_x, passenger_y + kBottleRadius + kFaceClearance,
+                           z - kHolderBelow + kHolderThickness)}));
   }
   if (f.jacket > 0) {
     const double x = l.floor_centre_x;
@@ -180,12 +194,14 @@ void AddCabClutter(const VehicleSpec& s, const VehicleLayout& l, std::vector<Par
     Part& jacket = NewPart(parts, PartLabel::kClutter, "jacket");
     Primitive body;
     body.shape = Shape::kBox;
-    body.pose = Eigen::Translation3d(x, passenger_y, z + 0.025) *
+    body.pose = Eigen::Translation3d(x, passenger_y, z + kJacketHalfZ) *
                 Eigen::AngleAxisd(kJacketYaw, Vector3d::UnitZ()) * Eigen::Isometry3d::Identity();
-    body.half_size = {0.18, 0.14, 0.025};
+    body.half_size = {kJacketHalfX, kJacketHalfY, kJacketHalfZ};
     jacket.primitives.push_back(body);
-    jacket.primitives.push_back(RodShape(Shape::kCapsule, {x - 0.1, passenger_y + 0.12, z + 0.035},
-                                         {x + 0.22, passenger_y + 0.2, z + 0.035}, 0.035));
+    // A sleeve across it.
+    jacket.primitives.push_back(
+        RodShape(Shape::kCapsule, {x - 0.1, passenger_y + 0.12, z + kSleeveRadius},
+                 {x + 0.22, passenger_y + 0.2, z + kSleeveRadius}, kSleeveRadius));
   }
 }
 
