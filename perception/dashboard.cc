@@ -113,9 +113,9 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
                            across(surface_rows) > config.post_max_width;
     // A rail (a grab bar's, a windscreen frame's) is a top level no deeper along x than
     // parts.rail_max_depth in any row, across from twice that to parts.rail_max_width, with a
-    // surface of more cells parts.rail_min_height below it that reaches on beyond it (issue 31: a
-    // grab bar lifted a UTV's dashboard top 13 cm). The top itself seen as a strip from behind has
-    // nothing of the dashboard beyond it, and a face below it.
+    // wider surface of more cells parts.rail_min_height below it that reaches on beyond it (issue
+    // 31: a grab bar lifted a UTV's dashboard top 13 cm). The top itself seen as a strip from
+    // behind has nothing of the dashboard beyond it, and a face below it.
     std::vector<Cell> top_level;
     int surface_cells = 0;
     std::map<int, int> top_end, surface_end;  // per row, the farthest column toward the front
@@ -133,6 +133,7 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
       }
     }
     bool rail_like = surface_cells > static_cast<int>(top_level.size()) &&
+                     across(surface_rows) > across(top_rows) &&
                      across(top_rows) >= 2 * config.rail_max_depth &&
                      across(top_rows) <= config.rail_max_width;
     const int rail_cells = static_cast<int>(config.rail_max_depth / top.resolution());

@@ -74,8 +74,10 @@ gates:
   # Pedals: the share of true pedals found (a centre within 5 cm), centre error
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 1}  # 1.000, 4 rows
   - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.2}  # 0.225, 40 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0325}  # 21.48 mm, 18 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.116}  # 77.04 mm, 18 rows
+  # Measured again when scene 2's jittered Ranger was drawn anew (its brake's centre had been in
+  # the wheel's well, a 2 cm sliver of pad as its truth; models/vehicle_features.cc):
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0525}  # 33.51 mm, 19 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.185}  # 122.15 mm, 19 rows
   # Front/back and driver side: resolved and correct
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
   - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 40 rows

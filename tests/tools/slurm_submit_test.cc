@@ -86,12 +86,12 @@ TEST(SlurmSubmit, ShardsAndSweepsOnSlurmMergeIntoTheLocalTablesAndResubmitRunsOn
   EXPECT_EQ(ReadFile(cluster + "/shards/1/scenes/scene_0000/results.json"), other);
   EXPECT_EQ(UntimedCsv(cluster + "/metrics.csv"), UntimedCsv(local + "/metrics.csv"));
 
-  // A sweep of two values (0.40 m is floor.z_max's default) over the 4 scenes: 3 capture tasks
+  // A sweep of two values (0.50 m is floor.z_max's default) over the 4 scenes: 3 capture tasks
   // (scenes 0 and 3, 1, 2), then 8 pairs over 3 tasks, each perceiving a block of them from the
   // shared captures, then the report.
   const std::string tuned = dir.File("tuned");
   const auto tune = Ingress("tune " + scenario + " --out " + tuned +
-                                " --sweep floor.z_max=0.32,0.40 --tasks 3 --cpus-per-task 1 "
+                                " --sweep floor.z_max=0.32,0.50 --tasks 3 --cpus-per-task 1 "
                                 "--mem 1500 --time 30",
                             60);
   ASSERT_EQ(tune.exit_code, 0) << tune.out << tune.err;
@@ -108,7 +108,7 @@ TEST(SlurmSubmit, ShardsAndSweepsOnSlurmMergeIntoTheLocalTablesAndResubmitRunsOn
                       "taken again: 2)"),
             std::string::npos)
       << ReadFile(tuned + "/slurm/logs/perceive-2.log");
-  EXPECT_EQ(UntimedCsv(tuned + "/floor.z_max=0.4/metrics.csv"), UntimedCsv(local + "/metrics.csv"));
+  EXPECT_EQ(UntimedCsv(tuned + "/floor.z_max=0.5/metrics.csv"), UntimedCsv(local + "/metrics.csv"));
   EXPECT_EQ(UntimedCsv(tuned + "/floor.z_max=0.32/metrics.csv").size(),
             UntimedCsv(local + "/metrics.csv").size());
 }
