@@ -118,7 +118,8 @@ TEST(VehicleFeaturesTest, ASlopedFloorMeetsItsTruthAtItsCentre) {
     const VehicleTruth truth = ComputeTruth(spec);
     EXPECT_EQ(truth.floor.slope, slope);
     EXPECT_EQ(truth.floor.height, spec.floor_height);
-    const Primitive& panel = FindPart(BuildVehicle(spec), "floor")->primitives.at(0);
+    const VehicleModel model = BuildVehicle(spec);
+    const Primitive& panel = FindPart(model, "floor")->primitives.at(0);
     const Eigen::Vector3d front = TopCorner(panel, 1, 0), rear = TopCorner(panel, -1, 0);
     EXPECT_NEAR(front.x(), truth.floor.x_max, 1e-9);
     EXPECT_NEAR(rear.x(), truth.floor.x_min, 1e-9);
@@ -133,7 +134,8 @@ TEST(VehicleFeaturesTest, ARisingCushionKeepsItsHeightAtItsMiddle) {
   spec.features.seat_cushions = 2, spec.features.seat_gap = 0.1;
   ASSERT_TRUE(CheckGeometry(spec).ok());
   const VehicleTruth truth = ComputeTruth(spec);
-  const Part& cushion = *FindPart(BuildVehicle(spec), "seat_cushion");
+  const VehicleModel model = BuildVehicle(spec);
+  const Part& cushion = *FindPart(model, "seat_cushion");
   ASSERT_EQ(cushion.primitives.size(), 2u);
   for (const Primitive& p : cushion.primitives) {
     const Eigen::Vector3d front = TopCorner(p, 1, 1), rear = TopCorner(p, -1, 1);
