@@ -234,16 +234,26 @@ Status Reader::ReadClutter(const YAML::Node& node, Scenario::Clutter& clutter) c
   return OkStatus();
 }
 
+// A `figures:` or `features:` key without its "_deg" suffix, and whether it had one (an angle's
+// range is written in degrees).
+std::pair<std::string, bool> WithoutDegrees(const std::string& name) {
+  constexpr std::string_view kSuffix = "_deg";
+  if (!name.ends_with(kSuffix)) return {name, false};
+  return {name.substr(0, name.size() - kSuffix.size()), true};
+}
+
 // figures: {KEY: [min, max], ...}: a catalog figure drawn anew per scene; an angle's key ends in
 // _deg and its range is in degrees.
 Status Reader::ReadFigures(const YAML::Node& node, std::vector<ValueDraw>& draws) const {
   if (!node.IsMap()) return At(node, "figures", "must be a mapping of FIGURE: [min, max]");
+  const std::vector<models::FigureInfo> figures = models::ListFigures();
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
     const std::string key = Join("figures", name);
-    const bool degrees = name.ends_with("_deg");
-    const std::string figure = degrees ? name.substr(0, name.size() - 4) : name;
-    const auto figures = models::ListFigures();
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const std::pair<std::string, bool> split = WithoutDegrees(name);
+    const std::string& figure = split.first;
+    const bool degrees = split.second;
     const auto found = std::find_if(figures.begin(), figures.end(),
                                     [&](const models::FigureInfo& f) { return f.key == figure; });
     if (found == figures.end() || degrees != (found->kind == "angle")) {
@@ -268,8 +278,7 @@ Status Reader::ReadFeatures(const YAML::Node& node, std::vector<ValueDraw>& draw
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
     const std::string key = Join("features", name);
-    const bool degrees = name.ends_with("_deg");
-    const std::string option_key = degrees ? name.substr(0, name.size() - 4) : name;
+    const auto [option_key, degrees] = WithoutDegrees(name);
     const models::FeatureOption* option = models::FindFeatureOption(option_key);
     if (option == nullptr || degrees != (option->kind == "angle")) {
       std::string known;
