@@ -28,7 +28,8 @@ struct VehicleLayout {
   Eigen::Vector3d wheel_forward_axis;
   // The rim's extent along x and z (tube included).
   double wheel_min_x, wheel_max_x, wheel_min_z, wheel_max_z;
-  // The floor's top, sloped by features.floor_slope about its centre (the truth's height there):
+  // The floor's top, sloped by features.floor_slope about the middle between the seat's front and
+  // the dashboard's face, where it stands at the spec's floor_height:
   // z = floor_height + floor_rise * (x - floor_centre_x). It reaches forward to floor_front_x,
   // under the dashboard's lip (features.lip_depth) when there is one.
   double floor_centre_x, floor_rise, floor_front_x;

@@ -92,8 +92,12 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
   t.footprint = {
       0, 0, 0, s.length,
       f.bed_overhang > 0 ? std::max(s.width, s.bed_width + 2 * f.bed_overhang) : s.width};
-  t.floor = {s.floor_height,     l.seat_front_x,    l.dashboard_rear_x,
-             -s.floor_width / 2, s.floor_width / 2, f.floor_slope};
+  t.floor = {l.FloorTop(s.floor_height, (l.seat_front_x + l.floor_front_x) / 2),
+             l.seat_front_x,
+             l.floor_front_x,
+             -s.floor_width / 2,
+             s.floor_width / 2,
+             f.floor_slope};
   // A cushion rising to its front edge spans half its rise above and below its middle's height.
   t.seat.cushion = {
       {l.seat_rear_x, -s.seat_width / 2, s.seat_height - f.cushion_rise / 2 - l.cushion_thickness},

@@ -4,6 +4,8 @@
 #ifndef INGRESS_MODELS_VEHICLE_TRUTH_H_
 #define INGRESS_MODELS_VEHICLE_TRUTH_H_
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -31,10 +33,14 @@ struct VehicleTruth {
   double world_x = 0, world_y = 0, world_yaw = 0;
 
   GroundRectangle footprint;  // in the vehicle frame: centred, theta 0
+  // The panel a foot steps on: from the seat's front edge to the dashboard, on into a footwell
+  // under the dashboard's lip (features.lip_depth: toes go under it).
   struct Floor {
-    double height = 0;  // of its top at its centre (a sloped floor's height varies along x)
-    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // between seat front and dashboard
+    double height = 0;  // of its top at the rectangle's centre
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
     double slope = 0;  // rad, rising toward the rear (features.floor_slope)
+    // The top's height at `x`: where a sloped floor is measured, the truth is taken there too.
+    double HeightAt(double x) const { return height - std::tan(slope) * (x - (x_min + x_max) / 2); }
   } floor;
   struct Seat {
     AxisBox cushion;

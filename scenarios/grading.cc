@@ -22,6 +22,10 @@ constexpr double kConservativeTolerance = 0.02;  // m
 // plane: on the pad (half a typical 8 cm pad, and a cell), well under the spacing of two pedals
 // (0.12-0.25 m), so that one found pedal between two counts for neither.
 constexpr double kPedalMatchDistance = 0.05;  // m
+// A true pedal is seen when a view holds this many pedal points on its pad (grading.h).
+constexpr int kPedalSeenPoints = 10;
+// A pedal point belongs to the pad whose box, grown by this, holds it (the sensor's noise).
+constexpr double kPedalPadMargin = 0.01;  // m
 
 // Wraps an angle to (-pi, pi].
 double Wrap(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
@@ -69,7 +73,7 @@ void GradeFloor(const perception::FloorEstimate& floor,
   const Box2 true_floor{f.x_min, f.x_max, f.y_min, f.y_max};
   const double beyond = std::max({f.x_min - estimate.x_min, estimate.x_max - f.x_max,
                                   f.y_min - estimate.y_min, estimate.y_max - f.y_max, 0.0});
-  row.Set(Metric::kFloorHeightError, std::abs(centre.z() - f.height));
+  row.Set(Metric::kFloorHeightError, std::abs(centre.z() - f.HeightAt(centre.x())));
   row.Set(Metric::kFloorBeyond, beyond);
   row.Set(Metric::kFloorEdgeError,
           std::max({std::abs(f.x_min - estimate.x_min), std::abs(estimate.x_max - f.x_max),
@@ -93,37 +97,55 @@ void GradeWheel(const perception::SteeringWheelEstimate& wheel,
   row.Set(Metric::kWheelTubeError, std::abs(wheel.tube_radius - w.tube_radius));
 }
 
+// The distance on the ground plane from `p` to the pad `box` (0 inside it).
+double DistanceToPad(const Eigen::Vector3d& p, const models::AxisBox& box) {
+  const Eigen::Vector2d outside = (box.min.head<2>() - p.head<2>())
+                                      .cwiseMax(p.head<2>() - box.max.head<2>())
+                                      .cwiseMax(Eigen::Vector2d::Zero());
+  return outside.norm();
+}
+
 void GradePedals(const perception::PedalsEstimate& pedals,
                  const Eigen::Isometry3d& truth_from_estimate, const models::VehicleTruth& truth,
-                 MetricRow& row) {
+                 const std::vector<bool>* pedals_seen, MetricRow& row) {
   row.Set(Metric::kPedalsTrue, static_cast<double>(truth.pedals.size()));
   row.Set(Metric::kPedalsFound, static_cast<double>(pedals.pedals.size()));
+  std::vector<Eigen::Vector3d> found;
+  for (const perception::PartBox& box : pedals.pedals) {
+    found.push_back(truth_from_estimate * ((box.min + box.max) / 2));
+  }
+  int false_pedals = 0;
+  for (const Eigen::Vector3d& f : found) {
+    double nearest = INFINITY;
+    for (const models::AxisBox& t : truth.pedals) nearest = std::min(nearest, DistanceToPad(f, t));
+    if (nearest > kPedalMatchDistance) ++false_pedals;
+  }
+  row.Set(Metric::kPedalsFalse, false_pedals);
   if (truth.pedals.empty()) return;
-  // The share of the true pedals that a found pedal stands on.
-  int matched = 0;
-  for (const models::AxisBox& t : truth.pedals) {
+  // Which true pedals a found pedal stands on.
+  int matched = 0, seen = 0, seen_matched = 0;
+  for (std::size_t i = 0; i < truth.pedals.size(); ++i) {
+    const models::AxisBox& t = truth.pedals[i];
     const Eigen::Vector2d centre = ((t.min + t.max) / 2).head<2>();
-    for (const perception::PartBox& box : pedals.pedals) {
-      const Eigen::Vector2d found = (truth_from_estimate * ((box.min + box.max) / 2)).head<2>();
-      if ((found - centre).norm() <= kPedalMatchDistance) {
-        ++matched;
-        break;
-      }
-    }
+    const bool hit = std::any_of(found.begin(), found.end(), [&](const Eigen::Vector3d& f) {
+      return (f.head<2>() - centre).norm() <= kPedalMatchDistance;
+    });
+    matched += hit;
+    if (pedals_seen && i < pedals_seen->size() && (*pedals_seen)[i]) ++seen, seen_matched += hit;
   }
   row.Set(Metric::kPedalsFoundShare, matched / static_cast<double>(truth.pedals.size()));
-  if (pedals.pedals.empty()) return;
+  if (seen > 0) row.Set(Metric::kPedalsVisibleFoundShare, seen_matched / static_cast<double>(seen));
+  if (found.empty()) return;
   // Each pedal found against the nearest true pedal, on the ground plane.
   double sum = 0;
-  for (const perception::PartBox& box : pedals.pedals) {
-    const Eigen::Vector3d centre = truth_from_estimate * ((box.min + box.max) / 2);
+  for (const Eigen::Vector3d& f : found) {
     double nearest = INFINITY;
     for (const models::AxisBox& t : truth.pedals) {
-      nearest = std::min(nearest, ((t.min + t.max) / 2 - centre).head<2>().norm());
+      nearest = std::min(nearest, ((t.min + t.max) / 2 - f).head<2>().norm());
     }
     sum += nearest;
   }
-  row.Set(Metric::kPedalCentreError, sum / static_cast<double>(pedals.pedals.size()));
+  row.Set(Metric::kPedalCentreError, sum / static_cast<double>(found.size()));
 }
 
 }  // namespace
@@ -161,7 +183,8 @@ void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
 }
 
 void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& truth_from_estimate,
-                const models::VehicleTruth& truth, MetricRow& row) {
+                const models::VehicleTruth& truth, MetricRow& row,
+                const std::vector<bool>* pedals_seen) {
   GradeFloor(parts.floor, truth_from_estimate, truth, row);
   GradeWheel(parts.wheel, truth_from_estimate, truth, row);
   auto x_in_truth = [&](double x) { return (truth_from_estimate * Eigen::Vector3d(x, 0, 0)).x(); };
@@ -178,7 +201,7 @@ void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& 
             std::abs(x_in_truth(parts.dashboard.rear_x) - truth.dashboard.rear_x));
     row.Set(Metric::kDashTopError, std::abs(parts.dashboard.top_z - truth.dashboard.top_z));
   }
-  GradePedals(parts.pedals, truth_from_estimate, truth, row);
+  GradePedals(parts.pedals, truth_from_estimate, truth, pedals_seen, row);
   row.Set(Metric::kFrontResolved, Bool(parts.front_resolved()));
   row.Set(Metric::kFrontVotes, parts.front_votes_cast);
   row.Set(Metric::kFrontMargin, std::abs(parts.front_votes));
@@ -221,10 +244,10 @@ void GradeRegistration(const perception::ViewRegistration& registration,
   row.Set(Metric::kRegPeakRatio, registration.peak_ratio);
 }
 
-void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                     const std::vector<models::PartLabel>& labels,
-                     const Eigen::Isometry3d& truth_from_sensor, const models::VehicleTruth& truth,
-                     double range, MetricRow& row) {
+std::vector<bool> GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                  const std::vector<models::PartLabel>& labels,
+                                  const Eigen::Isometry3d& truth_from_sensor,
+                                  const models::VehicleTruth& truth, double range, MetricRow& row) {
   const auto& f = truth.floor;
   const auto& w = truth.steering_wheel;
   // Rim sectors are measured in the wheel's plane from its highest point.
@@ -232,6 +255,7 @@ void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   const Eigen::Vector3d v = w.normal.cross(u);
   std::set<std::pair<int, int>> floor_cells;
   std::set<int> sectors;
+  std::vector<int> pedal_points(truth.pedals.size(), 0);
   for (std::size_t i = 0; i < cloud.size() && i < labels.size(); ++i) {
     const auto& p = cloud[i];
     if (!std::isfinite(p.x) || p.getVector3fMap().norm() > range) continue;
@@ -243,12 +267,27 @@ void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
       const Eigen::Vector3d d = q - w.centre;
       const double angle = std::atan2(d.dot(v), d.dot(u)) + std::numbers::pi;
       sectors.insert(static_cast<int>(angle / (2 * std::numbers::pi) * kRimSectors) % kRimSectors);
+    } else if (labels[i] == models::PartLabel::kPedal) {
+      const Eigen::Vector3d margin = Eigen::Vector3d::Constant(kPedalPadMargin);
+      for (std::size_t k = 0; k < truth.pedals.size(); ++k) {
+        const models::AxisBox& pad = truth.pedals[k];
+        if (((q - pad.min).array() >= -margin.array()).all() &&
+            ((pad.max - q).array() >= -margin.array()).all()) {
+          ++pedal_points[k];
+          break;
+        }
+      }
     }
   }
   const double cells = std::max(1.0, std::round((f.x_max - f.x_min) / kFloorCell) *
                                          std::round((f.y_max - f.y_min) / kFloorCell));
   row.Set(Metric::kFloorVisible, std::min(1.0, static_cast<double>(floor_cells.size()) / cells));
   row.Set(Metric::kRimVisible, static_cast<double>(sectors.size()) / kRimSectors);
+  std::vector<bool> pedals_seen;
+  for (int n : pedal_points) pedals_seen.push_back(n >= kPedalSeenPoints);
+  row.Set(Metric::kPedalsVisible,
+          static_cast<double>(std::count(pedals_seen.begin(), pedals_seen.end(), true)));
+  return pedals_seen;
 }
 
 }  // namespace ingress::scenarios

@@ -70,8 +70,14 @@ void GradeRectangle(const Eigen::Isometry3d& truth_from_input,
 // back were decided: front_resolved (0/1), front_votes (the weight of every vote cast, either
 // way), front_margin (|for - against|), front_correct only when resolved; driver_side_resolved
 // (0/1) and driver_side_correct only when resolved.
+//
+// Pedals: the share of the true pedals found, the found pedals that stand on no true pad
+// (pedals_false: a console base, clutter), and, where `pedals_seen` says which true pedals the
+// source saw (a view: GradeVisibility), the share of those found; a pedal the source never saw is
+// not a detector's miss.
 void GradeParts(const perception::VehicleParts& parts, const Eigen::Isometry3d& truth_from_estimate,
-                const models::VehicleTruth& truth, MetricRow& row);
+                const models::VehicleTruth& truth, MetricRow& row,
+                const std::vector<bool>* pedals_seen = nullptr);
 
 // The registered sensor pose against the true one: ground-plane translation and yaw.
 // `truth_from_sensor_estimate` is the estimate taken into the truth frame.
@@ -82,10 +88,12 @@ void GradeRegistration(const perception::ViewRegistration& registration,
 // How much of the floor and the rim a view holds, from its labelled points (sensor frame, within
 // `range` of the sensor): the share of the floor's 2 cm cells with a floor point, and the share
 // of the rim's 10 deg sectors with a rim point. A detector is judged where the part was visible.
-void GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                     const std::vector<models::PartLabel>& labels,
-                     const Eigen::Isometry3d& truth_from_sensor, const models::VehicleTruth& truth,
-                     double range, MetricRow& row);
+// Returns which of the truth's pedals the view sees (at least 10 pedal points on the pad: about
+// what the floor's impingement clustering needs over its noise), and sets pedals_visible.
+std::vector<bool> GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                  const std::vector<models::PartLabel>& labels,
+                                  const Eigen::Isometry3d& truth_from_sensor,
+                                  const models::VehicleTruth& truth, double range, MetricRow& row);
 
 }  // namespace ingress::scenarios
 

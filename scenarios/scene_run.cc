@@ -123,8 +123,9 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     row.scene = plan.id, row.vehicle = capture.vehicle;
     row.source = v.name.substr(0, v.name.rfind('_'));
     row.sensor = std::string(SensorName(v.sensor));
-    GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_sensor, truth,
-                    config.ground.view_max_range, row);
+    const std::vector<bool> pedals_seen =
+        GradeVisibility(v.cloud, v.labels, truth_from_world * v.world_from_sensor, truth,
+                        config.ground.view_max_range, row);
     const Clock::time_point view_start = Clock::now();
     auto view = perception::PerceiveView(v.cloud, v.report, model, config);
     row.Set(Metric::kTimeView, MillisecondsSince(view_start));
@@ -148,7 +149,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
     const perception::VehicleParts& parts = *view.value().parts;
     // In the view's own frame: where the model left front/back open, the view decides itself.
     const Eigen::Isometry3d truth_from_parts = TruthFromParts(truth_from_rectangle, parts);
-    GradeParts(parts, truth_from_parts, truth, row);
+    GradeParts(parts, truth_from_parts, truth, row, &pedals_seen);
     if (!parts.front_resolved()) notes.notes.push_back({v.name, UnresolvedNote(parts)});
     if (options.figures) {
       SceneFigure figure = model_figure;

@@ -269,5 +269,47 @@ TEST(GradingTest, VisibleSharesCountTheLabelledCellsAndSectors) {
   EXPECT_EQ(far.Get("floor_visible"), 0);  // every point beyond the range
 }
 
+// Three pads, one seen by 12 points, one by 9 (under the threshold), one not at all; the
+// detector finds the seen one, the unseen one, and a console half a metre behind them.
+TEST(GradingTest, PedalsAreJudgedWhereTheViewSawThemAndAFalsePedalIsCounted) {
+  models::VehicleTruth truth = GolfCart();
+  const models::AxisBox pad = truth.pedals.at(0);
+  truth.pedals.clear();
+  for (double dy : {-0.3, 0.0, 0.3}) {
+    models::AxisBox b = pad;
+    b.min.y() += dy, b.max.y() += dy;
+    truth.pedals.push_back(b);
+  }
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  std::vector<models::PartLabel> labels;
+  for (int k = 0; k < 12 + 9; ++k) {
+    const models::AxisBox& b = truth.pedals[k < 12 ? 0 : 1];
+    const Eigen::Vector3d p = b.min + (b.max - b.min) * ((k % 12) + 0.5) / 12.0;
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                  static_cast<float>(p.z())));
+    labels.push_back(models::PartLabel::kPedal);
+  }
+  MetricRow row;
+  const std::vector<bool> seen =
+      GradeVisibility(cloud, labels, Eigen::Isometry3d::Identity(), truth, 100, row);
+  EXPECT_EQ(seen, (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(row.Get("pedals_visible"), 1);
+
+  perception::VehicleParts parts = PerfectParts(truth);
+  parts.pedals.pedals.erase(parts.pedals.pedals.begin() + 1);  // the 9-point pad is missed
+  perception::PartBox console = parts.pedals.pedals[0];
+  console.min.x() -= 0.5, console.max.x() -= 0.5;
+  parts.pedals.pedals.push_back(console);
+  GradeParts(parts, Eigen::Isometry3d::Identity(), truth, row, &seen);
+  EXPECT_NEAR(row.Get("pedals_found_share"), 2.0 / 3, 1e-12);
+  EXPECT_EQ(row.Get("visible_pedals_found_share"), 1);
+  EXPECT_EQ(row.Get("pedals_false"), 1);
+
+  MetricRow model;  // no visibility: every true pedal counts, the visible share does not apply
+  GradeParts(parts, Eigen::Isometry3d::Identity(), truth, model);
+  EXPECT_TRUE(std::isnan(model.Get("visible_pedals_found_share")));
+  EXPECT_EQ(model.Get("pedals_false"), 1);
+}
+
 }  // namespace
 }  // namespace ingress::scenarios
