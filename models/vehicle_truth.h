@@ -4,9 +4,8 @@
 #ifndef INGRESS_MODELS_VEHICLE_TRUTH_H_
 #define INGRESS_MODELS_VEHICLE_TRUTH_H_
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 

@@ -342,13 +342,27 @@ struct PartsConfig {
   double ceiling_min_height = 1.45;  // m
   double back_rise = 0.1;       // m
   double seat_depth_max = 0.8;  // m; the cushion profile is followed at most this far back
-  // Pedals are the floor's impingements within pedal_zone of its front edge and no higher than
-  // pedal_height_max above it.
+  // Pedals (pedals.h) are pads over the floor's front pedal_zone and up to pedal_forward ahead of
+  // its edge (issue 31: real pads stand 6-12 cm ahead of it, under the dashboard's lip), at most
+  // pedal_height_max above the floor, clustered at pedal_cluster from pedal_min_points points, at
+  // most pedal_max_depth along x and pedal_max_width across (pads are 3-10 cm deep and 5-15 cm
+  // wide; a console is 22 cm wide and runs back along the floor), on cells with no point up to
+  // pedal_above higher (a pillar, a bottle, the dashboard's face: things going on up). Ours.
   double pedal_zone = 0.2;         // m
+  double pedal_forward = 0.15;     // m
   double pedal_height_max = 0.25;  // m
+  double pedal_cluster = 0.03;     // m
+  int pedal_min_points = 5;
+  double pedal_max_depth = 0.12;  // m
+  double pedal_max_width = 0.2;   // m
+  double pedal_above = 0.1;       // m
+  // ... and behind the wall ahead: the first column of cells from the floor's front edge on of
+  // whose cells with points at least this share go on up (pedals.cc). Ours.
+  double pedal_wall_share = 0.5;
   // ... and, when there is a wheel, within this of its centre across the vehicle (the catalog's
-  // pedals are 0.16 m apart, centred under the wheel).
-  double pedal_lateral_reach = 0.3;  // m
+  // pedals are 0.16 m apart, centred under the wheel; real ones lie up to 0.45 m off its centre
+  // line, issue 31).
+  double pedal_lateral_reach = 0.5;  // m
   // The seat's front edge is sought up to this far behind the floor's rear edge.
   double seat_gap = 0.3;  // m
   // The dashboard's rear face is sought up to this far in front of the floor's front edge.

@@ -1,7 +1,18 @@
-// The pedals, in the frame where +x is the front (ours; the paper finds no pedals): the floor's
-// impingements at its front edge (parts.pedal_zone, no higher than parts.pedal_height_max), and
-// when the wheel's place across the vehicle is known, under it: within parts.pedal_lateral_reach
-// of the wheel's centre.
+// The pedals, in the frame where +x is the front (ours; the paper finds no pedals).
+//
+// A pedal is a pad standing over the floor's front zone (parts.pedal_zone behind its front edge,
+// and parts.pedal_forward ahead of it, under a dashboard's lip) that the floor holds up or an arm
+// holds from above: the points over the floor's plane by more than its band and at most
+// parts.pedal_height_max, clustered on the floor's cells. Cells that also hold points up to
+// parts.pedal_above higher are no pad's: something goes on upward there (a cage's pillar, a bottle
+// hanging under the dashboard, the dashboard's face or the footwell's wall; a pedal's arm is a
+// rod over a cell or two of its pad). A cluster is a pad when it is small enough along x and
+// across (parts.pedal_max_depth, pedal_max_width: not a console running back along the floor,
+// not a jacket). When the wheel's place across the vehicle is known, the pads lie within
+// parts.pedal_lateral_reach of its centre.
+//
+// A view that sees the floor in part (its rectangle stops short of the front or the sides) seeks
+// the pedals over the vehicle model's floor instead, measured from the view's own floor plane.
 #ifndef INGRESS_PERCEPTION_PEDALS_H_
 #define INGRESS_PERCEPTION_PEDALS_H_
 
@@ -26,10 +37,18 @@ struct PedalsEstimate {
   std::vector<PartBox> pedals;  // ordered by y
 };
 
-// `top` is the vehicle's top view (cabin_profile.h); `wheel_y` the wheel's centre across the
-// vehicle, when known.
-PedalsEstimate FindPedals(const Heightmap& top, const FloorEstimate& floor,
-                          std::optional<double> wheel_y, const PartsConfig& config);
+// Where else the pedals are sought: the model's floor rectangle (in the frame of `points`), and
+// the wheel's centre across the vehicle.
+struct PedalSearch {
+  std::optional<PartRectangle> model_floor;
+  std::optional<double> wheel_y;
+};
+
+// `points` are the vehicle's points in the resolved frame, `top` its top view (cabin_profile.h),
+// `floor` the floor found in them.
+PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
+                          const FloorEstimate& floor, const PedalSearch& search,
+                          const PartsConfig& config);
 
 }  // namespace ingress::perception
 

@@ -88,6 +88,14 @@ std::optional<double> PedalsWheelY(const VehicleParts& view, const VehicleParts*
   return view.flipped ? -search_y : search_y;
 }
 
+// The model's floor rectangle in the view's resolved frame, when the model has a floor.
+std::optional<PartRectangle> ModelFloorInView(const VehicleParts& view, const VehicleParts* model,
+                                              double model_sign) {
+  if (!model || model->floor.status != PartStatus::kFound) return std::nullopt;
+  const PartRectangle& r = model->floor.rectangle;
+  return model_sign * (view.flipped ? -1 : 1) > 0 ? r : TurnAround(r);
+}
+
 // Where the model has its parts, in the view's search frame (`sign` -1 when the model's resolved
 // frame is turned around from it): a few places on each part's surface.
 std::vector<Eigen::Vector3d> FloorPlaces(const FloorEstimate& f, double sign) {
@@ -224,7 +232,10 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size, config.parts);
     out.seat = FindSeat(*frame, top, out.floor, -vehicle.length / 2, config.parts);
     out.dashboard = FindDashboard(*frame, top, out.floor, config.parts);
-    out.pedals = FindPedals(top, out.floor, PedalsWheelY(out, model, model_sign), config.parts);
+    out.pedals =
+        FindPedals(*frame, top, out.floor,
+                   {ModelFloorInView(out, model, model_sign), PedalsWheelY(out, model, model_sign)},
+                   config.parts);
     if (out.wheel.status == PartStatus::kFound &&
         std::abs(out.wheel.centre.y()) >= config.parts.min_offset) {
       out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;
