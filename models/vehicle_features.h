@@ -38,8 +38,8 @@ struct VehicleFeatures {
   // Seats.
   double seat_cushions = 0;  // count: 0 or 1 a bench, 2 buckets, 3 cushions side by side
   double seat_gap = 0;       // m between cushions
-  double cushion_rise = 0;   // m: the cushion's front edge above its rear; the truth's height is
-                             // the one at its middle, front to back
+  double cushion_rise = 0;   // m: the cushion's front edge above its rear, about its middle;
+                             // the truth's height is 6 cm behind the front (kSeatHeightSetback)
   double headrests = 0;      // flag: one on the seat back over each cushion
   // Pedals.
   double pedal_forward = 0;  // m: the pads this far ahead of where the spec puts them

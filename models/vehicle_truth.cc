@@ -103,7 +103,8 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
       {l.seat_rear_x, -s.seat_width / 2, s.seat_height - f.cushion_rise / 2 - l.cushion_thickness},
       {l.seat_front_x, s.seat_width / 2, s.seat_height + f.cushion_rise / 2}};
   t.seat.front_x = l.seat_front_x;
-  t.seat.height = s.seat_height;
+  // Where the thighs rest: kSeatHeightSetback behind the front edge (vehicle_truth.h).
+  t.seat.height = s.seat_height + f.cushion_rise * (0.5 - kSeatHeightSetback / s.seat_depth);
   t.seat.depth = s.seat_depth;
   t.seat.back_angle = s.seat_back_angle;
   t.dashboard = {l.dashboard_rear_x, s.dashboard_height, -s.floor_width / 2, s.floor_width / 2};

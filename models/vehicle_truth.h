@@ -14,6 +14,11 @@
 
 namespace ingress::models {
 
+// A seat's height is its cushion's top this far behind its front edge, where the thighs of one
+// sitting down rest; on a cushion that slopes it differs from the middle's by a third of the rise.
+// The perception measures the same place: its band (parts.band, 12 cm) from the front edge.
+inline constexpr double kSeatHeightSetback = 0.06;  // m
+
 struct AxisBox {  // axis-aligned in the vehicle frame
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
@@ -44,7 +49,7 @@ struct VehicleTruth {
   struct Seat {
     AxisBox cushion;
     double front_x = 0;
-    double height = 0;  // top of the cushion, at its middle front to back when it slopes
+    double height = 0;  // top of the cushion kSeatHeightSetback behind its front edge
     double depth = 0;
     double back_angle = 0;  // rad from vertical
   } seat;

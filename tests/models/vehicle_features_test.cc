@@ -128,7 +128,7 @@ TEST(VehicleFeaturesTest, ASlopedFloorMeetsItsTruthAtItsCentre) {
   }
 }
 
-TEST(VehicleFeaturesTest, ARisingCushionKeepsItsHeightAtItsMiddle) {
+TEST(VehicleFeaturesTest, ARisingCushionsHeightIsTakenWhereTheThighsRest) {
   VehicleSpec spec = CatalogSpec("golf_cart");
   spec.features.cushion_rise = 0.05;
   spec.features.seat_cushions = 2, spec.features.seat_gap = 0.1;
@@ -140,7 +140,9 @@ TEST(VehicleFeaturesTest, ARisingCushionKeepsItsHeightAtItsMiddle) {
   for (const Primitive& p : cushion.primitives) {
     const Eigen::Vector3d front = TopCorner(p, 1, 1), rear = TopCorner(p, -1, 1);
     EXPECT_NEAR(front.z() - rear.z(), 0.05, 1e-9);
-    EXPECT_NEAR((front.z() + rear.z()) / 2, truth.seat.height, 1e-9);
+    EXPECT_NEAR((front.z() + rear.z()) / 2, spec.seat_height, 1e-9);  // the spec's, at the middle
+    const double t = kSeatHeightSetback / (front.x() - rear.x());
+    EXPECT_NEAR(front.z() + t * (rear.z() - front.z()), truth.seat.height, 1e-9);
     EXPECT_NEAR(front.x(), truth.seat.front_x, 1e-9);
     EXPECT_LE(front.z(), truth.seat.cushion.max.z() + 1e-9);
   }
