@@ -63,7 +63,8 @@ views:
 # scenes give now (issue 31; the measured value and its rows in each comment). They hold what is
 # reached, not the issue's targets: the floor's reach under a dashboard lip (10 cm at the 95th
 # percentile), the dashboard's face in views with a footwell, the pedals and the seat's front in
-# views are short of them (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes):
+# views are short of them (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes;
+# CI runs realistic_ci.yaml, four scenes of the same draws):
 # `ingress run scenarios/realistic_sweep.yaml --out real` then `ingress gate real`.
 gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows

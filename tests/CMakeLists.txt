@@ -137,9 +137,9 @@ if(INGRESS_BUILD_FUZZERS)
   endforeach()
 endif()
 
-# The accuracy gates of scenarios/gates.yaml and of the paper's scenario, the demo's
-# (every built-in scenario CI can afford), each on a fresh batch.
-foreach(gated gates paper_golf_cart)
+# The accuracy gates of scenarios/gates.yaml, of realistic_ci.yaml (real-vehicle features) and of
+# the paper's scenario, the demo's (every built-in scenario CI can afford), each on a fresh batch.
+foreach(gated gates realistic_ci paper_golf_cart)
   set(test_name scenarios/gates_scenario)
   if(NOT gated STREQUAL "gates")
     set(test_name scenarios/${gated}_gates)

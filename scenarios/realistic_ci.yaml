@@ -1,0 +1,107 @@
+# realistic_sweep.yaml at the size CI affords (issue 31): four scenes (a golf cart, a Gator, a
+# Mule, a Big Red) with the same feature draws, gated on every part by `tools/run test`
+# (tests/scenarios/gates_scenario_test.cmake). The full sweep's figures are in
+# docs/measurements.md.
+name: realistic_ci
+seed: 31
+count: 4
+vehicles: [golf_cart, deere_gator_hpx, kawasaki_mule_4000, honda_big_red]
+drive: random
+jitter: 0.05
+# Catalog figures drawn anew per scene, over the class's range rather than the sheets'.
+figures:
+  floor_height: [0.25, 0.45]
+  steering_wheel_diameter: [0.30, 0.38]
+  steering_wheel_tilt_deg: [20, 60]
+  steering_spokes: [2, 4]
+  seat_back_angle_deg: [5, 25]
+  pedal_count: [1, 3]
+features:
+  cage: 0.7
+  cage_height: [1.75, 2.05]
+  roof: 0.6
+  grab_bar: 0.3
+  lip_depth: {p: 0.7, range: [0.04, 0.15]}
+  column_shroud: 0.5
+  hump_radius: {p: 0.3, range: [0.12, 0.22]}
+  gauges: {p: 0.5, range: [1, 3]}
+  console: 0.3
+  floor_slope_deg: {p: 0.6, range: [-6, 6]}
+  seat_cushions: [1, 3]
+  seat_gap: [0.05, 0.2]
+  cushion_rise: {p: 0.6, range: [0.01, 0.06]}
+  headrests: 0.4
+  pedal_forward: {p: 0.5, range: [0.02, 0.15]}
+  pedal_lateral: {p: 0.5, range: [-0.1, 0.2]}
+  pedal_arms: 0.4
+  curved_hood: 0.6
+  bed_overhang: {p: 0.4, range: [0.01, 0.06]}
+  bag_on_seat: 0.2
+  bottle: 0.2
+  jacket: 0.2
+pose:
+  x: [-1, 1]
+  y: [-1, 1]
+  yaw_deg: [0, 360]
+clutter:
+  count: [2, 8]
+walkaround:
+  frames: 100
+sensors: [xtion, hokuyo]
+views:
+  presets: all
+  random: 2
+
+# Gates on every part, set by catalog_sweep.yaml's rule (errors 1.5 times the measured value and
+# at least 2 mm / 0.2 deg more; rates one more miss over 10 rows or more) at what these four scenes
+# give now (the measured value and its rows in each comment), with two of the pedals' own: the
+# share of the pedals a view saw that it found, and the found pedals on no true pad. They hold what
+# is reached, not issue 31's targets: the dashboard's face and top in views with a footwell or a
+# hump, and the seat's front in views, are short of them (docs/measurements.md).
+gates:
+  - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.011}  # 5.69 mm, 4 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.55}  # 0.22 deg, 4 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.013}  # 7.24 mm, 4 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.0215}  # 12.96 mm, 4 rows
+  - {metric: registered, statistic: rate, sensor: views, min: 0.95}  # 0.979, 48 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.0065}  # 2.79 mm, 47 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.018}  # 10.45 mm, 47 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.35}  # 0.08 deg, 47 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.6}  # 0.23 deg, 47 rows
+  - {metric: floor_found, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.96}  # 1.000, 33 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.59 mm, 42 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.009}  # 4.50 mm, 42 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.0045}  # 1.62 mm, 42 rows
+  - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.76}  # 0.808, 26 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 8 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0095}  # 4.79 mm, 26 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.023}  # 13.80 mm, 26 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0075}  # 3.62 mm, 26 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.027}  # 16.43 mm, 26 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.4}  # 0.13 deg, 26 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 2.55}  # 1.54 deg, 26 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.80}  # 0.824, 51 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0315}  # 19.55 mm, 42 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.0665}  # 42.98 mm, 42 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 0.91 mm, 42 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0075}  # 3.50 mm, 42 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.80}  # 0.824, 51 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.031}  # 19.05 mm, 42 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.166}  # 109.16 mm, 42 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0065}  # 2.89 mm, 42 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.3565}  # 236.13 mm, 42 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.75}  # 0.750, 4 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.28}  # 0.309, 47 rows
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.83}  # 0.889, 18 rows
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.21}  # 0.137 per row, 51 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0375}  # 23.60 mm, 20 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.1775}  # 116.97 mm, 20 rows
+  - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 47 rows
+  - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.97}  # 1.000, 47 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.76}  # 0.808, 26 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.96}  # 1.000, 26 rows
