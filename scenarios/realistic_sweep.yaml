@@ -61,9 +61,8 @@ views:
 # Gates on every part, set by catalog_sweep.yaml's rule (errors 1.5 times the measured value and
 # at least 2 mm / 0.2 deg more; rates one more miss over 10 rows or more) at what seed 31's 16
 # scenes give now (issue 31; the measured value and its rows in each comment). They hold what is
-# reached, not the issue's targets: the floor's reach under a dashboard lip (10 cm at the 95th
-# percentile), the dashboard's face in views with a footwell, the pedals and the seat's front in
-# views are short of them (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes;
+# reached, not the issue's targets: the dashboard's face and top in views with a footwell or a
+# hump, the pedals and the seat's front in views are short of them (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes;
 # CI runs realistic_ci.yaml, four scenes of the same draws):
 # `ingress run scenarios/realistic_sweep.yaml --out real` then `ingress gate real`.
 gates:
