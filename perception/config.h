@@ -371,10 +371,12 @@ struct PartsConfig {
   double min_lean = 0.17453292519943295;  // rad (10 deg)
   double min_offset = 0.05;  // m; a wheel this close to the centreline gives no driver side
   // The front/back vote's weights (vehicle_parts.h): the wheel's lean toward the driver counts
-  // twice, where the floor and the wheel lie along the vehicle once each.
-  int front_votes_wheel_lean = 2;
-  int front_votes_floor = 1;
-  int front_votes_wheel_position = 1;
+  // most (it alone decides when the wheel stands on the centre line), where the floor and the
+  // wheel lie along the vehicle less, and any two cues that agree outvote the third: one wrong cue
+  // (a lean pulled the wrong way by a shroud under the rim, issue 31) cannot cancel the others.
+  int front_votes_wheel_lean = 3;
+  int front_votes_floor = 2;
+  int front_votes_wheel_position = 2;
   // The wheel's centre is searched within this of the floor's x range (the catalog's wheels sit
   // over their floors; a floor seen in part may end short of the wheel).
   double wheel_reach = 0.2;  // m

@@ -276,16 +276,39 @@ TEST(VehiclePartsTest, NothingFoundLeavesFrontUnresolvedAndSaysWhy) {
   EXPECT_EQ(p.wheel.confidence, 0);
 }
 
-TEST(VehiclePartsTest, CuesThatCancelLeaveFrontUnresolvedAndSayWhichWay) {
-  // Floor and wheel behind the vehicle's middle (1 + 1 vote for -x), the wheel leaning toward -x
-  // as a driver's does (2 votes for +x): the votes cancel.
+// Floor and wheel behind the vehicle's middle (2 + 2 votes for -x), the wheel leaning toward -x
+// as a driver's does (3 votes for +x): contradicting cues.
+SyntheticCabin ContradictingCabin() {
   SyntheticCabin cabin;
   cabin.floor_x_min = -0.6, cabin.floor_x_max = -0.15;
   cabin.seat_x_min = -0.95, cabin.back_x = -0.95;
   cabin.dash_x_max = 0.1;
   cabin.pedals.clear();
   cabin.wheel_centre = {-0.35, 0.25, 1.1};
+  return cabin;
+}
+
+TEST(VehiclePartsTest, TwoCuesThatAgreeOutvoteAThirdThatDoesNot) {
+  const SyntheticCabin cabin = ContradictingCabin();
   const VehicleParts p = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
+  ASSERT_EQ(p.wheel.status, PartStatus::kFound) << p.wheel.reason;
+  ASSERT_TRUE(p.front_resolved()) << p.front_evidence;
+  EXPECT_TRUE(p.flipped);  // the floor's and the wheel's place: the front is at -x
+  EXPECT_EQ(p.front_votes, -1);
+  EXPECT_EQ(p.front_votes_cast, 7);
+  EXPECT_NE(p.front_evidence.find("the wheel faces -x (toward the driver) (+3)"), std::string::npos)
+      << p.front_evidence;
+}
+
+TEST(VehiclePartsTest, CuesThatCancelLeaveFrontUnresolvedAndSayWhichWay) {
+  // The same cabin with the lean weighing as much as the other two together.
+  const SyntheticCabin cabin = ContradictingCabin();
+  Config config;
+  config.parts.front_votes_wheel_lean = 2;
+  config.parts.front_votes_floor = 1, config.parts.front_votes_wheel_position = 1;
+  const VehicleParts p =
+      FindVehicleParts(CabinCloud(cabin), {cabin.length, cabin.width}, config, nullptr);
   ASSERT_EQ(p.floor.status, PartStatus::kFound) << p.floor.reason;
   ASSERT_EQ(p.wheel.status, PartStatus::kFound) << p.wheel.reason;
   EXPECT_FALSE(p.front_resolved());

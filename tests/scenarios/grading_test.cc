@@ -140,8 +140,8 @@ TEST(GradingTest, AViewIsGradedInItsOwnFrameWhereTheModelLeftFrontAndBackOpen) {
   GradeParts(view, TruthFromParts(truth_from_rectangle, view), truth, own);
   EXPECT_EQ(own.Get("front_resolved"), 1);
   EXPECT_EQ(own.Get("front_correct"), 1);
-  EXPECT_EQ(own.Get("front_votes"), 4);  // the wheel's lean (2), the floor and the wheel (1 each)
-  EXPECT_EQ(own.Get("front_margin"), 4);
+  EXPECT_EQ(own.Get("front_votes"), 7);  // the wheel's lean (3), the floor and the wheel (2 each)
+  EXPECT_EQ(own.Get("front_margin"), 7);  // all three agree
   EXPECT_EQ(own.Get("driver_side_resolved"), 1);
   EXPECT_EQ(own.Get("driver_side_correct"), 1);
   EXPECT_EQ(own.Get("pedals_found_share"), 1);
