@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "tests/support/synthetic_cabin.h"
@@ -243,6 +244,39 @@ TEST(VehiclePartsTest, TheDashboardsTopIgnoresAGrabBarOverIt) {
   const VehicleParts railed = FindVehicleParts(cloud, {cabin.length, cabin.width}, no_rails);
   ASSERT_EQ(railed.dashboard.status, PartStatus::kFound) << railed.dashboard.reason;
   EXPECT_GT(railed.dashboard.top_z, cabin.dash_height + 0.1);
+}
+
+// A round instrument hump on the dashboard in front of where a wheel would be (issue 31: one was
+// taken for a wheel 0.20 m across, tilted 76 deg): a half-cylinder 0.16 m in radius running along
+// the vehicle over the driver's gauges, its curved top and its rear face (a half-disc facing the
+// driver, the round shape a wheel's search might take) seen from above and behind. It is no
+// wheel; the real wheel in front of it is still found.
+TEST(VehiclePartsTest, ARoundHumpOnTheDashboardIsNoWheel) {
+  SyntheticCabin cabin;
+  cabin.has_wheel = false;
+  pcl::PointCloud<pcl::PointXYZ> hump;
+  const double radius = 0.16, y_axis = 0.25, z_axis = cabin.dash_height;
+  const double x_rear = cabin.floor_x_max + 0.03, x_front = x_rear + 0.2;
+  for (double a = 0; a <= std::numbers::pi; a += 0.02) {
+    for (double x = x_rear; x <= x_front; x += 0.01) {
+      hump.push_back(
+          testing::Point(x, y_axis + radius * std::cos(a), z_axis + radius * std::sin(a)));
+    }
+    for (double r = 0; r < radius; r += 0.01) {
+      hump.push_back(testing::Point(x_rear, y_axis + r * std::cos(a), z_axis + r * std::sin(a)));
+    }
+  }
+  pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin);
+  cloud += hump;
+  const VehicleParts p = Find(cabin, cloud);
+  EXPECT_NE(p.wheel.status, PartStatus::kFound)
+      << "a wheel of radius " << p.wheel.radius << " at " << p.wheel.centre.transpose();
+  cabin.has_wheel = true;
+  pcl::PointCloud<pcl::PointXYZ> with_wheel = CabinCloud(cabin);
+  with_wheel += hump;
+  const VehicleParts q = Find(cabin, with_wheel);
+  ASSERT_EQ(q.wheel.status, PartStatus::kFound) << q.wheel.reason;
+  EXPECT_LT((q.wheel.centre - cabin.wheel_centre).norm(), 0.01);
 }
 
 TEST(VehiclePartsTest, TheCushionAndTheDashboardAreMeasuredByTheirPointsNotTheirCellsHighest) {
