@@ -152,18 +152,23 @@ TEST(MjcfTest, EveryFeatureCompilesAndTheSlopesMeetTheTruth) {
   ASSERT_TRUE(world.ok()) << world.error();
   const Eigen::Vector3d down(0, 0, -1);
   constexpr double kUnderRoof = 1.5;  // rays start under the roof, over the cab
-  // On the passenger's side of the console (left-hand drive).
-  const double centre = (truth.floor.x_min + truth.floor.x_max) / 2;
+  // On the passenger's side of the console (left-hand drive), between the seat and the lip's face
+  // (the truth's floor goes on under the lip, where a ray from above meets the lip).
   for (double t : {0.15, 0.5, 0.85}) {
-    const double x = truth.floor.x_min + t * (truth.floor.x_max - truth.floor.x_min);
+    const double x = truth.floor.x_min + t * (truth.dashboard.rear_x - truth.floor.x_min);
     const auto hit = world.Ray({x, -0.6 * truth.floor.y_max, kUnderRoof}, down);
     EXPECT_EQ(hit.label, Label(PartLabel::kFloor)) << t << ": " << hit.geom;
-    EXPECT_NEAR(kUnderRoof - hit.distance,
-                truth.floor.height - std::tan(f.floor_slope) * (x - centre), 1e-6)
-        << t;
+    EXPECT_NEAR(kUnderRoof - hit.distance, truth.floor.HeightAt(x), 1e-6) << t;
   }
-  const double seat_middle = truth.seat.front_x - truth.seat.depth / 2;
-  const auto cushion = world.Ray({seat_middle, 0.6 * truth.seat.cushion.max.y(), kUnderRoof}, down);
+  // Under the lip, a ray from the cab's side along the footwell's floor meets the floor.
+  const double footwell = (truth.dashboard.rear_x + truth.floor.x_max) / 2;
+  EXPECT_GT(truth.floor.x_max, truth.dashboard.rear_x + 0.09);
+  const auto under = world.Ray({footwell, -0.6 * truth.floor.y_max, truth.floor.HeightAt(footwell) + 0.05},
+                               down);
+  EXPECT_EQ(under.label, Label(PartLabel::kFloor)) << under.geom;
+  // The seat's height where the thighs rest (kSeatHeightSetback behind the front edge).
+  const double thighs = truth.seat.front_x - kSeatHeightSetback;
+  const auto cushion = world.Ray({thighs, 0.6 * truth.seat.cushion.max.y(), kUnderRoof}, down);
   EXPECT_EQ(cushion.label, Label(PartLabel::kSeatCushion)) << cushion.geom;
   EXPECT_NEAR(kUnderRoof - cushion.distance, truth.seat.height, 1e-6);
   const auto roof = world.Ray({truth.floor.x_min, 0, 3.0}, down);
