@@ -18,44 +18,35 @@ struct PadCell {
   int count = 0;
   Eigen::Vector3f min = Eigen::Vector3f::Zero(), max = Eigen::Vector3f::Zero();
   bool above = false;
-  void Add(const Eigen::Vector3f& p) {
-    min = count == 0 ? p : min.cwiseMin(p);
-    max = count == 0 ? p : max.cwiseMax(p);
-    ++count;
+  void Add(const Eigen::Vector3f& p) { Merge({1, p, p}); }
+  void Merge(const PadCell& other) {
+    if (other.count == 0) return;
+    min = count == 0 ? other.min : min.cwiseMin(other.min);
+    max = count == 0 ? other.max : max.cwiseMax(other.max);
+    count += other.count;
   }
-};
-
-struct PadCluster {
-  PadCell points;  // merged
 };
 
 // The grid's connected clusters of pad cells (with points at a pad's height and none above it),
 // a cell joined to those within `reach` cells. Written here rather
 // than PCL's Euclidean clustering for the reason of floor.cc's impingements: the cells are filled
 // by the one pass over the points already.
-std::vector<PadCluster> Clusters(const std::vector<PadCell>& grid, int cols, int rows, int reach) {
+std::vector<PadCell> Clusters(const std::vector<PadCell>& grid, int cols, int rows, int reach) {
   std::vector<std::uint8_t> seen(grid.size(), 0);
-  std::vector<PadCluster> out;
+  std::vector<PadCell> out;
   std::vector<std::pair<int, int>> stack;
   const auto at = [&](int col, int row) { return static_cast<std::size_t>(row) * cols + col; };
   const auto pad = [&](std::size_t i) { return grid[i].count > 0 && !grid[i].above; };
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
       if (!pad(at(col, row)) || seen[at(col, row)]) continue;
-      PadCluster cluster;
+      PadCell cluster;
       seen[at(col, row)] = 1;
       stack.assign(1, {col, row});
       while (!stack.empty()) {
         const auto [c, r] = stack.back();
         stack.pop_back();
-        const PadCell& cell = grid[at(c, r)];
-        if (cluster.points.count == 0) {
-          cluster.points = cell;
-        } else {
-          cluster.points.min = cluster.points.min.cwiseMin(cell.min);
-          cluster.points.max = cluster.points.max.cwiseMax(cell.max);
-          cluster.points.count += cell.count;
-        }
+        cluster.Merge(grid[at(c, r)]);
         for (int rr = std::max(0, r - reach); rr <= std::min(rows - 1, r + reach); ++rr) {
           for (int cc = std::max(0, c - reach); cc <= std::min(cols - 1, c + reach); ++cc) {
             if (!pad(at(cc, rr)) || seen[at(cc, rr)]) continue;
@@ -132,9 +123,9 @@ PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const He
     }
   }
   const int cluster_reach = std::max(1, static_cast<int>(config.pedal_cluster / cell));
-  for (const PadCluster& c : Clusters(grid, cols, rows, cluster_reach)) {
-    const Eigen::Vector3d min = c.points.min.cast<double>(), max = c.points.max.cast<double>();
-    if (c.points.count < config.pedal_min_points) continue;
+  for (const PadCell& c : Clusters(grid, cols, rows, cluster_reach)) {
+    const Eigen::Vector3d min = c.min.cast<double>(), max = c.max.cast<double>();
+    if (c.count < config.pedal_min_points) continue;
     if (max.x() - min.x() > config.pedal_max_depth) continue;
     if (max.y() - min.y() > config.pedal_max_width) continue;
     const double centre_x = (min.x() + max.x()) / 2;

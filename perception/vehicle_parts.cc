@@ -79,7 +79,7 @@ void DecideFront(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
 
 // Where the pedals are sought across the vehicle, in the resolved frame: under the view's wheel,
 // else under the model's (a view that misses the wheel may still see the floor's front, and
-// every impingement across it would be a pedal); nothing when neither has one.
+// every pad across it would be a pedal); nothing when neither has one.
 std::optional<double> PedalsWheelY(const VehicleParts& view, const VehicleParts* model,
                                    double model_sign) {
   if (view.wheel.status == PartStatus::kFound) return view.wheel.centre.y();

@@ -163,8 +163,8 @@ TEST(MjcfTest, EveryFeatureCompilesAndTheSlopesMeetTheTruth) {
   // Under the lip, a ray from the cab's side along the footwell's floor meets the floor.
   const double footwell = (truth.dashboard.rear_x + truth.floor.x_max) / 2;
   EXPECT_GT(truth.floor.x_max, truth.dashboard.rear_x + 0.09);
-  const auto under = world.Ray({footwell, -0.6 * truth.floor.y_max, truth.floor.HeightAt(footwell) + 0.05},
-                               down);
+  const auto under =
+      world.Ray({footwell, -0.6 * truth.floor.y_max, truth.floor.HeightAt(footwell) + 0.05}, down);
   EXPECT_EQ(under.label, Label(PartLabel::kFloor)) << under.geom;
   // The seat's height where the thighs rest (kSeatHeightSetback behind the front edge).
   const double thighs = truth.seat.front_x - kSeatHeightSetback;
