@@ -60,10 +60,12 @@ views:
 
 # Gates on every part, set by catalog_sweep.yaml's rule (errors 1.5 times the measured value and
 # at least 2 mm / 0.2 deg more; rates one more miss over 10 rows or more) at what seed 31's 16
-# scenes give now (issue 31; the measured value and its rows in each comment). They hold what is
-# reached, not the issue's targets: the dashboard's face and top in views with a footwell or a
-# hump, the pedals and the seat's front in views are short of them (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes;
-# CI runs realistic_ci.yaml, four scenes of the same draws):
+# scenes give now (issue 31; the measured value and its rows in each comment), with two of the
+# pedals' own (the share of the pedals a view saw that it found; found pedals on no true pad).
+# They hold what is reached, not the issue's targets: the dashboard's face and top in views with
+# a footwell or a hump, the pedals and the seat's front in views are short of them
+# (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes; CI runs
+# realistic_ci.yaml, four scenes of the same draws):
 # `ingress run scenarios/realistic_sweep.yaml --out real` then `ingress gate real`.
 gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
@@ -71,42 +73,44 @@ gates:
   - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.55}  # 0.21 deg, 16 rows
   - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.046}  # 29.18 mm, 16 rows
   - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.023}  # 13.90 mm, 16 rows
-  - {metric: registered, statistic: rate, sensor: views, min: 0.94}  # 0.953, 192 rows
-  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.007}  # 3.09 mm, 183 rows
-  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.0195}  # 11.48 mm, 183 rows
-  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.3}  # 0.06 deg, 183 rows
-  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.6}  # 0.24 deg, 183 rows
+  - {metric: registered, statistic: rate, sensor: views, min: 0.95}  # 0.958, 192 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.007}  # 3.09 mm, 184 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.02}  # 11.89 mm, 184 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.3}  # 0.07 deg, 184 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.55}  # 0.23 deg, 184 rows
   - {metric: floor_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 0.993, 140 rows
-  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.52 mm, 176 rows
-  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.009}  # 4.60 mm, 176 rows
-  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.159}  # 104.41 mm, 176 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 0.992, 129 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.28 mm, 176 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.008}  # 3.67 mm, 176 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.009}  # 4.55 mm, 176 rows
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.954, 108 rows
-  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 18 rows
-  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0085}  # 4.16 mm, 122 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.021}  # 12.49 mm, 122 rows
-  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.64 mm, 122 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0145}  # 8.26 mm, 122 rows
-  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.5}  # 0.19 deg, 122 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.45}  # 0.81 deg, 122 rows
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.87}  # 0.884, 199 rows
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.027}  # 16.54 mm, 176 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.161}  # 105.67 mm, 176 rows
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.02}  # 11.88 mm, 176 rows
-  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.046}  # 29.05 mm, 176 rows
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.869, 199 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.953, 106 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 19 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0085}  # 4.04 mm, 120 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.018}  # 10.36 mm, 120 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.44 mm, 120 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.013}  # 7.17 mm, 120 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.5}  # 0.19 deg, 120 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.15}  # 0.63 deg, 120 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.87}  # 0.880, 200 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0245}  # 14.87 mm, 176 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.1705}  # 112.08 mm, 176 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 0.98 mm, 176 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0235}  # 14.13 mm, 176 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.865, 200 rows
   - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.039}  # 24.65 mm, 173 rows
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.197}  # 129.92 mm, 173 rows
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.01 mm, 173 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.189}  # 124.66 mm, 173 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.06 mm, 173 rows
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.5295}  # 351.59 mm, 173 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.75}  # 0.812, 16 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.26}  # 0.269, 183 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.04}  # 25.23 mm, 86 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2855}  # 188.98 mm, 86 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.71}  # 0.781, 16 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.33}  # 0.343, 184 rows
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.76}  # 0.777, 95 rows
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.1145}  # 0.075 per row, 200 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0235}  # 14.03 mm, 98 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2935}  # 194.10 mm, 98 rows
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 183 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 184 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 183 rows
-  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.954, 108 rows
-  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 122 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 184 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.953, 106 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 120 rows
