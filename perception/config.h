@@ -356,8 +356,8 @@ struct PartsConfig {
   double pedal_max_depth = 0.12;  // m
   double pedal_max_width = 0.2;   // m
   double pedal_above = 0.1;       // m
-  // ... and behind the wall ahead: the first column of cells from the floor's front edge on of
-  // whose cells with points at least this share go on up (pedals.cc). Ours.
+  // ... and behind the wall ahead: the first column, from the floor's front edge forward, in which
+  // at least this share of the cells holding points go on upward (pedals.cc). Ours.
   double pedal_wall_share = 0.5;
   // ... and, when there is a wheel, within this of its centre across the vehicle (the catalog's
   // pedals are 0.16 m apart, centred under the wheel; real ones lie up to 0.45 m off its centre

@@ -28,9 +28,9 @@ struct PadCell {
 };
 
 // The grid's connected clusters of pad cells (with points at a pad's height and none above it),
-// a cell joined to those within `reach` cells. Written here rather
-// than PCL's Euclidean clustering for the reason of floor.cc's impingements: the cells are filled
-// by the one pass over the points already.
+// a cell joined to those within `reach` cells. Written here rather than PCL's Euclidean
+// clustering for the reason of floor.cc's impingements: the cells are filled by the one pass over
+// the points already.
 std::vector<PadCell> Clusters(const std::vector<PadCell>& grid, int cols, int rows, int reach) {
   std::vector<std::uint8_t> seen(grid.size(), 0);
   std::vector<PadCell> out;
