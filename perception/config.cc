@@ -500,6 +500,9 @@ const std::array kSpecs = {
     SettingSpec{"parts.pedal_lateral_reach", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::pedal_lateral_reach>(), 0.0, 3.0,
                 "pedals lie this close to the wheel's centre across the vehicle (ours)"},
+    SettingSpec{"parts.pedal_under_wheel", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::pedal_under_wheel>(), 0.0, 3.0,
+                "pedals are sought this close to the wheel's centre across, floor or not (ours)"},
     SettingSpec{
         "parts.rise_depth", SettingUnit::kMetres,
         FieldAt<&Config::parts, &PartsConfig::rise_depth>(), 0.0, 1.0,

@@ -363,6 +363,9 @@ struct PartsConfig {
   // pedals are 0.16 m apart, centred under the wheel; real ones lie up to 0.45 m off its centre
   // line, issue 31).
   double pedal_lateral_reach = 0.5;  // m
+  // ... and within this of the wheel's centre across whether or not the floor's rectangle reaches
+  // there (a console splits the floor; the rectangle holds one side). Ours.
+  double pedal_under_wheel = 0.15;  // m
   // The seat's front edge is sought up to this far behind the floor's rear edge.
   double seat_gap = 0.3;  // m
   // The dashboard's rear face is sought up to this far in front of the floor's front edge.

@@ -74,8 +74,14 @@ PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const He
   const PartRectangle& r = search.model_floor ? *search.model_floor : floor.rectangle;
   const double reach = config.pedal_lateral_reach;
   const double front = r.x_max;
-  const double y0 = search.wheel_y ? std::max(r.y_min, *search.wheel_y - reach) : r.y_min;
-  const double y1 = search.wheel_y ? std::min(r.y_max, *search.wheel_y + reach) : r.y_max;
+  double y0 = search.wheel_y ? std::max(r.y_min, *search.wheel_y - reach) : r.y_min;
+  double y1 = search.wheel_y ? std::min(r.y_max, *search.wheel_y + reach) : r.y_max;
+  // Under the wheel even where the floor's rectangle does not reach: a console splits the floor in
+  // two and the rectangle holds one side of it (issue 31).
+  if (search.wheel_y) {
+    y0 = std::min(y0, *search.wheel_y - config.pedal_under_wheel);
+    y1 = std::max(y1, *search.wheel_y + config.pedal_under_wheel);
+  }
   // The zone reaches pedal_forward past the floor's front edge (pads under a dashboard's lip,
   // over a footwell the floor is not seen into), and the grid pedal_max_depth behind the zone, so
   // that what runs back out of it (a console, a jacket) is measured whole.
