@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "models/vehicle_features.h"
+
 #ifndef INGRESS_CATALOG_DIR
 #error "INGRESS_CATALOG_DIR is set by models/CMakeLists.txt"
 #endif
@@ -62,9 +64,16 @@ DimensionBounds ComputeBounds(const std::vector<CatalogEntry>& catalog, double l
   };
   for (const CatalogEntry& entry : catalog) {
     const VehicleSpec& s = entry.spec;
+    // As built and with what the features can add (a brush guard, an open tailgate, a bed wider
+    // than the body), so that the bounds admit a real vehicle of the class with them.
+    const FeatureReach reach = MaxFeatureReach(s);
     extend(b.length, s.length);
+    extend(b.length, s.length + reach.length);
     extend(b.width, s.width);
+    extend(b.width, s.width + reach.width);
     extend(b.aspect, s.length / s.width);
+    extend(b.aspect, (s.length + reach.length) / s.width);
+    extend(b.aspect, s.length / (s.width + reach.width));
     extend(b.floor_height, s.floor_height);
     extend(b.wheel_radius, s.steering_wheel_diameter / 2);
     extend(b.wheel_tilt, s.steering_wheel_tilt);

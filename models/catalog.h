@@ -26,7 +26,9 @@ struct Range {
 };
 
 // Paper III-A: bounds on the vehicle rectangle and the parts, from the catalog's extremes scaled
-// down by `low_scale` and up by `high_scale` (0.9 and 1.1 in the paper).
+// down by `low_scale` and up by `high_scale` (0.9 and 1.1 in the paper). The length, width and
+// aspect extremes include what the features at their largest add to each vehicle
+// (MaxFeatureReach: a brush guard, an open tailgate, a bed wider than the body).
 struct DimensionBounds {
   Range length;
   Range width;

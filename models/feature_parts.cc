@@ -29,27 +29,48 @@ constexpr double kHolderBelow = 0.06, kHolderThickness = 0.03;  // the bottle's 
 constexpr double kJacketHalfX = 0.18, kJacketHalfY = 0.14, kJacketHalfZ = 0.025;
 constexpr double kSleeveRadius = 0.035;
 constexpr double kJacketYaw = 20 * std::numbers::pi / 180;
+constexpr double kFenderThickness = 0.015;
+constexpr int kFenderSegments = 24;                        // along the arch's half circle
+constexpr double kDoorThickness = 0.04, kDoorRise = 0.25;  // its top above the seat's height
+constexpr double kNetCordRadius = 0.008, kNetSpacing = 0.1, kNetHeight = 0.45;  // from the seat
+constexpr double kGuardSideShare = 0.7;  // the guard's uprights across this share of the width
+constexpr double kGuardBottom = 0.1;     // the lowest bar above the chassis' underside
+constexpr double kGuardRise = 0.1;       // the top bar above the hood
 
 Part& NewPart(std::vector<Part>& parts, PartLabel label, std::string name) {
   parts.push_back({label, std::move(name), {}});
   return parts.back();
 }
 
-void AddCage(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
-  const VehicleFeatures& f = s.features;
-  const double top = f.cage_height - kPillarRadius;
+// Where the cage's tubes run: the pillars at |y| = y, the A-pillars leaning back from their foot on
+// the cowl, the B-pillars upright at b_x, the rails at `top` (their axes).
+struct CageFrame {
+  double top, y, a_foot_x, a_foot_z, a_top_x, b_x;
+  double AX(double z) const { return a_foot_x - kPillarLean * (z - a_foot_z); }
+};
+
+CageFrame ComputeCageFrame(const VehicleSpec& s, const VehicleLayout& l) {
+  CageFrame c;
+  c.top = s.features.cage_height - kPillarRadius;
   // The pillars stand at the sides, beside the dashboard and the seat rather than on them.
-  const double y =
-      std::max(s.floor_width / 2 + kPillarRadius, (s.floor_width / 2 + s.width / 2) / 2);
+  c.y = std::max(s.floor_width / 2 + kPillarRadius, (s.floor_width / 2 + s.width / 2) / 2);
   // The A-pillars stand on the cowl (where the dashboard meets the hood), clear of the wheels.
-  const double a_foot_x = l.dashboard_rear_x + s.dashboard_depth / 2;
-  const double a_foot_z = std::min(s.hood_height, s.dashboard_height);
-  const double a_top_x = a_foot_x - kPillarLean * (top - a_foot_z);
+  c.a_foot_x = l.dashboard_rear_x + s.dashboard_depth / 2;
+  c.a_foot_z = std::min(s.hood_height, s.dashboard_height);
+  c.a_top_x = c.AX(c.top);
   // Behind the seat back's top edge.
   const double back_top = s.seat_back_height + l.cushion_thickness;
-  const double b_x = std::max(l.rear_x + kPillarRadius, l.seat_rear_x - kSeatBackThickness -
-                                                            back_top * std::sin(s.seat_back_angle) -
-                                                            2 * kPillarRadius);
+  c.b_x = std::max(l.rear_x + kPillarRadius, l.seat_rear_x - kSeatBackThickness -
+                                                 back_top * std::sin(s.seat_back_angle) -
+                                                 2 * kPillarRadius);
+  return c;
+}
+
+void AddCage(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const VehicleFeatures& f = s.features;
+  const CageFrame c = ComputeCageFrame(s, l);
+  const double top = c.top, y = c.y, a_foot_x = c.a_foot_x, a_foot_z = c.a_foot_z;
+  const double a_top_x = c.a_top_x, b_x = c.b_x;
   Part& cage = NewPart(parts, PartLabel::kRollBar, "cage");
   for (double side : {1.0, -1.0}) {
     const Vector3d a_foot(a_foot_x, side * y, a_foot_z), a_top(a_top_x, side * y, top);
@@ -116,6 +137,32 @@ void AddGauges(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& 
   }
 }
 
+// A toe board rising at 45 deg from the flat floor's end (toe_x) to the footwell's wall, as wide as
+// the floor; part of the dashboard's lower front, as in a real cab.
+void AddKickPanel(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const double run = s.features.kick_panel;
+  const double foot_z = l.FloorTop(s.floor_height, l.toe_x);
+  const Vector3d outward = Vector3d(-1, 0, 1).normalized();  // toward the driver and up
+  const Vector3d mid(l.toe_x + run / 2, 0, foot_z + run / 2);
+  Primitive board;
+  board.shape = Shape::kBox;
+  board.pose = Eigen::Translation3d(mid - outward * kKickPanelThickness / 2) *
+               Eigen::AngleAxisd(-std::numbers::pi / 4, Vector3d::UnitY()) *
+               Eigen::Isometry3d::Identity();
+  board.half_size = {run * std::numbers::sqrt2 / 2, s.floor_width / 2, kKickPanelThickness / 2};
+  NewPart(parts, PartLabel::kDashboard, "kick_panel").primitives.push_back(board);
+}
+
+// A liner over the flat floor, kMatInset short of its sides and rear, up to the toe; labelled
+// floor, as it is what a foot meets.
+void AddFloorMat(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const double x0 = l.seat_front_x + kMatInset, x1 = l.toe_x;
+  NewPart(parts, PartLabel::kFloor, "floor_mat")
+      .primitives.push_back(SlopedPanel(x0, x1, 0, s.floor_width - 2 * kMatInset,
+                                        l.StepTop(s.floor_height, (x0 + x1) / 2),
+                                        s.features.floor_mat, l.floor_rise));
+}
+
 void AddConsole(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
   const double x0 = l.seat_front_x + kConsoleSetback, x1 = l.dashboard_rear_x;
   const double base = std::min(l.FloorTop(s.floor_height, x0), l.FloorTop(s.floor_height, x1));
@@ -124,6 +171,77 @@ void AddConsole(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>&
   NewPart(parts, PartLabel::kBody, "console")
       .primitives.push_back(BoxShape({Vector3d(x0, -kConsoleWidth / 2, base - l.floor_thickness),
                                       Vector3d(x1, kConsoleWidth / 2, top)}));
+}
+
+// An arch over each road wheel's well, following the tyre round its top half.
+void AddFenders(const VehicleSpec& s, std::vector<Part>& parts) {
+  Part& fenders = NewPart(parts, PartLabel::kBody, "fenders");
+  for (const AlignedBox3d& well : WheelWells(s)) {
+    Primitive arch;
+    arch.shape = Shape::kMesh;
+    const double radius = s.tyre_diameter / 2 + kWheelWellGap;
+    arch.mesh = std::make_shared<const TriangleMesh>(
+        ArchMesh(well.center().x(), s.tyre_diameter / 2, radius, kFenderThickness, well.min().y(),
+                 well.max().y()));
+    fenders.primitives.push_back(arch);
+  }
+}
+
+// Half doors closing the cab's sides from the seat's back to the dashboard (or the front well),
+// from the floor up to kDoorRise over the seat.
+void AddDoors(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const auto wells = WheelWells(s);
+  const double x0 = std::max(l.seat_rear_x, wells[2].max().x());
+  const double x1 = std::min(l.dashboard_rear_x, wells[0].min().x());
+  const double z0 = s.floor_height - l.floor_thickness;
+  const double z1 = std::min(s.seat_height + kDoorRise, s.dashboard_height);
+  Part& doors = NewPart(parts, PartLabel::kBody, "doors");
+  for (double side : {1.0, -1.0}) {
+    const double outer = side * s.width / 2, inner = side * (s.width / 2 - kDoorThickness);
+    doors.primitives.push_back(BoxShape(
+        {Vector3d(x0, std::min(inner, outer), z0), Vector3d(x1, std::max(inner, outer), z1)}));
+  }
+}
+
+// A net of cords every kNetSpacing in the plane of the cage's pillars, between the B-pillar and
+// the A-pillar, from the seat's height up kNetHeight.
+void AddSideNets(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const CageFrame c = ComputeCageFrame(s, l);
+  const double z0 = s.seat_height, z1 = std::min(s.seat_height + kNetHeight, c.top - kPillarRadius);
+  const double x0 = c.b_x + kPillarRadius, x1 = c.AX(z1) - kPillarRadius;
+  const int across = std::max(1, static_cast<int>(std::round((x1 - x0) / kNetSpacing)));
+  const int up = std::max(1, static_cast<int>(std::round((z1 - z0) / kNetSpacing)));
+  Part& nets = NewPart(parts, PartLabel::kBody, "side_nets");
+  for (double side : {1.0, -1.0}) {
+    const double y = side * c.y;
+    for (int i = 0; i <= across; ++i) {
+      const double x = x0 + (x1 - x0) * i / across;
+      nets.primitives.push_back(RodShape(Shape::kCapsule, {x, y, z0}, {x, y, z1}, kNetCordRadius));
+    }
+    for (int j = 0; j <= up; ++j) {
+      const double z = z0 + (z1 - z0) * j / up;
+      nets.primitives.push_back(RodShape(Shape::kCapsule, {x0, y, z}, {x1, y, z}, kNetCordRadius));
+    }
+  }
+}
+
+// A tube frame kGuardReach ahead of the front bumper: two uprights, three bars across and struts
+// back to the bumper.
+void AddBrushGuard(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
+  const double x = l.front_x + kGuardReach, y = kGuardSideShare * s.width / 2;
+  const double z0 = s.ground_clearance + kGuardBottom, z1 = s.hood_height + kGuardRise;
+  const double r = kGuardRadius;
+  Part& guard = NewPart(parts, PartLabel::kBody, "brush_guard");
+  for (double side : {1.0, -1.0}) {
+    guard.primitives.push_back(RodShape(Shape::kCapsule, {x, side * y, z0}, {x, side * y, z1}, r));
+    for (double z : {z0, (z0 + z1) / 2}) {
+      guard.primitives.push_back(
+          RodShape(Shape::kCapsule, {x, side * y, z}, {l.front_x, side * y, z}, r));
+    }
+  }
+  for (double z : {z0, (z0 + z1) / 2, z1}) {
+    guard.primitives.push_back(RodShape(Shape::kCapsule, {x, -y, z}, {x, y, z}, r));
+  }
 }
 
 // A headrest on the seat back's top over each cushion, leaning with the back.
@@ -190,7 +308,7 @@ void AddCabClutter(const VehicleSpec& s, const VehicleLayout& l, std::vector<Par
   }
   if (f.jacket > 0) {
     const double x = l.floor_centre_x;
-    const double z = l.FloorTop(s.floor_height, x);
+    const double z = l.StepTop(s.floor_height, x);
     Part& jacket = NewPart(parts, PartLabel::kClutter, "jacket");
     Primitive body;
     body.shape = Shape::kBox;
@@ -215,7 +333,13 @@ void AddFeatureParts(const VehicleSpec& spec, const VehicleLayout& layout,
   if (f.column_shroud > 0) AddShroud(spec, layout, parts);
   if (f.hump_radius > 0) AddHump(spec, layout, parts);
   if (f.gauges > 0) AddGauges(spec, layout, parts);
+  if (f.kick_panel > 0) AddKickPanel(spec, layout, parts);
+  if (f.floor_mat > 0) AddFloorMat(spec, layout, parts);
   if (f.console > 0) AddConsole(spec, layout, parts);
+  if (f.fenders > 0) AddFenders(spec, parts);
+  if (f.doors > 0) AddDoors(spec, layout, parts);
+  if (f.side_nets > 0) AddSideNets(spec, layout, parts);
+  if (f.brush_guard > 0) AddBrushGuard(spec, layout, parts);
   if (f.headrests > 0) AddHeadrests(spec, layout, parts);
   if (f.pedal_arms > 0) AddPedalArms(spec, layout, parts);
   AddCabClutter(spec, layout, parts);
@@ -265,6 +389,55 @@ TriangleMesh CurvedHoodMesh(double x0, double x1, double width, double z0, doubl
     quad(index(0, j, 0), index(0, j + 1, 0), index(0, j + 1, 1), index(0, j, 1));
     quad(index(kAlong, j, 1), index(kAlong, j + 1, 1), index(kAlong, j + 1, 0),
          index(kAlong, j, 0));
+  }
+  return mesh;
+}
+
+}  // namespace ingress::models
+
+namespace ingress::models {
+
+TriangleMesh ArchMesh(double x_centre, double z_centre, double inner_radius, double thickness,
+                      double y0, double y1) {
+  // Four rings of kFenderSegments + 1 vertices: inner and outer radius, at y0 and y1.
+  TriangleMesh mesh;
+  const double radii[2] = {inner_radius, inner_radius + thickness};
+  const double ys[2] = {y0, y1};
+  auto index = [](int k, int outer, int side) {
+    return static_cast<std::uint32_t>((side * 2 + outer) * (kFenderSegments + 1) + k);
+  };
+  for (int side = 0; side < 2; ++side) {
+    for (int outer = 0; outer < 2; ++outer) {
+      for (int k = 0; k <= kFenderSegments; ++k) {
+        const double a = std::numbers::pi * k / kFenderSegments;
+        mesh.vertices.emplace_back(x_centre + radii[outer] * std::cos(a), ys[side],
+                                   z_centre + radii[outer] * std::sin(a));
+      }
+    }
+  }
+  // Each quad wound so that its normal points along `out`.
+  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                  const Vector3d& out) {
+    const Eigen::Vector3f n =
+        (mesh.vertices[b] - mesh.vertices[a]).cross(mesh.vertices[c] - mesh.vertices[a]);
+    if (n.cast<double>().dot(out) < 0) std::swap(b, d);
+    mesh.triangles.push_back({a, b, c});
+    mesh.triangles.push_back({a, c, d});
+  };
+  for (int k = 0; k < kFenderSegments; ++k) {
+    const double a = std::numbers::pi * (k + 0.5) / kFenderSegments;
+    const Vector3d radial(std::cos(a), 0, std::sin(a));
+    for (int outer = 0; outer < 2; ++outer) {  // the outer skin faces out, the inner the tyre
+      quad(index(k, outer, 0), index(k + 1, outer, 0), index(k + 1, outer, 1), index(k, outer, 1),
+           outer ? radial : Vector3d(-radial));
+    }
+    for (int side = 0; side < 2; ++side) {
+      quad(index(k, 0, side), index(k + 1, 0, side), index(k + 1, 1, side), index(k, 1, side),
+           side ? Vector3d::UnitY() : Vector3d(-Vector3d::UnitY()));
+    }
+  }
+  for (int k : {0, kFenderSegments}) {  // the two ends, facing down
+    quad(index(k, 0, 0), index(k, 1, 0), index(k, 1, 1), index(k, 0, 1), -Vector3d::UnitZ());
   }
   return mesh;
 }

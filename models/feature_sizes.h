@@ -24,6 +24,12 @@ inline constexpr double kConsoleHeight = 0.18;  // above the floor
 inline constexpr double kMinCushionWidth = 0.35;
 inline constexpr double kHeadrestWidth = 0.26, kHeadrestHeight = 0.18, kHeadrestDepth = 0.08;
 inline constexpr double kArmRadius = 0.012;
+inline constexpr double kToeClearance = 0.02;  // between the pads and a kick panel's foot
+inline constexpr double kKickPanelThickness = 0.02;
+inline constexpr double kMatInset = 0.03;        // a floor mat short of the floor's sides and rear
+inline constexpr double kMaxBedOverhang = 0.08;  // each side, past the body
+// A brush guard: 40 mm tubes, the front ones this far ahead of the bumper.
+inline constexpr double kGuardReach = 0.12, kGuardRadius = 0.02;
 
 }  // namespace ingress::models
 

@@ -43,6 +43,11 @@ const std::vector<OptionField>& Fields() {
       {{"floor_slope", "angle", -6 * kRadiansPerDegree, 6 * kRadiansPerDegree,
         "the floor rising toward the rear (> 0)"},
        &VehicleFeatures::floor_slope},
+      {{"kick_panel", "length", 0.03, 0.2,
+        "a toe board's run from the floor up to the footwell's wall"},
+       &VehicleFeatures::kick_panel},
+      {{"floor_mat", "length", 0.005, 0.025, "a rubber liner's thickness on the floor"},
+       &VehicleFeatures::floor_mat},
       {{"seat_cushions", "count", 0, 3, "1 a bench, 2 buckets, 3 cushions"},
        &VehicleFeatures::seat_cushions},
       {{"seat_gap", "length", 0, 0.3, "between cushions"}, &VehicleFeatures::seat_gap},
@@ -58,8 +63,16 @@ const std::vector<OptionField>& Fields() {
        &VehicleFeatures::pedal_arms},
       {{"curved_hood", "flag", 0, 1, "a smooth hood as a triangle mesh"},
        &VehicleFeatures::curved_hood},
-      {{"bed_overhang", "length", 0, 0.08, "the bed's sides past the body's, each side"},
+      {{"fenders", "flag", 0, 1, "curved arches over the road wheels, triangle meshes"},
+       &VehicleFeatures::fenders},
+      {{"doors", "flag", 0, 1, "half doors closing the cab's sides"}, &VehicleFeatures::doors},
+      {{"side_nets", "flag", 0, 1, "nets between the cage's pillars"}, &VehicleFeatures::side_nets},
+      {{"brush_guard", "flag", 0, 1, "a tube frame ahead of the front bumper"},
+       &VehicleFeatures::brush_guard},
+      {{"bed_overhang", "length", 0, kMaxBedOverhang, "the bed's sides past the body's, each side"},
        &VehicleFeatures::bed_overhang},
+      {{"tailgate_open", "flag", 0, 1, "the bed's rear wall folded down behind it"},
+       &VehicleFeatures::tailgate_open},
       {{"bag_on_seat", "flag", 0, 1, "a bag on the passenger's cushion"},
        &VehicleFeatures::bag_on_seat},
       {{"bottle", "flag", 0, 1, "a bottle in a holder on the dashboard's face"},
@@ -117,11 +130,23 @@ void SetFeatureValue(VehicleFeatures& features, const std::string& key, double v
 
 bool AnyFeature(const VehicleFeatures& features) { return !(features == VehicleFeatures{}); }
 
+FeatureReach MaxFeatureReach(const VehicleSpec& spec) {
+  FeatureReach reach;
+  reach.length = kGuardReach + kGuardRadius;
+  if (spec.bed_length > 0) {
+    reach.length += spec.bed_wall_height;  // the tailgate folded down
+    reach.width = 2 * kMaxBedOverhang;
+  }
+  return reach;
+}
+
 void DropOrphanFeatures(VehicleSpec& spec) {
   VehicleFeatures& f = spec.features;
-  if (f.cage == 0) f.roof = f.cage_height = 0;
+  if (f.cage == 0) f.roof = f.cage_height = f.side_nets = 0;
+  if (f.doors > 0) f.side_nets = 0;
   if (f.seat_cushions < 2) f.seat_gap = 0;
   if (spec.bed_length <= 0) f.bed_overhang = 0;
+  if (spec.bed_length <= 0 || spec.bed_wall_height <= 0) f.tailgate_open = 0;
 }
 
 Status CheckFeatures(const VehicleSpec& s) {
@@ -150,6 +175,14 @@ Status CheckFeatures(const VehicleSpec& s) {
     }
   } else if (f.roof > 0) {
     return FeatureError("roof", "a roof needs the cage to stand on");
+  } else if (f.side_nets > 0) {
+    return FeatureError("side_nets", "side nets need the cage's pillars to hang on");
+  }
+  if (f.side_nets > 0 && f.doors > 0) {
+    return FeatureError("side_nets", "a cab has doors or side nets, not both");
+  }
+  if (f.tailgate_open > 0 && (s.bed_length <= 0 || s.bed_wall_height <= 0)) {
+    return FeatureError("tailgate_open", "the vehicle has no bed with walls");
   }
   if (f.pedal_forward > 0 &&
       l.dashboard_rear_x - s.pedal_setback + f.pedal_forward + kPedalThickness / 2 >
@@ -164,6 +197,19 @@ Status CheckFeatures(const VehicleSpec& s) {
       s.dashboard_height - kLipThickness < s.floor_height + s.pedal_height + kLipClearance) {
     return FeatureError("lip_depth", "the dashboard (" + Centimetres(s.dashboard_height) +
                                          ") is too low for a lip over the pedals");
+  }
+  // A kick panel rises in front of the pads and under the lip.
+  const double pad_front =
+      l.dashboard_rear_x - s.pedal_setback + f.pedal_forward + kPedalThickness / 2;
+  if (f.kick_panel > 0 && pad_front + kToeClearance > l.toe_x) {
+    return FeatureError("kick_panel",
+                        "the kick panel (" + Centimetres(f.kick_panel) + ") runs under the pads, " +
+                            Centimetres(l.floor_front_x - pad_front) + " from the footwell's wall");
+  }
+  const double wall_below =
+      f.lip_depth > 0 ? s.dashboard_height - kLipThickness : s.dashboard_height;
+  if (f.kick_panel > 0 && l.FloorTop(s.floor_height, l.floor_front_x) + f.kick_panel > wall_below) {
+    return FeatureError("kick_panel", "the kick panel rises over the dashboard");
   }
   // The pedals' group across, after pedal_lateral, stays on the floor and clear of a console.
   const double centre = s.steering_wheel_offset - f.pedal_lateral;  // toward the driver's side

@@ -1,7 +1,8 @@
 // VehicleFeatures: the shapes real carts and UTVs have that the catalog's template does not (issue
 // 31): a roll cage and a roof, a dashboard lip over a recessed footwell, a column shroud, an
-// instrument hump, a console, a sloped floor, bucket seats, sloped cushions, headrests, pedals
-// under the lip and off the wheel's line, a curved hood, a bed wider than the body, things left in
+// instrument hump, a console, a sloped floor, a kick panel, a floor mat, bucket seats, sloped
+// cushions, headrests, pedals under the lip and off the wheel's line, a curved hood and fenders,
+// doors or side nets, a brush guard, a bed wider than the body, an open tailgate, things left in
 // the cab. Every option is off (0) by default, so a catalog spec builds as it always did; a
 // scenario draws them per scene (scenarios/scenario.h, `features:`).
 #ifndef INGRESS_MODELS_VEHICLE_FEATURES_H_
@@ -35,6 +36,10 @@ struct VehicleFeatures {
   // Floor.
   double floor_slope = 0;  // rad: the floor rises toward the rear (> 0) or the front (< 0) about
                            // its centre; the truth's height is the one at its centre
+  double kick_panel = 0;   // m: a toe board rising at 45 deg from the floor to the footwell's
+                           // wall over this run; the flat floor (the truth's) ends at its foot
+  double floor_mat = 0;    // m thick: a rubber liner over the floor, on which the truth's
+                           // height and the pedals stand
   // Seats.
   double seat_cushions = 0;  // count: 0 or 1 a bench, 2 buckets, 3 cushions side by side
   double seat_gap = 0;       // m between cushions
@@ -47,8 +52,14 @@ struct VehicleFeatures {
                              // line from the wheel's (negative: toward the driver's door)
   double pedal_arms = 0;     // flag: each pad hangs on an arm from under the dashboard
   // Body.
-  double curved_hood = 0;   // flag: a smooth hood and fenders as a triangle mesh
-  double bed_overhang = 0;  // m: the bed's sides this far past the body's sides (each side)
+  double curved_hood = 0;  // flag: a smooth hood as a triangle mesh
+  double fenders = 0;      // flag: curved arches over the four road wheels, triangle meshes
+  double doors = 0;        // flag: half doors closing the cab's sides
+  double side_nets = 0;    // flag: nets between the cage's pillars (needs the cage, no doors)
+  double brush_guard = 0;  // flag: a tube frame ahead of the front bumper (lengthens the footprint)
+  double bed_overhang = 0;   // m: the bed's sides this far past the body's sides (each side)
+  double tailgate_open = 0;  // flag: the bed's rear wall folded down flat behind the bed
+                             // (lengthens the footprint)
   // Things left in the cab (label clutter).
   double bag_on_seat = 0;  // flag
   double bottle = 0;       // flag: in a holder on the dashboard's face
@@ -69,6 +80,14 @@ const FeatureOption* FindFeatureOption(const std::string& key);
 double FeatureValue(const VehicleFeatures& features, const std::string& key);
 void SetFeatureValue(VehicleFeatures& features, const std::string& key, double value);
 bool AnyFeature(const VehicleFeatures& features);
+
+// How far the options at their largest can take a vehicle of `spec` past its spec's length and
+// width (a brush guard, an open tailgate, a bed wider than the body): what a scheme that learns
+// the vehicle bounds from the catalog must add to admit them (models/catalog.h ComputeBounds).
+struct FeatureReach {
+  double length = 0, width = 0;  // m, in all
+};
+FeatureReach MaxFeatureReach(const VehicleSpec& spec);
 
 // Clears the options whose parent is off: the roof and the cage's height without the cage, the
 // gap between cushions on a bench, the bed's overhang without a bed. A scenario draws each option

@@ -67,17 +67,8 @@ std::vector<AlignedBox3d> Subtract(const AlignedBox3d& box, const AlignedBox3d& 
 
 class Builder {
  public:
-  explicit Builder(const VehicleSpec& spec) : s_(spec), l_(ComputeLayout(spec)) {
-    const double r = s_.tyre_diameter / 2;
-    for (double x : {s_.wheelbase / 2, -s_.wheelbase / 2}) {
-      for (double y : {s_.track / 2, -s_.track / 2}) {
-        const Vector3d centre(x, y, r);
-        const Vector3d half(r, s_.tyre_width / 2, r);
-        const Vector3d gap = Vector3d::Constant(kWheelWellGap);
-        wells_.emplace_back(centre - half - gap, centre + half + gap);
-      }
-    }
-  }
+  explicit Builder(const VehicleSpec& spec)
+      : s_(spec), l_(ComputeLayout(spec)), wells_(WheelWells(spec)) {}
 
   VehicleModel Build() {
     AddWheels();
@@ -285,7 +276,7 @@ class Builder {
   void AddPedals() {
     const VehicleFeatures& f = s_.features;
     const double x = l_.dashboard_rear_x - s_.pedal_setback + f.pedal_forward;
-    const double floor = l_.FloorTop(s_.floor_height, x);
+    const double floor = l_.StepTop(s_.floor_height, x);
     const double bottom = f.pedal_arms > 0 ? floor + s_.pedal_height / 3 : floor;
     for (int i = 0; i < s_.pedal_count; ++i) {
       const double offset = (i - (s_.pedal_count - 1) / 2.0) * s_.pedal_spacing;
@@ -297,21 +288,27 @@ class Builder {
     }
   }
 
+  // The bed behind the seat; with features.bed_overhang its sides stand past the body's, and an
+  // open tailgate lies flat behind it, as long as the walls are high.
   void AddCargoBed() {
     if (s_.bed_length <= 0) return;
+    const VehicleFeatures& f = s_.features;
     Part& bed = NewPart(PartLabel::kCargoBed, "cargo_bed");
     const double x0 = l_.rear_x, x1 = l_.bed_front_x;
-    const double w = s_.bed_width / 2 + s_.features.bed_overhang;
+    const double w = f.bed_overhang > 0 ? s_.width / 2 + f.bed_overhang : s_.bed_width / 2;
     const double z0 = s_.bed_height - kBedPanelThickness, z1 = s_.bed_height;
     const double top = s_.bed_height + s_.bed_wall_height, t = kBedPanelThickness;
     AddBoxAvoidingWheels(bed, AlignedBox3d(Vector3d(x0, -w, z0), Vector3d(x1, w, z1)));
     if (s_.bed_wall_height <= 0) return;
-    for (const AlignedBox3d& wall : {AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x0 + t, w, top)),
-                                     AlignedBox3d(Vector3d(x1 - t, -w, z1), Vector3d(x1, w, top)),
+    for (const AlignedBox3d& wall : {AlignedBox3d(Vector3d(x1 - t, -w, z1), Vector3d(x1, w, top)),
                                      AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x1, -w + t, top)),
                                      AlignedBox3d(Vector3d(x0, w - t, z1), Vector3d(x1, w, top))}) {
       AddBoxAvoidingWheels(bed, wall);
     }
+    AddBoxAvoidingWheels(
+        bed, f.tailgate_open > 0
+                 ? AlignedBox3d(Vector3d(x0 - s_.bed_wall_height, -w, z0), Vector3d(x0, w, z1))
+                 : AlignedBox3d(Vector3d(x0, -w, z1), Vector3d(x0 + t, w, top)));
   }
 
   void AddRollBar() {
@@ -328,7 +325,7 @@ class Builder {
 
   const VehicleSpec& s_;
   const VehicleLayout l_;
-  std::vector<AlignedBox3d> wells_;  // around each road wheel, with a gap
+  const std::array<AlignedBox3d, 4> wells_;
   std::vector<Part> parts_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "models/feature_sizes.h"
+
 namespace ingress::models {
 namespace {
 
@@ -43,7 +45,24 @@ VehicleLayout ComputeLayout(const VehicleSpec& spec) {
   layout.floor_centre_x = (layout.seat_front_x + layout.dashboard_rear_x) / 2;
   layout.floor_rise = -std::tan(spec.features.floor_slope);  // a positive slope rises to the rear
   layout.floor_front_x = layout.dashboard_rear_x + spec.features.lip_depth;
+  layout.toe_x = layout.floor_front_x - spec.features.kick_panel;
+  layout.floor_mat = spec.features.floor_mat;
   return layout;
+}
+
+std::array<Eigen::AlignedBox3d, 4> WheelWells(const VehicleSpec& spec) {
+  const double r = spec.tyre_diameter / 2;
+  std::array<Eigen::AlignedBox3d, 4> wells;
+  int i = 0;
+  for (double x : {spec.wheelbase / 2, -spec.wheelbase / 2}) {
+    for (double y : {spec.track / 2, -spec.track / 2}) {
+      const Eigen::Vector3d centre(x, y, r);
+      const Eigen::Vector3d half =
+          Eigen::Vector3d(r, spec.tyre_width / 2, r).array() + kWheelWellGap;
+      wells[i++] = Eigen::AlignedBox3d(centre - half, centre + half);
+    }
+  }
+  return wells;
 }
 
 }  // namespace ingress::models

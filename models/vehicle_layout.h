@@ -5,6 +5,8 @@
 #define INGRESS_MODELS_VEHICLE_LAYOUT_H_
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
 
 #include "models/vehicle_spec.h"
 
@@ -36,9 +38,20 @@ struct VehicleLayout {
   double FloorTop(double floor_height, double x) const {
     return floor_height + floor_rise * (x - floor_centre_x);
   }
+  // Where a foot stands: the flat floor ends at toe_x, the foot of a kick panel
+  // (features.kick_panel; floor_front_x without one), and a floor mat (features.floor_mat) lies
+  // floor_mat above the floor's top.
+  double toe_x, floor_mat;
+  double StepTop(double floor_height, double x) const {
+    return FloorTop(floor_height, x) + floor_mat;
+  }
 };
 
 VehicleLayout ComputeLayout(const VehicleSpec& spec);
+
+// The space cut out of the body round each road wheel (front left, front right, rear left, rear
+// right), kWheelWellGap clear of the tyre.
+std::array<Eigen::AlignedBox3d, 4> WheelWells(const VehicleSpec& spec);
 
 }  // namespace ingress::models
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "models/feature_sizes.h"
 #include "models/json_document.h"
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_layout.h"
@@ -88,13 +89,15 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
   t.drive = s.drive;
   const VehicleFeatures& f = s.features;
   t.features = f;
-  // A bed wider than the body widens the footprint.
-  t.footprint = {
-      0, 0, 0, s.length,
-      f.bed_overhang > 0 ? std::max(s.width, s.bed_width + 2 * f.bed_overhang) : s.width};
-  t.floor = {l.FloorTop(s.floor_height, (l.seat_front_x + l.floor_front_x) / 2),
+  // A brush guard and an open tailgate lengthen the footprint, a bed wider than the body widens it.
+  const double front = l.front_x + (f.brush_guard > 0 ? kGuardReach + kGuardRadius : 0);
+  const double rear = l.rear_x - (f.tailgate_open > 0 ? s.bed_wall_height : 0);
+  t.footprint = {(front + rear) / 2, 0, 0, front - rear,
+                 s.width + (s.bed_length > 0 ? 2 * f.bed_overhang : 0)};
+  // The flat floor a foot steps on: to a kick panel's foot, on a mat's top.
+  t.floor = {l.StepTop(s.floor_height, (l.seat_front_x + l.toe_x) / 2),
              l.seat_front_x,
-             l.floor_front_x,
+             l.toe_x,
              -s.floor_width / 2,
              s.floor_width / 2,
              f.floor_slope};

@@ -70,13 +70,15 @@ const std::array kSpecs = {
                 "vehicle length lower bound: 0.9 x catalog minimum (paper III-A)"},
     SettingSpec{"vehicle.length_max", SettingUnit::kMetres,
                 FieldAt<&Config::vehicle, &VehicleConfig::length_max>(), 0.1, 20.0,
-                "vehicle length upper bound: 1.1 x catalog maximum (paper III-A)"},
+                "vehicle length upper bound: 1.1 x catalog maximum with a brush guard and the "
+                "tailgate down (paper III-A)"},
     SettingSpec{"vehicle.width_min", SettingUnit::kMetres,
                 FieldAt<&Config::vehicle, &VehicleConfig::width_min>(), 0.1, 10.0,
                 "vehicle width lower bound (paper III-A)"},
     SettingSpec{"vehicle.width_max", SettingUnit::kMetres,
                 FieldAt<&Config::vehicle, &VehicleConfig::width_max>(), 0.1, 10.0,
-                "vehicle width upper bound (paper III-A)"},
+                "vehicle width upper bound, a bed up to 8 cm past the body each side (paper "
+                "III-A)"},
     SettingSpec{"vehicle.aspect_min", SettingUnit::kRatio,
                 FieldAt<&Config::vehicle, &VehicleConfig::aspect_min>(), 0.1, 20.0,
                 "length/width lower bound (paper III-A)"},

@@ -39,6 +39,13 @@ features:
   bag_on_seat: 0.2
   bottle: 0.2
   jacket: 0.2
+  kick_panel: {p: 0.4, range: [0.04, 0.12]}
+  floor_mat: {p: 0.4, range: [0.006, 0.015]}
+  fenders: 0.5
+  doors: 0.25
+  side_nets: 0.3
+  brush_guard: 0.3
+  tailgate_open: 0.2
 pose:
   x: [-1, 1]
   y: [-1, 1]

@@ -1,9 +1,9 @@
 # Every catalog vehicle with what real carts and UTVs have (issue 31): a roll cage and often a
 # roof, a dashboard lip over a recessed footwell, a column shroud, an instrument hump, gauges, a
-# console, floors sloped up to 6 deg and from 0.25 to 0.45 m high, bench, bucket or three-cushion
-# seats with sloped cushions and headrests, pedals under the lip and off the wheel's line, hanging
-# pedals, curved hoods (a mesh), beds wider than the body, and a bag, a bottle or a jacket in the
-# cab. Each feature is drawn per scene (models/vehicle_features.h lists them with their ranges;
+# console, floors sloped up to 6 deg and from 0.25 to 0.45 m high, kick panels, floor mats, bench,
+# bucket or three-cushion seats with sloped cushions and headrests, pedals under the lip and off
+# the wheel's line, hanging pedals, curved hoods and fenders (meshes), doors or side nets, brush
+# guards, beds wider than the body, open tailgates, and a bag, a bottle or a jacket in the cab. Each feature is drawn per scene (models/vehicle_features.h lists them with their ranges;
 # `ingress model --scenario scenarios/realistic_sweep.yaml --scene N --figure` draws scene N's
 # vehicle). Otherwise as catalog_sweep.yaml: a random pose, clutter, either drive side, a
 # walkaround model, the four presets and two random heads, both sensors.
@@ -45,6 +45,13 @@ features:
   bag_on_seat: 0.2
   bottle: 0.2
   jacket: 0.2
+  kick_panel: {p: 0.4, range: [0.04, 0.12]}
+  floor_mat: {p: 0.4, range: [0.006, 0.015]}
+  fenders: 0.5
+  doors: 0.25
+  side_nets: 0.3
+  brush_guard: 0.3
+  tailgate_open: 0.2
 pose:
   x: [-1, 1]
   y: [-1, 1]

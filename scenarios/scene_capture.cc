@@ -183,8 +183,10 @@ std::vector<sim::ClutterObject> Bumps(const ScenePlan& plan, const models::Vehic
     const double height = g.bump_height * (0.2 + 0.8 * unit(rng));
     const double yaw = std::numbers::pi * unit(rng);
     const double reach = half * std::numbers::sqrt2 + 0.1;
-    if (std::abs(p.x()) < truth.footprint.length / 2 + reach &&
-        std::abs(p.y()) < truth.footprint.width / 2 + reach) {
+    const auto& f = truth.footprint;
+    const Eigen::Vector2d local =
+        Eigen::Rotation2Dd(-f.theta) * (p.head<2>() - Eigen::Vector2d(f.x, f.y));
+    if (std::abs(local.x()) < f.length / 2 + reach && std::abs(local.y()) < f.width / 2 + reach) {
       continue;
     }
     const Eigen::Vector3d w = world_from_vehicle * p;

@@ -108,7 +108,10 @@ Eigen::Isometry3d RandomViewPose(const PlannedView& view, const models::VehicleT
     s -= l;
     point = {l / 2, -w / 2 + std::min(s, w)}, outward = {1, 0};
   }
-  const Eigen::Vector2d eye = point + outward * view.standoff;
+  // The footprint's own centre and heading (a brush guard or an open tailgate moves the centre).
+  const auto& f = truth.footprint;
+  const Eigen::Vector2d eye =
+      Eigen::Vector2d(f.x, f.y) + Eigen::Rotation2Dd(f.theta) * (point + outward * view.standoff);
   const Eigen::Vector3d target((truth.floor.x_min + truth.floor.x_max) / 2, 0, truth.floor.height);
   return placement.WorldFromVehicle() *
          sensors_sim::LookAt(Eigen::Vector3d(eye.x(), eye.y(), view.height), target);

@@ -138,14 +138,14 @@ TEST(IngressCliTest, VehiclesListsTheCatalog) {
   EXPECT_NE(run.out.find("golf_cart            2.324     1.200     1.664     0.280*"),
             std::string::npos)
       << run.out;
-  EXPECT_NE(run.out.find("length:       [2.0917, 3.3550] m"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("length:       [2.0917, 3.8170] m"), std::string::npos) << run.out;
 }
 
 TEST(IngressCliTest, ConfigDefaultsCarryTheCatalogBounds) {
   const CommandRun run = Ingress("config dump");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("  length_min: 2.09169  #"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("  length_max: 3.355"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  length_max: 3.817  #"), std::string::npos) << run.out;
 }
 
 TEST(IngressCliTest, ModelWritesTheVehicleFiles) {
