@@ -205,6 +205,10 @@ struct FloorConfig {
   // ours: the score is N_in - N_out - free_weight x F_in (cells) over A_max, see floor.h.
   double free_weight = 0.1;
   double min_area = 0.02;   // m^2; less floor than this is no floor (ours)
+  // The floor lies this far inside the vehicle's ends at least (a hood and a dashboard ahead of
+  // it, a seat behind): the slice its plane is fitted to leaves out the ends, where a brush
+  // guard's or a bumper's bars stand at floor height (issue 31). Ours.
+  double end_clearance = 0.3;  // m
   // ours: where the floor's points spread wider than ransac_threshold (a sparse lidar: the
   // Mid-360's range noise is 2-3 cm), the cells may be classified in a band of this many of their
   // robust sigmas about the plane, widened at most noise_band_rounds times (floor.cc, FloorBand).

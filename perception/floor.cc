@@ -352,7 +352,7 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
     // (the paper's 0.40 m) keeps its noisy points.
     const double margin = 2 * config.ransac_threshold;
     if (pcl::isFinite(p) && p.z >= config.z_min - margin && p.z <= config.z_max + margin &&
-        near_expected && std::abs(p.x) <= vehicle.length / 2 &&
+        near_expected && std::abs(p.x) <= vehicle.length / 2 - config.end_clearance &&
         std::abs(p.y) <= vehicle.width / 2) {
       slice->push_back(p);
     }

@@ -35,9 +35,9 @@ views:
 gates:
   # The vehicle rectangle (the model)
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.026}  # 17.18 mm, 16 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.042}  # 26.44 mm, 16 rows (17.18 before the bounds admitted brush guards and open tailgates)
   - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.85}  # 0.55 deg, 16 rows
-  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.0395}  # 26.21 mm, 16 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.0705}  # 45.63 mm, 16 rows (26.21 before the wider bounds)
   - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.038}  # 25.27 mm, 16 rows
   # Registration (views)
   - {metric: registered, statistic: rate, sensor: views, min: 0.96}  # 0.974, 192 rows

@@ -14,6 +14,9 @@ namespace {
 
 constexpr double kDegreesPerRadian = 180 / std::numbers::pi;
 constexpr double kFloorCell = 0.02;  // m, the cells counted for the floor's visible share
+// A model's point within this of the true floor's top is on it: the fused walkaround's noise is
+// under 5 mm (docs/measurements.md), a floor mat's edge and a kick panel's foot 1-2 cm.
+constexpr double kModelFloorBand = 0.02;
 constexpr int kRimSectors = 36;      // 10 deg sectors of the rim
 // A floor rectangle that reaches no further than this past the true floor is conservative: a
 // foot placed inside it lands on floor (ours: about one heightmap cell and a half).
@@ -26,6 +29,13 @@ constexpr double kPedalMatchDistance = 0.05;  // m
 constexpr int kPedalSeenPoints = 10;
 // A pedal point belongs to the pad whose box, grown by this, holds it (the sensor's noise).
 constexpr double kPedalPadMargin = 0.01;  // m
+
+// The true floor's 2 cm cells.
+double FloorCellCount(const models::VehicleTruth& truth) {
+  const auto& f = truth.floor;
+  return std::max(1.0, std::round((f.x_max - f.x_min) / kFloorCell) *
+                           std::round((f.y_max - f.y_min) / kFloorCell));
+}
 
 // Wraps an angle to (-pi, pi].
 double Wrap(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
@@ -244,6 +254,26 @@ void GradeRegistration(const perception::ViewRegistration& registration,
   row.Set(Metric::kRegPeakRatio, registration.peak_ratio);
 }
 
+void GradeModelVisibility(const pcl::PointCloud<pcl::PointXYZ>& model,
+                          const Eigen::Isometry3d& truth_from_model,
+                          const models::VehicleTruth& truth, MetricRow& row) {
+  const auto& f = truth.floor;
+  std::set<std::pair<int, int>> floor_cells;
+  for (const auto& p : model) {
+    if (!std::isfinite(p.x)) continue;
+    const Eigen::Vector3d q = truth_from_model * p.getVector3fMap().cast<double>();
+    if (q.x() < f.x_min || q.x() > f.x_max || q.y() < f.y_min || q.y() > f.y_max ||
+        std::abs(q.z() - f.HeightAt(q.x())) > kModelFloorBand) {
+      continue;
+    }
+    floor_cells.insert(
+        {FloorToCell((q.x() - f.x_min) / kFloorCell), FloorToCell((q.y() - f.y_min) / kFloorCell)});
+  }
+  row.Set(Metric::kFloorVisible,
+          std::min(1.0, static_cast<double>(floor_cells.size()) / FloorCellCount(truth)));
+  row.Set(Metric::kRimVisible, 1);
+}
+
 std::vector<bool> GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                   const std::vector<models::PartLabel>& labels,
                                   const Eigen::Isometry3d& truth_from_sensor,
@@ -279,9 +309,8 @@ std::vector<bool> GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
       }
     }
   }
-  const double cells = std::max(1.0, std::round((f.x_max - f.x_min) / kFloorCell) *
-                                         std::round((f.y_max - f.y_min) / kFloorCell));
-  row.Set(Metric::kFloorVisible, std::min(1.0, static_cast<double>(floor_cells.size()) / cells));
+  row.Set(Metric::kFloorVisible,
+          std::min(1.0, static_cast<double>(floor_cells.size()) / FloorCellCount(truth)));
   row.Set(Metric::kRimVisible, static_cast<double>(sectors.size()) / kRimSectors);
   std::vector<bool> pedals_seen;
   for (int n : pedal_points) pedals_seen.push_back(n >= kPedalSeenPoints);

@@ -95,6 +95,13 @@ std::vector<bool> GradeVisibility(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                   const Eigen::Isometry3d& truth_from_sensor,
                                   const models::VehicleTruth& truth, double range, MetricRow& row);
 
+// How much of the floor the fused walkaround holds, from its points alone (it has no labels): the
+// share of the true floor's 2 cm cells with a point within 2 cm of the floor's top. A cab closed
+// by doors can hide it from every pose of the walk. The rim counts as seen.
+void GradeModelVisibility(const pcl::PointCloud<pcl::PointXYZ>& model,
+                          const Eigen::Isometry3d& truth_from_model,
+                          const models::VehicleTruth& truth, MetricRow& row);
+
 }  // namespace ingress::scenarios
 
 #endif  // INGRESS_SCENARIOS_GRADING_H_

@@ -84,7 +84,7 @@ gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
   - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.016}  # 10.61 mm, 1 rows
   - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.3}  # 0.06 deg, 1 rows
-  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.004}  # 1.73 mm, 1 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.014}  # 7.90 mm, 1 rows (issue 31: wider vehicle bounds)
   - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.033}  # 21.86 mm, 1 rows
   # Registration (views)
   - {metric: registered, statistic: rate, sensor: views, min: 1}  # 1.000, 8 rows
@@ -97,7 +97,7 @@ gates:
   - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 1}  # 1.000, 6 rows
   - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.54 mm, 8 rows
   - {metric: floor_height_error_m, statistic: max, sensor: any, max: 0.0035}  # 1.06 mm, 8 rows
-  - {metric: floor_beyond_m, statistic: max, sensor: any, max: 0.004}  # 1.57 mm, 8 rows
+  - {metric: floor_beyond_m, statistic: max, sensor: any, max: 0.0115}  # 6.23 mm, 8 rows (issue 31: wider vehicle bounds)
   # Steering wheel: found where half the rim is visible, none where none is; centre, diameter, tilt
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 1}  # 1.000, 6 rows

@@ -63,52 +63,54 @@ views:
 # at least 2 mm / 0.2 deg more; rates one more miss over 10 rows or more) at what these four scenes
 # give now (the measured value and its rows in each comment), with two of the pedals' own: the
 # share of the pedals a view saw that it found, and the found pedals on no true pad. They hold what
-# is reached, not issue 31's targets: the dashboard's face and top in views with a footwell or a
-# hump, and the seat's front in views, are short of them (docs/measurements.md).
+# is reached, not issue 31's targets: two of the four cabs have doors (the Gator, the Big Red),
+# which hide the floor, so the seat and the dashboard are found in about half the rows; and the
+# dashboard's face and top in views with a footwell or a hump, and the seat's front in views, are
+# short of them (docs/measurements.md).
 gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
-  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.011}  # 5.69 mm, 4 rows
-  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.55}  # 0.22 deg, 4 rows
-  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.013}  # 7.24 mm, 4 rows
-  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.0215}  # 12.96 mm, 4 rows
-  - {metric: registered, statistic: rate, sensor: views, min: 0.95}  # 0.979, 48 rows
-  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.0065}  # 2.79 mm, 47 rows
-  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.018}  # 10.45 mm, 47 rows
-  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.35}  # 0.08 deg, 47 rows
-  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.6}  # 0.23 deg, 47 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.015}  # 8.60 mm, 4 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.6}  # 0.25 deg, 4 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.005}  # 1.68 mm, 4 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.0405}  # 25.41 mm, 4 rows
+  - {metric: registered, statistic: rate, sensor: views, min: 0.91}  # 0.938, 48 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.0085}  # 4.03 mm, 45 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.0245}  # 14.67 mm, 45 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.35}  # 0.09 deg, 45 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.55}  # 0.23 deg, 45 rows
   - {metric: floor_found, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
-  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.96}  # 1.000, 33 rows
-  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.59 mm, 42 rows
-  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.009}  # 4.50 mm, 42 rows
-  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.0045}  # 1.62 mm, 42 rows
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.93}  # 1.000, 16 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.15 mm, 26 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.0075}  # 3.57 mm, 26 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.0245}  # 14.77 mm, 26 rows
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
-  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.76}  # 0.808, 26 rows
-  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 8 rows
-  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0095}  # 4.79 mm, 26 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.023}  # 13.80 mm, 26 rows
-  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0075}  # 3.62 mm, 26 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.027}  # 16.43 mm, 26 rows
-  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.4}  # 0.13 deg, 26 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 2.55}  # 1.54 deg, 26 rows
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.80}  # 0.824, 51 rows
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0315}  # 19.55 mm, 42 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.0665}  # 42.98 mm, 42 rows
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 0.91 mm, 42 rows
-  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0075}  # 3.50 mm, 42 rows
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.80}  # 0.824, 51 rows
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.031}  # 19.05 mm, 42 rows
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.166}  # 109.16 mm, 42 rows
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0065}  # 2.89 mm, 42 rows
-  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.3565}  # 236.13 mm, 42 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.81}  # 0.864, 22 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 6 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0085}  # 4.29 mm, 23 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.0175}  # 10.14 mm, 23 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.004}  # 1.15 mm, 23 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0125}  # 6.82 mm, 23 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.55}  # 0.22 deg, 23 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.25}  # 0.68 deg, 23 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.48}  # 0.510, 49 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.032}  # 19.92 mm, 25 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.497}  # 329.85 mm, 25 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.63 mm, 25 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.2245}  # 148.23 mm, 25 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.51}  # 0.531, 49 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.0305}  # 18.77 mm, 26 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.263}  # 173.99 mm, 26 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.009}  # 4.52 mm, 26 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 1.3515}  # 899.43 mm, 26 rows
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.75}  # 0.750, 4 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.28}  # 0.309, 47 rows
-  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.83}  # 0.889, 18 rows
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.21}  # 0.137 per row, 51 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0375}  # 23.60 mm, 20 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.1775}  # 116.97 mm, 20 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.17}  # 0.196, 45 rows
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.70}  # 0.767, 15 rows
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.6755}  # 448.98 mm, 49 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0795}  # 51.58 mm, 23 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.4925}  # 326.75 mm, 23 rows
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
-  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 47 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 45 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
-  - {metric: front_correct, statistic: rate, sensor: views, min: 0.97}  # 1.000, 47 rows
-  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.76}  # 0.808, 26 rows
-  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.96}  # 1.000, 26 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.97}  # 1.000, 45 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.81}  # 0.864, 22 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.95}  # 1.000, 23 rows

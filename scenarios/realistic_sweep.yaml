@@ -69,6 +69,9 @@ views:
 # at least 2 mm / 0.2 deg more; rates one more miss over 10 rows or more) at what seed 31's 16
 # scenes give now (issue 31; the measured value and its rows in each comment), with two of the
 # pedals' own (the share of the pedals a view saw that it found; found pedals on no true pad).
+# Measured again with the kick panels, mats, fenders, doors, side nets, brush guards and open
+# tailgates drawn: doors hide the floor from the walk and the heads (seat and dashboard found in
+# 0.72 of the rows, 0.87 before), and the pedals fare worse (docs/measurements.md).
 # They hold what is reached, not the issue's targets: the dashboard's face and top in views with
 # a footwell or a hump, the pedals and the seat's front in views are short of them
 # (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes; CI runs
@@ -76,48 +79,48 @@ views:
 # `ingress run scenarios/realistic_sweep.yaml --out real` then `ingress gate real`.
 gates:
   - {metric: vehicle_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.0225}  # 13.63 mm, 16 rows
-  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 0.55}  # 0.21 deg, 16 rows
-  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.046}  # 29.18 mm, 16 rows
-  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.023}  # 13.90 mm, 16 rows
-  - {metric: registered, statistic: rate, sensor: views, min: 0.95}  # 0.958, 192 rows
-  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.007}  # 3.09 mm, 184 rows
-  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.02}  # 11.89 mm, 184 rows
-  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.3}  # 0.07 deg, 184 rows
-  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.55}  # 0.23 deg, 184 rows
-  - {metric: floor_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 0.992, 129 rows
-  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.28 mm, 176 rows
-  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.008}  # 3.67 mm, 176 rows
-  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.009}  # 4.55 mm, 176 rows
+  - {metric: rect_centre_error_m, statistic: max, sensor: walkaround, max: 0.0345}  # 21.57 mm, 16 rows
+  - {metric: rect_heading_error_deg, statistic: max, sensor: walkaround, max: 1.85}  # 1.07 deg, 16 rows
+  - {metric: rect_length_error_m, statistic: max, sensor: walkaround, max: 0.0455}  # 28.82 mm, 16 rows
+  - {metric: rect_width_error_m, statistic: max, sensor: walkaround, max: 0.0745}  # 48.32 mm, 16 rows
+  - {metric: registered, statistic: rate, sensor: views, min: 0.95}  # 0.964, 192 rows
+  - {metric: reg_translation_error_m, statistic: median, sensor: views, max: 0.0075}  # 3.60 mm, 185 rows
+  - {metric: reg_translation_error_m, statistic: p95, sensor: views, max: 0.0225}  # 13.36 mm, 185 rows
+  - {metric: reg_yaw_error_deg, statistic: median, sensor: views, max: 0.35}  # 0.07 deg, 185 rows
+  - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.75}  # 0.34 deg, 185 rows
+  - {metric: floor_found, statistic: rate, sensor: walkaround, when: floor_visible >= 0.3, min: 0.93}  # 1.000, 15 rows (a cab closed by doors hid the floor of one)
+  - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 1.000, 83 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.13 mm, 144 rows
+  - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.0085}  # 4.12 mm, 144 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.008}  # 3.89 mm, 144 rows
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.953, 106 rows
-  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 19 rows
-  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0085}  # 4.04 mm, 120 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.018}  # 10.36 mm, 120 rows
-  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.44 mm, 120 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.013}  # 7.17 mm, 120 rows
-  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.5}  # 0.19 deg, 120 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.15}  # 0.63 deg, 120 rows
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.87}  # 0.880, 200 rows
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0245}  # 14.87 mm, 176 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.1705}  # 112.08 mm, 176 rows
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 0.98 mm, 176 rows
-  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0235}  # 14.13 mm, 176 rows
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.865, 200 rows
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.039}  # 24.65 mm, 173 rows
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.189}  # 124.66 mm, 173 rows
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.06 mm, 173 rows
-  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.5295}  # 351.59 mm, 173 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.71}  # 0.781, 16 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.33}  # 0.343, 184 rows
-  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.76}  # 0.777, 95 rows
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.1145}  # 0.075 per row, 200 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0235}  # 14.03 mm, 98 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2935}  # 194.10 mm, 98 rows
+  - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.89}  # 0.905, 105 rows
+  - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 22 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.01}  # 5.22 mm, 116 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.029}  # 17.77 mm, 116 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.005}  # 1.81 mm, 116 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0285}  # 17.58 mm, 116 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.5}  # 0.17 deg, 116 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.95}  # 1.15 deg, 116 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.71}  # 0.716, 201 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.026}  # 15.71 mm, 144 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.245}  # 161.91 mm, 144 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.08 mm, 144 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.328}  # 217.15 mm, 144 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.71}  # 0.716, 201 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.038}  # 23.83 mm, 144 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.17}  # 111.70 mm, 144 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.14 mm, 144 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.492}  # 326.65 mm, 144 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.56}  # 0.625, 16 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.19}  # 0.195, 185 rows
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.60}  # 0.618, 69 rows
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.301}  # 199.00 mm, 201 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0595}  # 38.24 mm, 73 rows
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.718}  # 477.09 mm, 73 rows
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 184 rows
+  - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 185 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
-  - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 184 rows
-  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.94}  # 0.953, 106 rows
-  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 120 rows
+  - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 185 rows
+  - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.89}  # 0.905, 105 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 116 rows

@@ -91,7 +91,7 @@ Result<SceneOutcome> PerceiveAndGrade(const ScenePlan& plan, const SceneCapture&
   const Eigen::Isometry3d truth_from_rectangle = TruthFromRectangle(truth_from_gravity, vehicle);
   const Eigen::Isometry3d truth_from_model = TruthFromParts(truth_from_rectangle, model.parts);
   GradeRectangle(truth_from_gravity, vehicle, truth, model_row);
-  model_row.Set(Metric::kFloorVisible, 1), model_row.Set(Metric::kRimVisible, 1);
+  GradeModelVisibility(capture.model, truth_from_gravity, truth, model_row);
   GradeParts(model.parts, truth_from_model, truth, model_row);
   model_row.Set(Metric::kTimeGround, vehicle.timing.ground_ms);
   model_row.Set(Metric::kTimeHeightmap, vehicle.timing.heightmap_ms);

@@ -44,6 +44,12 @@ class Footwell {
       for (double z = kFloor + kStep; z < b.z_max; z += kStep) Add(b.x_min, y, z);
     }
   }
+  // A toe board rising at 45 deg from the floor at x = toe to the wall (a kick panel).
+  void Board(double toe) {
+    for (double x = toe; x < kWall; x += kStep) {
+      for (double y = -0.495; y < 0.5; y += kStep) Add(x, y, kFloor + (x - toe));
+    }
+  }
   // A rod from `z0` up to `z1` at (x, y): an arm, a pillar.
   void Rod(double x, double y, double z0, double z1) {
     const int steps = static_cast<int>(std::lround((z1 - z0) / kStep));
@@ -100,6 +106,19 @@ TEST(PedalsTest, TheFootwellsWallIsNoPedalNorIsAStripOfItsFoot) {
   const PedalsEstimate found = Find(well, kLipFace);
   EXPECT_EQ(found.status, PartStatus::kNoEvidence);
   EXPECT_TRUE(found.pedals.empty());
+}
+
+// The board is a strip across the whole footwell, wider than any pad: no pad. Pads 3 cm behind
+// its foot (the generator keeps them 2 cm clear) stay apart from it; pads touching it would join
+// it and be lost with it (issue 31's note).
+TEST(PedalsTest, AKickPanelIsNoPedalAndPadsBehindItsFootAreFound) {
+  constexpr double kToe = kWall - 0.1;
+  Footwell well;
+  well.Board(kToe);
+  EXPECT_TRUE(Find(well, kToe, 0.22).pedals.empty());
+  const std::vector<Box> pads = {{0.44, 0.47, 0.10, 0.18, 0.42}, {0.44, 0.47, 0.26, 0.34, 0.42}};
+  for (const Box& p : pads) well.Stand(p);
+  ExpectPads(Find(well, kToe, 0.22), pads);
 }
 
 TEST(PedalsTest, AConsoleAPillarAndABottleAreNoPedalsAHangingPadIs) {

@@ -269,6 +269,36 @@ TEST(GradingTest, VisibleSharesCountTheLabelledCellsAndSectors) {
   EXPECT_EQ(far.Get("floor_visible"), 0);  // every point beyond the range
 }
 
+// The model has no labels: its points on the true floor's top count, those 3 cm above (a jacket,
+// a door's sill seen as floor by nothing) do not.
+TEST(GradingTest, AModelsFloorIsSeenWhereItsPointsLieOnTheTrueFloor) {
+  const models::VehicleTruth truth = GolfCart();
+  const auto& f = truth.floor;
+  const double cell = 0.02;
+  const int cols = static_cast<int>(std::round((f.x_max - f.x_min) / cell));
+  const int rows = static_cast<int>(std::round((f.y_max - f.y_min) / cell));
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (int c = 0; c < cols; ++c) {
+    for (int r = 0; r < rows; ++r) {
+      const double lift = c < cols / 4 ? 0.0 : 0.03;  // the rear quarter on the floor
+      cloud.push_back(pcl::PointXYZ(static_cast<float>(f.x_min + (c + 0.5) * cell),
+                                    static_cast<float>(f.y_min + (r + 0.5) * cell),
+                                    static_cast<float>(f.height + lift)));
+    }
+  }
+  MetricRow row;
+  GradeModelVisibility(cloud, Eigen::Isometry3d::Identity(), truth, row);
+  EXPECT_NEAR(row.Get("floor_visible"), static_cast<double>(cols / 4) / cols, 1e-9);
+  EXPECT_EQ(row.Get("rim_visible"), 1);
+  // The same points in a frame 1 m off: the transform takes them onto the floor again.
+  const Eigen::Isometry3d shift(Eigen::Translation3d(0, 0, -1));
+  pcl::PointCloud<pcl::PointXYZ> raised = cloud;
+  for (auto& p : raised) p.z += 1;
+  MetricRow moved;
+  GradeModelVisibility(raised, shift, truth, moved);
+  EXPECT_NEAR(moved.Get("floor_visible"), row.Get("floor_visible"), 1e-9);
+}
+
 // Three pads, one seen by 12 points, one by 9 (under the threshold), one not at all; the
 // detector finds the seen one, the unseen one, and a console half a metre behind them.
 TEST(GradingTest, PedalsAreJudgedWhereTheViewSawThemAndAFalsePedalIsCounted) {
