@@ -148,6 +148,33 @@ void ExplainMissing(const DirectionMap& map, const std::vector<Eigen::Vector3d>&
   }
 }
 
+// Past a floor the view does not see, the first rise may be what stands behind the unseen seat or
+// dashboard (the seat's back, the cowl): a seat or a dashboard sought from the model's floor stands
+// only where the model has it, within parts.model_reach along x and parts.model_height_reach in
+// height, as a view's floor and wheel do.
+void KeepNearTheModels(const VehicleParts& model, const PartsConfig& config, SeatEstimate& seat,
+                       DashboardEstimate& dashboard) {
+  const auto near = [&](double x, double model_x, double z, double model_z) {
+    return std::abs(x - model_x) <= config.model_reach &&
+           std::abs(z - model_z) <= config.model_height_reach;
+  };
+  if (seat.status == PartStatus::kFound &&
+      (model.seat.status != PartStatus::kFound ||
+       !near(seat.front_x, model.seat.front_x, seat.height, model.seat.height))) {
+    seat = SeatEstimate{};
+    seat.status = PartStatus::kNoEvidence;
+    seat.reason = "past the model's floor (this view sees none), no cushion where the model's is";
+  }
+  if (dashboard.status == PartStatus::kFound &&
+      (model.dashboard.status != PartStatus::kFound ||
+       !near(dashboard.rear_x, model.dashboard.rear_x, dashboard.top_z, model.dashboard.top_z))) {
+    dashboard = DashboardEstimate{};
+    dashboard.status = PartStatus::kNoEvidence;
+    dashboard.reason =
+        "past the model's floor (this view sees none), no dashboard where the model's is";
+  }
+}
+
 }  // namespace
 
 void TurnAround(FloorEstimate& floor) {
@@ -230,8 +257,21 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   }
   if (out.front_resolved()) {
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size, config.parts);
-    out.seat = FindSeat(*frame, top, out.floor, -vehicle.length / 2, config.parts);
-    out.dashboard = FindDashboard(*frame, top, out.floor, config.parts);
+    // A view that does not see the floor (a door, the seat's back or the dashboard in the way)
+    // seeks the seat and the dashboard behind and before the model's: the view took its front
+    // from the model, so the model's resolved frame is this one. Its own floor stays unfound.
+    FloorEstimate model_floor;
+    FloorEstimate* cabin_floor = &out.floor;
+    if (out.floor.status != PartStatus::kFound && model &&
+        out.front_status == FrontStatus::kFromModel && model->floor.status == PartStatus::kFound) {
+      model_floor = model->floor;
+      cabin_floor = &model_floor;
+      out.cabin_from_model_floor = true;
+    }
+    out.seat = FindSeat(*frame, top, *cabin_floor, -vehicle.length / 2, config.parts);
+    out.dashboard = FindDashboard(*frame, top, *cabin_floor, config.parts);
+    if (out.cabin_from_model_floor)
+      KeepNearTheModels(*model, config.parts, out.seat, out.dashboard);
     out.pedals =
         FindPedals(*frame, top, out.floor,
                    {ModelFloorInView(out, model, model_sign), PedalsWheelY(out, model, model_sign)},

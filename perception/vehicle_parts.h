@@ -93,6 +93,8 @@ struct VehicleParts {
   SeatEstimate seat;
   DashboardEstimate dashboard;
   PedalsEstimate pedals;
+  // A view that found no floor of its own sought the seat and the dashboard from the model's.
+  bool cabin_from_model_floor = false;
   DriverSide driver_side = DriverSide::kUnknown;  // left-hand drive: the wheel at +y
   DriverSide entry_side = DriverSide::kUnknown;   // where the robot stands to climb in
   struct Timing {
@@ -104,7 +106,8 @@ struct VehicleParts {
 // registered to the whole vehicle model, is what the model's parts are (in the same rectangle):
 // its front and back stand instead of the view's votes, its floor height and x range bound the
 // view's floor (parts.model_height_reach, parts.model_reach), and its wheel bounds where the
-// view's wheel is sought (parts.model_reach) and, when the view finds none, where its pedals are.
+// view's wheel is sought (parts.model_reach) and, when the view finds none, where its pedals are;
+// a view that finds no floor seeks the seat and the dashboard from the model's floor.
 // With the view's `sensor` as well, a part the model has and the view does not find is said to be
 // out of view or occluded when most of the places where the model has it are (part_visibility.h),
 // and the wheel's rim is fitted along the sensor's rays (wheel.fit_along_rays).

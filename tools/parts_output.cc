@@ -213,6 +213,7 @@ nlohmann::json PartsJson(const perception::VehicleParts& p) {
       {"driver_side", DriverSideName(p.driver_side)},
       {"entry_side", DriverSideName(p.entry_side)},
       {"floor", FloorJson(p.floor)},
+      {"cabin_from_model_floor", p.cabin_from_model_floor},
       {"steering_wheel", WheelJson(p.wheel)},
       {"seat", seat_json},
       {"dashboard", dash_json},

@@ -378,6 +378,30 @@ TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
   EXPECT_NEAR(view.floor.height, cabin.floor_height, 1e-6);
 }
 
+// Doors hide the floor from a standing head: the view finds none of its own, and the seat and the
+// dashboard are sought behind and before the model's floor.
+TEST(VehiclePartsTest, AViewThatCannotSeeTheFloorSeeksTheSeatAndTheDashboardFromTheModels) {
+  const SyntheticCabin cabin;
+  const VehicleParts model = Find(cabin, TurnedAround(CabinCloud(cabin)));
+  ASSERT_TRUE(model.flipped);
+  ASSERT_EQ(model.floor.status, PartStatus::kFound);
+  const auto outside_floor = [&](double x, double) {
+    return x < cabin.floor_x_min || x > cabin.floor_x_max;
+  };
+  const VehicleParts alone = Find(cabin, TurnedAround(CabinCloud(cabin, outside_floor)));
+  EXPECT_NE(alone.seat.status, PartStatus::kFound);
+  const VehicleParts view = Find(cabin, TurnedAround(CabinCloud(cabin, outside_floor)), &model);
+  EXPECT_NE(view.floor.status, PartStatus::kFound);
+  EXPECT_TRUE(view.cabin_from_model_floor);
+  ASSERT_EQ(view.seat.status, PartStatus::kFound) << view.seat.reason;
+  EXPECT_NEAR(view.seat.front_x, cabin.floor_x_min, kCell);
+  EXPECT_NEAR(view.seat.height, cabin.seat_height, 1e-6);
+  ASSERT_EQ(view.dashboard.status, PartStatus::kFound) << view.dashboard.reason;
+  EXPECT_NEAR(view.dashboard.rear_x, cabin.floor_x_max, kCell);
+  EXPECT_NEAR(view.dashboard.top_z, cabin.dash_height, 1e-6);
+  EXPECT_FALSE(Find(cabin, TurnedAround(CabinCloud(cabin)), &model).cabin_from_model_floor);
+}
+
 TEST(VehiclePartsTest, AViewWithoutItsWheelSeeksThePedalsUnderTheModels) {
   // The cup holder of PedalsAreTheImpingementsUnderTheWheel, in a view that does not see the
   // wheel, with front and back given by a model seen the other way round.
