@@ -393,6 +393,9 @@ struct PartsConfig {
   // ... and its floor plane among the points this close to the model's floor height (the chassis
   // beside a floor is 4 cm lower).
   double model_height_reach = 0.03;  // m
+  // ... and its wheel's tilt this close to the model's: a rim seen in part fits planes that lean
+  // the wrong way (18 deg on a golf cart's view seeing 42 % of its rim).
+  double model_tilt_reach = 0.087266462599716474;  // rad (5 deg)
   // Why a view misses a part the model has (part_visibility.h): the sensor's rays in bins of
   // visibility_bin, and a point this much nearer than the part's place hides it.
   double visibility_bin = 0.017453292519943295;  // rad (1 deg)

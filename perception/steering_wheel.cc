@@ -407,7 +407,12 @@ SteeringWheelEstimate FindSteeringWheel(const pcl::PointCloud<pcl::PointXYZ>& po
   box.centre_x = {limits.x_min.value_or(box.x.lo), limits.x_max.value_or(box.x.hi)};
   box.centre_y = {limits.y_min.value_or(box.y.lo), limits.y_max.value_or(box.y.hi)};
   box.radius = {config.radius_min, config.radius_max};
-  box.tilt = {config.tilt_min, config.tilt_max};
+  box.tilt = {std::max(config.tilt_min, limits.tilt_min.value_or(config.tilt_min)),
+              std::min(config.tilt_max, limits.tilt_max.value_or(config.tilt_max))};
+  if (box.tilt.lo > box.tilt.hi) {
+    out.reason = "the tilt limits from the model leave no tilt within wheel.tilt_min .. tilt_max";
+    return out;
+  }
   // The prior (ours): a size and tilt uniform in their bounds, and a centre that puts the
   // ellipse through a cell of the slice that holds data, so that hypotheses are not spent on
   // empty space; uniform over the box when that centre is outside it.

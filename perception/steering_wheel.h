@@ -90,6 +90,7 @@ WheelPlaneAxes PlaneAxes(const Eigen::Vector3d& normal);
 // the floor) and [y_min, y_max] (e.g. near where the whole vehicle model has its wheel).
 struct WheelLimits {
   std::optional<double> x_min, x_max, y_min, y_max;
+  std::optional<double> tilt_min, tilt_max;  // rad, within wheel.tilt_min .. tilt_max
 };
 
 // `points` are the vehicle's points in the vehicle frame. `viewpoint` is where the sensor stood,

@@ -224,6 +224,8 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     const Eigen::Vector3d& c = model->wheel.centre;
     limits.x_min = model_sign * c.x() - reach, limits.x_max = model_sign * c.x() + reach;
     limits.y_min = model_sign * c.y() - reach, limits.y_max = model_sign * c.y() + reach;
+    limits.tilt_min = model->wheel.tilt - config.parts.model_tilt_reach;
+    limits.tilt_max = model->wheel.tilt + config.parts.model_tilt_reach;
   } else if (out.floor.status == PartStatus::kFound) {
     limits.x_min = out.floor.rectangle.x_min - config.parts.wheel_reach;
     limits.x_max = out.floor.rectangle.x_max + config.parts.wheel_reach;

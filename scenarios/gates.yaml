@@ -54,11 +54,11 @@ gates:
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.96}  # 1.000, 26 rows
   - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 1 rows
   - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.007}  # 4.48 mm, 30 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.043}  # 27.24 mm, 30 rows (issue 31: wider vehicle bounds)
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.015}  # 9.87 mm, 30 rows
   - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.13 mm, 30 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0715}  # 46.03 mm, 30 rows (issue 31: wider vehicle bounds)
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.011}  # 7.07 mm, 30 rows
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.45}  # 0.21 deg, 30 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 6.85}  # 4.42 deg, 30 rows (issue 31: wider vehicle bounds)
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.2}  # 0.80 deg, 30 rows
   # Seat: found where front/back is resolved; front edge, height
   - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.93}  # 0.955, 44 rows
   - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0255}  # 16.75 mm, 42 rows

@@ -87,25 +87,25 @@ gates:
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.81}  # 0.864, 22 rows
   - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 6 rows
   - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.0085}  # 4.29 mm, 23 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.0175}  # 10.14 mm, 23 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.0165}  # 9.37 mm, 23 rows
   - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.004}  # 1.15 mm, 23 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0125}  # 6.82 mm, 23 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0115}  # 6.30 mm, 23 rows
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.55}  # 0.22 deg, 23 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.25}  # 0.68 deg, 23 rows
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.48}  # 0.510, 49 rows
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.032}  # 19.92 mm, 25 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.497}  # 329.85 mm, 25 rows
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.63 mm, 25 rows
-  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.2245}  # 148.23 mm, 25 rows
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.51}  # 0.531, 49 rows
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.0305}  # 18.77 mm, 26 rows
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.263}  # 173.99 mm, 26 rows
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.009}  # 4.52 mm, 26 rows
-  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 1.3515}  # 899.43 mm, 26 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.1}  # 0.57 deg, 23 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.53}  # 0.551, 49 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.032}  # 19.92 mm, 27 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.497}  # 329.85 mm, 27 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0045}  # 1.44 mm, 27 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.2245}  # 148.23 mm, 27 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.65}  # 0.673, 49 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.0295}  # 18.05 mm, 33 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.263}  # 173.99 mm, 33 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0095}  # 4.70 mm, 33 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 1.3515}  # 899.43 mm, 33 rows
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.75}  # 0.750, 4 rows
   - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.17}  # 0.196, 45 rows
   - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.70}  # 0.767, 15 rows
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.6755}  # 448.98 mm, 49 rows
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.7065}  # 469.39 mm, 49 rows
   - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0795}  # 51.58 mm, 23 rows
   - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.4925}  # 326.75 mm, 23 rows
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows

@@ -96,22 +96,22 @@ gates:
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.89}  # 0.905, 105 rows
   - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 22 rows
-  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.01}  # 5.22 mm, 116 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.029}  # 17.77 mm, 116 rows
-  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.005}  # 1.81 mm, 116 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0285}  # 17.58 mm, 116 rows
-  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.5}  # 0.17 deg, 116 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.95}  # 1.15 deg, 116 rows
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.71}  # 0.716, 201 rows
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.026}  # 15.71 mm, 144 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.245}  # 161.91 mm, 144 rows
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.08 mm, 144 rows
-  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.328}  # 217.15 mm, 144 rows
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.71}  # 0.716, 201 rows
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.038}  # 23.83 mm, 144 rows
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.17}  # 111.70 mm, 144 rows
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.14 mm, 144 rows
-  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.492}  # 326.65 mm, 144 rows
+  - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.01}  # 5.01 mm, 113 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.027}  # 16.37 mm, 113 rows
+  - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.005}  # 1.72 mm, 113 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0155}  # 8.79 mm, 113 rows
+  - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.45}  # 0.16 deg, 113 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.5}  # 0.85 deg, 113 rows
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.74}  # 0.746, 201 rows
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.026}  # 15.71 mm, 150 rows
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.245}  # 161.91 mm, 150 rows
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.10 mm, 150 rows
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.328}  # 217.15 mm, 150 rows
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.72}  # 0.731, 201 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.038}  # 23.83 mm, 147 rows
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.17}  # 111.70 mm, 147 rows
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0055}  # 2.07 mm, 147 rows
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.492}  # 326.65 mm, 147 rows
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.56}  # 0.625, 16 rows
   - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.19}  # 0.195, 185 rows
   - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.60}  # 0.618, 69 rows
@@ -123,4 +123,4 @@ gates:
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: front_correct, statistic: rate, sensor: views, min: 0.99}  # 1.000, 185 rows
   - {metric: driver_side_resolved, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.89}  # 0.905, 105 rows
-  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 116 rows
+  - {metric: driver_side_correct, statistic: rate, sensor: any, min: 0.99}  # 1.000, 113 rows

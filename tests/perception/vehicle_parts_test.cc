@@ -431,6 +431,17 @@ TEST(VehiclePartsTest, AViewSeeksItsWheelWhereTheModelHasIt) {
   VehicleParts elsewhere = model;
   elsewhere.wheel.centre.y() = -0.3;
   EXPECT_NE(Find(cabin, CabinCloud(cabin), &elsewhere).wheel.status, PartStatus::kFound);
+  // One that leans 25 deg more keeps the view's wheel within its reach of that tilt (and the fit
+  // within its slack past it), or finds none.
+  VehicleParts leaning = model;
+  leaning.wheel.tilt += 25 * std::numbers::pi / 180;
+  const Config config;
+  const SteeringWheelEstimate w = Find(cabin, CabinCloud(cabin), &leaning).wheel;
+  if (w.status == PartStatus::kFound) {
+    EXPECT_LE(std::abs(w.tilt - leaning.wheel.tilt),
+              config.parts.model_tilt_reach + config.wheel.fit_tilt_slack + 1e-9);
+  }
+  EXPECT_GT(std::abs(w.tilt - model.wheel.tilt), 5 * std::numbers::pi / 180);
 }
 
 }  // namespace
