@@ -3,7 +3,8 @@
 # console, floors sloped up to 6 deg and from 0.25 to 0.45 m high, kick panels, floor mats, bench,
 # bucket or three-cushion seats with sloped cushions and headrests, pedals under the lip and off
 # the wheel's line, hanging pedals, curved hoods and fenders (meshes), doors or side nets, brush
-# guards, beds wider than the body, open tailgates, and a bag, a bottle or a jacket in the cab. Each feature is drawn per scene (models/vehicle_features.h lists them with their ranges;
+# guards, beds wider than the body, open tailgates, and a bag, a bottle or a jacket in the cab.
+# Each feature is drawn per scene (models/vehicle_features.h lists them with their ranges;
 # `ingress model --scenario scenarios/realistic_sweep.yaml --scene N --figure` draws scene N's
 # vehicle). Otherwise as catalog_sweep.yaml: a random pose, clutter, either drive side, a
 # walkaround model, the four presets and two random heads, both sensors.
@@ -71,7 +72,8 @@ views:
 # pedals' own (the share of the pedals a view saw that it found; found pedals on no true pad).
 # Measured again with the kick panels, mats, fenders, doors, side nets, brush guards and open
 # tailgates drawn: doors hide the floor from the walk and the heads (seat and dashboard found in
-# 0.72 of the rows, 0.87 before), and the pedals fare worse (docs/measurements.md).
+# 0.75 and 0.73 of the rows, 0.88 and 0.87 before), and the pedals fare worse
+# (docs/measurements.md).
 # They hold what is reached, not the issue's targets: the dashboard's face and top in views with
 # a footwell or a hump, the pedals and the seat's front in views are short of them
 # (docs/measurements.md). Not run by CI (16 scenes, about 7 CPU-minutes; CI runs
