@@ -68,11 +68,11 @@ DimensionBounds ComputeBounds(const std::vector<CatalogEntry>& catalog, double l
     // than the body), so that the bounds admit a real vehicle of the class with them.
     const FeatureReach reach = MaxFeatureReach(s);
     extend(b.length, s.length);
-    extend(b.length, s.length + reach.length);
+    extend(b.length, s.length + reach.length());
     extend(b.width, s.width);
     extend(b.width, s.width + reach.width);
     extend(b.aspect, s.length / s.width);
-    extend(b.aspect, (s.length + reach.length) / s.width);
+    extend(b.aspect, (s.length + reach.length()) / s.width);
     extend(b.aspect, s.length / (s.width + reach.width));
     extend(b.floor_height, s.floor_height);
     extend(b.wheel_radius, s.steering_wheel_diameter / 2);

@@ -69,25 +69,24 @@ CageFrame ComputeCageFrame(const VehicleSpec& s, const VehicleLayout& l) {
 void AddCage(const VehicleSpec& s, const VehicleLayout& l, std::vector<Part>& parts) {
   const VehicleFeatures& f = s.features;
   const CageFrame c = ComputeCageFrame(s, l);
-  const double top = c.top, y = c.y, a_foot_x = c.a_foot_x, a_foot_z = c.a_foot_z;
-  const double a_top_x = c.a_top_x, b_x = c.b_x;
   Part& cage = NewPart(parts, PartLabel::kRollBar, "cage");
   for (double side : {1.0, -1.0}) {
-    const Vector3d a_foot(a_foot_x, side * y, a_foot_z), a_top(a_top_x, side * y, top);
-    const Vector3d b_foot(b_x, side * y, s.floor_height), b_top(b_x, side * y, top);
+    const double y = side * c.y;
+    const Vector3d a_foot(c.a_foot_x, y, c.a_foot_z), a_top(c.a_top_x, y, c.top);
+    const Vector3d b_foot(c.b_x, y, s.floor_height), b_top(c.b_x, y, c.top);
     cage.primitives.push_back(RodShape(Shape::kCapsule, a_foot, a_top, kPillarRadius));
     cage.primitives.push_back(RodShape(Shape::kCapsule, b_foot, b_top, kPillarRadius));
     cage.primitives.push_back(RodShape(Shape::kCapsule, a_top, b_top, kPillarRadius));
   }
   cage.primitives.push_back(
-      RodShape(Shape::kCapsule, {a_top_x, -y, top}, {a_top_x, y, top}, kPillarRadius));
+      RodShape(Shape::kCapsule, {c.a_top_x, -c.y, c.top}, {c.a_top_x, c.y, c.top}, kPillarRadius));
   cage.primitives.push_back(
-      RodShape(Shape::kCapsule, {b_x, -y, top}, {b_x, y, top}, kPillarRadius));
+      RodShape(Shape::kCapsule, {c.b_x, -c.y, c.top}, {c.b_x, c.y, c.top}, kPillarRadius));
   if (f.roof > 0) {
-    const double half = y + kPillarRadius + kRoofOverhang / 2;
+    const double half = c.y + kPillarRadius + kRoofOverhang / 2;
     cage.primitives.push_back(
-        BoxShape({Vector3d(b_x - kRoofOverhang, -half, f.cage_height),
-                  Vector3d(a_top_x + kRoofOverhang, half, f.cage_height + kRoofThickness)}));
+        BoxShape({Vector3d(c.b_x - kRoofOverhang, -half, f.cage_height),
+                  Vector3d(c.a_top_x + kRoofOverhang, half, f.cage_height + kRoofThickness)}));
   }
 }
 

@@ -130,14 +130,20 @@ void SetFeatureValue(VehicleFeatures& features, const std::string& key, double v
 
 bool AnyFeature(const VehicleFeatures& features) { return !(features == VehicleFeatures{}); }
 
-FeatureReach MaxFeatureReach(const VehicleSpec& spec) {
+FeatureReach FootprintReach(const VehicleSpec& spec) {
+  const VehicleFeatures& f = spec.features;
   FeatureReach reach;
-  reach.length = kGuardReach + kGuardRadius;
-  if (spec.bed_length > 0) {
-    reach.length += spec.bed_wall_height;  // the tailgate folded down
-    reach.width = 2 * kMaxBedOverhang;
-  }
+  if (f.brush_guard > 0) reach.front = kGuardReach + kGuardRadius;
+  if (f.tailgate_open > 0 && spec.bed_length > 0) reach.rear = spec.bed_wall_height;  // folded
+  if (spec.bed_length > 0) reach.width = 2 * f.bed_overhang;
   return reach;
+}
+
+FeatureReach MaxFeatureReach(const VehicleSpec& spec) {
+  VehicleSpec largest = spec;
+  largest.features.brush_guard = largest.features.tailgate_open = 1;
+  largest.features.bed_overhang = kMaxBedOverhang;
+  return FootprintReach(largest);
 }
 
 void DropOrphanFeatures(VehicleSpec& spec) {
@@ -184,9 +190,10 @@ Status CheckFeatures(const VehicleSpec& s) {
   if (f.tailgate_open > 0 && (s.bed_length <= 0 || s.bed_wall_height <= 0)) {
     return FeatureError("tailgate_open", "the vehicle has no bed with walls");
   }
-  if (f.pedal_forward > 0 &&
-      l.dashboard_rear_x - s.pedal_setback + f.pedal_forward + kPedalThickness / 2 >
-          l.dashboard_rear_x + f.lip_depth) {
+  // The pads' centre and front face along x, as the builder puts them.
+  const double pad_x = l.dashboard_rear_x - s.pedal_setback + f.pedal_forward;
+  const double pad_front = pad_x + kPedalThickness / 2;
+  if (f.pedal_forward > 0 && pad_front > l.floor_front_x) {
     return FeatureError("pedal_forward",
                         "the pads (" + Centimetres(f.pedal_forward) +
                             " forward) reach into the dashboard: the footwell is " +
@@ -199,8 +206,6 @@ Status CheckFeatures(const VehicleSpec& s) {
                                          ") is too low for a lip over the pedals");
   }
   // A kick panel rises in front of the pads and under the lip.
-  const double pad_front =
-      l.dashboard_rear_x - s.pedal_setback + f.pedal_forward + kPedalThickness / 2;
   if (f.kick_panel > 0 && pad_front + kToeClearance > l.toe_x) {
     return FeatureError("kick_panel",
                         "the kick panel (" + Centimetres(f.kick_panel) + ") runs under the pads, " +
@@ -221,9 +226,8 @@ Status CheckFeatures(const VehicleSpec& s) {
   // No pad's centre in a front wheel's well, where the builder cuts the body (and a pad) away: a
   // drawn pedal count or a move can put the outer pad there. A corner cut off is what some
   // catalog vehicles have (the Ranger EV's brake).
-  const double pad_x = l.dashboard_rear_x - s.pedal_setback + f.pedal_forward;
-  const double well_back = s.wheelbase / 2 - s.tyre_diameter / 2 - kWheelWellGap;
-  const double well_inner = s.track / 2 - s.tyre_width / 2 - kWheelWellGap;
+  const Eigen::AlignedBox3d front_well = WheelWells(s)[0];  // the +y one; the -y one mirrors it
+  const double well_back = front_well.min().x(), well_inner = front_well.min().y();
   const double outer_pad = std::abs(centre) + (s.pedal_count - 1) * s.pedal_spacing / 2;
   if (pad_x > well_back && outer_pad > well_inner) {
     return FeatureError(f.pedal_forward != 0 ? "pedal_forward" : "pedal_lateral",

@@ -81,12 +81,16 @@ double FeatureValue(const VehicleFeatures& features, const std::string& key);
 void SetFeatureValue(VehicleFeatures& features, const std::string& key, double value);
 bool AnyFeature(const VehicleFeatures& features);
 
-// How far the options at their largest can take a vehicle of `spec` past its spec's length and
-// width (a brush guard, an open tailgate, a bed wider than the body): what a scheme that learns
-// the vehicle bounds from the catalog must add to admit them (models/catalog.h ComputeBounds).
+// How far a vehicle's options take it past its spec's bumpers and sides: a brush guard ahead, an
+// open tailgate behind, a bed wider than the body (the truth's footprint, vehicle_truth.h).
 struct FeatureReach {
-  double length = 0, width = 0;  // m, in all
+  double front = 0, rear = 0;  // m, past each bumper
+  double width = 0;            // m, in all
+  double length() const { return front + rear; }
 };
+FeatureReach FootprintReach(const VehicleSpec& spec);
+// ... with those options at their largest: what a scheme that learns the vehicle bounds from the
+// catalog must add to admit them (models/catalog.h ComputeBounds).
 FeatureReach MaxFeatureReach(const VehicleSpec& spec);
 
 // Clears the options whose parent is off: the roof and the cage's height without the cage, the

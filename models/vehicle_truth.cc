@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
-#include "models/feature_sizes.h"
 #include "models/json_document.h"
 #include "models/vehicle_geometry.h"
 #include "models/vehicle_layout.h"
@@ -90,10 +89,9 @@ VehicleTruth ComputeTruth(const VehicleSpec& s) {
   const VehicleFeatures& f = s.features;
   t.features = f;
   // A brush guard and an open tailgate lengthen the footprint, a bed wider than the body widens it.
-  const double front = l.front_x + (f.brush_guard > 0 ? kGuardReach + kGuardRadius : 0);
-  const double rear = l.rear_x - (f.tailgate_open > 0 ? s.bed_wall_height : 0);
-  t.footprint = {(front + rear) / 2, 0, 0, front - rear,
-                 s.width + (s.bed_length > 0 ? 2 * f.bed_overhang : 0)};
+  const FeatureReach reach = FootprintReach(s);
+  const double front = l.front_x + reach.front, rear = l.rear_x - reach.rear;
+  t.footprint = {(front + rear) / 2, 0, 0, front - rear, s.width + reach.width};
   // The flat floor a foot steps on: to a kick panel's foot, on a mat's top.
   t.floor = {l.StepTop(s.floor_height, (l.seat_front_x + l.toe_x) / 2),
              l.seat_front_x,

@@ -198,7 +198,7 @@ TEST(VehicleFeaturesTest, ABrushGuardAndAnOpenTailgateLengthenTheFootprint) {
   EXPECT_NEAR(box.min().x(), -spec.length / 2 - spec.bed_wall_height, 1e-9);
   EXPECT_GT(truth.footprint.length, spec.length + 0.1);
   const FeatureReach reach = MaxFeatureReach(spec);
-  EXPECT_NEAR(truth.footprint.length, spec.length + reach.length, 1e-9);
+  EXPECT_NEAR(truth.footprint.length, spec.length + reach.length(), 1e-9);
   // The tailgate down is a flat panel at the bed floor's height, the bed no higher behind.
   const VehicleModel model = BuildVehicle(spec);
   const Eigen::AlignedBox3d bed = BoundingBox(*FindPart(model, "cargo_bed"));
