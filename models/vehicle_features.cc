@@ -190,9 +190,7 @@ Status CheckFeatures(const VehicleSpec& s) {
   if (f.tailgate_open > 0 && (s.bed_length <= 0 || s.bed_wall_height <= 0)) {
     return FeatureError("tailgate_open", "the vehicle has no bed with walls");
   }
-  // The pads' centre and front face along x, as the builder puts them.
-  const double pad_x = l.dashboard_rear_x - s.pedal_setback + f.pedal_forward;
-  const double pad_front = pad_x + kPedalThickness / 2;
+  const double pad_x = l.pedal_x, pad_front = pad_x + kPedalThickness / 2;
   if (f.pedal_forward > 0 && pad_front > l.floor_front_x) {
     return FeatureError("pedal_forward",
                         "the pads (" + Centimetres(f.pedal_forward) +

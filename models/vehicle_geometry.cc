@@ -275,7 +275,7 @@ class Builder {
   // forward into the footwell and across by the features.
   void AddPedals() {
     const VehicleFeatures& f = s_.features;
-    const double x = l_.dashboard_rear_x - s_.pedal_setback + f.pedal_forward;
+    const double x = l_.pedal_x;
     const double floor = l_.StepTop(s_.floor_height, x);
     const double bottom = f.pedal_arms > 0 ? floor + s_.pedal_height / 3 : floor;
     for (int i = 0; i < s_.pedal_count; ++i) {

@@ -47,6 +47,7 @@ VehicleLayout ComputeLayout(const VehicleSpec& spec) {
   layout.floor_front_x = layout.dashboard_rear_x + spec.features.lip_depth;
   layout.toe_x = layout.floor_front_x - spec.features.kick_panel;
   layout.floor_mat = spec.features.floor_mat;
+  layout.pedal_x = layout.dashboard_rear_x - spec.pedal_setback + spec.features.pedal_forward;
   return layout;
 }
 

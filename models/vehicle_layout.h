@@ -42,6 +42,8 @@ struct VehicleLayout {
   // (features.kick_panel; floor_front_x without one), and a floor mat (features.floor_mat) lies
   // floor_mat above the floor's top.
   double toe_x, floor_mat;
+  double pedal_x;  // the pads' centre along x: pedal_setback behind the face, moved by
+                   // features.pedal_forward
   double StepTop(double floor_height, double x) const {
     return FloorTop(floor_height, x) + floor_mat;
   }
