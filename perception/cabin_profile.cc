@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+
+#include "perception/internal/heights_by_cell.h"
 
 namespace ingress::perception {
 
@@ -17,28 +20,23 @@ Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExt
   const int cols = std::max(1, static_cast<int>(std::ceil(vehicle.length / cell)));
   const int rows = std::max(1, static_cast<int>(std::ceil(vehicle.width / cell)));
   Heightmap map({-cols * cell / 2, -rows * cell / 2}, cell, cols, rows);
-  std::vector<std::pair<std::size_t, float>> in_cells;  // (row-major cell, height)
-  in_cells.reserve(points.size());
-  for (const auto& p : points) {
-    if (!pcl::isFinite(p)) continue;
-    if (const auto c = map.CellAt(p.x, p.y)) {
-      in_cells.emplace_back(static_cast<std::size_t>(c->row) * cols + c->col, p.z);
+  HeightsByCell by_cell(points, map.cell_count(), [&](const pcl::PointXYZ& p) {
+    std::optional<std::size_t> index;
+    if (!pcl::isFinite(p)) return index;
+    if (const auto c = map.CellAt(p.x, p.y))
+      index = static_cast<std::size_t>(c->row) * cols + c->col;
+    return index;
+  });
+  for (std::size_t c = 0; c < by_cell.cells(); ++c) {
+    const std::span<float> z = by_cell.Heights(c);
+    if (z.empty()) continue;
+    std::sort(z.begin(), z.end());
+    float top = z.front();
+    for (const float h : z.subspan(1)) {
+      if (h - top > config.ceiling_gap && h > config.ceiling_min_height) break;
+      top = h;
     }
-  }
-  std::sort(in_cells.begin(), in_cells.end());
-  for (std::size_t i = 0; i < in_cells.size();) {
-    const std::size_t index = in_cells[i].first;
-    float top = in_cells[i].second;
-    std::size_t j = i + 1;
-    for (; j < in_cells.size() && in_cells[j].first == index; ++j) {
-      const float z = in_cells[j].second;
-      if (z - top > config.ceiling_gap && z > config.ceiling_min_height) break;
-      top = z;
-    }
-    for (; j < in_cells.size() && in_cells[j].first == index; ++j) {
-    }
-    map.at(static_cast<int>(index % cols), static_cast<int>(index / cols)) = top;
-    i = j;
+    map.at(static_cast<int>(c % cols), static_cast<int>(c / cols)) = top;
   }
   return map;
 }
@@ -81,24 +79,26 @@ namespace {
 
 // The heights of the points over x in [x0, x1), y in [y0, y1], by the top view's cell (row-major),
 // each cell's sorted.
-std::vector<std::vector<float>> PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                                   const Heightmap& top, double x0, double x1,
-                                                   double y0, double y1) {
-  std::vector<std::vector<float>> cells(top.cell_count());
-  for (const auto& p : points) {
-    if (!(p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1)) continue;
+HeightsByCell PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
+                                 double x0, double x1, double y0, double y1) {
+  HeightsByCell cells(points, top.cell_count(), [&](const pcl::PointXYZ& p) {
+    std::optional<std::size_t> index;
+    if (!(p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1)) return index;
     if (const auto cell = top.CellAt(p.x, p.y)) {
-      const std::size_t row = static_cast<std::size_t>(cell->row);
-      cells[row * static_cast<std::size_t>(top.cols()) + static_cast<std::size_t>(cell->col)]
-          .push_back(p.z);
+      index = static_cast<std::size_t>(cell->row) * static_cast<std::size_t>(top.cols()) +
+              static_cast<std::size_t>(cell->col);
     }
+    return index;
+  });
+  for (std::size_t c = 0; c < cells.cells(); ++c) {
+    const std::span<float> z = cells.Heights(c);
+    std::sort(z.begin(), z.end());
   }
-  for (std::vector<float>& z : cells) std::sort(z.begin(), z.end());
   return cells;
 }
 
 // The 10th and 90th percentiles of a cell's sorted heights.
-std::pair<float, float> Deciles(const std::vector<float>& z) {
+std::pair<float, float> Deciles(std::span<const float> z) {
   return {z[(z.size() - 1) / 10], z[(z.size() - 1) * 9 / 10]};
 }
 
@@ -114,7 +114,9 @@ std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& p
                                          double y1, double floor_of_surface,
                                          const PartsConfig& config) {
   std::vector<float> level;
-  for (const std::vector<float>& z : PointHeightsByCell(points, top, x0, x1, y0, y1)) {
+  const HeightsByCell cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
+  for (std::size_t c = 0; c < cells.cells(); ++c) {
+    const std::span<const float> z = cells.Heights(c);
     if (z.size() < static_cast<std::size_t>(config.level_min_points)) continue;
     const auto [p10, p90] = Deciles(z);
     if (p90 - p10 <= config.level_spread && p10 >= floor_of_surface) {
@@ -127,11 +129,11 @@ std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& p
 std::vector<float> CellSpreads(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
                                double x0, double x1, double y0, double y1,
                                const PartsConfig& config) {
-  const std::vector<std::vector<float>> cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
-  std::vector<float> spreads(cells.size(), std::numeric_limits<float>::quiet_NaN());
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    if (cells[k].size() < static_cast<std::size_t>(config.level_min_points)) continue;
-    const auto [p10, p90] = Deciles(cells[k]);
+  const HeightsByCell cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
+  std::vector<float> spreads(cells.cells(), std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t k = 0; k < cells.cells(); ++k) {
+    if (cells.Heights(k).size() < static_cast<std::size_t>(config.level_min_points)) continue;
+    const auto [p10, p90] = Deciles(cells.Heights(k));
     spreads[k] = p90 - p10;
   }
   return spreads;

@@ -19,9 +19,9 @@ namespace {
 constexpr const char* kWhere = "ground";
 
 HorizontalPlaneSearch PlaneSearch(const GroundConfig& config) {
-  return {config.max_tilt,         /*sample_max_tilt=*/0,
-          config.ransac_threshold, config.ransac_max_iterations,
-          /*max_sample_points=*/0, /*refit_threshold=*/0,
+  return {config.max_tilt,          /*sample_max_tilt=*/0,
+          config.ransac_threshold,  config.ransac_max_iterations,
+          config.ransac_max_points, /*refit_threshold=*/0,
           /*refit_rounds=*/0};
 }
 

@@ -7,6 +7,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "core/grid_cell.h"
 #include "core/stopwatch.h"
 #include "perception/internal/correlative_search.h"
+#include "perception/internal/heights_by_cell.h"
 #include "perception/internal/planar_icp.h"
 #include "perception/vehicle_rectangle.h"
 
@@ -222,33 +224,21 @@ Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& sce
 
 double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>& view,
                     double tolerance, double max_spread, int min_cells, int min_cell_points) {
-  // The view's points within tolerance of the model's height in their cell, grouped by cell
-  // (a counting sort: the grid is small and the points many).
-  const std::size_t cells =
-      static_cast<std::size_t>(model.cols()) * static_cast<std::size_t>(model.rows());
-  std::vector<std::uint32_t> start(cells + 1, 0);
-  std::vector<std::uint32_t> cell_of(view.size(), std::numeric_limits<std::uint32_t>::max());
-  for (std::size_t i = 0; i < view.size(); ++i) {
-    const auto& p = view[i];
-    if (!pcl::isFinite(p)) continue;
+  // The view's points within tolerance of the model's height in their cell, grouped by cell.
+  HeightsByCell by_cell(view, model.cell_count(), [&](const pcl::PointXYZ& p) {
+    std::optional<std::size_t> index;
+    if (!pcl::isFinite(p)) return index;
     const std::optional<CellIndex> cell = model.CellAt(p.x, p.y);
-    if (!cell || !model.has_data(cell->col, cell->row)) continue;
-    if (std::abs(model.at(cell->col, cell->row) - p.z) > tolerance) continue;
-    cell_of[i] = static_cast<std::uint32_t>(cell->row * model.cols() + cell->col);
-    ++start[cell_of[i] + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  std::vector<float> heights(start[cells]);
-  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < view.size(); ++i) {
-    if (cell_of[i] != std::numeric_limits<std::uint32_t>::max()) {
-      heights[next[cell_of[i]]++] = view[i].z;
-    }
-  }
+    if (!cell || !model.has_data(cell->col, cell->row)) return index;
+    if (std::abs(model.at(cell->col, cell->row) - p.z) > tolerance) return index;
+    index = static_cast<std::size_t>(cell->row) * model.cols() + cell->col;
+    return index;
+  });
   // Each level cell's difference: the model's height less the median of the view's points.
   std::vector<float> differences;
-  for (std::size_t c = 0; c < cells; ++c) {
-    const auto first = heights.begin() + start[c], last = heights.begin() + start[c + 1];
+  for (std::size_t c = 0; c < by_cell.cells(); ++c) {
+    const std::span<float> heights = by_cell.Heights(c);
+    const auto first = heights.begin(), last = heights.end();
     const auto n = last - first;
     if (n < min_cell_points) continue;
     auto at_share = [&](double share) {
