@@ -5,7 +5,9 @@
 // views of the golf cart alone are BM_PerceiveView (parts_bench.cc).
 //
 // Each stage is one benchmark, timed by the stage's own clock (the stage times of results.json and
-// report.md, so the two compare directly), its counters the distribution over the views.
+// report.md, so the two compare directly), its counters the distribution over the views of each
+// view's least time in three passes. INGRESS_BENCH_SET="key=value ..." perceives with those
+// settings; INGRESS_BENCH_TABLE=PATH writes every view's stage times.
 // The scenes are captured once into INGRESS_BENCH_VIEW_SET (the build tree's bench_view_set/) and
 // read back after (a few minutes the first time); the models are perceived at start-up.
 #include <benchmark/benchmark.h>
@@ -13,7 +15,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -72,6 +76,14 @@ ViewSet BuildViewSet() {
     const scenarios::SceneCapture& capture = *loaded.value();
     perception::Config config = base.value();
     config.seed = scenarios::PerceptionSeed(plan);
+    // INGRESS_BENCH_SET="key=value key=value": settings over the catalog's, to compare a tuning.
+    if (const char* settings = std::getenv("INGRESS_BENCH_SET")) {
+      std::istringstream assignments(settings);
+      for (std::string a; assignments >> a;) {
+        INGRESS_CHECK(perception::ApplyConfigAssignment(a, config).ok(),
+                      "INGRESS_BENCH_SET's assignments apply");
+      }
+    }
     auto model = perception::PerceiveModel(capture.model, config);
     INGRESS_CHECK(model.ok(), "the view set's models are perceived");
     set.models.push_back(std::make_unique<perception::ModelPerception>(std::move(model).value()));
@@ -134,25 +146,63 @@ const std::array<Stage, 11> kStages = {{
     {"view", [](const perception::ViewPerception*, double whole_ms) { return whole_ms; }},
 }};
 
-// One pass over the 96 views per iteration; the stage's time over the pass is the benchmark's
-// time, and its distribution over the views its counters (ms; the report's median and p95):
+// Every stage's time on every view, the least of kPasses passes over the 96 views (this machine's
+// timings vary by a third from one run to the next, with neighbours on the host; the least of a
+// few is what the code costs), taken once and shared by the stages' benchmarks. Views a stage has
+// no row for hold a negative time. INGRESS_BENCH_TABLE=PATH writes them as a table, a view a row.
+constexpr int kPasses = 3;
+using StageTimes = std::vector<std::array<double, kStages.size()>>;  // per view
+
+const StageTimes& SharedStageTimes() {
+  static const StageTimes times = [] {
+    const ViewSet& view_set = SharedViewSet();
+    StageTimes least(view_set.views.size());
+    for (int pass = 0; pass < kPasses; ++pass) {
+      for (std::size_t i = 0; i < view_set.views.size(); ++i) {
+        const View& view = view_set.views[i];
+        const Clock::time_point start = Clock::now();
+        const auto perceived =
+            perception::PerceiveView(view.cloud, view.report, *view.model, view.config);
+        const double whole_ms = MillisecondsSince(start);
+        for (std::size_t k = 0; k < kStages.size(); ++k) {
+          const double ms = kStages[k].of(perceived.ok() ? &perceived.value() : nullptr, whole_ms);
+          least[i][k] = pass == 0 ? ms : std::min(least[i][k], ms);
+        }
+      }
+    }
+    if (const char* path = std::getenv("INGRESS_BENCH_TABLE")) {
+      if (std::FILE* table = std::fopen(path, "w")) {
+        std::fprintf(table, "view points");
+        for (const Stage& stage : kStages) std::fprintf(table, " %s_ms", stage.name);
+        std::fprintf(table, "\n");
+        for (std::size_t i = 0; i < view_set.views.size(); ++i) {
+          std::string name = view_set.views[i].name;
+          std::replace(name.begin(), name.end(), ' ', '/');
+          std::fprintf(table, "%s %zu", name.c_str(), view_set.views[i].cloud.size());
+          for (const double ms : least[i]) std::fprintf(table, " %.3f", ms);
+          std::fprintf(table, "\n");
+        }
+        std::fclose(table);
+      }
+    }
+    return least;
+  }();
+  return times;
+}
+
+// A stage's time over the views is the benchmark's time, and its distribution over them its
+// counters (ms; the report's median and p95):
 //   tools/run bench --benchmark_filter=ViewSet --benchmark_counters_tabular=true
 void BM_ViewSet(benchmark::State& state) {
-  const ViewSet& set = SharedViewSet();
-  const Stage& stage = kStages[static_cast<std::size_t>(state.range(0))];
+  const std::size_t k = static_cast<std::size_t>(state.range(0));
   std::vector<double> times;
   for (auto _ : state) {
     times.clear();
     double total_ms = 0;
-    for (const View& view : set.views) {
-      const Clock::time_point start = Clock::now();
-      const auto perceived =
-          perception::PerceiveView(view.cloud, view.report, *view.model, view.config);
-      const double whole_ms = MillisecondsSince(start);
-      const double ms = stage.of(perceived.ok() ? &perceived.value() : nullptr, whole_ms);
-      if (ms < 0) continue;
-      times.push_back(ms);
-      total_ms += ms;
+    for (const auto& view : SharedStageTimes()) {
+      if (view[k] < 0) continue;
+      times.push_back(view[k]);
+      total_ms += view[k];
     }
     state.SetIterationTime(total_ms / 1000);
   }
@@ -161,7 +211,7 @@ void BM_ViewSet(benchmark::State& state) {
   state.counters["p95_ms"] = scenarios::Compute(Statistic::kP95, times);
   state.counters["max_ms"] = scenarios::Compute(Statistic::kMax, times);
   state.counters["views"] = static_cast<double>(times.size());
-  state.SetLabel(stage.name);
+  state.SetLabel(kStages[k].name);
 }
 BENCHMARK(BM_ViewSet)
     ->DenseRange(0, static_cast<int>(kStages.size()) - 1)
