@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "core/format.h"
@@ -136,11 +137,12 @@ std::vector<Eigen::Vector3d> BoxPlaces(double x0, double x1, double y0, double y
 
 // A missing part whose places are mostly out of view or occluded says so, keeping what the
 // detector said after it.
-template <typename Estimate>
-void ExplainMissing(const DirectionMap& map, const std::vector<Eigen::Vector3d>& places,
-                    Estimate& part) {
+// `map` gives the view's direction map, made the first time a part is missing: binning every
+// point of a view by its direction took 3-4 ms of a dense view's parts.
+template <typename Estimate, typename MapOf>
+void ExplainMissing(MapOf map, const std::vector<Eigen::Vector3d>& places, Estimate& part) {
   if (part.status == PartStatus::kFound) return;
-  if (const auto why = map.WhyMissing(places)) {
+  if (const auto why = map().WhyMissing(places)) {
     part.status = *why;
     part.reason = std::string("where the vehicle model has it is ") +
                   std::string(PartStatusName(*why)) + " from this view" +
@@ -289,7 +291,11 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
   out.entry_side = out.driver_side;  // the robot climbs in on the driver's side
 
   if (model && sensor) {
-    const DirectionMap map(*sensor, config.parts.visibility_bin, config.parts.visibility_margin);
+    std::optional<DirectionMap> made;
+    const auto map = [&]() -> const DirectionMap& {
+      if (!made) made.emplace(*sensor, config.parts.visibility_bin, config.parts.visibility_margin);
+      return *made;
+    };
     // The model's parts are in its resolved frame; the view's sensor in this search frame.
     if (model->floor.status == PartStatus::kFound) {
       const std::vector<Eigen::Vector3d> floor = FloorPlaces(model->floor, model_sign);
