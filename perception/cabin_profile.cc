@@ -30,11 +30,17 @@ Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExt
   for (std::size_t c = 0; c < by_cell.cells(); ++c) {
     const std::span<float> z = by_cell.Heights(c);
     if (z.empty()) continue;
-    std::sort(z.begin(), z.end());
-    float top = z.front();
-    for (const float h : z.subspan(1)) {
-      if (h - top > config.ceiling_gap && h > config.ceiling_min_height) break;
-      top = h;
+    const auto [low, high] = std::minmax_element(z.begin(), z.end());
+    float top = *high;
+    // Only a cell spanning more than the gap with a point over the ceiling's height can hold a
+    // ceiling; the rest (most) need no sort.
+    if (*high - *low > config.ceiling_gap && *high > config.ceiling_min_height) {
+      std::sort(z.begin(), z.end());
+      top = z.front();
+      for (const float h : z.subspan(1)) {
+        if (h - top > config.ceiling_gap && h > config.ceiling_min_height) break;
+        top = h;
+      }
     }
     map.at(static_cast<int>(c % cols), static_cast<int>(c / cols)) = top;
   }
@@ -77,8 +83,7 @@ std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points
 
 namespace {
 
-// The heights of the points over x in [x0, x1), y in [y0, y1], by the top view's cell (row-major),
-// each cell's sorted.
+// The heights of the points over x in [x0, x1), y in [y0, y1], by the top view's cell (row-major).
 HeightsByCell PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
                                  double x0, double x1, double y0, double y1) {
   HeightsByCell cells(points, top.cell_count(), [&](const pcl::PointXYZ& p) {
@@ -90,16 +95,17 @@ HeightsByCell PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points, c
     }
     return index;
   });
-  for (std::size_t c = 0; c < cells.cells(); ++c) {
-    const std::span<float> z = cells.Heights(c);
-    std::sort(z.begin(), z.end());
-  }
   return cells;
 }
 
-// The 10th and 90th percentiles of a cell's sorted heights.
-std::pair<float, float> Deciles(std::span<const float> z) {
-  return {z[(z.size() - 1) / 10], z[(z.size() - 1) * 9 / 10]};
+// The 10th and 90th percentiles of a cell's heights (reordered): the elements at (n - 1) / 10 and
+// (n - 1) * 9 / 10 of them sorted.
+std::pair<float, float> Deciles(std::span<float> z) {
+  const auto low = z.begin() + static_cast<std::ptrdiff_t>((z.size() - 1) / 10);
+  const auto high = z.begin() + static_cast<std::ptrdiff_t>((z.size() - 1) * 9 / 10);
+  std::nth_element(z.begin(), high, z.end());
+  std::nth_element(z.begin(), low, high);
+  return {*low, *high};
 }
 
 }  // namespace
@@ -114,9 +120,9 @@ std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& p
                                          double y1, double floor_of_surface,
                                          const PartsConfig& config) {
   std::vector<float> level;
-  const HeightsByCell cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
+  HeightsByCell cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
   for (std::size_t c = 0; c < cells.cells(); ++c) {
-    const std::span<const float> z = cells.Heights(c);
+    const std::span<float> z = cells.Heights(c);
     if (z.size() < static_cast<std::size_t>(config.level_min_points)) continue;
     const auto [p10, p90] = Deciles(z);
     if (p90 - p10 <= config.level_spread && p10 >= floor_of_surface) {
@@ -129,7 +135,7 @@ std::optional<double> LevelSurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& p
 std::vector<float> CellSpreads(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
                                double x0, double x1, double y0, double y1,
                                const PartsConfig& config) {
-  const HeightsByCell cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
+  HeightsByCell cells = PointHeightsByCell(points, top, x0, x1, y0, y1);
   std::vector<float> spreads(cells.cells(), std::numeric_limits<float>::quiet_NaN());
   for (std::size_t k = 0; k < cells.cells(); ++k) {
     if (cells.Heights(k).size() < static_cast<std::size_t>(config.level_min_points)) continue;
