@@ -1,7 +1,6 @@
 #include "perception/internal/correlative_search.h"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -14,8 +13,6 @@ namespace ingress::perception {
 namespace {
 
 constexpr int kBins = 64;  // one bit each in a std::uint64_t mask
-// No window is 2^31 cells wide or more: the levels past this are never read.
-constexpr int kMaxLevels = 32;
 
 Eigen::Matrix2d Rotation(double theta) { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
 
@@ -208,12 +205,11 @@ int CorrelativeMatcher::Score(int rotation, int u, int v) const {
 }
 
 int CorrelativeMatcher::Bound(int rotation, int u, int v, int level) const {
-  const MatchModel::PooledView grid = model_.Pooled(level);
   const int* cell_cols = cols_[rotation].data();
   const int* cell_rows = rows_[rotation].data();
   int count = 0;
   for (std::size_t i = 0; i < heights_.size(); ++i) {
-    count += (grid.Mask(cell_cols[i] + u, cell_rows[i] + v) & bins_[i]) != 0;
+    count += (model_.WindowMask(level, cell_cols[i] + u, cell_rows[i] + v) & bins_[i]) != 0;
   }
   return count;
 }
@@ -226,10 +222,6 @@ int CorrelativeMatcher::RangeBound(int first, int last, int u, int v, int level)
   const int size = 1 << level;
   const int* cell_cols = cols_[middle].data();
   const int* cell_rows = rows_[middle].data();
-  // The pooled grids, read once here rather than through the model for every cell.
-  std::array<MatchModel::PooledView, kMaxLevels> grids{};
-  const int levels = std::min(model_.levels(), kMaxLevels);
-  for (int l = 0; l < levels; ++l) grids[static_cast<std::size_t>(l)] = model_.Pooled(l);
   int count = 0;
   for (std::size_t i = 0; i < heights_.size(); ++i) {
     // Over the range the cell's exact position moves at most radius x spread (an arc is longer
@@ -240,14 +232,17 @@ int CorrelativeMatcher::RangeBound(int first, int last, int u, int v, int level)
     // fit in it, overlapping: exact, where the next power of two would be up to twice as wide.
     const int width = size + 2 * pad;
     const int window_level = std::bit_width(static_cast<unsigned>(width)) - 1;
-    if (window_level >= levels) {
+    if (window_level >= model_.levels()) {
       ++count;  // no pooled grid that wide: assume it matches
       continue;
     }
-    const MatchModel::PooledView& grid = grids[static_cast<std::size_t>(window_level)];
     const int c = cell_cols[i] + u - pad, r = cell_rows[i] + v - pad;
     const int far = width - (1 << window_level);
-    count += (grid.MaskOfFour(c, r, far) & bins_[i]) != 0;
+    const std::uint64_t mask = model_.WindowMask(window_level, c, r) |
+                               model_.WindowMask(window_level, c + far, r) |
+                               model_.WindowMask(window_level, c, r + far) |
+                               model_.WindowMask(window_level, c + far, r + far);
+    count += (mask & bins_[i]) != 0;
   }
   return count;
 }

@@ -58,43 +58,14 @@ class MatchModel {
 
   // Whether model cell (col, row) holds data within tolerance of h; false outside the grid.
   bool Matches(int col, int row, float h) const;
-  // One level's pooled masks, by value: the inner loops of the bounds read them without going
-  // through the model for every cell.
-  struct PooledView {
-    int pad = 0, cols = 0, rows = 0;
-    const std::uint64_t* masks = nullptr;
-    // The OR of the bin masks of the window [col, col + 2^level) x [row, row + 2^level) of this
-    // level; 0 when the window misses the grid.
-    std::uint64_t Mask(int col, int row) const {
-      const unsigned c = static_cast<unsigned>(col + pad);
-      const unsigned r = static_cast<unsigned>(row + pad);
-      if (c >= static_cast<unsigned>(cols) || r >= static_cast<unsigned>(rows)) return 0;
-      return masks[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + c];
-    }
-    // Mask(col, row) | Mask(col + far, row) | Mask(col, row + far) | Mask(col + far, row + far),
-    // with one bounds test where all four windows lie on the grid (far >= 0).
-    std::uint64_t MaskOfFour(int col, int row, int far) const {
-      const unsigned c = static_cast<unsigned>(col + pad);
-      const unsigned r = static_cast<unsigned>(row + pad);
-      if (far < cols && far < rows && c < static_cast<unsigned>(cols - far) &&
-          r < static_cast<unsigned>(rows - far)) {
-        const std::size_t stride = static_cast<std::size_t>(cols);
-        const std::uint64_t* at = masks + static_cast<std::size_t>(r) * stride + c;
-        const std::size_t down = static_cast<std::size_t>(far) * stride;
-        return at[0] | at[far] | at[down] | at[down + static_cast<std::size_t>(far)];
-      }
-      return Mask(col, row) | Mask(col + far, row) | Mask(col, row + far) |
-             Mask(col + far, row + far);
-    }
-  };
-  PooledView Pooled(int level) const {
-    const Level& grid = pooled_[static_cast<std::size_t>(level)];
-    return {grid.pad, grid.cols, grid.rows, grid.masks.data()};
-  }
   // The OR of the bin masks of the cells [col, col + 2^level) x [row, row + 2^level); 0 when the
-  // window misses the grid.
+  // window misses the grid. Inline: it is the inner loop of every bound.
   std::uint64_t WindowMask(int level, int col, int row) const {
-    return Pooled(level).Mask(col, row);
+    const Level& grid = pooled_[static_cast<std::size_t>(level)];
+    const unsigned c = static_cast<unsigned>(col + grid.pad);
+    const unsigned r = static_cast<unsigned>(row + grid.pad);
+    if (c >= static_cast<unsigned>(grid.cols) || r >= static_cast<unsigned>(grid.rows)) return 0;
+    return grid.masks[static_cast<std::size_t>(r) * grid.cols + c];
   }
   // The bins a model height within tolerance of h can fall in.
   std::uint64_t MatchingBins(float h) const;

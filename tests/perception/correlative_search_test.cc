@@ -141,32 +141,6 @@ TEST(MatchModel, WindowMaskIsTheOrOfItsCells) {
   }
 }
 
-TEST(MatchModel, FourWindowsAtOnceAreTheOrOfEachOnTheGridAndOffIt) {
-  std::mt19937 rng(5);
-  const Heightmap heights = RandomModel(rng, 19, 13);
-  const MatchModel model(heights, kTolerance, 5);
-  int on_grid = 0;
-  for (int level = 0; level < 5; ++level) {
-    const MatchModel::PooledView grid = model.Pooled(level);
-    const int size = 1 << level;
-    for (int far = 0; far < size; ++far) {
-      for (int row = -size - far - 1; row <= heights.rows(); ++row) {
-        for (int col = -size - far - 1; col <= heights.cols(); ++col) {
-          const std::uint64_t expected = model.WindowMask(level, col, row) |
-                                         model.WindowMask(level, col + far, row) |
-                                         model.WindowMask(level, col, row + far) |
-                                         model.WindowMask(level, col + far, row + far);
-          ASSERT_EQ(grid.MaskOfFour(col, row, far), expected)
-              << "level " << level << " far " << far << " at " << col << ", " << row;
-          on_grid += col >= -(size - 1) && col + far < heights.cols() && row >= -(size - 1) &&
-                     row + far < heights.rows();
-        }
-      }
-    }
-  }
-  EXPECT_GT(on_grid, 1000);  // the one-test path was taken, and not only at the edges
-}
-
 TEST(CorrelativeMatcher, NoBoundIsBelowTheExactScoreOfAnyCandidateItCovers) {
   int blocks = 0, range_blocks = 0;
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
