@@ -30,10 +30,13 @@ const std::array kSpecs = {
     SettingSpec{"ground.ransac_max_iterations", SettingUnit::kCount,
                 FieldAt<&Config::ground, &GroundConfig::ransac_max_iterations>(), 1, 1e7,
                 "RANSAC iterations (ours: PCL's default)"},
-    SettingSpec{"ground.ransac_max_points", SettingUnit::kCount,
-                FieldAt<&Config::ground, &GroundConfig::ransac_max_points>(), 0, 1e9,
-                "RANSAC draws and scores planes on an even subset of this many points; 0: all "
-                "(ours)"},
+    SettingSpec{"ground.view_ransac_max_points", SettingUnit::kCount,
+                FieldAt<&Config::ground, &GroundConfig::view_ransac_max_points>(), 0, 1e9,
+                "a view's RANSAC draws and scores planes on an even subset of this many points; "
+                "0: all (ours)"},
+    SettingSpec{"ground.view_refit_rounds", SettingUnit::kCount,
+                FieldAt<&Config::ground, &GroundConfig::view_refit_rounds>(), 0, 100,
+                "least-squares refits of a view's ground plane to the points near it (ours)"},
     SettingSpec{"ground.min_inlier_fraction", SettingUnit::kRatio,
                 FieldAt<&Config::ground, &GroundConfig::min_inlier_fraction>(), 0.0, 1.0,
                 "smallest share of the points a ground plane must hold (ours)"},

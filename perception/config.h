@@ -33,12 +33,15 @@ struct GroundConfig {
   double max_tilt = 0.2617993877991494;  // rad (15 deg); ground normal vs. +z (ours: a few degrees
                                          // of slope plus head-tilt error)
   int ransac_max_iterations = 1000;      // ours: PCL's SACSegmentation default
-  // ours: > 0, RANSAC draws and scores its planes on an even subset of at most this many points,
-  // and the plane's inliers are then counted on every point; 0: on all of them. 10,000 cut a
-  // laser view's rectification from 15-28 ms to 3-6 ms, but the plane's inliers (those of a
-  // three-point plane) then depend on the subset, and two views of the accuracy suite registered
-  // elsewhere (docs/measurements.md, issue 35): off until the fit no longer depends on the draw.
-  int ransac_max_points = 0;
+  // ours: a view's RANSAC draws and scores its planes on an even subset of at most this many of
+  // the rough band's points (0: all of them), and the plane is then fitted again by least squares
+  // to every point within ransac_threshold of it, up to view_refit_rounds times until they stay
+  // the same; those points weigh against the head's tilt. A laser view holds 100,000 and more
+  // points in the band, and scoring up to 1000 planes on all of them took 15-28 ms; the refits
+  // make the points the plane is fitted to those of the ground, not of the three the draw picked
+  // (docs/measurements.md, issue 35). A scene's ground is searched on every point, unrefitted.
+  int view_ransac_max_points = 10000;
+  int view_refit_rounds = 3;
   double min_inlier_fraction = 0.05;     // ours: a ground plane holds at least this share of points
   double max_extent = 200;               // m; a wider cloud is not a vehicle scene in metres (ours)
   // ours: points farther than this from the sensor (a view) or from the cloud's middle (a scene,

@@ -18,11 +18,23 @@ namespace {
 
 constexpr const char* kWhere = "ground";
 
-HorizontalPlaneSearch PlaneSearch(const GroundConfig& config) {
-  return {config.max_tilt,          /*sample_max_tilt=*/0,
-          config.ransac_threshold,  config.ransac_max_iterations,
-          config.ransac_max_points, /*refit_threshold=*/0,
+// A scene's ground: RANSAC on every point, its inliers' least-squares plane.
+HorizontalPlaneSearch ScenePlaneSearch(const GroundConfig& config) {
+  return {config.max_tilt,         /*sample_max_tilt=*/0,
+          config.ransac_threshold, config.ransac_max_iterations,
+          /*max_sample_points=*/0, /*refit_threshold=*/0,
           /*refit_rounds=*/0};
+}
+
+// A view's: RANSAC on a subset, then refitted to the points near the plane (GroundConfig).
+HorizontalPlaneSearch ViewPlaneSearch(const GroundConfig& config) {
+  return {config.max_tilt,
+          /*sample_max_tilt=*/0,
+          config.ransac_threshold,
+          config.ransac_max_iterations,
+          config.view_ransac_max_points,
+          config.ransac_threshold,
+          config.view_refit_rounds};
 }
 
 // The finite points within `range` of `centre`, in one pass (the distance in doubles: a float's
@@ -117,7 +129,7 @@ Result<RectifiedCloud> RectifyScene(const pcl::PointCloud<pcl::PointXYZ>& cloud,
          << " m; is it in millimetres? (convert it to metres)";
     return Error{kWhere, what.str()};
   }
-  const auto fit = FitHorizontalPlane(finite, PlaneSearch(config));
+  const auto fit = FitHorizontalPlane(finite, ScenePlaneSearch(config));
   const double share =
       fit ? static_cast<double>(fit->inliers.size()) / static_cast<double>(finite->size()) : 0.0;
   if (!fit || share < config.min_inlier_fraction) {
@@ -194,11 +206,11 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   out.far_points_dropped = far;
   out.rectified_from_input = rough;
   out.ransac_used = false;
-  if (const auto fit = FitHorizontalPlane(rough_ground, PlaneSearch(config))) {
-    // RANSAC picks the ground's points; their plane is weighed against the report's tilt, which
-    // is level in the rough frame.
-    const GroundPlane plane = PlaneWithTiltPrior(*rough_ground, fit->inliers,
-                                                 {config.head_tilt_sigma, config.noise_cell});
+  if (const auto fit = FitHorizontalPlane(rough_ground, ViewPlaneSearch(config))) {
+    // RANSAC and the refits pick the ground's points; their plane is weighed against the report's
+    // tilt, which is level in the rough frame.
+    const GroundPlane plane =
+        PlaneWithTiltPrior(*rough_ground, fit->band, {config.head_tilt_sigma, config.noise_cell});
     out.rectified_from_input = RectifyingTransform(plane) * rough;
     out.ground_inliers = fit->inliers.size();
     out.ransac_used = true;

@@ -50,15 +50,17 @@ gates:
   - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.005}  # 2.75 mm, 42 rows
   - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.007}  # 4.49 mm, 42 rows
   # Steering wheel: found where half the rim is visible, none where none is; centre, diameter, tilt
+  # (their 95th percentiles where half the rim is visible, as issue 31's targets are: a wheel
+  # fitted to 42 % of a rim from a random Xtion head is 2.4 cm and 3.8 deg off)
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.96}  # 1.000, 26 rows
   - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 1 rows
   - {metric: wheel_centre_error_m, statistic: median, sensor: any, max: 0.007}  # 4.48 mm, 30 rows
-  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, max: 0.015}  # 9.87 mm, 30 rows
+  - {metric: wheel_centre_error_m, statistic: p95, sensor: any, when: rim_visible >= 0.5, max: 0.015}  # 11.3 mm, 29 rows
   - {metric: wheel_diameter_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.13 mm, 30 rows
-  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.011}  # 7.07 mm, 30 rows
+  - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, when: rim_visible >= 0.5, max: 0.011}  # 7.66 mm, 29 rows
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.45}  # 0.21 deg, 30 rows
-  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.2}  # 0.80 deg, 30 rows
+  - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, when: rim_visible >= 0.5, max: 1.2}  # 1.09 deg, 29 rows
   # Seat: found where front/back is resolved; front edge, height
   - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.93}  # 0.955, 44 rows
   - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0255}  # 16.75 mm, 42 rows

@@ -35,6 +35,9 @@ struct HorizontalPlaneSearch {
 struct HorizontalPlaneFit {
   GroundPlane plane;
   std::vector<int> inliers;  // indices into the cloud, of the RANSAC plane (all of the cloud's)
+  // The points the plane was fitted to: those within refit_threshold of the fit before the last
+  // refit, or the inliers when it was not refitted.
+  std::vector<int> band;
 };
 
 // The least-squares plane through the points `indices` (normal up). Contract: three or more.
