@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -176,6 +178,45 @@ TEST(HorizontalPlaneTest, RefittingToItsOwnInliersSettlesOnTheFloor) {
   const auto once = FitHorizontalPlane(cloud, search);
   ASSERT_TRUE(once);
   EXPECT_GT(std::acos(once->plane.normal.z()), 0.3 * kDeg);
+}
+
+// The points a refitted plane was fitted to (its band) are the ground's, whichever points RANSAC
+// drew: with subsets of different sizes, and so different draws, the bands are the points within
+// the threshold of one plane, and nearly the same ones (the view's ground, issue 35). Unrefitted,
+// the band is the RANSAC inliers themselves.
+TEST(HorizontalPlaneTest, ARefittedBandIsTheGroundsWhateverTheDraw) {
+  Patch ground = SlopedPatch(-1.5, 1.5, -1.0, 1.0, 0, 0, 0.004, 50000, 7);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> ux(-1.5, 1.5), uy(-1.0, 1.0), uz(-0.1, 0.1);
+  for (int i = 0; i < 30000; ++i) {
+    ground.cloud.push_back(pcl::PointXYZ(static_cast<float>(ux(rng)), static_cast<float>(uy(rng)),
+                                         static_cast<float>(uz(rng))));
+  }
+  const auto cloud = ground.cloud.makeShared();
+  HorizontalPlaneSearch search{15 * kDeg, 0, 0.01, 1000, 0, 0.01, 3};
+  std::vector<std::vector<int>> bands;
+  for (const int subset : {0, 10000, 3000}) {
+    search.max_sample_points = subset;
+    const auto fit = FitHorizontalPlane(cloud, search);
+    ASSERT_TRUE(fit) << subset;
+    int near = 0;
+    for (const auto& p : cloud->points) {
+      near += std::abs(fit->plane.Distance(p.getVector3fMap().cast<double>())) <= 0.01;
+    }
+    EXPECT_NEAR(static_cast<double>(fit->band.size()), near, 0.002 * near) << subset;
+    bands.push_back(fit->band);
+  }
+  for (std::size_t k = 1; k < bands.size(); ++k) {
+    std::vector<int> shared;
+    std::set_intersection(bands[0].begin(), bands[0].end(), bands[k].begin(), bands[k].end(),
+                          std::back_inserter(shared));
+    EXPECT_GT(static_cast<double>(shared.size()), 0.995 * static_cast<double>(bands[0].size()));
+  }
+  search.refit_rounds = 0;
+  search.max_sample_points = 10000;
+  const auto once = FitHorizontalPlane(cloud, search);
+  ASSERT_TRUE(once);
+  EXPECT_EQ(once->band, once->inliers);
 }
 
 }  // namespace
