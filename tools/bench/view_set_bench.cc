@@ -183,6 +183,8 @@ const StageTimes& SharedStageTimes() {
           std::fprintf(table, "\n");
         }
         std::fclose(table);
+      } else {
+        std::fprintf(stderr, "INGRESS_BENCH_TABLE: cannot write %s\n", path);
       }
     }
     return least;
