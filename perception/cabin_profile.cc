@@ -21,11 +21,7 @@ Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExt
   const int rows = std::max(1, static_cast<int>(std::ceil(vehicle.width / cell)));
   Heightmap map({-cols * cell / 2, -rows * cell / 2}, cell, cols, rows);
   HeightsByCell by_cell(points, map.cell_count(), [&](const pcl::PointXYZ& p) {
-    std::optional<std::size_t> index;
-    if (!pcl::isFinite(p)) return index;
-    if (const auto c = map.CellAt(p.x, p.y))
-      index = static_cast<std::size_t>(c->row) * cols + c->col;
-    return index;
+    return pcl::isFinite(p) ? map.FlatCellAt(p.x, p.y) : std::nullopt;
   });
   for (std::size_t c = 0; c < by_cell.cells(); ++c) {
     const std::span<float> z = by_cell.Heights(c);
@@ -87,13 +83,8 @@ namespace {
 HeightsByCell PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
                                  double x0, double x1, double y0, double y1) {
   HeightsByCell cells(points, top.cell_count(), [&](const pcl::PointXYZ& p) {
-    std::optional<std::size_t> index;
-    if (!(p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1)) return index;
-    if (const auto cell = top.CellAt(p.x, p.y)) {
-      index = static_cast<std::size_t>(cell->row) * static_cast<std::size_t>(top.cols()) +
-              static_cast<std::size_t>(cell->col);
-    }
-    return index;
+    const bool inside = p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1;
+    return inside ? top.FlatCellAt(p.x, p.y) : std::nullopt;
   });
   return cells;
 }

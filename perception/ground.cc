@@ -209,8 +209,8 @@ Result<RectifiedCloud> RectifyView(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   if (const auto fit = FitHorizontalPlane(rough_ground, ViewPlaneSearch(config))) {
     // RANSAC and the refits pick the ground's points; their plane is weighed against the report's
     // tilt, which is level in the rough frame.
-    const GroundPlane plane =
-        PlaneWithTiltPrior(*rough_ground, fit->band, {config.head_tilt_sigma, config.noise_cell});
+    const GroundPlane plane = PlaneWithTiltPrior(*rough_ground, fit->FittedPoints(),
+                                                 {config.head_tilt_sigma, config.noise_cell});
     out.rectified_from_input = RectifyingTransform(plane) * rough;
     out.ground_inliers = fit->inliers.size();
     out.ransac_used = true;

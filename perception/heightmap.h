@@ -66,6 +66,12 @@ class Heightmap {
   }
   // The cell holding the ground point (x, y), or nothing when it is outside the grid.
   std::optional<CellIndex> CellAt(double x, double y) const;
+  // ... as its row-major index into heights().
+  std::optional<std::size_t> FlatCellAt(double x, double y) const {
+    const std::optional<CellIndex> cell = CellAt(x, y);
+    if (!cell) return std::nullopt;
+    return Index(cell->col, cell->row);
+  }
   // The centre of a cell in the frame of the grid.
   Eigen::Vector2d CellCenter(int col, int row) const;
   // The region the grid covers.

@@ -91,7 +91,7 @@ std::optional<HorizontalPlaneFit> FitHorizontalPlane(
     fit.plane = refit;
     near = std::move(now);
   }
-  fit.band = near.empty() ? inliers.indices : std::move(near);
+  fit.refitted = std::move(near);
   fit.inliers = std::move(inliers.indices);
   return fit;
 }

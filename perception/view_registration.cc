@@ -225,20 +225,21 @@ Result<RegistrationTarget> RegistrationTarget::FromScene(const SceneVehicle& sce
 double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>& view,
                     double tolerance, double max_spread, int min_cells, int min_cell_points) {
   // The view's points within tolerance of the model's height in their cell, grouped by cell.
+  const std::vector<float>& heights = model.heights();
   HeightsByCell by_cell(view, model.cell_count(), [&](const pcl::PointXYZ& p) {
     std::optional<std::size_t> index;
-    if (!pcl::isFinite(p)) return index;
-    const std::optional<CellIndex> cell = model.CellAt(p.x, p.y);
-    if (!cell || !model.has_data(cell->col, cell->row)) return index;
-    if (std::abs(model.at(cell->col, cell->row) - p.z) > tolerance) return index;
-    index = static_cast<std::size_t>(cell->row) * model.cols() + cell->col;
+    if (pcl::isFinite(p)) index = model.FlatCellAt(p.x, p.y);
+    if (index &&
+        (!Heightmap::HasData(heights[*index]) || std::abs(heights[*index] - p.z) > tolerance)) {
+      index.reset();
+    }
     return index;
   });
   // Each level cell's difference: the model's height less the median of the view's points.
   std::vector<float> differences;
   for (std::size_t c = 0; c < by_cell.cells(); ++c) {
-    const std::span<float> heights = by_cell.Heights(c);
-    const auto first = heights.begin(), last = heights.end();
+    const std::span<float> cell = by_cell.Heights(c);
+    const auto first = cell.begin(), last = cell.end();
     const auto n = last - first;
     if (n < min_cell_points) continue;
     auto at_share = [&](double share) {
@@ -248,7 +249,7 @@ double HeightOffset(const Heightmap& model, const pcl::PointCloud<pcl::PointXYZ>
     };
     const float low = at_share(0.1), high = at_share(0.9), median = at_share(0.5);
     if (high - low > max_spread) continue;
-    differences.push_back(model.heights()[c] - median);
+    differences.push_back(heights[c] - median);
   }
   if (static_cast<int>(differences.size()) < min_cells) return 0;
   std::nth_element(differences.begin(), differences.begin() + differences.size() / 2,

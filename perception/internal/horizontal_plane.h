@@ -35,9 +35,11 @@ struct HorizontalPlaneSearch {
 struct HorizontalPlaneFit {
   GroundPlane plane;
   std::vector<int> inliers;  // indices into the cloud, of the RANSAC plane (all of the cloud's)
-  // The points the plane was fitted to: those within refit_threshold of the fit before the last
-  // refit, or the inliers when it was not refitted.
-  std::vector<int> band;
+  // The points a refit fitted the plane to (those within refit_threshold of the fit before the
+  // last refit); empty when it was not refitted.
+  std::vector<int> refitted;
+  // The points the plane was fitted to: the refit's, or the inliers.
+  const std::vector<int>& FittedPoints() const { return refitted.empty() ? inliers : refitted; }
 };
 
 // The least-squares plane through the points `indices` (normal up). Contract: three or more.

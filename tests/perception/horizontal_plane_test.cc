@@ -46,6 +46,17 @@ Patch SlopedPatch(double x0, double x1, double y0, double y1, double slope_x, do
   return patch;
 }
 
+// `count` points uniform over [x0, x1] x [y0, y1] x [z0, z1], added to the cloud: clutter.
+void AddClutter(pcl::PointCloud<pcl::PointXYZ>& cloud, double x0, double x1, double y0, double y1,
+                double z0, double z1, int count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1), uz(z0, z1);
+  for (int i = 0; i < count; ++i) {
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(ux(rng)), static_cast<float>(uy(rng)),
+                                  static_cast<float>(uz(rng))));
+  }
+}
+
 double SlopeX(const GroundPlane& plane) { return -plane.normal.x() / plane.normal.z(); }
 double SlopeY(const GroundPlane& plane) { return -plane.normal.y() / plane.normal.z(); }
 
@@ -135,12 +146,7 @@ TEST(HorizontalPlaneTest, PointsOnOneSpotLeaveTheTiltToThePrior) {
 // through the slab around it.
 TEST(HorizontalPlaneTest, ASampledSearchFindsThePlaneOfTheWholeCloud) {
   Patch floor = SlopedPatch(-0.6, 0.6, -0.5, 0.5, 0, 0, 0.005, 60000, 3);
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(-0.5, 0.5), uz(-0.2, 0.2);
-  for (int i = 0; i < 40000; ++i) {
-    floor.cloud.push_back(pcl::PointXYZ(static_cast<float>(ux(rng)), static_cast<float>(uy(rng)),
-                                        static_cast<float>(uz(rng))));
-  }
+  AddClutter(floor.cloud, -0.6, 0.6, -0.5, 0.5, -0.2, 0.2, 40000, 4);
   const auto cloud = floor.cloud.makeShared();
   HorizontalPlaneSearch search{5 * kDeg, 0, 0.02, 500, 0, 0, 0};
   const auto whole = FitHorizontalPlane(cloud, search);
@@ -180,18 +186,13 @@ TEST(HorizontalPlaneTest, RefittingToItsOwnInliersSettlesOnTheFloor) {
   EXPECT_GT(std::acos(once->plane.normal.z()), 0.3 * kDeg);
 }
 
-// The points a refitted plane was fitted to (its band) are the ground's, whichever points RANSAC
-// drew: with subsets of different sizes, and so different draws, the bands are the points within
-// the threshold of one plane, and nearly the same ones (the view's ground, issue 35). Unrefitted,
-// the band is the RANSAC inliers themselves.
+// The points a refitted plane was fitted to (its band, FittedPoints) are the ground's, whichever
+// points RANSAC drew: with subsets of different sizes, and so different draws, the bands are the
+// points within the threshold of one plane, and nearly the same ones (the view's ground, issue 35).
+// Unrefitted, the band is the RANSAC inliers themselves.
 TEST(HorizontalPlaneTest, ARefittedBandIsTheGroundsWhateverTheDraw) {
   Patch ground = SlopedPatch(-1.5, 1.5, -1.0, 1.0, 0, 0, 0.004, 50000, 7);
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> ux(-1.5, 1.5), uy(-1.0, 1.0), uz(-0.1, 0.1);
-  for (int i = 0; i < 30000; ++i) {
-    ground.cloud.push_back(pcl::PointXYZ(static_cast<float>(ux(rng)), static_cast<float>(uy(rng)),
-                                         static_cast<float>(uz(rng))));
-  }
+  AddClutter(ground.cloud, -1.5, 1.5, -1.0, 1.0, -0.1, 0.1, 30000, 8);
   const auto cloud = ground.cloud.makeShared();
   HorizontalPlaneSearch search{15 * kDeg, 0, 0.01, 1000, 0, 0.01, 3};
   std::vector<std::vector<int>> bands;
@@ -203,8 +204,8 @@ TEST(HorizontalPlaneTest, ARefittedBandIsTheGroundsWhateverTheDraw) {
     for (const auto& p : cloud->points) {
       near += std::abs(fit->plane.Distance(p.getVector3fMap().cast<double>())) <= 0.01;
     }
-    EXPECT_NEAR(static_cast<double>(fit->band.size()), near, 0.002 * near) << subset;
-    bands.push_back(fit->band);
+    EXPECT_NEAR(static_cast<double>(fit->FittedPoints().size()), near, 0.002 * near) << subset;
+    bands.push_back(fit->FittedPoints());
   }
   for (std::size_t k = 1; k < bands.size(); ++k) {
     std::vector<int> shared;
@@ -216,7 +217,8 @@ TEST(HorizontalPlaneTest, ARefittedBandIsTheGroundsWhateverTheDraw) {
   search.max_sample_points = 10000;
   const auto once = FitHorizontalPlane(cloud, search);
   ASSERT_TRUE(once);
-  EXPECT_EQ(once->band, once->inliers);
+  EXPECT_TRUE(once->refitted.empty());
+  EXPECT_EQ(once->FittedPoints(), once->inliers);
 }
 
 }  // namespace
