@@ -1,5 +1,6 @@
 #include "sensors_sim/tsdf_volume.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -62,12 +63,40 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
   const double truncation = config_.truncation;
   const float max_weight = config_.max_weight;
 
+  const double width = camera.width, height = camera.height;
   ParallelForRanges(nz_, [&](int k_begin, int k_end) {
     for (int k = k_begin; k < k_end; ++k) {
       for (int j = 0; j < ny_; ++j) {
-        Eigen::Vector3d p = optical_from_world * VoxelCentre(0, j, k);
-        std::size_t index = Index(0, j, k);
-        for (int i = 0; i < nx_; ++i, ++index, p += step_i) {
+        const Eigen::Vector3d start = optical_from_world * VoxelCentre(0, j, k);
+        // Along the row the voxel moves linearly, so the voxels in front of the camera and
+        // inside its image form one run: where z > 0, f x + cx z >= 0, (width - cx) z - f x > 0
+        // and the same in y, each of the form a + b i >= 0. The run, widened by a voxel each way
+        // against rounding, is all that is tested voxel by voxel below; the rest of the row
+        // cannot project into the image (a third to a half of the volume for a frame here).
+        int first = 0, last = nx_ - 1;
+        auto keep = [&](double a, double b) {
+          if (std::abs(b) < 1e-12) {  // parallel to the bound: all the row or none of it
+            if (a < -1e-6) last = -1;
+            return;
+          }
+          const double root = std::clamp(-a / b, -2.0, nx_ + 1.0);
+          if (b > 0) {
+            first = std::max(first, static_cast<int>(std::floor(root)) - 1);
+          } else {
+            last = std::min(last, static_cast<int>(std::ceil(root)) + 1);
+          }
+        };
+        keep(start.z(), step_i.z());
+        keep(focal * start.x() + cx * start.z(), focal * step_i.x() + cx * step_i.z());
+        keep((width - cx) * start.z() - focal * start.x(),
+             (width - cx) * step_i.z() - focal * step_i.x());
+        keep(focal * start.y() + cy * start.z(), focal * step_i.y() + cy * step_i.z());
+        keep((height - cy) * start.z() - focal * start.y(),
+             (height - cy) * step_i.z() - focal * step_i.y());
+        if (first > last) continue;
+        Eigen::Vector3d p = start + first * step_i;
+        std::size_t index = Index(first, j, k);
+        for (int i = first; i <= last; ++i, ++index, p += step_i) {
           if (p.z() <= 0) continue;
           // Pixel c spans [c, c + 1) in image coordinates; its centre is c + 0.5.
           const double u = focal * p.x() / p.z() + cx, v = focal * p.y() / p.z() + cy;
@@ -89,23 +118,28 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
 }
 
 pcl::PointCloud<pcl::PointNormal> TsdfVolume::ExtractSurface(float min_weight) const {
-  auto usable = [&](int i, int j, int k) {
-    return weight_[Index(i, j, k)] >= min_weight && std::abs(tsdf_[Index(i, j, k)]) < kTruncated;
+  // The field first: most voxels are free space or unseen (|tsdf| = 1), so their weight is never
+  // read.
+  auto usable = [&](std::size_t index) {
+    return std::abs(tsdf_[index]) < kTruncated && weight_[index] >= min_weight;
   };
+  const std::size_t strides[3] = {1, static_cast<std::size_t>(nx_),
+                                  static_cast<std::size_t>(nx_) * ny_};
   // Central differences where both neighbours are usable, one-sided otherwise.
   auto gradient = [&](int i, int j, int k) {
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     const int at[3] = {i, j, k};
     const int size[3] = {nx_, ny_, nz_};
+    const std::size_t index = Index(i, j, k);
     for (int axis = 0; axis < 3; ++axis) {
-      int lo[3] = {i, j, k}, hi[3] = {i, j, k};
-      if (at[axis] > 0) --lo[axis];
-      if (at[axis] + 1 < size[axis]) ++hi[axis];
-      if (!usable(lo[0], lo[1], lo[2])) lo[axis] = at[axis];
-      if (!usable(hi[0], hi[1], hi[2])) hi[axis] = at[axis];
-      if (lo[axis] == hi[axis]) continue;
-      g[axis] = (Tsdf(hi[0], hi[1], hi[2]) - Tsdf(lo[0], lo[1], lo[2])) /
-                static_cast<double>(hi[axis] - lo[axis]);
+      std::size_t lo = index, hi = index;
+      int lo_at = at[axis], hi_at = at[axis];
+      if (at[axis] > 0 && usable(index - strides[axis])) lo = index - strides[axis], --lo_at;
+      if (at[axis] + 1 < size[axis] && usable(index + strides[axis])) {
+        hi = index + strides[axis], ++hi_at;
+      }
+      if (lo_at == hi_at) continue;
+      g[axis] = (tsdf_[hi] - tsdf_[lo]) / static_cast<double>(hi_at - lo_at);
     }
     return g;
   };
@@ -114,13 +148,17 @@ pcl::PointCloud<pcl::PointNormal> TsdfVolume::ExtractSurface(float min_weight) c
   ParallelForRanges(nz_, [&](int k_begin, int k_end) {
     for (int k = k_begin; k < k_end; ++k) {
       for (int j = 0; j < ny_; ++j) {
-        for (int i = 0; i < nx_; ++i) {
-          if (!usable(i, j, k)) continue;
-          const float t0 = Tsdf(i, j, k);
+        std::size_t index = Index(0, j, k);
+        for (int i = 0; i < nx_; ++i, ++index) {
+          if (!usable(index)) continue;
+          const float t0 = tsdf_[index];
           const int next[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
-          for (const auto& n : next) {
-            if (n[0] >= nx_ || n[1] >= ny_ || n[2] >= nz_ || !usable(n[0], n[1], n[2])) continue;
-            const float t1 = Tsdf(n[0], n[1], n[2]);
+          for (int axis = 0; axis < 3; ++axis) {
+            const int* n = next[axis];
+            if (n[0] >= nx_ || n[1] >= ny_ || n[2] >= nz_) continue;
+            const std::size_t neighbour = index + strides[axis];
+            if (!usable(neighbour)) continue;
+            const float t1 = tsdf_[neighbour];
             if ((t0 > 0) == (t1 > 0)) continue;
             const double s = t0 / (t0 - t1);
             const Eigen::Vector3d a = VoxelCentre(i, j, k), b = VoxelCentre(n[0], n[1], n[2]);
