@@ -37,10 +37,6 @@ struct Image {
   }
 };
 
-Eigen::Vector3d OpticalPoint(const Image& im, int column, int row, double z) {
-  return {(column + 0.5 - im.cx) / im.focal * z, (row + 0.5 - im.cy) / im.focal * z, z};
-}
-
 // The incidence angle of each pixel's ray on the surface it hit, from the
 // surface normal of the ideal depth image (central differences, one-sided
 // beside missing data). A neighbour further than kSurfaceJump away in depth
@@ -49,6 +45,13 @@ Eigen::Vector3d OpticalPoint(const Image& im, int column, int row, double z) {
 // surrounds the pixel.
 std::vector<double> IncidenceAngles(const Image& im, const std::vector<float>& depth) {
   std::vector<double> theta(depth.size(), 0.0);
+  // A pixel's optical point is (x_over_z z, y_over_z z, z): the ratios once per column and row.
+  std::vector<double> x_over_z(im.width), y_over_z(im.height);
+  for (int c = 0; c < im.width; ++c) x_over_z[c] = (c + 0.5 - im.cx) / im.focal;
+  for (int r = 0; r < im.height; ++r) y_over_z[r] = (r + 0.5 - im.cy) / im.focal;
+  auto point = [&](int c, int r, double z) {
+    return Eigen::Vector3d(x_over_z[c] * z, y_over_z[r] * z, z);
+  };
   enum Neighbour { kMissing, kSame, kJump };
   auto neighbour = [&](int c, int r, double z) {
     if (c < 0 || r < 0 || c >= im.width || r >= im.height) return kMissing;
@@ -70,12 +73,12 @@ std::vector<double> IncidenceAngles(const Image& im, const std::vector<float>& d
         const int c0 = left == kSame ? c - 1 : c, c1 = right == kSame ? c + 1 : c;
         const int r0 = up == kSame ? r - 1 : r, r1 = down == kSame ? r + 1 : r;
         if (c0 == c1 || r0 == r1) continue;
-        const Eigen::Vector3d du = OpticalPoint(im, c1, r, depth[im.Index(c1, r)]) -
-                                   OpticalPoint(im, c0, r, depth[im.Index(c0, r)]);
-        const Eigen::Vector3d dv = OpticalPoint(im, c, r1, depth[im.Index(c, r1)]) -
-                                   OpticalPoint(im, c, r0, depth[im.Index(c, r0)]);
+        const Eigen::Vector3d du =
+            point(c1, r, depth[im.Index(c1, r)]) - point(c0, r, depth[im.Index(c0, r)]);
+        const Eigen::Vector3d dv =
+            point(c, r1, depth[im.Index(c, r1)]) - point(c, r0, depth[im.Index(c, r0)]);
         const Eigen::Vector3d normal = du.cross(dv).normalized();
-        const Eigen::Vector3d ray = OpticalPoint(im, c, r, z).normalized();
+        const Eigen::Vector3d ray = point(c, r, z).normalized();
         theta[im.Index(c, r)] = std::acos(std::min(1.0, std::abs(normal.dot(ray))));
       }
     }
