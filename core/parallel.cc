@@ -1,13 +1,26 @@
 #include "core/parallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 #include <vector>
 
 namespace ingress {
 
+namespace {
+
+std::atomic<int> worker_override{0};
+
+}  // namespace
+
 int DefaultWorkerCount() {
+  const int set = worker_override.load(std::memory_order_relaxed);
+  if (set > 0) return set;
   return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+}
+
+void SetDefaultWorkerCount(int workers) {
+  worker_override.store(std::max(workers, 0), std::memory_order_relaxed);
 }
 
 void ParallelForRanges(int count, const std::function<void(int, int)>& fn, int workers) {

@@ -8,8 +8,14 @@
 
 namespace ingress {
 
-// The workers ParallelForRanges uses: the hardware's threads, at least 1 and at most 8.
+// The workers ParallelForRanges uses: the hardware's threads, at least 1 and at most 8, unless
+// SetDefaultWorkerCount said otherwise.
 int DefaultWorkerCount();
+
+// Sets what DefaultWorkerCount returns for the whole process (0: the hardware's again). For a
+// test that checks a result does not depend on the number of cores, and for a caller that was
+// given fewer cores than the machine has.
+void SetDefaultWorkerCount(int workers);
 
 // Runs fn(begin, end) over [0, count) in `workers` contiguous slices (workers <= 0: the default),
 // the first on the calling thread; returns when all are done.

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
+#include "core/parallel.h"
 #include "sim/offscreen_context.h"
 #include "tests/support/catalog.h"
 
@@ -215,6 +218,33 @@ TEST(RealSenseTest, Z16IsWholeMillimetresAndTheCloudIsTheBodyFrame) {
   const RealSenseFrame other =
       RealSenseSimulator(config).Apply(Plane(config, 1.5), Eigen::Isometry3d::Identity(), 10);
   EXPECT_NE(other.depth_mm, frame.depth_mm);
+}
+
+// The frame is the same however many cores there are (sensors_sim/noise_slices.h); some pixels
+// saw nothing, so rows draw odd numbers of values.
+TEST(RealSenseTest, AFrameIsTheSameOnOneTwoOrThreeCores) {
+  const RealSenseConfig config;
+  sim::DepthImage image = Plane(config, 1.5);
+  for (std::size_t i = 0; i < image.depth.size(); i += 7) {
+    image.depth[i] = std::numeric_limits<float>::quiet_NaN();
+  }
+  const RealSenseSimulator realsense{config};
+  std::vector<RealSenseFrame> frames;
+  for (const int cores : {1, 2, 3}) {
+    SetDefaultWorkerCount(cores);
+    frames.push_back(realsense.Apply(image, {}, 4));
+  }
+  SetDefaultWorkerCount(0);
+  int measured = 0;
+  for (std::size_t f = 1; f < frames.size(); ++f) {
+    for (std::size_t i = 0; i < image.depth.size(); ++i) {
+      const float a = frames[0].cloud[i].x, b = frames[f].cloud[i].x;
+      ASSERT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << "frame " << f << " pixel " << i;
+      measured += !std::isnan(a);
+    }
+  }
+  // Frame 0 measured over half its pixels (counted once for each of the two comparisons).
+  EXPECT_GT(measured, static_cast<int>(image.depth.size()));
 }
 
 TEST(RealSenseTest, TheD455HasTheLongerBaselineAndLessNoise) {

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
+#include <vector>
 
+#include "core/parallel.h"
 #include "models/vehicle_geometry.h"
 #include "tests/support/catalog.h"
 
@@ -179,6 +182,33 @@ TEST(XtionTest, SunlightBlanksAndSeedsRepeat) {
   }
   EXPECT_EQ(same, static_cast<int>(a.cloud.size()));
   EXPECT_GT(differ, 1000);
+}
+
+// The frame is the same however many cores there are (sensors_sim/noise_slices.h: a row's spare
+// normal draw carries into the next row of its slice, and the slices once followed the cores, so
+// a frame on one core differed from one on two). Some pixels saw nothing, so rows draw odd
+// numbers of values.
+TEST(XtionTest, AFrameIsTheSameOnOneTwoThreeOrSevenCores) {
+  sim::DepthImage image = Flat(2.0);
+  for (std::size_t i = 0; i < image.depth.size(); i += 7) {
+    image.depth[i] = std::numeric_limits<float>::quiet_NaN();
+  }
+  const XtionSimulator xtion{XtionConfig{}};
+  std::vector<XtionFrame> frames;
+  for (const int cores : {1, 2, 3, 7}) {
+    SetDefaultWorkerCount(cores);
+    frames.push_back(xtion.Apply(image, {}, 9));
+  }
+  SetDefaultWorkerCount(0);
+  int measured = 0;
+  for (std::size_t f = 1; f < frames.size(); ++f) {
+    for (std::size_t i = 0; i < image.depth.size(); ++i) {
+      const float a = frames[0].cloud[i].x, b = frames[f].cloud[i].x;
+      ASSERT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << "frame " << f << " pixel " << i;
+      measured += !std::isnan(a);
+    }
+  }
+  EXPECT_GT(measured, 3 * 200000);
 }
 
 // The whole chain on a rendered golf cart: an organized 640 x 480 cloud with the pose in
