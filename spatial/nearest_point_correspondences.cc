@@ -1,8 +1,17 @@
 #include "spatial/nearest_point_correspondences.h"
 
+#include <algorithm>
+#include <tuple>
 #include <utility>
 
 namespace ingress::spatial {
+namespace {
+
+// The relative slack on the last match's squared distance (and, squared, an absolute one in
+// square metres): float rounding, never a different answer.
+constexpr double kBoundSlack = 1e-5;
+
+}  // namespace
 
 NearestPointCorrespondences::NearestPointCorrespondences(
     std::shared_ptr<const PointIndex> target_index)
@@ -15,10 +24,23 @@ void NearestPointCorrespondences::determineCorrespondences(pcl::Correspondences&
   correspondences.clear();
   if (!initCompute()) return;
   const double max_squared = max_distance * max_distance;
+  if (previous_.size() != input_->size()) previous_.assign(input_->size(), -1);
   correspondences.reserve(indices_->size());
   for (const auto index : *indices_) {
-    const auto [match, squared] =
-        target_index_->Nearest((*input_)[index].getVector3fMap(), max_squared);
+    const Eigen::Vector3f p = (*input_)[index].getVector3fMap();
+    int& before = previous_[static_cast<std::size_t>(index)];
+    double bound = max_squared;
+    if (before >= 0 && static_cast<std::size_t>(before) < target_->size()) {
+      // A hair over the last match's distance: FLANN sums the squares in its own order.
+      const double last =
+          ((*target_)[static_cast<std::size_t>(before)].getVector3fMap() - p).squaredNorm();
+      bound = std::min(max_squared, last * (1 + kBoundSlack) + kBoundSlack * kBoundSlack);
+    }
+    auto [match, squared] = target_index_->Nearest(p, bound);
+    if (match < 0 && bound < max_squared) {
+      std::tie(match, squared) = target_index_->Nearest(p, max_squared);  // never seen; a guard
+    }
+    before = match;
     if (match < 0 || squared > max_squared) continue;
     correspondences.emplace_back(index, match, squared);
   }

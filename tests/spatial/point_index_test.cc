@@ -194,7 +194,7 @@ TEST(IndexedSearchTest, SortedAndBoundedRadiusSearchesAreThoseOfPcl) {
   }
 }
 
-TEST(NearestPointCorrespondencesTest, PairsAreThoseOfPclsCorrespondenceEstimation) {
+TEST(NearestPointCorrespondencesTest, PairsAreThoseOfPclsCorrespondenceEstimationAsTheSourceMoves) {
   pcl::PointCloud<pcl::PointNormal>::Ptr target(new pcl::PointCloud<pcl::PointNormal>);
   pcl::PointCloud<pcl::PointNormal>::Ptr source(new pcl::PointCloud<pcl::PointNormal>);
   pcl::copyPointCloud(Cloud(7), *target);
@@ -206,16 +206,25 @@ TEST(NearestPointCorrespondencesTest, PairsAreThoseOfPclsCorrespondenceEstimatio
   NearestPointCorrespondences ours(std::make_shared<const PointIndex>(*target));
   ours.setInputSource(source);
   ours.setInputTarget(target);
-  pcl::Correspondences expected, got;
-  reference.determineCorrespondences(expected, 0.012);
-  ours.determineCorrespondences(got, 0.012);
-  ASSERT_GT(expected.size(), 100u);
-  ASSERT_LT(expected.size(), source->size());  // the bound kept some out
-  ASSERT_EQ(expected.size(), got.size());
-  for (std::size_t k = 0; k < expected.size(); ++k) {
-    EXPECT_EQ(expected[k].index_query, got[k].index_query);
-    EXPECT_EQ(expected[k].index_match, got[k].index_match);
-    EXPECT_FLOAT_EQ(expected[k].distance, got[k].distance);
+  // As ICP calls it: again after each small move of the source, each search then bounded by the
+  // last match's distance; the pairs stay PCL's, moved near and far.
+  for (const float step : {0.0f, 0.002f, 0.004f, 0.03f}) {
+    SCOPED_TRACE(step);
+    for (auto& p : *source) {
+      p.x += step;
+      p.y -= step / 2;
+    }
+    pcl::Correspondences expected, got;
+    reference.determineCorrespondences(expected, 0.012);
+    ours.determineCorrespondences(got, 0.012);
+    ASSERT_GT(expected.size(), 100u);
+    ASSERT_LT(expected.size(), source->size());  // the bound kept some out
+    ASSERT_EQ(expected.size(), got.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_EQ(expected[k].index_query, got[k].index_query);
+      EXPECT_EQ(expected[k].index_match, got[k].index_match);
+      EXPECT_FLOAT_EQ(expected[k].distance, got[k].distance);
+    }
   }
 }
 
