@@ -64,7 +64,9 @@ BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 // The walkaround model of the golf cart at the defaults (100 frames: render, Xtion noise, ICP
-// tracking, TSDF fusion, final extraction). The target: under 30 s here.
+// tracking, TSDF fusion, the pose graph, final extraction), in CPU seconds of the whole process
+// (its loops run on every core), with its stages' wall-clock milliseconds (WalkaroundTiming) as
+// counters. Issue 35's target for a whole scene: 5 CPU-s.
 void BM_Walkaround100Frames(benchmark::State& state) {
   bench::GolfCartScene& s = bench::SharedGolfCartScene();
   const models::VehicleTruth& truth = s.truth;
@@ -77,8 +79,19 @@ void BM_Walkaround100Frames(benchmark::State& state) {
         *s.world, sensors_sim::XtionDepthCamera(xtion, *s.world, *s.renderer), truth,
         s.scene.placement, config, seed++);
     drift = sensors_sim::FinalDrift(model.value().frames).tracked;
+    const sensors_sim::WalkaroundTiming& t = model.value().timing;
+    state.counters["frames_ms"] = t.frames_ms;
+    state.counters["surface_ms"] = t.surface_ms;
+    state.counters["tracking_ms"] = t.tracking_ms;
+    state.counters["fusion_ms"] = t.fusion_ms;
+    state.counters["pose_graph_ms"] = t.pose_graph_ms;
+    state.counters["output_ms"] = t.output_ms;
     benchmark::DoNotOptimize(model.value().cloud.points.data());
   }
   state.counters["final_drift_mm"] = drift * 1000;
 }
-BENCHMARK(BM_Walkaround100Frames)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Walkaround100Frames)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
