@@ -94,7 +94,11 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
         keep((height - cy) * start.z() - focal * start.y(),
              (height - cy) * step_i.z() - focal * step_i.y());
         if (first > last) continue;
-        Eigen::Vector3d p = start + first * step_i;
+        // The voxel's position accumulated step by step from the row's start, as over the whole
+        // row: computed as start + first * step it differs in the last bits, and the model by a
+        // few voxels (catalog_sweep.yaml scene 5).
+        Eigen::Vector3d p = start;
+        for (int i = 0; i < first; ++i) p += step_i;
         std::size_t index = Index(first, j, k);
         for (int i = first; i <= last; ++i, ++index, p += step_i) {
           if (p.z() <= 0) continue;
