@@ -72,7 +72,7 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
         // inside its image form one run: where z > 0, f x + cx z >= 0, (width - cx) z - f x > 0
         // and the same in y, each of the form a + b i >= 0. The run, widened by a voxel each way
         // against rounding, is all that is tested voxel by voxel below; the rest of the row
-        // cannot project into the image (a third to a half of the volume for a frame here).
+        // cannot project into the image.
         int first = 0, last = nx_ - 1;
         auto keep = [&](double a, double b) {
           if (std::abs(b) < 1e-12) {  // parallel to the bound: all the row or none of it

@@ -3,9 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <numbers>
+#include <vector>
 
 #include "models/vehicle_truth.h"
 #include "sensors_sim/hokuyo.h"
+#include "sensors_sim/tsdf_volume.h"
 #include "sensors_sim/walkaround.h"
 #include "sensors_sim/xtion.h"
 #include "sim/depth_renderer.h"
@@ -60,6 +62,50 @@ void BM_HokuyoSweepAllEffects(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(beams), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
+
+// One walkaround frame fused into a volume of the walkaround's size (the cart's footprint and
+// 0.8 m around it, 2 cm voxels, 6 cm truncation), and the fused surface extracted: the two volume
+// passes the walkaround makes for each frame (TsdfVolume::Integrate, ExtractSurface).
+struct FusedFrame {
+  FusedFrame() {
+    bench::GolfCartScene& s = bench::SharedGolfCartScene();
+    const sensors_sim::WalkaroundConfig config;
+    pose = sensors_sim::WalkaroundPath(s.truth, s.scene.placement, config)[10];
+    const sensors_sim::XtionSimulator xtion{sensors_sim::XtionConfig{}};
+    depth = sensors_sim::DepthFromOrganizedCloud(
+        xtion.Capture(*s.world, *s.renderer, pose, 3).value().cloud);
+    camera = s.renderer->camera();
+    const double hl = s.truth.footprint.length / 2 + 0.8, hw = s.truth.footprint.width / 2 + 0.8;
+    bounds.min = {s.truth.footprint.x - hl, s.truth.footprint.y - hw, -0.06};
+    bounds.max = {s.truth.footprint.x + hl, s.truth.footprint.y + hw, 2.2};
+  }
+  Eigen::Isometry3d pose;
+  std::vector<float> depth;
+  sim::PinholeCamera camera;
+  sensors_sim::VolumeBounds bounds;
+};
+
+void BM_TsdfIntegrate(benchmark::State& state) {
+  static const FusedFrame frame;
+  auto volume = sensors_sim::TsdfVolume::Create(frame.bounds, {});
+  for (auto _ : state) volume.value().Integrate(frame.depth, frame.camera, frame.pose);
+  state.counters["voxels"] =
+      static_cast<double>(volume.value().nx()) * volume.value().ny() * volume.value().nz();
+}
+BENCHMARK(BM_TsdfIntegrate)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+void BM_TsdfExtractSurface(benchmark::State& state) {
+  static const FusedFrame frame;
+  auto volume = sensors_sim::TsdfVolume::Create(frame.bounds, {});
+  for (int k = 0; k < 3; ++k) volume.value().Integrate(frame.depth, frame.camera, frame.pose);
+  std::size_t points = 0;
+  for (auto _ : state) points = volume.value().ExtractSurface(1).size();
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_TsdfExtractSurface)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 
