@@ -28,7 +28,8 @@ IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
   icp.setTransformationEstimation(
       pcl::make_shared<pcl::registration::TransformationEstimationPointToPlaneLLS<
           pcl::PointNormal, pcl::PointNormal>>());
-  icp.setCorrespondenceEstimation(pcl::make_shared<spatial::NearestPointCorrespondences>(index));
+  const auto correspondences = pcl::make_shared<spatial::NearestPointCorrespondences>(index);
+  icp.setCorrespondenceEstimation(correspondences);
   icp.setInputSource(source);
   icp.setInputTarget(target);
   // The correspondences come from `index`; an empty search PCL is told never to build keeps its
@@ -44,7 +45,9 @@ IcpOutcome AlignOnce(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
 
   double sum = 0;
   for (std::size_t k = 0; k < aligned.size(); ++k) {
-    const auto [match, squared] = index->Nearest(aligned[k].getVector3fMap(), gate * gate);
+    // Each bounded by where ICP's last iteration paired the point.
+    const auto [match, squared] =
+        correspondences->NearestOf(static_cast<int>(k), aligned[k].getVector3fMap(), gate * gate);
     if (match >= 0 && squared <= gate * gate) {
       outcome.inliers.emplace_back(static_cast<int>(k), match);
       sum += squared;

@@ -1,7 +1,6 @@
 #include "spatial/nearest_point_correspondences.h"
 
 #include <algorithm>
-#include <tuple>
 #include <utility>
 
 namespace ingress::spatial {
@@ -27,24 +26,32 @@ void NearestPointCorrespondences::determineCorrespondences(pcl::Correspondences&
   if (previous_.size() != input_->size()) previous_.assign(input_->size(), -1);
   correspondences.reserve(indices_->size());
   for (const auto index : *indices_) {
-    const Eigen::Vector3f p = (*input_)[index].getVector3fMap();
-    int& before = previous_[static_cast<std::size_t>(index)];
-    double bound = max_squared;
-    if (before >= 0 && static_cast<std::size_t>(before) < target_->size()) {
-      // A hair over the last match's distance: FLANN sums the squares in its own order.
-      const double last =
-          ((*target_)[static_cast<std::size_t>(before)].getVector3fMap() - p).squaredNorm();
-      bound = std::min(max_squared, last * (1 + kBoundSlack) + kBoundSlack * kBoundSlack);
-    }
-    auto [match, squared] = target_index_->Nearest(p, bound);
-    if (match < 0 && bound < max_squared) {
-      std::tie(match, squared) = target_index_->Nearest(p, max_squared);  // never seen; a guard
-    }
-    before = match;
+    const auto [match, squared] = NearestOf(index, (*input_)[index].getVector3fMap(), max_squared);
     if (match < 0 || squared > max_squared) continue;
     correspondences.emplace_back(index, match, squared);
   }
   deinitCompute();
+}
+
+std::pair<int, float> NearestPointCorrespondences::NearestOf(int source_index,
+                                                             const Eigen::Vector3f& p,
+                                                             double max_squared) {
+  const bool known = source_index >= 0 && static_cast<std::size_t>(source_index) < previous_.size();
+  if (!known) return target_index_->Nearest(p, max_squared);
+  int& before = previous_[static_cast<std::size_t>(source_index)];
+  double bound = max_squared;
+  if (before >= 0 && target_ && static_cast<std::size_t>(before) < target_->size()) {
+    // A hair over the last match's distance: FLANN sums the squares in its own order.
+    const double last =
+        ((*target_)[static_cast<std::size_t>(before)].getVector3fMap() - p).squaredNorm();
+    bound = std::min(max_squared, last * (1 + kBoundSlack) + kBoundSlack * kBoundSlack);
+  }
+  auto found = target_index_->Nearest(p, bound);
+  if (found.first < 0 && bound < max_squared) {
+    found = target_index_->Nearest(p, max_squared);  // never seen; a guard
+  }
+  before = found.first;
+  return found;
 }
 
 pcl::registration::CorrespondenceEstimationBase<pcl::PointNormal, pcl::PointNormal>::Ptr

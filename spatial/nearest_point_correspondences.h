@@ -15,6 +15,7 @@
 #include <pcl/registration/correspondence_estimation.h>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "spatial/point_index.h"
@@ -31,6 +32,13 @@ class NearestPointCorrespondences
 
   pcl::registration::CorrespondenceEstimationBase<pcl::PointNormal, pcl::PointNormal>::Ptr clone()
       const override;
+
+  // The nearest target point to p within sqrt(max_squared) and its squared distance ({-1, 0}
+  // when there is none), p being source point `source_index` where it is now: the search bounded
+  // by that point's last match, which the answer then becomes. What determineCorrespondences asks
+  // for each source point; after ICP, a caller's own pass over the aligned source (the same
+  // points at the final pose) asks it too.
+  std::pair<int, float> NearestOf(int source_index, const Eigen::Vector3f& p, double max_squared);
 
  private:
   std::shared_ptr<const PointIndex> target_index_;
