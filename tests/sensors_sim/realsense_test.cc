@@ -7,11 +7,10 @@
 
 #include <cmath>
 #include <limits>
-#include <vector>
 
-#include "core/parallel.h"
 #include "sim/offscreen_context.h"
 #include "tests/support/catalog.h"
+#include "tests/support/same_on_every_core_count.h"
 
 namespace ingress::sensors_sim {
 namespace {
@@ -229,22 +228,9 @@ TEST(RealSenseTest, AFrameIsTheSameOnOneTwoOrThreeCores) {
     image.depth[i] = std::numeric_limits<float>::quiet_NaN();
   }
   const RealSenseSimulator realsense{config};
-  std::vector<RealSenseFrame> frames;
-  for (const int cores : {1, 2, 3}) {
-    SetDefaultWorkerCount(cores);
-    frames.push_back(realsense.Apply(image, {}, 4));
-  }
-  SetDefaultWorkerCount(0);
-  int measured = 0;
-  for (std::size_t f = 1; f < frames.size(); ++f) {
-    for (std::size_t i = 0; i < image.depth.size(); ++i) {
-      const float a = frames[0].cloud[i].x, b = frames[f].cloud[i].x;
-      ASSERT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << "frame " << f << " pixel " << i;
-      measured += !std::isnan(a);
-    }
-  }
-  // Frame 0 measured over half its pixels (counted once for each of the two comparisons).
-  EXPECT_GT(measured, static_cast<int>(image.depth.size()));
+  const int measured = testing::MeasuredAndSameOnEveryCoreCount(
+      {1, 2, 3}, [&] { return realsense.Apply(image, {}, 4).cloud; });
+  EXPECT_GT(measured, static_cast<int>(image.depth.size()) / 2);
 }
 
 TEST(RealSenseTest, TheD455HasTheLongerBaselineAndLessNoise) {

@@ -9,9 +9,9 @@
 #include <set>
 #include <vector>
 
-#include "core/parallel.h"
 #include "models/vehicle_geometry.h"
 #include "tests/support/catalog.h"
+#include "tests/support/same_on_every_core_count.h"
 
 namespace ingress::sensors_sim {
 namespace {
@@ -194,21 +194,9 @@ TEST(XtionTest, AFrameIsTheSameOnOneTwoThreeOrSevenCores) {
     image.depth[i] = std::numeric_limits<float>::quiet_NaN();
   }
   const XtionSimulator xtion{XtionConfig{}};
-  std::vector<XtionFrame> frames;
-  for (const int cores : {1, 2, 3, 7}) {
-    SetDefaultWorkerCount(cores);
-    frames.push_back(xtion.Apply(image, {}, 9));
-  }
-  SetDefaultWorkerCount(0);
-  int measured = 0;
-  for (std::size_t f = 1; f < frames.size(); ++f) {
-    for (std::size_t i = 0; i < image.depth.size(); ++i) {
-      const float a = frames[0].cloud[i].x, b = frames[f].cloud[i].x;
-      ASSERT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << "frame " << f << " pixel " << i;
-      measured += !std::isnan(a);
-    }
-  }
-  EXPECT_GT(measured, 3 * 200000);
+  const int measured = testing::MeasuredAndSameOnEveryCoreCount(
+      {1, 2, 3, 7}, [&] { return xtion.Apply(image, {}, 9).cloud; });
+  EXPECT_GT(measured, 200000);
 }
 
 // The whole chain on a rendered golf cart: an organized 640 x 480 cloud with the pose in
