@@ -5,7 +5,6 @@
 #include <limits>
 #include <random>
 
-#include "core/parallel.h"
 #include "sensors_sim/depth_cloud.h"
 #include "sensors_sim/noise_slices.h"
 #include "sensors_sim/offset_view.h"
@@ -153,35 +152,32 @@ RealSenseFrame RealSenseSimulator::Apply(const sim::DepthImage& ideal,
   // rows (noise_slices.h), so the frame does not depend on the thread count.
   const double min_z = cfg.range_limits ? RealSenseMinDepth(cfg) : 0;
   const double max_z = cfg.range_limits ? cfg.max_range : std::numeric_limits<double>::infinity();
-  ParallelForRanges(
-      camera.height,
-      [&](int row_begin, int row_end) {
-        std::normal_distribution<double> unit_normal(0.0, 1.0);
-        for (int r = row_begin; r < row_end; ++r) {
-          std::mt19937_64 rng(seed * kRowSeedStride + static_cast<std::uint64_t>(r));
-          for (int c = 0; c < camera.width; ++c) {
-            const std::size_t i = Index(camera, c, r);
-            const float z = depth[i];
-            if (std::isnan(z) || unmatched[i] || !(z > 0)) {
-              depth[i] = kNaN;
-              continue;
-            }
-            double d = fb / z;
-            if (cfg.disparity_noise) d += cfg.subpixel_rms * unit_normal(rng);
-            if (cfg.quantization) d = std::round(d * cfg.subpixel_steps) / cfg.subpixel_steps;
-            double measured = d > 0 ? fb / d : -1;
-            if (!(measured >= min_z && measured <= max_z)) {
-              depth[i] = kNaN;
-              continue;
-            }
-            measured *= 1 + cfg.bias_scale;
-            // z16: whole millimetres (0 is no data, so a depth under 0.5 mm is none).
-            const double mm = std::round(measured * 1000);
-            depth[i] = mm >= 1 && mm <= 65535 ? static_cast<float>(mm / 1000) : kNaN;
-          }
+  ForNoiseRowSlices(camera.height, [&](int row_begin, int row_end) {
+    std::normal_distribution<double> unit_normal(0.0, 1.0);
+    for (int r = row_begin; r < row_end; ++r) {
+      std::mt19937_64 rng(seed * kRowSeedStride + static_cast<std::uint64_t>(r));
+      for (int c = 0; c < camera.width; ++c) {
+        const std::size_t i = Index(camera, c, r);
+        const float z = depth[i];
+        if (std::isnan(z) || unmatched[i] || !(z > 0)) {
+          depth[i] = kNaN;
+          continue;
         }
-      },
-      kNoiseRowSlices);
+        double d = fb / z;
+        if (cfg.disparity_noise) d += cfg.subpixel_rms * unit_normal(rng);
+        if (cfg.quantization) d = std::round(d * cfg.subpixel_steps) / cfg.subpixel_steps;
+        double measured = d > 0 ? fb / d : -1;
+        if (!(measured >= min_z && measured <= max_z)) {
+          depth[i] = kNaN;
+          continue;
+        }
+        measured *= 1 + cfg.bias_scale;
+        // z16: whole millimetres (0 is no data, so a depth under 0.5 mm is none).
+        const double mm = std::round(measured * 1000);
+        depth[i] = mm >= 1 && mm <= 65535 ? static_cast<float>(mm / 1000) : kNaN;
+      }
+    }
+  });
 
   RealSenseFrame frame;
   frame.depth_mm.assign(depth.size(), 0);

@@ -151,43 +151,40 @@ XtionFrame XtionSimulator::Apply(const sim::DepthImage& ideal,
   std::vector<float> depth(in_range.size(), kNaN);
   std::vector<models::PartLabel> labels(in_range.size(), models::PartLabel::kNone);
   const double fb = im.focal * cfg.baseline;
-  ParallelForRanges(
-      im.height,
-      [&](int row_begin, int row_end) {
-        std::normal_distribution<double> unit_normal(0.0, 1.0);
-        for (int r = row_begin; r < row_end; ++r) {
-          std::mt19937_64 rng(seed * kRowSeedStride + static_cast<std::uint64_t>(r));
-          for (int c = 0; c < im.width; ++c) {
-            const std::size_t i = im.Index(c, r);
-            std::size_t source = i;
-            if (cfg.lateral_noise) {
-              // The pixel measures the surface at a jittered image position
-              // (Nguyen: lateral noise).
-              const double sigma = LateralNoiseSigmaPixels(std::min(theta[i], cfg.max_incidence));
-              const int sc = std::clamp(c + static_cast<int>(std::lround(sigma * unit_normal(rng))),
-                                        0, im.width - 1);
-              const int sr = std::clamp(r + static_cast<int>(std::lround(sigma * unit_normal(rng))),
-                                        0, im.height - 1);
-              source = im.Index(sc, sr);
-            }
-            float z = in_range[source];
-            const double incidence = theta[source];
-            if (std::isnan(z)) continue;
-            if (cfg.axial_noise) {
-              z += static_cast<float>(AxialNoiseSigma(z, incidence) * unit_normal(rng));
-            }
-            if (cfg.quantization) {
-              const double disparity =
-                  z > 0 ? std::round(fb / z * cfg.subpixel_steps) / cfg.subpixel_steps : 0;
-              z = disparity > 0 ? static_cast<float>(fb / disparity) : kNaN;
-            }
-            if (cfg.grazing_dropout && incidence > cfg.max_incidence) z = kNaN;
-            depth[i] = z;
-            labels[i] = ideal.labels[source];
-          }
+  ForNoiseRowSlices(im.height, [&](int row_begin, int row_end) {
+    std::normal_distribution<double> unit_normal(0.0, 1.0);
+    for (int r = row_begin; r < row_end; ++r) {
+      std::mt19937_64 rng(seed * kRowSeedStride + static_cast<std::uint64_t>(r));
+      for (int c = 0; c < im.width; ++c) {
+        const std::size_t i = im.Index(c, r);
+        std::size_t source = i;
+        if (cfg.lateral_noise) {
+          // The pixel measures the surface at a jittered image position
+          // (Nguyen: lateral noise).
+          const double sigma = LateralNoiseSigmaPixels(std::min(theta[i], cfg.max_incidence));
+          const int sc = std::clamp(c + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
+                                    im.width - 1);
+          const int sr = std::clamp(r + static_cast<int>(std::lround(sigma * unit_normal(rng))), 0,
+                                    im.height - 1);
+          source = im.Index(sc, sr);
         }
-      },
-      kNoiseRowSlices);
+        float z = in_range[source];
+        const double incidence = theta[source];
+        if (std::isnan(z)) continue;
+        if (cfg.axial_noise) {
+          z += static_cast<float>(AxialNoiseSigma(z, incidence) * unit_normal(rng));
+        }
+        if (cfg.quantization) {
+          const double disparity =
+              z > 0 ? std::round(fb / z * cfg.subpixel_steps) / cfg.subpixel_steps : 0;
+          z = disparity > 0 ? static_cast<float>(fb / disparity) : kNaN;
+        }
+        if (cfg.grazing_dropout && incidence > cfg.max_incidence) z = kNaN;
+        depth[i] = z;
+        labels[i] = ideal.labels[source];
+      }
+    }
+  });
   if (cfg.window_holes) DropInconsistentWindows(im, cfg, depth);
   if (cfg.projector_shadow) {
     // The projector sits `baseline` to the camera's right.

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/tsdf_volume.h"
@@ -63,9 +64,9 @@ void BM_HokuyoSweepAllEffects(benchmark::State& state) {
 }
 BENCHMARK(BM_HokuyoSweepAllEffects)->Unit(benchmark::kMillisecond);
 
-// One walkaround frame fused into a volume of the walkaround's size (the cart's footprint and
-// 0.8 m around it, 2 cm voxels, 6 cm truncation), and the fused surface extracted: the two volume
-// passes the walkaround makes for each frame (TsdfVolume::Integrate, ExtractSurface).
+// One walkaround frame fused into a volume of the walkaround's size (the cart's footprint and the
+// walkaround's margin around it, its voxels and truncation), and the fused surface extracted: the
+// two volume passes the walkaround makes for each frame (TsdfVolume::Integrate, ExtractSurface).
 struct FusedFrame {
   FusedFrame() {
     bench::GolfCartScene& s = bench::SharedGolfCartScene();
@@ -75,19 +76,24 @@ struct FusedFrame {
     depth = sensors_sim::DepthFromOrganizedCloud(
         xtion.Capture(*s.world, *s.renderer, pose, 3).value().cloud);
     camera = s.renderer->camera();
-    const double hl = s.truth.footprint.length / 2 + 0.8, hw = s.truth.footprint.width / 2 + 0.8;
-    bounds.min = {s.truth.footprint.x - hl, s.truth.footprint.y - hw, -0.06};
-    bounds.max = {s.truth.footprint.x + hl, s.truth.footprint.y + hw, 2.2};
+    // As CaptureWalkaround bounds its volume (the cart stands at the origin, unturned).
+    const double hl = s.truth.footprint.length / 2 + config.volume_margin;
+    const double hw = s.truth.footprint.width / 2 + config.volume_margin;
+    bounds.min = {s.truth.footprint.x - hl, s.truth.footprint.y - hw, -config.tsdf.truncation};
+    bounds.max = {s.truth.footprint.x + hl, s.truth.footprint.y + hw,
+                  models::BoundingBox(s.scene.vehicle).max().z() + config.volume_headroom};
+    tsdf = config.tsdf;
   }
   Eigen::Isometry3d pose;
   std::vector<float> depth;
   sim::PinholeCamera camera;
   sensors_sim::VolumeBounds bounds;
+  sensors_sim::TsdfConfig tsdf;
 };
 
 void BM_TsdfIntegrate(benchmark::State& state) {
   static const FusedFrame frame;
-  auto volume = sensors_sim::TsdfVolume::Create(frame.bounds, {});
+  auto volume = sensors_sim::TsdfVolume::Create(frame.bounds, frame.tsdf);
   for (auto _ : state) volume.value().Integrate(frame.depth, frame.camera, frame.pose);
   state.counters["voxels"] =
       static_cast<double>(volume.value().nx()) * volume.value().ny() * volume.value().nz();
@@ -96,7 +102,7 @@ BENCHMARK(BM_TsdfIntegrate)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTim
 
 void BM_TsdfExtractSurface(benchmark::State& state) {
   static const FusedFrame frame;
-  auto volume = sensors_sim::TsdfVolume::Create(frame.bounds, {});
+  auto volume = sensors_sim::TsdfVolume::Create(frame.bounds, frame.tsdf);
   for (int k = 0; k < 3; ++k) volume.value().Integrate(frame.depth, frame.camera, frame.pose);
   std::size_t points = 0;
   for (auto _ : state) points = volume.value().ExtractSurface(1).size();
