@@ -12,15 +12,36 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
+#include <system_error>
 
 namespace ingress::fuzz {
 
-// The input as a file, for readers that take a path: one file per process, rewritten per input.
+// The files InputAsFile wrote, removed when the process ends (a replay or a fuzzing run leaves
+// nothing behind in the temporary folder).
+class InputFiles {
+ public:
+  ~InputFiles() {
+    for (const std::string& path : paths_) {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  }
+  void Add(const std::string& path) { paths_.insert(path); }
+
+ private:
+  std::set<std::string> paths_;
+};
+
+// The input as a file, for readers that take a path: one file per process and extension,
+// rewritten per input.
 inline std::string InputAsFile(const std::uint8_t* data, std::size_t size, const char* extension) {
+  static InputFiles written;
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("ingress_fuzz_" + std::to_string(::getpid()) + extension))
                                .string();
+  written.Add(path);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
