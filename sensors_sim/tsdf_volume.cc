@@ -46,7 +46,9 @@ TsdfVolume::TsdfVolume(const VolumeBounds& bounds, const TsdfConfig& config, int
       ny_(ny),
       nz_(nz),
       tsdf_(static_cast<std::size_t>(nx) * ny * nz, 1.0f),
-      weight_(tsdf_.size(), 0.0f) {}
+      weight_(tsdf_.size(), 0.0f),
+      near_first_(static_cast<std::size_t>(ny) * nz, nx),
+      near_last_(near_first_.size(), -1) {}
 
 Eigen::Vector3d TsdfVolume::VoxelCentre(int i, int j, int k) const {
   return origin_ + config_.voxel_size * Eigen::Vector3d(i, j, k);
@@ -100,6 +102,8 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
         Eigen::Vector3d p = start;
         for (int i = 0; i < first; ++i) p += step_i;
         std::size_t index = Index(first, j, k);
+        int& near_first = near_first_[Row(j, k)];
+        int& near_last = near_last_[Row(j, k)];
         for (int i = first; i <= last; ++i, ++index, p += step_i) {
           if (p.z() <= 0) continue;
           // Pixel c spans [c, c + 1) in image coordinates; its centre is c + 0.5.
@@ -115,6 +119,10 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
           float& weight = weight_[index];
           tsdf = (tsdf * weight + value) / (weight + 1);
           weight = std::min(weight + 1, max_weight);
+          if (std::abs(tsdf) < kTruncated) {
+            near_first = std::min(near_first, i);
+            near_last = std::max(near_last, i);
+          }
         }
       }
     }
@@ -122,8 +130,9 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
 }
 
 pcl::PointCloud<pcl::PointNormal> TsdfVolume::ExtractSurface(float min_weight) const {
-  // The field first: most voxels are free space or unseen (|tsdf| = 1), so their weight is never
-  // read.
+  // Most voxels are free space or unseen (|tsdf| = 1): each row is read only between the first and
+  // last voxel ever below truncation (near_first_, near_last_), and there the field before the
+  // weight.
   auto usable = [&](std::size_t index) {
     return std::abs(tsdf_[index]) < kTruncated && weight_[index] >= min_weight;
   };
@@ -152,8 +161,9 @@ pcl::PointCloud<pcl::PointNormal> TsdfVolume::ExtractSurface(float min_weight) c
   ParallelForRanges(nz_, [&](int k_begin, int k_end) {
     for (int k = k_begin; k < k_end; ++k) {
       for (int j = 0; j < ny_; ++j) {
-        std::size_t index = Index(0, j, k);
-        for (int i = 0; i < nx_; ++i, ++index) {
+        const int last = near_last_[Row(j, k)];
+        std::size_t index = Index(near_first_[Row(j, k)], j, k);
+        for (int i = near_first_[Row(j, k)]; i <= last; ++i, ++index) {
           if (!usable(index)) continue;
           const float t0 = tsdf_[index];
           const int next[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};

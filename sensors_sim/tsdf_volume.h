@@ -64,11 +64,17 @@ class TsdfVolume {
     return (static_cast<std::size_t>(k) * ny_ + j) * nx_ + i;
   }
 
+  std::size_t Row(int j, int k) const { return static_cast<std::size_t>(k) * ny_ + j; }
+
   TsdfConfig config_;
   Eigen::Vector3d origin_;  // centre of voxel (0, 0, 0)
   int nx_, ny_, nz_;
   std::vector<float> tsdf_;
   std::vector<float> weight_;
+  // Per voxel row (j, k): the first and last i whose field has ever been below truncation (none:
+  // nx and -1). Only those voxels can be part of the surface, so ExtractSurface reads no other:
+  // most of each row is free space or unseen.
+  std::vector<int> near_first_, near_last_;
 };
 
 // The optical depth image (row-major, NaN where there is no data) of an organized cloud in the
