@@ -24,14 +24,16 @@ using testing::Ingress;
 using testing::ReadFile;
 using testing::UntimedCsv;
 
-// Four golf-cart scenes with one Hokuyo view each, and a gate for the merge job to check (40
-// frames are too few for every walkaround: one of these four models is not found).
+// Four golf-cart scenes with one Hokuyo view each, and a gate for the merge job to check. What is
+// compared is the tables, not their accuracy: 20 frames make a rough model (its rectangle 3 to
+// 16 cm off, each of the four found) at 4.3 CPU-s a capture against 7.6 with 40 frames, and the
+// test takes 13 captures.
 constexpr char kScenario[] = R"(name: slurm
 seed: 12
 count: 4
 vehicles: [golf_cart]
 pose: {x: [-0.5, 0.5], y: [-0.5, 0.5], yaw_deg: [0, 360]}
-walkaround: {frames: 40}
+walkaround: {frames: 20}
 sensors: [hokuyo]
 views: {presets: [DriverSteering]}
 gates:
