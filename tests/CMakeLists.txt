@@ -18,14 +18,19 @@ endforeach()
 # ingress_add_test(STEM FOLDER LABEL DEPENDS ...): tests/FOLDER/STEM_test.cc as one GoogleTest
 # program whose tests CTest lists one by one, labelled unit, sim, accuracy or work (counted
 # under valgrind, so never in the sanitizer pass).
+# COST (seconds, about) puts a long program's tests first when CTest has no timings of its own yet
+# (a fresh clone): started last, the longest ran alone at the end of the first pass.
 function(ingress_add_test stem folder label)
-  cmake_parse_arguments(ARG "" "" "DEPENDS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "DEPENDS;DEFINITIONS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   set(target ${folder}_${stem}_test)
   add_executable(${target} ${folder}/${stem}_test.cc)
   target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} ingress_test_main)
   target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
   ingress_set_compile_options(${target})
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label}
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label} COST ${ARG_COST}
                        TEST_PREFIX ${folder}/)
   add_dependencies(ingress_${label}_tests ${target})
 endfunction()
@@ -64,7 +69,7 @@ ingress_add_test(pose_graph sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(heads sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(tsdf_volume sensors_sim unit DEPENDS ingress::sensors_sim)
 ingress_add_test(depth_camera sensors_sim unit DEPENDS ingress::sensors_sim)
-ingress_add_test(walkaround sensors_sim sim DEPENDS ingress::sensors_sim)
+ingress_add_test(walkaround sensors_sim sim COST 25 DEPENDS ingress::sensors_sim)
 ingress_add_test(frame_alignment sensors_sim sim DEPENDS ingress::sensors_sim)
 # The settings tree, and a scenario's simulation: section reaching the sensors.
 ingress_add_test(simulation_settings sensors_sim sim DEPENDS ingress::scenarios)
@@ -76,25 +81,25 @@ foreach(stem scenario vehicle_draw)
   ingress_add_test(${stem} scenarios unit DEPENDS ingress::scenarios
                    DEFINITIONS INGRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-ingress_add_test(batch scenarios sim DEPENDS ingress::scenarios)
+ingress_add_test(batch scenarios sim COST 35 DEPENDS ingress::scenarios)
 ingress_add_test(modern_sensors scenarios sim DEPENDS ingress::scenarios)
 # An imported mesh vehicle through a whole scene beside the parametric one.
-ingress_add_test(mesh_vehicle scenarios accuracy DEPENDS ingress::scenarios)
+ingress_add_test(mesh_vehicle scenarios accuracy COST 60 DEPENDS ingress::scenarios)
 
 # Accuracy gates: perception on simulated scenes graded against their truth.
 # One walkaround per vehicle grades the rectangle, the registration of twelve views and the parts.
-ingress_add_test(walkaround_accuracy perception accuracy DEPENDS ingress_cli)
+ingress_add_test(walkaround_accuracy perception accuracy COST 30 DEPENDS ingress_cli)
 
 ingress_add_test(ingress_cli tools unit DEPENDS ingress::perception ingress::models
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_cli_test ingress)
 ingress_add_test(progress_bar tools unit DEPENDS ingress_cli)
-ingress_add_test(ingress_run tools sim DEPENDS ingress::scenarios
+ingress_add_test(ingress_run tools sim COST 30 DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_ingress_run_test ingress)
 ingress_add_test(slurm_scripts tools unit DEPENDS ingress_cli)
 # A single-node Slurm on loopback (Debian's slurm-wlm and munge), started and stopped by the test.
-ingress_add_test(slurm_submit tools sim DEPENDS ingress::scenarios
+ingress_add_test(slurm_submit tools sim COST 60 DEPENDS ingress::scenarios
                  DEFINITIONS INGRESS_BINARY="$<TARGET_FILE:ingress>")
 add_dependencies(tools_slurm_submit_test ingress)
 
@@ -109,7 +114,7 @@ ingress_add_test(bad_clouds robustness unit DEPENDS ingress::perception)
 add_executable(robustness_work_probe robustness/work_probe.cc)
 target_link_libraries(robustness_work_probe PRIVATE ingress::perception ingress_test_support)
 ingress_set_compile_options(robustness_work_probe)
-ingress_add_test(linear_work robustness work
+ingress_add_test(linear_work robustness work COST 30
                  DEFINITIONS INGRESS_WORK_PROBE="$<TARGET_FILE:robustness_work_probe>")
 add_dependencies(robustness_linear_work_test robustness_work_probe)
 
@@ -139,6 +144,9 @@ endif()
 
 # The accuracy gates of scenarios/gates.yaml, of realistic_ci.yaml (real-vehicle features) and of
 # the paper's scenario, the demo's (every built-in scenario CI can afford), each on a fresh batch.
+set(gates_cost 110)  # seconds in a fresh-clone CI run, for CTest's order (COST above)
+set(realistic_ci_cost 90)
+set(paper_golf_cart_cost 40)
 foreach(gated gates realistic_ci paper_golf_cart)
   set(test_name scenarios/gates_scenario)
   if(NOT gated STREQUAL "gates")
@@ -149,7 +157,7 @@ foreach(gated gates realistic_ci paper_golf_cart)
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/${gated}.yaml
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${gated}_batch
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/gates_scenario_test.cmake)
-  set_tests_properties(${test_name} PROPERTIES LABELS accuracy)
+  set_tests_properties(${test_name} PROPERTIES LABELS accuracy COST ${${gated}_cost})
 endforeach()
 add_dependencies(ingress_accuracy_tests ingress)
 
