@@ -117,7 +117,8 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
           const float value = static_cast<float>(std::min(1.0, sdf / truncation));
           float& tsdf = tsdf_[index];
           float& weight = weight_[index];
-          tsdf = (tsdf * weight + value) / (weight + 1);
+          // Free space seen again (both 1) stays exactly 1: (w + 1) / (w + 1), no division.
+          if (value != 1.0f || tsdf != 1.0f) tsdf = (tsdf * weight + value) / (weight + 1);
           weight = std::min(weight + 1, max_weight);
           if (std::abs(tsdf) < kTruncated) {
             near_first = std::min(near_first, i);
