@@ -117,13 +117,15 @@ void TsdfVolume::Integrate(const std::vector<float>& depth, const sim::PinholeCa
           const float value = static_cast<float>(std::min(1.0, sdf / truncation));
           float& tsdf = tsdf_[index];
           float& weight = weight_[index];
-          // Free space seen again (both 1) stays exactly 1: (w + 1) / (w + 1), no division.
-          if (value != 1.0f || tsdf != 1.0f) tsdf = (tsdf * weight + value) / (weight + 1);
-          weight = std::min(weight + 1, max_weight);
-          if (std::abs(tsdf) < kTruncated) {
-            near_first = std::min(near_first, i);
-            near_last = std::max(near_last, i);
+          // Free space seen again (both 1) stays exactly 1, (w + 1) / (w + 1), and far.
+          if (value != 1.0f || tsdf != 1.0f) {
+            tsdf = (tsdf * weight + value) / (weight + 1);
+            if (std::abs(tsdf) < kTruncated) {
+              near_first = std::min(near_first, i);
+              near_last = std::max(near_last, i);
+            }
           }
+          weight = std::min(weight + 1, max_weight);
         }
       }
     }
@@ -162,9 +164,9 @@ pcl::PointCloud<pcl::PointNormal> TsdfVolume::ExtractSurface(float min_weight) c
   ParallelForRanges(nz_, [&](int k_begin, int k_end) {
     for (int k = k_begin; k < k_end; ++k) {
       for (int j = 0; j < ny_; ++j) {
-        const int last = near_last_[Row(j, k)];
-        std::size_t index = Index(near_first_[Row(j, k)], j, k);
-        for (int i = near_first_[Row(j, k)]; i <= last; ++i, ++index) {
+        const int first = near_first_[Row(j, k)], last = near_last_[Row(j, k)];
+        std::size_t index = Index(first, j, k);
+        for (int i = first; i <= last; ++i, ++index) {
           if (!usable(index)) continue;
           const float t0 = tsdf_[index];
           const int next[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};

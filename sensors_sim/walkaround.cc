@@ -23,28 +23,6 @@ namespace {
 // count, plus the frame.
 constexpr std::uint64_t kFrameSeedStride = 1'000'003;
 
-// The world box the volume spans: the footprint's corners plus the margin, from just under the
-// ground to the vehicle's top plus the headroom.
-VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth& truth,
-                          const models::WorldPlacement& placement, const WalkaroundConfig& config) {
-  const Eigen::Isometry3d world_from_vehicle = placement.WorldFromVehicle();
-  const double top = models::BoundingBox(world.scene().vehicle).max().z();
-  Eigen::AlignedBox3d box;
-  const double hl = truth.footprint.length / 2, hw = truth.footprint.width / 2;
-  for (const double sx : {-1.0, 1.0}) {
-    for (const double sy : {-1.0, 1.0}) {
-      const Eigen::Vector3d corner(truth.footprint.x + sx * hl, truth.footprint.y + sy * hw, 0);
-      box.extend(world_from_vehicle * corner);
-    }
-  }
-  VolumeBounds bounds;
-  bounds.min = box.min() - Eigen::Vector3d(config.volume_margin, config.volume_margin, 0);
-  bounds.max = box.max() + Eigen::Vector3d(config.volume_margin, config.volume_margin, 0);
-  bounds.min.z() = -config.tsdf.truncation;  // the ground's back side
-  bounds.max.z() = top + config.volume_headroom;
-  return bounds;
-}
-
 // A frame tracked onto the fused surface (AlignWithFallback, the surface's index built here).
 IcpOutcome TrackFrame(const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                       const pcl::PointCloud<pcl::PointNormal>::Ptr& target,
@@ -251,6 +229,26 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
     finer_gate = gate;
   }
   return OkStatus();
+}
+
+VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth& truth,
+                          const models::WorldPlacement& placement, const WalkaroundConfig& config) {
+  const Eigen::Isometry3d world_from_vehicle = placement.WorldFromVehicle();
+  const double top = models::BoundingBox(world.scene().vehicle).max().z();
+  Eigen::AlignedBox3d box;
+  const double hl = truth.footprint.length / 2, hw = truth.footprint.width / 2;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      const Eigen::Vector3d corner(truth.footprint.x + sx * hl, truth.footprint.y + sy * hw, 0);
+      box.extend(world_from_vehicle * corner);
+    }
+  }
+  VolumeBounds bounds;
+  bounds.min = box.min() - Eigen::Vector3d(config.volume_margin, config.volume_margin, 0);
+  bounds.max = box.max() + Eigen::Vector3d(config.volume_margin, config.volume_margin, 0);
+  bounds.min.z() = -config.tsdf.truncation;  // the ground's back side
+  bounds.max.z() = top + config.volume_headroom;
+  return bounds;
 }
 
 Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const DepthCamera& camera,

@@ -162,6 +162,11 @@ std::vector<Eigen::Isometry3d> WalkaroundPath(const models::VehicleTruth& truth,
                                               const models::WorldPlacement& placement,
                                               const WalkaroundConfig& config);
 
+// The world box a walkaround's volumes span: the footprint's corners plus the margin, from just
+// under the ground to the world's vehicle's top plus the headroom.
+VolumeBounds FusionBounds(const sim::SimWorld& world, const models::VehicleTruth& truth,
+                          const models::WorldPlacement& placement, const WalkaroundConfig& config);
+
 // The odometry's poses for a true path: frame 0 is exact (the robot knows where it started), each
 // later one is the previous guess composed with the true step, scaled and perturbed.
 std::vector<Eigen::Isometry3d> DriftingOdometry(const std::vector<Eigen::Isometry3d>& path,

@@ -5,7 +5,6 @@
 #include <numbers>
 #include <vector>
 
-#include "models/vehicle_geometry.h"
 #include "models/vehicle_truth.h"
 #include "sensors_sim/hokuyo.h"
 #include "sensors_sim/tsdf_volume.h"
@@ -76,12 +75,7 @@ struct FusedFrame {
     depth = sensors_sim::DepthFromOrganizedCloud(
         xtion.Capture(*s.world, *s.renderer, pose, 3).value().cloud);
     camera = s.renderer->camera();
-    // As CaptureWalkaround bounds its volume (the cart stands at the origin, unturned).
-    const double hl = s.truth.footprint.length / 2 + config.volume_margin;
-    const double hw = s.truth.footprint.width / 2 + config.volume_margin;
-    bounds.min = {s.truth.footprint.x - hl, s.truth.footprint.y - hw, -config.tsdf.truncation};
-    bounds.max = {s.truth.footprint.x + hl, s.truth.footprint.y + hw,
-                  models::BoundingBox(s.scene.vehicle).max().z() + config.volume_headroom};
+    bounds = sensors_sim::FusionBounds(*s.world, s.truth, s.scene.placement, config);
     tsdf = config.tsdf;
   }
   Eigen::Isometry3d pose;
