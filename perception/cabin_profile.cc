@@ -14,7 +14,10 @@ namespace ingress::perception {
 // The per-cell highest point over the vehicle under the cab's roof, for the seat and dashboard
 // profiles: each cell's heights are climbed from the lowest, and a gap of parts.ceiling_gap up to
 // a point over parts.ceiling_min_height ends the climb (issue 31: a golf cart's canopy or a UTV's
-// roof over the seat was taken for a cushion 1.2 m high from the laser's views).
+// roof over the seat was taken for a cushion 1.2 m high from the laser's views). A cell whose
+// every point is over parts.ceiling_min_height sees the roof alone, what lies under it hidden,
+// and holds no data (a Hokuyo view over a UTV's dashboard, seeing its face edge-on and the roof
+// above it, took the roof for the dashboard's top: 1.08 m high on realistic_sweep).
 Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
                   double cell, const PartsConfig& config) {
   const int cols = std::max(1, static_cast<int>(std::ceil(vehicle.length / cell)));
@@ -27,6 +30,7 @@ Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExt
     const std::span<float> z = by_cell.Heights(c);
     if (z.empty()) continue;
     const auto [low, high] = std::minmax_element(z.begin(), z.end());
+    if (*low > config.ceiling_min_height) continue;
     float top = *high;
     // Only a cell spanning more than the gap with a point over the ceiling's height can hold a
     // ceiling; the rest (most) need no sort.
@@ -79,12 +83,15 @@ std::optional<double> SurfaceHeight(const pcl::PointCloud<pcl::PointXYZ>& points
 
 namespace {
 
-// The heights of the points over x in [x0, x1), y in [y0, y1], by the top view's cell (row-major).
+// The heights of the points over x in [x0, x1), y in [y0, y1], by the top view's cell (row-major),
+// up to the cell's top: a roof's points over it are left out, as the top view leaves them out.
 HeightsByCell PointHeightsByCell(const pcl::PointCloud<pcl::PointXYZ>& points, const Heightmap& top,
                                  double x0, double x1, double y0, double y1) {
   HeightsByCell cells(points, top.cell_count(), [&](const pcl::PointXYZ& p) {
     const bool inside = p.x >= x0 && p.x < x1 && p.y >= y0 && p.y <= y1;
-    return inside ? top.FlatCellAt(p.x, p.y) : std::nullopt;
+    const std::optional<std::size_t> cell = inside ? top.FlatCellAt(p.x, p.y) : std::nullopt;
+    // A cell without data is at Heightmap::kNoData, under every point.
+    return cell && p.z <= top.heights()[*cell] ? cell : std::nullopt;
   });
   return cells;
 }

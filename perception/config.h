@@ -348,7 +348,8 @@ struct PartsConfig {
   double rail_max_width = 0.5;    // m (grab bars are 0.3-0.4 m)
   double rail_min_height = 0.06;  // m
   // A roof over the cab: a cell's points above a gap of ceiling_gap whose upper side is over
-  // ceiling_min_height are left out of the seat's and the dashboard's top view (cabin_profile.cc).
+  // ceiling_min_height, and cells whose every point is over ceiling_min_height, are left out of
+  // the seat's and the dashboard's top view (cabin_profile.cc).
   // Every catalog wheel's and dashboard's top is under 1.35 m; roofs and canopies stand 1.7 to
   // 2.1 m up (specs/; issue 31). Ours.
   double ceiling_gap = 0.3;          // m

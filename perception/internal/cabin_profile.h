@@ -17,7 +17,8 @@
 namespace ingress::perception {
 
 // The per-cell highest point over the vehicle under the cab's roof (parts.ceiling_gap,
-// ceiling_min_height), for the seat and dashboard profiles.
+// ceiling_min_height), for the seat and dashboard profiles; a cell that sees only the roof holds
+// no data.
 Heightmap TopView(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
                   double cell, const PartsConfig& config);
 

@@ -228,6 +228,40 @@ TEST(VehiclePartsTest, TheSeatAndTheDashboardAreTheCabsUnderARoof) {
       << "the control: without the ceiling the roof hides the cab";
 }
 
+// The same roof seen where the cab under it is hidden (a laser's view sees the dashboard's face
+// edge-on and the roof over it): every other 2 cm strip across the seat and the dashboard holds
+// the roof alone. Those cells say nothing of the cab (issue 31: a Hokuyo view's dashboard top
+// came out on a UTV's roof, 1.08 m high); the control counts the roof as their top.
+TEST(VehiclePartsTest, CellsThatSeeOnlyTheRoofSayNothingOfTheCab) {
+  SyntheticCabin cabin;
+  cabin.has_wheel = false;
+  const double roof = 1.9, strip = 0.02;
+  const auto hidden = [&](double x, double y) {
+    return x >= cabin.seat_x_min && x < cabin.dash_x_max &&
+           static_cast<int>(std::floor((y + cabin.width / 2) / strip)) % 2 == 0;
+  };
+  pcl::PointCloud<pcl::PointXYZ> cloud =
+      CabinCloud(cabin, [&](double x, double y) { return !hidden(x, y); });
+  for (double x = cabin.back_x - 0.1 + 0.0025; x < cabin.dash_x_max; x += 0.005) {
+    for (double y = -cabin.width / 2 + 0.0025; y < cabin.width / 2; y += 0.005) {
+      cloud.push_back(testing::Point(x, y, roof));
+    }
+  }
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  ASSERT_EQ(p.seat.status, PartStatus::kFound) << p.seat.reason;
+  EXPECT_NEAR(p.seat.height, cabin.seat_height, 0.005);
+  Config roof_counts;
+  roof_counts.parts.ceiling_min_height = 2.5;
+  const VehicleParts roofed =
+      FindVehicleParts(cloud, {cabin.length, cabin.width}, roof_counts, nullptr);
+  EXPECT_FALSE(roofed.dashboard.status == PartStatus::kFound &&
+               std::abs(roofed.dashboard.top_z - cabin.dash_height) < 0.01)
+      << "the control: counted as the cells' top, the roof lifts the dashboard";
+}
+
 // A grab bar over the dashboard in front of the passenger: a 3 cm rail 12 cm over the top, 0.3 m
 // across, on two posts; the top is the dashboard's, not the rail's.
 TEST(VehiclePartsTest, TheDashboardsTopIgnoresAGrabBarOverIt) {
