@@ -466,6 +466,10 @@ const std::array kSpecs = {
     SettingSpec{"parts.ceiling_min_height", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::ceiling_min_height>(), 0.5, 5.0,
                 "a roof over the cab stands above this (ours)"},
+    SettingSpec{"parts.wheel_clearance", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::wheel_clearance>(), 0.0, 0.5,
+                "points this close to the found wheel's disc are left out of the seat's, the "
+                "dashboard's and the pedals' top view (ours)"},
     SettingSpec{"parts.rail_max_depth", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::rail_max_depth>(), 1e-3, 1.0,
                 "a dashboard top level no deeper than this is a rail over it (ours)"},
@@ -475,6 +479,10 @@ const std::array kSpecs = {
     SettingSpec{"parts.rail_min_height", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::rail_min_height>(), 1e-3, 1.0,
                 "... standing this far above the level below (ours)"},
+    SettingSpec{"parts.hump_max_width", SettingUnit::kMetres,
+                FieldAt<&Config::parts, &PartsConfig::hump_max_width>(), 0.0, 2.0,
+                "a dashboard top level no wider than this over a surface twice as wide is a raised "
+                "part on it (ours)"},
     SettingSpec{"parts.back_rise", SettingUnit::kMetres,
                 FieldAt<&Config::parts, &PartsConfig::back_rise>(), 1e-3, 1.0,
                 "the back rest starts where the seat profile rises this much (ours)"},

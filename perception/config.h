@@ -347,6 +347,11 @@ struct PartsConfig {
   double rail_max_depth = 0.07;   // m
   double rail_max_width = 0.5;    // m (grab bars are 0.3-0.4 m)
   double rail_min_height = 0.06;  // m
+  // ... and a top level across at most hump_max_width, over a surface at least twice as wide and
+  // rail_min_height below it, is a raised part on the dashboard (a column's shroud, an instrument
+  // hump or binnacle): set aside too. Ours: the generator's humps are up to 0.44 m across, and a
+  // dashboard is 1-1.5 m wide.
+  double hump_max_width = 0.45;  // m
   // A roof over the cab: a cell's points above a gap of ceiling_gap whose upper side is over
   // ceiling_min_height, and cells whose every point is over ceiling_min_height, are left out of
   // the seat's and the dashboard's top view (cabin_profile.cc).
@@ -354,6 +359,11 @@ struct PartsConfig {
   // 2.1 m up (specs/; issue 31). Ours.
   double ceiling_gap = 0.3;          // m
   double ceiling_min_height = 1.45;  // m
+  // The found steering wheel is left out of the seat's, the dashboard's and the pedals' top view:
+  // the points within wheel_clearance of its disc (rim, spokes, hub; the fitted tube's radius
+  // added). A rim leaning over the dashboard is no dashboard top (issue 31: a golf cart model's
+  // top came out on its rim, 89 mm high). Ours: about twice a tube's radius.
+  double wheel_clearance = 0.03;  // m
   double back_rise = 0.1;       // m
   double seat_depth_max = 0.8;  // m; the cushion profile is followed at most this far back
   // Pedals (pedals.h) are pads over the floor's front pedal_zone and up to pedal_forward ahead of

@@ -144,7 +144,18 @@ DashboardEstimate FindDashboard(const pcl::PointCloud<pcl::PointXYZ>& points, co
       surface_beyond |= beyond != surface_end.end() && beyond->second > top_end[row];
     }
     rail_like = rail_like && surface_beyond;
-    if (!post_like && !rail_like) break;
+    // A raised part on the dashboard (a column's shroud, an instrument hump or binnacle) is a top
+    // level of any cells across at most parts.hump_max_width, standing on a surface below it that
+    // reaches on to both its sides, at least twice as wide as it (and wider than posts are), that
+    // it rises parts.rail_min_height above (issue 31: a golf cart model's top came out on its
+    // column's shroud, 89 mm high). A top seen across part of the width only, beside lower
+    // surfaces on one side (a tyre in its well, a top hidden from a low sensor), is the top.
+    const bool hump_like =
+        !top_rows.empty() && !surface_rows.empty() && *surface_rows.begin() < *top_rows.begin() &&
+        *surface_rows.rbegin() > *top_rows.rbegin() && across(top_rows) <= config.hump_max_width &&
+        across(surface_rows) >= 2 * across(top_rows) &&
+        across(surface_rows) > config.post_max_width;
+    if (!post_like && !rail_like && !hump_like) break;
     const double under = level(below);
     if (upper - under < (post_like ? config.post_min_height : config.rail_min_height)) break;
     cells = std::move(below);

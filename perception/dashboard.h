@@ -2,7 +2,8 @@
 // face is the first rise in front of the floor, sought from parts.band inside the floor's front
 // edge (at most from its middle, so that a short floor's scan does not start on the seat) to
 // parts.dashboard_gap beyond it; a floor reaching past it is cut back to it. Its top is the
-// highest level of the band in front of the face, measured on its points where they lie level.
+// highest level of the band in front of the face, measured on its points where they lie level,
+// below the posts, rails and raised parts (a shroud, a hump) that stand on it.
 #ifndef INGRESS_PERCEPTION_DASHBOARD_H_
 #define INGRESS_PERCEPTION_DASHBOARD_H_
 

@@ -150,31 +150,75 @@ void ExplainMissing(MapOf map, const std::vector<Eigen::Vector3d>& places, Estim
   }
 }
 
-// Past a floor the view does not see, the first rise may be what stands behind the unseen seat or
-// dashboard (the seat's back, the cowl): a seat or a dashboard sought from the model's floor stands
-// only where the model has it, within parts.model_reach along x and parts.model_height_reach in
-// height, as a view's floor and wheel do.
-void KeepNearTheModels(const VehicleParts& model, const PartsConfig& config, SeatEstimate& seat,
+// A view registered to the model sees its seat and dashboard where the model has them, within
+// parts.model_reach along x and parts.model_height_reach in height, as a view's floor and wheel do:
+// one elsewhere is another surface taken for them (issue 31: past a floor the view does not see,
+// the seat's back or the cowl; a view that sees a dashboard's lip edge-on and the floor under it,
+// the footwell's wall for the face and the lip's underside for the top, 0.38 m low).
+void KeepNearTheModels(const VehicleParts& model, const PartsConfig& config,
+                       bool cabin_from_model_floor, SeatEstimate& seat,
                        DashboardEstimate& dashboard) {
   const auto near = [&](double x, double model_x, double z, double model_z) {
     return std::abs(x - model_x) <= config.model_reach &&
            std::abs(z - model_z) <= config.model_height_reach;
   };
-  if (seat.status == PartStatus::kFound &&
-      (model.seat.status != PartStatus::kFound ||
-       !near(seat.front_x, model.seat.front_x, seat.height, model.seat.height))) {
+  const auto why = [&](const std::string& part, double x, double z, double model_x,
+                       double model_z) {
+    return std::string(cabin_from_model_floor ? "past the model's floor (this view sees none), "
+                                              : "") +
+           "the " + part + Format(" found (x = %.2f m, %.2f m high)", x, z) +
+           Format(" is not where the model's is (%.2f m, %.2f m", model_x, model_z) +
+           Format("; parts.model_reach = %.2f m, parts.model_height_reach = %.2f m)",
+                  config.model_reach, config.model_height_reach);
+  };
+  if (seat.status == PartStatus::kFound && model.seat.status == PartStatus::kFound &&
+      !near(seat.front_x, model.seat.front_x, seat.height, model.seat.height)) {
+    const std::string reason =
+        why("seat's front", seat.front_x, seat.height, model.seat.front_x, model.seat.height);
     seat = SeatEstimate{};
     seat.status = PartStatus::kNoEvidence;
-    seat.reason = "past the model's floor (this view sees none), no cushion where the model's is";
+    seat.reason = reason;
   }
-  if (dashboard.status == PartStatus::kFound &&
-      (model.dashboard.status != PartStatus::kFound ||
-       !near(dashboard.rear_x, model.dashboard.rear_x, dashboard.top_z, model.dashboard.top_z))) {
+  if (dashboard.status == PartStatus::kFound && model.dashboard.status == PartStatus::kFound &&
+      !near(dashboard.rear_x, model.dashboard.rear_x, dashboard.top_z, model.dashboard.top_z)) {
+    const std::string reason = why("dashboard's face", dashboard.rear_x, dashboard.top_z,
+                                   model.dashboard.rear_x, model.dashboard.top_z);
+    dashboard = DashboardEstimate{};
+    dashboard.status = PartStatus::kNoEvidence;
+    dashboard.reason = reason;
+  }
+  // Past a floor it does not see, a view keeps no seat or dashboard the model lacks.
+  if (!cabin_from_model_floor) return;
+  if (seat.status == PartStatus::kFound && model.seat.status != PartStatus::kFound) {
+    seat = SeatEstimate{};
+    seat.status = PartStatus::kNoEvidence;
+    seat.reason = "past the model's floor (this view sees none), and the model has no seat";
+  }
+  if (dashboard.status == PartStatus::kFound && model.dashboard.status != PartStatus::kFound) {
     dashboard = DashboardEstimate{};
     dashboard.status = PartStatus::kNoEvidence;
     dashboard.reason =
-        "past the model's floor (this view sees none), no dashboard where the model's is";
+        "past the model's floor (this view sees none), and the model has no dashboard";
   }
+}
+
+// The points farther than `clearance` from the wheel's disc: its plane's slab a tube's radius and
+// the clearance thick, out to the rim's outer edge and the clearance (the rim, the spokes, the
+// hub).
+pcl::PointCloud<pcl::PointXYZ> WithoutTheWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                               const SteeringWheelEstimate& wheel,
+                                               double clearance) {
+  const double margin = wheel.tube_radius + clearance, reach = wheel.radius + margin;
+  pcl::PointCloud<pcl::PointXYZ> out;
+  out.reserve(points.size());
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - wheel.centre;
+    const double across = d.dot(wheel.normal);
+    const bool on_wheel =
+        std::abs(across) <= margin && (d - across * wheel.normal).squaredNorm() <= reach * reach;
+    if (!on_wheel) out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace
@@ -260,6 +304,11 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     frame = &resolved;
   }
   if (out.front_resolved()) {
+    pcl::PointCloud<pcl::PointXYZ> cabin;
+    if (out.wheel.status == PartStatus::kFound) {
+      cabin = WithoutTheWheel(*frame, out.wheel, config.parts.wheel_clearance);
+      frame = &cabin;
+    }
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size, config.parts);
     // A view that does not see the floor (a door, the seat's back or the dashboard in the way)
     // seeks the seat and the dashboard behind and before the model's: the view took its front
@@ -274,8 +323,9 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     }
     out.seat = FindSeat(*frame, top, *cabin_floor, -vehicle.length / 2, config.parts);
     out.dashboard = FindDashboard(*frame, top, *cabin_floor, config.parts);
-    if (out.cabin_from_model_floor)
-      KeepNearTheModels(*model, config.parts, out.seat, out.dashboard);
+    if (model && out.front_status == FrontStatus::kFromModel) {
+      KeepNearTheModels(*model, config.parts, out.cabin_from_model_floor, out.seat, out.dashboard);
+    }
     out.pedals =
         FindPedals(*frame, top, out.floor,
                    {ModelFloorInView(out, model, model_sign), PedalsWheelY(out, model, model_sign)},

@@ -274,11 +274,32 @@ TEST(VehiclePartsTest, TheDashboardsTopIgnoresAGrabBarOverIt) {
   ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
   EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
   EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
-  Config no_rails;  // the control: a rail no deeper than 1 mm is none
+  Config no_rails;  // the control: a rail no deeper than 1 mm is none, and no raised part either
   no_rails.parts.rail_max_depth = 0.001;
+  no_rails.parts.hump_max_width = 0;
   const VehicleParts railed = FindVehicleParts(cloud, {cabin.length, cabin.width}, no_rails);
   ASSERT_EQ(railed.dashboard.status, PartStatus::kFound) << railed.dashboard.reason;
   EXPECT_GT(railed.dashboard.top_z, cabin.dash_height + 0.1);
+}
+
+// A steering column's shroud where the column leaves the dashboard: 12 cm across, 13 cm over the
+// top, from the face 10 cm on, with the dashboard's top on both its sides (issue 31: a golf cart
+// model's top came out on it, 89 mm high). The top is the dashboard's; the control, with no raised
+// part set aside, takes the shroud.
+TEST(VehiclePartsTest, TheDashboardsTopIgnoresTheColumnsShroudOnIt) {
+  SyntheticCabin cabin;
+  cabin.slabs_beneath.push_back(
+      {cabin.floor_x_max, cabin.floor_x_max + 0.1, 0.19, 0.31, cabin.dash_height + 0.13});
+  const pcl::PointCloud<pcl::PointXYZ> cloud = CabinCloud(cabin);
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+  EXPECT_NEAR(p.dashboard.rear_x, cabin.floor_x_max, kCell);
+  Config no_humps;
+  no_humps.parts.hump_max_width = 0;
+  const VehicleParts shrouded = FindVehicleParts(cloud, {cabin.length, cabin.width}, no_humps);
+  ASSERT_EQ(shrouded.dashboard.status, PartStatus::kFound) << shrouded.dashboard.reason;
+  EXPECT_GT(shrouded.dashboard.top_z, cabin.dash_height + 0.1);
 }
 
 // A round instrument hump on the dashboard in front of where a wheel would be (issue 31: one was
