@@ -161,6 +161,25 @@ std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor
     return MedianHeight(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max);
   };
   const auto rises = [&](double h) { return h > floor.height + config.seat_tolerance; };
+  // A column beyond holds the rise when it is unseen, raised in its median, or has at least
+  // rise_hold_share of its cells with data higher than a pedal (parts.pedal_height_max): a lip
+  // over a footwell seen from the side shows its top in some cells and the footwell's floor under
+  // it in others, its columns' medians low. Pedals, sills and a sparse floor beside them raise a
+  // column's median a few centimetres, and a face's range noise smears its top over the cells
+  // just before it, but neither lifts a share of every column higher than a pedal.
+  const auto holds_at = [&](double x) {
+    const auto h = column(x);
+    if (!h || rises(*h)) return true;
+    const double far_side = x + direction * step;
+    int seen = 0, high = 0;
+    ForEachCellIn(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max,
+                  [&](int col, int row) {
+                    if (!top.has_data(col, row)) return;
+                    ++seen;
+                    high += top.at(col, row) > floor.height + config.pedal_height_max;
+                  });
+    return high >= config.rise_hold_share * seen;
+  };
   const int hold = static_cast<int>(std::lround(config.rise_depth / step));
   saw_data = false;
   for (double x = x_begin; (x_end - x) * direction > 0; x += direction * step) {
@@ -169,10 +188,7 @@ std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor
     saw_data = saw_data || (x - edge) * direction >= 0;
     if (!rises(*h)) continue;
     bool holds = true;
-    for (int k = 1; k <= hold && holds; ++k) {
-      const auto beyond = column(x + direction * k * step);
-      holds = !beyond || rises(*beyond);
-    }
+    for (int k = 1; k <= hold && holds; ++k) holds = holds_at(x + direction * k * step);
     if (holds) return x;
   }
   return std::nullopt;

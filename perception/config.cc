@@ -529,6 +529,10 @@ const std::array kSpecs = {
         "a rise behind or in front of the floor stays raised this far to be the seat or the "
         "dashboard (ours)"},
     SettingSpec{
+        "parts.rise_hold_share", SettingUnit::kRatio,
+        FieldAt<&Config::parts, &PartsConfig::rise_hold_share>(), 0.0, 1.0,
+        "... or, in each column beyond, this share of its cells standing over a pedal (ours)"},
+    SettingSpec{
         "parts.top_quantile", SettingUnit::kRatio,
         FieldAt<&Config::parts, &PartsConfig::top_quantile>(), 0.0, 1.0,
         "the dashboard's top is near this quantile of the raised cells in front of its face "

@@ -326,8 +326,13 @@ struct PartsConfig {
   double seat_tolerance = 0.04;  // m
   // The seat's front and the dashboard's face are where the profile rises seat_tolerance above
   // the floor and stays raised, or unseen, for rise_depth beyond (the catalog's pedals are 3 cm
-  // thick).
+  // thick) ...
   double rise_depth = 0.06;  // m
+  // ... a column beyond holding the rise too when at least rise_hold_share of its cells with data
+  // stand higher than a pedal (pedal_height_max over the floor) (issue 31: a lip over a footwell,
+  // seen from the side, shows its top in some cells and the footwell's floor under it in others;
+  // a UTV model's face came out 7 cm deep, at the footwell's wall). Ours: a third.
+  double rise_hold_share = 1.0 / 3.0;
   // The dashboard's top is the band's raised cells within seat_tolerance of their top_quantile,
   // measured on the points of those of its cells that are level: at least level_min_points
   // points, their 10th to 90th percentile within level_spread.

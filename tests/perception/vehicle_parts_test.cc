@@ -262,6 +262,35 @@ TEST(VehiclePartsTest, CellsThatSeeOnlyTheRoofSayNothingOfTheCab) {
       << "the control: counted as the cells' top, the roof lifts the dashboard";
 }
 
+// A lip over a footwell seen from the side: beyond the lip's face its top is seen in two of every
+// five 2 cm strips across, the footwell's floor under it in the others, for 10 cm to the wall
+// (issue 31: a UTV model's face came out 7 cm deep, at the footwell's wall). The face is the lip's;
+// the control, with no share of high cells holding a rise, takes the wall.
+TEST(VehiclePartsTest, TheDashboardsFaceIsTheLipsWhereItsTopIsSeenInPart) {
+  SyntheticCabin cabin;
+  const double face = cabin.floor_x_max, wall = face + 0.1, strip = 0.02;
+  const auto under_lip = [&](double x, double y) {
+    const int k = static_cast<int>(std::floor((y + cabin.width / 2) / strip));
+    return x >= face + strip && x < wall && k % 5 >= 2;
+  };
+  pcl::PointCloud<pcl::PointXYZ> cloud =
+      CabinCloud(cabin, [&](double x, double y) { return !under_lip(x, y); });
+  for (double x = face + 0.005; x < wall; x += 0.01) {
+    for (double y = -cabin.floor_half_width + 0.005; y < cabin.floor_half_width; y += 0.01) {
+      if (under_lip(x, y)) cloud.push_back(testing::Point(x, y, cabin.floor_height));
+    }
+  }
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.rear_x, face, kCell);
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+  Config medians_only;
+  medians_only.parts.rise_hold_share = 1;
+  const VehicleParts walled = FindVehicleParts(cloud, {cabin.length, cabin.width}, medians_only);
+  ASSERT_EQ(walled.dashboard.status, PartStatus::kFound) << walled.dashboard.reason;
+  EXPECT_GT(walled.dashboard.rear_x, face + 0.05) << "the control: the footwell's wall";
+}
+
 // A grab bar over the dashboard in front of the passenger: a 3 cm rail 12 cm over the top, 0.3 m
 // across, on two posts; the top is the dashboard's, not the rail's.
 TEST(VehiclePartsTest, TheDashboardsTopIgnoresAGrabBarOverIt) {
