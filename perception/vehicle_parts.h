@@ -6,12 +6,13 @@
 // (floor.h), then the steering wheel over the floor's x range when there is a floor
 // (steering_wheel.h). Front and back are then decided from the parts, each cue a vote:
 //   - the wheel's normal leans toward the driver, i.e. to the rear (the rim's front edge is the
-//     higher one; weight 2, needs parts.min_lean);
+//     higher one; weight parts.front_votes_wheel_lean, needs parts.min_lean);
 //   - the floor lies ahead of the vehicle's middle (hood and dashboard in front of it, seat and
-//     bed behind; weight 1);
-//   - the wheel lies ahead of the vehicle's middle (weight 1).
+//     bed behind; weight parts.front_votes_floor);
+//   - the wheel lies ahead of the vehicle's middle (weight parts.front_votes_wheel_position).
 // Every estimate is then turned into the resolved frame (+x toward the front) if needed, and the
-// parts that need a front are measured: the dashboard in front of the floor, the seat behind it
+// parts that need a front are measured on the points off the found wheel's disc
+// (parts.wheel_clearance): the dashboard in front of the floor, the seat behind it
 // (cushion height, front edge, depth, back rest), the pedals among the floor's impingements at
 // its front edge and under the wheel (parts.pedal_lateral_reach; the model's wheel for a view
 // that does not find its own), the driver's side from the wheel's lateral offset. The seat's
@@ -107,7 +108,9 @@ struct VehicleParts {
 // its front and back stand instead of the view's votes, its floor height and x range bound the
 // view's floor (parts.model_height_reach, parts.model_reach), and its wheel bounds where the
 // view's wheel is sought (parts.model_reach) and, when the view finds none, where its pedals are;
-// a view that finds no floor seeks the seat and the dashboard from the model's floor.
+// a view that finds no floor seeks the seat and the dashboard from the model's floor; a view's
+// seat and dashboard stand only where the model's do (parts.model_reach along x,
+// parts.model_height_reach in height), else they are not found and the reason says where each was.
 // With the view's `sensor` as well, a part the model has and the view does not find is said to be
 // out of view or occluded when most of the places where the model has it are (part_visibility.h),
 // and the wheel's rim is fitted along the sensor's rays (wheel.fit_along_rays).

@@ -463,6 +463,40 @@ TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
   EXPECT_NEAR(view.floor.height, cabin.floor_height, 1e-6);
 }
 
+// A view registered to the model whose dashboard rise is another surface, here a dashboard 0.2 m
+// lower than the model's (as a view that sees a lip edge-on measures the lip's underside), keeps
+// no dashboard and says where each was; its seat, where the model's is, stands.
+TEST(VehiclePartsTest, AViewKeepsNoDashboardWhereTheModelHasNone) {
+  const SyntheticCabin cabin;
+  const VehicleParts model = Find(cabin, TurnedAround(CabinCloud(cabin)));
+  ASSERT_EQ(model.dashboard.status, PartStatus::kFound) << model.dashboard.reason;
+  SyntheticCabin lower = cabin;
+  lower.dash_height -= 0.2;
+  const VehicleParts alone = Find(lower, TurnedAround(CabinCloud(lower)));
+  ASSERT_EQ(alone.dashboard.status, PartStatus::kFound) << "the control: alone, it is found";
+  const VehicleParts view = Find(lower, TurnedAround(CabinCloud(lower)), &model);
+  EXPECT_EQ(view.dashboard.status, PartStatus::kNoEvidence);
+  EXPECT_NE(view.dashboard.reason.find("is not where the model's is"), std::string::npos)
+      << view.dashboard.reason;
+  ASSERT_EQ(view.seat.status, PartStatus::kFound) << view.seat.reason;
+  EXPECT_NEAR(view.seat.height, cabin.seat_height, 0.005);
+}
+
+// A wheel leaning over the dashboard's band, its rim 0.2-0.3 m over the top: the top is the
+// dashboard's with raised parts not set aside (parts.hump_max_width 0), as the wheel's disc is
+// out of the top view.
+TEST(VehiclePartsTest, TheDashboardsTopIgnoresAWheelLeaningOverIt) {
+  SyntheticCabin cabin;
+  cabin.wheel_centre = {cabin.floor_x_max - 0.02, 0.25, cabin.dash_height + 0.15};
+  Config config;
+  config.parts.hump_max_width = 0;
+  const VehicleParts p =
+      FindVehicleParts(CabinCloud(cabin), {cabin.length, cabin.width}, config, nullptr);
+  ASSERT_EQ(p.wheel.status, PartStatus::kFound) << p.wheel.reason;
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+}
+
 // Doors hide the floor from a standing head: the view finds none of its own, and the seat and the
 // dashboard are sought behind and before the model's floor.
 TEST(VehiclePartsTest, AViewThatCannotSeeTheFloorSeeksTheSeatAndTheDashboardFromTheModels) {
