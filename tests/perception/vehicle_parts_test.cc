@@ -466,7 +466,7 @@ TEST(VehiclePartsTest, AViewTakesFrontAndBackFromTheModel) {
 // A view registered to the model whose dashboard rise is another surface, here a dashboard 0.2 m
 // lower than the model's (as a view that sees a lip edge-on measures the lip's underside), keeps
 // no dashboard and says where each was; its seat, where the model's is, stands.
-TEST(VehiclePartsTest, AViewKeepsNoDashboardWhereTheModelHasNone) {
+TEST(VehiclePartsTest, AViewKeepsNoDashboardWhereTheModelsIsNot) {
   const SyntheticCabin cabin;
   const VehicleParts model = Find(cabin, TurnedAround(CabinCloud(cabin)));
   ASSERT_EQ(model.dashboard.status, PartStatus::kFound) << model.dashboard.reason;
@@ -482,7 +482,7 @@ TEST(VehiclePartsTest, AViewKeepsNoDashboardWhereTheModelHasNone) {
   EXPECT_NEAR(view.seat.height, cabin.seat_height, 0.005);
 }
 
-// A wheel leaning over the dashboard's band, its rim 0.2-0.3 m over the top: the top is the
+// A wheel leaning over the dashboard's band, its rim 2-28 cm over the top: the top is the
 // dashboard's with raised parts not set aside (parts.hump_max_width 0), as the wheel's disc is
 // out of the top view.
 TEST(VehiclePartsTest, TheDashboardsTopIgnoresAWheelLeaningOverIt) {
