@@ -54,14 +54,24 @@ std::optional<double> MedianOf(std::vector<float>& values) {
   return values[values.size() / 2];
 }
 
-// The median of the highest points over x in [x0, x1), y in [y0, y1]; nothing when no cell has
-// data.
-std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, double y0,
-                                   double y1) {
+namespace {
+
+// The highest points of the cells with data over x in [x0, x1), y in [y0, y1].
+std::vector<float> CellTops(const Heightmap& map, double x0, double x1, double y0, double y1) {
   std::vector<float> heights;
   ForEachCellIn(map, x0, x1, y0, y1, [&](int col, int row) {
     if (map.has_data(col, row)) heights.push_back(map.at(col, row));
   });
+  return heights;
+}
+
+}  // namespace
+
+// The median of the highest points over x in [x0, x1), y in [y0, y1]; nothing when no cell has
+// data.
+std::optional<double> MedianHeight(const Heightmap& map, double x0, double x1, double y0,
+                                   double y1) {
+  std::vector<float> heights = CellTops(map, x0, x1, y0, y1);
   return MedianOf(heights);
 }
 
@@ -155,10 +165,10 @@ std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor
   const PartRectangle& r = floor.rectangle;
   const double step = top.resolution();
   const double direction = x_end > x_begin ? 1.0 : -1.0;
-  // The column from x one cell onward, in the scan's direction.
+  // The tops of the column from x one cell onward, in the scan's direction.
   const auto column = [&](double x) {
     const double far_side = x + direction * step;
-    return MedianHeight(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max);
+    return CellTops(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max);
   };
   const auto rises = [&](double h) { return h > floor.height + config.seat_tolerance; };
   // A column beyond holds the rise when it is unseen, raised in its median, or has at least
@@ -168,22 +178,19 @@ std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor
   // column's median a few centimetres, and a face's range noise smears its top over the cells
   // just before it, but neither lifts a share of every column higher than a pedal.
   const auto holds_at = [&](double x) {
-    const auto h = column(x);
-    if (!h || rises(*h)) return true;
-    const double far_side = x + direction * step;
-    int seen = 0, high = 0;
-    ForEachCellIn(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max,
-                  [&](int col, int row) {
-                    if (!top.has_data(col, row)) return;
-                    ++seen;
-                    high += top.at(col, row) > floor.height + config.pedal_height_max;
-                  });
-    return high >= config.rise_hold_share * seen;
+    std::vector<float> tops = column(x);
+    const auto high = std::count_if(tops.begin(), tops.end(), [&](float h) {
+      return h > floor.height + config.pedal_height_max;
+    });
+    const std::optional<double> median = MedianOf(tops);
+    return !median || rises(*median) ||
+           static_cast<double>(high) >= config.rise_hold_share * static_cast<double>(tops.size());
   };
   const int hold = static_cast<int>(std::lround(config.rise_depth / step));
   saw_data = false;
   for (double x = x_begin; (x_end - x) * direction > 0; x += direction * step) {
-    const auto h = column(x);
+    std::vector<float> tops = column(x);
+    const std::optional<double> h = MedianOf(tops);
     if (!h) continue;
     saw_data = saw_data || (x - edge) * direction >= 0;
     if (!rises(*h)) continue;

@@ -155,6 +155,14 @@ void ExplainMissing(MapOf map, const std::vector<Eigen::Vector3d>& places, Estim
 // one elsewhere is another surface taken for them (issue 31: past a floor the view does not see,
 // the seat's back or the cowl; a view that sees a dashboard's lip edge-on and the floor under it,
 // the footwell's wall for the face and the lip's underside for the top, 0.38 m low).
+// `part` not found, for `reason`.
+template <typename Estimate>
+void NoEvidence(Estimate& part, std::string reason) {
+  part = Estimate{};
+  part.status = PartStatus::kNoEvidence;
+  part.reason = std::move(reason);
+}
+
 void KeepNearTheModels(const VehicleParts& model, const PartsConfig& config,
                        bool cabin_from_model_floor, SeatEstimate& seat,
                        DashboardEstimate& dashboard) {
@@ -173,50 +181,48 @@ void KeepNearTheModels(const VehicleParts& model, const PartsConfig& config,
   };
   if (seat.status == PartStatus::kFound && model.seat.status == PartStatus::kFound &&
       !near(seat.front_x, model.seat.front_x, seat.height, model.seat.height)) {
-    const std::string reason =
-        why("seat's front", seat.front_x, seat.height, model.seat.front_x, model.seat.height);
-    seat = SeatEstimate{};
-    seat.status = PartStatus::kNoEvidence;
-    seat.reason = reason;
+    NoEvidence(seat, why("seat's front", seat.front_x, seat.height, model.seat.front_x,
+                         model.seat.height));
   }
   if (dashboard.status == PartStatus::kFound && model.dashboard.status == PartStatus::kFound &&
       !near(dashboard.rear_x, model.dashboard.rear_x, dashboard.top_z, model.dashboard.top_z)) {
-    const std::string reason = why("dashboard's face", dashboard.rear_x, dashboard.top_z,
-                                   model.dashboard.rear_x, model.dashboard.top_z);
-    dashboard = DashboardEstimate{};
-    dashboard.status = PartStatus::kNoEvidence;
-    dashboard.reason = reason;
+    NoEvidence(dashboard, why("dashboard's face", dashboard.rear_x, dashboard.top_z,
+                              model.dashboard.rear_x, model.dashboard.top_z));
   }
   // Past a floor it does not see, a view keeps no seat or dashboard the model lacks.
   if (!cabin_from_model_floor) return;
   if (seat.status == PartStatus::kFound && model.seat.status != PartStatus::kFound) {
-    seat = SeatEstimate{};
-    seat.status = PartStatus::kNoEvidence;
-    seat.reason = "past the model's floor (this view sees none), and the model has no seat";
+    NoEvidence(seat, "past the model's floor (this view sees none), and the model has no seat");
   }
   if (dashboard.status == PartStatus::kFound && model.dashboard.status != PartStatus::kFound) {
-    dashboard = DashboardEstimate{};
-    dashboard.status = PartStatus::kNoEvidence;
-    dashboard.reason =
-        "past the model's floor (this view sees none), and the model has no dashboard";
+    NoEvidence(dashboard,
+               "past the model's floor (this view sees none), and the model has no dashboard");
   }
 }
 
-// The points farther than `clearance` from the wheel's disc: its plane's slab a tube's radius and
+// The points the cabin's parts are measured on, in one copy: turned round about +z when
+// `flipped` (into the resolved frame), and without those within `clearance` of the found
+// `wheel`'s disc (given in the resolved frame; null: none), its plane's slab a tube's radius and
 // the clearance thick, out to the rim's outer edge and the clearance (the rim, the spokes, the
 // hub).
-pcl::PointCloud<pcl::PointXYZ> WithoutTheWheel(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                               const SteeringWheelEstimate& wheel,
-                                               double clearance) {
-  const double margin = wheel.tube_radius + clearance, reach = wheel.radius + margin;
+pcl::PointCloud<pcl::PointXYZ> CabinPoints(const pcl::PointCloud<pcl::PointXYZ>& points,
+                                           bool flipped, const SteeringWheelEstimate* wheel,
+                                           double clearance) {
+  const double margin = wheel ? wheel->tube_radius + clearance : 0;
+  const double reach = wheel ? wheel->radius + margin : 0;
   pcl::PointCloud<pcl::PointXYZ> out;
   out.reserve(points.size());
-  for (const auto& p : points) {
-    const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - wheel.centre;
-    const double across = d.dot(wheel.normal);
-    const bool on_wheel =
-        std::abs(across) <= margin && (d - across * wheel.normal).squaredNorm() <= reach * reach;
-    if (!on_wheel) out.push_back(p);
+  for (const auto& point : points) {
+    const pcl::PointXYZ p = flipped ? pcl::PointXYZ(-point.x, -point.y, point.z) : point;
+    if (wheel) {
+      const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - wheel->centre;
+      const double across = d.dot(wheel->normal);
+      if (std::abs(across) <= margin &&
+          (d - across * wheel->normal).squaredNorm() <= reach * reach) {
+        continue;
+      }
+    }
+    out.push_back(p);
   }
   return out;
 }
@@ -296,17 +302,13 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     TurnAround(out.floor);
     TurnAround(out.wheel);
   }
-  pcl::PointCloud<pcl::PointXYZ> resolved;
-  const pcl::PointCloud<pcl::PointXYZ>* frame = &points;
-  if (out.flipped) {
-    resolved.reserve(points.size());
-    for (const auto& p : points) resolved.push_back(pcl::PointXYZ(-p.x, -p.y, p.z));
-    frame = &resolved;
-  }
   if (out.front_resolved()) {
+    const SteeringWheelEstimate* wheel =
+        out.wheel.status == PartStatus::kFound ? &out.wheel : nullptr;
     pcl::PointCloud<pcl::PointXYZ> cabin;
-    if (out.wheel.status == PartStatus::kFound) {
-      cabin = WithoutTheWheel(*frame, out.wheel, config.parts.wheel_clearance);
+    const pcl::PointCloud<pcl::PointXYZ>* frame = &points;
+    if (out.flipped || wheel) {
+      cabin = CabinPoints(points, out.flipped, wheel, config.parts.wheel_clearance);
       frame = &cabin;
     }
     const Heightmap top = TopView(*frame, vehicle, config.floor.cell_size, config.parts);
