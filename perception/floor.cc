@@ -3,6 +3,7 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -338,6 +339,201 @@ ColumnBounds Bounds(const Grid& grid, const FloorConfig& config, const FloorLimi
   return b;
 }
 
+// A layer of the slice parallel to a reference plane, and how many points it was placed on.
+struct Layer {
+  GroundPlane plane;
+  int points = 0;
+};
+
+// The slice's layers parallel to `plane` within floor.layer_reach of it (ours): a sill, a step or a
+// side strip a few centimetres below the floor, or the floor above them. RANSAC's plane holds the
+// most slice points within its threshold, and a band 2 cm about a plane can lie between two layers
+// 3-4 cm apart, or on the one a sensor sees most densely (a side strip seen from outside, rather
+// than the cab's floor beyond it); docs/measurements.md. Which layer is the floor is the
+// rectangle's business: its objective counts cells, not points (FindFloor). A layer is an offset
+// from the plane whose window of layer_band either side holds points in the most cells, each cell
+// counted once however many points it holds: at least layer_min_share of the best window's cells,
+// and more than twice layer_band from a better layer, and from the plane itself when
+// `plane_is_tried` (the caller tries it anyway). At most layer_candidates, best first.
+std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
+                                  const GroundPlane& plane, bool plane_is_tried,
+                                  const VehicleExtent& vehicle, const FloorConfig& config) {
+  std::vector<Layer> layers;
+  if (config.layer_candidates == 0) return layers;
+  // The offsets' resolution, layer_reach / kBinsEachSide (2.5 mm at 6 cm); a cell's offsets fit a
+  // 64-bit mask.
+  constexpr int kBinsEachSide = 24, kBins = 2 * kBinsEachSide + 1;
+  const double step = config.layer_reach / kBinsEachSide;
+  const Grid grid = VehicleGrid(vehicle, config.cell_size);
+  std::vector<std::uint64_t> masks(static_cast<std::size_t>(grid.cols) * grid.rows, 0);
+  for (const auto& p : slice) {
+    const int bin = RoundToCell(plane.Distance(p.getVector3fMap().cast<double>()) / step);
+    const int col = FloorToCell((p.x - grid.origin.x()) / grid.cell);
+    const int row = FloorToCell((p.y - grid.origin.y()) / grid.cell);
+    if (std::abs(bin) > kBinsEachSide || col < 0 || row < 0 || col >= grid.cols ||
+        row >= grid.rows) {
+      continue;
+    }
+    masks[static_cast<std::size_t>(row) * grid.cols + col] |= std::uint64_t{1}
+                                                              << (bin + kBinsEachSide);
+  }
+  const int half = std::min(kBins, RoundToCell(config.layer_band / step));
+  std::array<std::uint64_t, kBins> windows{};
+  for (int o = 0; o < kBins; ++o) {
+    for (int b = std::max(0, o - half); b <= std::min(kBins - 1, o + half); ++b) {
+      windows[o] |= std::uint64_t{1} << b;
+    }
+  }
+  std::array<int, kBins> support{};
+  for (const std::uint64_t mask : masks) {
+    if (mask == 0) continue;
+    for (int o = 0; o < kBins; ++o) support[o] += (mask & windows[o]) != 0;
+  }
+  std::array<int, kBins> order{};
+  for (int o = 0; o < kBins; ++o) order[o] = o;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return support[a] > support[b]; });
+  const double least = config.layer_min_share * support[order[0]];
+  std::vector<int> taken;
+  if (plane_is_tried) taken.push_back(kBinsEachSide);  // the plane's own offset
+  for (const int best : order) {
+    if (static_cast<int>(layers.size()) >= config.layer_candidates || support[best] == 0 ||
+        support[best] < least) {
+      break;
+    }
+    // A peak's offset is the middle of its plateau (a layer thinner than the bins holds the same
+    // cells in every window over it).
+    int lo = best, hi = best;
+    while (lo > 0 && support[lo - 1] == support[best]) --lo;
+    while (hi < kBins - 1 && support[hi + 1] == support[best]) ++hi;
+    const int o = (lo + hi) / 2;
+    const bool peak = (lo == 0 || support[best] > support[lo - 1]) &&
+                      (hi == kBins - 1 || support[best] > support[hi + 1]);
+    const bool apart =
+        std::all_of(taken.begin(), taken.end(), [&](int t) { return std::abs(o - t) > 2 * half; });
+    if (!peak || !apart) continue;
+    taken.push_back(o);
+    // The plane raised by the offset, then moved to the median offset of the points within
+    // layer_band of it until they stay the same. Its tilt stays the reference's: a least-squares
+    // tilt from a band this thin about a small, noisy patch of floor (a Hokuyo view's) leans by
+    // its noise and would change the floor a well-fitted plane found.
+    Layer layer;
+    layer.plane = plane;
+    layer.plane.offset -= (o - kBinsEachSide) * step;
+    std::vector<int> near, now;
+    std::vector<double> offsets;
+    for (int round = 0; round <= config.refit_rounds; ++round) {
+      now.clear();
+      offsets.clear();
+      for (std::size_t i = 0; i < slice.size(); ++i) {
+        const double d = layer.plane.Distance(slice[i].getVector3fMap().cast<double>());
+        if (std::abs(d) <= config.layer_band)
+          now.push_back(static_cast<int>(i)), offsets.push_back(d);
+      }
+      if (now.empty() || now == near) break;
+      const auto middle = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
+      std::nth_element(offsets.begin(), middle, offsets.end());
+      layer.plane.offset -= *middle;
+      near.swap(now);
+    }
+    if (near.empty()) continue;
+    layer.points = static_cast<int>(near.size());
+    layers.push_back(layer);
+  }
+  return layers;
+}
+
+// The median height of the points `indices` (not empty).
+double LevelHeight(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices) {
+  std::vector<float> heights;
+  heights.reserve(indices.size());
+  for (const int i : indices) heights.push_back(cloud[i].z);
+  const auto middle = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
+  std::nth_element(heights.begin(), middle, heights.end());
+  return *middle;
+}
+
+// Steps 2 to 5 on one plane of the slice: the cells, the rectangle, its edges and impingements.
+// `objective` receives the rectangle's objective (the choice among layers, FindFloor).
+FloorEstimate FloorOnPlane(const pcl::PointCloud<pcl::PointXYZ>& points,
+                           const pcl::PointCloud<pcl::PointXYZ>& slice, const GroundPlane& plane,
+                           int plane_inliers, const VehicleExtent& vehicle,
+                           const FloorConfig& config, std::uint64_t seed, const FloorLimits& limits,
+                           double& objective) {
+  FloorEstimate out;
+  objective = -std::numeric_limits<double>::infinity();
+  out.plane = plane;
+  out.plane_inliers = plane_inliers;
+
+  // Step 2: the cells.
+  const Grid grid = VehicleGrid(vehicle, config.cell_size);
+  out.grid_origin = grid.origin;
+  out.grid_cell = grid.cell;
+  out.grid_cols = grid.cols;
+  out.grid_rows = grid.rows;
+  std::vector<ImpingingPoints> impinging;
+  out.band = FloorBand(slice, out.plane, config);
+  out.cells = ClassifyCells(points, out.plane, grid, out.band, config, impinging);
+  const FloorCells cells(grid.cols, grid.rows, out.cells);
+  const ColumnBounds bounds = Bounds(grid, config, limits);
+  if (bounds.hi - bounds.lo < bounds.min_length) {
+    out.status = PartStatus::kNotSearched;
+    out.reason = Format(
+        "the limits from the other parts leave x in [%.2f, %.2f] m, shorter than "
+        "floor.length_min = %.2f m",
+        grid.X(bounds.lo), grid.X(bounds.hi), config.length_min);
+    return out;
+  }
+
+  // Step 3: the paper's search, then the edges.
+  const CellWindow coarse = ParticleFilterSearch(
+      cells, grid, bounds, config, seed, out.particle_filter_objective, out.scores_evaluated);
+  out.particle_filter = {grid.X(coarse.col_begin), grid.X(coarse.col_end), grid.Y(coarse.row_begin),
+                         grid.Y(coarse.row_end)};
+  // The paper's full width fails when only a strip of floor is seen (the particle filter then
+  // settles on empty cells); the edges also start from the box around every floor cell, and the
+  // better result stands.
+  CellWindow w = RefineEdges(cells, coarse, bounds, config, out.scores_evaluated);
+  if (const auto box = FloorCellBox(out.cells, grid, bounds)) {
+    const CellWindow other = RefineEdges(cells, *box, bounds, config, out.scores_evaluated);
+    if (cells.Objective(other, config.free_weight) > cells.Objective(w, config.free_weight)) {
+      w = other;
+    }
+  }
+  objective = cells.Objective(w, config.free_weight);
+  out.rectangle = {grid.X(w.col_begin), grid.X(w.col_end), grid.Y(w.row_begin), grid.Y(w.row_end)};
+  const std::int64_t in = cells.Floor(w), blocked = cells.Blocked(w);
+  const double area_cells =
+      static_cast<double>((w.col_end - w.col_begin) * (w.row_end - w.row_begin));
+  out.score = static_cast<double>(in - blocked) / area_cells;
+  out.inlier_fraction = static_cast<double>(in) / area_cells;
+  out.height = out.plane.HeightAt(out.rectangle.CentreX(), out.rectangle.CentreY());
+  const double floor_area = static_cast<double>(in) * grid.cell * grid.cell;
+  if (floor_area < config.min_area) {
+    out.status = PartStatus::kNoEvidence;
+    out.reason = Format(
+        "the best floor rectangle holds %.3f m^2 of floor, less than "
+        "floor.min_area = %.3f m^2",
+        floor_area, config.min_area);
+    return out;
+  }
+
+  // Step 4: the edges' bounds.
+  const int band = std::max(1, static_cast<int>(std::lround(config.edge_band / grid.cell)));
+  out.edges = {
+      Bound(cells, {w.col_begin - band, w.row_begin, w.col_begin, w.row_end}, w.col_begin == 0),
+      Bound(cells, {w.col_end, w.row_begin, w.col_end + band, w.row_end}, w.col_end == grid.cols),
+      Bound(cells, {w.col_begin, w.row_begin - band, w.col_end, w.row_begin}, w.row_begin == 0),
+      Bound(cells, {w.col_begin, w.row_end, w.col_end, w.row_end + band}, w.row_end == grid.rows)};
+  out.complete = EdgesAreComplete(out.edges);
+
+  // Step 5.
+  out.impingements = Impingements(impinging, grid, w, config);
+  out.status = PartStatus::kFound;
+  out.confidence = out.inlier_fraction;
+  return out;
+}
+
 }  // namespace
 
 FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const VehicleExtent& vehicle,
@@ -372,74 +568,23 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
                         std::min(config.sample_max_tilt, config.max_tilt) * 180 / M_PI);
     return out;
   }
-  out.plane = fit->plane;
-  out.plane_inliers = static_cast<int>(fit->inliers.size());
-
-  // Step 2: the cells.
-  const Grid grid = VehicleGrid(vehicle, config.cell_size);
-  out.grid_origin = grid.origin;
-  out.grid_cell = grid.cell;
-  out.grid_cols = grid.cols;
-  out.grid_rows = grid.rows;
-  std::vector<ImpingingPoints> impinging;
-  out.band = FloorBand(*slice, out.plane, config);
-  out.cells = ClassifyCells(points, out.plane, grid, out.band, config, impinging);
-  const FloorCells cells(grid.cols, grid.rows, out.cells);
-  const ColumnBounds bounds = Bounds(grid, config, limits);
-  if (bounds.hi - bounds.lo < bounds.min_length) {
-    out.status = PartStatus::kNotSearched;
-    out.reason = Format(
-        "the limits from the other parts leave x in [%.2f, %.2f] m, shorter than "
-        "floor.length_min = %.2f m",
-        grid.X(bounds.lo), grid.X(bounds.hi), config.length_min);
-    return out;
+  // Steps 2 to 5 on the plane, and on each other layer of the slice near it (ParallelLayers):
+  // the rectangle with the best objective stands.
+  double best_objective = 0;
+  out = FloorOnPlane(points, *slice, fit->plane, static_cast<int>(fit->inliers.size()), vehicle,
+                     config, seed, limits, best_objective);
+  // The layers are sought parallel to the plane and level as well: a plane fitted across two
+  // layers tilts toward both, and its parallels cross each (docs/measurements.md).
+  GroundPlane level;
+  level.offset = -LevelHeight(*slice, fit->FittedPoints());
+  std::vector<Layer> layers = ParallelLayers(*slice, fit->plane, true, vehicle, config);
+  for (auto& layer : ParallelLayers(*slice, level, false, vehicle, config)) layers.push_back(layer);
+  for (const auto& layer : layers) {
+    double objective = 0;
+    FloorEstimate other = FloorOnPlane(points, *slice, layer.plane, layer.points, vehicle, config,
+                                       seed, limits, objective);
+    if (objective > best_objective) best_objective = objective, out = std::move(other);
   }
-
-  // Step 3: the paper's search, then the edges.
-  const CellWindow coarse = ParticleFilterSearch(
-      cells, grid, bounds, config, seed, out.particle_filter_objective, out.scores_evaluated);
-  out.particle_filter = {grid.X(coarse.col_begin), grid.X(coarse.col_end), grid.Y(coarse.row_begin),
-                         grid.Y(coarse.row_end)};
-  // The paper's full width fails when only a strip of floor is seen (the particle filter then
-  // settles on empty cells); the edges also start from the box around every floor cell, and the
-  // better result stands.
-  CellWindow w = RefineEdges(cells, coarse, bounds, config, out.scores_evaluated);
-  if (const auto box = FloorCellBox(out.cells, grid, bounds)) {
-    const CellWindow other = RefineEdges(cells, *box, bounds, config, out.scores_evaluated);
-    if (cells.Objective(other, config.free_weight) > cells.Objective(w, config.free_weight)) {
-      w = other;
-    }
-  }
-  out.rectangle = {grid.X(w.col_begin), grid.X(w.col_end), grid.Y(w.row_begin), grid.Y(w.row_end)};
-  const std::int64_t in = cells.Floor(w), blocked = cells.Blocked(w);
-  const double area_cells =
-      static_cast<double>((w.col_end - w.col_begin) * (w.row_end - w.row_begin));
-  out.score = static_cast<double>(in - blocked) / area_cells;
-  out.inlier_fraction = static_cast<double>(in) / area_cells;
-  out.height = out.plane.HeightAt(out.rectangle.CentreX(), out.rectangle.CentreY());
-  const double floor_area = static_cast<double>(in) * grid.cell * grid.cell;
-  if (floor_area < config.min_area) {
-    out.status = PartStatus::kNoEvidence;
-    out.reason = Format(
-        "the best floor rectangle holds %.3f m^2 of floor, less than "
-        "floor.min_area = %.3f m^2",
-        floor_area, config.min_area);
-    return out;
-  }
-
-  // Step 4: the edges' bounds.
-  const int band = std::max(1, static_cast<int>(std::lround(config.edge_band / grid.cell)));
-  out.edges = {
-      Bound(cells, {w.col_begin - band, w.row_begin, w.col_begin, w.row_end}, w.col_begin == 0),
-      Bound(cells, {w.col_end, w.row_begin, w.col_end + band, w.row_end}, w.col_end == grid.cols),
-      Bound(cells, {w.col_begin, w.row_begin - band, w.col_end, w.row_begin}, w.row_begin == 0),
-      Bound(cells, {w.col_begin, w.row_end, w.col_end, w.row_end + band}, w.row_end == grid.rows)};
-  out.complete = EdgesAreComplete(out.edges);
-
-  // Step 5.
-  out.impingements = Impingements(impinging, grid, w, config);
-  out.status = PartStatus::kFound;
-  out.confidence = out.inlier_fraction;
   return out;
 }
 

@@ -160,6 +160,42 @@ TEST(FloorTest, ASparseNoisyFloorIsClassifiedInItsOwnBand) {
                    FloorConfig{}.ransac_threshold);
 }
 
+// A cab's floor over side strips 3.5 cm below it (a Big Red's, realistic_sweep seed 47), which a
+// model fused from outside sees densely and the floor beyond them sparsely: RANSAC's plane holds
+// more strip points than floor points, and its rectangle would lie along a strip. The floor's
+// layer holds more cells, and its rectangle wins.
+TEST(FloorTest, TheFloorsLayerWinsOverDenserStripsBesideIt) {
+  SyntheticCabin cabin;
+  cabin.chassis_height = cabin.floor_height - 0.035;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto on_floor = [&](double x, double y) {
+    return x >= cabin.floor_x_min && x < cabin.floor_x_max && std::abs(y) <= cabin.floor_half_width;
+  };
+  pcl::PointCloud<pcl::PointXYZ> cloud =
+      CabinCloud(cabin, [&](double x, double y) { return !on_floor(x, y) || u(rng) < 0.25; });
+  // Each strip point seen four times, a few millimetres apart.
+  const std::size_t n = cloud.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const pcl::PointXYZ p = cloud[i];
+    if (std::abs(p.z - cabin.chassis_height) > 1e-6) continue;
+    for (int k = 1; k <= 3; ++k)
+      cloud.push_back(pcl::PointXYZ(p.x, p.y, p.z + 0.002f * static_cast<float>(k - 2)));
+  }
+  const FloorEstimate f = Find(cabin, cloud);
+  ASSERT_EQ(f.status, PartStatus::kFound) << f.reason;
+  EXPECT_NEAR(f.height, cabin.floor_height, 0.003);
+  EXPECT_NEAR(f.rectangle.x_min, cabin.floor_x_min, 3 * kCell);
+  EXPECT_NEAR(f.rectangle.x_max, cabin.floor_x_max, 3 * kCell);
+  EXPECT_GT(f.rectangle.Width(), 2 * cabin.floor_half_width - 4 * kCell);
+  // The plane alone (no other layers tried) takes a strip.
+  FloorConfig alone;
+  alone.layer_candidates = 0;
+  const FloorEstimate strip = FindFloor(cloud, {cabin.length, cabin.width}, alone, 1);
+  EXPECT_TRUE(strip.status != PartStatus::kFound ||
+              std::abs(strip.height - cabin.floor_height) > 0.02);
+}
+
 TEST(FloorTest, SameSeedSameResult) {
   const SyntheticCabin cabin;
   const auto cloud = CabinCloud(cabin);
