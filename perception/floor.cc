@@ -366,8 +366,14 @@ std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
   const double step = config.layer_reach / kBinsEachSide;
   const Grid grid = VehicleGrid(vehicle, config.cell_size);
   std::vector<std::uint64_t> masks(static_cast<std::size_t>(grid.cols) * grid.rows, 0);
+  // Every slice point's offset from the plane, within reach of it (the layers' refits below read
+  // these, not the points again).
+  const double reach = config.layer_reach + config.layer_band;
+  std::vector<double> distances;
   for (const auto& p : slice) {
-    const int bin = RoundToCell(plane.Distance(p.getVector3fMap().cast<double>()) / step);
+    const double distance = plane.Distance(p.getVector3fMap().cast<double>());
+    if (std::abs(distance) <= reach) distances.push_back(distance);
+    const int bin = RoundToCell(distance / step);
     const int col = FloorToCell((p.x - grid.origin.x()) / grid.cell);
     const int row = FloorToCell((p.y - grid.origin.y()) / grid.cell);
     if (std::abs(bin) > kBinsEachSide || col < 0 || row < 0 || col >= grid.cols ||
@@ -417,27 +423,26 @@ std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
     // layer_band of it until they stay the same. Its tilt stays the reference's: a least-squares
     // tilt from a band this thin about a small, noisy patch of floor (a Hokuyo view's) leans by
     // its noise and would change the floor a well-fitted plane found.
-    Layer layer;
-    layer.plane = plane;
-    layer.plane.offset -= (o - kBinsEachSide) * step;
-    std::vector<int> near, now;
+    double offset = (o - kBinsEachSide) * step;
+    std::size_t near = 0, now = 0;
     std::vector<double> offsets;
     for (int round = 0; round <= config.refit_rounds; ++round) {
-      now.clear();
       offsets.clear();
-      for (std::size_t i = 0; i < slice.size(); ++i) {
-        const double d = layer.plane.Distance(slice[i].getVector3fMap().cast<double>());
-        if (std::abs(d) <= config.layer_band)
-          now.push_back(static_cast<int>(i)), offsets.push_back(d);
+      for (const double d : distances) {
+        if (std::abs(d - offset) <= config.layer_band) offsets.push_back(d);
       }
-      if (now.empty() || now == near) break;
+      now = offsets.size();
+      if (now == 0 || now == near) break;
       const auto middle = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
       std::nth_element(offsets.begin(), middle, offsets.end());
-      layer.plane.offset -= *middle;
-      near.swap(now);
+      offset = *middle;
+      near = now;
     }
-    if (near.empty()) continue;
-    layer.points = static_cast<int>(near.size());
+    if (near == 0) continue;
+    Layer layer;
+    layer.plane = plane;
+    layer.plane.offset -= offset;
+    layer.points = static_cast<int>(near);
     layers.push_back(layer);
   }
   return layers;
@@ -579,7 +584,24 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   level.offset = -LevelHeight(*slice, fit->FittedPoints());
   std::vector<Layer> layers = ParallelLayers(*slice, fit->plane, true, vehicle, config);
   for (auto& layer : ParallelLayers(*slice, level, false, vehicle, config)) layers.push_back(layer);
+  // A layer within half of layer_band of a plane already tried, over the whole slice (at its
+  // corners), is that plane again: the level search finds a level floor's plane once more.
+  const double half_length = std::max(0.0, vehicle.length / 2 - config.end_clearance);
+  const auto same_layer = [&](const GroundPlane& a, const GroundPlane& b) {
+    for (const double x : {-half_length, half_length}) {
+      for (const double y : {-vehicle.width / 2, vehicle.width / 2}) {
+        if (std::abs(a.HeightAt(x, y) - b.HeightAt(x, y)) > config.layer_band / 2) return false;
+      }
+    }
+    return true;
+  };
+  std::vector<GroundPlane> tried{fit->plane};
   for (const auto& layer : layers) {
+    if (std::any_of(tried.begin(), tried.end(),
+                    [&](const GroundPlane& t) { return same_layer(t, layer.plane); })) {
+      continue;
+    }
+    tried.push_back(layer.plane);
     double objective = 0;
     FloorEstimate other = FloorOnPlane(points, *slice, layer.plane, layer.points, vehicle, config,
                                        seed, limits, objective);
