@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <random>
 
 #include "core/format.h"
@@ -99,12 +101,61 @@ double FloorBand(const pcl::PointCloud<pcl::PointXYZ>& slice, const GroundPlane&
   return band;
 }
 
+// The cell of the grid a point falls in, computed as ClassifyCells does (single precision);
+// nothing outside the grid.
+struct CellIndexer {
+  explicit CellIndexer(const Grid& grid)
+      : x0(static_cast<float>(grid.origin.x())),
+        y0(static_cast<float>(grid.origin.y())),
+        per_cell(static_cast<float>(1 / grid.cell)),
+        cols(grid.cols),
+        rows(grid.rows) {}
+  std::optional<std::size_t> operator()(const pcl::PointXYZ& p) const {
+    const float u = (p.x - x0) * per_cell, v = (p.y - y0) * per_cell;
+    if (u < 0 || v < 0 || u >= static_cast<float>(cols) || v >= static_cast<float>(rows)) {
+      return std::nullopt;
+    }
+    const int col = std::min(cols - 1, static_cast<int>(u));
+    const int row = std::min(rows - 1, static_cast<int>(v));
+    return static_cast<std::size_t>(row) * cols + col;
+  }
+  float x0, y0, per_cell;
+  int cols, rows;
+};
+
+// What step 2 reads of the cloud, once for every plane tried: the points that may lie within the
+// clearance or the band of one of them, and the cells holding a point higher over all of them (the
+// dashboard, the cushion, the wheel overhead), which are the same to every plane. A view's points
+// over its floor's clearance are half of it or more, and each plane tried would read them again.
+struct CellInput {
+  pcl::PointCloud<pcl::PointXYZ> low;
+  std::vector<std::uint8_t> high;  // per cell, row-major
+};
+
+// `top`: no plane tried puts a point higher than this within its clearance or twice its band.
+CellInput SplitForCells(const pcl::PointCloud<pcl::PointXYZ>& points, const Grid& grid,
+                        double top) {
+  CellInput in;
+  in.high.assign(static_cast<std::size_t>(grid.cols) * grid.rows, 0);
+  const CellIndexer index(grid);
+  for (const auto& p : points) {
+    if (!pcl::isFinite(p)) continue;
+    const auto i = index(p);
+    if (!i) continue;
+    if (p.z > top) {
+      in.high[*i] = 1;
+    } else {
+      in.low.push_back(p);
+    }
+  }
+  return in;
+}
+
 // Step 2: classify every cell of the vehicle rectangle against the plane, within `band` of it
 // (FloorBand); `impinging` receives each cell's impinging points, for step 5, from the same pass
 // over the points.
-std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& points,
-                                     const GroundPlane& plane, const Grid& grid, double band,
-                                     const FloorConfig& config,
+std::vector<FloorCell> ClassifyCells(const CellInput& input, const GroundPlane& plane,
+                                     const Grid& grid, double band, const FloorConfig& config,
                                      std::vector<ImpingingPoints>& impinging) {
   // Per cell: the points near the plane (within twice the band) and their mean offset, and
   // whether any point is clearly above it (up to the clearance, or higher) or below it. A cell is
@@ -114,26 +165,21 @@ std::vector<FloorCell> ClassifyCells(const pcl::PointCloud<pcl::PointXYZ>& point
   const double near = 2 * band;
   std::vector<double> sum(n, 0);
   std::vector<int> count(n, 0);
-  std::vector<std::uint8_t> above(n, 0), high(n, 0), below(n, 0);
+  std::vector<std::uint8_t> above(n, 0), high = input.high, below(n, 0);
   impinging.assign(n, {});
   // The plane as z = slope_x x + slope_y y + z0, and the cell index, in single precision: this
   // pass over every point of the view is most of the detector's time.
   const float slope_x = static_cast<float>(-plane.normal.x() / plane.normal.z());
   const float slope_y = static_cast<float>(-plane.normal.y() / plane.normal.z());
   const float z0 = static_cast<float>(-plane.offset / plane.normal.z());
-  const float x0 = static_cast<float>(grid.origin.x()), y0 = static_cast<float>(grid.origin.y());
-  const float per_cell = static_cast<float>(1 / grid.cell);
+  const CellIndexer index(grid);
   const float threshold = static_cast<float>(band);
   const float clearance = static_cast<float>(config.clearance);
-  for (const auto& p : points) {
-    if (!pcl::isFinite(p)) continue;
-    const float u = (p.x - x0) * per_cell, v = (p.y - y0) * per_cell;
-    if (u < 0 || v < 0 || u >= static_cast<float>(grid.cols) || v >= static_cast<float>(grid.rows))
-      continue;
-    const int col = std::min(grid.cols - 1, static_cast<int>(u));
-    const int row = std::min(grid.rows - 1, static_cast<int>(v));
+  for (const auto& p : input.low) {
+    const auto cell = index(p);
+    if (!cell) continue;
     const float d = p.z - (slope_x * p.x + slope_y * p.y + z0);
-    const std::size_t i = static_cast<std::size_t>(row) * grid.cols + col;
+    const std::size_t i = *cell;
     if (d > threshold && d <= clearance) impinging[i].Add(p.getVector3fMap());
     if (std::abs(d) <= near) {
       sum[i] += d, ++count[i];
@@ -343,6 +389,13 @@ ColumnBounds Bounds(const Grid& grid, const FloorConfig& config, const FloorLimi
 struct Layer {
   GroundPlane plane;
   int points = 0;
+  // The cells with a slice point within twice the band of the layer: ClassifyCells' floor cells
+  // hold the mean of their points within twice the band within half of it, so a rectangle on the
+  // layer scores no more than this, but for floor cells the slice leaves out (the vehicle's ends
+  // beyond floor.end_clearance, heights beyond a view's FloorLimits), where a floor is not. A
+  // layer that cannot outscore the best rectangle so far is not searched (FindFloor): a view's
+  // sills and steps, mostly. Infinite where the bound does not hold (a noise band).
+  double most_floor_cells = std::numeric_limits<double>::infinity();
 };
 
 // The slice's layers parallel to `plane` within floor.layer_reach of it (ours): a sill, a step or a
@@ -360,48 +413,71 @@ std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
                                   const VehicleExtent& vehicle, const FloorConfig& config) {
   std::vector<Layer> layers;
   if (config.layer_candidates == 0) return layers;
-  // The offsets' resolution, layer_reach / kBinsEachSide (2.5 mm at 6 cm); a cell's offsets fit a
-  // 64-bit mask.
-  constexpr int kBinsEachSide = 24, kBins = 2 * kBinsEachSide + 1;
-  const double step = config.layer_reach / kBinsEachSide;
+  // The offsets' resolution, layer_reach / kLayerBinsEachSide (2.5 mm at 6 cm); a cell's offsets
+  // fit a 64-bit mask.
+  constexpr int kLayerBinsEachSide = 24, kLayerBins = 2 * kLayerBinsEachSide + 1;
+  const double step = config.layer_reach / kLayerBinsEachSide;
   const Grid grid = VehicleGrid(vehicle, config.cell_size);
   std::vector<std::uint64_t> masks(static_cast<std::size_t>(grid.cols) * grid.rows, 0);
-  // Every slice point's offset from the plane, within reach of it (the layers' refits below read
-  // these, not the points again).
+  // Every slice point's offset from the plane within reach of it, counted in a fine histogram
+  // (a tenth of a millimetre, far under any sensor's noise) that the layers' refits below read
+  // rather than the points; and each cell's bins. In single precision, as the cells are classified.
+  constexpr double kFineStep = 1e-4;  // m
   const double reach = config.layer_reach + config.layer_band;
-  std::vector<double> distances;
+  const int fine_each_side = static_cast<int>(std::ceil(reach / kFineStep));
+  std::vector<int> fine(static_cast<std::size_t>(2 * fine_each_side + 1), 0);
+  const float slope_x = static_cast<float>(-plane.normal.x() / plane.normal.z());
+  const float slope_y = static_cast<float>(-plane.normal.y() / plane.normal.z());
+  const float z0 = static_cast<float>(-plane.offset / plane.normal.z());
+  // A distance along the normal is the height over the plane times the normal's z.
+  const float along = static_cast<float>(plane.normal.z());
+  const float per_step = static_cast<float>(1 / step), per_fine = static_cast<float>(1 / kFineStep);
+  const float within = static_cast<float>(reach);
+  const CellIndexer index(grid);
   for (const auto& p : slice) {
-    const double distance = plane.Distance(p.getVector3fMap().cast<double>());
-    if (std::abs(distance) <= reach) distances.push_back(distance);
-    const int bin = RoundToCell(distance / step);
-    const int col = FloorToCell((p.x - grid.origin.x()) / grid.cell);
-    const int row = FloorToCell((p.y - grid.origin.y()) / grid.cell);
-    if (std::abs(bin) > kBinsEachSide || col < 0 || row < 0 || col >= grid.cols ||
-        row >= grid.rows) {
-      continue;
-    }
-    masks[static_cast<std::size_t>(row) * grid.cols + col] |= std::uint64_t{1}
-                                                              << (bin + kBinsEachSide);
+    const float d = (p.z - (slope_x * p.x + slope_y * p.y + z0)) * along;
+    if (!(std::abs(d) <= within)) continue;
+    ++fine[static_cast<std::size_t>(std::clamp(
+        static_cast<int>(std::lround(d * per_fine)) + fine_each_side, 0, 2 * fine_each_side))];
+    const int bin = static_cast<int>(std::lround(d * per_step));
+    const auto cell = index(p);
+    if (std::abs(bin) > kLayerBinsEachSide || !cell) continue;
+    masks[*cell] |= std::uint64_t{1} << (bin + kLayerBinsEachSide);
   }
-  const int half = std::min(kBins, RoundToCell(config.layer_band / step));
-  std::array<std::uint64_t, kBins> windows{};
-  for (int o = 0; o < kBins; ++o) {
-    for (int b = std::max(0, o - half); b <= std::min(kBins - 1, o + half); ++b) {
+  // The median offset of the points within layer_band of `offset`, and how many they are.
+  const auto median_near = [&](double offset, int& count) -> double {
+    const int lo =
+        std::max(0, RoundToCell((offset - config.layer_band) / kFineStep) + fine_each_side);
+    const int hi = std::min(2 * fine_each_side,
+                            RoundToCell((offset + config.layer_band) / kFineStep) + fine_each_side);
+    count = 0;
+    for (int b = lo; b <= hi; ++b) count += fine[static_cast<std::size_t>(b)];
+    int seen = 0;
+    for (int b = lo; b <= hi; ++b) {
+      seen += fine[static_cast<std::size_t>(b)];
+      if (2 * seen > count) return (b - fine_each_side) * kFineStep;
+    }
+    return offset;
+  };
+  const int half = std::min(kLayerBins, RoundToCell(config.layer_band / step));
+  std::array<std::uint64_t, kLayerBins> windows{};
+  for (int o = 0; o < kLayerBins; ++o) {
+    for (int b = std::max(0, o - half); b <= std::min(kLayerBins - 1, o + half); ++b) {
       windows[o] |= std::uint64_t{1} << b;
     }
   }
-  std::array<int, kBins> support{};
+  std::array<int, kLayerBins> support{};
   for (const std::uint64_t mask : masks) {
     if (mask == 0) continue;
-    for (int o = 0; o < kBins; ++o) support[o] += (mask & windows[o]) != 0;
+    for (int o = 0; o < kLayerBins; ++o) support[o] += (mask & windows[o]) != 0;
   }
-  std::array<int, kBins> order{};
-  for (int o = 0; o < kBins; ++o) order[o] = o;
+  std::array<int, kLayerBins> order{};
+  for (int o = 0; o < kLayerBins; ++o) order[o] = o;
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return support[a] > support[b]; });
   const double least = config.layer_min_share * support[order[0]];
   std::vector<int> taken;
-  if (plane_is_tried) taken.push_back(kBinsEachSide);  // the plane's own offset
+  if (plane_is_tried) taken.push_back(kLayerBinsEachSide);  // the plane's own offset
   for (const int best : order) {
     if (static_cast<int>(layers.size()) >= config.layer_candidates || support[best] == 0 ||
         support[best] < least) {
@@ -411,10 +487,10 @@ std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
     // cells in every window over it).
     int lo = best, hi = best;
     while (lo > 0 && support[lo - 1] == support[best]) --lo;
-    while (hi < kBins - 1 && support[hi + 1] == support[best]) ++hi;
+    while (hi < kLayerBins - 1 && support[hi + 1] == support[best]) ++hi;
     const int o = (lo + hi) / 2;
     const bool peak = (lo == 0 || support[best] > support[lo - 1]) &&
-                      (hi == kBins - 1 || support[best] > support[hi + 1]);
+                      (hi == kLayerBins - 1 || support[best] > support[hi + 1]);
     const bool apart =
         std::all_of(taken.begin(), taken.end(), [&](int t) { return std::abs(o - t) > 2 * half; });
     if (!peak || !apart) continue;
@@ -423,26 +499,30 @@ std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
     // layer_band of it until they stay the same. Its tilt stays the reference's: a least-squares
     // tilt from a band this thin about a small, noisy patch of floor (a Hokuyo view's) leans by
     // its noise and would change the floor a well-fitted plane found.
-    double offset = (o - kBinsEachSide) * step;
-    std::size_t near = 0, now = 0;
-    std::vector<double> offsets;
+    double offset = (o - kLayerBinsEachSide) * step;
+    int near = 0;
     for (int round = 0; round <= config.refit_rounds; ++round) {
-      offsets.clear();
-      for (const double d : distances) {
-        if (std::abs(d - offset) <= config.layer_band) offsets.push_back(d);
-      }
-      now = offsets.size();
-      if (now == 0 || now == near) break;
-      const auto middle = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
-      std::nth_element(offsets.begin(), middle, offsets.end());
-      offset = *middle;
+      int now = 0;
+      const double moved = median_near(offset, now);
+      if (now == 0 || (now == near && moved == offset)) break;
+      offset = moved;
       near = now;
     }
     if (near == 0) continue;
     Layer layer;
     layer.plane = plane;
     layer.plane.offset -= offset;
-    layer.points = static_cast<int>(near);
+    layer.points = near;
+    // The bound holds where the cells are classified within the RANSAC threshold (no noise band)
+    // and every bin within twice it, and a bin for the offset's rounding, is in the masks.
+    const int at = RoundToCell(offset / step) + kLayerBinsEachSide;
+    const int reach_bins = static_cast<int>(std::ceil(2 * config.ransac_threshold / step)) + 1;
+    if (config.noise_band_rounds == 0 && at - reach_bins >= 0 && at + reach_bins < kLayerBins) {
+      std::uint64_t window = 0;
+      for (int b = at - reach_bins; b <= at + reach_bins; ++b) window |= std::uint64_t{1} << b;
+      layer.most_floor_cells = static_cast<double>(std::count_if(
+          masks.begin(), masks.end(), [&](std::uint64_t m) { return (m & window) != 0; }));
+    }
     layers.push_back(layer);
   }
   return layers;
@@ -460,25 +540,22 @@ double LevelHeight(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vecto
 
 // Steps 2 to 5 on one plane of the slice: the cells, the rectangle, its edges and impingements.
 // `objective` receives the rectangle's objective (the choice among layers, FindFloor).
-FloorEstimate FloorOnPlane(const pcl::PointCloud<pcl::PointXYZ>& points,
-                           const pcl::PointCloud<pcl::PointXYZ>& slice, const GroundPlane& plane,
-                           int plane_inliers, const VehicleExtent& vehicle,
-                           const FloorConfig& config, std::uint64_t seed, const FloorLimits& limits,
-                           double& objective) {
+FloorEstimate FloorOnPlane(const CellInput& input, const Layer& layer, double band,
+                           const Grid& grid, const FloorConfig& config, std::uint64_t seed,
+                           const FloorLimits& limits, double& objective) {
   FloorEstimate out;
   objective = -std::numeric_limits<double>::infinity();
-  out.plane = plane;
-  out.plane_inliers = plane_inliers;
+  out.plane = layer.plane;
+  out.plane_inliers = layer.points;
 
   // Step 2: the cells.
-  const Grid grid = VehicleGrid(vehicle, config.cell_size);
   out.grid_origin = grid.origin;
   out.grid_cell = grid.cell;
   out.grid_cols = grid.cols;
   out.grid_rows = grid.rows;
   std::vector<ImpingingPoints> impinging;
-  out.band = FloorBand(slice, out.plane, config);
-  out.cells = ClassifyCells(points, out.plane, grid, out.band, config, impinging);
+  out.band = band;
+  out.cells = ClassifyCells(input, out.plane, grid, out.band, config, impinging);
   const FloorCells cells(grid.cols, grid.rows, out.cells);
   const ColumnBounds bounds = Bounds(grid, config, limits);
   if (bounds.hi - bounds.lo < bounds.min_length) {
@@ -524,12 +601,12 @@ FloorEstimate FloorOnPlane(const pcl::PointCloud<pcl::PointXYZ>& points,
   }
 
   // Step 4: the edges' bounds.
-  const int band = std::max(1, static_cast<int>(std::lround(config.edge_band / grid.cell)));
+  const int edge = std::max(1, static_cast<int>(std::lround(config.edge_band / grid.cell)));
   out.edges = {
-      Bound(cells, {w.col_begin - band, w.row_begin, w.col_begin, w.row_end}, w.col_begin == 0),
-      Bound(cells, {w.col_end, w.row_begin, w.col_end + band, w.row_end}, w.col_end == grid.cols),
-      Bound(cells, {w.col_begin, w.row_begin - band, w.col_end, w.row_begin}, w.row_begin == 0),
-      Bound(cells, {w.col_begin, w.row_end, w.col_end, w.row_end + band}, w.row_end == grid.rows)};
+      Bound(cells, {w.col_begin - edge, w.row_begin, w.col_begin, w.row_end}, w.col_begin == 0),
+      Bound(cells, {w.col_end, w.row_begin, w.col_end + edge, w.row_end}, w.col_end == grid.cols),
+      Bound(cells, {w.col_begin, w.row_begin - edge, w.col_end, w.row_begin}, w.row_begin == 0),
+      Bound(cells, {w.col_begin, w.row_end, w.col_end, w.row_end + edge}, w.row_end == grid.rows)};
   out.complete = EdgesAreComplete(out.edges);
 
   // Step 5.
@@ -573,13 +650,10 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
                         std::min(config.sample_max_tilt, config.max_tilt) * 180 / M_PI);
     return out;
   }
-  // Steps 2 to 5 on the plane, and on each other layer of the slice near it (ParallelLayers):
-  // the rectangle with the best objective stands.
-  double best_objective = 0;
-  out = FloorOnPlane(points, *slice, fit->plane, static_cast<int>(fit->inliers.size()), vehicle,
-                     config, seed, limits, best_objective);
-  // The layers are sought parallel to the plane and level as well: a plane fitted across two
-  // layers tilts toward both, and its parallels cross each (docs/measurements.md).
+  // Steps 2 to 5 on the plane, and on each other layer of the slice near it (ParallelLayers),
+  // sought parallel to the plane and level as well: a plane fitted across two layers tilts toward
+  // both, and its parallels cross each (docs/measurements.md). The rectangle with the best
+  // objective stands.
   GroundPlane level;
   level.offset = -LevelHeight(*slice, fit->FittedPoints());
   std::vector<Layer> layers = ParallelLayers(*slice, fit->plane, true, vehicle, config);
@@ -590,22 +664,41 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   const auto same_layer = [&](const GroundPlane& a, const GroundPlane& b) {
     for (const double x : {-half_length, half_length}) {
       for (const double y : {-vehicle.width / 2, vehicle.width / 2}) {
-        if (std::abs(a.HeightAt(x, y) - b.HeightAt(x, y)) > config.layer_band / 2) return false;
+        if (std::abs(a.HeightAt(x, y) - b.HeightAt(x, y)) > config.layer_band) return false;
       }
     }
     return true;
   };
-  std::vector<GroundPlane> tried{fit->plane};
-  for (const auto& layer : layers) {
-    if (std::any_of(tried.begin(), tried.end(),
-                    [&](const GroundPlane& t) { return same_layer(t, layer.plane); })) {
-      continue;
+  std::vector<Layer> tried{{fit->plane, static_cast<int>(fit->inliers.size())}};
+  for (const Layer& layer : layers) {
+    if (std::none_of(tried.begin(), tried.end(),
+                     [&](const Layer& t) { return same_layer(t.plane, layer.plane); })) {
+      tried.push_back(layer);
     }
-    tried.push_back(layer.plane);
+  }
+  // Each plane's band, and the height over the grid above which a point is high over all of them.
+  const Grid grid = VehicleGrid(vehicle, config.cell_size);
+  std::vector<double> bands;
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Layer& layer : tried) {
+    bands.push_back(FloorBand(*slice, layer.plane, config));
+    const double reach = std::max(config.clearance, 2 * bands.back());
+    for (const double x : {grid.X(0), grid.X(grid.cols)}) {
+      for (const double y : {grid.Y(0), grid.Y(grid.rows)}) {
+        top = std::max(top, layer.plane.HeightAt(x, y) + reach);
+      }
+    }
+  }
+  // A millimetre over it: far more than the single precision the cells are classified in loses.
+  constexpr double kTopMargin = 1e-3;
+  const CellInput input = SplitForCells(points, grid, top + kTopMargin);
+  double best_objective = 0;
+  for (std::size_t k = 0; k < tried.size(); ++k) {
+    if (k > 0 && tried[k].most_floor_cells <= best_objective) continue;  // it cannot win
     double objective = 0;
-    FloorEstimate other = FloorOnPlane(points, *slice, layer.plane, layer.points, vehicle, config,
-                                       seed, limits, objective);
-    if (objective > best_objective) best_objective = objective, out = std::move(other);
+    FloorEstimate estimate =
+        FloorOnPlane(input, tried[k], bands[k], grid, config, seed, limits, objective);
+    if (k == 0 || objective > best_objective) best_objective = objective, out = std::move(estimate);
   }
   return out;
 }

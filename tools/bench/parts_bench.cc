@@ -39,10 +39,13 @@ TrimmedViews& Trimmed() {
   return views;
 }
 
+// Second argument: floor.layer_candidates (0: the RANSAC plane alone; 2, the default: the
+// slice's other layers too).
 void BM_Floor(benchmark::State& state) {
   TrimmedViews& t = Trimmed();
   const auto& view = t.views[static_cast<std::size_t>(state.range(0))];
-  const perception::Config config;
+  perception::Config config;
+  config.floor.layer_candidates = static_cast<int>(state.range(1));
   perception::FloorEstimate floor;
   for (auto _ : state) {
     floor = perception::FindFloor(view, t.extent, config.floor, config.seed);
@@ -53,7 +56,7 @@ void BM_Floor(benchmark::State& state) {
   state.counters["impingements"] = static_cast<double>(floor.impingements.size());
   state.counters["points"] = static_cast<double>(view.size());
 }
-BENCHMARK(BM_Floor)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Floor)->ArgsProduct({{0, 1, 2, 3}, {0, 2}})->Unit(benchmark::kMillisecond);
 
 void BM_SteeringWheel(benchmark::State& state) {
   TrimmedViews& t = Trimmed();
