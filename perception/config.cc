@@ -313,7 +313,7 @@ const std::array kSpecs = {
                 "a layer holds points in at least this share of the best layer's cells (ours)"},
     SettingSpec{"floor.layer_candidates", SettingUnit::kCount,
                 FieldAt<&Config::floor, &FloorConfig::layer_candidates>(), 0, 10,
-                "other layers tried at most (0: the plane alone; ours)"},
+                "other layers tried at most, parallel to the plane and level each (0: none; ours)"},
     SettingSpec{"floor.edge_band", SettingUnit::kMetres,
                 FieldAt<&Config::floor, &FloorConfig::edge_band>(), 1e-3, 1.0,
                 "band beyond each floor edge that tells what bounds it (ours)"},

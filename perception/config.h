@@ -226,12 +226,12 @@ struct FloorConfig {
   // (scenarios/gates.yaml); scenarios/catalog_sweep_g1.yaml turns it on for the Mid-360 (4).
   double noise_band_sigmas = 2.5;
   int noise_band_rounds = 0;
-  // ours: the slice's other level layers within layer_reach of its plane (a sill, a step, a side
-  // strip under the floor's level, or the floor over theirs) are tried as well, at most
-  // layer_candidates of them, and the rectangle with the best objective stands (floor.cc,
-  // ParallelLayers). A layer holds points within layer_band of it in at least layer_min_share as
-  // many cells as the best layer does. A real cab's sills and side strips lie 3-5 cm from its
-  // floor (docs/measurements.md).
+  // ours: the slice's other layers within layer_reach of its plane (a sill, a step, a side strip
+  // under the floor's level, or the floor over theirs) are tried as well, at most layer_candidates
+  // parallel to the plane and as many level, and the rectangle with the best objective stands
+  // (floor.cc, ParallelLayers). A layer holds points within layer_band of it in at least
+  // layer_min_share as many cells as the best layer does. A real cab's sills and side strips lie
+  // 3-5 cm from its floor (docs/measurements.md).
   double layer_reach = 0.06;  // m
   double layer_band = 0.01;   // m
   double layer_min_share = 0.25;
