@@ -1,6 +1,7 @@
 // The floor detector on synthetic cabins whose floor is exactly known (tests/support/
 // synthetic_cabin.h): the whole floor, a floor cut by missing data, a floor seen as a strip, no
-// floor; the particle filter against the exhaustive search; the pedals as impingements.
+// floor, a floor beside denser strips a layer below it; the particle filter against the
+// exhaustive search; the pedals as impingements.
 #include "perception/floor.h"
 
 #include <gtest/gtest.h>
