@@ -168,7 +168,7 @@ std::vector<FloorCell> ClassifyCells(const CellInput& input, const GroundPlane& 
   std::vector<std::uint8_t> above(n, 0), high = input.high, below(n, 0);
   impinging.assign(n, {});
   // The plane as z = slope_x x + slope_y y + z0, and the cell index, in single precision: this
-  // pass over every point of the view is most of the detector's time.
+  // pass over the view's points, once per plane tried, is most of the detector's time.
   const float slope_x = static_cast<float>(-plane.normal.x() / plane.normal.z());
   const float slope_y = static_cast<float>(-plane.normal.y() / plane.normal.z());
   const float z0 = static_cast<float>(-plane.offset / plane.normal.z());
@@ -409,15 +409,14 @@ struct Layer {
 // and more than twice layer_band from a better layer, and from the plane itself when
 // `plane_is_tried` (the caller tries it anyway). At most layer_candidates, best first.
 std::vector<Layer> ParallelLayers(const pcl::PointCloud<pcl::PointXYZ>& slice,
-                                  const GroundPlane& plane, bool plane_is_tried,
-                                  const VehicleExtent& vehicle, const FloorConfig& config) {
+                                  const GroundPlane& plane, bool plane_is_tried, const Grid& grid,
+                                  const FloorConfig& config) {
   std::vector<Layer> layers;
   if (config.layer_candidates == 0) return layers;
   // The offsets' resolution, layer_reach / kLayerBinsEachSide (2.5 mm at 6 cm); a cell's offsets
   // fit a 64-bit mask.
   constexpr int kLayerBinsEachSide = 24, kLayerBins = 2 * kLayerBinsEachSide + 1;
   const double step = config.layer_reach / kLayerBinsEachSide;
-  const Grid grid = VehicleGrid(vehicle, config.cell_size);
   std::vector<std::uint64_t> masks(static_cast<std::size_t>(grid.cols) * grid.rows, 0);
   // Every slice point's offset from the plane within reach of it, counted in a fine histogram
   // (a tenth of a millimetre, far under any sensor's noise) that the layers' refits below read
@@ -654,10 +653,11 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
   // sought parallel to the plane and level as well: a plane fitted across two layers tilts toward
   // both, and its parallels cross each (docs/measurements.md). The rectangle with the best
   // objective stands.
+  const Grid grid = VehicleGrid(vehicle, config.cell_size);
   GroundPlane level;
   level.offset = -LevelHeight(*slice, fit->FittedPoints());
-  std::vector<Layer> layers = ParallelLayers(*slice, fit->plane, true, vehicle, config);
-  for (auto& layer : ParallelLayers(*slice, level, false, vehicle, config)) layers.push_back(layer);
+  std::vector<Layer> layers = ParallelLayers(*slice, fit->plane, true, grid, config);
+  for (auto& layer : ParallelLayers(*slice, level, false, grid, config)) layers.push_back(layer);
   // A layer within half of layer_band of a plane already tried, over the whole slice (at its
   // corners), is that plane again: the level search finds a level floor's plane once more.
   const double half_length = std::max(0.0, vehicle.length / 2 - config.end_clearance);
@@ -677,7 +677,6 @@ FloorEstimate FindFloor(const pcl::PointCloud<pcl::PointXYZ>& points, const Vehi
     }
   }
   // Each plane's band, and the height over the grid above which a point is high over all of them.
-  const Grid grid = VehicleGrid(vehicle, config.cell_size);
   std::vector<double> bands;
   double top = -std::numeric_limits<double>::infinity();
   for (const Layer& layer : tried) {

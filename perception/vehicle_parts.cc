@@ -150,11 +150,6 @@ void ExplainMissing(MapOf map, const std::vector<Eigen::Vector3d>& places, Estim
   }
 }
 
-// A view registered to the model sees its seat and dashboard where the model has them, within
-// parts.model_reach along x and parts.model_height_reach in height, as a view's floor and wheel do:
-// one elsewhere is another surface taken for them (issue 31: past a floor the view does not see,
-// the seat's back or the cowl; a view that sees a dashboard's lip edge-on and the floor under it,
-// the footwell's wall for the face and the lip's underside for the top, 0.38 m low).
 // `part` not found, for `reason`.
 template <typename Estimate>
 void NoEvidence(Estimate& part, std::string reason) {
@@ -163,6 +158,11 @@ void NoEvidence(Estimate& part, std::string reason) {
   part.reason = std::move(reason);
 }
 
+// A view registered to the model sees its seat and dashboard where the model has them, within
+// parts.model_reach along x and parts.model_height_reach in height, as a view's floor and wheel do:
+// one elsewhere is another surface taken for them (issue 31: past a floor the view does not see,
+// the seat's back or the cowl; a view that sees a dashboard's lip edge-on and the floor under it,
+// the footwell's wall for the face and the lip's underside for the top, 0.38 m low).
 void KeepNearTheModels(const VehicleParts& model, const PartsConfig& config,
                        bool cabin_from_model_floor, SeatEstimate& seat,
                        DashboardEstimate& dashboard) {
