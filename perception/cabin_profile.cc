@@ -153,52 +153,96 @@ std::vector<float> CellSpreads(const pcl::PointCloud<pcl::PointXYZ>& points, con
   return spreads;
 }
 
-// The first column of the top view, one cell wide across the floor's width, whose median top
-// rises parts.seat_tolerance above the floor and stays above it, or unseen, for parts.rise_depth
-// beyond (a wall and what it holds up, not a pedal on the floor), scanning from x_begin toward
-// x_end one cell at a time (across missing data: an edge bounded by a gap in the data still finds
-// the part beyond it): the column's boundary on the floor's side. `saw_data` says whether a column
-// past the floor's `edge` held data. Nothing when the profile stays level or holds no data.
+namespace {
+
+// The top view's column whose cells' centres lie in x in [x0, x1), or nothing.
+std::optional<int> ColumnIn(const Heightmap& map, double x0, double x1) {
+  const int col = static_cast<int>(std::ceil((x0 - map.origin().x()) / map.resolution() - 0.5));
+  if (col < 0 || col >= map.cols() || map.CellCenter(col, 0).x() >= x1) return std::nullopt;
+  return col;
+}
+
+}  // namespace
+
+// Each row of the top view across the floor's width is scanned from x_begin toward x_end one cell
+// at a time (across missing data: an edge bounded by a gap in the data still finds the part
+// beyond it) for its first cell that rises parts.seat_tolerance above the floor and holds for
+// parts.rise_depth beyond: every cell there unseen, raised, or in a column with
+// parts.rise_hold_share of its cells with data higher than a pedal (parts.pedal_height_max). A
+// lip over a footwell seen from the side shows its top in some cells and the footwell's floor under
+// it in others; a pedal on the floor, sills and a sparse floor beside them, and a face's range
+// noise smeared over the cells just before it lift no such share of every column. The part's edge
+// is the median of the rows' rises: a wheel arch or a fender rising over the floor's sides, a
+// console, a pedal's pad and arm raise a few rows early, the dashboard's face or the seat's
+// cushion most of them (issue 31: on a UTV with fenders, the columns' median heights rose at the
+// arches and the pedals and put the face 11 cm early).
 std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor, double x_begin,
                                 double x_end, double edge, const PartsConfig& config,
                                 bool& saw_data) {
   const PartRectangle& r = floor.rectangle;
   const double step = top.resolution();
   const double direction = x_end > x_begin ? 1.0 : -1.0;
-  // The tops of the column from x one cell onward, in the scan's direction.
-  const auto column = [&](double x) {
-    const double far_side = x + direction * step;
-    return CellTops(top, std::min(x, far_side), std::max(x, far_side), r.y_min, r.y_max);
-  };
-  const auto rises = [&](double h) { return h > floor.height + config.seat_tolerance; };
-  // A column beyond holds the rise when it is unseen, raised in its median, or has at least
-  // rise_hold_share of its cells with data higher than a pedal (parts.pedal_height_max): a lip
-  // over a footwell seen from the side shows its top in some cells and the footwell's floor under
-  // it in others, its columns' medians low. Pedals, sills and a sparse floor beside them raise a
-  // column's median a few centimetres, and a face's range noise smears its top over the cells
-  // just before it, but neither lifts a share of every column higher than a pedal.
-  const auto holds_at = [&](double x) {
-    std::vector<float> tops = column(x);
-    const auto high = std::count_if(tops.begin(), tops.end(), [&](float h) {
-      return h > floor.height + config.pedal_height_max;
-    });
-    const std::optional<double> median = MedianOf(tops);
-    return !median || rises(*median) ||
-           static_cast<double>(high) >= config.rise_hold_share * static_cast<double>(tops.size());
-  };
-  const int hold = static_cast<int>(std::lround(config.rise_depth / step));
+  std::vector<int> rows;
+  for (int row = 0; row < top.rows(); ++row) {
+    const double y = top.CellCenter(0, row).y();
+    if (y >= r.y_min && y <= r.y_max) rows.push_back(row);
+  }
+  // The scan's columns in order: the one from x one cell onward, in the scan's direction; nothing
+  // where x is off the map.
+  std::vector<std::optional<int>> columns;
+  std::vector<bool> share_holds;  // the column's cells higher than a pedal hold the rise
   saw_data = false;
   for (double x = x_begin; (x_end - x) * direction > 0; x += direction * step) {
-    std::vector<float> tops = column(x);
-    const std::optional<double> h = MedianOf(tops);
-    if (!h) continue;
-    saw_data = saw_data || (x - edge) * direction >= 0;
-    if (!rises(*h)) continue;
-    bool holds = true;
-    for (int k = 1; k <= hold && holds; ++k) holds = holds_at(x + direction * k * step);
-    if (holds) return x;
+    const double far_side = x + direction * step;
+    const std::optional<int> col = ColumnIn(top, std::min(x, far_side), std::max(x, far_side));
+    int seen = 0, high = 0;
+    for (const int row : rows) {
+      if (!col || !top.has_data(*col, row)) continue;
+      ++seen;
+      high += top.at(*col, row) > floor.height + config.pedal_height_max;
+    }
+    saw_data = saw_data || (seen > 0 && (x - edge) * direction >= 0);
+    columns.push_back(col);
+    share_holds.push_back(seen > 0 && static_cast<double>(high) >= config.rise_hold_share * seen);
   }
-  return std::nullopt;
+  const auto rises = [&](int col, int row) {
+    return top.has_data(col, row) && top.at(col, row) > floor.height + config.seat_tolerance;
+  };
+  const auto holds_at = [&](std::size_t k, int row) {
+    if (k >= columns.size()) return true;  // past the scan: unseen
+    const std::optional<int> col = columns[k];
+    return !col || !top.has_data(*col, row) || rises(*col, row) || share_holds[k];
+  };
+  const auto hold = static_cast<std::size_t>(std::lround(config.rise_depth / step));
+  std::vector<std::size_t> row_rises;    // the scan's column index of each row's rise
+  std::vector<std::size_t> level_reach;  // of each row without one, its farthest cell with data
+  for (const int row : rows) {
+    std::optional<std::size_t> rise, farthest;
+    for (std::size_t k = 0; k < columns.size() && !rise; ++k) {
+      if (!columns[k] || !top.has_data(*columns[k], row)) continue;
+      farthest = k;
+      if (!rises(*columns[k], row)) continue;
+      bool holds = true;
+      for (std::size_t j = 1; j <= hold && holds; ++j) holds = holds_at(k + j, row);
+      if (holds) rise = k;
+    }
+    if (rise) {
+      row_rises.push_back(*rise);
+    } else if (farthest) {
+      level_reach.push_back(*farthest);
+    }
+  }
+  if (row_rises.empty()) return std::nullopt;
+  std::sort(row_rises.begin(), row_rises.end());
+  // A row that stays level past the rows' median rise says the part is not there: it counts as
+  // rising beyond the scan, so that a pedal or an arch where the rest of the floor goes on is no
+  // face.
+  const std::size_t candidate = row_rises[row_rises.size() / 2];
+  const auto beyond = static_cast<std::size_t>(std::count_if(
+      level_reach.begin(), level_reach.end(), [&](std::size_t k) { return k >= candidate; }));
+  const std::size_t middle = (row_rises.size() + beyond) / 2;
+  if (middle >= row_rises.size()) return std::nullopt;
+  return x_begin + direction * static_cast<double>(row_rises[middle]) * step;
 }
 
 }  // namespace ingress::perception

@@ -97,6 +97,16 @@ std::optional<PartRectangle> ModelFloorInView(const VehicleParts& view, const Ve
   return model_sign * (view.flipped ? -1 : 1) > 0 ? r : TurnAround(r);
 }
 
+// The model's wheel in the view's resolved frame, when the model has one.
+std::optional<SteeringWheelEstimate> ModelWheelInView(const VehicleParts& view,
+                                                      const VehicleParts* model,
+                                                      double model_sign) {
+  if (!model || model->wheel.status != PartStatus::kFound) return std::nullopt;
+  SteeringWheelEstimate wheel = model->wheel;
+  if (model_sign * (view.flipped ? -1 : 1) < 0) TurnAround(wheel);
+  return wheel;
+}
+
 // Where the model has its parts, in the view's search frame (`sign` -1 when the model's resolved
 // frame is turned around from it): a few places on each part's surface.
 std::vector<Eigen::Vector3d> FloorPlaces(const FloorEstimate& f, double sign) {
@@ -303,8 +313,15 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     TurnAround(out.wheel);
   }
   if (out.front_resolved()) {
-    const SteeringWheelEstimate* wheel =
-        out.wheel.status == PartStatus::kFound ? &out.wheel : nullptr;
+    // A view that misses the wheel leaves the model's out of its top view: its rim, seen in part,
+    // stands over the floor's rear and the dashboard's band (a Hokuyo view of a golf cart put the
+    // seat's front 8 cm forward, on the rim over it).
+    const std::optional<SteeringWheelEstimate> model_wheel =
+        out.wheel.status == PartStatus::kFound ? std::nullopt
+                                               : ModelWheelInView(out, model, model_sign);
+    const SteeringWheelEstimate* wheel = out.wheel.status == PartStatus::kFound ? &out.wheel
+                                         : model_wheel                          ? &*model_wheel
+                                                                                : nullptr;
     pcl::PointCloud<pcl::PointXYZ> cabin;
     const pcl::PointCloud<pcl::PointXYZ>* frame = &points;
     if (out.flipped || wheel) {

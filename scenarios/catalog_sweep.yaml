@@ -62,16 +62,16 @@ gates:
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.4}  # 0.16 deg, 122 rows
   - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.85}  # 1.22 deg, 122 rows
   # Seat: found where front/back is resolved; front edge, height
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.9}  # 0.911, 203 rows (0.882 before the cabin fixes of issue 31)
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0275}  # 18.21 mm, 177 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.0885}  # 58.90 mm, 185 rows (61.80 mm before the cabin fixes of issue 31)
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.99 mm, 185 rows (0.93 mm before the cabin fixes of issue 31)
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.91}  # 0.916, 203 rows (0.921 before the rises by rows of issue 31)
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.019}  # 12.53 mm, 186 rows (19.82 mm before the rises by rows of issue 31)
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.034}  # 22.46 mm, 186 rows (46.62 mm before the rises by rows of issue 31)
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.91 mm, 186 rows (0.89 mm before the rises by rows of issue 31)
   - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.006}  # 3.50 mm, 185 rows (3.29 mm before the cabin fixes of issue 31)
   # Dashboard: found where front/back is resolved; face, top
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.8}  # 0.813, 203 rows (0.867 before the cabin fixes of issue 31)
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.028}  # 18.52 mm, 176 rows
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.0735}  # 48.76 mm, 165 rows (61.41 mm before the cabin fixes of issue 31)
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.42 mm, 165 rows (1.56 mm before the cabin fixes of issue 31)
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.85}  # 0.857, 203 rows (0.823 before the rises by rows of issue 31)
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.0255}  # 16.98 mm, 174 rows (16.61 mm before the rises by rows of issue 31)
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.0555}  # 36.98 mm, 174 rows (41.04 mm before the rises by rows of issue 31)
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.42 mm, 174 rows (1.37 mm before the rises by rows of issue 31)
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0105}  # 6.71 mm, 165 rows (378.12 mm before the cabin fixes of issue 31)
   # Pedals: the share of true pedals found (a centre within 5 cm), centre error
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.62}  # 0.688, 16 rows

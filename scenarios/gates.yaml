@@ -63,16 +63,16 @@ gates:
   - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, when: rim_visible >= 0.5, max: 1.2}  # 1.09 deg, 29 rows
   # Seat: found where front/back is resolved; front edge, height
   - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.97}  # 1.000, 44 rows (0.977 before the cabin fixes of issue 31)
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.0255}  # 16.75 mm, 42 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.0855}  # 57.93 mm, 44 rows (62.88 mm before the cabin fixes of issue 31)
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.03 mm, 44 rows (1.04 mm before the cabin fixes of issue 31)
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.008}  # 5.26 mm, 44 rows (17.93 mm before the rises by rows of issue 31)
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.038}  # 25.26 mm, 44 rows (57.93 mm before the rises by rows of issue 31)
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.12 mm, 44 rows (1.03 mm before the rises by rows of issue 31)
   - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0045}  # 2.53 mm, 44 rows (3.22 mm before the cabin fixes of issue 31)
   # Dashboard: found where front/back is resolved; face, top
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.86}  # 0.886, 44 rows (0.977 before the cabin fixes of issue 31)
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.9}  # 0.932, 44 rows (0.886 before the rises by rows of issue 31)
   - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.032}  # 21.08 mm, 42 rows
   - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.11}  # 73.20 mm, 42 rows
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0045}  # 2.26 mm, 39 rows (2.45 mm before the cabin fixes of issue 31)
-  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0095}  # 6.26 mm, 39 rows (90.02 mm before the cabin fixes of issue 31)
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0045}  # 2.31 mm, 41 rows (2.26 mm before the rises by rows of issue 31)
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0085}  # 5.65 mm, 41 rows (6.26 mm before the rises by rows of issue 31)
   # Pedals: the share of true pedals found (a centre within 5 cm), centre error
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 1}  # 1.000, 4 rows
   - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.2}  # 0.225, 40 rows

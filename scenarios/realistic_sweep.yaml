@@ -92,9 +92,9 @@ gates:
   - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.75}  # 0.34 deg, 185 rows
   - {metric: floor_found, statistic: rate, sensor: walkaround, when: floor_visible >= 0.3, min: 0.93}  # 1.000, 15 rows (a cab closed by doors hid the floor of one)
   - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 1.000, 83 rows
-  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.004}  # 1.13 mm, 144 rows
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.15 mm, 143 rows (1.10 mm before the rises by rows of issue 31)
   - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.007}  # 4.46 mm, 143 rows (4.30 mm before the cabin fixes of issue 31)
-  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.008}  # 3.89 mm, 144 rows
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.007}  # 4.62 mm, 143 rows (3.89 mm before the rises by rows of issue 31)
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.89}  # 0.905, 105 rows
   - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 22 rows
@@ -104,20 +104,20 @@ gates:
   - {metric: wheel_diameter_error_m, statistic: p95, sensor: any, max: 0.0155}  # 8.79 mm, 113 rows
   - {metric: wheel_tilt_error_deg, statistic: median, sensor: any, max: 0.45}  # 0.16 deg, 113 rows
   - {metric: wheel_tilt_error_deg, statistic: p95, sensor: any, max: 1.5}  # 0.85 deg, 113 rows
-  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.77}  # 0.781, 201 rows (0.741 before the cabin fixes of issue 31)
-  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.026}  # 15.71 mm, 150 rows
-  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.092}  # 61.26 mm, 157 rows (161.91 mm before the cabin fixes of issue 31)
-  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.91 mm, 157 rows (1.04 mm before the cabin fixes of issue 31)
-  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0055}  # 3.42 mm, 157 rows (217.24 mm before the cabin fixes of issue 31)
-  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.54}  # 0.552, 201 rows (0.731 before the cabin fixes of issue 31)
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.0335}  # 22.20 mm, 111 rows (23.83 mm before the cabin fixes of issue 31)
-  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.123}  # 81.70 mm, 111 rows (111.70 mm before the cabin fixes of issue 31)
-  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.40 mm, 111 rows (2.10 mm before the cabin fixes of issue 31)
-  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.031}  # 20.50 mm, 111 rows (375.66 mm before the cabin fixes of issue 31)
+  - {metric: seat_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.84}  # 0.851, 201 rows (0.786 before the rises by rows of issue 31)
+  - {metric: seat_front_error_m, statistic: median, sensor: any, max: 0.019}  # 12.49 mm, 171 rows (15.71 mm before the rises by rows of issue 31)
+  - {metric: seat_front_error_m, statistic: p95, sensor: any, max: 0.08}  # 53.17 mm, 171 rows (61.91 mm before the rises by rows of issue 31)
+  - {metric: seat_height_error_m, statistic: median, sensor: any, max: 0.003}  # 0.96 mm, 171 rows (0.95 mm before the rises by rows of issue 31)
+  - {metric: seat_height_error_m, statistic: p95, sensor: any, max: 0.0055}  # 3.77 mm, 171 rows (3.64 mm before the rises by rows of issue 31)
+  - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 0.66}  # 0.667, 201 rows (0.547 before the rises by rows of issue 31)
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.029}  # 19.31 mm, 134 rows (22.20 mm before the rises by rows of issue 31)
+  - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.074}  # 49.20 mm, 134 rows (81.70 mm before the rises by rows of issue 31)
+  - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.49 mm, 134 rows (1.40 mm before the rises by rows of issue 31)
+  - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0295}  # 19.51 mm, 134 rows (20.50 mm before the rises by rows of issue 31)
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.56}  # 0.625, 16 rows
   - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.19}  # 0.195, 185 rows
   - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.60}  # 0.618, 69 rows
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.301}  # 199.00 mm, 201 rows
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.301}  # 0.199, 201 rows
   - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0595}  # 38.24 mm, 73 rows
   - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.718}  # 477.09 mm, 73 rows
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows

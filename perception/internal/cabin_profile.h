@@ -54,13 +54,14 @@ std::vector<float> CellSpreads(const pcl::PointCloud<pcl::PointXYZ>& points, con
                                double x0, double x1, double y0, double y1,
                                const PartsConfig& config);
 
-// The first column of the top view, one cell wide across the floor's width, whose median top
-// rises parts.seat_tolerance above the floor and stays above it, or unseen, or with
-// parts.rise_hold_share of its cells higher than a pedal, for parts.rise_depth beyond (a wall and
-// what it holds up, not a pedal on the floor), scanning from x_begin toward x_end one cell at a
-// time (across missing data: an edge bounded by a gap in the data still finds the part beyond it):
-// the column's boundary on the floor's side. `saw_data` says whether a column past the floor's
-// `edge` held data. Nothing when the profile stays level or holds no data.
+// Where the floor ends at a part rising from it (the seat's cushion behind, the dashboard's face in
+// front), scanning from x_begin toward x_end one top-view cell at a time: each row across the
+// floor's width rises where its top first stands parts.seat_tolerance above the floor and stays
+// raised, or unseen, or in a column with parts.rise_hold_share of its cells higher than a pedal,
+// for parts.rise_depth beyond (a wall and what it holds up, not a pedal on the floor); the edge is
+// the median over the rows, a row that stays level past it counting as rising beyond the scan.
+// The result is the rising column's boundary on the floor's side. `saw_data` says whether a
+// column past the floor's `edge` held data. Nothing when the profile stays level or holds no data.
 std::optional<double> FirstRise(const Heightmap& top, const FloorEstimate& floor, double x_begin,
                                 double x_end, double edge, const PartsConfig& config,
                                 bool& saw_data);

@@ -1,8 +1,9 @@
 // The whole-vehicle result on synthetic cabins with exactly known parts: front and back told apart
 // either way round, left- and right-hand drive, a vehicle seen from behind (no wheel, no
 // dashboard), seat, dashboard and pedals measured (pedals under the wheel, the model's when a view
-// misses it; the seat and the dashboard beyond unseen strips of floor), and a given front
-// overriding the votes.
+// misses it; the seat and the dashboard beyond unseen strips of floor; the face beside fenders and
+// the seat's front under the model's wheel where a view misses it), and a given front overriding
+// the votes.
 #include "perception/vehicle_parts.h"
 
 #include <gtest/gtest.h>
@@ -291,6 +292,38 @@ TEST(VehiclePartsTest, TheDashboardsFaceIsTheLipsWhereItsTopIsSeenInPart) {
   EXPECT_GT(walled.dashboard.rear_x, face + 0.05) << "the control: the footwell's wall";
 }
 
+// Fenders over the front wheels rising from the floor's sides to the dashboard (issue 31: a UTV
+// model's face came out 11 cm early, on its arches): 16 cm across on each side, sloping from 8 to
+// 25 cm over the floor in the last 20 cm before the face, seen in full, while the floor between
+// them there is seen in one cell of three (a fused model's sparse floor near the dashboard). A
+// column there holds more arch than floor; the rows say where the face is.
+TEST(VehiclePartsTest, TheDashboardsFaceIsNotWhereFendersRiseBesideTheFloor) {
+  const SyntheticCabin cabin;
+  const double face = cabin.floor_x_max, arch_start = face - 0.2, arch_inner = 0.34;
+  const auto in_arch = [&](double x, double y) {
+    return x >= arch_start && x < face && std::abs(y) >= arch_inner &&
+           std::abs(y) <= cabin.floor_half_width;
+  };
+  const auto sparse = [&](double x, double y) {
+    const auto cell = [](double v) { return static_cast<int>(std::floor(v / kCell)); };
+    return x >= arch_start && x < face && std::abs(y) < arch_inner && (cell(x) + cell(y)) % 3 != 0;
+  };
+  pcl::PointCloud<pcl::PointXYZ> cloud =
+      CabinCloud(cabin, [&](double x, double y) { return !in_arch(x, y) && !sparse(x, y); });
+  for (double x = arch_start + 0.005; x < face; x += 0.01) {
+    for (double y = -cabin.floor_half_width + 0.005; y < cabin.floor_half_width; y += 0.01) {
+      if (in_arch(x, y)) {
+        const double rise = 0.08 + 0.17 * (x - arch_start) / (face - arch_start);
+        cloud.push_back(testing::Point(x, y, cabin.floor_height + rise));
+      }
+    }
+  }
+  const VehicleParts p = Find(cabin, cloud);
+  ASSERT_EQ(p.dashboard.status, PartStatus::kFound) << p.dashboard.reason;
+  EXPECT_NEAR(p.dashboard.rear_x, face, kCell);
+  EXPECT_NEAR(p.dashboard.top_z, cabin.dash_height, 0.005);
+}
+
 // A grab bar over the dashboard in front of the passenger: a 3 cm rail 12 cm over the top, 0.3 m
 // across, on two posts; the top is the dashboard's, not the rail's.
 TEST(VehiclePartsTest, TheDashboardsTopIgnoresAGrabBarOverIt) {
@@ -537,6 +570,39 @@ TEST(VehiclePartsTest, AViewWithoutItsWheelSeeksThePedalsUnderTheModels) {
   ASSERT_EQ(view.pedals.pedals.size(), 2u);
   EXPECT_NEAR(view.pedals.pedals[0].min.y(), cabin.pedals[0].y_min, 0.011);
   EXPECT_NEAR(view.pedals.pedals[1].max.y(), cabin.pedals[1].y_max, 0.011);
+}
+
+// A view of the driver's side that sees only the rear of a wheel leaning over the seat's front,
+// and not the floor under it: too little rim to find the wheel, enough to stand over most of the
+// view's rows where the seat's front is sought (a Hokuyo view of a golf cart put the front 8 cm
+// forward, on the rim). The model's wheel is left out of the view's top view; the control, a model
+// whose wheel is elsewhere, takes the rim for the front.
+TEST(VehiclePartsTest, AViewThatMissesItsWheelLeavesTheModelsOutOfItsTopView) {
+  SyntheticCabin cabin;
+  cabin.wheel_centre = {cabin.floor_x_min + 0.15, 0.25, 1.0};
+  const VehicleParts model = Find(cabin, CabinCloud(cabin));
+  ASSERT_EQ(model.wheel.status, PartStatus::kFound) << model.wheel.reason;
+  const double rim_rear = 0.1, under_rim = 0.15;
+  SyntheticCabin no_wheel = cabin;
+  no_wheel.has_wheel = false;
+  pcl::PointCloud<pcl::PointXYZ> view_cloud = CabinCloud(no_wheel, [&](double x, double y) {
+    const bool hidden = x >= cabin.floor_x_min && x < under_rim && y >= 0.07 && y <= 0.43;
+    return y >= 0.1 && !hidden;
+  });
+  for (const auto& p :
+       CabinCloud(cabin, [&](double x, double y) { return y >= 0.1 && x < rim_rear; })) {
+    if (p.z > cabin.seat_height + 0.2) view_cloud.push_back(p);  // the rim, not the cushion
+  }
+  const VehicleParts view = Find(cabin, view_cloud, &model);
+  ASSERT_NE(view.wheel.status, PartStatus::kFound) << "the view must miss its wheel";
+  ASSERT_EQ(view.seat.status, PartStatus::kFound) << view.seat.reason;
+  EXPECT_NEAR(view.seat.front_x, cabin.floor_x_min, kCell);
+  VehicleParts elsewhere = model;
+  elsewhere.wheel.centre.y() = -0.3;
+  const VehicleParts control = Find(cabin, view_cloud, &elsewhere);
+  ASSERT_NE(control.wheel.status, PartStatus::kFound);
+  ASSERT_EQ(control.seat.status, PartStatus::kFound) << control.seat.reason;
+  EXPECT_GT(control.seat.front_x, cabin.floor_x_min + 1.5 * kCell) << "the control: on the rim";
 }
 
 TEST(VehiclePartsTest, AViewSeeksItsWheelWhereTheModelHasIt) {
