@@ -7,6 +7,7 @@ find_package(PNG REQUIRED)
 
 ingress_add_layer(perception
   SOURCES
+    best_window.cc
     cabin_profile.cc
     cloud_io.cc
     config.cc
@@ -45,7 +46,7 @@ ingress_add_layer(perception
 # sources keep their coverage counters but not the tracing; the readers keep both.
 if(INGRESS_BUILD_FUZZERS)
   set_source_files_properties(
-      cabin_profile.cc correlative_search.cc dashboard.cc floor.cc ground.cc horizontal_plane.cc
+      best_window.cc cabin_profile.cc correlative_search.cc dashboard.cc floor.cc ground.cc horizontal_plane.cc
       heightmap.cc part_visibility.cc pedals.cc pipeline.cc planar_icp.cc scene_vehicle.cc seat.cc
       steering_wheel.cc stray_points.cc summed_area_table.cc torus_fit.cc vehicle_rectangle.cc
       vehicle_parts.cc view_registration.cc

@@ -11,6 +11,7 @@
 
 #include "core/format.h"
 #include "core/grid_cell.h"
+#include "perception/internal/best_window.h"
 #include "perception/internal/horizontal_plane.h"
 #include "perception/internal/particle_filter.h"
 #include "perception/internal/summed_area_table.h"
@@ -579,6 +580,29 @@ FloorEstimate FloorOnPlane(const CellInput& input, const Layer& layer, double ba
     const CellWindow other = RefineEdges(cells, *box, bounds, config, out.scores_evaluated);
     if (cells.Objective(other, config.free_weight) > cells.Objective(w, config.free_weight)) {
       w = other;
+    }
+  }
+  // Where those hold too little floor for one (floor.min_area), the exact optimum of the same
+  // objective (internal/best_window.h): the particle filter and the edges are a local search.
+  // Where a console splits the floor and floor cells lie scattered outside the cab (a fused
+  // model's sides), both starts settled on empty cells, and a strip beside the cab won (issue 31:
+  // a Mule model's floor 10 cm wide on the side step, 5 cm under the cab's floor, realistic_sweep
+  // at seed 73). Only then, not always: on a floor seen between strips that see only a roof (each
+  // such cell an obstacle), the exact optimum is one strip of floor where the local search keeps
+  // the whole floor (VehiclePartsTest.CellsThatSeeOnlyTheRoofSayNothingOfTheCab).
+  if (static_cast<double>(cells.Floor(w)) * grid.cell * grid.cell < config.min_area) {
+    std::vector<double> scores(out.cells.size());
+    for (std::size_t i = 0; i < scores.size(); ++i) {
+      scores[i] = out.cells[i] == FloorCell::kFloor      ? 1.0
+                  : out.cells[i] == FloorCell::kObstacle ? -1.0
+                  : out.cells[i] == FloorCell::kEmpty    ? -config.free_weight
+                                                         : 0.0;
+    }
+    const auto exact = BestWindow(scores, grid.cols, grid.rows,
+                                  {bounds.lo, bounds.hi, bounds.min_length, bounds.max_length});
+    if (exact &&
+        cells.Objective(*exact, config.free_weight) > cells.Objective(w, config.free_weight)) {
+      w = *exact;
     }
   }
   objective = cells.Objective(w, config.free_weight);

@@ -41,7 +41,7 @@ endforeach()
 
 ingress_add_test(point_index spatial unit DEPENDS ingress::spatial pcl_features)
 
-foreach(stem cloud_io config correlative_search floor ground heightmap heightmap_png horizontal_plane
+foreach(stem best_window cloud_io config correlative_search floor ground heightmap heightmap_png horizontal_plane
              part_visibility pcd_header pedals steering_wheel stray_points summed_area_table torus_fit
              vehicle_parts vehicle_rectangle view_registration)
   ingress_add_test(${stem} perception unit DEPENDS ingress::perception)
