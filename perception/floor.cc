@@ -19,6 +19,21 @@
 namespace ingress::perception {
 namespace {
 
+// A cell's part in the rectangle's objective (floor.h): a floor cell 1, an obstacle or other cell
+// -1, an empty one -free_weight. FloorCells::Objective is its sum over a window.
+double CellScore(FloorCell cell, double free_weight) {
+  switch (cell) {
+    case FloorCell::kFloor:
+      return 1.0;
+    case FloorCell::kObstacle:
+    case FloorCell::kOther:
+      return -1.0;
+    case FloorCell::kEmpty:
+      return -free_weight;
+  }
+  return 0.0;
+}
+
 // Cell windows over the grid, counted in O(1) by summed-area tables.
 class FloorCells {
  public:
@@ -590,13 +605,13 @@ FloorEstimate FloorOnPlane(const CellInput& input, const Layer& layer, double ba
   // at seed 73). Only then, not always: on a floor seen between strips that see only a roof (each
   // such cell an obstacle), the exact optimum is one strip of floor where the local search keeps
   // the whole floor (VehiclePartsTest.CellsThatSeeOnlyTheRoofSayNothingOfTheCab).
-  if (static_cast<double>(cells.Floor(w)) * grid.cell * grid.cell < config.min_area) {
+  const auto floor_area = [&](const CellWindow& window) {
+    return static_cast<double>(cells.Floor(window)) * grid.cell * grid.cell;
+  };
+  if (floor_area(w) < config.min_area) {
     std::vector<double> scores(out.cells.size());
     for (std::size_t i = 0; i < scores.size(); ++i) {
-      scores[i] = out.cells[i] == FloorCell::kFloor      ? 1.0
-                  : out.cells[i] == FloorCell::kObstacle ? -1.0
-                  : out.cells[i] == FloorCell::kEmpty    ? -config.free_weight
-                                                         : 0.0;
+      scores[i] = CellScore(out.cells[i], config.free_weight);
     }
     const auto exact = BestWindow(scores, grid.cols, grid.rows,
                                   {bounds.lo, bounds.hi, bounds.min_length, bounds.max_length});
@@ -613,13 +628,12 @@ FloorEstimate FloorOnPlane(const CellInput& input, const Layer& layer, double ba
   out.score = static_cast<double>(in - blocked) / area_cells;
   out.inlier_fraction = static_cast<double>(in) / area_cells;
   out.height = out.plane.HeightAt(out.rectangle.CentreX(), out.rectangle.CentreY());
-  const double floor_area = static_cast<double>(in) * grid.cell * grid.cell;
-  if (floor_area < config.min_area) {
+  if (const double area = floor_area(w); area < config.min_area) {
     out.status = PartStatus::kNoEvidence;
     out.reason = Format(
         "the best floor rectangle holds %.3f m^2 of floor, less than "
         "floor.min_area = %.3f m^2",
-        floor_area, config.min_area);
+        area, config.min_area);
     return out;
   }
 

@@ -92,9 +92,9 @@ gates:
   - {metric: reg_yaw_error_deg, statistic: p95, sensor: views, max: 0.75}  # 0.34 deg, 185 rows
   - {metric: floor_found, statistic: rate, sensor: walkaround, when: floor_visible >= 0.3, min: 0.93}  # 1.000, 15 rows (a cab closed by doors hid the floor of one)
   - {metric: floor_found, statistic: rate, sensor: views, when: floor_visible >= 0.3, min: 0.98}  # 1.000, 83 rows
-  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.15 mm, 144 rows (1.15 mm before the exact floor window of issue 31)
+  - {metric: floor_height_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.15 mm, 144 rows (1.10 mm before the rises by rows of issue 31)
   - {metric: floor_height_error_m, statistic: p95, sensor: any, max: 0.007}  # 4.46 mm, 143 rows (4.30 mm before the cabin fixes of issue 31)
-  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.0135}  # 8.83 mm, 144 rows (4.62 mm before the exact floor window of issue 31)
+  - {metric: floor_beyond_m, statistic: p95, sensor: any, max: 0.007}  # 4.62 mm, 144 rows (3.89 mm before the rises by rows of issue 31)
   - {metric: wheel_found, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: wheel_found, statistic: rate, sensor: views, when: rim_visible >= 0.5, min: 0.89}  # 0.905, 105 rows
   - {metric: wheel_found, statistic: max, sensor: views, when: rim_visible <= 0, max: 0}  # 0, 22 rows

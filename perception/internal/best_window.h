@@ -1,7 +1,7 @@
 // The window of a grid of cell scores with the highest sum, found exactly: the floor rectangle's
-// objective (floor.h: a floor cell 1, an obstacle -1, an empty cell -floor.free_weight) over every
-// window whose columns lie in [col_lo, col_hi) and number between min_length and max_length, any
-// rows. For each pair of rows the columns' sums, and the best run of them by prefix sums against
+// objective (floor.h: a floor cell 1, an obstacle or other cell -1, an empty one
+// -floor.free_weight) over every window whose columns lie in [col_lo, col_hi) and number between
+// min_length and max_length, any rows. For each pair of rows the columns' sums, and the best run of them by prefix sums against
 // a sliding minimum: rows^2 / 2 x cols steps, over the row pairs that begin and end on a row with
 // a positive score (a row with none adds nothing positive to a window).
 //

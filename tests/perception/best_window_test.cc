@@ -36,7 +36,9 @@ double BruteForceBest(const std::vector<double>& scores, int cols, int rows,
 
 TEST(BestWindowTest, FindsTheSameOptimumAsEveryWindowOnRandomFloorCells) {
   std::mt19937 rng(7);
-  const std::vector<double> values = {1.0, -1.0, -0.1, 0.0};  // floor, obstacle, empty, other
+  // A floor cell, an obstacle or other cell, an empty cell (floor.free_weight 0.1), and a score of
+  // zero (rows that add nothing).
+  const std::vector<double> values = {1.0, -1.0, -0.1, 0.0};
   for (int trial = 0; trial < 200; ++trial) {
     const int cols = 4 + static_cast<int>(rng() % 10), rows = 1 + static_cast<int>(rng() % 8);
     std::discrete_distribution<int> kind({4, 3, 3, 1});
