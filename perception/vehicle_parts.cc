@@ -78,15 +78,10 @@ void DecideFront(const FloorEstimate& floor, const SteeringWheelEstimate& wheel,
   }
 }
 
-// Where the pedals are sought across the vehicle, in the resolved frame: under the view's wheel,
-// else under the model's (a view that misses the wheel may still see the floor's front, and
-// every pad across it would be a pedal); nothing when neither has one.
-std::optional<double> PedalsWheelY(const VehicleParts& view, const VehicleParts* model,
-                                   double model_sign) {
-  if (view.wheel.status == PartStatus::kFound) return view.wheel.centre.y();
-  if (!model || model->wheel.status != PartStatus::kFound) return std::nullopt;
-  const double search_y = model_sign * model->wheel.centre.y();
-  return view.flipped ? -search_y : search_y;
+// Whether the model's resolved frame is turned around from the view's resolved frame
+// (`model_sign` is -1 when the model's is turned around from the view's search frame).
+bool ModelTurnedInView(const VehicleParts& view, double model_sign) {
+  return model_sign * (view.flipped ? -1 : 1) < 0;
 }
 
 // The model's floor rectangle in the view's resolved frame, when the model has a floor.
@@ -94,7 +89,7 @@ std::optional<PartRectangle> ModelFloorInView(const VehicleParts& view, const Ve
                                               double model_sign) {
   if (!model || model->floor.status != PartStatus::kFound) return std::nullopt;
   const PartRectangle& r = model->floor.rectangle;
-  return model_sign * (view.flipped ? -1 : 1) > 0 ? r : TurnAround(r);
+  return ModelTurnedInView(view, model_sign) ? TurnAround(r) : r;
 }
 
 // The model's wheel in the view's resolved frame, when the model has one.
@@ -103,7 +98,7 @@ std::optional<SteeringWheelEstimate> ModelWheelInView(const VehicleParts& view,
                                                       double model_sign) {
   if (!model || model->wheel.status != PartStatus::kFound) return std::nullopt;
   SteeringWheelEstimate wheel = model->wheel;
-  if (model_sign * (view.flipped ? -1 : 1) < 0) TurnAround(wheel);
+  if (ModelTurnedInView(view, model_sign)) TurnAround(wheel);
   return wheel;
 }
 
@@ -345,10 +340,13 @@ VehicleParts FindVehicleParts(const pcl::PointCloud<pcl::PointXYZ>& points,
     if (model && out.front_status == FrontStatus::kFromModel) {
       KeepNearTheModels(*model, config.parts, out.cabin_from_model_floor, out.seat, out.dashboard);
     }
-    out.pedals =
-        FindPedals(*frame, top, out.floor,
-                   {ModelFloorInView(out, model, model_sign), PedalsWheelY(out, model, model_sign)},
-                   config.parts);
+    // The pedals are sought under the view's wheel, else under the model's (a view that misses the
+    // wheel may still see the floor's front, and every pad across it would be a pedal).
+    out.pedals = FindPedals(
+        *frame, top, out.floor,
+        {ModelFloorInView(out, model, model_sign),
+         wheel ? std::optional<double>(wheel->centre.y()) : std::nullopt},
+        config.parts);
     if (out.wheel.status == PartStatus::kFound &&
         std::abs(out.wheel.centre.y()) >= config.parts.min_offset) {
       out.driver_side = out.wheel.centre.y() > 0 ? DriverSide::kLeft : DriverSide::kRight;
