@@ -396,7 +396,8 @@ struct PartsConfig {
   double pedal_max_width = 0.2;   // m
   double pedal_above = 0.1;       // m
   // ... and behind the wall ahead: the first column, from the floor's front edge forward, in which
-  // at least this share of the cells holding points go on upward (pedals.cc). Ours.
+  // at least this share of the cells holding points stand from a pad's height on upward (a lip's
+  // face hanging over the pads holds points only above; pedals.cc). Ours.
   double pedal_wall_share = 0.5;
   // ... and, when there is a wheel, within this of its centre across the vehicle (the catalog's
   // pedals are 0.16 m apart, centred under the wheel; real ones lie up to 0.45 m off its centre
@@ -405,6 +406,19 @@ struct PartsConfig {
   // ... and within this of the wheel's centre across whether or not the floor's rectangle reaches
   // there (a console splits the floor; the rectangle holds one side). Ours.
   double pedal_under_wheel = 0.15;  // m
+  // A pad's top stands at least this high over its column's median top across the vehicle (the
+  // floor, a kick panel, a footwell's wall: surfaces that keep their height across; pedals.cc).
+  // Ours: the catalog's pads stand 12 cm; four times the Hokuyo's repeatability (sigma < 10 mm
+  // below 10 m, datasheet), past a 2 cm cell's rise on a 45 deg kick panel.
+  double pedal_stand_out = 0.04;  // m
+  // A pad covers at least this much of the grid (pads are 5-15 cm wide and 3-10 cm deep; a
+  // cluster in one 2 cm cell is a few stray points: a laser's mixed pixels, noise over a kick
+  // panel). Ours.
+  double pedal_min_area = 0.0008;  // m^2
+  // A cluster wider than pedal_max_width is split across the vehicle at its rows holding less than
+  // this share of its fullest row's points: two pads side by side joined by what stands between
+  // them (an arm, a laser's mixed pixels). Ours.
+  double pedal_split_share = 0.25;
   // The seat's front edge is sought up to this far behind the floor's rear edge.
   double seat_gap = 0.3;  // m
   // The dashboard's rear face is sought up to this far in front of the floor's front edge.

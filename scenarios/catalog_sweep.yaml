@@ -74,10 +74,10 @@ gates:
   - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.42 mm, 174 rows (1.37 mm before the rises by rows of issue 31)
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0105}  # 6.71 mm, 165 rows (378.12 mm before the cabin fixes of issue 31)
   # Pedals: the share of true pedals found (a centre within 5 cm), centre error
-  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.62}  # 0.688, 16 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.22}  # 0.233, 187 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.057}  # 37.91 mm, 97 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.126}  # 83.83 mm, 97 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.9}  # 0.969, 16 rows (0.781 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.36}  # 0.369, 187 rows (0.302 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0295}  # 19.45 mm, 116 rows (18.45 mm before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.0645}  # 42.84 mm, 116 rows (46.32 mm before the pedals stood out of the surfaces around them, issue 31)
   # Front/back and driver side: resolved and correct
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 187 rows

@@ -75,11 +75,11 @@ gates:
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0085}  # 5.65 mm, 41 rows (6.26 mm before the rises by rows of issue 31)
   # Pedals: the share of true pedals found (a centre within 5 cm), centre error
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 1}  # 1.000, 4 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.2}  # 0.225, 40 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.35}  # 0.375, 40 rows (0.325 before the pedals stood out of the surfaces around them, issue 31)
   # Measured again when scene 2's jittered Ranger was drawn anew (its brake's centre had been in
   # the wheel's well, a 2 cm sliver of pad as its truth; models/vehicle_features.cc):
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0525}  # 33.51 mm, 19 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.185}  # 122.15 mm, 19 rows
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.019}  # 12.49 mm, 27 rows (15.21 mm before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.0675}  # 44.81 mm, 27 rows (127.16 mm before the pedals stood out of the surfaces around them, issue 31)
   # Front/back and driver side: resolved and correct
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 4 rows
   - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 40 rows

@@ -122,8 +122,8 @@ gates:
   - {metric: dash_top_error_m, statistic: max, sensor: any, max: 0.0045}  # 2.37 mm, 8 rows
   # Pedals: the share of true pedals found (a centre within 5 cm), centre error
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 1}  # 1.000, 1 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.43}  # 0.438, 8 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.039}  # 25.84 mm, 6 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.625}  # 0.625, 8 rows (0.500 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0275}  # 18.08 mm, 7 rows (18.19 mm before the pedals stood out of the surfaces around them, issue 31)
   - {metric: pedal_centre_error_m, statistic: max, sensor: any, max: 0.108}  # 71.98 mm, 6 rows
   # Front/back and driver side: resolved and correct
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1}  # 1.000, 1 rows

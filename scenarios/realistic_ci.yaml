@@ -103,11 +103,11 @@ gates:
   - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0045}  # 2.11 mm, 32 rows (2.43 mm before the rises by rows of issue 31)
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.029}  # 19.18 mm, 32 rows (12.56 mm before the rises by rows of issue 31)
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.75}  # 0.750, 4 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.17}  # 0.196, 45 rows
-  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.70}  # 0.767, 15 rows
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.7065}  # 0.469, 49 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0795}  # 51.58 mm, 23 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.4925}  # 326.75 mm, 23 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.21}  # 0.236, 46 rows (0.192 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.86}  # 0.933, 15 rows (0.767 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.36}  # 0.240, 50 rows (0.340 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0475}  # 31.66 mm, 20 rows (52.04 mm before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.181}  # 120.37 mm, 20 rows (326.59 mm before the pedals stood out of the surfaces around them, issue 31)
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows
   - {metric: front_resolved, statistic: rate, sensor: views, min: 0.97}  # 1.000, 45 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 1.00}  # 1.000, 4 rows

@@ -114,12 +114,12 @@ gates:
   - {metric: dash_rear_error_m, statistic: p95, sensor: any, max: 0.074}  # 49.20 mm, 134 rows (81.70 mm before the rises by rows of issue 31)
   - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.0035}  # 1.49 mm, 134 rows (1.40 mm before the rises by rows of issue 31)
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0295}  # 19.51 mm, 134 rows (20.50 mm before the rises by rows of issue 31)
-  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.56}  # 0.625, 16 rows
-  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.19}  # 0.195, 185 rows
-  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.60}  # 0.618, 69 rows
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.301}  # 0.199, 201 rows
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0595}  # 38.24 mm, 73 rows
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.718}  # 477.09 mm, 73 rows
+  - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.62}  # 0.688, 16 rows (0.625 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.22}  # 0.233, 185 rows (0.194 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.71}  # 0.727, 69 rows (0.604 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.299}  # 0.199, 201 rows (0.184 before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0505}  # 33.64 mm, 74 rows (37.98 mm before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2695}  # 179.40 mm, 74 rows (476.55 mm before the pedals stood out of the surfaces around them, issue 31)
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 185 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows

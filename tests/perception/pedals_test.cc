@@ -82,12 +82,13 @@ PedalsEstimate Find(const Footwell& well, double floor_front,
   return FindPedals(well.cloud(), top, FloorTo(floor_front), {std::nullopt, wheel_y}, config);
 }
 
-void ExpectPads(const PedalsEstimate& found, const std::vector<Box>& pads) {
+// `across` is how far a box's sides may lie from the pad's: the points of its cells, 2 cm across.
+void ExpectPads(const PedalsEstimate& found, const std::vector<Box>& pads, double across = 0.011) {
   ASSERT_EQ(found.status, PartStatus::kFound) << found.reason;
   ASSERT_EQ(found.pedals.size(), pads.size());
   for (std::size_t i = 0; i < pads.size(); ++i) {
-    EXPECT_NEAR(found.pedals[i].min.y(), pads[i].y_min, 0.011);
-    EXPECT_NEAR(found.pedals[i].max.y(), pads[i].y_max, 0.011);
+    EXPECT_NEAR(found.pedals[i].min.y(), pads[i].y_min, across);
+    EXPECT_NEAR(found.pedals[i].max.y(), pads[i].y_max, across);
     EXPECT_NEAR(found.pedals[i].max.z(), pads[i].z_max, 1e-6);
   }
 }
@@ -108,9 +109,9 @@ TEST(PedalsTest, TheFootwellsWallIsNoPedalNorIsAStripOfItsFoot) {
   EXPECT_TRUE(found.pedals.empty());
 }
 
-// The board is a strip across the whole footwell, wider than any pad: no pad. Pads 3 cm behind
-// its foot (the generator keeps them 2 cm clear) stay apart from it; pads touching it would join
-// it and be lost with it (issue 31's note).
+// The board is a surface across the whole footwell, rising to the wall: no pad. Pads 3 cm behind
+// its foot (the generator keeps them 2 cm clear) stand apart from it; pads standing on it stand
+// out of it.
 TEST(PedalsTest, AKickPanelIsNoPedalAndPadsBehindItsFootAreFound) {
   constexpr double kToe = kWall - 0.1;
   Footwell well;
@@ -119,6 +120,63 @@ TEST(PedalsTest, AKickPanelIsNoPedalAndPadsBehindItsFootAreFound) {
   const std::vector<Box> pads = {{0.44, 0.47, 0.10, 0.18, 0.42}, {0.44, 0.47, 0.26, 0.34, 0.42}};
   for (const Box& p : pads) well.Stand(p);
   ExpectPads(Find(well, kToe, 0.22), pads);
+}
+
+TEST(PedalsTest, PadsStandingOnAKickPanelStandOutOfIt) {
+  constexpr double kToe = kWall - 0.1;
+  Footwell well;
+  well.Board(kToe);
+  // Standing 2 cm up the board, their tops 12 cm over the floor. The cells at a pad's sides hold
+  // the board's points beside it too, and its box takes them: up to a cell's width more.
+  const std::vector<Box> pads = {{0.47, 0.52, 0.10, 0.18, 0.42}, {0.47, 0.52, 0.26, 0.34, 0.42}};
+  for (const Box& p : pads) well.Stand(p);
+  ExpectPads(Find(well, kToe, 0.22), pads, 0.021);
+}
+
+// A lip's face hangs over the footwell from 27 cm over the floor: the cells under it hold points
+// only above a pad's height, and the pads stand under it, 7-10 cm ahead of the floor's front edge.
+// Taking the face for the wall cleared them.
+TEST(PedalsTest, ALipsHangingFaceIsNoWallThePadsUnderItAreFound) {
+  Footwell well;
+  for (double y = -0.495; y < 0.5; y += kStep) {
+    well.Rod(kLipFace + 0.005, y, kFloor + 0.27, kFloor + 0.5);
+  }
+  const std::vector<Box> pads = {{0.52, 0.55, 0.10, 0.18, 0.42}, {0.52, 0.55, 0.26, 0.34, 0.42}};
+  for (const Box& p : pads) well.Stand(p);
+  ExpectPads(Find(well, kLipFace, 0.22), pads);
+}
+
+// Between two pads 6 cm apart, a point in every other cell at a pad's height (a laser's mixed
+// pixels at their edges, an arm's shadow) joins them into one cluster too wide for a pad; it is
+// split where it thins out.
+TEST(PedalsTest, TwoPadsJoinedByStrayPointsBetweenThemAreTwoPads) {
+  Footwell well;
+  const std::vector<Box> pads = {{0.40, 0.43, 0.06, 0.16, 0.42}, {0.40, 0.43, 0.22, 0.32, 0.42}};
+  for (const Box& p : pads) well.Stand(p);
+  for (double y = 0.165; y < 0.22; y += kStep) well.Rod(0.415, y, kFloor + 0.06, kFloor + 0.06);
+  ExpectPads(Find(well, kLipFace, 0.19), pads);
+}
+
+// A fender's arch in the cab's front corner rises from the floor toward the floor's side edge
+// over 10 cm, 10 cm deep and as high as a pad: it runs on past the zone's side, and a pad is seen
+// whole.
+TEST(PedalsTest, AFendersArchAtTheFloorsSideIsNoPedal) {
+  Footwell well;
+  for (double x = 0.34; x < 0.44; x += kStep) {
+    for (double y = 0.405; y < 0.5; y += kStep)
+      well.Rod(x, y, kFloor + 2 * (y - 0.40), kFloor + 2 * (y - 0.40));
+  }
+  const Box pad{0.40, 0.43, 0.10, 0.18, 0.42};
+  well.Stand(pad);
+  ExpectPads(Find(well, kLipFace), {pad});
+}
+
+// A strand of points in one 2 cm cell, 5 to 20 cm over the floor (a laser's mixed pixels down a
+// rim's or a column's edge onto the floor behind it): no pad.
+TEST(PedalsTest, AStrandOfPointsInOneCellIsNoPedal) {
+  Footwell well;
+  well.Rod(0.405, 0.105, kFloor + 0.05, kFloor + 0.2);
+  EXPECT_TRUE(Find(well, kLipFace).pedals.empty());
 }
 
 TEST(PedalsTest, AConsoleAPillarAndABottleAreNoPedalsAHangingPadIs) {
