@@ -193,6 +193,13 @@ PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const He
     y0 = std::min(y0, *search.wheel_y - config.pedal_under_wheel);
     y1 = std::max(y1, *search.wheel_y + config.pedal_under_wheel);
   }
+  // The grid reaches a pad's width past the wheel's reach (within the floor's sides), so that a
+  // pad at the reach is measured whole; its centre must lie within the reach (below).
+  double gy0 = y0, gy1 = y1;
+  if (search.wheel_y) {
+    gy0 = std::min(y0, std::max(r.y_min, *search.wheel_y - reach - config.pedal_max_width));
+    gy1 = std::max(y1, std::min(r.y_max, *search.wheel_y + reach + config.pedal_max_width));
+  }
   // The zone reaches pedal_forward past the floor's front edge (pads under a dashboard's lip,
   // over a footwell the floor is not seen into), and the grid pedal_max_depth behind the zone, so
   // that what runs back out of it (a console, a jacket) is measured whole.
@@ -202,17 +209,17 @@ PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const He
   const double x1 = front + config.pedal_forward + 2 * cell;
   PadGrid grid;
   grid.cols = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)));
-  grid.rows = y1 > y0 ? std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell))) : 0;
+  grid.rows = gy1 > gy0 ? std::max(1, static_cast<int>(std::ceil((gy1 - gy0) / cell))) : 0;
   grid.cells.resize(static_cast<std::size_t>(grid.cols) * grid.rows);
   const double pad_top = config.pedal_height_max, above_top = pad_top + config.pedal_above;
   for (const auto& p : points) {
-    if (grid.rows == 0 || !pcl::isFinite(p) || p.x < x0 || p.x >= x1 || p.y < y0 || p.y >= y1) {
+    if (grid.rows == 0 || !pcl::isFinite(p) || p.x < x0 || p.x >= x1 || p.y < gy0 || p.y >= gy1) {
       continue;
     }
     const double h = p.z - floor.plane.HeightAt(p.x, p.y);
     if (h < -floor.band || h > above_top) continue;
     PadCell& c = grid.at(std::min(grid.cols - 1, static_cast<int>((p.x - x0) / cell)),
-                         std::min(grid.rows - 1, static_cast<int>((p.y - y0) / cell)));
+                         std::min(grid.rows - 1, static_cast<int>((p.y - gy0) / cell)));
     if (h <= floor.band) {
       ++c.floor_count;
     } else if (h <= pad_top) {
@@ -229,7 +236,7 @@ PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const He
     for (int col = std::max(0, wall_col - 1); col < grid.cols; ++col) grid.at(col, row) = PadCell{};
   }
   ClearSurfaces(grid, config.pedal_stand_out);
-  // What reaches the zone's sides (the floor's, or pedal_lateral_reach from the wheel) runs on
+  // What reaches the grid's sides (the floor's, or a pad's width past the wheel's reach) runs on
   // beyond them, like a fender's arch in the cab's corner or a console; a pad is seen whole.
   for (int col = 0; col < grid.cols && grid.rows > 0; ++col) {
     grid.at(col, 0).at_side = true;
@@ -252,6 +259,7 @@ PedalsEstimate FindPedals(const pcl::PointCloud<pcl::PointXYZ>& points, const He
     if (max.y() - min.y() > config.pedal_max_width) continue;
     const double centre_x = (min.x() + max.x()) / 2;
     if (centre_x < front - config.pedal_zone || centre_x > front + config.pedal_forward) continue;
+    if (search.wheel_y && std::abs((min.y() + max.y()) / 2 - *search.wheel_y) > reach) continue;
     out.pedals.push_back({min, max});
   }
   std::sort(out.pedals.begin(), out.pedals.end(),

@@ -116,10 +116,10 @@ gates:
   - {metric: dash_top_error_m, statistic: p95, sensor: any, max: 0.0295}  # 19.51 mm, 134 rows (20.50 mm before the rises by rows of issue 31)
   - {metric: pedals_found_share, statistic: mean, sensor: walkaround, min: 0.62}  # 0.688, 16 rows (0.625 before the pedals stood out of the surfaces around them, issue 31)
   - {metric: pedals_found_share, statistic: mean, sensor: views, min: 0.22}  # 0.233, 185 rows (0.194 before the pedals stood out of the surfaces around them, issue 31)
-  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.71}  # 0.727, 69 rows (0.604 before the pedals stood out of the surfaces around them, issue 31)
-  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.299}  # 0.199, 201 rows (0.184 before the pedals stood out of the surfaces around them, issue 31)
-  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0505}  # 33.64 mm, 74 rows (37.98 mm before the pedals stood out of the surfaces around them, issue 31)
-  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2695}  # 179.40 mm, 74 rows (476.55 mm before the pedals stood out of the surfaces around them, issue 31)
+  - {metric: visible_pedals_found_share, statistic: mean, sensor: views, min: 0.71}  # 0.717, 69 rows (0.727 before pads at the lateral reach were measured whole)
+  - {metric: pedals_false, statistic: mean, sensor: any, max: 0.299}  # 0.224, 201 rows (0.199 before pads at the lateral reach were measured whole)
+  - {metric: pedal_centre_error_m, statistic: median, sensor: any, max: 0.0505}  # 38.49 mm, 75 rows (33.64 mm before pads at the lateral reach were measured whole)
+  - {metric: pedal_centre_error_m, statistic: p95, sensor: any, max: 0.2625}  # 174.95 mm, 75 rows (179.40 mm before pads at the lateral reach were measured whole)
   - {metric: front_resolved, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows
   - {metric: front_resolved, statistic: rate, sensor: views, min: 0.99}  # 1.000, 185 rows
   - {metric: front_correct, statistic: rate, sensor: walkaround, min: 0.93}  # 1.000, 16 rows

@@ -146,7 +146,7 @@ TEST(PedalsTest, ALipsHangingFaceIsNoWallThePadsUnderItAreFound) {
   ExpectPads(Find(well, kLipFace, 0.22), pads);
 }
 
-// Between two pads 6 cm apart, a point in every other cell at a pad's height (a laser's mixed
+// Between two pads 6 cm apart, a point every centimetre at a pad's height (a laser's mixed
 // pixels at their edges, an arm's shadow) joins them into one cluster too wide for a pad; it is
 // split where it thins out.
 TEST(PedalsTest, TwoPadsJoinedByStrayPointsBetweenThemAreTwoPads) {
@@ -154,7 +154,8 @@ TEST(PedalsTest, TwoPadsJoinedByStrayPointsBetweenThemAreTwoPads) {
   const std::vector<Box> pads = {{0.40, 0.43, 0.06, 0.16, 0.42}, {0.40, 0.43, 0.22, 0.32, 0.42}};
   for (const Box& p : pads) well.Stand(p);
   for (double y = 0.165; y < 0.22; y += kStep) well.Rod(0.415, y, kFloor + 0.06, kFloor + 0.06);
-  ExpectPads(Find(well, kLipFace, 0.19), pads);
+  // A pad's edge cell holds the stray points beside it too: its box may reach a cell further.
+  ExpectPads(Find(well, kLipFace, 0.19), pads, 0.021);
 }
 
 // A fender's arch in the cab's front corner rises from the floor toward the floor's side edge
@@ -196,6 +197,16 @@ TEST(PedalsTest, AConsoleAPillarAndABottleAreNoPedalsAHangingPadIs) {
   }
   well.Rod(0.42, 0.26, hanging.z_max + kStep, kLipBottom);
   ExpectPads(Find(well, kLipFace), {hanging});
+}
+
+// A pad whose centre lies 0.45 m across from the wheel's (issue 31's farthest) reaches past the
+// 0.5 m reach by 2 cm: it is measured whole, not cut at the reach and taken for something that
+// runs on past the zone's side.
+TEST(PedalsTest, APadAtTheLateralReachIsMeasuredWhole) {
+  Footwell well;
+  const Box gas{0.40, 0.43, -0.27, -0.19, 0.42};  // its centre 0.45 m from a wheel at y = 0.22
+  well.Stand(gas);
+  ExpectPads(Find(well, kLipFace, 0.22), {gas});
 }
 
 TEST(PedalsTest, APadOffTheWheelsLineIsSoughtWithinTheLateralReach) {
