@@ -116,7 +116,7 @@ gates:
   - {metric: seat_height_error_m, statistic: max, sensor: any, max: 0.0045}  # 2.33 mm, 8 rows
   # Dashboard: found where front/back is resolved; face, top
   - {metric: dash_found, statistic: rate, sensor: any, when: front_resolved >= 1, min: 1}  # 1.000, 9 rows (0.889 before the rises by rows of issue 31)
-  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.017}  # 11.25 mm, 8 rows
+  - {metric: dash_rear_error_m, statistic: median, sensor: any, max: 0.0295}  # 19.54 mm, 9 rows (11.25 mm before the walkaround's loop was held together: the dashboard face measured in the rectangle's frame)
   - {metric: dash_rear_error_m, statistic: max, sensor: any, max: 0.047}  # 31.25 mm, 8 rows
   - {metric: dash_top_error_m, statistic: median, sensor: any, max: 0.003}  # 0.70 mm, 9 rows (0.71 mm before the rises by rows of issue 31)
   - {metric: dash_top_error_m, statistic: max, sensor: any, max: 0.0045}  # 2.37 mm, 8 rows

@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "core/check.h"
 
@@ -48,6 +50,12 @@ Eigen::Isometry3d Perturbed(const Eigen::Isometry3d& pose, const Vector6d& step)
 Vector6d EdgeResidual(const PoseGraphEdge& edge, const Eigen::Isometry3d& from,
                       const Eigen::Isometry3d& to) {
   return PoseLog(edge.measured.inverse() * from.inverse() * to);
+}
+
+double EdgeMisfit(const PoseGraphEdge& edge, const Eigen::Isometry3d& from,
+                  const Eigen::Isometry3d& to, double depth) {
+  const Vector6d r = EdgeResidual(edge, from, to);
+  return r.head<3>().norm() + r.tail<3>().norm() * depth;
 }
 
 std::vector<Eigen::Isometry3d> OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& start,
@@ -101,6 +109,38 @@ std::vector<Eigen::Isometry3d> OptimizePoseGraph(const std::vector<Eigen::Isomet
     if (largest < kConverged) break;
   }
   return poses;
+}
+
+std::vector<Eigen::Isometry3d> OptimizePoseGraphDroppingMisfits(
+    const std::vector<Eigen::Isometry3d>& poses,
+    const std::vector<std::vector<PoseGraphEdge>>& groups, const PoseGraphOptions& options,
+    std::vector<bool>* kept) {
+  std::vector<bool> in(groups.size(), true);
+  for (;;) {
+    std::vector<PoseGraphEdge> edges;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (in[g]) edges.insert(edges.end(), groups[g].begin(), groups[g].end());
+    }
+    std::vector<Eigen::Isometry3d> solved = OptimizePoseGraph(poses, edges, options);
+    std::optional<std::size_t> worst;
+    double worst_misfit = options.max_misfit;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (!in[g]) continue;
+      for (const PoseGraphEdge& edge : groups[g]) {
+        const double misfit =
+            EdgeMisfit(edge, solved[edge.from], solved[edge.to], options.misfit_depth);
+        if (misfit > worst_misfit) {
+          worst_misfit = misfit;
+          worst = g;
+        }
+      }
+    }
+    if (!worst) {
+      if (kept) *kept = in;
+      return solved;
+    }
+    in[*worst] = false;
+  }
 }
 
 }  // namespace ingress::sensors_sim

@@ -15,6 +15,7 @@
 #define INGRESS_SENSORS_SIM_POSE_GRAPH_H_
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 namespace ingress::sensors_sim {
@@ -41,17 +42,37 @@ struct PoseGraphOptions {
   // PoseLog(start^-1 pose)): weak, so that it decides only what no edge does, such as where a node
   // with no edge stays.
   Matrix6d prior = Matrix6d::Zero();
+  // OptimizePoseGraphDroppingMisfits: a group of edges some edge of which the optimum misfits by
+  // more than this (EdgeMisfit at misfit_depth) is dropped, the worst first.
+  double max_misfit = std::numeric_limits<double>::infinity();  // m
+  double misfit_depth = 0;                                      // m
 };
 
 // The residual of an edge at the given poses (world from node).
 Vector6d EdgeResidual(const PoseGraphEdge& edge, const Eigen::Isometry3d& from,
                       const Eigen::Isometry3d& to);
 
+// How far an edge's residual at the given poses moves a point `depth` in front of its `to` node,
+// at most: the residual's translation plus its rotation's angle times the depth.
+double EdgeMisfit(const PoseGraphEdge& edge, const Eigen::Isometry3d& from,
+                  const Eigen::Isometry3d& to, double depth);
+
 // The poses (world from node) that minimise the sum over the edges of r^T information r, and of
 // the priors, from `poses` as the start.
 std::vector<Eigen::Isometry3d> OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& poses,
                                                  const std::vector<PoseGraphEdge>& edges,
                                                  const PoseGraphOptions& options);
+
+// OptimizePoseGraph over the edges of every group (a group: the edges one measurement gave, such
+// as a pair's two ways), then, while the optimum misfits some group's edge by more than
+// options.max_misfit, the group with the largest misfit is dropped and the graph solved again
+// from `poses`. Edges that agree with each other can still be wrong together (a pair's two ways
+// both stuck where a slipped guess left them); the loop's other edges then disagree with them.
+// `kept`, when given, gets which groups were kept.
+std::vector<Eigen::Isometry3d> OptimizePoseGraphDroppingMisfits(
+    const std::vector<Eigen::Isometry3d>& poses,
+    const std::vector<std::vector<PoseGraphEdge>>& groups, const PoseGraphOptions& options,
+    std::vector<bool>* kept = nullptr);
 
 }  // namespace ingress::sensors_sim
 

@@ -330,6 +330,10 @@ const std::array kSpecs = {
                 FieldAt<&S::walkaround, &WalkaroundConfig::stereo,
                         &WalkaroundConfig::FrameUse::pose_graph_max_disagreement>(),
                 1e-5, 10.0, "pose_graph_max_disagreement for a stereo camera's frames (ours)"},
+    SettingSpec{"walkaround.stereo.pose_graph_max_misfit", U::kMetres,
+                FieldAt<&S::walkaround, &WalkaroundConfig::stereo,
+                        &WalkaroundConfig::FrameUse::pose_graph_max_misfit>(),
+                0.0, 10.0, "pose_graph_max_misfit for a stereo camera's frames; 0: none (ours)"},
     SettingSpec{"walkaround.stereo.pose_graph_pull_in", U::kFlag,
                 FieldAt<&S::walkaround, &WalkaroundConfig::stereo,
                         &WalkaroundConfig::FrameUse::pose_graph_pull_in>(),
@@ -364,6 +368,10 @@ const std::array kSpecs = {
     SettingSpec{"walkaround.pose_graph_max_disagreement", U::kMetres,
                 FieldAt<&S::walkaround, &WalkaroundConfig::pose_graph_max_disagreement>(), 1e-5,
                 10.0, "a pair whose two ways disagree more is not used (ours)"},
+    SettingSpec{"walkaround.pose_graph_max_misfit", U::kMetres,
+                FieldAt<&S::walkaround, &WalkaroundConfig::pose_graph_max_misfit>(), 0.0, 10.0,
+                "the pair the pose graph's optimum misfits most, by more than this, is dropped "
+                "and the graph solved again; 0: none (ours)"},
     SettingSpec{"walkaround.pose_graph_pull_in", U::kFlag,
                 FieldAt<&S::walkaround, &WalkaroundConfig::pose_graph_pull_in>(), 0, 1,
                 "pairs pulled in by the widening gates and measured again when their ways "

@@ -65,7 +65,8 @@ std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept
   // the golf cart walkaround against the true poses: one way, 0.3-0.4 mm per pair and the fused
   // poses 8.9 mm off in the median; both ways, 5.3 mm, and 4.7 mm when a pair is used only if
   // both ways hold and agree, pose_graph_max_disagreement; without the noise, 0.1-0.2 mm one way).
-  std::vector<std::vector<PoseGraphEdge>> from_frame(n);
+  // Each pair's two ways, one group (a pair the optimum misfits is dropped whole).
+  std::vector<std::vector<std::vector<PoseGraphEdge>>> from_frame(n);
   ParallelForRanges(n, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       for (int d = 1; d <= reach; ++d) {
@@ -78,24 +79,31 @@ std::vector<Eigen::Isometry3d> PoseGraphPoses(const std::vector<KeptFrame>& kept
           auto [forth, back] = *both;
           forth.from = back.to = i;
           forth.to = back.from = j;
-          from_frame[i].push_back(forth);
-          from_frame[i].push_back(back);
+          from_frame[i].push_back({forth, back});
         }
       }
     }
   });
-  std::vector<PoseGraphEdge> edges;
-  for (const auto& frame_edges : from_frame) {
-    edges.insert(edges.end(), frame_edges.begin(), frame_edges.end());
+  std::vector<std::vector<PoseGraphEdge>> groups;
+  for (const auto& frame_pairs : from_frame) {
+    groups.insert(groups.end(), frame_pairs.begin(), frame_pairs.end());
   }
-  pairs = static_cast<int>(edges.size());
   PoseGraphOptions options;
   options.anchor = 0;
   options.iterations = config.pose_graph_iterations;
   const double t = config.pose_graph_prior_translation, r = config.pose_graph_prior_rotation;
   options.prior.diagonal() << Eigen::Vector3d::Constant(1 / (t * t)),
       Eigen::Vector3d::Constant(1 / (r * r));
-  return OptimizePoseGraph(tracked, edges, options);
+  if (config.pose_graph_max_misfit > 0) options.max_misfit = config.pose_graph_max_misfit;
+  options.misfit_depth = config.icp_max_depth;
+  std::vector<bool> used;
+  std::vector<Eigen::Isometry3d> poses =
+      OptimizePoseGraphDroppingMisfits(tracked, groups, options, &used);
+  pairs = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (used[g]) pairs += static_cast<int>(groups[g].size());
+  }
+  return poses;
 }
 
 }  // namespace
@@ -214,6 +222,14 @@ Status ValidateWalkaroundConfig(const WalkaroundConfig& config) {
   for (const auto& [key, value] : positive) {
     if (!(value > 0)) return Error{key, "must be positive, got " + std::to_string(value)};
   }
+  const std::pair<const char*, double> off_or_positive[] = {
+      {"walkaround.pose_graph_max_misfit", config.pose_graph_max_misfit},
+      {"walkaround.stereo.pose_graph_max_misfit", config.stereo.pose_graph_max_misfit}};
+  for (const auto& [key, value] : off_or_positive) {
+    if (!(value >= 0)) {
+      return Error{key, "must be 0 (none dropped) or positive, got " + std::to_string(value)};
+    }
+  }
   if (!(config.output_truncation >= config.tsdf.voxel_size)) {
     return Error{"walkaround.output_truncation",
                  "must be at least tsdf.voxel_size (" + std::to_string(config.tsdf.voxel_size) +
@@ -265,6 +281,7 @@ Result<WalkaroundModel> CaptureWalkaround(const sim::SimWorld& world, const Dept
     config.edge_erosion_jump = walkaround.stereo.edge_erosion_jump;
     config.pose_graph_max_disagreement = walkaround.stereo.pose_graph_max_disagreement;
     config.pose_graph_pull_in = walkaround.stereo.pose_graph_pull_in;
+    config.pose_graph_max_misfit = walkaround.stereo.pose_graph_max_misfit;
   }
   const VolumeBounds bounds = FusionBounds(world, truth, placement, config);
   auto volume = TsdfVolume::Create(bounds, config.tsdf);

@@ -66,6 +66,10 @@ struct WalkaroundConfig {
     double edge_erosion_jump = 0.05;
     double pose_graph_max_disagreement = 0.03;  // m
     bool pose_graph_pull_in = true;
+    // No pair is dropped for its misfit (below): on the G1 sweep's D435i walkarounds, at 2 cm the
+    // models came out 26 mm off in the mean of the medians against 17 (pairs the loop needed
+    // went), and at 5 cm none was dropped.
+    double pose_graph_max_misfit = 0;  // m
   } stereo;
   // Frame-to-model ICP, point to plane (Newcombe et al. 2011, Section 3.5; here PCL's).
   // The frame is cut at icp_max_depth and thinned to one point per icp_source_voxel. The cut is
@@ -91,8 +95,17 @@ struct WalkaroundConfig {
   int pose_graph_reach = 3;
   double pose_graph_target_voxel = 0.02;  // m; normals over 2.5 of these
   // A pair whose two ways put a point at icp_max_depth further apart than this is not used (ours:
-  // a wrong alignment disagrees with its reverse; docs/measurements.md).
-  double pose_graph_max_disagreement = 0.01;  // m
+  // a wrong alignment disagrees with its reverse). At 1 cm, as the Xtion's depth noise at the
+  // tracking cut, it refused 10-30 % of the catalog sweep's pairs, the two ways of pairs measured
+  // from guesses 1 mm off among them (their two errors add up), and the loop lay open where the
+  // tracking slipped: four of its 16 models came out 18 mm off (docs/measurements.md).
+  double pose_graph_max_disagreement = 0.03;  // m
+  // Both ways of a pair can agree and be wrong together, stuck where a slipped guess left them (a
+  // pair 78 mm off). After the optimum, the pair whose edge it misfits most, by more than this
+  // at icp_max_depth (EdgeMisfit), is dropped and the graph solved again, until none is (ours:
+  // catalog and realistic sweeps' walkarounds, docs/measurements.md: at 1 cm good pairs went and
+  // a model came out 47 mm off; 1.5 to 2.5 cm gave the same poses). 0 drops none.
+  double pose_graph_max_misfit = 0.02;  // m
   // Whether a pair is pulled in as tracking pulls in a lost frame: each way aligned with the
   // widening gates, and when the two ways disagree the one that fits worse aligned again from
   // where the other puts it (frame_alignment.h, MeasureBothWays). Off, a pair is aligned at the

@@ -1,10 +1,12 @@
 // The pose graph against closed-form optima: exact edges give back the poses they were measured
-// from, and on translations alone the optimum is the weighted linear least-squares solution.
+// from, and on translations alone the optimum is the weighted linear least-squares solution; a
+// wrong pair among exact ones is dropped and the truth comes back.
 #include "sensors_sim/pose_graph.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -129,6 +131,77 @@ TEST(PoseGraphTest, APriorHoldsANodeThatNoEdgeReachesWhereItStarted) {
   // millionth of its 3 cm start error.
   EXPECT_LT((solved[1].translation() - truth[1].translation()).norm(), 1e-6);
   EXPECT_LT((solved[2].translation() - truth[2].translation()).norm(), 1e-6);
+}
+
+// A loop of 12 poses with exact pairs one to three apart, each pair two edges (its two ways),
+// and one pair whose two ways agree with each other and are both 5 cm and 1 deg off.
+struct LoopWithAWrongPair {
+  std::vector<Eigen::Isometry3d> truth, start;
+  std::vector<std::vector<PoseGraphEdge>> groups;
+  std::size_t wrong = 0;
+};
+
+LoopWithAWrongPair MakeLoopWithAWrongPair() {
+  LoopWithAWrongPair loop;
+  std::mt19937_64 rng(11);
+  const int n = 12;
+  for (int i = 0; i < n; ++i) {
+    loop.truth.push_back(RandomPose(rng, 3.0, 3.0));
+    loop.start.push_back(i == 0 ? loop.truth[0] : loop.truth[i] * RandomPose(rng, 0.03, 0.02));
+  }
+  Vector6d slip;
+  slip << 0.05, 0, 0, 0, 0, 0.0175;
+  for (int i = 0; i < n; ++i) {
+    for (const int d : {1, 2, 3}) {
+      const int j = (i + d) % n;
+      Eigen::Isometry3d measured = loop.truth[i].inverse() * loop.truth[j];
+      if (i == 5 && d == 3) {
+        loop.wrong = loop.groups.size();
+        measured = Perturbed(measured, slip);
+      }
+      PoseGraphEdge forth, back;
+      forth.from = back.to = i;
+      forth.to = back.from = j;
+      forth.measured = measured;
+      back.measured = measured.inverse();
+      forth.information = back.information = Matrix6d::Identity() * 1e6;
+      loop.groups.push_back({forth, back});
+    }
+  }
+  return loop;
+}
+
+TEST(PoseGraphTest, APairThatAgreesWithItselfButNotWithTheLoopIsDroppedAndTheTruthComesBack) {
+  const LoopWithAWrongPair loop = MakeLoopWithAWrongPair();
+  PoseGraphOptions options;
+  options.misfit_depth = 2.5;
+  // Kept, the wrong pair pulls the poses around it off.
+  std::vector<bool> kept;
+  const auto pulled = OptimizePoseGraphDroppingMisfits(loop.start, loop.groups, options, &kept);
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), false), 0);
+  double worst = 0;
+  for (std::size_t i = 0; i < loop.truth.size(); ++i) {
+    worst = std::max(worst, (pulled[i].translation() - loop.truth[i].translation()).norm());
+  }
+  EXPECT_GT(worst, 0.005);
+
+  options.max_misfit = 0.02;
+  const auto solved = OptimizePoseGraphDroppingMisfits(loop.start, loop.groups, options, &kept);
+  ASSERT_EQ(kept.size(), loop.groups.size());
+  for (std::size_t g = 0; g < kept.size(); ++g) EXPECT_EQ(kept[g], g != loop.wrong) << g;
+  for (std::size_t i = 0; i < loop.truth.size(); ++i) {
+    EXPECT_LT((solved[i].translation() - loop.truth[i].translation()).norm(), 1e-8) << i;
+    EXPECT_LT(PoseLog(loop.truth[i].inverse() * solved[i]).tail<3>().norm(), 1e-8) << i;
+  }
+}
+
+TEST(PoseGraphTest, AnEdgesMisfitIsItsResidualsTranslationPlusItsAngleAtTheDepth) {
+  PoseGraphEdge edge;  // measured: the identity
+  Vector6d off;
+  off << 0.003, 0.004, 0, 0, 0.002, 0;  // 5 mm and 2 mrad
+  EXPECT_NEAR(EdgeMisfit(edge, Eigen::Isometry3d::Identity(),
+                         Perturbed(Eigen::Isometry3d::Identity(), off), 2.5),
+              0.005 + 0.002 * 2.5, 1e-12);
 }
 
 }  // namespace
